@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(Prehensile VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Stability of frictionless planar enveloping grasps")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PREHENSILE_BUILD_GUI "Build the Qt6 desktop application" ON)
+option(PREHENSILE_BUILD_TESTS "Build the tests" ON)
+option(PREHENSILE_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-Wall -Wextra -Wpedantic)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app)
+if(PREHENSILE_BUILD_GUI)
+  find_package(Qt6 COMPONENTS Widgets Svg PrintSupport Test QUIET)
+  find_package(QCustomPlotQt6 QUIET)
+  if(Qt6_FOUND)
+    add_subdirectory(widgets)
+  else()
+    message(STATUS "Qt6 not found: building the core and the CLI only")
+    set(PREHENSILE_BUILD_GUI OFF)
+  endif()
+endif()
+
+if(PREHENSILE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,12 @@
+# libprehensile-core: C++20 + Eigen + a JSON library. No Qt.
+add_library(prehensile-core STATIC
+  geometry/Kinematics.cpp
+  mechanics/Validation.cpp
+  mechanics/ContactJacobian.cpp
+  mechanics/Analyze.cpp
+  mechanics/Energy.cpp
+)
+add_library(Prehensile::core ALIAS prehensile-core)
+target_include_directories(prehensile-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(prehensile-core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+set_target_properties(prehensile-core PROPERTIES POSITION_INDEPENDENT_CODE ON)

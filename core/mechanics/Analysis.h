@@ -1,0 +1,104 @@
+#pragma once
+
+#include "mechanics/Validation.h"
+#include "model/Grasp.h"
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace prehensile {
+
+enum class Verdict {
+    Stable,           ///< G^fs = 0 and H^fs positive definite (and every finger's U_ww too)
+    Marginal,         ///< G^fs = 0, H^fs positive semi-definite with lambda_min ~ 0
+    Unstable,         ///< G^fs = 0 and H^fs (or a finger's U_ww) has a negative eigenvalue
+    NotInEquilibrium, ///< G^fs != 0: the contact forces do not balance
+    Degenerate        ///< no analysis: see Analysis::problems
+};
+
+const char* verdictName(Verdict v); ///< "stable", "marginal", "unstable", "not in equilibrium", "degenerate"
+
+/// Tolerances of the verdict (documented in docs/analysis.md).
+struct VerdictTolerances {
+    /// Equilibrium: |G_x|, |G_y| <= relativeWrench * sum of normal forces, and
+    /// |G_zeta| <= relativeWrench * sum of normal forces * largest contact distance from the
+    /// object origin.
+    double relativeWrench = 1e-6;
+    /// Definiteness: lambda counts as zero when |lambda| <= relativeEigenvalue * max |lambda|.
+    double relativeEigenvalue = 1e-9;
+};
+
+struct AnalysisOptions {
+    bool sensitivities = true;
+    VerdictTolerances tolerances;
+};
+
+/// Where a contact is: finger, joint (-1 for the finger base / palm) and index on that link.
+struct ContactRef {
+    int finger = 0;
+    int joint = -1;
+    int contact = 0;
+};
+
+/// One finger's part of the analysis. The finger's internal coordinates w are ordered
+/// (alpha_o, alpha_f) per contact, base contacts first then link by link, then beta (one per
+/// joint, proximal first).
+struct FingerAnalysis {
+    Eigen::Vector3d wrench = Eigen::Vector3d::Zero();    ///< G_i^fs (eq. 29)
+    Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero(); ///< H_i^fs (eq. 31)
+    Eigen::MatrixXd q;                 ///< Q_i^fs = [d alpha / d eps, d beta / d eps] (eq. 30), 3 x dim w
+    Eigen::VectorXd jointTorques;      ///< tau_a (eq. 27), Nm or N
+    std::vector<ContactRef> contacts;  ///< contacts in the order of w
+    int internalNegativeModes = 0;     ///< negative eigenvalues of U_ww (finger unstable by itself)
+};
+
+enum class ParameterKind {
+    KappaObject,
+    KappaFinger,
+    JointStiffness,
+    SurfaceStiffnessX,
+    SurfaceStiffnessY,
+    SurfaceStiffnessZeta
+};
+
+/// dH^fs / dp = coefficient * b b^T for one parameter p (eq. 34-38); coefficient is the contact's
+/// f_x (< 0) for curvatures and 1 for stiffnesses.
+struct Sensitivity {
+    ParameterKind kind = ParameterKind::KappaObject;
+    int finger = 0;
+    int joint = -1;   ///< -1: a base contact
+    int contact = -1; ///< -1: a joint parameter
+    double coefficient = 1.0;
+    Eigen::Vector3d direction = Eigen::Vector3d::Zero(); ///< b
+    Eigen::Vector3d eigenvalueDerivatives = Eigen::Vector3d::Zero(); ///< d lambda_p / dp, ascending p
+
+    Eigen::Matrix3d stiffnessDerivative() const { return coefficient * direction * direction.transpose(); }
+};
+
+/// Path of the parameter in the project file, e.g. "fingers[0].joints[1].contacts[0].kappa_o".
+std::string parameterPath(const Sensitivity& s);
+/// Unit of the parameter: "1/m", "Nm/rad", "N/m".
+const char* parameterUnit(const Sensitivity& s, const Grasp& grasp);
+
+struct Analysis {
+    Verdict verdict = Verdict::Degenerate;
+    std::vector<GraspProblem> problems; ///< why the grasp is degenerate or invalid; empty otherwise
+    std::string reason;                 ///< one line saying why the verdict is what it is
+
+    Eigen::Vector3d wrench = Eigen::Vector3d::Zero();    ///< G^fs = (f_x, f_y, m), N and Nm (eq. 33)
+    Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero(); ///< H^fs (eq. 33)
+    Eigen::Vector3d eigenvalues = Eigen::Vector3d::Zero(); ///< ascending
+    Eigen::Matrix3d eigenvectors = Eigen::Matrix3d::Zero(); ///< column p is the unit vector of eigenvalue p
+    bool inEquilibrium = false;
+    std::vector<FingerAnalysis> fingers;
+    std::vector<Sensitivity> sensitivities;
+
+    bool valid() const { return verdict != Verdict::Degenerate; }
+    bool stable() const { return verdict == Verdict::Stable; }
+};
+
+/// The quasi-static stability analysis of a grasp (Sections 3-5).
+Analysis analyze(const Grasp& grasp, const AnalysisOptions& options = {});
+
+} // namespace prehensile

@@ -1,0 +1,286 @@
+#include "mechanics/Analysis.h"
+
+#include "geometry/Kinematics.h"
+#include "mechanics/ContactJacobian.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+namespace prehensile {
+
+const char* verdictName(Verdict v)
+{
+    switch (v) {
+    case Verdict::Stable:
+        return "stable";
+    case Verdict::Marginal:
+        return "marginal";
+    case Verdict::Unstable:
+        return "unstable";
+    case Verdict::NotInEquilibrium:
+        return "not in equilibrium";
+    case Verdict::Degenerate:
+        return "degenerate";
+    }
+    return "degenerate";
+}
+
+std::string parameterPath(const Sensitivity& s)
+{
+    if (s.kind == ParameterKind::JointStiffness) {
+        return jointPath(s.finger, s.joint) + ".stiffness";
+    }
+    const std::string base = contactPath(s.finger, s.joint, s.contact);
+    switch (s.kind) {
+    case ParameterKind::KappaObject:
+        return base + ".kappa_o";
+    case ParameterKind::KappaFinger:
+        return base + ".kappa_f";
+    case ParameterKind::SurfaceStiffnessX:
+        return base + ".surface_stiffness.x";
+    case ParameterKind::SurfaceStiffnessY:
+        return base + ".surface_stiffness.y";
+    case ParameterKind::SurfaceStiffnessZeta:
+        return base + ".surface_stiffness.zeta";
+    case ParameterKind::JointStiffness:
+        break;
+    }
+    return base;
+}
+
+const char* parameterUnit(const Sensitivity& s, const Grasp& grasp)
+{
+    switch (s.kind) {
+    case ParameterKind::KappaObject:
+    case ParameterKind::KappaFinger:
+        return "1/m";
+    case ParameterKind::JointStiffness:
+        return grasp.fingers.at(s.finger).joints.at(s.joint).type == JointType::Revolute ? "Nm/rad" : "N/m";
+    case ParameterKind::SurfaceStiffnessX:
+    case ParameterKind::SurfaceStiffnessY:
+        return "N/m";
+    case ParameterKind::SurfaceStiffnessZeta:
+        return "Nm/rad";
+    }
+    return "";
+}
+
+namespace {
+
+/// Makes the largest-magnitude component of each column positive, for reproducible output.
+void normaliseSigns(Eigen::Matrix3d& vectors)
+{
+    for (int p = 0; p < 3; ++p) {
+        Eigen::Index at = 0;
+        vectors.col(p).cwiseAbs().maxCoeff(&at);
+        if (vectors(at, p) < 0.0) {
+            vectors.col(p) = -vectors.col(p);
+        }
+    }
+}
+
+struct FingerResult {
+    bool singular = false;
+    std::string singularWhy;
+};
+
+/// Assembles U_zz of one finger (z = eps, w) from its contacts and joints, then the Schur
+/// complement (eq. 30-31).
+FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2& objectPose,
+                           bool withSensitivities, FingerAnalysis& out, std::vector<Sensitivity>& sens)
+{
+    const Finger& finger = grasp.fingers[static_cast<std::size_t>(fingerIndex)];
+    const FingerJacobians jac = fingerJacobians(finger, objectPose);
+    const int nc = static_cast<int>(jac.contacts.size());
+    const int n = static_cast<int>(finger.joints.size());
+    const int m = 2 * nc + n;
+    out.contacts.clear();
+    out.contacts.reserve(static_cast<std::size_t>(nc));
+    for (const ContactJacobian& cj : jac.contacts) {
+        out.contacts.push_back(cj.ref);
+    }
+    out.jointTorques = jac.jointTorques;
+    out.wrench = jac.wrench;
+
+    Eigen::MatrixXd u = Eigen::MatrixXd::Zero(3 + m, 3 + m);
+    assembleEnergyHessian(finger, jac, u);
+
+    FingerResult result;
+    if (m == 0) {
+        out.q.resize(3, 0);
+        out.stiffness = u.topLeftCorner<3, 3>();
+        return result;
+    }
+    // Jacobi scaling so that the conditioning test sees the geometry, not the units.
+    const Eigen::MatrixXd c = u.bottomRightCorner(m, m);
+    Eigen::VectorXd scale(m);
+    for (int k = 0; k < m; ++k) {
+        const double d = std::abs(c(k, k));
+        scale(k) = d > 0.0 ? 1.0 / std::sqrt(d) : 1.0;
+    }
+    const Eigen::MatrixXd cs = scale.asDiagonal() * c * scale.asDiagonal();
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(cs);
+    const double rcond = ldlt.info() == Eigen::Success ? ldlt.rcond() : 0.0;
+    if (!(rcond > 1e-11)) {
+        result.singular = true;
+        result.singularWhy = "fingers[" + std::to_string(fingerIndex) +
+                             "]: the finger has a free motion (U_ww is singular, reciprocal condition " +
+                             formatNumber(rcond) + "); check kappa_o + kappa_f and the contacts";
+        return result;
+    }
+    out.internalNegativeModes = static_cast<int>((ldlt.vectorD().array() < 0.0).count());
+    const Eigen::MatrixXd bt = u.bottomLeftCorner(m, 3); // U_w eps
+    // X = C^-1 U_w eps, Q = -X^T (eq. 30)
+    const Eigen::MatrixXd x = scale.asDiagonal() * ldlt.solve(scale.asDiagonal() * bt);
+    out.q = -x.transpose();
+    // eq. (31): H_i = U_ee + Q_i U_w e
+    Eigen::Matrix3d h = u.topLeftCorner<3, 3>() + out.q * bt;
+    out.stiffness = 0.5 * (h + h.transpose());
+
+    if (!withSensitivities) {
+        return result;
+    }
+    for (int c = 0; c < nc; ++c) {
+        const ContactJacobian& cj = jac.contacts[static_cast<std::size_t>(c)];
+        const double fx = -cj.normalForce;
+        Sensitivity s;
+        s.finger = fingerIndex;
+        s.joint = cj.ref.joint;
+        s.contact = cj.ref.contact;
+        // eq. (34)-(36): dH/dkappa_o = f_x b_o b_o^T, dH/dkappa_f = f_x b_f b_f^T
+        s.kind = ParameterKind::KappaObject;
+        s.coefficient = fx;
+        s.direction = out.q.col(2 * c);
+        sens.push_back(s);
+        s.kind = ParameterKind::KappaFinger;
+        s.direction = out.q.col(2 * c + 1);
+        sens.push_back(s);
+        // dH/ds_p,rr = b b^T with b = (J_c [I; Q^T])^T e_r: the first-order surface deformation
+        // per object displacement, with alpha and beta following (eq. 38, corrected).
+        const Eigen::Matrix3d jm = contactDeformationJacobian(cj, out.q, nc);
+        static constexpr ParameterKind kinds[3] = {ParameterKind::SurfaceStiffnessX, ParameterKind::SurfaceStiffnessY,
+                                                   ParameterKind::SurfaceStiffnessZeta};
+        s.coefficient = 1.0;
+        for (int r = 0; r < 3; ++r) {
+            s.kind = kinds[r];
+            s.direction = jm.row(r).transpose();
+            sens.push_back(s);
+        }
+    }
+    for (int k = 0; k < n; ++k) {
+        Sensitivity s;
+        s.kind = ParameterKind::JointStiffness;
+        s.finger = fingerIndex;
+        s.joint = k;
+        s.contact = -1;
+        s.coefficient = 1.0;
+        s.direction = out.q.col(2 * nc + k); // eq. (37): b_sa
+        sens.push_back(s);
+    }
+    return result;
+}
+
+} // namespace
+
+Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
+{
+    Analysis a;
+    a.problems = validateGrasp(grasp);
+    if (!a.problems.empty()) {
+        a.verdict = Verdict::Degenerate;
+        a.reason = a.problems.front().message;
+        return a;
+    }
+    const Transform2 objectPose = fromPose(grasp.objectPose);
+    a.fingers.resize(grasp.fingers.size());
+    if (options.sensitivities) {
+        a.sensitivities.reserve(grasp.fingers.size() * 12);
+    }
+    int internalUnstableFinger = -1;
+    for (std::size_t i = 0; i < grasp.fingers.size(); ++i) {
+        FingerResult r = analyzeFinger(grasp, static_cast<int>(i), objectPose, options.sensitivities, a.fingers[i],
+                                       a.sensitivities);
+        if (r.singular) {
+            a.verdict = Verdict::Degenerate;
+            a.problems.push_back({ProblemKind::Degenerate, "fingers[" + std::to_string(i) + "]", r.singularWhy});
+            a.reason = r.singularWhy;
+            a.sensitivities.clear();
+            return a;
+        }
+        if (a.fingers[i].internalNegativeModes > 0 && internalUnstableFinger < 0) {
+            internalUnstableFinger = static_cast<int>(i);
+        }
+        a.wrench += a.fingers[i].wrench;     // eq. (33)
+        a.stiffness += a.fingers[i].stiffness; // eq. (33)
+    }
+    if (!a.stiffness.allFinite() || !a.wrench.allFinite()) {
+        a.verdict = Verdict::Degenerate;
+        a.reason = "the stiffness matrix is not finite";
+        a.problems.push_back({ProblemKind::Degenerate, "fingers", a.reason});
+        a.sensitivities.clear();
+        return a;
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(a.stiffness);
+    a.eigenvalues = eig.eigenvalues();
+    a.eigenvectors = eig.eigenvectors();
+    normaliseSigns(a.eigenvectors);
+    for (Sensitivity& s : a.sensitivities) {
+        for (int p = 0; p < 3; ++p) {
+            const double proj = a.eigenvectors.col(p).dot(s.direction);
+            s.eigenvalueDerivatives(p) = s.coefficient * proj * proj; // d lambda = v^T dH v
+        }
+    }
+
+    // Verdict (docs/analysis.md).
+    double forceScale = 0.0;
+    double lengthScale = 0.0;
+    const Transform2 objectInverse = rigidInverse(objectPose);
+    for (const Finger& f : grasp.fingers) {
+        const FingerFrames frames = fingerFrames(f);
+        auto visit = [&](const Contact& c, const Transform2& frame) {
+            forceScale += c.normalForce;
+            const Eigen::Vector3d p = objectInverse * Eigen::Vector3d(frame(0, 2), frame(1, 2), 1.0);
+            lengthScale = std::max(lengthScale, p.head<2>().norm());
+        };
+        for (std::size_t k = 0; k < f.baseContacts.size(); ++k) {
+            visit(f.baseContacts[k], frames.baseContacts[k]);
+        }
+        for (std::size_t j = 0; j < f.joints.size(); ++j) {
+            for (std::size_t k = 0; k < f.joints[j].link.contacts.size(); ++k) {
+                visit(f.joints[j].link.contacts[k], frames.linkContacts[j][k]);
+            }
+        }
+    }
+    const double tolForce = options.tolerances.relativeWrench * forceScale;
+    const double tolMoment = tolForce * std::max(lengthScale, 1e-9);
+    a.inEquilibrium = std::abs(a.wrench.x()) <= tolForce && std::abs(a.wrench.y()) <= tolForce &&
+                      std::abs(a.wrench.z()) <= tolMoment;
+    const double lambdaScale = a.eigenvalues.cwiseAbs().maxCoeff();
+    const double tolLambda = options.tolerances.relativeEigenvalue * lambdaScale;
+    const double lambdaMin = a.eigenvalues(0);
+    if (!a.inEquilibrium) {
+        a.verdict = Verdict::NotInEquilibrium;
+        a.reason = "G^fs = (" + formatNumber(a.wrench.x()) + " N, " + formatNumber(a.wrench.y()) + " N, " +
+                   formatNumber(a.wrench.z()) + " Nm) is not zero: the contact forces do not balance";
+    } else if (internalUnstableFinger >= 0) {
+        a.verdict = Verdict::Unstable;
+        a.reason = "fingers[" + std::to_string(internalUnstableFinger) +
+                   "]: the finger is unstable by itself (U_ww has " +
+                   std::to_string(a.fingers[static_cast<std::size_t>(internalUnstableFinger)].internalNegativeModes) +
+                   " negative eigenvalue(s)): its contacts slide away or its joints give way";
+    } else if (lambdaMin < -tolLambda) {
+        a.verdict = Verdict::Unstable;
+        a.reason = "H^fs has a negative eigenvalue, lambda_1 = " + formatNumber(lambdaMin);
+    } else if (lambdaMin <= tolLambda) {
+        a.verdict = Verdict::Marginal;
+        a.reason = "the smallest eigenvalue of H^fs is zero within tolerance, lambda_1 = " + formatNumber(lambdaMin);
+    } else {
+        a.verdict = Verdict::Stable;
+        a.reason = "G^fs = 0 and H^fs is positive definite";
+    }
+    return a;
+}
+
+} // namespace prehensile

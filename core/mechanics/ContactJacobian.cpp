@@ -1,0 +1,135 @@
+#include "mechanics/ContactJacobian.h"
+
+#include "geometry/Kinematics.h"
+
+namespace prehensile {
+
+namespace {
+
+void fillContact(ContactJacobian& cj, const Contact& contact, const Transform2& lf, const Transform2& objectPose,
+                 const FingerFrames& frames, const Finger& finger, int linkJoint, int contactCount)
+{
+    cj.normalForce = contact.normalForce;
+    cj.surfaceStiffness = contact.surfaceStiffness;
+    const int joints = linkJoint + 1; // joints 0..linkJoint move this contact
+    cj.count = joints + 5;
+    cj.twists.resize(3, cj.count);
+    const Transform2 lfInverse = rigidInverse(lf);
+    const int betaBase = 3 + 2 * contactCount;
+    int col = 0;
+    // beta_j ... beta_1: Lf0^-1(beta) puts J_k(-beta_k) in the frame of joint k.
+    for (int k = linkJoint; k >= 0; --k) {
+        const Transform2 g = lfInverse * frames.joints[static_cast<std::size_t>(k)];
+        const bool revolute = finger.joints[static_cast<std::size_t>(k)].type == JointType::Revolute;
+        const Twist2 xi = revolute ? Twist2(0.0, 0.0, 1.0) : Twist2(1.0, 0.0, 0.0);
+        cj.twists.col(col) = -adjoint(g, xi);
+        cj.index[static_cast<std::size_t>(col)] = betaBase + k;
+        ++col;
+    }
+    // eps: A_tr(eps) acts in the object frame (eq. 13), which sits at Lf^-1 A_bo.
+    const Transform2 g = lfInverse * objectPose;
+    for (int e = 0; e < 3; ++e) {
+        cj.twists.col(col) = adjoint(g, Twist2::Unit(e));
+        cj.index[static_cast<std::size_t>(col)] = e;
+        ++col;
+    }
+    // alpha_o: A_Co(alpha_o) in Lo = Lf A_r(pi): twist (0, 1, kappa_o) rotated by pi.
+    cj.twists.col(col) = Twist2(0.0, -1.0, contact.kappaObject);
+    cj.index[static_cast<std::size_t>(col)] = 3 + cj.alphaIndex;
+    ++col;
+    // alpha_f: A_Cf(alpha_f)^-1 in Lf.
+    cj.twists.col(col) = Twist2(0.0, -1.0, -contact.kappaFinger);
+    cj.index[static_cast<std::size_t>(col)] = 3 + cj.alphaIndex + 1;
+}
+
+} // namespace
+
+FingerJacobians fingerJacobians(const Finger& finger, const Transform2& objectPose)
+{
+    FingerJacobians out;
+    const FingerFrames frames = fingerFrames(finger);
+    int contactCount = static_cast<int>(finger.baseContacts.size());
+    for (const Joint& j : finger.joints) {
+        contactCount += static_cast<int>(j.link.contacts.size());
+    }
+    const int n = static_cast<int>(finger.joints.size());
+    out.contacts.resize(static_cast<std::size_t>(contactCount));
+    out.jointTorques = Eigen::VectorXd::Zero(n);
+    int c = 0;
+    auto add = [&](const Contact& contact, const Transform2& lf, int joint, int index) {
+        ContactJacobian& cj = out.contacts[static_cast<std::size_t>(c)];
+        cj.ref = {0, joint, index};
+        cj.alphaIndex = 2 * c;
+        fillContact(cj, contact, lf, objectPose, frames, finger, joint, contactCount);
+        const double fx = -contact.normalForce;
+        // eq. (29): G_i = sum W f, i.e. U_eps = J_eps^T tau_p with tau_p = (f_x, 0, 0)
+        const int joints = joint + 1;
+        for (int e = 0; e < 3; ++e) {
+            out.wrench(e) += fx * cj.twists(0, joints + e);
+        }
+        // eq. (27): tau_a,k = -tau_p^T J_beta_k, so that dU/dbeta_k = 0
+        for (int col = 0; col < joints; ++col) {
+            const int k = cj.index[static_cast<std::size_t>(col)] - (3 + 2 * contactCount);
+            out.jointTorques(k) -= fx * cj.twists(0, col);
+        }
+        ++c;
+    };
+    for (std::size_t k = 0; k < finger.baseContacts.size(); ++k) {
+        add(finger.baseContacts[k], frames.baseContacts[k], -1, static_cast<int>(k));
+    }
+    for (std::size_t j = 0; j < finger.joints.size(); ++j) {
+        const auto& contacts = finger.joints[j].link.contacts;
+        for (std::size_t k = 0; k < contacts.size(); ++k) {
+            add(contacts[k], frames.linkContacts[j][k], static_cast<int>(j), static_cast<int>(k));
+        }
+    }
+    return out;
+}
+
+void assembleEnergyHessian(const Finger& finger, const FingerJacobians& jac, Eigen::MatrixXd& u)
+{
+    for (const ContactJacobian& cj : jac.contacts) {
+        const int count = cj.count;
+        const ContactJacobian::Columns sj = cj.surfaceStiffness * cj.twists;
+        const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, ContactJacobian::maxColumns,
+                            ContactJacobian::maxColumns>
+            block = cj.twists.transpose() * sj; // J^T S_p J
+        // Pre-force term: tau_p^T d2 q_dp / dz_a dz_b = -f_x omega_a v_y,b for a before b, from
+        // the second-order expansion of the product of exponentials (q_dp ~ (A_02, A_12, A_10)).
+        const double force = cj.normalForce; // -f_x
+        for (int a = 0; a < count; ++a) {
+            const int ia = cj.index[static_cast<std::size_t>(a)];
+            for (int b = 0; b < count; ++b) {
+                const int ib = cj.index[static_cast<std::size_t>(b)];
+                double value = block(a, b);
+                if (a <= b) {
+                    value += force * cj.twists(2, a) * cj.twists(1, b);
+                } else {
+                    value += force * cj.twists(2, b) * cj.twists(1, a);
+                }
+                u(ia, ib) += value;
+            }
+        }
+    }
+    const int betaBase = static_cast<int>(u.rows()) - static_cast<int>(finger.joints.size());
+    for (std::size_t k = 0; k < finger.joints.size(); ++k) {
+        u(betaBase + static_cast<int>(k), betaBase + static_cast<int>(k)) += finger.joints[k].stiffness;
+    }
+}
+
+Eigen::Matrix3d contactDeformationJacobian(const ContactJacobian& cj, const Eigen::MatrixXd& q, int /*contactCount*/)
+{
+    Eigen::Matrix3d jm = Eigen::Matrix3d::Zero();
+    for (int col = 0; col < cj.count; ++col) {
+        const int idx = cj.index[static_cast<std::size_t>(col)];
+        if (idx < 3) {
+            jm.col(idx) += cj.twists.col(col);
+        } else {
+            // d w / d eps = Q^T: column idx-3 of Q is dw_k / d eps.
+            jm += cj.twists.col(col) * q.col(idx - 3).transpose();
+        }
+    }
+    return jm;
+}
+
+} // namespace prehensile

@@ -1,0 +1,49 @@
+#pragma once
+
+#include "geometry/Transform2.h"
+#include "mechanics/Analysis.h"
+#include "model/Finger.h"
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+namespace prehensile {
+
+/// The first-order motion of one contact's surface deformation q_dp (eq. 17) in the finger's
+/// coordinates z = (eps, alpha, beta): column k is the twist, in the finger contact frame Lf,
+/// that variable k produces. The constraint (17) is a product of one-parameter exponentials in
+/// the order beta_j, ..., beta_1, eps_x, eps_y, eps_zeta, alpha_o, alpha_f, which fixes the
+/// second-order terms (see assembleEnergyHessian).
+struct ContactJacobian {
+    static constexpr int maxColumns = 5 + 10; // eps (3), alpha (2), up to 10 joints
+    using Columns = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, maxColumns>;
+
+    ContactRef ref;
+    int alphaIndex = 0;       ///< index of alpha_o in w (alpha_f is the next one)
+    double normalForce = 0.0; ///< -f_x > 0
+    Eigen::Matrix3d surfaceStiffness = Eigen::Matrix3d::Identity();
+    Columns twists;                      ///< 3 x count, in product order
+    std::array<int, maxColumns> index{}; ///< z index of each column
+    int count = 0;
+};
+
+struct FingerJacobians {
+    std::vector<ContactJacobian> contacts;
+    Eigen::Vector3d wrench = Eigen::Vector3d::Zero(); ///< G_i^fs (eq. 29)
+    Eigen::VectorXd jointTorques;                     ///< tau_a (eq. 27)
+};
+
+/// Contact Jacobians of a finger in its drawn configuration, with G_i and the joint torques.
+FingerJacobians fingerJacobians(const Finger& finger, const Transform2& objectPose);
+
+/// Adds U_zz (eq. 24, Appendix B in general form) of the finger to u ((3 + w) square):
+/// for each contact, J^T S_p J plus the pre-force term -f_x omega_a v_y,b over every pair of
+/// variables with a before b in the product (a = b included), plus diag(s_a).
+void assembleEnergyHessian(const Finger& finger, const FingerJacobians& jac, Eigen::MatrixXd& u);
+
+/// J_c [I; Q^T]: the first-order surface deformation of the contact per object displacement,
+/// with the finger's alpha and beta following it (row r gives b_sp for S_p(r, r)).
+Eigen::Matrix3d contactDeformationJacobian(const ContactJacobian& cj, const Eigen::MatrixXd& q, int contactCount);
+
+} // namespace prehensile

@@ -1,0 +1,190 @@
+#include "mechanics/Validation.h"
+
+#include <Eigen/Eigenvalues>
+#include <charconv>
+#include <cmath>
+
+namespace prehensile {
+
+std::string formatNumber(double value)
+{
+    if (std::isnan(value)) {
+        return "NaN";
+    }
+    if (std::isinf(value)) {
+        return value > 0 ? "inf" : "-inf";
+    }
+    char buffer[64];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::string(buffer, result.ptr);
+}
+
+std::string jointPath(int finger, int joint)
+{
+    return "fingers[" + std::to_string(finger) + "].joints[" + std::to_string(joint) + "]";
+}
+
+std::string contactPath(int finger, int joint, int contact)
+{
+    const std::string owner =
+        joint < 0 ? "fingers[" + std::to_string(finger) + "]" : jointPath(finger, joint);
+    return owner + ".contacts[" + std::to_string(contact) + "]";
+}
+
+namespace {
+
+void add(std::vector<GraspProblem>& out, ProblemKind kind, std::string path, const std::string& what)
+{
+    std::string message = path + ": " + what;
+    out.push_back({kind, std::move(path), std::move(message)});
+}
+
+void requireFinite(std::vector<GraspProblem>& out, const std::string& path, double value)
+{
+    if (!std::isfinite(value)) {
+        add(out, ProblemKind::InvalidValue, path, "expected a finite number, got " + formatNumber(value));
+    }
+}
+
+} // namespace
+
+std::vector<GraspProblem> validateContact(const Contact& c, const std::string& path)
+{
+    std::vector<GraspProblem> out;
+    requireFinite(out, path + ".position", c.position);
+    requireFinite(out, path + ".surface_offset", c.surfaceOffset);
+    requireFinite(out, path + ".normal_tilt", c.normalTilt);
+    requireFinite(out, path + ".kappa_f", c.kappaFinger);
+    requireFinite(out, path + ".kappa_o", c.kappaObject);
+    requireFinite(out, path + ".normal_force", c.normalForce);
+    bool stiffnessFinite = true;
+    for (int r = 0; r < 3; ++r) {
+        for (int k = 0; k < 3; ++k) {
+            stiffnessFinite = stiffnessFinite && std::isfinite(c.surfaceStiffness(r, k));
+        }
+    }
+    if (!stiffnessFinite) {
+        add(out, ProblemKind::InvalidValue, path + ".surface_stiffness", "expected finite numbers");
+    }
+    if (!out.empty()) {
+        return out;
+    }
+    if (c.surfaceOffset < 0.0) {
+        add(out, ProblemKind::InvalidValue, path + ".surface_offset",
+            "expected a number >= 0 m, got " + formatNumber(c.surfaceOffset));
+    }
+    if (!(c.normalForce > 0.0)) {
+        add(out, ProblemKind::InvalidValue, path + ".normal_force",
+            "the normal force must press (> 0 N), got " + formatNumber(c.normalForce) + " N");
+    }
+    const Eigen::Matrix3d& s = c.surfaceStiffness;
+    if ((s - s.transpose()).cwiseAbs().maxCoeff() > 1e-12 * s.cwiseAbs().maxCoeff()) {
+        add(out, ProblemKind::InvalidValue, path + ".surface_stiffness", "S_p must be symmetric");
+    } else {
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(s, Eigen::EigenvaluesOnly);
+        // Positive definite with a margin against round-off, relative to the largest entry.
+        const double lowest = eig.eigenvalues()(0);
+        if (!(lowest > 1e-12 * s.cwiseAbs().maxCoeff()) || !(lowest > 0.0)) {
+            add(out, ProblemKind::InvalidValue, path + ".surface_stiffness",
+                "S_p must be positive definite, its smallest eigenvalue is " + formatNumber(lowest));
+        }
+    }
+    const double sum = c.kappaObject + c.kappaFinger;
+    if (!(sum > 0.0)) {
+        add(out, ProblemKind::Degenerate, path + ".kappa_o",
+            "kappa_o + kappa_f must be > 0 1/m (the surfaces would overlap), got " +
+                formatNumber(c.kappaObject) + " + " + formatNumber(c.kappaFinger) + " = " +
+                formatNumber(sum) + " 1/m");
+    }
+    return out;
+}
+
+std::vector<GraspProblem> validateJoint(const Joint& j, const std::string& path)
+{
+    std::vector<GraspProblem> out;
+    requireFinite(out, path + ".offset_angle", j.offsetAngle);
+    requireFinite(out, path + ".q0", j.initialValue);
+    requireFinite(out, path + ".stiffness", j.stiffness);
+    requireFinite(out, path + ".length", j.link.length);
+    requireFinite(out, path + ".thickness", j.link.thickness);
+    if (!out.empty()) {
+        return out;
+    }
+    if (!(j.stiffness > 0.0)) {
+        add(out, ProblemKind::InvalidValue, path + ".stiffness",
+            "expected a positive number, got " + formatNumber(j.stiffness));
+    }
+    if (j.link.length < 0.0) {
+        add(out, ProblemKind::InvalidValue, path + ".length",
+            "expected a number >= 0 m, got " + formatNumber(j.link.length));
+    }
+    if (j.link.thickness < 0.0) {
+        add(out, ProblemKind::InvalidValue, path + ".thickness",
+            "expected a number >= 0 m, got " + formatNumber(j.link.thickness));
+    }
+    if (static_cast<int>(j.link.contacts.size()) > GraspLimits::maxContactsPerLink) {
+        add(out, ProblemKind::InvalidValue, path + ".contacts",
+            "at most " + std::to_string(GraspLimits::maxContactsPerLink) + " contacts per link, got " +
+                std::to_string(j.link.contacts.size()));
+    }
+    return out;
+}
+
+std::vector<GraspProblem> validateGrasp(const Grasp& g)
+{
+    std::vector<GraspProblem> out;
+    auto append = [&out](std::vector<GraspProblem>&& more) {
+        for (GraspProblem& p : more) {
+            out.push_back(std::move(p));
+        }
+    };
+    requireFinite(out, "object.pose.x", g.objectPose.x);
+    requireFinite(out, "object.pose.y", g.objectPose.y);
+    requireFinite(out, "object.pose.theta", g.objectPose.theta);
+    if (g.fingers.empty()) {
+        add(out, ProblemKind::InvalidValue, "fingers", "a grasp needs at least one finger");
+    }
+    if (static_cast<int>(g.fingers.size()) > GraspLimits::maxFingers) {
+        add(out, ProblemKind::InvalidValue, "fingers",
+            "at most " + std::to_string(GraspLimits::maxFingers) + " fingers, got " +
+                std::to_string(g.fingers.size()));
+    }
+    int totalContacts = 0;
+    for (std::size_t i = 0; i < g.fingers.size(); ++i) {
+        const Finger& f = g.fingers[i];
+        const int fi = static_cast<int>(i);
+        const std::string fp = "fingers[" + std::to_string(i) + "]";
+        requireFinite(out, fp + ".base.x", f.base.x);
+        requireFinite(out, fp + ".base.y", f.base.y);
+        requireFinite(out, fp + ".base.theta", f.base.theta);
+        if (static_cast<int>(f.joints.size()) > GraspLimits::maxJoints) {
+            add(out, ProblemKind::InvalidValue, fp + ".joints",
+                "at most " + std::to_string(GraspLimits::maxJoints) + " joints per finger, got " +
+                    std::to_string(f.joints.size()));
+        }
+        if (static_cast<int>(f.baseContacts.size()) > GraspLimits::maxContactsPerLink) {
+            add(out, ProblemKind::InvalidValue, fp + ".contacts",
+                "at most " + std::to_string(GraspLimits::maxContactsPerLink) +
+                    " contacts on a base, got " + std::to_string(f.baseContacts.size()));
+        }
+        for (std::size_t k = 0; k < f.baseContacts.size(); ++k) {
+            append(validateContact(f.baseContacts[k], contactPath(fi, -1, static_cast<int>(k))));
+        }
+        totalContacts += static_cast<int>(f.baseContacts.size());
+        for (std::size_t j = 0; j < f.joints.size(); ++j) {
+            const int ji = static_cast<int>(j);
+            append(validateJoint(f.joints[j], jointPath(fi, ji)));
+            const auto& contacts = f.joints[j].link.contacts;
+            for (std::size_t k = 0; k < contacts.size(); ++k) {
+                append(validateContact(contacts[k], contactPath(fi, ji, static_cast<int>(k))));
+            }
+            totalContacts += static_cast<int>(contacts.size());
+        }
+    }
+    if (!g.fingers.empty() && totalContacts == 0) {
+        add(out, ProblemKind::Degenerate, "fingers", "no finger touches the object: the grasp has no contact");
+    }
+    return out;
+}
+
+} // namespace prehensile

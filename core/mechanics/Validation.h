@@ -1,0 +1,40 @@
+#pragma once
+
+#include "model/Grasp.h"
+
+#include <string>
+#include <vector>
+
+namespace prehensile {
+
+enum class ProblemKind {
+    InvalidValue, ///< a field holds a value the model does not accept (bad input)
+    Degenerate    ///< the values are each fine but the grasp has no stiffness analysis
+};
+
+/// One thing wrong with a grasp. `path` names the field as in the project file, e.g.
+/// "fingers[1].joints[0].contacts[0].kappa_o"; `message` starts with it and says what is wrong
+/// and what the value was.
+struct GraspProblem {
+    ProblemKind kind = ProblemKind::InvalidValue;
+    std::string path;
+    std::string message;
+};
+
+/// Path of a finger, joint (-1: the base) and contact, e.g. "fingers[0].joints[1].contacts[0]".
+std::string contactPath(int finger, int joint, int contact);
+std::string jointPath(int finger, int joint);
+
+/// Every problem of the grasp that can be seen without solving anything: non-finite numbers,
+/// s_a <= 0, S_p not symmetric positive definite, a normal force that does not press,
+/// kappa_o + kappa_f <= 0, negative lengths, limits on counts. Empty when the grasp is fine.
+std::vector<GraspProblem> validateGrasp(const Grasp& grasp);
+
+/// A problem of a single contact, or empty; used by editors to refuse a value at the field.
+std::vector<GraspProblem> validateContact(const Contact& contact, const std::string& path);
+std::vector<GraspProblem> validateJoint(const Joint& joint, const std::string& path);
+
+/// Formats a number for messages: shortest form that reads back the same.
+std::string formatNumber(double value);
+
+} // namespace prehensile

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <Eigen/Core>
+
+namespace prehensile {
+
+/// Which side of the link axis a contact's surface lies on, seen looking along the link.
+enum class Side { Left, Right };
+
+/// One frictionless contact between a link surface and the object (SI units).
+///
+/// The finger contact frame Lf sits on the link surface: its x axis is the outward normal of
+/// the link surface (pointing at the object). In the link (joint) frame its origin is at
+/// (position, +-surfaceOffset) and its x axis points at angle +-pi/2 + normalTilt. The object
+/// contact frame is Lf rotated by pi (eq. 16), so it is not stored.
+struct Contact {
+    double position = 0.0;      ///< distance along the link axis from the joint, m
+    Side side = Side::Left;     ///< side of the link axis the surface is on
+    double surfaceOffset = 0.0; ///< distance of the contact point from the link axis, m
+    double normalTilt = 0.0;    ///< tilt of the normal from perpendicular to the link, rad
+    double kappaFinger = 0.0;   ///< kappa_f: curvature of the link surface, 1/m (>0 convex)
+    double kappaObject = 0.0;   ///< kappa_o: curvature of the object surface, 1/m (>0 convex)
+    /// S_p: stiffness of the link surface in Lf, for (x, y, zeta): N/m, N/m, Nm/rad and
+    /// N/rad off the diagonal. Symmetric positive definite.
+    Eigen::Matrix3d surfaceStiffness = Eigen::Matrix3d::Identity();
+    double normalForce = 0.0; ///< magnitude of the normal force, N (> 0: the link presses)
+
+    friend bool operator==(const Contact& a, const Contact& b)
+    {
+        return a.position == b.position && a.side == b.side && a.surfaceOffset == b.surfaceOffset &&
+               a.normalTilt == b.normalTilt && a.kappaFinger == b.kappaFinger &&
+               a.kappaObject == b.kappaObject && a.surfaceStiffness == b.surfaceStiffness &&
+               a.normalForce == b.normalForce;
+    }
+};
+
+} // namespace prehensile

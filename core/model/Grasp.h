@@ -1,0 +1,31 @@
+#pragma once
+
+#include "model/Finger.h"
+#include "model/ObjectShape.h"
+#include "model/Pose2.h"
+
+#include <string>
+#include <vector>
+
+namespace prehensile {
+
+/// A planar enveloping grasp: the object reference frame (the frame eps_o and H^fs are
+/// expressed in, eq. 13) and the fingers, all in the base frame of the hand. SI units.
+struct Grasp {
+    std::string name;
+    std::string description;
+    Pose2 objectPose;
+    ObjectShape objectShape;
+    std::vector<Finger> fingers;
+
+    friend bool operator==(const Grasp&, const Grasp&) = default;
+};
+
+/// Limits the model and its file format accept.
+struct GraspLimits {
+    static constexpr int maxFingers = 16;
+    static constexpr int maxJoints = 10;
+    static constexpr int maxContactsPerLink = 8;
+};
+
+} // namespace prehensile

@@ -1,0 +1,35 @@
+#pragma once
+
+#include "model/Contact.h"
+
+#include <vector>
+
+namespace prehensile {
+
+enum class JointType { Revolute, Prismatic };
+
+/// The link a joint drives: from the joint along the x axis of the joint frame.
+struct Link {
+    double length = 0.0;    ///< m; the next joint sits at the end of the link
+    double thickness = 0.0; ///< m; drawing and layout checks only
+    std::vector<Contact> contacts;
+
+    friend bool operator==(const Link&, const Link&) = default;
+};
+
+/// One joint and the link it drives.
+///
+/// The joint frame is placed at the end of the previous link (or at the finger base), turned by
+/// offsetAngle. A revolute joint then turns by q (rad); a prismatic joint slides by q (m) along
+/// the x axis of its frame (eq. 2). initialValue is q in the drawn (loaded) configuration.
+struct Joint {
+    JointType type = JointType::Revolute;
+    double offsetAngle = 0.0;  ///< rad
+    double initialValue = 0.0; ///< q0: rad (revolute) or m (prismatic)
+    double stiffness = 1.0;    ///< s_a: Nm/rad (revolute) or N/m (prismatic), > 0
+    Link link;
+
+    friend bool operator==(const Joint&, const Joint&) = default;
+};
+
+} // namespace prehensile
