@@ -1,1 +1,9 @@
+find_package(CLI11 REQUIRED)
 
+# prehensile-cli links the core only and needs no display.
+add_executable(prehensile-cli
+  cli/main.cpp
+  cli/AnalyzeCommand.cpp
+)
+target_link_libraries(prehensile-cli PRIVATE prehensile-core CLI11::CLI11)
+install(TARGETS prehensile-cli)

@@ -5,8 +5,10 @@ add_library(prehensile-core STATIC
   mechanics/ContactJacobian.cpp
   mechanics/Analyze.cpp
   mechanics/Energy.cpp
+  io/ProjectFile.cpp
+  io/AnalysisJson.cpp
 )
 add_library(Prehensile::core ALIAS prehensile-core)
 target_include_directories(prehensile-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(prehensile-core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(prehensile-core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 set_target_properties(prehensile-core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,43 @@
+#include "Commands.h"
+
+#include "io/AnalysisJson.h"
+#include "mechanics/Analysis.h"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+
+namespace prehensile::cli {
+
+void addAnalyzeCommand(CLI::App& app, RunState& state)
+{
+    struct Options {
+        std::string file;
+        std::string format = "text";
+        bool noSensitivities = false;
+    };
+    auto options = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("analyze", "Wrench G^fs, stiffness H^fs, eigenvalues, verdict, joint torques "
+                                                  "and sensitivities of a grasp project");
+    cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
+    cmd->add_option("--format", options->format, "output format")->check(CLI::IsMember({"text", "json"}));
+    cmd->add_flag("--no-sensitivities", options->noSensitivities, "skip the sensitivities");
+    cmd->callback([options, &state]() {
+        const std::optional<Grasp> grasp = loadForCommand(options->file, state);
+        if (!grasp) {
+            return;
+        }
+        AnalysisOptions ao;
+        ao.sensitivities = !options->noSensitivities;
+        const Analysis a = analyze(*grasp, ao);
+        std::cout << (options->format == "json" ? analysisToJson(a, *grasp) : analysisToText(a, *grasp));
+        if (!a.valid()) {
+            for (const GraspProblem& p : a.problems) {
+                std::cerr << "prehensile-cli: " << options->file << ": " << p.message << "\n";
+            }
+            state.exitCode = Degenerate;
+        }
+    });
+}
+
+} // namespace prehensile::cli

@@ -1,0 +1,29 @@
+#pragma once
+
+#include "model/Grasp.h"
+
+#include <optional>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace prehensile::cli {
+
+/// Exit codes of prehensile-cli.
+enum ExitCode : int { Success = 0, Degenerate = 1, BadInput = 2 };
+
+/// Shared state of one run: the exit code the chosen subcommand sets.
+struct RunState {
+    int exitCode = Success;
+};
+
+/// Loads a project for a command; on failure prints the error to stderr, sets BadInput and
+/// returns nothing.
+std::optional<Grasp> loadForCommand(const std::string& path, RunState& state);
+
+/// Each subcommand lives in its own file and registers itself here.
+void addAnalyzeCommand(CLI::App& app, RunState& state);
+
+} // namespace prehensile::cli

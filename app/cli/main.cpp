@@ -1,0 +1,44 @@
+// prehensile-cli: headless analysis of grasp projects. Links the core only; needs no display.
+#include "Commands.h"
+
+#include "io/ProjectFile.h"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+namespace prehensile::cli {
+
+std::optional<Grasp> loadForCommand(const std::string& path, RunState& state)
+{
+    LoadResult r = loadProjectFile(path);
+    if (!r.ok()) {
+        std::cerr << "prehensile-cli: " << path << ": " << r.error.message << "\n";
+        state.exitCode = BadInput;
+        return std::nullopt;
+    }
+    return std::move(r.grasp);
+}
+
+} // namespace prehensile::cli
+
+int main(int argc, char** argv)
+{
+    using namespace prehensile::cli;
+    CLI::App app{"Prehensile: stability of frictionless planar enveloping grasps.\n"
+                 "Exit status: 0 success, 1 degenerate grasp or failed check, 2 bad input."};
+    app.name("prehensile-cli");
+    app.require_subcommand(1);
+    RunState state;
+    addAnalyzeCommand(app, state);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return BadInput;
+    }
+    return state.exitCode;
+}

@@ -1,0 +1,145 @@
+#include "io/AnalysisJson.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <sstream>
+
+namespace prehensile {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json vec(const Eigen::VectorXd& v)
+{
+    Json a = Json::array();
+    for (Eigen::Index i = 0; i < v.size(); ++i) {
+        a.push_back(v(i));
+    }
+    return a;
+}
+
+Json rows(const Eigen::MatrixXd& m)
+{
+    Json a = Json::array();
+    for (Eigen::Index r = 0; r < m.rows(); ++r) {
+        a.push_back(vec(m.row(r).transpose()));
+    }
+    return a;
+}
+
+std::string fmt(double v, const char* spec = "%.6g")
+{
+    char buf[64];
+    std::snprintf(buf, sizeof buf, spec, v);
+    return buf;
+}
+
+std::string jointName(const Grasp& g, int finger, int joint)
+{
+    return g.fingers[static_cast<std::size_t>(finger)].joints[static_cast<std::size_t>(joint)].type ==
+                   JointType::Revolute
+               ? "Nm"
+               : "N";
+}
+
+} // namespace
+
+std::string analysisToJson(const Analysis& a, const Grasp& g, int indent)
+{
+    Json j;
+    j["verdict"] = verdictName(a.verdict);
+    j["stable"] = a.stable();
+    j["reason"] = a.reason;
+    if (!a.valid()) {
+        Json problems = Json::array();
+        for (const GraspProblem& p : a.problems) {
+            problems.push_back({{"path", p.path}, {"message", p.message}});
+        }
+        j["problems"] = problems;
+        return j.dump(indent) + "\n";
+    }
+    j["in_equilibrium"] = a.inEquilibrium;
+    j["wrench"] = vec(a.wrench);
+    j["stiffness"] = rows(a.stiffness);
+    j["eigenvalues"] = vec(a.eigenvalues);
+    j["eigenvectors"] = rows(a.eigenvectors.transpose());
+    Json torques = Json::array();
+    Json fingers = Json::array();
+    for (std::size_t i = 0; i < a.fingers.size(); ++i) {
+        const FingerAnalysis& f = a.fingers[i];
+        torques.push_back(vec(f.jointTorques));
+        fingers.push_back({{"name", g.fingers[i].name},
+                           {"wrench", vec(f.wrench)},
+                           {"stiffness", rows(f.stiffness)},
+                           {"joint_torques", vec(f.jointTorques)},
+                           {"q", rows(f.q)},
+                           {"internal_negative_modes", f.internalNegativeModes}});
+    }
+    j["joint_torques"] = torques;
+    j["fingers"] = fingers;
+    Json sens = Json::array();
+    for (const Sensitivity& s : a.sensitivities) {
+        sens.push_back({{"parameter", parameterPath(s)},
+                        {"unit", parameterUnit(s, g)},
+                        {"coefficient", s.coefficient},
+                        {"direction", vec(s.direction)},
+                        {"d_stiffness", rows(s.stiffnessDerivative())},
+                        {"d_eigenvalues", vec(s.eigenvalueDerivatives)}});
+    }
+    j["sensitivities"] = sens;
+    return j.dump(indent) + "\n";
+}
+
+std::string analysisToText(const Analysis& a, const Grasp& g)
+{
+    std::ostringstream out;
+    out << "grasp: " << (g.name.empty() ? "(unnamed)" : g.name) << "\n";
+    out << "verdict: " << verdictName(a.verdict) << " (" << a.reason << ")\n";
+    if (!a.valid()) {
+        for (const GraspProblem& p : a.problems) {
+            out << "  " << p.message << "\n";
+        }
+        return out.str();
+    }
+    out << "\nwrench G^fs (N, N, Nm): " << fmt(a.wrench.x(), "%.6e") << "  " << fmt(a.wrench.y(), "%.6e") << "  "
+        << fmt(a.wrench.z(), "%.6e") << "\n";
+    out << "\nstiffness H^fs (N/m, N/rad, Nm/rad):\n";
+    for (int r = 0; r < 3; ++r) {
+        out << "  ";
+        for (int c = 0; c < 3; ++c) {
+            out << fmt(a.stiffness(r, c), "%14.7g");
+        }
+        out << "\n";
+    }
+    out << "\neigenvalues (ascending) and unit eigenvectors (x, y, zeta):\n";
+    for (int p = 0; p < 3; ++p) {
+        out << "  lambda_" << p + 1 << " = " << fmt(a.eigenvalues(p), "%12.7g") << "   v = (" << fmt(a.eigenvectors(0, p), "%.6f")
+            << ", " << fmt(a.eigenvectors(1, p), "%.6f") << ", " << fmt(a.eigenvectors(2, p), "%.6f") << ")\n";
+    }
+    out << "\njoint pre-torques tau_a (eq. 27):\n";
+    for (std::size_t i = 0; i < a.fingers.size(); ++i) {
+        out << "  fingers[" << i << "]" << (g.fingers[i].name.empty() ? "" : " " + g.fingers[i].name) << ":";
+        for (Eigen::Index k = 0; k < a.fingers[i].jointTorques.size(); ++k) {
+            out << "  " << fmt(a.fingers[i].jointTorques(k)) << " "
+                << jointName(g, static_cast<int>(i), static_cast<int>(k));
+        }
+        if (a.fingers[i].jointTorques.size() == 0) {
+            out << "  (no joints)";
+        }
+        out << "\n";
+    }
+    if (!a.sensitivities.empty()) {
+        out << "\nsensitivities: dH/dp = c b b^T, d lambda_p/dp\n";
+        for (const Sensitivity& s : a.sensitivities) {
+            out << "  " << parameterPath(s) << " [" << parameterUnit(s, g) << "]\n      b = (" << fmt(s.direction.x())
+                << ", " << fmt(s.direction.y()) << ", " << fmt(s.direction.z()) << ")  c = " << fmt(s.coefficient)
+                << "  d lambda = (" << fmt(s.eigenvalueDerivatives(0)) << ", " << fmt(s.eigenvalueDerivatives(1))
+                << ", " << fmt(s.eigenvalueDerivatives(2)) << ")\n";
+        }
+    }
+    return out.str();
+}
+
+} // namespace prehensile

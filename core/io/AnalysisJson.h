@@ -1,0 +1,18 @@
+#pragma once
+
+#include "mechanics/Analysis.h"
+#include "model/Grasp.h"
+
+#include <string>
+
+namespace prehensile {
+
+/// The analysis as JSON text (docs/cli.md lists the keys): wrench, stiffness, eigenvalues,
+/// eigenvectors (row p belongs to eigenvalue p), stable, verdict, reason, in_equilibrium,
+/// joint_torques, fingers (per-finger wrench, stiffness, Q), sensitivities, problems.
+std::string analysisToJson(const Analysis& analysis, const Grasp& grasp, int indent = 2);
+
+/// The analysis as text for people.
+std::string analysisToText(const Analysis& analysis, const Grasp& grasp);
+
+} // namespace prehensile

@@ -1,0 +1,42 @@
+#pragma once
+
+#include "model/Grasp.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace prehensile {
+
+/// The project file format (docs/file-format.md): JSON, SI units, an integer format version.
+inline constexpr int projectFormatVersion = 1;
+inline constexpr std::size_t maxProjectFileBytes = 4u * 1024u * 1024u;
+
+/// Why a project could not be read. `path` names the field as a JSON path
+/// ("fingers[1].joints[0].stiffness"), empty for problems of the whole file; `message` is the
+/// full line to show, e.g. "fingers[1].joints[0].stiffness: expected a positive number, got -3".
+struct ProjectFileError {
+    std::string path;
+    std::string message;
+};
+
+/// Either a grasp or the error; never a half-loaded grasp.
+struct LoadResult {
+    std::optional<Grasp> grasp;
+    ProjectFileError error;
+
+    bool ok() const { return grasp.has_value(); }
+};
+
+/// Parses a project from its text. Rejects unknown format versions, unknown keys, wrong types,
+/// non-finite numbers and values the model does not accept (see validateGrasp), naming the field.
+LoadResult parseProject(const std::string& text);
+
+/// Reads and parses a file; file-level errors (missing, unreadable, too large) name the file.
+LoadResult loadProjectFile(const std::string& filePath);
+
+/// The canonical text of a project: stable key order, 2-space indent, numbers that read back
+/// exactly, a final newline. parseProject(serializeProject(g)) == g.
+std::string serializeProject(const Grasp& grasp);
+
+} // namespace prehensile
