@@ -9,9 +9,9 @@ namespace prehensile {
 
 /// Frames of one finger in the grasp base frame, in the drawn configuration (all q = q0).
 struct FingerFrames {
-    Transform2 base;                      ///< ^bA_i0
-    std::vector<Transform2> joints;       ///< ^bA_ij: frame of joint j after its motion q0
-    std::vector<Transform2> baseContacts; ///< ^bA_Lf of each base (palm) contact
+    Transform2 base;                                   ///< ^bA_i0
+    std::vector<Transform2> joints;                    ///< ^bA_ij: frame of joint j after its motion q0
+    std::vector<Transform2> baseContacts;              ///< ^bA_Lf of each base (palm) contact
     std::vector<std::vector<Transform2>> linkContacts; ///< [joint][contact] ^bA_Lfij
 };
 

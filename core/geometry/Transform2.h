@@ -51,7 +51,10 @@ inline Transform2 translationRotation(double x, double y, double zeta)
     return a;
 }
 
-inline Transform2 fromPose(const Pose2& p) { return translationRotation(p.x, p.y, p.theta); }
+inline Transform2 fromPose(const Pose2& p)
+{
+    return translationRotation(p.x, p.y, p.theta);
+}
 
 /// Inverse of a rigid transform.
 inline Transform2 rigidInverse(const Transform2& a)

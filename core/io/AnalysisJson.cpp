@@ -115,8 +115,9 @@ std::string analysisToText(const Analysis& a, const Grasp& g)
     }
     out << "\neigenvalues (ascending) and unit eigenvectors (x, y, zeta):\n";
     for (int p = 0; p < 3; ++p) {
-        out << "  lambda_" << p + 1 << " = " << fmt(a.eigenvalues(p), "%12.7g") << "   v = (" << fmt(a.eigenvectors(0, p), "%.6f")
-            << ", " << fmt(a.eigenvectors(1, p), "%.6f") << ", " << fmt(a.eigenvectors(2, p), "%.6f") << ")\n";
+        out << "  lambda_" << p + 1 << " = " << fmt(a.eigenvalues(p), "%12.7g") << "   v = ("
+            << fmt(a.eigenvectors(0, p), "%.6f") << ", " << fmt(a.eigenvectors(1, p), "%.6f") << ", "
+            << fmt(a.eigenvectors(2, p), "%.6f") << ")\n";
     }
     out << "\njoint pre-torques tau_a (eq. 27):\n";
     for (std::size_t i = 0; i < a.fingers.size(); ++i) {

@@ -3,8 +3,17 @@
 
 namespace prehensile {
 
-LoadResult parseProject(const std::string&) { return {std::nullopt, {"", "project files cannot be read yet"}}; }
-LoadResult loadProjectFile(const std::string&) { return {std::nullopt, {"", "project files cannot be read yet"}}; }
-std::string serializeProject(const Grasp&) { return "{}\n"; }
+LoadResult parseProject(const std::string&)
+{
+    return {std::nullopt, {"", "project files cannot be read yet"}};
+}
+LoadResult loadProjectFile(const std::string&)
+{
+    return {std::nullopt, {"", "project files cannot be read yet"}};
+}
+std::string serializeProject(const Grasp&)
+{
+    return "{}\n";
+}
 
 } // namespace prehensile

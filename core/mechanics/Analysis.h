@@ -47,10 +47,10 @@ struct ContactRef {
 struct FingerAnalysis {
     Eigen::Vector3d wrench = Eigen::Vector3d::Zero();    ///< G_i^fs (eq. 29)
     Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero(); ///< H_i^fs (eq. 31)
-    Eigen::MatrixXd q;                 ///< Q_i^fs = [d alpha / d eps, d beta / d eps] (eq. 30), 3 x dim w
-    Eigen::VectorXd jointTorques;      ///< tau_a (eq. 27), Nm or N
-    std::vector<ContactRef> contacts;  ///< contacts in the order of w
-    int internalNegativeModes = 0;     ///< negative eigenvalues of U_ww (finger unstable by itself)
+    Eigen::MatrixXd q;                ///< Q_i^fs = [d alpha / d eps, d beta / d eps] (eq. 30), 3 x dim w
+    Eigen::VectorXd jointTorques;     ///< tau_a (eq. 27), Nm or N
+    std::vector<ContactRef> contacts; ///< contacts in the order of w
+    int internalNegativeModes = 0;    ///< negative eigenvalues of U_ww (finger unstable by itself)
 };
 
 enum class ParameterKind {
@@ -70,7 +70,7 @@ struct Sensitivity {
     int joint = -1;   ///< -1: a base contact
     int contact = -1; ///< -1: a joint parameter
     double coefficient = 1.0;
-    Eigen::Vector3d direction = Eigen::Vector3d::Zero(); ///< b
+    Eigen::Vector3d direction = Eigen::Vector3d::Zero();             ///< b
     Eigen::Vector3d eigenvalueDerivatives = Eigen::Vector3d::Zero(); ///< d lambda_p / dp, ascending p
 
     Eigen::Matrix3d stiffnessDerivative() const { return coefficient * direction * direction.transpose(); }
@@ -86,9 +86,9 @@ struct Analysis {
     std::vector<GraspProblem> problems; ///< why the grasp is degenerate or invalid; empty otherwise
     std::string reason;                 ///< one line saying why the verdict is what it is
 
-    Eigen::Vector3d wrench = Eigen::Vector3d::Zero();    ///< G^fs = (f_x, f_y, m), N and Nm (eq. 33)
-    Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero(); ///< H^fs (eq. 33)
-    Eigen::Vector3d eigenvalues = Eigen::Vector3d::Zero(); ///< ascending
+    Eigen::Vector3d wrench = Eigen::Vector3d::Zero();       ///< G^fs = (f_x, f_y, m), N and Nm (eq. 33)
+    Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero();    ///< H^fs (eq. 33)
+    Eigen::Vector3d eigenvalues = Eigen::Vector3d::Zero();  ///< ascending
     Eigen::Matrix3d eigenvectors = Eigen::Matrix3d::Zero(); ///< column p is the unit vector of eigenvalue p
     bool inEquilibrium = false;
     std::vector<FingerAnalysis> fingers;

@@ -88,8 +88,8 @@ struct FingerResult {
 
 /// Assembles U_zz of one finger (z = eps, w) from its contacts and joints, then the Schur
 /// complement (eq. 30-31).
-FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2& objectPose,
-                           bool withSensitivities, FingerAnalysis& out, std::vector<Sensitivity>& sens)
+FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2& objectPose, bool withSensitivities,
+                           FingerAnalysis& out, std::vector<Sensitivity>& sens)
 {
     const Finger& finger = grasp.fingers[static_cast<std::size_t>(fingerIndex)];
     const FingerJacobians jac = fingerJacobians(finger, objectPose);
@@ -200,8 +200,8 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
     }
     int internalUnstableFinger = -1;
     for (std::size_t i = 0; i < grasp.fingers.size(); ++i) {
-        FingerResult r = analyzeFinger(grasp, static_cast<int>(i), objectPose, options.sensitivities, a.fingers[i],
-                                       a.sensitivities);
+        FingerResult r =
+            analyzeFinger(grasp, static_cast<int>(i), objectPose, options.sensitivities, a.fingers[i], a.sensitivities);
         if (r.singular) {
             a.verdict = Verdict::Degenerate;
             a.problems.push_back({ProblemKind::Degenerate, "fingers[" + std::to_string(i) + "]", r.singularWhy});
@@ -212,7 +212,7 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
         if (a.fingers[i].internalNegativeModes > 0 && internalUnstableFinger < 0) {
             internalUnstableFinger = static_cast<int>(i);
         }
-        a.wrench += a.fingers[i].wrench;     // eq. (33)
+        a.wrench += a.fingers[i].wrench;       // eq. (33)
         a.stiffness += a.fingers[i].stiffness; // eq. (33)
     }
     if (!a.stiffness.allFinite() || !a.wrench.allFinite()) {
@@ -255,8 +255,8 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
     }
     const double tolForce = options.tolerances.relativeWrench * forceScale;
     const double tolMoment = tolForce * std::max(lengthScale, 1e-9);
-    a.inEquilibrium = std::abs(a.wrench.x()) <= tolForce && std::abs(a.wrench.y()) <= tolForce &&
-                      std::abs(a.wrench.z()) <= tolMoment;
+    a.inEquilibrium =
+        std::abs(a.wrench.x()) <= tolForce && std::abs(a.wrench.y()) <= tolForce && std::abs(a.wrench.z()) <= tolMoment;
     const double lambdaScale = a.eigenvalues.cwiseAbs().maxCoeff();
     const double tolLambda = options.tolerances.relativeEigenvalue * lambdaScale;
     const double lambdaMin = a.eigenvalues(0);

@@ -26,8 +26,7 @@ std::string jointPath(int finger, int joint)
 
 std::string contactPath(int finger, int joint, int contact)
 {
-    const std::string owner =
-        joint < 0 ? "fingers[" + std::to_string(finger) + "]" : jointPath(finger, joint);
+    const std::string owner = joint < 0 ? "fingers[" + std::to_string(finger) + "]" : jointPath(finger, joint);
     return owner + ".contacts[" + std::to_string(contact) + "]";
 }
 
@@ -92,9 +91,8 @@ std::vector<GraspProblem> validateContact(const Contact& c, const std::string& p
     const double sum = c.kappaObject + c.kappaFinger;
     if (!(sum > 0.0)) {
         add(out, ProblemKind::Degenerate, path + ".kappa_o",
-            "kappa_o + kappa_f must be > 0 1/m (the surfaces would overlap), got " +
-                formatNumber(c.kappaObject) + " + " + formatNumber(c.kappaFinger) + " = " +
-                formatNumber(sum) + " 1/m");
+            "kappa_o + kappa_f must be > 0 1/m (the surfaces would overlap), got " + formatNumber(c.kappaObject) +
+                " + " + formatNumber(c.kappaFinger) + " = " + formatNumber(sum) + " 1/m");
     }
     return out;
 }
@@ -146,8 +144,7 @@ std::vector<GraspProblem> validateGrasp(const Grasp& g)
     }
     if (static_cast<int>(g.fingers.size()) > GraspLimits::maxFingers) {
         add(out, ProblemKind::InvalidValue, "fingers",
-            "at most " + std::to_string(GraspLimits::maxFingers) + " fingers, got " +
-                std::to_string(g.fingers.size()));
+            "at most " + std::to_string(GraspLimits::maxFingers) + " fingers, got " + std::to_string(g.fingers.size()));
     }
     int totalContacts = 0;
     for (std::size_t i = 0; i < g.fingers.size(); ++i) {
@@ -164,8 +161,8 @@ std::vector<GraspProblem> validateGrasp(const Grasp& g)
         }
         if (static_cast<int>(f.baseContacts.size()) > GraspLimits::maxContactsPerLink) {
             add(out, ProblemKind::InvalidValue, fp + ".contacts",
-                "at most " + std::to_string(GraspLimits::maxContactsPerLink) +
-                    " contacts on a base, got " + std::to_string(f.baseContacts.size()));
+                "at most " + std::to_string(GraspLimits::maxContactsPerLink) + " contacts on a base, got " +
+                    std::to_string(f.baseContacts.size()));
         }
         for (std::size_t k = 0; k < f.baseContacts.size(); ++k) {
             append(validateContact(f.baseContacts[k], contactPath(fi, -1, static_cast<int>(k))));

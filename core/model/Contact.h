@@ -28,9 +28,8 @@ struct Contact {
     friend bool operator==(const Contact& a, const Contact& b)
     {
         return a.position == b.position && a.side == b.side && a.surfaceOffset == b.surfaceOffset &&
-               a.normalTilt == b.normalTilt && a.kappaFinger == b.kappaFinger &&
-               a.kappaObject == b.kappaObject && a.surfaceStiffness == b.surfaceStiffness &&
-               a.normalForce == b.normalForce;
+               a.normalTilt == b.normalTilt && a.kappaFinger == b.kappaFinger && a.kappaObject == b.kappaObject &&
+               a.surfaceStiffness == b.surfaceStiffness && a.normalForce == b.normalForce;
     }
 };
 

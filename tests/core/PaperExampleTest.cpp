@@ -17,6 +17,7 @@ TEST(PaperExample, Print)
         std::cout << "tau " << f.jointTorques.transpose() << "\n";
     }
     for (const auto& s : a.sensitivities) {
-        std::cout << parameterPath(s) << " b " << s.direction.transpose() << " dl " << s.eigenvalueDerivatives.transpose() << "\n";
+        std::cout << parameterPath(s) << " b " << s.direction.transpose() << " dl "
+                  << s.eigenvalueDerivatives.transpose() << "\n";
     }
 }
