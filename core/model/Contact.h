@@ -24,12 +24,16 @@ struct Contact {
     /// N/rad off the diagonal. Symmetric positive definite.
     Eigen::Matrix3d surfaceStiffness = Eigen::Matrix3d::Identity();
     double normalForce = 0.0; ///< magnitude of the normal force, N (> 0: the link presses)
+    /// kappa_o follows the object outline: editors set kappaObject to the outline's curvature at
+    /// the outline point nearest the contact (outlineCurvatureAtContacts) whenever things move.
+    bool kappaObjectFromOutline = false;
 
     friend bool operator==(const Contact& a, const Contact& b)
     {
         return a.position == b.position && a.side == b.side && a.surfaceOffset == b.surfaceOffset &&
                a.normalTilt == b.normalTilt && a.kappaFinger == b.kappaFinger && a.kappaObject == b.kappaObject &&
-               a.surfaceStiffness == b.surfaceStiffness && a.normalForce == b.normalForce;
+               a.surfaceStiffness == b.surfaceStiffness && a.normalForce == b.normalForce &&
+               a.kappaObjectFromOutline == b.kappaObjectFromOutline;
     }
 };
 
