@@ -1,6 +1,7 @@
 add_executable(prehensile-core-tests
   PaperExampleTest.cpp
   StiffnessOracleTest.cpp
+  SensitivityTest.cpp
 )
 target_link_libraries(prehensile-core-tests PRIVATE prehensile-core GTest::gtest_main)
 target_compile_definitions(prehensile-core-tests PRIVATE PREHENSILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

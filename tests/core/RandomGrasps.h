@@ -55,7 +55,10 @@ inline Grasp randomGrasp(std::uint32_t seed, const RandomGraspSpec& spec = {})
         c.surfaceOffset = uni(0.0, 0.008);
         c.normalTilt = pick(0, 2) == 0 ? 0.0 : uni(-0.5, 0.5);
         curvatures(c);
-        Eigen::Matrix3d a = Eigen::Matrix3d::Random();
+        Eigen::Matrix3d a;
+        for (int e = 0; e < 9; ++e) {
+            a(e / 3, e % 3) = uni(-1.0, 1.0);
+        }
         Eigen::Matrix3d spd = Eigen::Vector3d(uni(100, 2000), uni(100, 2000), uni(0.5, 20)).asDiagonal();
         if (pick(0, 1) == 1) { // full S_p: add a symmetric positive semi-definite coupling
             Eigen::Matrix3d scale = Eigen::Vector3d(10.0, 10.0, 0.5).asDiagonal();
