@@ -1,11 +1,20 @@
 # libprehensile-core: C++20 + Eigen + a JSON library. No Qt.
 add_library(prehensile-core STATIC
   geometry/Kinematics.cpp
+  geometry/ObjectOutline.cpp
+  geometry/EllipseClosestPoint.cpp
+  geometry/ConvexDecomposition.cpp
+  geometry/PlacedContacts.cpp
+  geometry/OutlineContacts.cpp
   mechanics/Validation.cpp
   mechanics/ContactJacobian.cpp
   mechanics/Analyze.cpp
   mechanics/Energy.cpp
   io/ProjectFile.cpp
+  io/ProjectFileWriter.cpp
+  io/ProjectMigration.cpp
+  io/JsonDocument.cpp
+  io/JsonReader.cpp
   io/AnalysisJson.cpp
 )
 add_library(Prehensile::core ALIAS prehensile-core)

@@ -1,19 +1,309 @@
-// Placeholder until the loader lands; see ProjectFile.h.
+// Reading project files: text -> JSON document -> current version -> Grasp -> validateGrasp.
+// Every step throws FieldError, caught once at the boundary, so nothing half-built escapes.
 #include "io/ProjectFile.h"
+
+#include "io/FieldError.h"
+#include "io/JsonDocument.h"
+#include "io/JsonReader.h"
+#include "io/ProjectMigration.h"
+#include "io/ProjectVocabulary.h"
+#include "mechanics/Validation.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <system_error>
 
 namespace prehensile {
 
-LoadResult parseProject(const std::string&)
+namespace {
+
+Pose2 readPose(const Json& value, const std::string& path)
 {
-    return {std::nullopt, {"", "project files cannot be read yet"}};
+    const ObjectReader pose(value, path, {"x", "y", "theta"});
+    return {pose.number("x"), pose.number("y"), pose.number("theta")};
 }
-LoadResult loadProjectFile(const std::string&)
+
+double readPositive(const ObjectReader& object, std::string_view key)
 {
-    return {std::nullopt, {"", "project files cannot be read yet"}};
+    const double value = object.number(key);
+    if (!(value > 0.0)) {
+        throw FieldError(object.pathOf(key), "expected a positive number, got " + formatNumber(value));
+    }
+    return value;
 }
-std::string serializeProject(const Grasp&)
+
+Eigen::Vector2d readVertex(const Json& value, const std::string& path)
 {
-    return "{}\n";
+    if (!value.is_array() || value.size() != 2) {
+        const std::string got =
+            value.is_array() ? "an array of " + std::to_string(value.size()) + " values" : describeJson(value);
+        throw FieldError(path, "expected a point [x, y], got " + got);
+    }
+    return {readNumber(value[0], elementPath(path, 0)), readNumber(value[1], elementPath(path, 1))};
+}
+
+std::vector<Eigen::Vector2d> readPolygon(const Json& value, const std::string& path)
+{
+    const Json& array = readArray(value, path, maxOutlineVertices, "vertices");
+    if (array.size() < 3) {
+        throw FieldError(path, "a rounded polygon needs at least 3 vertices, got " + std::to_string(array.size()));
+    }
+    std::vector<Eigen::Vector2d> vertices;
+    vertices.reserve(array.size());
+    for (std::size_t i = 0; i < array.size(); ++i) {
+        vertices.push_back(readVertex(array[i], elementPath(path, i)));
+    }
+    // Shoelace formula: positive for counter-clockwise order, which outward normals rely on.
+    double twiceArea = 0.0;
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+        const Eigen::Vector2d& a = vertices[i];
+        const Eigen::Vector2d& b = vertices[(i + 1) % vertices.size()];
+        twiceArea += a.x() * b.y() - b.x() * a.y();
+    }
+    if (!(twiceArea > 0.0)) {
+        throw FieldError(path, "expected counter-clockwise vertices around a positive area, got a signed area of " +
+                                   formatNumber(0.5 * twiceArea) + " m^2");
+    }
+    return vertices;
+}
+
+ObjectShape readOutline(const Json& value, const std::string& path)
+{
+    const ObjectReader outline(value, path);
+    ObjectShape shape;
+    shape.kind = readChoice(outline.required("kind"), outline.pathOf("kind"), outlineKindNames);
+    const std::string context = "for kind \"" + std::string(nameOf(outlineKindNames, shape.kind)) + "\"";
+    switch (shape.kind) {
+    case OutlineKind::None:
+        outline.allowOnly({"kind"}, context);
+        return shape;
+    case OutlineKind::Circle:
+        outline.allowOnly({"kind", "placement", "radius"}, context);
+        shape.radius = readPositive(outline, "radius");
+        break;
+    case OutlineKind::Ellipse:
+        outline.allowOnly({"kind", "placement", "semi_axis_x", "semi_axis_y"}, context);
+        shape.semiAxisX = readPositive(outline, "semi_axis_x");
+        shape.semiAxisY = readPositive(outline, "semi_axis_y");
+        break;
+    case OutlineKind::Stadium:
+        outline.allowOnly({"kind", "placement", "radius", "length"}, context);
+        shape.radius = readPositive(outline, "radius");
+        shape.length = readPositive(outline, "length");
+        break;
+    case OutlineKind::RoundedPolygon:
+        outline.allowOnly({"kind", "placement", "radius", "vertices"}, context);
+        // A corner radius of 0 is a sharp polygon, a shape designers use.
+        shape.radius = outline.number("radius");
+        if (shape.radius < 0.0) {
+            throw FieldError(outline.pathOf("radius"), "expected a number >= 0 m, got " + formatNumber(shape.radius));
+        }
+        shape.vertices = readPolygon(outline.required("vertices"), outline.pathOf("vertices"));
+        break;
+    }
+    if (const Json* placement = outline.optional("placement")) {
+        shape.placement = readPose(*placement, outline.pathOf("placement"));
+    }
+    return shape;
+}
+
+Eigen::Matrix3d readSurfaceStiffness(const Json& value, const std::string& path)
+{
+    const ObjectReader s(value, path, {"x", "y", "zeta", "xy", "x_zeta", "y_zeta"});
+    const double xx = s.number("x");
+    const double yy = s.number("y");
+    const double zz = s.number("zeta");
+    const double xy = s.number("xy", 0.0);
+    const double xz = s.number("x_zeta", 0.0);
+    const double yz = s.number("y_zeta", 0.0);
+    Eigen::Matrix3d m;
+    m << xx, xy, xz, //
+        xy, yy, yz,  //
+        xz, yz, zz;
+    return m;
+}
+
+Contact readContact(const Json& value, const std::string& path)
+{
+    const ObjectReader contact(value, path,
+                               {"position", "side", "surface_offset", "normal_tilt", "kappa_f", "kappa_o",
+                                "kappa_o_from_outline", "surface_stiffness", "normal_force"});
+    Contact c;
+    c.position = contact.number("position");
+    c.side = readChoice(contact.required("side"), contact.pathOf("side"), sideNames);
+    c.surfaceOffset = contact.number("surface_offset");
+    c.normalTilt = contact.number("normal_tilt", 0.0);
+    c.kappaFinger = contact.number("kappa_f");
+    c.kappaObject = contact.number("kappa_o");
+    c.kappaObjectFromOutline = contact.boolean("kappa_o_from_outline", false);
+    c.surfaceStiffness =
+        readSurfaceStiffness(contact.required("surface_stiffness"), contact.pathOf("surface_stiffness"));
+    c.normalForce = contact.number("normal_force");
+    return c;
+}
+
+/// The optional "contacts" array of a finger base or a link; the count is checked before any
+/// contact is read so a huge array costs nothing.
+std::vector<Contact> readContacts(const ObjectReader& owner, std::string_view tooMany)
+{
+    std::vector<Contact> contacts;
+    const Json* value = owner.optional("contacts");
+    if (!value) {
+        return contacts;
+    }
+    const std::string path = owner.pathOf("contacts");
+    const Json& array = readArray(*value, path, GraspLimits::maxContactsPerLink, tooMany);
+    for (std::size_t i = 0; i < array.size(); ++i) {
+        contacts.push_back(readContact(array[i], elementPath(path, i)));
+    }
+    return contacts;
+}
+
+Joint readJoint(const Json& value, const std::string& path)
+{
+    const ObjectReader joint(value, path,
+                             {"type", "offset_angle", "q0", "stiffness", "length", "thickness", "contacts"});
+    Joint j;
+    j.type = readChoice(joint.required("type"), joint.pathOf("type"), jointTypeNames);
+    j.offsetAngle = joint.number("offset_angle", 0.0);
+    j.initialValue = joint.number("q0");
+    j.stiffness = joint.number("stiffness");
+    j.link.length = joint.number("length");
+    j.link.thickness = joint.number("thickness", 0.0);
+    j.link.contacts = readContacts(joint, "contacts per link");
+    return j;
+}
+
+Finger readFinger(const Json& value, const std::string& path)
+{
+    const ObjectReader finger(value, path, {"name", "base", "contacts", "joints"});
+    Finger f;
+    f.name = finger.string("name", "");
+    f.base = readPose(finger.required("base"), finger.pathOf("base"));
+    f.baseContacts = readContacts(finger, "contacts on a base");
+    if (const Json* joints = finger.optional("joints")) {
+        const std::string jointsPath = finger.pathOf("joints");
+        const Json& array = readArray(*joints, jointsPath, GraspLimits::maxJoints, "joints per finger");
+        for (std::size_t i = 0; i < array.size(); ++i) {
+            f.joints.push_back(readJoint(array[i], elementPath(jointsPath, i)));
+        }
+    }
+    return f;
+}
+
+/// Reads a document of the current version.
+Grasp readGrasp(const Json& document)
+{
+    const ObjectReader root(document, "", {"format", "version", "name", "description", "object", "fingers"});
+    Grasp g;
+    g.name = root.string("name", "");
+    g.description = root.string("description", "");
+    const ObjectReader object(root.required("object"), "object", {"pose", "outline"});
+    g.objectPose = readPose(object.required("pose"), object.pathOf("pose"));
+    if (const Json* outline = object.optional("outline")) {
+        g.objectShape = readOutline(*outline, object.pathOf("outline"));
+    }
+    const Json& fingers = readArray(root.required("fingers"), "fingers", GraspLimits::maxFingers, "fingers");
+    for (std::size_t i = 0; i < fingers.size(); ++i) {
+        g.fingers.push_back(readFinger(fingers[i], elementPath("fingers", i)));
+    }
+    return g;
+}
+
+/// The first value the model refuses. Degenerate grasps load: their analysis says why.
+std::optional<ProjectFileError> firstInvalidValue(const Grasp& grasp)
+{
+    for (const GraspProblem& problem : validateGrasp(grasp)) {
+        if (problem.kind == ProblemKind::InvalidValue) {
+            return ProjectFileError{problem.path, problem.message};
+        }
+    }
+    return std::nullopt;
+}
+
+std::string tooLarge(std::size_t bytes)
+{
+    return "the file is too large (" + std::to_string(bytes) + " bytes, a project file has at most " +
+           std::to_string(maxProjectFileBytes) + ")";
+}
+
+bool isBlank(const std::string& text)
+{
+    return text.find_first_not_of(" \t\r\n") == std::string::npos;
+}
+
+LoadResult failure(const std::string& message)
+{
+    return {std::nullopt, {"", message}};
+}
+
+} // namespace
+
+LoadResult parseProject(const std::string& text)
+{
+    try {
+        if (text.size() > maxProjectFileBytes) {
+            throw FieldError("", tooLarge(text.size()));
+        }
+        if (isBlank(text)) {
+            throw FieldError("", "the file is empty (expected a JSON object)");
+        }
+        Json document = parseJsonDocument(text);
+        if (!document.is_object()) {
+            throw FieldError("", "expected a JSON object at the top level, got " + describeJson(document));
+        }
+        const int version = projectFormatVersionOf(document);
+        Grasp grasp = readGrasp(migrate(std::move(document), version));
+        if (std::optional<ProjectFileError> invalid = firstInvalidValue(grasp)) {
+            return {std::nullopt, std::move(*invalid)};
+        }
+        return {std::move(grasp), {}};
+    } catch (const FieldError& e) {
+        return {std::nullopt, {e.path(), e.what()}};
+    } catch (const nlohmann::json::exception& e) {
+        // Not expected: every access above is checked first. Still a message, never a crash.
+        return failure(std::string("cannot read the project: ") + e.what());
+    }
+}
+
+LoadResult loadProjectFile(const std::string& filePath)
+{
+    namespace fs = std::filesystem;
+    const std::string quoted = "\"" + filePath + "\"";
+    std::error_code ec;
+    const fs::file_status status = fs::status(filePath, ec);
+    if (ec) {
+        return failure("cannot open " + quoted + ": " + ec.message());
+    }
+    if (fs::is_directory(status)) {
+        return failure("cannot open " + quoted + ": " + std::make_error_code(std::errc::is_a_directory).message());
+    }
+    if (!fs::is_regular_file(status)) {
+        return failure("cannot open " + quoted + ": not a regular file");
+    }
+    // The size is checked before reading, and again while reading in case the file grows.
+    if (const auto size = fs::file_size(filePath, ec); !ec && size > maxProjectFileBytes) {
+        return failure("cannot read " + quoted + ": " + tooLarge(size));
+    }
+    const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(filePath.c_str(), "rb"), &std::fclose);
+    if (!file) {
+        return failure("cannot open " + quoted + ": " + std::generic_category().message(errno));
+    }
+    std::string text;
+    char buffer[65536];
+    std::size_t got = 0;
+    while ((got = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {
+        text.append(buffer, got);
+        if (text.size() > maxProjectFileBytes) {
+            return failure("cannot read " + quoted + ": " + tooLarge(text.size()));
+        }
+    }
+    if (std::ferror(file.get())) {
+        return failure("cannot read " + quoted + ": " + std::generic_category().message(errno));
+    }
+    return parseProject(text);
 }
 
 } // namespace prehensile

@@ -11,6 +11,8 @@ namespace prehensile {
 /// The project file format (docs/file-format.md): JSON, SI units, an integer format version.
 inline constexpr int projectFormatVersion = 1;
 inline constexpr std::size_t maxProjectFileBytes = 4u * 1024u * 1024u;
+/// Most vertices a rounded-polygon outline may have.
+inline constexpr std::size_t maxOutlineVertices = 256;
 
 /// Why a project could not be read. `path` names the field as a JSON path
 /// ("fingers[1].joints[0].stiffness"), empty for problems of the whole file; `message` is the
@@ -36,7 +38,8 @@ LoadResult parseProject(const std::string& text);
 LoadResult loadProjectFile(const std::string& filePath);
 
 /// The canonical text of a project: stable key order, 2-space indent, numbers that read back
-/// exactly, a final newline. parseProject(serializeProject(g)) == g.
+/// exactly, a final newline. parseProject(serializeProject(g)) == g for every grasp that loads,
+/// that is a valid grasp whose outline sets only the fields of its kind.
 std::string serializeProject(const Grasp& grasp);
 
 } // namespace prehensile

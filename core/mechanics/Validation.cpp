@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace prehensile {
 
@@ -31,6 +32,14 @@ std::string contactPath(int finger, int joint, int contact)
 }
 
 namespace {
+
+/// A computed value for a message: 6 significant digits.
+std::string formatRounded(double value)
+{
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", value);
+    return buffer;
+}
 
 void add(std::vector<GraspProblem>& out, ProblemKind kind, std::string path, const std::string& what)
 {
@@ -85,7 +94,7 @@ std::vector<GraspProblem> validateContact(const Contact& c, const std::string& p
         const double lowest = eig.eigenvalues()(0);
         if (!(lowest > 1e-12 * s.cwiseAbs().maxCoeff()) || !(lowest > 0.0)) {
             add(out, ProblemKind::InvalidValue, path + ".surface_stiffness",
-                "S_p must be positive definite, its smallest eigenvalue is " + formatNumber(lowest));
+                "S_p must be positive definite, its smallest eigenvalue is " + formatRounded(lowest) + " N/m");
         }
     }
     const double sum = c.kappaObject + c.kappaFinger;

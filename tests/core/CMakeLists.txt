@@ -1,7 +1,9 @@
 add_executable(prehensile-core-tests
   PaperExampleTest.cpp
+  OutlineGeometryTest.cpp
   StiffnessOracleTest.cpp
   SensitivityTest.cpp
+  ValidationTest.cpp
 )
 target_link_libraries(prehensile-core-tests PRIVATE prehensile-core GTest::gtest_main)
 target_compile_definitions(prehensile-core-tests PRIVATE PREHENSILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

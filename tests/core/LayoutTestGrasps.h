@@ -57,8 +57,8 @@ inline Grasp envelopingHand(int fingers, int joints, double r = 0.03)
     const double thickness = 0.008;
     const double offset = 0.005; // contact surface 5 mm from the link axis, link body 4 mm
     const double axisRadius = r + offset;
-    // Links are chords of the circle of radius axisRadius... touching the disc at their middle:
-    // a chord tangent to radius axisRadius at its middle, spanning an angle step.
+    // Each link is a chord whose middle is tangent to the circle of radius axisRadius, spanning
+    // the angle `step`; fingers are half a step apart.
     const double step = 2.0 * std::numbers::pi / (fingers * (joints + 0.5));
     const double half = std::tan(0.5 * step) * axisRadius;
     for (int i = 0; i < fingers; ++i) {
@@ -73,7 +73,7 @@ inline Grasp envelopingHand(int fingers, int joints, double r = 0.03)
             const double absolute = middle + std::numbers::pi / 2.0;
             const double q0 = j == 0 ? absolute : step;
             Joint joint = layoutJoint(q0, 2.0 * half, thickness);
-            joint.link.contacts.push_back(layoutContact(half, Side::Right, offset, 0.0, 1.0 / r, 1.0));
+            joint.link.contacts.push_back(layoutContact(half, Side::Left, offset, 0.0, 1.0 / r, 1.0));
             f.joints.push_back(joint);
         }
         g.fingers.push_back(f);

@@ -1,0 +1,202 @@
+#include "io/JsonDocument.h"
+
+#include "io/FieldError.h"
+
+#include <algorithm>
+#include <optional>
+#include <string_view>
+#include <unordered_set>
+#include <vector>
+
+namespace prehensile {
+
+TextPosition textPosition(const std::string& text, std::size_t byteOffset)
+{
+    const std::size_t end = std::min(byteOffset, text.size());
+    TextPosition position;
+    for (std::size_t i = 0; i < end; ++i) {
+        const auto byte = static_cast<unsigned char>(text[i]);
+        if (byte == '\n') {
+            ++position.line;
+            position.column = 1;
+        } else if ((byte & 0xC0u) != 0x80u) { // UTF-8 continuation bytes do not start a character
+            ++position.column;
+        }
+    }
+    return position;
+}
+
+namespace {
+
+constexpr std::size_t maxLastReadShown = 24;
+
+/// nlohmann's exception text is "[json.exception.parse_error.101] parse error at line 1,
+/// column 9: syntax error while parsing value - <detail>"; keep the detail, we add the position.
+std::string syntaxErrorDetail(std::string_view what)
+{
+    if (const auto at = what.find("parse error"); at != std::string_view::npos) {
+        if (const auto colon = what.find(": ", at); colon != std::string_view::npos) {
+            what.remove_prefix(colon + 2);
+        }
+    }
+    if (what.starts_with("syntax error while parsing ")) {
+        if (const auto dash = what.find(" - "); dash != std::string_view::npos) {
+            what.remove_prefix(dash + 3);
+        }
+    }
+    // "; last read: '<token>'" shows the text the parser choked on; past a few characters it
+    // is mostly the whitespace since the previous token, and the position says more.
+    std::string detail(what);
+    const std::string_view marker = "; last read: '";
+    if (const auto start = detail.find(marker); start != std::string::npos) {
+        const auto expected = detail.find("'; expected ", start + marker.size());
+        const auto end = expected != std::string::npos ? expected + 1 : detail.size();
+        if (end - start - marker.size() - 1 > maxLastReadShown) {
+            detail.erase(start, end - start);
+        }
+    }
+    return detail;
+}
+
+/// nlohmann's out_of_range.406: a number literal that overflows a double.
+constexpr int numberOverflowId = 406;
+
+/// Builds the document from SAX events, like nlohmann's own DOM parser, and knows at every
+/// event which field it is in, so the checks the grammar does not make can name the field.
+class DocumentBuilder final : public nlohmann::json_sax<Json> {
+public:
+    explicit DocumentBuilder(const std::string& text) : text_(text) {}
+
+    Json takeDocument() { return std::move(root_); }
+    const std::optional<FieldError>& error() const { return error_; }
+
+    bool null() override { return add(Json(nullptr)) != nullptr; }
+    bool boolean(bool value) override { return add(Json(value)) != nullptr; }
+    bool number_integer(number_integer_t value) override { return add(Json(value)) != nullptr; }
+    bool number_unsigned(number_unsigned_t value) override { return add(Json(value)) != nullptr; }
+    bool number_float(number_float_t value, const string_t&) override { return add(Json(value)) != nullptr; }
+    bool string(string_t& value) override { return add(Json(std::move(value))) != nullptr; }
+    bool binary(binary_t& value) override { return add(Json(std::move(value))) != nullptr; }
+
+    bool start_object(std::size_t) override { return open(Json::object()); }
+    bool start_array(std::size_t) override { return open(Json::array()); }
+    bool end_object() override { return close(); }
+    bool end_array() override { return close(); }
+
+    bool key(string_t& key) override
+    {
+        OpenContainer& top = open_.back();
+        top.key = key;
+        if (!top.keys.insert(key).second) {
+            return fail(FieldError(pendingPath(), "duplicate key"));
+        }
+        return true;
+    }
+
+    bool parse_error(std::size_t bytesRead, const std::string& lastToken, const nlohmann::json::exception& ex) override
+    {
+        if (ex.id == numberOverflowId) {
+            return fail(FieldError(pendingPath(), "expected a finite number, got " + lastToken +
+                                                      ", which is beyond the range of a double"));
+        }
+        // bytesRead counts the character the parser stopped at.
+        const TextPosition at = textPosition(text_, bytesRead > 0 ? bytesRead - 1 : 0);
+        return fail(FieldError("", "line " + std::to_string(at.line) + ", column " + std::to_string(at.column) +
+                                       ": JSON syntax error: " + syntaxErrorDetail(ex.what())));
+    }
+
+private:
+    struct OpenContainer {
+        Json* value = nullptr;
+        std::size_t count = 0;                ///< elements added so far (arrays)
+        std::string key;                      ///< the member being read (objects)
+        std::unordered_set<std::string> keys; ///< keys seen so far (objects)
+    };
+
+    /// Appends a value where the parser is and returns it, or nullptr after an error.
+    Json* add(Json&& value)
+    {
+        if (open_.empty()) {
+            root_ = std::move(value);
+            return &root_;
+        }
+        OpenContainer& top = open_.back();
+        if (top.value->is_array()) {
+            top.value->push_back(std::move(value));
+            ++top.count;
+            return &top.value->back();
+        }
+        // Keys are known to be unique here: append directly instead of ordered_map's linear
+        // search for an existing key, which would make a hostile wide object quadratic.
+        auto& members = top.value->get_ref<Json::object_t&>();
+        members.Container::emplace_back(top.key, std::move(value));
+        return &members.back().second;
+    }
+
+    bool open(Json&& container)
+    {
+        if (open_.size() >= maxJsonDepth) {
+            // No path: at this depth it would be a line of [0][0][0]... that helps nobody.
+            return fail(FieldError("", "JSON nested deeper than " + std::to_string(maxJsonDepth) + " levels"));
+        }
+        Json* value = add(std::move(container));
+        open_.push_back({value, 0, {}, {}});
+        return true;
+    }
+
+    bool close()
+    {
+        open_.pop_back();
+        return true;
+    }
+
+    bool fail(FieldError error)
+    {
+        error_ = std::move(error);
+        return false;
+    }
+
+    /// The path of the value the parser is about to read (or has just opened).
+    std::string pendingPath() const
+    {
+        std::string path;
+        for (std::size_t i = 0; i < open_.size(); ++i) {
+            const OpenContainer& c = open_[i];
+            if (c.value->is_array()) {
+                // An enclosing array already holds the open element; the innermost one not yet.
+                const std::size_t index = i + 1 < open_.size() ? c.count - 1 : c.count;
+                path += '[';
+                path += std::to_string(index);
+                path += ']';
+            } else {
+                if (!path.empty()) {
+                    path += '.';
+                }
+                path += c.key;
+            }
+        }
+        return path;
+    }
+
+    const std::string& text_;
+    Json root_;
+    std::vector<OpenContainer> open_;
+    std::optional<FieldError> error_;
+};
+
+} // namespace
+
+Json parseJsonDocument(const std::string& text)
+{
+    DocumentBuilder builder(text);
+    const bool ok = Json::sax_parse(text, &builder, nlohmann::json::input_format_t::json, true, false);
+    if (builder.error()) {
+        throw *builder.error();
+    }
+    if (!ok) { // every failure goes through parse_error; this is a guard, not a path
+        throw FieldError("", "JSON syntax error");
+    }
+    return builder.takeDocument();
+}
+
+} // namespace prehensile

@@ -1,0 +1,133 @@
+// Writing project files: the canonical text that docs/file-format.md describes. The key order
+// here is the order of the file; the reader accepts any order.
+#include "io/JsonDocument.h"
+#include "io/ProjectFile.h"
+#include "io/ProjectVocabulary.h"
+
+namespace prehensile {
+
+namespace {
+
+Json poseJson(const Pose2& pose)
+{
+    Json j;
+    j["x"] = pose.x;
+    j["y"] = pose.y;
+    j["theta"] = pose.theta;
+    return j;
+}
+
+Json outlineJson(const ObjectShape& shape)
+{
+    Json j;
+    j["kind"] = nameOf(outlineKindNames, shape.kind);
+    j["placement"] = poseJson(shape.placement);
+    switch (shape.kind) {
+    case OutlineKind::None:
+        break;
+    case OutlineKind::Circle:
+        j["radius"] = shape.radius;
+        break;
+    case OutlineKind::Ellipse:
+        j["semi_axis_x"] = shape.semiAxisX;
+        j["semi_axis_y"] = shape.semiAxisY;
+        break;
+    case OutlineKind::Stadium:
+        j["radius"] = shape.radius;
+        j["length"] = shape.length;
+        break;
+    case OutlineKind::RoundedPolygon:
+        j["radius"] = shape.radius;
+        j["vertices"] = Json::array();
+        for (const Eigen::Vector2d& v : shape.vertices) {
+            j["vertices"].push_back(Json::array({v.x(), v.y()}));
+        }
+        break;
+    }
+    return j;
+}
+
+/// The diagonal always; the off-diagonals only when the matrix has any, so the usual diagonal
+/// S_p stays three numbers. The upper triangle is written: S_p is symmetric.
+Json surfaceStiffnessJson(const Eigen::Matrix3d& s)
+{
+    Json j;
+    j["x"] = s(0, 0);
+    j["y"] = s(1, 1);
+    j["zeta"] = s(2, 2);
+    if (s(0, 1) != 0.0 || s(0, 2) != 0.0 || s(1, 2) != 0.0) {
+        j["xy"] = s(0, 1);
+        j["x_zeta"] = s(0, 2);
+        j["y_zeta"] = s(1, 2);
+    }
+    return j;
+}
+
+Json contactsJson(const std::vector<Contact>& contacts)
+{
+    Json array = Json::array();
+    for (const Contact& c : contacts) {
+        Json j;
+        j["position"] = c.position;
+        j["side"] = nameOf(sideNames, c.side);
+        j["surface_offset"] = c.surfaceOffset;
+        j["normal_tilt"] = c.normalTilt;
+        j["kappa_f"] = c.kappaFinger;
+        j["kappa_o"] = c.kappaObject;
+        j["kappa_o_from_outline"] = c.kappaObjectFromOutline;
+        j["surface_stiffness"] = surfaceStiffnessJson(c.surfaceStiffness);
+        j["normal_force"] = c.normalForce;
+        array.push_back(std::move(j));
+    }
+    return array;
+}
+
+Json jointJson(const Joint& joint)
+{
+    Json j;
+    j["type"] = nameOf(jointTypeNames, joint.type);
+    j["offset_angle"] = joint.offsetAngle;
+    j["q0"] = joint.initialValue;
+    j["stiffness"] = joint.stiffness;
+    j["length"] = joint.link.length;
+    j["thickness"] = joint.link.thickness;
+    j["contacts"] = contactsJson(joint.link.contacts);
+    return j;
+}
+
+Json fingerJson(const Finger& finger)
+{
+    Json j;
+    j["name"] = finger.name;
+    j["base"] = poseJson(finger.base);
+    j["contacts"] = contactsJson(finger.baseContacts);
+    j["joints"] = Json::array();
+    for (const Joint& joint : finger.joints) {
+        j["joints"].push_back(jointJson(joint));
+    }
+    return j;
+}
+
+} // namespace
+
+std::string serializeProject(const Grasp& grasp)
+{
+    Json root;
+    root["format"] = projectFormatName;
+    root["version"] = projectFormatVersion;
+    root["name"] = grasp.name;
+    root["description"] = grasp.description;
+    root["object"]["pose"] = poseJson(grasp.objectPose);
+    if (grasp.objectShape.kind != OutlineKind::None) {
+        root["object"]["outline"] = outlineJson(grasp.objectShape);
+    }
+    root["fingers"] = Json::array();
+    for (const Finger& finger : grasp.fingers) {
+        root["fingers"].push_back(fingerJson(finger));
+    }
+    // dump writes the shortest digits that read back to the same double. Invalid UTF-8 in a
+    // name is replaced rather than thrown: saving must not fail on a label.
+    return root.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+} // namespace prehensile

@@ -1,0 +1,61 @@
+#include "io/ProjectMigration.h"
+
+#include "io/JsonReader.h"
+#include "io/ProjectVocabulary.h"
+
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+
+namespace prehensile {
+
+namespace {
+
+using Migration = Json (*)(Json);
+
+/// migrations[k] lifts version oldestProjectFormatVersion + k to the next one. Version 1 is the
+/// only one so far; version 2 adds `Json migrate1To2(Json)` here and bumps projectFormatVersion.
+constexpr std::array<Migration, projectFormatVersion - oldestProjectFormatVersion> migrations{};
+
+std::string unsupportedVersion(const std::string& version)
+{
+    return "unsupported format version " + version + " (this build reads versions " +
+           std::to_string(oldestProjectFormatVersion) + " to " + std::to_string(projectFormatVersion) + ")";
+}
+
+} // namespace
+
+int projectFormatVersionOf(const Json& document)
+{
+    const ObjectReader root(document, "");
+    const Json& format = root.required("format");
+    if (!format.is_string() || format.get_ref<const std::string&>() != projectFormatName) {
+        throw FieldError("format", "expected \"" + std::string(projectFormatName) + "\", got " + describeJson(format));
+    }
+    const Json& version = root.required("version");
+    if (!version.is_number_integer()) {
+        throw FieldError("version", "expected an integer, got " + describeJson(version));
+    }
+    if (version.is_number_unsigned() && version.get<std::uint64_t>() > std::uint64_t{projectFormatVersion}) {
+        throw FieldError("version", unsupportedVersion(describeJson(version)));
+    }
+    const std::int64_t number = version.get<std::int64_t>();
+    if (number < oldestProjectFormatVersion || number > projectFormatVersion) {
+        throw FieldError("version", unsupportedVersion(describeJson(version)));
+    }
+    return static_cast<int>(number);
+}
+
+Json migrate(Json document, int fromVersion)
+{
+    if (fromVersion < oldestProjectFormatVersion || fromVersion > projectFormatVersion) {
+        throw std::invalid_argument("migrate: no migration from format version " + std::to_string(fromVersion));
+    }
+    for (int version = fromVersion; version < projectFormatVersion; ++version) {
+        document = migrations[static_cast<std::size_t>(version - oldestProjectFormatVersion)](std::move(document));
+    }
+    document["version"] = projectFormatVersion;
+    return document;
+}
+
+} // namespace prehensile

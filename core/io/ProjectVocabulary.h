@@ -1,0 +1,27 @@
+#pragma once
+
+#include "io/JsonReader.h"
+#include "model/Grasp.h"
+
+#include <array>
+#include <string_view>
+
+namespace prehensile {
+
+/// The words of the project file for the model's enums, shared by the reader and the writer.
+
+inline constexpr std::string_view projectFormatName = "prehensile-grasp";
+
+inline constexpr std::array<EnumName<Side>, 2> sideNames{{{Side::Left, "left"}, {Side::Right, "right"}}};
+
+inline constexpr std::array<EnumName<JointType>, 2> jointTypeNames{
+    {{JointType::Revolute, "revolute"}, {JointType::Prismatic, "prismatic"}}};
+
+inline constexpr std::array<EnumName<OutlineKind>, 5> outlineKindNames{
+    {{OutlineKind::None, "none"},
+     {OutlineKind::Circle, "circle"},
+     {OutlineKind::Ellipse, "ellipse"},
+     {OutlineKind::Stadium, "stadium"},
+     {OutlineKind::RoundedPolygon, "rounded_polygon"}}};
+
+} // namespace prehensile

@@ -1,0 +1,179 @@
+// Bad input and degenerate grasps give an error naming the field and the value, never numbers.
+
+#include "TestGrasps.h"
+#include "mechanics/Analysis.h"
+
+#include <gtest/gtest.h>
+#include <limits>
+
+using namespace prehensile;
+
+namespace {
+
+Contact& contactOf(Grasp& g, int finger, int joint)
+{
+    return g.fingers[static_cast<std::size_t>(finger)].joints[static_cast<std::size_t>(joint)].link.contacts[0];
+}
+
+void expectProblem(const Grasp& g, Verdict verdict, const std::string& path, const std::string& message)
+{
+    const Analysis a = analyze(g);
+    EXPECT_EQ(a.verdict, verdict);
+    EXPECT_FALSE(a.valid());
+    ASSERT_FALSE(a.problems.empty());
+    EXPECT_EQ(a.problems.front().path, path);
+    EXPECT_EQ(a.problems.front().message, message);
+    EXPECT_TRUE(a.sensitivities.empty());
+}
+
+} // namespace
+
+TEST(Validation, PaperExampleHasNoProblem) { EXPECT_TRUE(validateGrasp(test::paperExample()).empty()); }
+
+TEST(Validation, CurvatureSumMustBePositive)
+{
+    Grasp g = test::paperExample();
+    contactOf(g, 1, 0).kappaFinger = -150.0;
+    expectProblem(g, Verdict::Degenerate, "fingers[1].joints[0].contacts[0].kappa_o",
+                  "fingers[1].joints[0].contacts[0].kappa_o: kappa_o + kappa_f must be > 0 1/m (the surfaces would "
+                  "overlap), got 100 + -150 = -50 1/m");
+    EXPECT_EQ(validateGrasp(g).front().kind, ProblemKind::Degenerate);
+    contactOf(g, 1, 0).kappaFinger = -100.0; // exactly zero is degenerate too
+    EXPECT_EQ(analyze(g).verdict, Verdict::Degenerate);
+}
+
+TEST(Validation, SurfaceStiffnessMustBePositiveDefinite)
+{
+    Grasp g = test::paperExample();
+    contactOf(g, 0, 1).surfaceStiffness(0, 1) = 600.0;
+    contactOf(g, 0, 1).surfaceStiffness(1, 0) = 600.0;
+    const Analysis a = analyze(g);
+    ASSERT_FALSE(a.problems.empty());
+    EXPECT_EQ(a.problems.front().path, "fingers[0].joints[1].contacts[0].surface_stiffness");
+    EXPECT_EQ(a.problems.front().message.rfind("fingers[0].joints[1].contacts[0].surface_stiffness: S_p must be "
+                                               "positive definite, its smallest eigenvalue is -100 N/m",
+                                               0),
+              0u)
+        << a.problems.front().message;
+    contactOf(g, 0, 1).surfaceStiffness(1, 0) = 0.0;
+    EXPECT_EQ(analyze(g).problems.front().message,
+              "fingers[0].joints[1].contacts[0].surface_stiffness: S_p must be symmetric");
+}
+
+TEST(Validation, JointStiffnessMustBePositive)
+{
+    Grasp g = test::paperExample();
+    g.fingers[1].joints[0].stiffness = -3.0;
+    expectProblem(g, Verdict::Degenerate, "fingers[1].joints[0].stiffness",
+                  "fingers[1].joints[0].stiffness: expected a positive number, got -3");
+    g.fingers[1].joints[0].stiffness = 0.0;
+    EXPECT_EQ(analyze(g).problems.front().message, "fingers[1].joints[0].stiffness: expected a positive number, got 0");
+}
+
+TEST(Validation, NormalForceMustPress)
+{
+    Grasp g = test::paperExample();
+    contactOf(g, 0, 0).normalForce = -2.0;
+    expectProblem(g, Verdict::Degenerate, "fingers[0].joints[0].contacts[0].normal_force",
+                  "fingers[0].joints[0].contacts[0].normal_force: the normal force must press (> 0 N), got -2 N");
+}
+
+TEST(Validation, NonFiniteNumbersAreNamed)
+{
+    Grasp g = test::paperExample();
+    contactOf(g, 1, 1).kappaObject = std::numeric_limits<double>::quiet_NaN();
+    expectProblem(g, Verdict::Degenerate, "fingers[1].joints[1].contacts[0].kappa_o",
+                  "fingers[1].joints[1].contacts[0].kappa_o: expected a finite number, got NaN");
+    g = test::paperExample();
+    g.fingers[0].base.x = std::numeric_limits<double>::infinity();
+    expectProblem(g, Verdict::Degenerate, "fingers[0].base.x", "fingers[0].base.x: expected a finite number, got inf");
+    g = test::paperExample();
+    g.fingers[0].joints[1].initialValue = -std::numeric_limits<double>::infinity();
+    expectProblem(g, Verdict::Degenerate, "fingers[0].joints[1].q0",
+                  "fingers[0].joints[1].q0: expected a finite number, got -inf");
+}
+
+TEST(Validation, GraspWithoutContactIsDegenerate)
+{
+    Grasp g = test::paperExample();
+    for (Finger& f : g.fingers) {
+        for (Joint& j : f.joints) {
+            j.link.contacts.clear();
+        }
+    }
+    expectProblem(g, Verdict::Degenerate, "fingers", "fingers: no finger touches the object: the grasp has no contact");
+}
+
+TEST(Validation, CountLimits)
+{
+    Grasp g = test::paperExample();
+    g.fingers.resize(17, g.fingers[0]);
+    EXPECT_EQ(analyze(g).problems.front().message, "fingers: at most 16 fingers, got 17");
+}
+
+TEST(Degeneracy, FreeSlidingMotionIsReportedNotShownAsNumbers)
+{
+    // A palm contact whose sliding block of U_ww is singular: the pre-force term
+    // f_x [k_o k_o; k_o -k_f] cancels K^T S_p K for one normal force. Find it by bisection on
+    // det(U_alpha alpha) and check that the analysis refuses it.
+    Grasp g = test::paperExample();
+    Contact palm = contactOf(g, 0, 0);
+    palm.position = 0.0;
+    palm.surfaceOffset = 0.0;
+    Finger f;
+    f.name = "palm";
+    f.base = {0.0, 0.0, 0.0};
+    f.baseContacts.push_back(palm);
+    const double sy = 500.0, sz = 10.0, ko = 100.0, kf = 200.0;
+    auto det = [&](double force) {
+        const double a = sy + sz * ko * ko - force * ko;
+        const double b = sy - sz * ko * kf - force * ko;
+        const double d = sy + sz * kf * kf + force * kf;
+        return a * d - b * b;
+    };
+    double lo = 1.0, hi = 2000.0;
+    ASSERT_LT(det(lo) * det(hi), 0.0);
+    for (int k = 0; k < 200; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (det(lo) * det(mid) <= 0.0 ? hi : lo) = mid;
+    }
+    f.baseContacts[0].normalForce = 0.5 * (lo + hi);
+    g.fingers.push_back(f);
+    const Analysis a = analyze(g);
+    EXPECT_EQ(a.verdict, Verdict::Degenerate);
+    ASSERT_FALSE(a.problems.empty());
+    EXPECT_EQ(a.problems.back().path, "fingers[2]");
+    EXPECT_NE(a.problems.back().message.find("fingers[2]: the finger has a free motion (U_ww is singular"),
+              std::string::npos)
+        << a.problems.back().message;
+    // Slightly more force and the contact slides away by itself: unstable, not degenerate.
+    g.fingers[2].baseContacts[0].normalForce *= 1.01;
+    const Analysis b = analyze(g);
+    EXPECT_TRUE(b.valid());
+    EXPECT_EQ(b.fingers[2].internalNegativeModes, 1);
+}
+
+TEST(Verdict, UnbalancedForcesAreNotInEquilibrium)
+{
+    Grasp g = test::paperExample();
+    contactOf(g, 0, 0).normalForce = 3.0;
+    const Analysis a = analyze(g);
+    EXPECT_EQ(a.verdict, Verdict::NotInEquilibrium);
+    EXPECT_FALSE(a.stable());
+    EXPECT_GT(a.wrench.head<2>().norm(), 0.5);
+    EXPECT_NE(a.reason.find("is not zero"), std::string::npos);
+}
+
+TEST(Verdict, StrongCurvatureMakesTheGraspUnstable)
+{
+    // dH/dkappa_o = f_x b b^T < 0 (eq. 34): a sharper object loses the rotational stiffness.
+    Grasp g = test::paperExample();
+    for (Finger& f : g.fingers) {
+        for (Joint& j : f.joints) {
+            j.link.contacts[0].kappaObject = 300.0;
+        }
+    }
+    const Analysis a = analyze(g);
+    EXPECT_EQ(a.verdict, Verdict::Unstable) << a.reason;
+    EXPECT_LT(a.eigenvalues(0), 0.0);
+}
