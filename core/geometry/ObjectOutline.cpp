@@ -77,8 +77,7 @@ OutlinePoint closestOnPiece(const Piece& piece, const Eigen::Vector2d& p)
                 // Past the end: the nearer end point.
                 const Eigen::Vector2d first = piece.centre + piece.radius * direction(piece.start);
                 const Eigen::Vector2d last = piece.centre + piece.radius * direction(piece.start + piece.sweep);
-                angle = (p - first).squaredNorm() <= (p - last).squaredNorm() ? piece.start
-                                                                              : piece.start + piece.sweep;
+                angle = (p - first).squaredNorm() <= (p - last).squaredNorm() ? piece.start : piece.start + piece.sweep;
             }
         }
         const Eigen::Vector2d u = direction(angle);

@@ -11,7 +11,7 @@ namespace prehensile {
 
 /// The outline point nearest a query point, in the base frame.
 struct OutlinePoint {
-    Eigen::Vector2d point = Eigen::Vector2d::Zero();  ///< on the outline, m
+    Eigen::Vector2d point = Eigen::Vector2d::Zero();   ///< on the outline, m
     Eigen::Vector2d normal = Eigen::Vector2d::UnitX(); ///< outward unit normal of the outline at point
     double curvature = 0.0;      ///< kappa_o of the outline at point, 1/m (> 0 convex, < 0 concave)
     double signedDistance = 0.0; ///< of the query point: > 0 outside the object, < 0 inside, m

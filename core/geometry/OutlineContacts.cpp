@@ -93,10 +93,10 @@ SnapResult snapContactToOutline(const Grasp& grasp, const ContactRef& ref, const
         return result;
     }
     const Contact& contact = *found->contact;
-    const double linkLength =
-        ref.joint < 0 ? std::numeric_limits<double>::infinity()
-                      : grasp.fingers[static_cast<std::size_t>(ref.finger)].joints[static_cast<std::size_t>(ref.joint)]
-                            .link.length;
+    const double linkLength = ref.joint < 0 ? std::numeric_limits<double>::infinity()
+                                            : grasp.fingers[static_cast<std::size_t>(ref.finger)]
+                                                  .joints[static_cast<std::size_t>(ref.joint)]
+                                                  .link.length;
     // Work in the carrier (link) frame: the surface centre slides on the line y = centreY.
     const Transform2 toLink = rigidInverse(found->carrier);
     const Eigen::Matrix2d rotationToLink = toLink.topLeftCorner<2, 2>();
@@ -177,9 +177,9 @@ SnapResult snapContactToOutline(const Grasp& grasp, const ContactRef& ref, const
         if (p.residual > options.maxResidual) {
             continue;
         }
-        if (best == nullptr || std::abs(p.contact.position - contact.position) + std::abs(p.contact.normalTilt) * 1e-6 <
-                                   std::abs(best->contact.position - contact.position) +
-                                       std::abs(best->contact.normalTilt) * 1e-6) {
+        if (best == nullptr ||
+            std::abs(p.contact.position - contact.position) + std::abs(p.contact.normalTilt) * 1e-6 <
+                std::abs(best->contact.position - contact.position) + std::abs(best->contact.normalTilt) * 1e-6) {
             best = &p;
         }
     }

@@ -12,13 +12,15 @@ std::vector<PlacedContact> placedContacts(const Grasp& grasp)
         const FingerFrames frames = fingerFrames(finger);
         const int fi = static_cast<int>(i);
         for (std::size_t k = 0; k < finger.baseContacts.size(); ++k) {
-            out.push_back({{fi, -1, static_cast<int>(k)}, &finger.baseContacts[k], frames.base,
-                           frames.baseContacts[k]});
+            out.push_back(
+                {{fi, -1, static_cast<int>(k)}, &finger.baseContacts[k], frames.base, frames.baseContacts[k]});
         }
         for (std::size_t j = 0; j < finger.joints.size(); ++j) {
             const auto& contacts = finger.joints[j].link.contacts;
             for (std::size_t k = 0; k < contacts.size(); ++k) {
-                out.push_back({{fi, static_cast<int>(j), static_cast<int>(k)}, &contacts[k], frames.joints[j],
+                out.push_back({{fi, static_cast<int>(j), static_cast<int>(k)},
+                               &contacts[k],
+                               frames.joints[j],
                                frames.linkContacts[j][k]});
             }
         }
@@ -37,8 +39,7 @@ const Contact* contactAt(const Grasp& grasp, const ContactRef& ref)
     }
     const std::vector<Contact>& contacts =
         ref.joint < 0 ? finger.baseContacts : finger.joints[static_cast<std::size_t>(ref.joint)].link.contacts;
-    return ref.contact < static_cast<int>(contacts.size()) ? &contacts[static_cast<std::size_t>(ref.contact)]
-                                                           : nullptr;
+    return ref.contact < static_cast<int>(contacts.size()) ? &contacts[static_cast<std::size_t>(ref.contact)] : nullptr;
 }
 
 Contact* contactAt(Grasp& grasp, const ContactRef& ref)

@@ -13,7 +13,7 @@ namespace prehensile {
 struct PlacedContact {
     ContactRef ref;
     const Contact* contact = nullptr;
-    Transform2 carrier = Transform2::Identity();      ///< frame of the link (or finger base) that carries it
+    Transform2 carrier = Transform2::Identity();     ///< frame of the link (or finger base) that carries it
     Transform2 fingerFrame = Transform2::Identity(); ///< Lf: origin on the link surface, x the outward normal
 
     Eigen::Vector2d point() const { return fingerFrame.topRightCorner<2, 1>(); }

@@ -2,6 +2,7 @@
 #include "geometry/ConvexDecomposition.h"
 #include "geometry/ObjectOutline.h"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <numbers>
 #include <random>
@@ -121,10 +122,13 @@ TEST(OutlineClosestPoint, EllipseAgreesWithBruteForce)
         const Eigen::Vector2d p(u(rng), u(rng));
         const OutlinePoint c = o.closestPoint(p);
         double best = 1e9;
-        for (const Eigen::Vector2d& q : dense) {
-            best = std::min(best, (p - q).norm());
+        for (std::size_t i = 0; i < dense.size(); ++i) {
+            const Eigen::Vector2d& q0 = dense[i];
+            const Eigen::Vector2d d = dense[(i + 1) % dense.size()] - q0;
+            const double t = std::clamp((p - q0).dot(d) / d.squaredNorm(), 0.0, 1.0);
+            best = std::min(best, (p - q0 - t * d).norm());
         }
-        EXPECT_NEAR(std::abs(c.signedDistance), best, 2e-8);
+        EXPECT_NEAR(std::abs(c.signedDistance), best, 5e-9); // chords of 1e-9 m
         // p - q is along the normal, and the sign says inside or outside.
         const Eigen::Vector2d d = p - c.point;
         EXPECT_NEAR(std::abs(d.x() * c.normal.y() - d.y() * c.normal.x()), 0.0, 1e-12);
@@ -175,10 +179,8 @@ TEST(OutlineCurvature, RoundedPolygonCornersAndEdges)
     // Reflex corner at (20, 20) mm: fillet centre at (24, 24) mm outside, curvature -1/r.
     const OutlinePoint reflex = l.closestPoint({0.023, 0.023});
     EXPECT_NEAR(reflex.curvature, -250.0, 1e-12);
-    EXPECT_NEAR(reflex.signedDistance, std::sqrt(2.0) * 0.001 - 0.004 + 0.004 - std::sqrt(2.0) * 0.001 +
-                                           (0.004 - std::sqrt(2.0) * 0.001),
-                1e-15);
-    EXPECT_GT(reflex.signedDistance, 0.0);
+    // (23, 23) mm lies sqrt2 mm from the fillet centre, inside the fillet circle: outside the object.
+    EXPECT_NEAR(reflex.signedDistance, 0.004 - std::sqrt(2.0) * 0.001, 1e-15);
     // A sharp polygon (radius 0): corners are points, the sign holds round them.
     const ObjectOutline sharp(roundedSquare(0.01, 0.0), {});
     EXPECT_NEAR(sharp.closestPoint({0.02, 0.02}).signedDistance, std::sqrt(2.0) * 0.01, 1e-15);
@@ -225,9 +227,8 @@ TEST(OutlineTessellation, PointAtLiesOnTheOutline)
 
 TEST(ConvexDecomposition, PiecesAreConvexSmallAndCoverThePolygon)
 {
-    for (const ObjectOutline& o :
-         {ObjectOutline(stadium(0.02, 0.01), {}), ObjectOutline(roundedL(0.004), {}),
-          ObjectOutline(ellipse(0.05, 0.005), {})}) {
+    for (const ObjectOutline& o : {ObjectOutline(stadium(0.02, 0.01), {}), ObjectOutline(roundedL(0.004), {}),
+                                   ObjectOutline(ellipse(0.05, 0.005), {})}) {
         const Polygon2 poly = o.tessellate(1e-6);
         const std::vector<Polygon2> pieces = convexPieces(poly, 8);
         double area = 0.0;
