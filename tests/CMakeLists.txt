@@ -1,3 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(core)
+if(PREHENSILE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
