@@ -1,5 +1,6 @@
 add_executable(prehensile-core-tests
   PaperExampleTest.cpp
+  ProjectFileTest.cpp
   OutlineGeometryTest.cpp
   StiffnessOracleTest.cpp
   SensitivityTest.cpp
