@@ -6,6 +6,9 @@ add_library(prehensile-core STATIC
   geometry/ConvexDecomposition.cpp
   geometry/PlacedContacts.cpp
   geometry/OutlineContacts.cpp
+  collision/CollisionBodies.cpp
+  collision/LayoutCheck.cpp
+  collision/LayoutFindingFormat.cpp
   mechanics/Validation.cpp
   mechanics/ContactJacobian.cpp
   mechanics/Analyze.cpp
@@ -20,4 +23,7 @@ add_library(prehensile-core STATIC
 add_library(Prehensile::core ALIAS prehensile-core)
 target_include_directories(prehensile-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(prehensile-core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+# Box2D's stateless collision functions, used only inside core/collision.
+find_package(box2d 2.4 REQUIRED)
+target_link_libraries(prehensile-core PRIVATE box2d::box2d)
 set_target_properties(prehensile-core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -2,6 +2,7 @@ add_executable(prehensile-core-tests
   PaperExampleTest.cpp
   ProjectFileTest.cpp
   OutlineGeometryTest.cpp
+  LayoutCheckTest.cpp
   StiffnessOracleTest.cpp
   SensitivityTest.cpp
   ValidationTest.cpp

@@ -1,0 +1,68 @@
+#pragma once
+// Box2D shapes of the layout. Internal to core/collision: no Box2D type leaves this folder.
+
+#include "collision/LayoutFinding.h"
+#include "geometry/ObjectOutline.h"
+#include "model/Grasp.h"
+
+#include <box2d/b2_circle_shape.h>
+#include <box2d/b2_collision.h>
+#include <box2d/b2_polygon_shape.h>
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+namespace prehensile::collision {
+
+/// Box2D works in float and is tuned for bodies of 0.1 to 10 units (its slop is 0.005 units):
+/// the layout goes to Box2D in millimetres, relative to an origin near the object.
+struct BoxUnits {
+    Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+    static constexpr double perMetre = 1000.0;
+
+    b2Vec2 toBox(const Eigen::Vector2d& p) const
+    {
+        const Eigen::Vector2d q = (p - origin) * perMetre;
+        return {static_cast<float>(q.x()), static_cast<float>(q.y())};
+    }
+    Eigen::Vector2d fromBox(const b2Vec2& p) const { return origin + Eigen::Vector2d(p.x, p.y) / perMetre; }
+};
+
+/// A link box or a palm disc.
+struct Body {
+    LayoutPart part;
+    bool disc = false;
+    b2PolygonShape polygon;
+    b2CircleShape circle;
+    b2AABB bounds;
+};
+
+/// The object: an exact disc for a circle outline, convex polygons (at most b2_maxPolygonVertices
+/// each) of the tessellated outline otherwise.
+struct ObjectBody {
+    bool disc = false;
+    b2CircleShape circle;
+    std::vector<b2PolygonShape> pieces;
+    std::vector<b2AABB> pieceBounds;
+    b2AABB bounds;
+};
+
+/// How deep two shapes overlap (m) and where (the deepest manifold point, base frame).
+struct Overlap {
+    double depth = 0.0;
+    Eigen::Vector2d place = Eigen::Vector2d::Zero();
+};
+
+/// Links as boxes (length x thickness about the axis; none for a zero length or thickness) and
+/// a palm disc at each finger base whose first link has a thickness (radius half of it).
+std::vector<Body> layoutBodies(const Grasp& grasp, const BoxUnits& units);
+
+ObjectBody objectBody(const ObjectOutline& outline, double chordTolerance, const BoxUnits& units);
+
+/// Deepest overlap of two bodies, or nothing when they are apart.
+std::optional<Overlap> overlap(const Body& a, const Body& b, const BoxUnits& units);
+/// Deepest overlap of a body with any piece of the object, or nothing.
+std::optional<Overlap> overlap(const Body& a, const ObjectBody& object, const BoxUnits& units);
+
+} // namespace prehensile::collision

@@ -1,0 +1,262 @@
+#include "collision/CollisionBodies.h"
+#include "collision/LayoutFinding.h"
+#include "geometry/PlacedContacts.h"
+#include "mechanics/Validation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace prehensile {
+
+namespace {
+
+using collision::Body;
+using collision::BoxUnits;
+
+std::string mm(double metres)
+{
+    char buffer[48];
+    std::snprintf(buffer, sizeof buffer, "%.3f mm", metres * 1000.0);
+    return buffer;
+}
+
+std::string degrees(double radians)
+{
+    char buffer[48];
+    std::snprintf(buffer, sizeof buffer, "%.2f deg", radians * 180.0 / std::numbers::pi);
+    return buffer;
+}
+
+std::string perMetre(double kappa)
+{
+    char buffer[48];
+    std::snprintf(buffer, sizeof buffer, "%.6g 1/m", kappa);
+    return buffer;
+}
+
+LayoutPart contactPart(const ContactRef& r)
+{
+    return {LayoutPart::Kind::Contact, r.finger, r.joint, r.contact};
+}
+
+const LayoutPart objectPart{LayoutPart::Kind::Object, -1, -1, -1};
+
+/// Links next to each other in one finger share a joint and may overlap there; the palm discs
+/// are one body. The palm disc of a finger counts as its link -1.
+bool adjacent(const LayoutPart& a, const LayoutPart& b)
+{
+    if (a.kind == LayoutPart::Kind::Palm && b.kind == LayoutPart::Kind::Palm) {
+        return true;
+    }
+    return a.finger == b.finger && std::abs(a.joint - b.joint) <= 1;
+}
+
+std::string bodyName(const LayoutPart& p)
+{
+    return p.kind == LayoutPart::Kind::Palm ? "palm at " + partPath(p) + ".base" : partPath(p);
+}
+
+void checkBodies(const Grasp& grasp, const ObjectOutline& outline, const LayoutCheckOptions& options,
+                 std::vector<LayoutFinding>& out)
+{
+    BoxUnits units;
+    units.origin = Eigen::Vector2d(grasp.objectPose.x, grasp.objectPose.y);
+    const std::vector<Body> bodies = collision::layoutBodies(grasp, units);
+    if (!outline.empty()) {
+        const collision::ObjectBody object = collision::objectBody(outline, options.chordTolerance, units);
+        for (const Body& body : bodies) {
+            const auto o = collision::overlap(body, object, units);
+            if (o && o->depth > options.penetrationTolerance) {
+                out.push_back({FindingSeverity::Error,
+                               FindingKind::LinkObjectPenetration,
+                               {body.part, objectPart},
+                               o->place,
+                               o->depth,
+                               bodyName(body.part) + ": goes " + mm(o->depth) + " into the object (tolerance " +
+                                   mm(options.penetrationTolerance) + ")"});
+            }
+        }
+    }
+    for (std::size_t a = 0; a < bodies.size(); ++a) {
+        for (std::size_t b = a + 1; b < bodies.size(); ++b) {
+            if (adjacent(bodies[a].part, bodies[b].part)) {
+                continue;
+            }
+            const auto o = collision::overlap(bodies[a], bodies[b], units);
+            if (o && o->depth > options.linkOverlapTolerance) {
+                out.push_back({FindingSeverity::Error,
+                               FindingKind::LinkLinkOverlap,
+                               {bodies[a].part, bodies[b].part},
+                               o->place,
+                               o->depth,
+                               bodyName(bodies[a].part) + " and " + bodyName(bodies[b].part) + ": overlap by " +
+                                   mm(o->depth) + " (tolerance " + mm(options.linkOverlapTolerance) + ")"});
+            }
+        }
+    }
+}
+
+void checkContacts(const Grasp& grasp, const ObjectOutline& outline, const LayoutCheckOptions& options,
+                   std::vector<LayoutFinding>& out)
+{
+    for (const PlacedContact& pc : placedContacts(grasp)) {
+        const Contact& c = *pc.contact;
+        const std::string path = contactPath(pc.ref.finger, pc.ref.joint, pc.ref.contact);
+        const LayoutPart part = contactPart(pc.ref);
+        const Eigen::Vector2d p = pc.point();
+        OutlinePoint nearest;
+        if (!outline.empty()) {
+            nearest = outline.closestPoint(p);
+        }
+        const bool follows = c.kappaObjectFromOutline && !outline.empty();
+        const double kappaObject = follows ? nearest.curvature : c.kappaObject;
+        const double sum = kappaObject + c.kappaFinger;
+        if (!(sum > 0.0)) {
+            out.push_back({FindingSeverity::Error,
+                           FindingKind::CurvatureSum,
+                           {part},
+                           p,
+                           sum,
+                           path + ": kappa_o + kappa_f must be > 0, got " + perMetre(kappaObject) + " + " +
+                               perMetre(c.kappaFinger) + " = " + perMetre(sum) +
+                               (follows ? " (kappa_o from the outline)" : "")});
+        }
+        if (outline.empty()) {
+            continue;
+        }
+        const double gap = nearest.signedDistance;
+        if (std::abs(gap) > options.gapTolerance) {
+            out.push_back({FindingSeverity::Error,
+                           FindingKind::ContactGap,
+                           {part, objectPart},
+                           p,
+                           gap,
+                           path + ": the contact point is " + mm(std::abs(gap)) + (gap > 0.0 ? " outside" : " inside") +
+                               " the object outline (tolerance " + mm(options.gapTolerance) + ")"});
+        }
+        const Eigen::Vector2d nf = pc.normal();
+        const Eigen::Vector2d opposite = -nearest.normal;
+        const double angle = std::atan2(std::abs(nf.x() * opposite.y() - nf.y() * opposite.x()), nf.dot(opposite));
+        if (angle > options.normalTolerance) {
+            out.push_back({FindingSeverity::Error,
+                           FindingKind::NormalMismatch,
+                           {part, objectPart},
+                           p,
+                           angle,
+                           path + ": the finger normal is " + degrees(angle) +
+                               " off the opposite of the outline normal (tolerance " +
+                               degrees(options.normalTolerance) + ")"});
+        }
+        if (!follows) {
+            const double difference = c.kappaObject - nearest.curvature;
+            const double allowed =
+                options.curvatureRelativeTolerance * std::max(std::abs(c.kappaObject), std::abs(nearest.curvature)) +
+                options.curvatureAbsoluteTolerance;
+            if (std::abs(difference) > allowed) {
+                out.push_back({FindingSeverity::Warning,
+                               FindingKind::CurvatureMismatch,
+                               {part, objectPart},
+                               p,
+                               difference,
+                               path + ": kappa_o is " + perMetre(c.kappaObject) +
+                                   " but the outline's curvature there is " + perMetre(nearest.curvature)});
+            }
+        }
+    }
+}
+
+} // namespace
+
+std::vector<LayoutFinding> checkLayout(const Grasp& grasp, const LayoutCheckOptions& options)
+{
+    std::vector<LayoutFinding> out;
+    const ObjectOutline outline(grasp);
+    if (outline.empty()) {
+        out.push_back({FindingSeverity::Info,
+                       FindingKind::ChecksSkipped,
+                       {objectPart},
+                       Eigen::Vector2d(grasp.objectPose.x, grasp.objectPose.y),
+                       0.0,
+                       "object: no outline, so link-object penetration, contact gap, normal and outline "
+                       "curvature checks are skipped"});
+    }
+    checkBodies(grasp, outline, options, out);
+    checkContacts(grasp, outline, options, out);
+    std::stable_sort(out.begin(), out.end(), [](const LayoutFinding& a, const LayoutFinding& b) {
+        return static_cast<int>(a.severity) < static_cast<int>(b.severity);
+    });
+    return out;
+}
+
+bool hasErrors(const std::vector<LayoutFinding>& findings)
+{
+    return std::any_of(findings.begin(), findings.end(),
+                       [](const LayoutFinding& f) { return f.severity == FindingSeverity::Error; });
+}
+
+const char* severityName(FindingSeverity severity)
+{
+    switch (severity) {
+    case FindingSeverity::Error:
+        return "error";
+    case FindingSeverity::Warning:
+        return "warning";
+    case FindingSeverity::Info:
+        return "info";
+    }
+    return "info";
+}
+
+const char* findingKindName(FindingKind kind)
+{
+    switch (kind) {
+    case FindingKind::LinkObjectPenetration:
+        return "link-object-penetration";
+    case FindingKind::LinkLinkOverlap:
+        return "link-link-overlap";
+    case FindingKind::ContactGap:
+        return "contact-gap";
+    case FindingKind::NormalMismatch:
+        return "normal-mismatch";
+    case FindingKind::CurvatureSum:
+        return "curvature-sum";
+    case FindingKind::CurvatureMismatch:
+        return "curvature-mismatch";
+    case FindingKind::ChecksSkipped:
+        return "checks-skipped";
+    }
+    return "checks-skipped";
+}
+
+const char* partKindName(LayoutPart::Kind kind)
+{
+    switch (kind) {
+    case LayoutPart::Kind::Object:
+        return "object";
+    case LayoutPart::Kind::Palm:
+        return "palm";
+    case LayoutPart::Kind::Link:
+        return "link";
+    case LayoutPart::Kind::Contact:
+        return "contact";
+    }
+    return "object";
+}
+
+std::string partPath(const LayoutPart& part)
+{
+    switch (part.kind) {
+    case LayoutPart::Kind::Object:
+        return "object";
+    case LayoutPart::Kind::Palm:
+        return "fingers[" + std::to_string(part.finger) + "]";
+    case LayoutPart::Kind::Link:
+        return jointPath(part.finger, part.joint);
+    case LayoutPart::Kind::Contact:
+        return contactPath(part.finger, part.joint, part.contact);
+    }
+    return "object";
+}
+
+} // namespace prehensile
