@@ -55,16 +55,17 @@ std::vector<Eigen::Vector2d> readPolygon(const Json& value, const std::string& p
     for (std::size_t i = 0; i < array.size(); ++i) {
         vertices.push_back(readVertex(array[i], elementPath(path, i)));
     }
-    // Shoelace formula: positive for counter-clockwise order, which outward normals rely on.
+    // Shoelace formula. The file lists vertices counter-clockwise, but a clockwise list is the
+    // same outline (the geometry reverses it) and an editor may hold one: refusing it here would
+    // make a saved grasp fail to load. Only vertices that enclose nothing are refused.
     double twiceArea = 0.0;
     for (std::size_t i = 0; i < vertices.size(); ++i) {
         const Eigen::Vector2d& a = vertices[i];
         const Eigen::Vector2d& b = vertices[(i + 1) % vertices.size()];
         twiceArea += a.x() * b.y() - b.x() * a.y();
     }
-    if (!(twiceArea > 0.0)) {
-        throw FieldError(path, "expected counter-clockwise vertices around a positive area, got a signed area of " +
-                                   formatNumber(0.5 * twiceArea) + " m^2");
+    if (twiceArea == 0.0) {
+        throw FieldError(path, "the vertices enclose no area (they lie on one line)");
     }
     return vertices;
 }

@@ -176,6 +176,8 @@ TEST(ProjectFile, EachOutlineKindRoundTrips)
     shapes[4].kind = OutlineKind::RoundedPolygon;
     shapes[4].radius = 0.0; // a sharp polygon
     shapes[4].vertices = {{0.0, 0.0}, {0.02, 0.0}, {0.0, 0.02}};
+    shapes.push_back(shapes[4]); // clockwise: the same outline, kept as given
+    std::reverse(shapes[5].vertices.begin(), shapes[5].vertices.end());
     for (const ObjectShape& shape : shapes) {
         g.objectShape = shape;
         const std::string text = serializeProject(g);
@@ -529,9 +531,8 @@ const std::vector<BadFile> badFiles = {
      "object.outline.vertices: a rounded polygon needs at least 3 vertices, got 2"},
     {"polygon-bad-vertex.json", "object.outline.vertices[1]",
      "object.outline.vertices[1]: expected a point [x, y], got an array of 3 values"},
-    {"polygon-clockwise.json", "object.outline.vertices",
-     "object.outline.vertices: expected counter-clockwise vertices around a positive area, got a signed area of "
-     "-5e-05 m^2"},
+    {"polygon-no-area.json", "object.outline.vertices",
+     "object.outline.vertices: the vertices enclose no area (they lie on one line)"},
 };
 
 std::string badFilePath(const std::string& name)
