@@ -1,0 +1,116 @@
+#include "canvas/ContactItem.h"
+
+#include <QPainter>
+#include <QPainterPath>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace prehensile::widgets {
+
+namespace {
+
+/// A point at arc length s along a surface through the contact with curvature kappa whose
+/// centre lies at -normal / kappa (the surface bends away from `normal` when kappa > 0).
+Eigen::Vector2d arcPoint(const Eigen::Vector2d& p, const Eigen::Vector2d& n, const Eigen::Vector2d& t, double kappa,
+                         double s)
+{
+    const double phi = kappa * s;
+    if (std::abs(phi) < 1e-9) {
+        return p + s * t;
+    }
+    return p + ((std::cos(phi) - 1.0) / kappa) * n + (std::sin(phi) / kappa) * t;
+}
+
+QPainterPath arcPath(const ViewTransform& v, const Eigen::Vector2d& p, const Eigen::Vector2d& n,
+                     const Eigen::Vector2d& t, double kappa)
+{
+    // Half the arc: 6 mm of surface, at most 70 degrees of it, at least 14 px on screen.
+    double half = std::max(0.006, v.toModelLength(14.0));
+    if (kappa != 0.0) {
+        half = std::min(half, (70.0 * std::numbers::pi / 180.0) / std::abs(kappa));
+    }
+    QPainterPath path;
+    constexpr int steps = 24;
+    for (int k = 0; k <= steps; ++k) {
+        const double s = -half + 2.0 * half * k / steps;
+        const QPointF q = v.toPx(arcPoint(p, n, t, kappa, s));
+        if (k == 0) {
+            path.moveTo(q);
+        } else {
+            path.lineTo(q);
+        }
+    }
+    return path;
+}
+
+void drawArrow(QPainter& painter, const QPointF& from, const QPointF& to, const QColor& colour, double width)
+{
+    const QPointF d = to - from;
+    const double length = std::hypot(d.x(), d.y());
+    if (length < 1.0) {
+        return;
+    }
+    const QPointF u = d / length;
+    const QPointF w(-u.y(), u.x());
+    const double head = std::min(10.0, 0.45 * length);
+    painter.setPen(QPen(colour, width, Qt::SolidLine, Qt::RoundCap));
+    painter.drawLine(from, to - u * head * 0.6);
+    QPolygonF tip;
+    tip << to << to - u * head + w * head * 0.42 << to - u * head - w * head * 0.42;
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(colour);
+    painter.drawPolygon(tip);
+    painter.setBrush(Qt::NoBrush);
+}
+
+} // namespace
+
+void ContactItem::syncWithModel(const Contact& contact, const Transform2& frame, const GraspRef& ref)
+{
+    ref_ = ref;
+    point_ = frame.topRightCorner<2, 1>();
+    normal_ = frame.block<2, 1>(0, 0);
+    tangent_ = frame.block<2, 1>(0, 1);
+    kappaFinger_ = contact.kappaFinger;
+    kappaObject_ = contact.kappaObject;
+    force_ = contact.normalForce;
+}
+
+void ContactItem::paint(QPainter& painter, const CanvasState& state, double metresPerNewton) const
+{
+    const ViewTransform& v = state.view;
+    const CanvasPalette& pal = state.palette;
+    const QPointF p = v.toPx(point_);
+    const bool selected = state.selection == ref_;
+    const bool hovered = state.hover == ref_;
+
+    // Local geometry: the link surface bends away from the object (centre at -n / kappa_f), the
+    // object surface bends the other way (centre at +n / kappa_o).
+    painter.setBrush(Qt::NoBrush);
+    painter.setPen(QPen(pal.fingerSurface, 2.2, Qt::SolidLine, Qt::RoundCap));
+    painter.drawPath(arcPath(v, point_, normal_, tangent_, kappaFinger_));
+    painter.setPen(QPen(pal.objectSurface, 2.2, Qt::SolidLine, Qt::RoundCap));
+    painter.drawPath(arcPath(v, point_, -normal_, tangent_, kappaObject_));
+
+    // The normal, and the force the link applies to the object along it.
+    const double arrow = std::max(v.toPxLength(force_ * metresPerNewton), 8.0);
+    const QPointF n(normal_.x(), -normal_.y());
+    painter.setPen(QPen(pal.normal, 1.0, Qt::DotLine));
+    painter.drawLine(p - n * 10.0, p + n * (arrow + 10.0));
+    drawArrow(painter, p, p + n * arrow, pal.force, 2.2);
+
+    if (selected || hovered) {
+        painter.setPen(Qt::NoPen);
+        QColor glow = selected ? pal.selection : pal.hover;
+        glow.setAlpha(110);
+        painter.setBrush(glow);
+        painter.drawEllipse(p, handleRadius + 5.0, handleRadius + 5.0);
+    }
+    painter.setPen(QPen(pal.force.darker(130), 1.5));
+    painter.setBrush(selected ? pal.selection : pal.jointFill);
+    painter.drawEllipse(p, handleRadius, handleRadius);
+    painter.setBrush(Qt::NoBrush);
+}
+
+} // namespace prehensile::widgets

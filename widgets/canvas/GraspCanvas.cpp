@@ -1,0 +1,369 @@
+#include "canvas/GraspCanvas.h"
+
+#include "canvas/CanvasPicker.h"
+#include "document/GraspDocument.h"
+#include "document/Units.h"
+
+#include <Eigen/Geometry>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+
+namespace prehensile::widgets {
+
+GraspCanvas::GraspCanvas(GraspDocument* document, QWidget* parent)
+    : QWidget(parent), document_(document), select_(document)
+{
+    state_.palette = CanvasPalette::light();
+    setMouseTracking(true);
+    setFocusPolicy(Qt::StrongFocus);
+    setAttribute(Qt::WA_OpaquePaintEvent);
+    setMinimumSize(320, 240);
+    connect(document_, &GraspDocument::graspChanged, this, &GraspCanvas::syncWithModel);
+    connect(document_, &GraspDocument::analysisChanged, this, qOverload<>(&QWidget::update));
+    connect(document_, &GraspDocument::selectionChanged, this, [this] {
+        state_.selection = document_->selection();
+        update();
+    });
+    connect(document_, &GraspDocument::fileChanged, this, [this] {
+        drag_.reset();
+        fitToView();
+    });
+    syncWithModel();
+}
+
+GraspCanvas::~GraspCanvas() = default;
+
+void GraspCanvas::setDark(bool dark)
+{
+    state_.palette = dark ? CanvasPalette::dark() : CanvasPalette::light();
+    update();
+}
+
+void GraspCanvas::syncWithModel()
+{
+    const Grasp& g = document_->grasp();
+    palm_.syncWithModel(g);
+    object_.syncWithModel(g);
+    fingers_.resize(g.fingers.size());
+    contacts_.clear();
+    double maxForce = 0.0;
+    Eigen::AlignedBox2d box(Eigen::Vector2d::Zero());
+    for (std::size_t i = 0; i < g.fingers.size(); ++i) {
+        const int fi = static_cast<int>(i);
+        FingerItem& item = fingers_[i];
+        item.syncWithModel(g.fingers[i], fi);
+        box.extend(item.basePoint());
+        for (const FingerItem::LinkShape& l : item.links()) {
+            box.extend(l.end);
+        }
+        const FingerFrames& frames = item.frames();
+        const Finger& f = g.fingers[i];
+        for (std::size_t k = 0; k < f.baseContacts.size(); ++k) {
+            contacts_.emplace_back();
+            contacts_.back().syncWithModel(f.baseContacts[k], frames.baseContacts[k],
+                                           GraspRef::contactRef(fi, -1, static_cast<int>(k)));
+            maxForce = std::max(maxForce, f.baseContacts[k].normalForce);
+        }
+        for (std::size_t j = 0; j < f.joints.size(); ++j) {
+            const auto& list = f.joints[j].link.contacts;
+            for (std::size_t k = 0; k < list.size(); ++k) {
+                contacts_.emplace_back();
+                contacts_.back().syncWithModel(list[k], frames.linkContacts[j][k],
+                                               GraspRef::contactRef(fi, static_cast<int>(j), static_cast<int>(k)));
+                maxForce = std::max(maxForce, list[k].normalForce);
+            }
+        }
+    }
+    // Force arrows: the largest force is drawn at 15 % of the hand's size.
+    const double extent = std::max(box.diagonal().norm(), 0.01);
+    metresPerNewton_ = maxForce > 0.0 && std::isfinite(maxForce) ? 0.15 * extent / maxForce : 0.0;
+    state_.selection = document_->selection();
+    if (!document_->isValidRef(state_.hover)) {
+        state_.hover = {};
+    }
+    update();
+}
+
+// ---- view --------------------------------------------------------------------------------
+
+void GraspCanvas::fitToView()
+{
+    Eigen::AlignedBox2d box(Eigen::Vector2d::Zero());
+    for (const FingerItem& f : fingers_) {
+        box.extend(f.basePoint());
+        for (const FingerItem::LinkShape& l : f.links()) {
+            box.extend(l.start - Eigen::Vector2d::Constant(l.thickness));
+            box.extend(l.end + Eigen::Vector2d::Constant(l.thickness));
+            box.extend(l.end - Eigen::Vector2d::Constant(l.thickness));
+            box.extend(l.railStart);
+        }
+    }
+    for (const ContactItem& c : contacts_) {
+        box.extend(c.point() + c.normal() * c.normalForce() * metresPerNewton_);
+    }
+    box.extend(object_.origin());
+    if (object_.hasOutline()) {
+        const QRectF r = object_.outline().boundingRect();
+        box.extend(Eigen::Vector2d(r.left(), r.top()));
+        box.extend(Eigen::Vector2d(r.right(), r.bottom()));
+    }
+    const Eigen::Vector2d size = box.sizes().cwiseMax(Eigen::Vector2d::Constant(0.005));
+    const double margin = 60.0;
+    const double sx = std::max(width() - 2.0 * margin, 50.0) / size.x();
+    const double sy = std::max(height() - 2.0 * margin, 50.0) / size.y();
+    state_.view.scale = std::min(sx, sy);
+    const Eigen::Vector2d c = box.center();
+    state_.view.origin = QPointF(width() / 2.0 - c.x() * state_.view.scale, height() / 2.0 + c.y() * state_.view.scale);
+    fitPending_ = false;
+    emit zoomChanged(state_.view.scale / mmPerMetre);
+    update();
+}
+
+void GraspCanvas::zoomAt(const QPointF& px, double factor)
+{
+    const Eigen::Vector2d anchor = state_.view.toModel(px);
+    state_.view.scale = std::clamp(state_.view.scale * factor, 50.0, 5.0e7);
+    const QPointF moved = state_.view.toPx(anchor);
+    state_.view.origin += px - moved;
+    emit zoomChanged(state_.view.scale / mmPerMetre);
+    update();
+}
+
+void GraspCanvas::zoomIn()
+{
+    zoomAt(QPointF(width() / 2.0, height() / 2.0), 1.25);
+}
+
+void GraspCanvas::zoomOut()
+{
+    zoomAt(QPointF(width() / 2.0, height() / 2.0), 1.0 / 1.25);
+}
+
+void GraspCanvas::resizeEvent(QResizeEvent*)
+{
+    if (fitPending_) {
+        fitToView();
+    }
+}
+
+// ---- painting ----------------------------------------------------------------------------
+
+void GraspCanvas::paintEvent(QPaintEvent*)
+{
+    QPainter painter(this);
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setRenderHint(QPainter::TextAntialiasing);
+    const QRectF area = rect();
+    painter.fillRect(area, state_.palette.background);
+    grid_.paint(painter, state_, area);
+    object_.paintOutline(painter, state_);
+    palm_.paint(painter, state_);
+    for (const FingerItem& f : fingers_) {
+        f.paint(painter, state_);
+    }
+    for (const ContactItem& c : contacts_) {
+        c.paint(painter, state_, metresPerNewton_);
+    }
+    palm_.paintBaseFrame(painter, state_);
+    object_.paintFrame(painter, state_);
+    grid_.paintScaleBar(painter, state_, area, metresPerNewton_);
+    paintStatusBadge(painter);
+}
+
+void GraspCanvas::paintStatusBadge(QPainter& painter)
+{
+    const Analysis& a = document_->analysis();
+    QColor colour;
+    switch (a.verdict) {
+    case Verdict::Stable:
+        colour = QColor(0x2e, 0x9e, 0x5b);
+        break;
+    case Verdict::Marginal:
+        colour = QColor(0xd9, 0x9a, 0x06);
+        break;
+    case Verdict::Unstable:
+        colour = QColor(0xd6, 0x3a, 0x3a);
+        break;
+    case Verdict::NotInEquilibrium:
+        colour = QColor(0xc9, 0x6a, 0x12);
+        break;
+    case Verdict::Degenerate:
+        colour = QColor(0x6b, 0x72, 0x80);
+        break;
+    }
+    const QString text = QString::fromUtf8(verdictName(a.verdict)).toUpper();
+    QFont font = painter.font();
+    font.setBold(true);
+    painter.setFont(font);
+    const QFontMetricsF fm(font);
+    const QRectF pill(width() - fm.horizontalAdvance(text) - 40.0, 12.0, fm.horizontalAdvance(text) + 24.0,
+                      fm.height() + 10.0);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(colour);
+    painter.drawRoundedRect(pill, pill.height() / 2.0, pill.height() / 2.0);
+    painter.setPen(Qt::white);
+    painter.drawText(pill, Qt::AlignCenter, text);
+    painter.setBrush(Qt::NoBrush);
+    font.setBold(false);
+    painter.setFont(font);
+}
+
+// ---- input -------------------------------------------------------------------------------
+
+CanvasMouse GraspCanvas::mouseAt(const QPointF& px, Qt::KeyboardModifiers modifiers) const
+{
+    return {px, state_.view.toModel(px), modifiers};
+}
+
+void GraspCanvas::updateHover(const QPointF& px, Qt::KeyboardModifiers modifiers)
+{
+    const bool shift = modifiers.testFlag(Qt::ShiftModifier);
+    const GraspRef target = CanvasPicker(fingers_, contacts_, object_, state_.view).pick(px, shift);
+    if (!(target == state_.hover) || shift != state_.shiftHeld) {
+        state_.hover = target;
+        state_.shiftHeld = shift;
+        update();
+    }
+    setCursor(spaceHeld_ ? QCursor(Qt::OpenHandCursor) : select_.cursorFor(target, fingers_));
+}
+
+void GraspCanvas::mousePressEvent(QMouseEvent* event)
+{
+    const QPointF px = event->position();
+    if (event->button() == Qt::MiddleButton || (event->button() == Qt::LeftButton && spaceHeld_)) {
+        panning_ = true;
+        lastPanPx_ = px;
+        setCursor(Qt::ClosedHandCursor);
+        return;
+    }
+    if (event->button() != Qt::LeftButton) {
+        return;
+    }
+    if (drag_) { // a press while another drag is open (lost release): finish that one first
+        drag_->release();
+        drag_.reset();
+    }
+    const GraspRef target =
+        CanvasPicker(fingers_, contacts_, object_, state_.view).pick(px, event->modifiers() & Qt::ShiftModifier);
+    document_->setSelection(target);
+    drag_ = select_.press(target, mouseAt(px, event->modifiers()), fingers_);
+    if (drag_) {
+        setCursor(drag_->cursor());
+    }
+}
+
+void GraspCanvas::mouseMoveEvent(QMouseEvent* event)
+{
+    const QPointF px = event->position();
+    const Eigen::Vector2d m = state_.view.toModel(px);
+    emit cursorMoved(toMm(m.x()), toMm(m.y()));
+    if (panning_) {
+        state_.view.origin += px - lastPanPx_;
+        lastPanPx_ = px;
+        update();
+        return;
+    }
+    if (drag_) {
+        drag_->move(mouseAt(px, event->modifiers()));
+        return;
+    }
+    updateHover(px, event->modifiers());
+}
+
+void GraspCanvas::mouseReleaseEvent(QMouseEvent* event)
+{
+    if (panning_ && (event->button() == Qt::MiddleButton || event->button() == Qt::LeftButton)) {
+        panning_ = false;
+        updateHover(event->position(), event->modifiers());
+        return;
+    }
+    if (event->button() == Qt::LeftButton && drag_) {
+        drag_->release();
+        drag_.reset();
+        updateHover(event->position(), event->modifiers());
+    }
+}
+
+void GraspCanvas::wheelEvent(QWheelEvent* event)
+{
+    const double steps = event->angleDelta().y() / 120.0;
+    if (steps != 0.0) {
+        zoomAt(event->position(), std::pow(1.2, steps));
+    }
+    event->accept();
+}
+
+void GraspCanvas::keyPressEvent(QKeyEvent* event)
+{
+    const bool coarse = event->modifiers().testFlag(Qt::ShiftModifier);
+    switch (event->key()) {
+    case Qt::Key_Escape:
+        if (drag_) {
+            drag_->cancel();
+            drag_.reset();
+        } else {
+            document_->setSelection({});
+        }
+        return;
+    case Qt::Key_Space:
+        if (!event->isAutoRepeat()) {
+            spaceHeld_ = true;
+            setCursor(Qt::OpenHandCursor);
+        }
+        return;
+    case Qt::Key_Shift:
+        state_.shiftHeld = true;
+        update();
+        break;
+    case Qt::Key_Left:
+    case Qt::Key_Right:
+    case Qt::Key_Up:
+    case Qt::Key_Down: {
+        if (drag_) {
+            return;
+        }
+        const int dx = event->key() == Qt::Key_Left ? -1 : event->key() == Qt::Key_Right ? 1 : 0;
+        const int dy = event->key() == Qt::Key_Down ? -1 : event->key() == Qt::Key_Up ? 1 : 0;
+        if (select_.nudge(document_->selection(), dx, dy, coarse, event->isAutoRepeat())) {
+            return;
+        }
+        break;
+    }
+    default:
+        break;
+    }
+    QWidget::keyPressEvent(event);
+}
+
+void GraspCanvas::keyReleaseEvent(QKeyEvent* event)
+{
+    if (event->key() == Qt::Key_Space && !event->isAutoRepeat()) {
+        spaceHeld_ = false;
+        setCursor(Qt::ArrowCursor);
+        return;
+    }
+    if (event->key() == Qt::Key_Shift) {
+        state_.shiftHeld = false;
+        update();
+    }
+    QWidget::keyReleaseEvent(event);
+}
+
+void GraspCanvas::leaveEvent(QEvent*)
+{
+    if (!state_.hover.isNone()) {
+        state_.hover = {};
+        update();
+    }
+}
+
+bool GraspCanvas::focusNextPrevChild(bool)
+{
+    return false; // keep Tab and the arrow keys on the canvas
+}
+
+} // namespace prehensile::widgets

@@ -1,0 +1,81 @@
+#pragma once
+
+#include "canvas/CanvasState.h"
+#include "canvas/ContactItem.h"
+#include "canvas/FingerItem.h"
+#include "canvas/GridItem.h"
+#include "canvas/ObjectItem.h"
+#include "canvas/PalmItem.h"
+#include "canvas/tools/DragTool.h"
+#include "canvas/tools/SelectTool.h"
+
+#include <QWidget>
+#include <memory>
+#include <vector>
+
+namespace prehensile::widgets {
+
+class GraspDocument;
+
+/// The 2D view of the grasp. Thin items mirror the model (syncWithModel on every change); the
+/// SelectTool and the drag tools turn mouse and keys into undoable commands. Wheel zooms about
+/// the cursor; the middle button, or Space + left button, pans.
+class GraspCanvas : public QWidget {
+    Q_OBJECT
+public:
+    explicit GraspCanvas(GraspDocument* document, QWidget* parent = nullptr);
+    ~GraspCanvas() override;
+
+    void setDark(bool dark);
+    const ViewTransform& view() const { return state_.view; }
+    /// Pixel position of a model point (tests use it to aim the mouse).
+    QPointF toPx(const Eigen::Vector2d& model) const { return state_.view.toPx(model); }
+    GraspRef hovered() const { return state_.hover; }
+    bool dragging() const { return drag_ != nullptr; }
+    const std::vector<FingerItem>& fingerItems() const { return fingers_; }
+
+public slots:
+    void fitToView();
+    void zoomIn();
+    void zoomOut();
+
+signals:
+    void cursorMoved(double xMm, double yMm);
+    void zoomChanged(double pxPerMm);
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void keyReleaseEvent(QKeyEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+    void leaveEvent(QEvent* event) override;
+    bool focusNextPrevChild(bool next) override;
+
+private:
+    void syncWithModel();
+    void zoomAt(const QPointF& px, double factor);
+    void updateHover(const QPointF& px, Qt::KeyboardModifiers modifiers);
+    CanvasMouse mouseAt(const QPointF& px, Qt::KeyboardModifiers modifiers) const;
+    void paintStatusBadge(QPainter& painter);
+
+    GraspDocument* document_;
+    CanvasState state_;
+    GridItem grid_;
+    PalmItem palm_;
+    ObjectItem object_;
+    std::vector<FingerItem> fingers_;
+    std::vector<ContactItem> contacts_;
+    double metresPerNewton_ = 0.0;
+    SelectTool select_;
+    std::unique_ptr<DragTool> drag_;
+    bool panning_ = false;
+    bool spaceHeld_ = false;
+    bool fitPending_ = true;
+    QPointF lastPanPx_;
+};
+
+} // namespace prehensile::widgets

@@ -1,0 +1,34 @@
+#pragma once
+
+#include "canvas/CanvasState.h"
+#include "model/Grasp.h"
+
+#include <Eigen/Core>
+#include <QPainterPath>
+
+class QPainter;
+
+namespace prehensile::widgets {
+
+/// A thin mirror of the grasped object: its outline (when the file has one) and its reference
+/// frame, the frame eps_o and H^fs are expressed in.
+class ObjectItem {
+public:
+    void syncWithModel(const Grasp& grasp);
+    void paintOutline(QPainter& painter, const CanvasState& state) const;
+    void paintFrame(QPainter& painter, const CanvasState& state) const;
+
+    Eigen::Vector2d origin() const { return origin_; }
+    bool hasOutline() const { return !outline_.isEmpty(); }
+    /// The outline in model coordinates (m).
+    const QPainterPath& outline() const { return outline_; }
+    static constexpr double handleRadius = 6.0; ///< px
+    static constexpr double axisLength = 34.0;  ///< px
+
+private:
+    Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
+    double theta_ = 0.0;
+    QPainterPath outline_;
+};
+
+} // namespace prehensile::widgets

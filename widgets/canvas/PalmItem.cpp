@@ -1,0 +1,103 @@
+#include "canvas/PalmItem.h"
+
+#include <QPainter>
+#include <QPainterPathStroker>
+#include <QTransform>
+#include <algorithm>
+
+namespace prehensile::widgets {
+
+namespace {
+
+double cross(const QPointF& o, const QPointF& a, const QPointF& b)
+{
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+/// Andrew's monotone chain.
+QPolygonF convexHull(std::vector<QPointF> points)
+{
+    std::sort(points.begin(), points.end(),
+              [](const QPointF& a, const QPointF& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+    points.erase(std::unique(points.begin(), points.end()), points.end());
+    if (points.size() < 3) {
+        return QPolygonF(QList<QPointF>(points.begin(), points.end()));
+    }
+    std::vector<QPointF> hull(2 * points.size());
+    std::size_t k = 0;
+    for (const QPointF& p : points) {
+        while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0) {
+            --k;
+        }
+        hull[k++] = p;
+    }
+    for (std::size_t i = points.size() - 1, t = k + 1; i > 0; --i) {
+        const QPointF& p = points[i - 1];
+        while (k >= t && cross(hull[k - 2], hull[k - 1], p) <= 0) {
+            --k;
+        }
+        hull[k++] = p;
+    }
+    hull.resize(k - 1);
+    return QPolygonF(QList<QPointF>(hull.begin(), hull.end()));
+}
+
+} // namespace
+
+void PalmItem::syncWithModel(const Grasp& grasp)
+{
+    std::vector<QPointF> bases;
+    double thickest = 0.0;
+    for (const Finger& f : grasp.fingers) {
+        bases.emplace_back(f.base.x, f.base.y);
+        for (const Joint& j : f.joints) {
+            thickest = std::max(thickest, j.link.thickness);
+        }
+    }
+    width_ = thickest > 0.0 ? 1.6 * thickest : 0.008;
+    hull_ = QPainterPath();
+    if (bases.empty()) {
+        return;
+    }
+    const QPolygonF hull = convexHull(bases);
+    QPainterPath outline;
+    outline.addPolygon(hull);
+    if (hull.size() > 2) {
+        outline.closeSubpath();
+    }
+    QPainterPathStroker stroker;
+    stroker.setWidth(width_);
+    stroker.setCapStyle(Qt::RoundCap);
+    stroker.setJoinStyle(Qt::RoundJoin);
+    hull_ = stroker.createStroke(outline).united(hull.size() > 2 ? outline : QPainterPath()).simplified();
+}
+
+void PalmItem::paint(QPainter& painter, const CanvasState& state) const
+{
+    if (hull_.isEmpty()) {
+        return;
+    }
+    const ViewTransform& v = state.view;
+    const QTransform toPx(v.scale, 0.0, 0.0, -v.scale, v.origin.x(), v.origin.y());
+    painter.setPen(QPen(state.palette.palmStroke, 1.4));
+    painter.setBrush(state.palette.palmFill);
+    painter.drawPath(toPx.map(hull_));
+    painter.setBrush(Qt::NoBrush);
+}
+
+void PalmItem::paintBaseFrame(QPainter& painter, const CanvasState& state) const
+{
+    const CanvasPalette& p = state.palette;
+    const QPointF o = state.view.toPx(Eigen::Vector2d::Zero());
+    constexpr double length = 26.0;
+    painter.setPen(QPen(p.frameX.darker(115), 1.4));
+    painter.drawLine(o, o + QPointF(length, 0.0));
+    painter.setPen(QPen(p.frameY.darker(115), 1.4));
+    painter.drawLine(o, o + QPointF(0.0, -length));
+    painter.setPen(p.text);
+    painter.drawText(QRectF(o.x() + 4.0, o.y() + 2.0, 30.0, 16.0), Qt::AlignLeft | Qt::AlignTop, QStringLiteral("b"));
+    painter.setPen(QPen(p.text, 1.2));
+    painter.drawEllipse(o, 2.5, 2.5);
+}
+
+} // namespace prehensile::widgets

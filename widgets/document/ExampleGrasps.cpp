@@ -1,0 +1,97 @@
+#include "document/ExampleGrasps.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <numbers>
+
+#ifndef PREHENSILE_PROJECTS_DIR
+#define PREHENSILE_PROJECTS_DIR ""
+#endif
+
+namespace prehensile::widgets {
+
+Contact ExampleGrasps::defaultContact(double position, double surfaceOffset, Side side)
+{
+    Contact c;
+    c.position = position;
+    c.side = side;
+    c.surfaceOffset = surfaceOffset;
+    c.kappaObject = 100.0;
+    c.kappaFinger = 200.0;
+    c.surfaceStiffness = Eigen::Vector3d(500.0, 500.0, 10.0).asDiagonal();
+    c.normalForce = 2.0;
+    return c;
+}
+
+Joint ExampleGrasps::defaultJoint(double length)
+{
+    Joint j;
+    j.type = JointType::Revolute;
+    j.stiffness = 10.0;
+    j.link.length = length;
+    j.link.thickness = 0.008;
+    return j;
+}
+
+Finger ExampleGrasps::defaultFinger(const std::string& name, const Pose2& base)
+{
+    Finger f;
+    f.name = name;
+    f.base = base;
+    for (int k = 0; k < 2; ++k) {
+        Joint j = defaultJoint(0.030);
+        j.initialValue = k == 0 ? std::numbers::pi / 2.0 : 0.0;
+        j.link.contacts.push_back(defaultContact(0.015, 0.005, Side::Left));
+        f.joints.push_back(j);
+    }
+    return f;
+}
+
+Grasp ExampleGrasps::paperExample()
+{
+    const double deg = std::numbers::pi / 180.0;
+    Grasp g;
+    g.name = "paper example";
+    g.description = "Section 6 of Yamada and Yamamoto: two fingers of two revolute joints around a stadium.";
+    g.objectPose = {0.0, 0.015 * std::numbers::sqrt2, 0.0};
+    g.objectShape.kind = OutlineKind::Stadium;
+    g.objectShape.radius = 0.010;
+    g.objectShape.length = 0.020;
+    for (int i = 0; i < 2; ++i) {
+        const double mirror = i == 0 ? 1.0 : -1.0;
+        Finger f;
+        f.name = i == 0 ? "right" : "left";
+        f.base = {0.010 * mirror, 0.0, 0.0};
+        for (int j = 0; j < 2; ++j) {
+            Joint joint = defaultJoint(0.030);
+            joint.initialValue = j == 0 ? (i == 0 ? 45.0 : 135.0) * deg : 90.0 * mirror * deg;
+            joint.link.contacts.push_back(defaultContact(0.015, 0.005, i == 0 ? Side::Left : Side::Right));
+            f.joints.push_back(joint);
+        }
+        g.fingers.push_back(f);
+    }
+    return g;
+}
+
+QString ExampleGrasps::projectsDirectory()
+{
+    const QString exe = QCoreApplication::applicationDirPath();
+    const QStringList candidates{exe + QStringLiteral("/projects"), exe + QStringLiteral("/../projects"),
+                                 exe + QStringLiteral("/../../projects"),
+                                 exe + QStringLiteral("/../share/prehensile/projects"),
+                                 QStringLiteral(PREHENSILE_PROJECTS_DIR)};
+    for (const QString& dir : candidates) {
+        if (!dir.isEmpty() && QFileInfo(dir + QStringLiteral("/paper-example.grasp.json")).exists()) {
+            return QDir(dir).canonicalPath();
+        }
+    }
+    for (const QString& dir : candidates) {
+        if (!dir.isEmpty() && QFileInfo(dir).isDir()) {
+            return QDir(dir).canonicalPath();
+        }
+    }
+    return QStringLiteral(PREHENSILE_PROJECTS_DIR);
+}
+
+} // namespace prehensile::widgets

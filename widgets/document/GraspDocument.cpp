@@ -1,0 +1,330 @@
+#include "document/GraspDocument.h"
+
+#include "io/ProjectFile.h"
+
+#include <QFileInfo>
+#include <QSaveFile>
+#include <QTimer>
+#include <QUndoStack>
+
+namespace prehensile::widgets {
+
+GraspDocument::GraspDocument(QObject* parent) : QObject(parent), undoStack_(std::make_unique<QUndoStack>())
+{
+    connect(undoStack_.get(), &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
+}
+
+GraspDocument::~GraspDocument()
+{
+    // Commands refer to the document: delete them while it still exists.
+    undoStack_->clear();
+}
+
+const Analysis& GraspDocument::analysis()
+{
+    recomputeNow();
+    return analysis_;
+}
+
+void GraspDocument::recomputeNow()
+{
+    if (stale_) {
+        recompute();
+    }
+}
+
+void GraspDocument::recompute()
+{
+    recomputeScheduled_ = false;
+    if (!stale_) {
+        return;
+    }
+    analysis_ = prehensile::analyze(grasp_);
+    stale_ = false;
+    emit analysisChanged();
+}
+
+void GraspDocument::changed(bool structural)
+{
+    stale_ = true;
+    if (!recomputeScheduled_) {
+        recomputeScheduled_ = true;
+        QTimer::singleShot(0, this, &GraspDocument::recompute);
+    }
+    if (structural) {
+        if (!isValidRef(selection_)) {
+            selection_ = {};
+            emit selectionChanged();
+        }
+        emit structureChanged();
+    }
+    emit graspChanged();
+}
+
+// ---- files -------------------------------------------------------------------------------
+
+void GraspDocument::reset(const Grasp& grasp, const QString& filePath)
+{
+    undoStack_->clear();
+    grasp_ = grasp;
+    filePath_ = filePath;
+    selection_ = {};
+    emit selectionChanged();
+    changed(true);
+    undoStack_->setClean();
+    emit fileChanged();
+    emit modifiedChanged(false);
+}
+
+bool GraspDocument::load(const QString& filePath, QString* error)
+{
+    const LoadResult result = loadProjectFile(filePath.toStdString());
+    if (!result.ok()) {
+        if (error != nullptr) {
+            *error = QString::fromStdString(result.error.message);
+        }
+        return false;
+    }
+    reset(*result.grasp, QFileInfo(filePath).absoluteFilePath());
+    return true;
+}
+
+bool GraspDocument::save(const QString& filePath, QString* error)
+{
+    const std::string text = serializeProject(grasp_);
+    QSaveFile file(filePath);
+    auto fail = [&](const QString& what) {
+        if (error != nullptr) {
+            *error = QStringLiteral("%1: %2").arg(filePath, what);
+        }
+        return false;
+    };
+    if (!file.open(QIODevice::WriteOnly)) {
+        return fail(file.errorString());
+    }
+    const auto size = static_cast<qint64>(text.size());
+    if (file.write(text.data(), size) != size) {
+        file.cancelWriting();
+        return fail(file.errorString());
+    }
+    if (!file.commit()) {
+        return fail(file.errorString());
+    }
+    const QString absolute = QFileInfo(filePath).absoluteFilePath();
+    const bool renamed = absolute != filePath_;
+    filePath_ = absolute;
+    undoStack_->setClean();
+    if (renamed) {
+        emit fileChanged();
+    }
+    emit modifiedChanged(false);
+    return true;
+}
+
+bool GraspDocument::revert(QString* error)
+{
+    if (filePath_.isEmpty()) {
+        if (error != nullptr) {
+            *error = tr("The document has never been saved.");
+        }
+        return false;
+    }
+    return load(filePath_, error);
+}
+
+QString GraspDocument::displayName() const
+{
+    if (filePath_.isEmpty()) {
+        return grasp_.name.empty() ? tr("Untitled") : QString::fromStdString(grasp_.name);
+    }
+    return QFileInfo(filePath_).fileName();
+}
+
+bool GraspDocument::isModified() const
+{
+    return !undoStack_->isClean();
+}
+
+// ---- selection ---------------------------------------------------------------------------
+
+bool GraspDocument::isValidRef(const GraspRef& ref) const
+{
+    const auto& fingers = grasp_.fingers;
+    switch (ref.kind) {
+    case RefKind::None:
+    case RefKind::Object:
+        return true;
+    case RefKind::Finger:
+        return ref.finger >= 0 && ref.finger < static_cast<int>(fingers.size());
+    case RefKind::Joint:
+    case RefKind::LinkEnd:
+        return ref.finger >= 0 && ref.finger < static_cast<int>(fingers.size()) && ref.joint >= 0 &&
+               ref.joint < static_cast<int>(fingers[ref.finger].joints.size());
+    case RefKind::Contact: {
+        if (ref.finger < 0 || ref.finger >= static_cast<int>(fingers.size())) {
+            return false;
+        }
+        const Finger& f = fingers[ref.finger];
+        if (ref.joint < -1 || ref.joint >= static_cast<int>(f.joints.size())) {
+            return false;
+        }
+        const auto& list = ref.joint < 0 ? f.baseContacts : f.joints[ref.joint].link.contacts;
+        return ref.contact >= 0 && ref.contact < static_cast<int>(list.size());
+    }
+    }
+    return false;
+}
+
+void GraspDocument::setSelection(const GraspRef& ref)
+{
+    const GraspRef valid = isValidRef(ref) ? ref : GraspRef{};
+    if (valid == selection_) {
+        return;
+    }
+    selection_ = valid;
+    emit selectionChanged();
+}
+
+// ---- setters -----------------------------------------------------------------------------
+
+bool GraspDocument::setObjectPose(const Pose2& pose)
+{
+    if (grasp_.objectPose == pose) {
+        return false;
+    }
+    grasp_.objectPose = pose;
+    changed(false);
+    return true;
+}
+
+bool GraspDocument::setFingerBase(int finger, const Pose2& base)
+{
+    Pose2& b = grasp_.fingers.at(finger).base;
+    if (b == base) {
+        return false;
+    }
+    b = base;
+    changed(false);
+    return true;
+}
+
+bool GraspDocument::setFingerName(int finger, const std::string& name)
+{
+    std::string& n = grasp_.fingers.at(finger).name;
+    if (n == name) {
+        return false;
+    }
+    n = name;
+    changed(false);
+    return true;
+}
+
+bool GraspDocument::setJoint(int finger, int joint, const Joint& value)
+{
+    Joint& j = grasp_.fingers.at(finger).joints.at(joint);
+    if (j == value) {
+        return false;
+    }
+    const bool structural = j.link.contacts.size() != value.link.contacts.size();
+    j = value;
+    changed(structural);
+    return true;
+}
+
+bool GraspDocument::setJointValue(int finger, int joint, double q)
+{
+    Joint j = grasp_.fingers.at(finger).joints.at(joint);
+    j.initialValue = q;
+    return setJoint(finger, joint, j);
+}
+
+bool GraspDocument::setLinkLength(int finger, int joint, double length)
+{
+    Joint j = grasp_.fingers.at(finger).joints.at(joint);
+    j.link.length = length;
+    return setJoint(finger, joint, j);
+}
+
+Contact& GraspDocument::contactRef(const GraspRef& ref)
+{
+    Finger& f = grasp_.fingers.at(ref.finger);
+    auto& list = ref.joint < 0 ? f.baseContacts : f.joints.at(ref.joint).link.contacts;
+    return list.at(ref.contact);
+}
+
+const Contact& GraspDocument::contact(const GraspRef& ref) const
+{
+    const Finger& f = grasp_.fingers.at(ref.finger);
+    const auto& list = ref.joint < 0 ? f.baseContacts : f.joints.at(ref.joint).link.contacts;
+    return list.at(ref.contact);
+}
+
+bool GraspDocument::setContact(const GraspRef& ref, const Contact& value)
+{
+    Contact& c = contactRef(ref);
+    if (c == value) {
+        return false;
+    }
+    c = value;
+    changed(false);
+    return true;
+}
+
+bool GraspDocument::setContactPosition(const GraspRef& ref, double position)
+{
+    Contact c = contact(ref);
+    c.position = position;
+    return setContact(ref, c);
+}
+
+// ---- structure ---------------------------------------------------------------------------
+
+void GraspDocument::insertFinger(int index, const Finger& finger)
+{
+    grasp_.fingers.insert(grasp_.fingers.begin() + index, finger);
+    changed(true);
+}
+
+Finger GraspDocument::removeFinger(int index)
+{
+    Finger f = grasp_.fingers.at(index);
+    grasp_.fingers.erase(grasp_.fingers.begin() + index);
+    changed(true);
+    return f;
+}
+
+void GraspDocument::insertJoint(int finger, int index, const Joint& joint)
+{
+    auto& joints = grasp_.fingers.at(finger).joints;
+    joints.insert(joints.begin() + index, joint);
+    changed(true);
+}
+
+Joint GraspDocument::removeJoint(int finger, int index)
+{
+    auto& joints = grasp_.fingers.at(finger).joints;
+    Joint j = joints.at(index);
+    joints.erase(joints.begin() + index);
+    changed(true);
+    return j;
+}
+
+void GraspDocument::insertContact(const GraspRef& ref, const Contact& contact)
+{
+    Finger& f = grasp_.fingers.at(ref.finger);
+    auto& list = ref.joint < 0 ? f.baseContacts : f.joints.at(ref.joint).link.contacts;
+    list.insert(list.begin() + ref.contact, contact);
+    changed(true);
+}
+
+Contact GraspDocument::removeContact(const GraspRef& ref)
+{
+    Finger& f = grasp_.fingers.at(ref.finger);
+    auto& list = ref.joint < 0 ? f.baseContacts : f.joints.at(ref.joint).link.contacts;
+    Contact c = list.at(ref.contact);
+    list.erase(list.begin() + ref.contact);
+    changed(true);
+    return c;
+}
+
+} // namespace prehensile::widgets

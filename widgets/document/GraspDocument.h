@@ -1,0 +1,96 @@
+#pragma once
+
+#include "document/GraspRef.h"
+#include "mechanics/Analysis.h"
+#include "model/Grasp.h"
+
+#include <QObject>
+#include <QString>
+#include <memory>
+
+class QUndoStack;
+
+namespace prehensile::widgets {
+
+/// The open project: owns the Grasp, its QUndoStack, the selection and the cached Analysis.
+///
+/// Setters return whether they changed anything; one that did emits graspChanged() (and
+/// structureChanged() when fingers, joints or contacts were added or removed), marks the
+/// analysis stale and schedules a single recompute for the next event-loop pass, which emits
+/// analysisChanged(). Commands call the setters; views never change the grasp directly.
+class GraspDocument : public QObject {
+    Q_OBJECT
+public:
+    explicit GraspDocument(QObject* parent = nullptr);
+    ~GraspDocument() override;
+
+    const Grasp& grasp() const { return grasp_; }
+    /// The analysis of the current grasp; recomputes first if it is stale.
+    const Analysis& analysis();
+    bool analysisStale() const { return stale_; }
+    QUndoStack* undoStack() const { return undoStack_.get(); }
+
+    // Files. load() keeps the current document when the file cannot be read.
+    bool load(const QString& filePath, QString* error);
+    bool save(const QString& filePath, QString* error);
+    bool revert(QString* error);
+    void reset(const Grasp& grasp, const QString& filePath = {});
+    QString filePath() const { return filePath_; }
+    QString displayName() const;
+    bool isModified() const;
+
+    // Selection and hover (not part of the undo history).
+    GraspRef selection() const { return selection_; }
+    void setSelection(const GraspRef& ref);
+    bool isValidRef(const GraspRef& ref) const;
+
+    // Setters used by commands.
+    bool setObjectPose(const Pose2& pose);
+    bool setFingerBase(int finger, const Pose2& base);
+    bool setFingerName(int finger, const std::string& name);
+    bool setJoint(int finger, int joint, const Joint& value);
+    bool setJointValue(int finger, int joint, double q);
+    bool setLinkLength(int finger, int joint, double length);
+    bool setContact(const GraspRef& ref, const Contact& value);
+    bool setContactPosition(const GraspRef& ref, double position);
+
+    void insertFinger(int index, const Finger& finger);
+    Finger removeFinger(int index);
+    void insertJoint(int finger, int index, const Joint& joint);
+    Joint removeJoint(int finger, int index);
+    void insertContact(const GraspRef& ref, const Contact& contact);
+    Contact removeContact(const GraspRef& ref);
+
+    const Contact& contact(const GraspRef& ref) const;
+
+    /// A fresh serial for one interactive gesture (a drag, a slider drag): commands pushed with
+    /// the same serial merge into one undo step.
+    int nextGestureSerial() { return ++gestureSerial_; }
+
+    /// Recomputes now if stale (tests and benchmarks call this instead of spinning the loop).
+    void recomputeNow();
+
+signals:
+    void graspChanged();
+    void structureChanged();
+    void analysisChanged();
+    void selectionChanged();
+    void fileChanged();
+    void modifiedChanged(bool modified);
+
+private:
+    void changed(bool structural);
+    void recompute();
+    Contact& contactRef(const GraspRef& ref);
+
+    Grasp grasp_;
+    Analysis analysis_;
+    bool stale_ = true;
+    bool recomputeScheduled_ = false;
+    std::unique_ptr<QUndoStack> undoStack_;
+    QString filePath_;
+    GraspRef selection_;
+    int gestureSerial_ = 0;
+};
+
+} // namespace prehensile::widgets

@@ -1,0 +1,61 @@
+#include "panels/AnalysisFormat.h"
+
+#include <QObject>
+#include <cmath>
+
+namespace prehensile::widgets {
+
+QString AnalysisFormat::number(double value)
+{
+    if (value == 0.0) {
+        return QStringLiteral("0");
+    }
+    return QString::number(value, 'g', 6);
+}
+
+QString AnalysisFormat::stiffnessUnit(int row, int column)
+{
+    const int rotations = (row == 2 ? 1 : 0) + (column == 2 ? 1 : 0);
+    return rotations == 0 ? QStringLiteral("N/m") : rotations == 1 ? QStringLiteral("N/rad") : QStringLiteral("Nm/rad");
+}
+
+QString AnalysisFormat::eigenvalueUnit(const Eigen::Vector3d& v)
+{
+    return std::abs(v.z()) > std::hypot(v.x(), v.y()) ? QStringLiteral("Nm/rad") : QStringLiteral("N/m");
+}
+
+QString AnalysisFormat::verdictTitle(Verdict verdict)
+{
+    switch (verdict) {
+    case Verdict::Stable:
+        return QObject::tr("Stable");
+    case Verdict::Marginal:
+        return QObject::tr("Marginal");
+    case Verdict::Unstable:
+        return QObject::tr("Unstable");
+    case Verdict::NotInEquilibrium:
+        return QObject::tr("Not in equilibrium");
+    case Verdict::Degenerate:
+        return QObject::tr("No analysis");
+    }
+    return {};
+}
+
+QColor AnalysisFormat::verdictColour(Verdict verdict)
+{
+    switch (verdict) {
+    case Verdict::Stable:
+        return {0x2e, 0x9e, 0x5b};
+    case Verdict::Marginal:
+        return {0xc8, 0x8a, 0x04};
+    case Verdict::Unstable:
+        return {0xd6, 0x3a, 0x3a};
+    case Verdict::NotInEquilibrium:
+        return {0xc9, 0x6a, 0x12};
+    case Verdict::Degenerate:
+        return {0x6b, 0x72, 0x80};
+    }
+    return {};
+}
+
+} // namespace prehensile::widgets

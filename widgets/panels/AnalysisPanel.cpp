@@ -1,0 +1,219 @@
+#include "panels/AnalysisPanel.h"
+
+#include "document/GraspDocument.h"
+#include "panels/AnalysisFormat.h"
+
+#include <QHeaderView>
+#include <QLabel>
+#include <QScrollArea>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+namespace prehensile::widgets {
+
+namespace {
+
+QTableWidget* makeTable(const QString& name, int rows, int columns, const QStringList& horizontal,
+                        const QStringList& vertical)
+{
+    auto* t = new QTableWidget(rows, columns);
+    t->setObjectName(name);
+    t->setHorizontalHeaderLabels(horizontal);
+    t->setVerticalHeaderLabels(vertical);
+    t->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    t->setSelectionMode(QAbstractItemView::ContiguousSelection);
+    t->setFocusPolicy(Qt::NoFocus);
+    t->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    t->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    t->verticalHeader()->setDefaultSectionSize(22);
+    t->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    t->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    t->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    t->setWordWrap(false);
+    QFont mono(QStringLiteral("monospace"));
+    mono.setStyleHint(QFont::Monospace);
+    mono.setPointSizeF(t->font().pointSizeF() * 0.95);
+    t->setFont(mono);
+    QFont header = t->horizontalHeader()->font();
+    t->horizontalHeader()->setFont(header);
+    t->verticalHeader()->setFont(header);
+    return t;
+}
+
+void setCell(QTableWidget* t, int r, int c, const QString& text)
+{
+    auto* item = t->item(r, c);
+    if (item == nullptr) {
+        item = new QTableWidgetItem;
+        item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        t->setItem(r, c, item);
+    }
+    item->setText(text);
+}
+
+QLabel* heading(const QString& text)
+{
+    auto* l = new QLabel(text);
+    l->setTextFormat(Qt::RichText);
+    QFont f = l->font();
+    f.setBold(true);
+    l->setFont(f);
+    l->setContentsMargins(0, 6, 0, 0);
+    return l;
+}
+
+void fitHeight(QTableWidget* t)
+{
+    int h = t->horizontalHeader()->height() + 2 * t->frameWidth();
+    for (int r = 0; r < t->rowCount(); ++r) {
+        h += t->rowHeight(r);
+    }
+    t->setFixedHeight(h);
+}
+
+} // namespace
+
+AnalysisPanel::AnalysisPanel(GraspDocument* document, QWidget* parent)
+    : QWidget(parent), document_(document), banner_(new QLabel), reason_(new QLabel), problems_(new QLabel),
+      numbers_(new QWidget)
+{
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(0, 0, 0, 0);
+    banner_->setObjectName(QStringLiteral("verdictBanner"));
+    banner_->setAlignment(Qt::AlignCenter);
+    QFont bf = banner_->font();
+    bf.setBold(true);
+    bf.setPointSizeF(bf.pointSizeF() * 1.25);
+    banner_->setFont(bf);
+    banner_->setMinimumHeight(38);
+    outer->addWidget(banner_);
+
+    auto* scroll = new QScrollArea;
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    auto* body = new QWidget;
+    auto* layout = new QVBoxLayout(body);
+    layout->setContentsMargins(10, 6, 10, 10);
+    reason_->setWordWrap(true);
+    reason_->setObjectName(QStringLiteral("verdictReason"));
+    layout->addWidget(reason_);
+    problems_->setObjectName(QStringLiteral("problems"));
+    problems_->setWordWrap(true);
+    problems_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(problems_);
+
+    auto* numbers = new QVBoxLayout(numbers_);
+    numbers->setContentsMargins(0, 0, 0, 0);
+    numbers->setSpacing(4);
+    const QStringList xyz{QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("ζ")};
+    wrench_ = makeTable(QStringLiteral("wrench"), 1, 3,
+                        {QStringLiteral("fₓ [N]"), QStringLiteral("f_y [N]"), QStringLiteral("m [Nm]")}, {"G"});
+    stiffness_ = makeTable(QStringLiteral("stiffness"), 3, 3, xyz, xyz);
+    eigen_ = makeTable(QStringLiteral("eigen"), 3, 5,
+                       {QStringLiteral("λ"), QStringLiteral("unit"), QStringLiteral("vₓ"), QStringLiteral("v_y"),
+                        QStringLiteral("v_ζ")},
+                       {QStringLiteral("1"), QStringLiteral("2"), QStringLiteral("3")});
+    torques_ = makeTable(QStringLiteral("torques"), 0, 0, {}, {});
+    numbers->addWidget(heading(tr("Wrench G<sup>fs</sup>")));
+    numbers->addWidget(wrench_);
+    numbers->addWidget(heading(tr("Grasp stiffness H<sup>fs</sup> &nbsp;<span style='font-weight:normal'>"
+                                  "(N/m, N/rad, Nm/rad)</span>")));
+    numbers->addWidget(stiffness_);
+    numbers->addWidget(heading(tr("Eigenvalues and eigenvectors")));
+    numbers->addWidget(eigen_);
+    numbers->addWidget(heading(tr("Joint pre-torques τ<sub>a</sub> &nbsp;<span style='font-weight:normal'>"
+                                  "(Nm revolute, N prismatic)</span>")));
+    numbers->addWidget(torques_);
+    layout->addWidget(numbers_);
+    layout->addStretch(1);
+    scroll->setWidget(body);
+    outer->addWidget(scroll, 1);
+
+    connect(document_, &GraspDocument::analysisChanged, this, &AnalysisPanel::showAnalysis);
+    showAnalysis();
+}
+
+QString AnalysisPanel::bannerText() const
+{
+    return banner_->text();
+}
+
+QString AnalysisPanel::problemsText() const
+{
+    return problems_->isVisible() ? problems_->text() : QString();
+}
+
+void AnalysisPanel::showAnalysis()
+{
+    const Analysis& a = document_->analysis();
+    const QColor colour = AnalysisFormat::verdictColour(a.verdict);
+    banner_->setText(AnalysisFormat::verdictTitle(a.verdict).toUpper());
+    banner_->setStyleSheet(QStringLiteral("QLabel { background: %1; color: white; padding: 6px; }").arg(colour.name()));
+    reason_->setText(QString::fromStdString(a.reason));
+
+    if (!a.valid()) {
+        QStringList lines;
+        for (const GraspProblem& p : a.problems) {
+            lines << QStringLiteral("• ") + QString::fromStdString(p.message);
+        }
+        if (lines.isEmpty()) {
+            lines << tr("The grasp has no stiffness analysis.");
+        }
+        problems_->setText(lines.join(QLatin1Char('\n')));
+        problems_->setStyleSheet(QStringLiteral("QLabel { color: %1; }").arg(colour.darker(110).name()));
+        problems_->setVisible(true);
+        numbers_->setVisible(false);
+        // Never leave stale numbers behind, even hidden.
+        for (QTableWidget* t : {wrench_, stiffness_, eigen_}) {
+            t->clearContents();
+        }
+        torques_->setRowCount(0);
+        return;
+    }
+    problems_->setVisible(false);
+    numbers_->setVisible(true);
+    for (int c = 0; c < 3; ++c) {
+        setCell(wrench_, 0, c, AnalysisFormat::number(a.wrench(c)));
+        for (int r = 0; r < 3; ++r) {
+            setCell(stiffness_, r, c, AnalysisFormat::number(a.stiffness(r, c)));
+        }
+    }
+    for (int p = 0; p < 3; ++p) {
+        const Eigen::Vector3d v = a.eigenvectors.col(p);
+        setCell(eigen_, p, 0, AnalysisFormat::number(a.eigenvalues(p)));
+        setCell(eigen_, p, 1, AnalysisFormat::eigenvalueUnit(v));
+        for (int k = 0; k < 3; ++k) {
+            setCell(eigen_, p, 2 + k, AnalysisFormat::number(v(k)));
+        }
+        QColor tint = a.eigenvalues(p) > 0.0 ? QColor(0x2e, 0x9e, 0x5b) : QColor(0xd6, 0x3a, 0x3a);
+        eigen_->item(p, 0)->setForeground(tint);
+    }
+    const Grasp& g = document_->grasp();
+    int joints = 0;
+    for (const FingerAnalysis& f : a.fingers) {
+        joints = std::max(joints, static_cast<int>(f.jointTorques.size()));
+    }
+    torques_->setRowCount(static_cast<int>(a.fingers.size()));
+    torques_->setColumnCount(joints);
+    QStringList columns;
+    for (int j = 0; j < joints; ++j) {
+        columns << QStringLiteral("τ%1").arg(j + 1);
+    }
+    torques_->setHorizontalHeaderLabels(columns);
+    QStringList rows;
+    for (std::size_t i = 0; i < a.fingers.size(); ++i) {
+        const std::string& name = i < g.fingers.size() ? g.fingers[i].name : std::string();
+        rows << (name.empty() ? QStringLiteral("finger %1").arg(i + 1) : QString::fromStdString(name));
+        const Eigen::VectorXd& tau = a.fingers[i].jointTorques;
+        for (int j = 0; j < joints; ++j) {
+            setCell(torques_, static_cast<int>(i), j,
+                    j < tau.size() ? AnalysisFormat::number(tau(j)) : QStringLiteral("—"));
+        }
+    }
+    torques_->setVerticalHeaderLabels(rows);
+    for (QTableWidget* t : {wrench_, stiffness_, eigen_, torques_}) {
+        fitHeight(t);
+    }
+}
+
+} // namespace prehensile::widgets

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <QWidget>
+
+class QLabel;
+class QTableWidget;
+
+namespace prehensile::widgets {
+
+class GraspDocument;
+
+/// The live analysis: a verdict banner in colour, G^fs, H^fs, the eigenvalues with units and
+/// their eigenvectors, and the joint torques. On a degenerate grasp it shows the core's
+/// problems and no numbers. Redraws on analysisChanged only; it computes nothing itself.
+class AnalysisPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit AnalysisPanel(GraspDocument* document, QWidget* parent = nullptr);
+
+    QTableWidget* wrenchTable() const { return wrench_; }
+    QTableWidget* stiffnessTable() const { return stiffness_; }
+    QTableWidget* eigenTable() const { return eigen_; }
+    QTableWidget* torqueTable() const { return torques_; }
+    QString bannerText() const;
+    QString problemsText() const;
+
+private:
+    void showAnalysis();
+
+    GraspDocument* document_;
+    QLabel* banner_;
+    QLabel* reason_;
+    QLabel* problems_;
+    QWidget* numbers_;
+    QTableWidget* wrench_;
+    QTableWidget* stiffness_;
+    QTableWidget* eigen_;
+    QTableWidget* torques_;
+};
+
+} // namespace prehensile::widgets

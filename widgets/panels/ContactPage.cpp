@@ -1,0 +1,154 @@
+#include "panels/ContactPage.h"
+
+#include "commands/EditContactCommand.h"
+#include "document/GraspDocument.h"
+#include "document/Units.h"
+#include "mechanics/Validation.h"
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QSignalBlocker>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+namespace prehensile::widgets {
+
+namespace {
+
+FieldSpec lengthSpec(double lo, double hi)
+{
+    return {QStringLiteral("mm"), mmPerMetre, 3, -1e4, 1e4, SliderScale::Linear, lo, hi, 0.1};
+}
+
+FieldSpec curvatureSpec()
+{
+    return {QStringLiteral("1/m"), 1.0, 2, -1e6, 1e6, SliderScale::Linear, -500.0, 1000.0, 5.0};
+}
+
+FieldSpec logSpec(const QString& unit, double lo, double hi, double step)
+{
+    return {unit, 1.0, 4, -1e9, 1e9, SliderScale::Log, lo, hi, step};
+}
+
+} // namespace
+
+ContactPage::ContactPage(GraspDocument* document, QWidget* parent) : PropertyPage(document, tr("Contact"), parent)
+{
+    position_ = contactField(tr("Position"), lengthSpec(0.0, 100.0), QStringLiteral("position"), tr("Move contact"),
+                             [](Contact& c, double v) { c.position = v; });
+    side_ = new QComboBox(this);
+    side_->setObjectName(QStringLiteral("side"));
+    side_->addItems({tr("Left of the link"), tr("Right of the link")});
+    addRow(tr("Side"), side_);
+    connect(side_, &QComboBox::activated, this, [this](int index) {
+        Contact c = document_->contact(target_);
+        c.side = index == 0 ? Side::Left : Side::Right;
+        if (accept(validateContact(c, contactPath(target_.finger, target_.joint, target_.contact)), nullptr)) {
+            document_->undoStack()->push(new EditContactCommand(document_, target_, document_->contact(target_), c, 0));
+        }
+    });
+    surfaceOffset_ = contactField(tr("Surface offset"), lengthSpec(0.0, 20.0), QStringLiteral("surfaceOffset"),
+                                  tr("Edit surface offset"), [](Contact& c, double v) { c.surfaceOffset = v; });
+    normalTilt_ = contactField(
+        tr("Normal tilt"), {QStringLiteral("°"), degPerRad, 2, -180.0, 180.0, SliderScale::Linear, -45.0, 45.0, 0.5},
+        QStringLiteral("normalTilt"), tr("Edit normal tilt"), [](Contact& c, double v) { c.normalTilt = v; });
+    kappaObject_ = contactField(tr("κ_o (object)"), curvatureSpec(), QStringLiteral("kappaObject"), tr("Edit κ_o"),
+                                [](Contact& c, double v) { c.kappaObject = v; });
+    kappaFinger_ = contactField(tr("κ_f (link)"), curvatureSpec(), QStringLiteral("kappaFinger"), tr("Edit κ_f"),
+                                [](Contact& c, double v) { c.kappaFinger = v; });
+    stiffnessX_ =
+        contactField(tr("S_p x"), logSpec(QStringLiteral("N/m"), 1.0, 1e6, 10.0), QStringLiteral("stiffnessX"),
+                     tr("Edit S_p"), [](Contact& c, double v) { c.surfaceStiffness(0, 0) = v; });
+    stiffnessY_ =
+        contactField(tr("S_p y"), logSpec(QStringLiteral("N/m"), 1.0, 1e6, 10.0), QStringLiteral("stiffnessY"),
+                     tr("Edit S_p"), [](Contact& c, double v) { c.surfaceStiffness(1, 1) = v; });
+    stiffnessZeta_ =
+        contactField(tr("S_p ζ"), logSpec(QStringLiteral("Nm/rad"), 1e-3, 1e3, 0.1), QStringLiteral("stiffnessZeta"),
+                     tr("Edit S_p"), [](Contact& c, double v) { c.surfaceStiffness(2, 2) = v; });
+    normalForce_ =
+        contactField(tr("Normal force"), logSpec(QStringLiteral("N"), 0.01, 100.0, 0.1), QStringLiteral("normalForce"),
+                     tr("Edit normal force"), [](Contact& c, double v) { c.normalForce = v; });
+
+    // The off-diagonal entries of S_p, kept symmetric.
+    advanced_ = new QGroupBox(tr("Full S_p matrix (off-diagonal)"), this);
+    advanced_->setCheckable(true);
+    advanced_->setChecked(false);
+    auto* advancedForm = new QFormLayout;
+    advanced_->setLayout(advancedForm);
+    auto offDiagonal = [&](const QString& label, const QString& unit, int r, int k, const QString& name) {
+        auto* field = new ValueField({unit, 1.0, 4, -1e9, 1e9, SliderScale::None, 0.0, 1.0, 1.0}, advanced_);
+        field->setObjectName(name);
+        advancedForm->addRow(label, field);
+        connect(field, &ValueField::edited, this, [this, field, r, k](double v) {
+            edit(
+                field, tr("Edit S_p"),
+                [r, k](Contact& c, double x) {
+                    c.surfaceStiffness(r, k) = x;
+                    c.surfaceStiffness(k, r) = x;
+                },
+                v);
+        });
+        return field;
+    };
+    stiffnessXY_ = offDiagonal(tr("S_p xy"), QStringLiteral("N/m"), 0, 1, QStringLiteral("stiffnessXY"));
+    stiffnessXZeta_ = offDiagonal(tr("S_p xζ"), QStringLiteral("N/rad"), 0, 2, QStringLiteral("stiffnessXZeta"));
+    stiffnessYZeta_ = offDiagonal(tr("S_p yζ"), QStringLiteral("N/rad"), 1, 2, QStringLiteral("stiffnessYZeta"));
+    for (QWidget* w : {static_cast<QWidget*>(stiffnessXY_), static_cast<QWidget*>(stiffnessXZeta_),
+                       static_cast<QWidget*>(stiffnessYZeta_)}) {
+        w->setVisible(false);
+        connect(advanced_, &QGroupBox::toggled, w, &QWidget::setVisible);
+    }
+    outerLayout()->addWidget(advanced_);
+}
+
+ValueField* ContactPage::contactField(const QString& label, const FieldSpec& spec, const QString& name,
+                                      const QString& what, std::function<void(Contact&, double)> apply)
+{
+    ValueField* field = addField(label, spec, name);
+    connect(field, &ValueField::edited, this, [this, field, what, apply](double v) { edit(field, what, apply, v); });
+    return field;
+}
+
+void ContactPage::edit(ValueField* field, const QString& what, const std::function<void(Contact&, double)>& apply,
+                       double value)
+{
+    if (!document_->isValidRef(target_) || target_.kind != RefKind::Contact) {
+        return;
+    }
+    const Contact before = document_->contact(target_);
+    Contact after = before;
+    apply(after, value);
+    if (!accept(validateContact(after, contactPath(target_.finger, target_.joint, target_.contact)), field)) {
+        return;
+    }
+    auto* command = new EditContactCommand(document_, target_, before, after, serial());
+    command->setText(what);
+    document_->undoStack()->push(command);
+}
+
+void ContactPage::refresh()
+{
+    if (!document_->isValidRef(target_) || target_.kind != RefKind::Contact) {
+        return;
+    }
+    const Contact& c = document_->contact(target_);
+    position_->setValue(c.position);
+    {
+        const QSignalBlocker block(side_);
+        side_->setCurrentIndex(c.side == Side::Left ? 0 : 1);
+    }
+    surfaceOffset_->setValue(c.surfaceOffset);
+    normalTilt_->setValue(c.normalTilt);
+    kappaObject_->setValue(c.kappaObject);
+    kappaFinger_->setValue(c.kappaFinger);
+    stiffnessX_->setValue(c.surfaceStiffness(0, 0));
+    stiffnessY_->setValue(c.surfaceStiffness(1, 1));
+    stiffnessZeta_->setValue(c.surfaceStiffness(2, 2));
+    normalForce_->setValue(c.normalForce);
+    stiffnessXY_->setValue(c.surfaceStiffness(0, 1));
+    stiffnessXZeta_->setValue(c.surfaceStiffness(0, 2));
+    stiffnessYZeta_->setValue(c.surfaceStiffness(1, 2));
+}
+
+} // namespace prehensile::widgets

@@ -1,0 +1,43 @@
+#pragma once
+
+#include "model/Contact.h"
+#include "panels/PropertyPage.h"
+
+#include <functional>
+
+class QComboBox;
+class QGroupBox;
+
+namespace prehensile::widgets {
+
+/// Properties of one contact: where it sits on the link, the curvatures kappa_o and kappa_f,
+/// the surface stiffness S_p (diagonal with sliders; the full matrix in an advanced section)
+/// and the normal force.
+class ContactPage : public PropertyPage {
+    Q_OBJECT
+public:
+    explicit ContactPage(GraspDocument* document, QWidget* parent = nullptr);
+    void refresh() override;
+
+private:
+    void edit(ValueField* field, const QString& what, const std::function<void(Contact&, double)>& apply, double value);
+    ValueField* contactField(const QString& label, const FieldSpec& spec, const QString& name, const QString& what,
+                             std::function<void(Contact&, double)> apply);
+
+    ValueField* position_;
+    QComboBox* side_;
+    ValueField* surfaceOffset_;
+    ValueField* normalTilt_;
+    ValueField* kappaObject_;
+    ValueField* kappaFinger_;
+    ValueField* stiffnessX_;
+    ValueField* stiffnessY_;
+    ValueField* stiffnessZeta_;
+    ValueField* normalForce_;
+    QGroupBox* advanced_;
+    ValueField* stiffnessXY_;
+    ValueField* stiffnessXZeta_;
+    ValueField* stiffnessYZeta_;
+};
+
+} // namespace prehensile::widgets

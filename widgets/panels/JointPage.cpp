@@ -1,0 +1,117 @@
+#include "panels/JointPage.h"
+
+#include "commands/EditJointCommand.h"
+#include "document/GraspDocument.h"
+#include "document/Units.h"
+#include "mechanics/Validation.h"
+
+#include <QComboBox>
+#include <QSignalBlocker>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+namespace prehensile::widgets {
+
+namespace {
+
+FieldSpec angleSpec(double lo, double hi)
+{
+    return {QStringLiteral("°"), degPerRad, 2, -3600.0, 3600.0, SliderScale::Linear, lo, hi, 1.0};
+}
+
+FieldSpec lengthSpec(double lo, double hi)
+{
+    return {QStringLiteral("mm"), mmPerMetre, 3, -1e4, 1e4, SliderScale::Linear, lo, hi, 0.5};
+}
+
+} // namespace
+
+JointPage::JointPage(GraspDocument* document, QWidget* parent) : PropertyPage(document, tr("Joint and link"), parent)
+{
+    type_ = new QComboBox(this);
+    type_->setObjectName(QStringLiteral("type"));
+    type_->addItems({tr("Revolute"), tr("Prismatic")});
+    addRow(tr("Type"), type_);
+    connect(type_, &QComboBox::activated, this, [this](int index) {
+        Joint j = document_->grasp().fingers.at(target_.finger).joints.at(target_.joint);
+        j.type = index == 0 ? JointType::Revolute : JointType::Prismatic;
+        j.initialValue = 0.0; // q0 changes meaning (rad <-> m)
+        push(j, tr("Change joint type"), nullptr);
+    });
+    offsetAngle_ = jointField(tr("Offset angle"), angleSpec(-180.0, 180.0), QStringLiteral("offsetAngle"),
+                              tr("Edit offset angle"), [](Joint& j, double v) { j.offsetAngle = v; });
+    initialValue_ = jointField(tr("q₀"), angleSpec(-180.0, 180.0), QStringLiteral("initialValue"), tr("Move joint"),
+                               [](Joint& j, double v) { j.initialValue = v; });
+    stiffness_ =
+        jointField(tr("s_a"), {QStringLiteral("Nm/rad"), 1.0, 4, -1e9, 1e9, SliderScale::Log, 0.01, 1000.0, 0.5},
+                   QStringLiteral("stiffness"), tr("Edit s_a"), [](Joint& j, double v) { j.stiffness = v; });
+    length_ = jointField(tr("Link length"), lengthSpec(1.0, 120.0), QStringLiteral("length"), tr("Change link length"),
+                         [](Joint& j, double v) { j.link.length = v; });
+    thickness_ = jointField(tr("Link thickness"), lengthSpec(0.0, 30.0), QStringLiteral("thickness"),
+                            tr("Change link thickness"), [](Joint& j, double v) { j.link.thickness = v; });
+    outerLayout()->addStretch(1);
+}
+
+ValueField* JointPage::jointField(const QString& label, const FieldSpec& spec, const QString& name, const QString& what,
+                                  std::function<void(Joint&, double)> apply)
+{
+    ValueField* field = addField(label, spec, name);
+    connect(field, &ValueField::edited, this, [this, field, what, apply](double v) { edit(field, what, apply, v); });
+    return field;
+}
+
+void JointPage::edit(ValueField* field, const QString& what, const std::function<void(Joint&, double)>& apply,
+                     double value)
+{
+    if (!document_->isValidRef(target_)) {
+        return;
+    }
+    Joint after = document_->grasp().fingers.at(target_.finger).joints.at(target_.joint);
+    apply(after, value);
+    push(after, what, field);
+}
+
+void JointPage::push(const Joint& after, const QString& what, ValueField* field)
+{
+    if (!accept(validateJoint(after, jointPath(target_.finger, target_.joint)), field)) {
+        return;
+    }
+    const Joint& before = document_->grasp().fingers.at(target_.finger).joints.at(target_.joint);
+    auto* command = new EditJointCommand(document_, target_.finger, target_.joint, before, after, serial());
+    command->setText(what);
+    document_->undoStack()->push(command);
+}
+
+void JointPage::applyUnits(JointType type)
+{
+    if (type == JointType::Revolute) {
+        initialValue_->setSpec(angleSpec(-180.0, 180.0));
+        stiffness_->setSpec({QStringLiteral("Nm/rad"), 1.0, 4, -1e9, 1e9, SliderScale::Log, 0.01, 1000.0, 0.5});
+    } else {
+        initialValue_->setSpec(lengthSpec(-50.0, 50.0));
+        stiffness_->setSpec({QStringLiteral("N/m"), 1.0, 3, -1e9, 1e9, SliderScale::Log, 1.0, 1e6, 10.0});
+    }
+    shownType_ = type;
+}
+
+void JointPage::refresh()
+{
+    if (!document_->isValidRef(target_) || target_.joint < 0) {
+        return;
+    }
+    const Joint& j = document_->grasp().fingers.at(target_.finger).joints.at(target_.joint);
+    if (j.type != shownType_) {
+        applyUnits(j.type);
+    }
+    {
+        const QSignalBlocker block(type_);
+        type_->setCurrentIndex(j.type == JointType::Revolute ? 0 : 1);
+    }
+    offsetAngle_->setValue(j.offsetAngle);
+    initialValue_->setValue(j.initialValue);
+    stiffness_->setValue(j.stiffness);
+    length_->setValue(j.link.length);
+    thickness_->setValue(j.link.thickness);
+}
+
+} // namespace prehensile::widgets

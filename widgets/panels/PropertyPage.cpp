@@ -1,0 +1,80 @@
+#include "panels/PropertyPage.h"
+
+#include "document/GraspDocument.h"
+#include "mechanics/Validation.h"
+
+#include <QFormLayout>
+#include <QLabel>
+#include <QVBoxLayout>
+
+namespace prehensile::widgets {
+
+PropertyPage::PropertyPage(GraspDocument* document, const QString& title, QWidget* parent)
+    : QWidget(parent), document_(document), outer_(new QVBoxLayout(this)), form_(new QFormLayout)
+{
+    outer_->setContentsMargins(10, 8, 10, 8);
+    auto* heading = new QLabel(title, this);
+    QFont font = heading->font();
+    font.setBold(true);
+    font.setPointSizeF(font.pointSizeF() * 1.1);
+    heading->setFont(font);
+    outer_->addWidget(heading);
+    form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    form_->setLabelAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    form_->setHorizontalSpacing(10);
+    form_->setVerticalSpacing(6);
+    outer_->addLayout(form_);
+}
+
+void PropertyPage::setTarget(const GraspRef& ref)
+{
+    target_ = ref;
+    clearErrors();
+    refresh();
+}
+
+ValueField* PropertyPage::addField(const QString& label, const FieldSpec& spec, const QString& objectName)
+{
+    auto* field = new ValueField(spec, this);
+    field->setObjectName(objectName);
+    connect(field, &ValueField::gestureStarted, this, [this] { gestureSerial_ = document_->nextGestureSerial(); });
+    connect(field, &ValueField::gestureFinished, this, [this] { gestureSerial_ = 0; });
+    form_->addRow(label, field);
+    fields_.push_back(field);
+    return field;
+}
+
+void PropertyPage::addRow(const QString& label, QWidget* widget)
+{
+    form_->addRow(label, widget);
+}
+
+bool PropertyPage::accept(const std::vector<GraspProblem>& problems, ValueField* field)
+{
+    clearErrors();
+    if (problems.empty()) {
+        lastError_.clear();
+        emit accepted();
+        return true;
+    }
+    QStringList lines;
+    for (const GraspProblem& p : problems) {
+        lines << QString::fromStdString(p.message);
+    }
+    lastError_ = lines.join(QLatin1Char('\n'));
+    if (field != nullptr) {
+        field->setError(lastError_);
+    }
+    refresh(); // the field shows the document's value again
+    emit rejected(lastError_);
+    return false;
+}
+
+void PropertyPage::clearErrors()
+{
+    for (ValueField* f : fields_) {
+        f->setError({});
+    }
+}
+
+} // namespace prehensile::widgets

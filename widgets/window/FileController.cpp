@@ -1,0 +1,179 @@
+#include "window/FileController.h"
+
+#include "document/ExampleGrasps.h"
+#include "document/GraspDocument.h"
+
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QSettings>
+
+namespace prehensile::widgets {
+
+namespace {
+const QString fileFilter = QObject::tr("Grasp projects (*.grasp.json *.json);;All files (*)");
+constexpr int maxRecent = 10;
+} // namespace
+
+FileController::FileController(GraspDocument* document, QWidget* window) : document_(document), window_(window) {}
+
+void FileController::fail(const QString& title, const QString& message)
+{
+    lastError_ = message;
+    emit error(message);
+    if (interactive_) {
+        QMessageBox::warning(window_, title, message);
+    }
+}
+
+bool FileController::maybeSave()
+{
+    if (!document_->isModified() || !interactive_) {
+        return true;
+    }
+    const auto answer =
+        QMessageBox::warning(window_, tr("Unsaved changes"),
+                             tr("“%1” has unsaved changes. Save them before continuing?").arg(document_->displayName()),
+                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save) {
+        return save();
+    }
+    return answer == QMessageBox::Discard;
+}
+
+bool FileController::newDocument()
+{
+    if (!maybeSave()) {
+        return false;
+    }
+    Grasp g;
+    g.name = "untitled";
+    g.objectPose = {0.0, 0.03, 0.0};
+    g.fingers.push_back(ExampleGrasps::defaultFinger("finger 1", {0.015, 0.0, 0.0}));
+    document_->reset(g);
+    emit status(tr("New grasp"));
+    return true;
+}
+
+bool FileController::open()
+{
+    if (!maybeSave()) {
+        return false;
+    }
+    const QString start = document_->filePath().isEmpty() ? ExampleGrasps::projectsDirectory()
+                                                          : QFileInfo(document_->filePath()).absolutePath();
+    const QString path = QFileDialog::getOpenFileName(window_, tr("Open grasp"), start, fileFilter);
+    if (path.isEmpty()) {
+        return false;
+    }
+    QString error;
+    if (!document_->load(path, &error)) {
+        fail(tr("Cannot open"), error);
+        return false;
+    }
+    addRecent(path);
+    emit status(tr("Opened %1").arg(QDir::toNativeSeparators(path)));
+    return true;
+}
+
+bool FileController::openFile(const QString& filePath)
+{
+    if (!maybeSave()) {
+        return false;
+    }
+    QString error;
+    if (!document_->load(filePath, &error)) {
+        fail(tr("Cannot open"), error.isEmpty() ? tr("%1: cannot be read").arg(filePath) : error);
+        return false;
+    }
+    addRecent(filePath);
+    emit status(tr("Opened %1").arg(QDir::toNativeSeparators(filePath)));
+    return true;
+}
+
+bool FileController::save()
+{
+    if (document_->filePath().isEmpty()) {
+        return saveAs();
+    }
+    return saveTo(document_->filePath());
+}
+
+bool FileController::saveAs()
+{
+    QString start = document_->filePath();
+    if (start.isEmpty()) {
+        start = QDir::homePath() + QLatin1Char('/') + document_->displayName() + QStringLiteral(".grasp.json");
+    }
+    QString path = QFileDialog::getSaveFileName(window_, tr("Save grasp as"), start, fileFilter);
+    if (path.isEmpty()) {
+        return false;
+    }
+    if (!path.endsWith(QStringLiteral(".json"))) {
+        path += QStringLiteral(".grasp.json");
+    }
+    return saveTo(path);
+}
+
+bool FileController::saveTo(const QString& filePath)
+{
+    QString error;
+    if (!document_->save(filePath, &error)) {
+        fail(tr("Cannot save"), error);
+        return false;
+    }
+    addRecent(filePath);
+    emit status(tr("Saved %1").arg(QDir::toNativeSeparators(filePath)));
+    return true;
+}
+
+bool FileController::revert()
+{
+    if (document_->filePath().isEmpty() || !document_->isModified()) {
+        return false;
+    }
+    if (interactive_ && QMessageBox::question(
+                            window_, tr("Revert"),
+                            tr("Discard all changes to “%1” and reload it from disk?").arg(document_->displayName()),
+                            QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel) != QMessageBox::Discard) {
+        return false;
+    }
+    QString error;
+    if (!document_->revert(&error)) {
+        fail(tr("Cannot revert"), error);
+        return false;
+    }
+    emit status(tr("Reverted to the saved file"));
+    return true;
+}
+
+QStringList FileController::recentFiles() const
+{
+    return QSettings().value(QStringLiteral("recentFiles")).toStringList();
+}
+
+QStringList FileController::exampleFiles() const
+{
+    const QDir dir(ExampleGrasps::projectsDirectory());
+    QStringList files;
+    for (const QFileInfo& info : dir.entryInfoList({QStringLiteral("*.grasp.json")}, QDir::Files, QDir::Name)) {
+        files << info.absoluteFilePath();
+    }
+    return files;
+}
+
+void FileController::addRecent(const QString& filePath)
+{
+    const QString absolute = QFileInfo(filePath).absoluteFilePath();
+    QStringList recent = recentFiles();
+    recent.removeAll(absolute);
+    recent.prepend(absolute);
+    while (recent.size() > maxRecent) {
+        recent.removeLast();
+    }
+    QSettings().setValue(QStringLiteral("recentFiles"), recent);
+    emit recentFilesChanged();
+}
+
+} // namespace prehensile::widgets

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <QObject>
+#include <QStringList>
+
+class QWidget;
+
+namespace prehensile::widgets {
+
+class GraspDocument;
+
+/// File commands of the main window: New, Open, Open Example, Open Recent, Save, Save As and
+/// Revert, asking before unsaved changes are lost. Errors are shown in a message box (or only
+/// reported through error() when not interactive, as in tests and headless rendering).
+class FileController : public QObject {
+    Q_OBJECT
+public:
+    FileController(GraspDocument* document, QWidget* window);
+
+    void setInteractive(bool interactive) { interactive_ = interactive; }
+
+    bool newDocument();
+    bool open();
+    bool openFile(const QString& filePath);
+    bool save();
+    bool saveAs();
+    bool saveTo(const QString& filePath);
+    bool revert();
+    /// Asks whether to save unsaved changes; false when the user cancels.
+    bool maybeSave();
+
+    QStringList recentFiles() const;
+    QStringList exampleFiles() const;
+    QString lastError() const { return lastError_; }
+
+signals:
+    void recentFilesChanged();
+    void error(const QString& message);
+    void status(const QString& message);
+
+private:
+    void addRecent(const QString& filePath);
+    void fail(const QString& title, const QString& message);
+
+    GraspDocument* document_;
+    QWidget* window_;
+    bool interactive_ = true;
+    QString lastError_;
+};
+
+} // namespace prehensile::widgets

@@ -1,0 +1,337 @@
+#include "window/MainWindow.h"
+
+#include "canvas/GraspCanvas.h"
+#include "document/ExampleGrasps.h"
+#include "document/GraspDocument.h"
+#include "panels/AnalysisFormat.h"
+#include "panels/AnalysisPanel.h"
+#include "panels/PropertiesPanel.h"
+#include "window/AppTheme.h"
+#include "window/EditController.h"
+#include "window/FileController.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QStyle>
+#include <QToolBar>
+#include <QUndoStack>
+#include <QUndoView>
+
+namespace prehensile::widgets {
+
+MainWindow::MainWindow()
+    : document_(std::make_unique<GraspDocument>()), files_(std::make_unique<FileController>(document_.get(), this)),
+      edits_(std::make_unique<EditController>(document_.get()))
+{
+    setObjectName(QStringLiteral("MainWindow"));
+    canvas_ = new GraspCanvas(document_.get(), this);
+    setCentralWidget(canvas_);
+    createActions();
+    createMenus();
+    createDocks();
+
+    cursorLabel_ = new QLabel;
+    zoomLabel_ = new QLabel;
+    verdictLabel_ = new QLabel;
+    verdictLabel_->setObjectName(QStringLiteral("statusVerdict"));
+    cursorLabel_->setMinimumWidth(170);
+    statusBar()->addPermanentWidget(cursorLabel_);
+    statusBar()->addPermanentWidget(zoomLabel_);
+    statusBar()->addPermanentWidget(verdictLabel_);
+    connect(canvas_, &GraspCanvas::cursorMoved, this, [this](double x, double y) {
+        cursorLabel_->setText(tr("x %1 mm   y %2 mm").arg(x, 0, 'f', 2).arg(y, 0, 'f', 2));
+    });
+    connect(canvas_, &GraspCanvas::zoomChanged, this,
+            [this](double pxPerMm) { zoomLabel_->setText(tr("%1 px/mm").arg(pxPerMm, 0, 'g', 3)); });
+    connect(files_.get(), &FileController::status, this,
+            [this](const QString& m) { statusBar()->showMessage(m, 5000); });
+    connect(files_.get(), &FileController::recentFilesChanged, this, &MainWindow::rebuildRecentMenu);
+    connect(properties_, &PropertiesPanel::rejected, this,
+            [this](const QString& m) { statusBar()->showMessage(m.section(QLatin1Char('\n'), 0, 0), 8000); });
+
+    connect(document_.get(), &GraspDocument::fileChanged, this, &MainWindow::updateTitle);
+    connect(document_.get(), &GraspDocument::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(document_.get(), &GraspDocument::analysisChanged, this, &MainWindow::updateVerdict);
+    connect(document_.get(), &GraspDocument::selectionChanged, this, &MainWindow::updateActions);
+    connect(document_.get(), &GraspDocument::structureChanged, this, &MainWindow::updateActions);
+    connect(document_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateActions);
+
+    resize(1400, 880);
+    readSettings();
+    rebuildRecentMenu();
+    rebuildExampleMenu();
+    updateTitle();
+    updateActions();
+}
+
+MainWindow::~MainWindow()
+{
+    // The widgets refer to the document: delete them first.
+    delete takeCentralWidget();
+    delete propertiesDock_;
+    delete analysisDock_;
+    delete historyDock_;
+}
+
+void MainWindow::createActions()
+{
+    QStyle* s = style();
+    auto make = [this](const QString& text, const QKeySequence& key, const QIcon& icon = {}) {
+        auto* a = new QAction(icon, text, this);
+        if (!key.isEmpty()) {
+            a->setShortcut(key);
+        }
+        return a;
+    };
+    newAction_ = make(tr("&New"), QKeySequence::New, s->standardIcon(QStyle::SP_FileIcon));
+    openAction_ = make(tr("&Open…"), QKeySequence::Open, s->standardIcon(QStyle::SP_DialogOpenButton));
+    saveAction_ = make(tr("&Save"), QKeySequence::Save, s->standardIcon(QStyle::SP_DialogSaveButton));
+    saveAsAction_ = make(tr("Save &As…"), QKeySequence::SaveAs);
+    revertAction_ = make(tr("&Revert"), {});
+    quitAction_ = make(tr("&Quit"), QKeySequence::Quit);
+    undoAction_ = document_->undoStack()->createUndoAction(this, tr("&Undo"));
+    undoAction_->setShortcut(QKeySequence::Undo);
+    undoAction_->setIcon(s->standardIcon(QStyle::SP_ArrowBack));
+    redoAction_ = document_->undoStack()->createRedoAction(this, tr("&Redo"));
+    redoAction_->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    redoAction_->setIcon(s->standardIcon(QStyle::SP_ArrowForward));
+    addFingerAction_ = make(tr("Add &Finger"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F));
+    addJointAction_ = make(tr("Add &Joint"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_J));
+    addContactAction_ = make(tr("Add &Contact"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C));
+    removeAction_ = make(tr("&Delete"), QKeySequence::Delete, s->standardIcon(QStyle::SP_TrashIcon));
+    fitAction_ = make(tr("&Fit to View"), QKeySequence(Qt::Key_F));
+    zoomInAction_ = make(tr("Zoom &In"), QKeySequence::ZoomIn);
+    zoomOutAction_ = make(tr("Zoom &Out"), QKeySequence::ZoomOut);
+    darkAction_ = make(tr("&Dark Theme"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_D));
+    darkAction_->setCheckable(true);
+    aboutAction_ = make(tr("&About Prehensile"), {});
+    for (QAction* a : {addFingerAction_, addJointAction_, addContactAction_, removeAction_, fitAction_, zoomInAction_,
+                       zoomOutAction_}) {
+        a->setShortcutContext(Qt::WindowShortcut);
+    }
+    removeAction_->setShortcuts({QKeySequence::Delete, QKeySequence(Qt::Key_Backspace)});
+
+    connect(newAction_, &QAction::triggered, files_.get(), &FileController::newDocument);
+    connect(openAction_, &QAction::triggered, files_.get(), &FileController::open);
+    connect(saveAction_, &QAction::triggered, files_.get(), &FileController::save);
+    connect(saveAsAction_, &QAction::triggered, files_.get(), &FileController::saveAs);
+    connect(revertAction_, &QAction::triggered, files_.get(), &FileController::revert);
+    connect(quitAction_, &QAction::triggered, this, &QWidget::close);
+    connect(addFingerAction_, &QAction::triggered, edits_.get(), &EditController::addFinger);
+    connect(addJointAction_, &QAction::triggered, edits_.get(), &EditController::addJoint);
+    connect(addContactAction_, &QAction::triggered, edits_.get(), &EditController::addContact);
+    connect(removeAction_, &QAction::triggered, edits_.get(), &EditController::removeSelected);
+    connect(fitAction_, &QAction::triggered, canvas_, &GraspCanvas::fitToView);
+    connect(zoomInAction_, &QAction::triggered, canvas_, &GraspCanvas::zoomIn);
+    connect(zoomOutAction_, &QAction::triggered, canvas_, &GraspCanvas::zoomOut);
+    connect(darkAction_, &QAction::toggled, this, &MainWindow::setDarkTheme);
+    connect(aboutAction_, &QAction::triggered, this, [this] {
+        QMessageBox::about(this, tr("About Prehensile"),
+                           tr("<h3>Prehensile %1</h3><p>Quasi-static stability of frictionless planar enveloping "
+                              "grasps: drag the fingers, links and contacts and watch the grasp stiffness "
+                              "H<sup>fs</sup> and its eigenvalues change.</p>")
+                               .arg(QCoreApplication::applicationVersion()));
+    });
+}
+
+void MainWindow::createMenus()
+{
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(newAction_);
+    file->addAction(openAction_);
+    exampleMenu_ = file->addMenu(tr("Open &Example"));
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    file->addSeparator();
+    file->addAction(saveAction_);
+    file->addAction(saveAsAction_);
+    file->addAction(revertAction_);
+    file->addSeparator();
+    file->addAction(quitAction_);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addAction(undoAction_);
+    edit->addAction(redoAction_);
+    edit->addSeparator();
+    edit->addAction(addFingerAction_);
+    edit->addAction(addJointAction_);
+    edit->addAction(addContactAction_);
+    edit->addAction(removeAction_);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    view->setObjectName(QStringLiteral("viewMenu"));
+    view->addAction(fitAction_);
+    view->addAction(zoomInAction_);
+    view->addAction(zoomOutAction_);
+    view->addSeparator();
+    view->addAction(darkAction_);
+    view->addSeparator();
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(aboutAction_);
+
+    QToolBar* bar = addToolBar(tr("Main"));
+    bar->setObjectName(QStringLiteral("mainToolBar"));
+    bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    bar->setMovable(false);
+    bar->addAction(openAction_);
+    bar->addAction(saveAction_);
+    bar->addSeparator();
+    bar->addAction(undoAction_);
+    bar->addAction(redoAction_);
+    bar->addSeparator();
+    bar->addAction(addFingerAction_);
+    bar->addAction(addJointAction_);
+    bar->addAction(addContactAction_);
+    bar->addAction(removeAction_);
+    bar->addSeparator();
+    bar->addAction(fitAction_);
+}
+
+void MainWindow::createDocks()
+{
+    properties_ = new PropertiesPanel(document_.get());
+    analysis_ = new AnalysisPanel(document_.get());
+    auto* history = new QUndoView(document_->undoStack());
+    history->setEmptyLabel(tr("<opened file>"));
+    history->setObjectName(QStringLiteral("history"));
+
+    auto dock = [this](QWidget* w, const QString& title, const QString& name, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name);
+        d->setWidget(w);
+        addDockWidget(area, d);
+        menuBar()->findChild<QMenu*>(QStringLiteral("viewMenu"))->addAction(d->toggleViewAction());
+        return d;
+    };
+    propertiesDock_ = dock(properties_, tr("Properties"), QStringLiteral("propertiesDock"), Qt::LeftDockWidgetArea);
+    historyDock_ = dock(history, tr("History"), QStringLiteral("historyDock"), Qt::LeftDockWidgetArea);
+    analysisDock_ = dock(analysis_, tr("Analysis"), QStringLiteral("analysisDock"), Qt::RightDockWidgetArea);
+    splitDockWidget(propertiesDock_, historyDock_, Qt::Vertical);
+    resizeDocks({propertiesDock_, analysisDock_}, {360, 420}, Qt::Horizontal);
+    resizeDocks({propertiesDock_, historyDock_}, {620, 180}, Qt::Vertical);
+}
+
+void MainWindow::openPaperExample()
+{
+    const QString path = ExampleGrasps::projectsDirectory() + QStringLiteral("/paper-example.grasp.json");
+    QString error;
+    if (!QFileInfo::exists(path) || !document_->load(path, &error)) {
+        document_->reset(ExampleGrasps::paperExample());
+        if (!error.isEmpty()) {
+            statusBar()->showMessage(tr("%1 (showing the built-in paper example)").arg(error), 8000);
+        }
+    }
+}
+
+void MainWindow::updateTitle()
+{
+    setWindowTitle(QStringLiteral("%1[*] — Prehensile").arg(document_->displayName()));
+    setWindowModified(document_->isModified());
+    revertAction_->setEnabled(document_->isModified() && !document_->filePath().isEmpty());
+}
+
+void MainWindow::updateVerdict()
+{
+    const Analysis& a = document_->analysis();
+    QString text = AnalysisFormat::verdictTitle(a.verdict);
+    if (a.valid()) {
+        text +=
+            tr("   λ_min %1 %2")
+                .arg(AnalysisFormat::number(a.eigenvalues(0)), AnalysisFormat::eigenvalueUnit(a.eigenvectors.col(0)));
+    }
+    verdictLabel_->setText(text);
+    verdictLabel_->setStyleSheet(QStringLiteral("QLabel { color: white; background: %1; padding: 2px 10px; "
+                                                "border-radius: 3px; font-weight: bold; }")
+                                     .arg(AnalysisFormat::verdictColour(a.verdict).name()));
+}
+
+void MainWindow::updateActions()
+{
+    addJointAction_->setEnabled(edits_->canAddJoint());
+    addContactAction_->setEnabled(edits_->canAddContact());
+    removeAction_->setEnabled(edits_->canRemove());
+    updateTitle();
+}
+
+void MainWindow::rebuildRecentMenu()
+{
+    recentMenu_->clear();
+    const QStringList recent = files_->recentFiles();
+    for (const QString& path : recent) {
+        QAction* a = recentMenu_->addAction(QDir::toNativeSeparators(path));
+        connect(a, &QAction::triggered, this, [this, path] { files_->openFile(path); });
+    }
+    recentMenu_->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::rebuildExampleMenu()
+{
+    exampleMenu_->clear();
+    for (const QString& path : files_->exampleFiles()) {
+        QString name = QFileInfo(path).fileName();
+        name.chop(QStringLiteral(".grasp.json").size());
+        QAction* a = exampleMenu_->addAction(name);
+        connect(a, &QAction::triggered, this, [this, path] { files_->openFile(path); });
+    }
+    if (exampleMenu_->isEmpty()) {
+        QAction* a = exampleMenu_->addAction(tr("paper-example (built in)"));
+        connect(a, &QAction::triggered, this, [this] {
+            if (files_->maybeSave()) {
+                document_->reset(ExampleGrasps::paperExample());
+            }
+        });
+    }
+}
+
+void MainWindow::setDarkTheme(bool dark)
+{
+    AppTheme::apply(dark);
+    canvas_->setDark(dark);
+    if (darkAction_->isChecked() != dark) {
+        darkAction_->setChecked(dark);
+    }
+}
+
+void MainWindow::readSettings()
+{
+    QSettings settings;
+    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    setDarkTheme(settings.value(QStringLiteral("window/dark"), false).toBool());
+}
+
+void MainWindow::writeSettings()
+{
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/state"), saveState());
+    settings.setValue(QStringLiteral("window/dark"), darkAction_->isChecked());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (!files_->maybeSave()) {
+        event->ignore();
+        return;
+    }
+    writeSettings();
+    event->accept();
+}
+
+bool MainWindow::saveScreenshot(const QString& filePath)
+{
+    document_->recomputeNow();
+    QApplication::processEvents();
+    return grab().save(filePath, "PNG");
+}
+
+} // namespace prehensile::widgets

@@ -1,0 +1,91 @@
+#pragma once
+
+#include <QMainWindow>
+#include <memory>
+
+class QAction;
+class QDockWidget;
+class QLabel;
+class QMenu;
+
+namespace prehensile::widgets {
+
+class AnalysisPanel;
+class EditController;
+class FileController;
+class GraspCanvas;
+class GraspDocument;
+class PropertiesPanel;
+
+/// The editor window: the canvas in the middle; docks for Properties, Analysis and the undo
+/// History (their layout remembered with QSettings); menus File, Edit, View, Help; a toolbar; a
+/// status bar with the cursor position in mm, the zoom and the verdict.
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    MainWindow();
+    ~MainWindow() override;
+
+    GraspDocument* document() const { return document_.get(); }
+    GraspCanvas* canvas() const { return canvas_; }
+    PropertiesPanel* propertiesPanel() const { return properties_; }
+    AnalysisPanel* analysisPanel() const { return analysis_; }
+    FileController* files() const { return files_.get(); }
+    EditController* edits() const { return edits_.get(); }
+
+    /// Opens the paper example from projects/, or builds it when the file is not there.
+    void openPaperExample();
+    void setDarkTheme(bool dark);
+    /// Renders the window to a PNG (works with the offscreen platform).
+    bool saveScreenshot(const QString& filePath);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void createActions();
+    void createMenus();
+    void createDocks();
+    void updateTitle();
+    void updateVerdict();
+    void updateActions();
+    void rebuildRecentMenu();
+    void rebuildExampleMenu();
+    void readSettings();
+    void writeSettings();
+
+    std::unique_ptr<GraspDocument> document_;
+    std::unique_ptr<FileController> files_;
+    std::unique_ptr<EditController> edits_;
+    GraspCanvas* canvas_ = nullptr;
+    PropertiesPanel* properties_ = nullptr;
+    AnalysisPanel* analysis_ = nullptr;
+    QDockWidget* propertiesDock_ = nullptr;
+    QDockWidget* analysisDock_ = nullptr;
+    QDockWidget* historyDock_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
+    QMenu* exampleMenu_ = nullptr;
+    QLabel* cursorLabel_ = nullptr;
+    QLabel* zoomLabel_ = nullptr;
+    QLabel* verdictLabel_ = nullptr;
+
+    QAction* newAction_ = nullptr;
+    QAction* openAction_ = nullptr;
+    QAction* saveAction_ = nullptr;
+    QAction* saveAsAction_ = nullptr;
+    QAction* revertAction_ = nullptr;
+    QAction* quitAction_ = nullptr;
+    QAction* undoAction_ = nullptr;
+    QAction* redoAction_ = nullptr;
+    QAction* addFingerAction_ = nullptr;
+    QAction* addJointAction_ = nullptr;
+    QAction* addContactAction_ = nullptr;
+    QAction* removeAction_ = nullptr;
+    QAction* fitAction_ = nullptr;
+    QAction* zoomInAction_ = nullptr;
+    QAction* zoomOutAction_ = nullptr;
+    QAction* darkAction_ = nullptr;
+    QAction* aboutAction_ = nullptr;
+};
+
+} // namespace prehensile::widgets
