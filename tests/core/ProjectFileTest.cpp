@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 #include <random>
 #include <set>
@@ -375,6 +376,20 @@ TEST(ProjectFile, InvalidUtf8InANameIsReplacedNotThrownOnSave)
     std::string text;
     ASSERT_NO_THROW(text = serializeProject(g));
     EXPECT_EQ(parsed(text).name, "bad \xef\xbf\xbd byte"); // U+FFFD
+}
+
+TEST(ProjectFile, ExampleInTheFormatDocumentLoads)
+{
+    std::ifstream in(sourcePath("docs/file-format.md"));
+    const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t start = doc.find("```json\n");
+    ASSERT_NE(start, std::string::npos);
+    const std::size_t end = doc.find("```", start + 8);
+    ASSERT_NE(end, std::string::npos);
+    const Grasp g = parsed(doc.substr(start + 8, end - start - 8));
+    ASSERT_EQ(g.fingers.size(), 1u);
+    EXPECT_EQ(g.objectShape.kind, OutlineKind::Stadium);
+    EXPECT_EQ(g.fingers[0].joints.size(), 2u);
 }
 
 // ---------------------------------------------------------------------------------------------
