@@ -53,6 +53,7 @@ Enum readChoice(const Json& value, const std::string& path, const std::array<Enu
         }
     }
     std::vector<std::string_view> words;
+    words.reserve(N);
     for (const EnumName<Enum>& n : names) {
         words.push_back(n.name);
     }

@@ -156,6 +156,7 @@ std::vector<Contact> readContacts(const ObjectReader& owner, std::string_view to
     }
     const std::string path = owner.pathOf("contacts");
     const Json& array = readArray(*value, path, GraspLimits::maxContactsPerLink, tooMany);
+    contacts.reserve(array.size());
     for (std::size_t i = 0; i < array.size(); ++i) {
         contacts.push_back(readContact(array[i], elementPath(path, i)));
     }
@@ -187,6 +188,7 @@ Finger readFinger(const Json& value, const std::string& path)
     if (const Json* joints = finger.optional("joints")) {
         const std::string jointsPath = finger.pathOf("joints");
         const Json& array = readArray(*joints, jointsPath, GraspLimits::maxJoints, "joints per finger");
+        f.joints.reserve(array.size());
         for (std::size_t i = 0; i < array.size(); ++i) {
             f.joints.push_back(readJoint(array[i], elementPath(jointsPath, i)));
         }
@@ -207,6 +209,7 @@ Grasp readGrasp(const Json& document)
         g.objectShape = readOutline(*outline, object.pathOf("outline"));
     }
     const Json& fingers = readArray(root.required("fingers"), "fingers", GraspLimits::maxFingers, "fingers");
+    g.fingers.reserve(fingers.size());
     for (std::size_t i = 0; i < fingers.size(); ++i) {
         g.fingers.push_back(readFinger(fingers[i], elementPath("fingers", i)));
     }

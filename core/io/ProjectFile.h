@@ -2,6 +2,7 @@
 
 #include "model/Grasp.h"
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,7 +11,7 @@ namespace prehensile {
 
 /// The project file format (docs/file-format.md): JSON, SI units, an integer format version.
 inline constexpr int projectFormatVersion = 1;
-inline constexpr std::size_t maxProjectFileBytes = 4u * 1024u * 1024u;
+inline constexpr std::size_t maxProjectFileBytes = std::size_t{4} * 1024 * 1024;
 /// Most vertices a rounded-polygon outline may have.
 inline constexpr std::size_t maxOutlineVertices = 256;
 
