@@ -9,6 +9,9 @@ add_library(prehensile-core STATIC
   collision/CollisionBodies.cpp
   collision/LayoutCheck.cpp
   collision/LayoutFindingFormat.cpp
+  equilibrium/ContactWrenches.cpp
+  equilibrium/LeastDistance.cpp
+  equilibrium/ForceBalance.cpp
   mechanics/Validation.cpp
   mechanics/ContactJacobian.cpp
   mechanics/Analyze.cpp

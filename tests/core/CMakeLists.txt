@@ -3,6 +3,7 @@ add_executable(prehensile-core-tests
   ProjectFileTest.cpp
   OutlineGeometryTest.cpp
   LayoutCheckTest.cpp
+  ForceBalanceTest.cpp
   StiffnessOracleTest.cpp
   SensitivityTest.cpp
   ValidationTest.cpp

@@ -1,0 +1,251 @@
+// Solver choice: balancing is a strictly convex least squares problem with 3 linear equalities
+// and n bounds. Eliminating the equalities over an orthonormal null-space basis of W makes
+// G^fs = 0 exact to rounding (1e-16 N), which an SQP such as NLopt's SLSQP only reaches to its
+// stopping tolerance; the remaining inequality-constrained least squares is solved by Lawson and
+// Hanson's LSI -> LDP -> NNLS reduction, the same finite active-set method SLSQP runs inside, but
+// here with its certificate of infeasibility, from which the reason is built. Eigen only.
+#include "equilibrium/ForceBalance.h"
+
+#include "equilibrium/ContactWrenches.h"
+#include "equilibrium/LeastDistance.h"
+#include "geometry/PlacedContacts.h"
+#include "mechanics/Validation.h"
+
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace prehensile {
+
+namespace {
+
+/// W with its moment row divided by a length of the grasp (the largest contact distance from the
+/// object origin), so that forces and moments weigh alike; same null space.
+struct ScaledWrenches {
+    ContactWrenches w;
+    double length = 1.0;
+    Eigen::MatrixXd scaled; ///< 3 x n
+    Eigen::MatrixXd basis;  ///< n x k, orthonormal null space of W
+    int rank = 0;
+};
+
+ScaledWrenches scaledWrenches(const Grasp& grasp)
+{
+    ScaledWrenches s;
+    s.w = contactWrenches(grasp);
+    const int n = s.w.count();
+    double length = 0.0;
+    const Transform2 toObject = rigidInverse(fromPose(grasp.objectPose));
+    for (const PlacedContact& pc : placedContacts(grasp)) {
+        length =
+            std::max(length, (toObject.topLeftCorner<2, 2>() * pc.point() + toObject.topRightCorner<2, 1>()).norm());
+    }
+    s.length = length > 0.0 ? length : 1.0;
+    s.scaled = s.w.unit;
+    if (n > 0) {
+        s.scaled.row(2) /= s.length;
+        Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(s.scaled.transpose());
+        qr.setThreshold(1e-10);
+        s.rank = static_cast<int>(qr.rank());
+        const Eigen::MatrixXd q = qr.householderQ();
+        s.basis = q.rightCols(n - s.rank);
+    }
+    return s;
+}
+
+std::string angleText(double radians)
+{
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.1f deg", radians * 180.0 / std::numbers::pi);
+    return buffer;
+}
+
+std::string pointText(const Eigen::Vector2d& p)
+{
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "(%.3f, %.3f) mm", p.x() * 1000.0, p.y() * 1000.0);
+    return buffer;
+}
+
+/// If every contact normal (base frame) lies in one closed half-plane without all of them on one
+/// line, the reason; empty otherwise.
+std::string halfPlaneReason(const Grasp& grasp)
+{
+    std::vector<double> angles;
+    for (const PlacedContact& pc : placedContacts(grasp)) {
+        angles.push_back(std::atan2(pc.normal().y(), pc.normal().x()));
+    }
+    std::sort(angles.begin(), angles.end());
+    const std::size_t m = angles.size();
+    double largestGap = -1.0;
+    std::size_t after = 0; // the gap runs from angles[after] to the next one
+    for (std::size_t i = 0; i < m; ++i) {
+        const double next = i + 1 < m ? angles[i + 1] : angles[0] + 2.0 * std::numbers::pi;
+        if (next - angles[i] > largestGap) {
+            largestGap = next - angles[i];
+            after = i;
+        }
+    }
+    const double pi = std::numbers::pi;
+    bool collinear = true;
+    for (double a : angles) {
+        collinear = collinear && std::abs(std::remainder(a - angles[0], pi)) < 1e-9;
+    }
+    if (largestGap < pi - 1e-9 || collinear) {
+        return {};
+    }
+    const double from = angles[(after + 1) % m];
+    const double span = 2.0 * pi - largestGap;
+    const double push = std::remainder(from + 0.5 * span, 2.0 * pi);
+    return "all " + std::to_string(m) + " contact normals point into one half-plane (directions from " +
+           angleText(std::remainder(from, 2.0 * pi)) + " to " + angleText(std::remainder(from + span, 2.0 * pi)) +
+           " in the base frame): together they push the object towards " + angleText(push) +
+           " and no contact pushes back";
+}
+
+/// Why no f > 0 has W f = 0, with the motion all contacts push the object along (Gordan: some y
+/// has W^T y >= 0, W^T y != 0; the contacts push along -y).
+void explainInfeasible(const Grasp& grasp, const ScaledWrenches& s, ForceBalance& out)
+{
+    const int n = s.w.count();
+    Eigen::MatrixXd g(n + 1, 3);
+    g.topRows(n) = s.scaled.transpose();
+    g.row(n) = s.scaled.transpose().colwise().sum();
+    Eigen::VectorXd h = Eigen::VectorXd::Zero(n + 1);
+    h(n) = 1.0;
+    const std::optional<Eigen::VectorXd> y = leastDistance(g, h);
+    if (y) {
+        Eigen::Vector3d motion = -*y;
+        motion.z() /= s.length; // back to rad from the scaled moment row
+        out.unbalancedMotion = motion.normalized();
+    }
+    const std::string halfPlane = halfPlaneReason(grasp);
+    if (!halfPlane.empty()) {
+        out.reason = "no normal forces balance the object: " + halfPlane;
+        return;
+    }
+    const Eigen::Vector3d& d = out.unbalancedMotion;
+    if (y && std::abs(d.z()) * s.length > 1e-9 * d.head<2>().norm()) {
+        // Turning about p (object frame) where v + omega Omega p = 0: p = Omega v / omega.
+        const Eigen::Vector2d p(-d.y() / d.z(), d.x() / d.z());
+        const Transform2 pose = fromPose(grasp.objectPose);
+        const Eigen::Vector2d base = pose.topLeftCorner<2, 2>() * p + pose.topRightCorner<2, 1>();
+        out.reason = "no normal forces balance the object: the moment cannot be balanced: the forces that cancel "
+                     "in x and y always turn the object " +
+                     std::string(d.z() > 0.0 ? "counter-clockwise" : "clockwise") + " about " + pointText(base) +
+                     " (base frame) and no contact resists that turn";
+        return;
+    }
+    out.reason = "no normal forces balance the object: the " + std::to_string(n) +
+                 " contact wrenches have no combination with every force pressing that sums to zero";
+}
+
+} // namespace
+
+ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
+{
+    ForceBalance out;
+    if (!(options.minimumForce > 0.0) || !std::isfinite(options.minimumForce)) {
+        out.reason = "the minimum normal force must be a number > 0 N, got " + formatNumber(options.minimumForce);
+        return out;
+    }
+    const ScaledWrenches s = scaledWrenches(grasp);
+    out.contacts = s.w.contacts;
+    const int n = s.w.count();
+    if (n == 0) {
+        out.reason = "the grasp has no contacts, so there are no forces to balance";
+        return out;
+    }
+    const int k = n - s.rank;
+    if (k == 0) {
+        explainInfeasible(grasp, s, out);
+        return out;
+    }
+    // LSI: min ||E z - e|| s.t. N z >= f_min, E = D N, e = D f0, D = diag(1 / f0) (relative).
+    const Eigen::VectorXd& f0 = s.w.normalForces;
+    const Eigen::VectorXd weight = f0.cwiseMax(options.minimumForce).cwiseInverse();
+    const Eigen::MatrixXd e = weight.asDiagonal() * s.basis;
+    const Eigen::VectorXd target = weight.cwiseProduct(f0);
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(e);
+    const Eigen::MatrixXd q1 = qr.householderQ() * Eigen::MatrixXd::Identity(n, k);
+    const Eigen::MatrixXd r = qr.matrixQR().topRows(k).triangularView<Eigen::Upper>();
+    const Eigen::VectorXd projected = q1.transpose() * target;
+    // z = R^-1 (y + Q1^T e): LDP in y with A = N R^-1, b = f_min - A Q1^T e.
+    const Eigen::MatrixXd a = r.transpose().triangularView<Eigen::Lower>().solve(s.basis.transpose()).transpose();
+    const Eigen::VectorXd b = Eigen::VectorXd::Constant(n, options.minimumForce) - a * projected;
+    const std::optional<Eigen::VectorXd> y = leastDistance(a, b);
+    if (!y) {
+        explainInfeasible(grasp, s, out);
+        return out;
+    }
+    const Eigen::VectorXd z = r.triangularView<Eigen::Upper>().solve(*y + projected);
+    out.forces = s.basis * z;
+    out.residual = s.w.unit * out.forces;
+    out.balanced = true;
+    out.grasp = withNormalForces(grasp, s.w.contacts, out.forces);
+    return out;
+}
+
+InternalForces internalForces(const Grasp& grasp)
+{
+    InternalForces out;
+    const ScaledWrenches s = scaledWrenches(grasp);
+    const int n = s.w.count();
+    out.contactCount = n;
+    out.rank = s.rank;
+    out.nullSpaceDimension = n - s.rank;
+    out.basis = s.basis;
+    out.canPress.assign(static_cast<std::size_t>(n), false);
+    if (out.nullSpaceDimension == 0) {
+        return out;
+    }
+    // Contact c can press in equilibrium when some z has N z >= 0 and (N z)_c >= 1.
+    std::vector<Eigen::Index> pressing;
+    for (int c = 0; c < n; ++c) {
+        Eigen::VectorXd h = Eigen::VectorXd::Zero(n);
+        h(c) = 1.0;
+        if (leastDistance(s.basis, h)) {
+            out.canPress[static_cast<std::size_t>(c)] = true;
+            pressing.push_back(c);
+        }
+    }
+    if (pressing.empty()) {
+        return out;
+    }
+    Eigen::MatrixXd sub(3, static_cast<Eigen::Index>(pressing.size()));
+    for (std::size_t k = 0; k < pressing.size(); ++k) {
+        sub.col(static_cast<Eigen::Index>(k)) = s.scaled.col(pressing[k]);
+    }
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(sub);
+    qr.setThreshold(1e-10);
+    out.dimension = static_cast<int>(pressing.size()) - static_cast<int>(qr.rank());
+    return out;
+}
+
+ScaledForces scaleInternalForce(const Grasp& grasp, double factor)
+{
+    ScaledForces out;
+    if (!(factor > 0.0) || !std::isfinite(factor)) {
+        out.message = "the internal force scale must be a number > 0, got " + formatNumber(factor);
+        return out;
+    }
+    const ScaledWrenches s = scaledWrenches(grasp);
+    const Eigen::VectorXd& f = s.w.normalForces;
+    const Eigen::VectorXd internal = s.basis * (s.basis.transpose() * f);
+    const Eigen::VectorXd scaled = (f - internal) + factor * internal;
+    for (int c = 0; c < s.w.count(); ++c) {
+        if (!(scaled(c) > 0.0)) {
+            const ContactRef& ref = s.w.contacts[static_cast<std::size_t>(c)];
+            out.message = contactPath(ref.finger, ref.joint, ref.contact) + ": scaling the internal force by " +
+                          formatNumber(factor) + " leaves a normal force of " + formatNumber(scaled(c)) +
+                          " N, which does not press";
+            return out;
+        }
+    }
+    out.grasp = withNormalForces(grasp, s.w.contacts, scaled);
+    return out;
+}
+
+} // namespace prehensile
