@@ -84,7 +84,56 @@ void normaliseSigns(Eigen::Matrix3d& vectors)
 struct FingerResult {
     bool singular = false;
     std::string singularWhy;
+    double forceSum = 0.0; ///< sum of the normal forces, N
+    double leverArm = 0.0; ///< largest distance of a contact from the object origin, m
 };
+
+/// Fingers up to this many variables (3 + 2 contacts + joints) are solved without the heap.
+constexpr int smallFinger = 32;
+
+/// Q_i and H_i from U_zz (eq. 30-31). False when U_ww is singular (a free motion).
+template <int MaxSize>
+bool schurComplement(const Finger& finger, const FingerJacobians& jac, int m, FingerAnalysis& out, double& rcond)
+{
+    using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MaxSize, MaxSize>;
+    using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MaxSize, 1>;
+    using Block = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, MaxSize, 3>;
+    Matrix u = Matrix::Zero(3 + m, 3 + m);
+    assembleEnergyHessianInto(finger, jac, u);
+    // Jacobi scaling so that the conditioning test sees the geometry, not the units.
+    Vector scale(m);
+    for (int k = 0; k < m; ++k) {
+        const double d = std::abs(u(3 + k, 3 + k));
+        scale(k) = d > 0.0 ? 1.0 / std::sqrt(d) : 1.0;
+    }
+    Matrix cs(m, m);
+    for (int c = 0; c < m; ++c) {
+        for (int r = 0; r < m; ++r) {
+            cs(r, c) = scale(r) * u(3 + r, 3 + c) * scale(c);
+        }
+    }
+    const Eigen::LDLT<Matrix> ldlt(cs);
+    // Singularity test on the pivoted factorisation of the scaled matrix: the ratio of the
+    // smallest to the largest pivot (cheaper than a condition estimate; an exact singularity
+    // shows up as a zero pivot).
+    rcond = 0.0;
+    if (ldlt.info() == Eigen::Success) {
+        const Vector d = ldlt.vectorD().cwiseAbs();
+        rcond = d.maxCoeff() > 0.0 ? d.minCoeff() / d.maxCoeff() : 0.0;
+    }
+    if (!(rcond > 1e-11)) {
+        return false;
+    }
+    out.internalNegativeModes = static_cast<int>((ldlt.vectorD().array() < 0.0).count());
+    const Block bt = u.bottomLeftCorner(m, 3); // U_w eps
+    // X = C^-1 U_w eps, Q = -X^T (eq. 30)
+    const Block x = scale.asDiagonal() * ldlt.solve(scale.asDiagonal() * bt);
+    out.q = -x.transpose();
+    // eq. (31): H_i = U_ee + Q_i U_w e
+    const Eigen::Matrix3d h = u.template topLeftCorner<3, 3>() - x.transpose().lazyProduct(bt);
+    out.stiffness = 0.5 * (h + h.transpose());
+    return true;
+}
 
 /// Assembles U_zz of one finger (z = eps, w) from its contacts and joints, then the Schur
 /// complement (eq. 30-31).
@@ -103,41 +152,31 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     }
     out.jointTorques = jac.jointTorques;
     out.wrench = jac.wrench;
-
-    Eigen::MatrixXd u = Eigen::MatrixXd::Zero(3 + m, 3 + m);
-    assembleEnergyHessian(finger, jac, u);
-
     FingerResult result;
+    for (const ContactJacobian& cj : jac.contacts) {
+        result.forceSum += cj.normalForce;
+        // The eps_zeta column is (-Omega p, 1) with p the object origin seen from Lf.
+        const int zetaColumn = cj.ref.joint + 1 + 2;
+        result.leverArm = std::max(result.leverArm, cj.twists.col(zetaColumn).head<2>().norm());
+    }
+
     if (m == 0) {
+        Eigen::Matrix3d u = Eigen::Matrix3d::Zero();
+        assembleEnergyHessianInto(finger, jac, u);
         out.q.resize(3, 0);
-        out.stiffness = u.topLeftCorner<3, 3>();
+        out.stiffness = u;
         return result;
     }
-    // Jacobi scaling so that the conditioning test sees the geometry, not the units.
-    const Eigen::MatrixXd c = u.bottomRightCorner(m, m);
-    Eigen::VectorXd scale(m);
-    for (int k = 0; k < m; ++k) {
-        const double d = std::abs(c(k, k));
-        scale(k) = d > 0.0 ? 1.0 / std::sqrt(d) : 1.0;
-    }
-    const Eigen::MatrixXd cs = scale.asDiagonal() * c * scale.asDiagonal();
-    const Eigen::LDLT<Eigen::MatrixXd> ldlt(cs);
-    const double rcond = ldlt.info() == Eigen::Success ? ldlt.rcond() : 0.0;
-    if (!(rcond > 1e-11)) {
+    double rcond = 0.0;
+    const bool solved = 3 + m <= smallFinger ? schurComplement<smallFinger>(finger, jac, m, out, rcond)
+                                             : schurComplement<Eigen::Dynamic>(finger, jac, m, out, rcond);
+    if (!solved) {
         result.singular = true;
         result.singularWhy = "fingers[" + std::to_string(fingerIndex) +
-                             "]: the finger has a free motion (U_ww is singular, reciprocal condition " +
+                             "]: the finger has a free motion (U_ww is singular, smallest relative pivot " +
                              formatNumber(rcond) + "); check kappa_o + kappa_f and the contacts";
         return result;
     }
-    out.internalNegativeModes = static_cast<int>((ldlt.vectorD().array() < 0.0).count());
-    const Eigen::MatrixXd bt = u.bottomLeftCorner(m, 3); // U_w eps
-    // X = C^-1 U_w eps, Q = -X^T (eq. 30)
-    const Eigen::MatrixXd x = scale.asDiagonal() * ldlt.solve(scale.asDiagonal() * bt);
-    out.q = -x.transpose();
-    // eq. (31): H_i = U_ee + Q_i U_w e
-    Eigen::Matrix3d h = u.topLeftCorner<3, 3>() + out.q * bt;
-    out.stiffness = 0.5 * (h + h.transpose());
 
     if (!withSensitivities) {
         return result;
@@ -199,6 +238,8 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
         a.sensitivities.reserve(grasp.fingers.size() * 12);
     }
     int internalUnstableFinger = -1;
+    double forceScale = 0.0;
+    double lengthScale = 0.0;
     for (std::size_t i = 0; i < grasp.fingers.size(); ++i) {
         FingerResult r =
             analyzeFinger(grasp, static_cast<int>(i), objectPose, options.sensitivities, a.fingers[i], a.sensitivities);
@@ -209,6 +250,8 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
             a.sensitivities.clear();
             return a;
         }
+        forceScale += r.forceSum;
+        lengthScale = std::max(lengthScale, r.leverArm);
         if (a.fingers[i].internalNegativeModes > 0 && internalUnstableFinger < 0) {
             internalUnstableFinger = static_cast<int>(i);
         }
@@ -234,25 +277,6 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
     }
 
     // Verdict (docs/analysis.md).
-    double forceScale = 0.0;
-    double lengthScale = 0.0;
-    const Transform2 objectInverse = rigidInverse(objectPose);
-    for (const Finger& f : grasp.fingers) {
-        const FingerFrames frames = fingerFrames(f);
-        auto visit = [&](const Contact& c, const Transform2& frame) {
-            forceScale += c.normalForce;
-            const Eigen::Vector3d p = objectInverse * Eigen::Vector3d(frame(0, 2), frame(1, 2), 1.0);
-            lengthScale = std::max(lengthScale, p.head<2>().norm());
-        };
-        for (std::size_t k = 0; k < f.baseContacts.size(); ++k) {
-            visit(f.baseContacts[k], frames.baseContacts[k]);
-        }
-        for (std::size_t j = 0; j < f.joints.size(); ++j) {
-            for (std::size_t k = 0; k < f.joints[j].link.contacts.size(); ++k) {
-                visit(f.joints[j].link.contacts[k], frames.linkContacts[j][k]);
-            }
-        }
-    }
     const double tolForce = options.tolerances.relativeWrench * forceScale;
     const double tolMoment = tolForce * std::max(lengthScale, 1e-9);
     a.inEquilibrium =

@@ -88,33 +88,7 @@ FingerJacobians fingerJacobians(const Finger& finger, const Transform2& objectPo
 
 void assembleEnergyHessian(const Finger& finger, const FingerJacobians& jac, Eigen::MatrixXd& u)
 {
-    for (const ContactJacobian& cj : jac.contacts) {
-        const int count = cj.count;
-        const ContactJacobian::Columns sj = cj.surfaceStiffness * cj.twists;
-        const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, ContactJacobian::maxColumns,
-                            ContactJacobian::maxColumns>
-            block = cj.twists.transpose() * sj; // J^T S_p J
-        // Pre-force term: tau_p^T d2 q_dp / dz_a dz_b = -f_x omega_a v_y,b for a before b, from
-        // the second-order expansion of the product of exponentials (q_dp ~ (A_02, A_12, A_10)).
-        const double force = cj.normalForce; // -f_x
-        for (int a = 0; a < count; ++a) {
-            const int ia = cj.index[static_cast<std::size_t>(a)];
-            for (int b = 0; b < count; ++b) {
-                const int ib = cj.index[static_cast<std::size_t>(b)];
-                double value = block(a, b);
-                if (a <= b) {
-                    value += force * cj.twists(2, a) * cj.twists(1, b);
-                } else {
-                    value += force * cj.twists(2, b) * cj.twists(1, a);
-                }
-                u(ia, ib) += value;
-            }
-        }
-    }
-    const int betaBase = static_cast<int>(u.rows()) - static_cast<int>(finger.joints.size());
-    for (std::size_t k = 0; k < finger.joints.size(); ++k) {
-        u(betaBase + static_cast<int>(k), betaBase + static_cast<int>(k)) += finger.joints[k].stiffness;
-    }
+    assembleEnergyHessianInto(finger, jac, u);
 }
 
 Eigen::Matrix3d contactDeformationJacobian(const ContactJacobian& cj, const Eigen::MatrixXd& q, int /*contactCount*/)

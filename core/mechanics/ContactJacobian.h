@@ -42,6 +42,35 @@ FingerJacobians fingerJacobians(const Finger& finger, const Transform2& objectPo
 /// variables with a before b in the product (a = b included), plus diag(s_a).
 void assembleEnergyHessian(const Finger& finger, const FingerJacobians& jac, Eigen::MatrixXd& u);
 
+/// assembleEnergyHessian for any dense matrix type (fixed maximum sizes avoid the heap).
+template <class Matrix> void assembleEnergyHessianInto(const Finger& finger, const FingerJacobians& jac, Matrix& u)
+{
+    for (const ContactJacobian& cj : jac.contacts) {
+        const int count = cj.count;
+        const ContactJacobian::Columns sj = cj.surfaceStiffness.lazyProduct(cj.twists);
+        // Pre-force term: tau_p^T d2 q_dp / dz_a dz_b = -f_x omega_a v_y,b for a before b, from
+        // the second-order expansion of the product of exponentials (q_dp ~ (A_02, A_12, A_10)).
+        const double force = cj.normalForce; // -f_x
+        for (int a = 0; a < count; ++a) {
+            const int ia = cj.index[static_cast<std::size_t>(a)];
+            const double omegaA = force * cj.twists(2, a);
+            for (int b = a; b < count; ++b) {
+                const int ib = cj.index[static_cast<std::size_t>(b)];
+                // J^T S_p J + pre-force term
+                const double value = cj.twists.col(a).dot(sj.col(b)) + omegaA * cj.twists(1, b);
+                u(ia, ib) += value;
+                if (b != a) {
+                    u(ib, ia) += value;
+                }
+            }
+        }
+    }
+    const int betaBase = static_cast<int>(u.rows()) - static_cast<int>(finger.joints.size());
+    for (std::size_t k = 0; k < finger.joints.size(); ++k) {
+        u(betaBase + static_cast<int>(k), betaBase + static_cast<int>(k)) += finger.joints[k].stiffness;
+    }
+}
+
 /// J_c [I; Q^T]: the first-order surface deformation of the contact per object displacement,
 /// with the finger's alpha and beta following it (row r gives b_sp for S_p(r, r)).
 Eigen::Matrix3d contactDeformationJacobian(const ContactJacobian& cj, const Eigen::MatrixXd& q, int contactCount);

@@ -1,5 +1,6 @@
 #include "mechanics/Validation.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <charconv>
 #include <cmath>
@@ -137,6 +138,47 @@ std::vector<GraspProblem> validateJoint(const Joint& j, const std::string& path)
     return out;
 }
 
+namespace {
+
+bool finite(double v)
+{
+    return std::isfinite(v);
+}
+
+/// The same conditions as validateContact, without building any message: the common case of a
+/// valid grasp (every drag event) costs no allocation.
+bool contactLooksValid(const Contact& c)
+{
+    if (!(finite(c.position) && finite(c.surfaceOffset) && finite(c.normalTilt) && finite(c.kappaFinger) &&
+          finite(c.kappaObject) && finite(c.normalForce) && c.surfaceStiffness.allFinite())) {
+        return false;
+    }
+    if (c.surfaceOffset < 0.0 || !(c.normalForce > 0.0) || !(c.kappaObject + c.kappaFinger > 0.0)) {
+        return false;
+    }
+    const Eigen::Matrix3d& s = c.surfaceStiffness;
+    const double big = s.cwiseAbs().maxCoeff();
+    if (s(0, 1) == 0.0 && s(0, 2) == 0.0 && s(1, 2) == 0.0 && s(1, 0) == 0.0 && s(2, 0) == 0.0 && s(2, 1) == 0.0) {
+        // Diagonal S_p, the usual case: positive definite when the diagonal is (same margin).
+        return s.diagonal().minCoeff() > 1e-12 * big;
+    }
+    if ((s - s.transpose()).cwiseAbs().maxCoeff() > 1e-12 * big) {
+        return false;
+    }
+    // Positive definite with the same margin as validateContact: S - margin I has a Cholesky factor.
+    const Eigen::LLT<Eigen::Matrix3d> llt(s - 1e-12 * big * Eigen::Matrix3d::Identity());
+    return big > 0.0 && llt.info() == Eigen::Success;
+}
+
+bool jointLooksValid(const Joint& j)
+{
+    return finite(j.offsetAngle) && finite(j.initialValue) && finite(j.stiffness) && finite(j.link.length) &&
+           finite(j.link.thickness) && j.stiffness > 0.0 && j.link.length >= 0.0 && j.link.thickness >= 0.0 &&
+           static_cast<int>(j.link.contacts.size()) <= GraspLimits::maxContactsPerLink;
+}
+
+} // namespace
+
 std::vector<GraspProblem> validateGrasp(const Grasp& g)
 {
     std::vector<GraspProblem> out;
@@ -159,10 +201,15 @@ std::vector<GraspProblem> validateGrasp(const Grasp& g)
     for (std::size_t i = 0; i < g.fingers.size(); ++i) {
         const Finger& f = g.fingers[i];
         const int fi = static_cast<int>(i);
-        const std::string fp = "fingers[" + std::to_string(i) + "]";
-        requireFinite(out, fp + ".base.x", f.base.x);
-        requireFinite(out, fp + ".base.y", f.base.y);
-        requireFinite(out, fp + ".base.theta", f.base.theta);
+        const bool fingerOk = finite(f.base.x) && finite(f.base.y) && finite(f.base.theta) &&
+                              static_cast<int>(f.joints.size()) <= GraspLimits::maxJoints &&
+                              static_cast<int>(f.baseContacts.size()) <= GraspLimits::maxContactsPerLink;
+        const std::string fp = fingerOk ? std::string() : "fingers[" + std::to_string(i) + "]";
+        if (!fingerOk) {
+            requireFinite(out, fp + ".base.x", f.base.x);
+            requireFinite(out, fp + ".base.y", f.base.y);
+            requireFinite(out, fp + ".base.theta", f.base.theta);
+        }
         if (static_cast<int>(f.joints.size()) > GraspLimits::maxJoints) {
             add(out, ProblemKind::InvalidValue, fp + ".joints",
                 "at most " + std::to_string(GraspLimits::maxJoints) + " joints per finger, got " +
@@ -174,15 +221,21 @@ std::vector<GraspProblem> validateGrasp(const Grasp& g)
                     std::to_string(f.baseContacts.size()));
         }
         for (std::size_t k = 0; k < f.baseContacts.size(); ++k) {
-            append(validateContact(f.baseContacts[k], contactPath(fi, -1, static_cast<int>(k))));
+            if (!contactLooksValid(f.baseContacts[k])) {
+                append(validateContact(f.baseContacts[k], contactPath(fi, -1, static_cast<int>(k))));
+            }
         }
         totalContacts += static_cast<int>(f.baseContacts.size());
         for (std::size_t j = 0; j < f.joints.size(); ++j) {
             const int ji = static_cast<int>(j);
-            append(validateJoint(f.joints[j], jointPath(fi, ji)));
+            if (!jointLooksValid(f.joints[j])) {
+                append(validateJoint(f.joints[j], jointPath(fi, ji)));
+            }
             const auto& contacts = f.joints[j].link.contacts;
             for (std::size_t k = 0; k < contacts.size(); ++k) {
-                append(validateContact(contacts[k], contactPath(fi, ji, static_cast<int>(k))));
+                if (!contactLooksValid(contacts[k])) {
+                    append(validateContact(contacts[k], contactPath(fi, ji, static_cast<int>(k))));
+                }
             }
             totalContacts += static_cast<int>(contacts.size());
         }
