@@ -4,6 +4,8 @@ find_package(CLI11 REQUIRED)
 add_executable(prehensile-cli
   cli/main.cpp
   cli/AnalyzeCommand.cpp
+  cli/CheckCommand.cpp
+  cli/BalanceCommand.cpp
 )
 target_link_libraries(prehensile-cli PRIVATE prehensile-core CLI11::CLI11)
 install(TARGETS prehensile-cli)

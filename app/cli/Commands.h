@@ -25,5 +25,7 @@ std::optional<Grasp> loadForCommand(const std::string& path, RunState& state);
 
 /// Each subcommand lives in its own file and registers itself here.
 void addAnalyzeCommand(CLI::App& app, RunState& state);
+void addCheckCommand(CLI::App& app, RunState& state);
+void addBalanceCommand(CLI::App& app, RunState& state);
 
 } // namespace prehensile::cli

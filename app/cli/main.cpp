@@ -30,6 +30,8 @@ int main(int argc, char** argv)
     app.require_subcommand(1);
     RunState state;
     addAnalyzeCommand(app, state);
+    addCheckCommand(app, state);
+    addBalanceCommand(app, state);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

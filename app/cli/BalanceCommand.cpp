@@ -1,0 +1,67 @@
+#include "Commands.h"
+
+#include "equilibrium/ForceBalance.h"
+#include "io/ProjectFile.h"
+#include "mechanics/Validation.h"
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+namespace prehensile::cli {
+
+void addBalanceCommand(CLI::App& app, RunState& state)
+{
+    struct Options {
+        std::string file;
+        std::string output;
+        double minimumForce = BalanceOptions{}.minimumForce;
+    };
+    auto options = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("balance", "Balance the contact forces: the normal forces closest to the "
+                                                  "project's (relative least squares) with G^fs = 0 and every "
+                                                  "force >= the minimum; writes the balanced project");
+    cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
+    cmd->add_option("-o,--output", options->output, "balanced project file to write")->required();
+    cmd->add_option("--min-force", options->minimumForce, "smallest normal force, N (> 0)");
+    cmd->callback([options, &state]() {
+        if (!(options->minimumForce > 0.0) || !std::isfinite(options->minimumForce)) {
+            std::cerr << "prehensile-cli: --min-force: expected a number > 0 N, got " << options->minimumForce << "\n";
+            state.exitCode = BadInput;
+            return;
+        }
+        const std::optional<Grasp> grasp = loadForCommand(options->file, state);
+        if (!grasp) {
+            return;
+        }
+        BalanceOptions bo;
+        bo.minimumForce = options->minimumForce;
+        const ForceBalance b = balanceForces(*grasp, bo);
+        if (!b.balanced) {
+            std::cerr << "prehensile-cli: " << options->file << ": " << b.reason << "\n";
+            state.exitCode = Degenerate;
+            return;
+        }
+        {
+            std::ofstream out(options->output, std::ios::binary | std::ios::trunc);
+            out << serializeProject(*b.grasp);
+            out.flush();
+            if (!out) {
+                std::cerr << "prehensile-cli: " << options->output << ": cannot write the balanced project\n";
+                state.exitCode = BadInput;
+                return;
+            }
+        }
+        for (std::size_t c = 0; c < b.contacts.size(); ++c) {
+            const ContactRef& r = b.contacts[c];
+            std::printf("%s.normal_force = %.9g N\n", contactPath(r.finger, r.joint, r.contact).c_str(),
+                        b.forces(static_cast<Eigen::Index>(c)));
+        }
+        std::printf("residual G^fs = (%.3g N, %.3g N, %.3g Nm)\n", b.residual.x(), b.residual.y(), b.residual.z());
+    });
+}
+
+} // namespace prehensile::cli
