@@ -3,6 +3,7 @@ add_executable(prehensile-core-tests
   ProjectFileTest.cpp
   OutlineGeometryTest.cpp
   LayoutCheckTest.cpp
+  OutlineContactsTest.cpp
   ForceBalanceTest.cpp
   StiffnessOracleTest.cpp
   SensitivityTest.cpp
