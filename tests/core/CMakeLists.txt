@@ -4,6 +4,7 @@ add_executable(prehensile-core-tests
   OutlineGeometryTest.cpp
   LayoutCheckTest.cpp
   OutlineContactsTest.cpp
+  ExampleLayoutTest.cpp
   ForceBalanceTest.cpp
   StiffnessOracleTest.cpp
   SensitivityTest.cpp
