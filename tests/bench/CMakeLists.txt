@@ -3,6 +3,7 @@ find_package(benchmark REQUIRED)
 # Core benchmarks: analyze() and the layout checks. Run: build/tests/bench/prehensile-core-bench
 add_executable(prehensile-core-bench
   AnalyzeBench.cpp
+  LayoutBench.cpp
 )
 target_include_directories(prehensile-core-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_link_libraries(prehensile-core-bench PRIVATE prehensile-core benchmark::benchmark benchmark::benchmark_main)

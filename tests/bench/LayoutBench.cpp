@@ -1,0 +1,97 @@
+// Layout checks, force balancing and snapping; target: all checks for a 5-finger 4-joint hand
+// <= 1 ms (issue 5), so they can run on every drag event.
+#include "LayoutTestGrasps.h"
+#include "collision/LayoutFinding.h"
+#include "equilibrium/ForceBalance.h"
+#include "geometry/OutlineContacts.h"
+
+#include <benchmark/benchmark.h>
+#include <cmath>
+#include <numbers>
+
+using namespace prehensile;
+
+namespace {
+
+/// The 5 x 4 hand round a 30 mm disc, with the disc's outline replaced by a similar curved one
+/// that must be tessellated (20 contacts, 20 links, 5 palm discs).
+Grasp handWithOutline(OutlineKind kind)
+{
+    Grasp g = test::envelopingHand(5, 4);
+    ObjectShape& s = g.objectShape;
+    s.kind = kind;
+    if (kind == OutlineKind::Ellipse) {
+        s.semiAxisX = 0.030;
+        s.semiAxisY = 0.028;
+    } else if (kind == OutlineKind::Stadium) {
+        s.radius = 0.028;
+        s.length = 0.004;
+    } else if (kind == OutlineKind::RoundedPolygon) {
+        s.radius = 0.008;
+        s.vertices.clear();
+        for (int k = 0; k < 8; ++k) {
+            const double a = 2.0 * std::numbers::pi * k / 8.0;
+            s.vertices.emplace_back(0.031 * std::cos(a), 0.031 * std::sin(a));
+        }
+    }
+    return g;
+}
+
+void BM_CheckLayout_Hand5x4_Circle(benchmark::State& state)
+{
+    const Grasp g = test::envelopingHand(5, 4);
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(checkLayout(g));
+    }
+}
+BENCHMARK(BM_CheckLayout_Hand5x4_Circle)->Unit(benchmark::kMicrosecond);
+
+void BM_CheckLayout_Hand5x4_Outline(benchmark::State& state)
+{
+    const Grasp g = handWithOutline(static_cast<OutlineKind>(state.range(0)));
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(checkLayout(g));
+    }
+}
+BENCHMARK(BM_CheckLayout_Hand5x4_Outline)
+    ->Arg(static_cast<int>(OutlineKind::Ellipse))
+    ->Arg(static_cast<int>(OutlineKind::Stadium))
+    ->Arg(static_cast<int>(OutlineKind::RoundedPolygon))
+    ->ArgName("kind")
+    ->Unit(benchmark::kMicrosecond);
+
+void BM_CheckLayout_PaperExample(benchmark::State& state)
+{
+    const Grasp g = test::paperExampleWithOutline();
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(checkLayout(g));
+    }
+}
+BENCHMARK(BM_CheckLayout_PaperExample)->Unit(benchmark::kMicrosecond);
+
+void BM_BalanceForces_Hand5x4(benchmark::State& state)
+{
+    Grasp g = test::envelopingHand(5, 4);
+    int k = 0;
+    for (Finger& f : g.fingers) {
+        for (Joint& j : f.joints) {
+            j.link.contacts[0].normalForce = 0.5 + 0.37 * (k++ % 5);
+        }
+    }
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(balanceForces(g));
+    }
+}
+BENCHMARK(BM_BalanceForces_Hand5x4)->Unit(benchmark::kMicrosecond);
+
+void BM_SnapContact_PaperExample(benchmark::State& state)
+{
+    Grasp g = test::paperExampleWithOutline();
+    g.fingers[0].joints[1].link.contacts[0].position = 0.012;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(snapContactToOutline(g, {0, 1, 0}));
+    }
+}
+BENCHMARK(BM_SnapContact_PaperExample)->Unit(benchmark::kMicrosecond);
+
+} // namespace
