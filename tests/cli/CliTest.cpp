@@ -1,0 +1,214 @@
+// prehensile-cli run as a user runs it. Golden analyses live in tests/data/golden/; to renew
+// them after an intended change: PREHENSILE_UPDATE_GOLDEN=1 build/release/tests/cli/prehensile-cli-tests
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+namespace {
+
+struct CliRun {
+    int status = -1;
+    std::string out;
+    std::string err;
+};
+
+CliRun runCli(const std::string& args)
+{
+    const fs::path errFile = fs::temp_directory_path() / ("prehensile-cli-test-" + std::to_string(::getpid()) + ".err");
+    const std::string command = std::string("\"") + PREHENSILE_CLI + "\" " + args + " 2>\"" + errFile.string() + "\"";
+    CliRun r;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    if (pipe == nullptr) {
+        return r;
+    }
+    std::array<char, 4096> buffer{};
+    std::size_t n = 0;
+    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
+        r.out.append(buffer.data(), n);
+    }
+    const int status = ::pclose(pipe);
+    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream e(errFile);
+    r.err.assign(std::istreambuf_iterator<char>(e), {});
+    fs::remove(errFile);
+    return r;
+}
+
+std::string source(const std::string& rel) { return std::string(PREHENSILE_SOURCE_DIR) + "/" + rel; }
+
+std::vector<fs::path> projects()
+{
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(source("projects"))) {
+        if (entry.path().string().ends_with(".grasp.json")) {
+            files.push_back(entry.path());
+        }
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+/// Compares two JSON values: numbers to a relative 1e-9 (of the larger of the two and of the
+/// largest number in the same array), everything else exactly.
+void expectClose(const Json& actual, const Json& expected, const std::string& where, double arrayScale = 0.0)
+{
+    if (expected.is_number()) {
+        ASSERT_TRUE(actual.is_number()) << where;
+        const double a = actual.get<double>();
+        const double e = expected.get<double>();
+        const double scale = std::max({std::abs(a), std::abs(e), arrayScale, 1e-300});
+        EXPECT_LE(std::abs(a - e), 1e-9 * scale + 1e-15) << where << ": " << a << " vs golden " << e;
+    } else if (expected.is_array()) {
+        ASSERT_TRUE(actual.is_array()) << where;
+        ASSERT_EQ(actual.size(), expected.size()) << where;
+        double scale = 0.0;
+        for (const Json& v : expected) {
+            if (v.is_number()) {
+                scale = std::max(scale, std::abs(v.get<double>()));
+            }
+        }
+        for (std::size_t k = 0; k < expected.size(); ++k) {
+            expectClose(actual[k], expected[k], where + "[" + std::to_string(k) + "]", scale);
+        }
+    } else if (expected.is_object()) {
+        ASSERT_TRUE(actual.is_object()) << where;
+        for (const auto& [key, value] : expected.items()) {
+            ASSERT_TRUE(actual.contains(key)) << where << "." << key;
+            if (key == "reason") {
+                continue; // prose with round-off in it; the verdict is compared exactly
+            }
+            expectClose(actual[key], value, where + "." + key);
+        }
+        EXPECT_EQ(actual.size(), expected.size()) << where;
+    } else {
+        EXPECT_EQ(actual, expected) << where;
+    }
+}
+
+} // namespace
+
+TEST(CliAnalyze, EveryProjectMatchesItsGoldenAnalysis)
+{
+    const bool update = std::getenv("PREHENSILE_UPDATE_GOLDEN") != nullptr;
+    const auto files = projects();
+    ASSERT_GE(files.size(), 6u);
+    for (const fs::path& file : files) {
+        const CliRun r = runCli("analyze \"" + file.string() + "\" --format json");
+        EXPECT_EQ(r.status, 0) << file << "\n" << r.err;
+        EXPECT_TRUE(r.err.empty()) << r.err;
+        const std::string name = file.filename().string();
+        const fs::path golden = source("tests/data/golden/" + name.substr(0, name.size() - 11) + ".analysis.json");
+        if (update) {
+            std::ofstream(golden) << r.out;
+            continue;
+        }
+        std::ifstream in(golden);
+        ASSERT_TRUE(in.good()) << "no golden analysis " << golden;
+        const Json expected = Json::parse(in);
+        expectClose(Json::parse(r.out), expected, name);
+    }
+}
+
+TEST(CliAnalyze, JsonHasTheDocumentedKeys)
+{
+    const CliRun r = runCli("analyze \"" + source("projects/paper-example.grasp.json") + "\" --format json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Json j = Json::parse(r.out);
+    ASSERT_EQ(j["wrench"].size(), 3u);
+    ASSERT_EQ(j["stiffness"].size(), 3u);
+    ASSERT_EQ(j["stiffness"][0].size(), 3u);
+    ASSERT_EQ(j["eigenvalues"].size(), 3u);
+    ASSERT_EQ(j["eigenvectors"].size(), 3u);
+    EXPECT_TRUE(j["stable"].get<bool>());
+    EXPECT_EQ(j["verdict"], "stable");
+    // eq. (41) and Table 1
+    EXPECT_NEAR(j["stiffness"][0][0].get<double>(), 620.704239, 1e-5);
+    EXPECT_NEAR(j["stiffness"][1][1].get<double>(), 630.146174, 1e-5);
+    EXPECT_NEAR(j["stiffness"][0][2].get<double>(), -0.0916309, 1e-7);
+    EXPECT_NEAR(j["stiffness"][2][2].get<double>(), 0.0064461, 1e-7);
+    const auto& l = j["eigenvalues"];
+    EXPECT_LT(l[0].get<double>(), l[1].get<double>());
+    EXPECT_LT(l[1].get<double>(), l[2].get<double>());
+    EXPECT_NEAR(l[0].get<double>(), 0.0064325, 1e-7);
+    // row p of eigenvectors belongs to eigenvalue p: mode 3 of Table 1 (rotation) comes first
+    EXPECT_NEAR(std::abs(j["eigenvectors"][0][2].get<double>()), 1.0, 1e-6);
+    EXPECT_NEAR(std::abs(j["eigenvectors"][2][1].get<double>()), 1.0, 1e-12);
+    // 4 contacts x 5 parameters + 4 joints
+    ASSERT_EQ(j["sensitivities"].size(), 24u);
+    bool found = false;
+    for (const Json& s : j["sensitivities"]) {
+        ASSERT_EQ(s["direction"].size(), 3u);
+        ASSERT_EQ(s["d_eigenvalues"].size(), 3u);
+        if (s["parameter"] == "fingers[0].joints[1].contacts[0].kappa_o") {
+            found = true;
+            EXPECT_NEAR(s["direction"][0].get<double>(), 0.63, 0.005); // Table 2, b_o12
+            EXPECT_NEAR(s["direction"][1].get<double>(), -0.65, 0.005);
+        }
+    }
+    EXPECT_TRUE(found);
+}
+
+TEST(CliAnalyze, TextOutputShowsVerdictAndMatrix)
+{
+    const CliRun r = runCli("analyze \"" + source("projects/paper-example.grasp.json") + "\"");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("verdict: stable"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("620.7042"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("lambda_1 = "), std::string::npos);
+}
+
+TEST(CliAnalyze, BadFileExitsTwoWithTheFieldOnStderr)
+{
+    const fs::path bad = fs::temp_directory_path() / "prehensile-cli-bad.grasp.json";
+    {
+        std::ifstream in(source("projects/paper-example.grasp.json"));
+        std::string text((std::istreambuf_iterator<char>(in)), {});
+        const auto at = text.find("\"stiffness\": 10");
+        ASSERT_NE(at, std::string::npos);
+        text.replace(at, 15, "\"stiffness\": -3");
+        std::ofstream(bad) << text;
+    }
+    const CliRun r = runCli("analyze \"" + bad.string() + "\" --format json");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_NE(r.err.find("fingers[0].joints[0].stiffness: expected a positive number, got -3"), std::string::npos)
+        << r.err;
+    fs::remove(bad);
+    const CliRun missing = runCli("analyze /nonexistent/grasp.json");
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_NE(missing.err.find("/nonexistent/grasp.json"), std::string::npos) << missing.err;
+    EXPECT_EQ(runCli("analyze").status, 2);
+    EXPECT_EQ(runCli("frobnicate").status, 2);
+}
+
+TEST(CliAnalyze, DegenerateGraspExitsOne)
+{
+    const fs::path bad = fs::temp_directory_path() / "prehensile-cli-degenerate.grasp.json";
+    {
+        std::ifstream in(source("projects/paper-example.grasp.json"));
+        std::string text((std::istreambuf_iterator<char>(in)), {});
+        const auto at = text.find("\"kappa_f\": 200");
+        ASSERT_NE(at, std::string::npos);
+        text.replace(at, 14, "\"kappa_f\": -200");
+        std::ofstream(bad) << text;
+    }
+    const CliRun r = runCli("analyze \"" + bad.string() + "\" --format json");
+    EXPECT_EQ(r.status, 1);
+    const Json j = Json::parse(r.out);
+    EXPECT_EQ(j["verdict"], "degenerate");
+    EXPECT_FALSE(j.contains("stiffness")); // no numbers for a degenerate grasp
+    EXPECT_NE(r.err.find("fingers[0].joints[0].contacts[0].kappa_o: kappa_o + kappa_f must be > 0"), std::string::npos)
+        << r.err;
+    fs::remove(bad);
+}
