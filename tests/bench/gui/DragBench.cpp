@@ -1,0 +1,141 @@
+// 500 drag moves on the five-finger, four-joint hand in the full main window, offscreen. One
+// move is: the mouse event, the command it pushes (merged into the drag's undo step), the
+// batched analysis, and the repaint of what changed (canvas, panels). Reports the median and
+// the 95th percentile of one move.
+//
+//   QT_QPA_PLATFORM=offscreen build/tests/bench/gui/prehensile-gui-bench
+#include "canvas/GraspCanvas.h"
+#include "document/ExampleGrasps.h"
+#include "document/GraspDocument.h"
+#include "geometry/Kinematics.h"
+#include "window/FileController.h"
+#include "window/MainWindow.h"
+
+#include <Eigen/Geometry>
+#include <benchmark/benchmark.h>
+
+#include <QApplication>
+#include <QFileInfo>
+#include <QMouseEvent>
+#include <QUndoStack>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+using namespace prehensile;
+using namespace prehensile::widgets;
+
+namespace {
+
+/// Five fingers of four revolute joints around a disc, when the project file is not there.
+Grasp fiveFingerHand()
+{
+    Grasp g;
+    g.name = "five-finger hand (built in)";
+    g.objectPose = {0.0, 0.06, 0.0};
+    for (int i = 0; i < 5; ++i) {
+        Finger f = ExampleGrasps::defaultFinger("f" + std::to_string(i), {-0.04 + 0.02 * i, 0.0, 0.0});
+        f.joints.clear();
+        for (int j = 0; j < 4; ++j) {
+            Joint joint = ExampleGrasps::defaultJoint(0.022);
+            joint.initialValue = j == 0 ? std::numbers::pi / 2.0 : (i < 2 ? -0.25 : 0.25);
+            joint.link.contacts.push_back(
+                ExampleGrasps::defaultContact(0.011, 0.005, i < 2 ? Side::Right : Side::Left));
+            f.joints.push_back(joint);
+        }
+        g.fingers.push_back(f);
+    }
+    return g;
+}
+
+class PaintCounter : public QObject {
+public:
+    int paints = 0;
+    bool eventFilter(QObject*, QEvent* e) override
+    {
+        if (e->type() == QEvent::Paint) {
+            ++paints;
+        }
+        return false;
+    }
+};
+
+void sendMouse(QWidget* w, QEvent::Type type, const QPointF& p, Qt::MouseButtons buttons)
+{
+    QMouseEvent e(type, p, w->mapToGlobal(p), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons,
+                  Qt::NoModifier);
+    QApplication::sendEvent(w, &e);
+}
+
+void BM_DragMoveFiveFingerHand(benchmark::State& state)
+{
+    MainWindow window;
+    window.files()->setInteractive(false);
+    const QString path = QStringLiteral(PREHENSILE_SOURCE_DIR "/projects/five-finger-hand.grasp.json");
+    if (!QFileInfo::exists(path) || !window.files()->openFile(path)) {
+        window.document()->reset(fiveFingerHand());
+    }
+    window.resize(1400, 880);
+    window.show();
+    QApplication::processEvents();
+    GraspCanvas* canvas = window.canvas();
+    canvas->fitToView();
+    QApplication::processEvents();
+    PaintCounter counter;
+    canvas->installEventFilter(&counter);
+
+    // Turn the proximal joint of the middle finger: grab its first link 40 % along.
+    GraspDocument* doc = window.document();
+    const int finger = static_cast<int>(doc->grasp().fingers.size()) / 2;
+    const FingerFrames frames = fingerFrames(doc->grasp().fingers[finger]);
+    const Eigen::Vector2d pivot = frames.joints[0].topRightCorner<2, 1>();
+    const Eigen::Vector2d arm =
+        0.4 * doc->grasp().fingers[finger].joints[0].link.length * frames.joints[0].block<2, 1>(0, 0);
+    sendMouse(canvas, QEvent::MouseButtonPress, canvas->toPx(pivot + arm), Qt::LeftButton);
+
+    std::vector<double> times;
+    times.reserve(static_cast<std::size_t>(state.max_iterations));
+    int k = 0;
+    for (auto _ : state) {
+        const double angle = 0.3 * std::sin(2.0 * std::numbers::pi * (k + 1) / 125.0);
+        const QPointF p = canvas->toPx(pivot + Eigen::Rotation2Dd(angle) * arm);
+        const auto start = std::chrono::steady_clock::now();
+        sendMouse(canvas, QEvent::MouseMove, p, Qt::LeftButton);
+        QApplication::processEvents(); // batched analysis, panels, repaint of the dirty widgets
+        const auto stop = std::chrono::steady_clock::now();
+        const double seconds = std::chrono::duration<double>(stop - start).count();
+        state.SetIterationTime(seconds);
+        times.push_back(seconds);
+        ++k;
+    }
+    const int steps = doc->undoStack()->count();
+    sendMouse(canvas, QEvent::MouseButtonRelease, canvas->toPx(pivot + arm), Qt::NoButton);
+    std::sort(times.begin(), times.end());
+    const auto at = [&](double q) {
+        return times[std::min(times.size() - 1, static_cast<std::size_t>(q * times.size()))];
+    };
+    state.counters["median_ms"] = at(0.5) * 1e3;
+    state.counters["p95_ms"] = at(0.95) * 1e3;
+    state.counters["max_ms"] = times.back() * 1e3;
+    state.counters["paints_per_move"] = static_cast<double>(counter.paints) / static_cast<double>(times.size());
+    state.counters["undo_steps"] = steps; // the whole drag merged into one
+}
+
+} // namespace
+
+BENCHMARK(BM_DragMoveFiveFingerHand)->Iterations(500)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+int main(int argc, char** argv)
+{
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    }
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("PrehensileBench"));
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -1,0 +1,269 @@
+// Mouse on the canvas -> commands -> model: the joint turns by the angle the mouse swept about
+// the joint axis, the contact slides by the mouse's travel along the link, one drag is one undo
+// step, Esc cancels, and the analysis panel shows exactly what analyze() gives afterwards.
+#include "WidgetTestSupport.h"
+
+#include "document/ExampleGrasps.h"
+#include "mechanics/Analysis.h"
+#include "panels/AnalysisFormat.h"
+#include "panels/AnalysisPanel.h"
+
+#include <QTableWidget>
+#include <QTest>
+#include <QUndoStack>
+#include <cmath>
+#include <numbers>
+
+using namespace prehensile;
+using namespace prehensile::widgets;
+using namespace prehensile::widgets::test;
+
+class CanvasInteractionTest : public QObject {
+    Q_OBJECT
+private slots:
+    void init();
+    void cleanup();
+    void dragLinkTurnsRevoluteJointByTheSweptAngle();
+    void dragContactSlidesItAlongTheLink();
+    void shiftDragOfLinkEndChangesItsLength();
+    void dragFingerBaseMovesTheFinger();
+    void oneDragIsOneUndoStep();
+    void escapeCancelsTheDrag();
+    void arrowKeysNudgeTheSelection();
+    void analysisPanelShowsExactlyWhatAnalyzeGives();
+    void degenerateGraspShowsTheCoreErrorAndNoNumbers();
+
+private:
+    /// Presses at `from`, moves in `steps` to `to`, releases.
+    void drag(const QPoint& from, const QPoint& to, int steps = 12, Qt::KeyboardModifiers mods = {});
+    std::unique_ptr<GraspDocument> doc_;
+    std::unique_ptr<GraspCanvas> canvas_;
+};
+
+void CanvasInteractionTest::init()
+{
+    doc_ = std::make_unique<GraspDocument>();
+    doc_->reset(ExampleGrasps::paperExample());
+    canvas_ = std::make_unique<GraspCanvas>(doc_.get());
+    canvas_->resize(900, 700);
+    canvas_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(canvas_.get()));
+    canvas_->fitToView();
+    doc_->recomputeNow();
+}
+
+void CanvasInteractionTest::cleanup()
+{
+    canvas_.reset();
+    doc_.reset();
+}
+
+void CanvasInteractionTest::drag(const QPoint& from, const QPoint& to, int steps, Qt::KeyboardModifiers mods)
+{
+    QTest::mouseMove(canvas_.get(), from);
+    QTest::mousePress(canvas_.get(), Qt::LeftButton, mods, from);
+    for (int k = 1; k <= steps; ++k) {
+        const QPointF p = QPointF(from) + (QPointF(to) - QPointF(from)) * (double(k) / steps);
+        QTest::mouseMove(canvas_.get(), p.toPoint());
+    }
+    QTest::mouseRelease(canvas_.get(), Qt::LeftButton, mods, to);
+}
+
+void CanvasInteractionTest::dragLinkTurnsRevoluteJointByTheSweptAngle()
+{
+    const double q0 = doc_->grasp().fingers[0].joints[0].initialValue;
+    const FingerFrames frames = fingerFrames(doc_->grasp().fingers[0]);
+    const Eigen::Vector2d pivot = origin(frames.joints[0]);
+    const Eigen::Vector2d axis = xAxis(frames.joints[0]);
+    // Grab link 1 of the right finger 8 mm from its joint (away from the contact), turn it 20 degrees.
+    const QPoint press = pixelOf(*canvas_, pivot + 0.008 * axis);
+    const double turn = 20.0 * std::numbers::pi / 180.0;
+    const Eigen::Vector2d target = pivot + Eigen::Rotation2Dd(turn) * (0.008 * axis);
+    const QPoint release = pixelOf(*canvas_, target);
+    drag(press, release);
+
+    const double swept =
+        std::atan2((modelAt(*canvas_, release) - pivot).y(), (modelAt(*canvas_, release) - pivot).x()) -
+        std::atan2((modelAt(*canvas_, press) - pivot).y(), (modelAt(*canvas_, press) - pivot).x());
+    const double q = doc_->grasp().fingers[0].joints[0].initialValue;
+    QVERIFY2(std::abs(q - (q0 + swept)) < 1e-12, qPrintable(QString::number(q - q0 - swept)));
+    QVERIFY(std::abs((q - q0) - turn) < 1.0 * std::numbers::pi / 180.0); // within a pixel's worth
+    // The rest of the finger is untouched; the distal link followed through the kinematics.
+    QCOMPARE(doc_->grasp().fingers[0].joints[1], ExampleGrasps::paperExample().fingers[0].joints[1]);
+    QCOMPARE(doc_->selection(), GraspRef::jointRef(0, 0));
+}
+
+void CanvasInteractionTest::dragContactSlidesItAlongTheLink()
+{
+    const GraspRef ref = GraspRef::contactRef(0, 1, 0);
+    const double p0 = doc_->contact(ref).position;
+    const FingerFrames frames = fingerFrames(doc_->grasp().fingers[0]);
+    const Eigen::Vector2d axis = xAxis(frames.joints[1]);
+    const Eigen::Vector2d point = origin(frames.linkContacts[1][0]);
+    const QPoint press = pixelOf(*canvas_, point);
+    const QPoint release = pixelOf(*canvas_, point + 0.006 * axis + 0.002 * Eigen::Vector2d(-axis.y(), axis.x()));
+    drag(press, release);
+
+    const double expected = p0 + (modelAt(*canvas_, release) - modelAt(*canvas_, press)).dot(axis);
+    const double p = doc_->contact(ref).position;
+    QVERIFY2(std::abs(p - expected) < 1e-12, qPrintable(QString::number(p - expected)));
+    QVERIFY(std::abs((p - p0) - 0.006) < 0.0003); // the sideways part of the motion is ignored
+    QCOMPARE(doc_->selection(), ref);
+}
+
+void CanvasInteractionTest::shiftDragOfLinkEndChangesItsLength()
+{
+    const double l0 = doc_->grasp().fingers[1].joints[1].link.length;
+    const FingerFrames frames = fingerFrames(doc_->grasp().fingers[1]);
+    const Eigen::Vector2d axis = xAxis(frames.joints[1]);
+    const Eigen::Vector2d end = origin(frames.joints[1]) + l0 * axis;
+    const QPoint press = pixelOf(*canvas_, end);
+    const QPoint release = pixelOf(*canvas_, end + 0.005 * axis);
+    drag(press, release, 8, Qt::ShiftModifier);
+    const double expected = l0 + (modelAt(*canvas_, release) - modelAt(*canvas_, press)).dot(axis);
+    QVERIFY(std::abs(doc_->grasp().fingers[1].joints[1].link.length - expected) < 1e-12);
+    QCOMPARE(doc_->grasp().fingers[1].joints[1].initialValue,
+             ExampleGrasps::paperExample().fingers[1].joints[1].initialValue);
+}
+
+void CanvasInteractionTest::dragFingerBaseMovesTheFinger()
+{
+    const Pose2 b0 = doc_->grasp().fingers[1].base;
+    const QPoint press = pixelOf(*canvas_, {b0.x, b0.y});
+    const QPoint release = press + QPoint(-30, 12);
+    drag(press, release);
+    const Eigen::Vector2d d = modelAt(*canvas_, release) - modelAt(*canvas_, press);
+    const Pose2 b = doc_->grasp().fingers[1].base;
+    QVERIFY(std::abs(b.x - (b0.x + d.x())) < 1e-12);
+    QVERIFY(std::abs(b.y - (b0.y + d.y())) < 1e-12);
+    QCOMPARE(b.theta, b0.theta);
+}
+
+void CanvasInteractionTest::oneDragIsOneUndoStep()
+{
+    const Grasp original = doc_->grasp();
+    const FingerFrames frames = fingerFrames(original.fingers[0]);
+    const Eigen::Vector2d pivot = origin(frames.joints[0]);
+    const QPoint press = pixelOf(*canvas_, pivot + 0.008 * xAxis(frames.joints[0]));
+    drag(press, press + QPoint(-40, 25), 40);
+    QCOMPARE(doc_->undoStack()->count(), 1);
+    drag(pixelOf(*canvas_, {original.objectPose.x, original.objectPose.y}),
+         pixelOf(*canvas_, {original.objectPose.x, original.objectPose.y}) + QPoint(15, 9), 25);
+    QCOMPARE(doc_->undoStack()->count(), 2);
+    QVERIFY(!(doc_->grasp() == original));
+    doc_->undoStack()->undo();
+    doc_->undoStack()->undo();
+    QVERIFY(doc_->grasp() == original);
+    doc_->undoStack()->redo();
+    QVERIFY(doc_->grasp().fingers[0].joints[0].initialValue != original.fingers[0].joints[0].initialValue);
+    // A click without motion selects and leaves no undo step.
+    doc_->undoStack()->clear();
+    QTest::mouseClick(canvas_.get(), Qt::LeftButton, {}, pixelOf(*canvas_, {original.fingers[0].base.x, 0.0}));
+    QCOMPARE(doc_->undoStack()->count(), 0);
+    QCOMPARE(doc_->selection(), GraspRef::fingerRef(0));
+}
+
+void CanvasInteractionTest::escapeCancelsTheDrag()
+{
+    const Grasp original = doc_->grasp();
+    const FingerFrames frames = fingerFrames(original.fingers[0]);
+    const QPoint press = pixelOf(*canvas_, origin(frames.linkContacts[0][0]));
+    QTest::mousePress(canvas_.get(), Qt::LeftButton, {}, press);
+    for (int k = 1; k <= 10; ++k) {
+        QTest::mouseMove(canvas_.get(), press + QPoint(3 * k, 2 * k));
+    }
+    QVERIFY(!(doc_->grasp() == original)); // live while the mouse moves
+    QTest::keyClick(canvas_.get(), Qt::Key_Escape);
+    QVERIFY(doc_->grasp() == original);
+    QCOMPARE(doc_->undoStack()->count(), 0);
+    QVERIFY(!doc_->undoStack()->canRedo());
+    QTest::mouseRelease(canvas_.get(), Qt::LeftButton, {}, press + QPoint(30, 20));
+    QVERIFY(doc_->grasp() == original);
+    QVERIFY(!canvas_->dragging());
+}
+
+void CanvasInteractionTest::arrowKeysNudgeTheSelection()
+{
+    const Grasp original = doc_->grasp();
+    doc_->setSelection(GraspRef::jointRef(1, 0));
+    QTest::keyClick(canvas_.get(), Qt::Key_Right);
+    QTest::keyClick(canvas_.get(), Qt::Key_Right, Qt::ShiftModifier);
+    const double q = doc_->grasp().fingers[1].joints[0].initialValue;
+    QVERIFY(std::abs(q - (original.fingers[1].joints[0].initialValue + 5.5 * std::numbers::pi / 180.0)) < 1e-12);
+    doc_->setSelection(GraspRef::object());
+    QTest::keyClick(canvas_.get(), Qt::Key_Up);
+    QVERIFY(std::abs(doc_->grasp().objectPose.y - (original.objectPose.y + 0.0001)) < 1e-15);
+    while (doc_->undoStack()->canUndo()) {
+        doc_->undoStack()->undo();
+    }
+    QVERIFY(doc_->grasp() == original);
+}
+
+void CanvasInteractionTest::analysisPanelShowsExactlyWhatAnalyzeGives()
+{
+    AnalysisPanel panel(doc_.get());
+    const FingerFrames frames = fingerFrames(doc_->grasp().fingers[0]);
+    const Eigen::Vector2d pivot = origin(frames.joints[0]);
+    drag(pixelOf(*canvas_, pivot + 0.008 * xAxis(frames.joints[0])),
+         pixelOf(*canvas_, pivot + Eigen::Vector2d(0.002, 0.008)));
+    const Eigen::Vector2d c = origin(frames.linkContacts[1][0]);
+    drag(pixelOf(*canvas_, c), pixelOf(*canvas_, c + 0.004 * xAxis(frames.joints[1])));
+    QTRY_VERIFY(!doc_->analysisStale()); // the batched recompute ran on the event loop
+
+    const Analysis expected = analyze(doc_->grasp());
+    QVERIFY(expected.valid());
+    const AnalysisPanel::Scales scales = AnalysisPanel::scalesOf(expected, doc_->grasp());
+    // Each cell is the value analyze() gives, as text: the same six digits, and it reads back to
+    // the value within that precision (round-off below 1e-12 of the quantity's size reads 0).
+    auto check = [](QTableWidgetItem* item, double value, double scale) {
+        QVERIFY(item != nullptr);
+        QCOMPARE(item->text(), AnalysisFormat::number(value, scale));
+        QVERIFY2(std::abs(item->text().toDouble() - value) <= 5e-6 * std::abs(value) + 1e-12 * scale,
+                 qPrintable(item->text() + " vs " + QString::number(value, 'g', 17)));
+    };
+    QCOMPARE(panel.bannerText(), AnalysisFormat::verdictTitle(expected.verdict).toUpper());
+    for (int c2 = 0; c2 < 3; ++c2) {
+        check(panel.wrenchTable()->item(0, c2), expected.wrench(c2), scales.force);
+        for (int r = 0; r < 3; ++r) {
+            check(panel.stiffnessTable()->item(r, c2), expected.stiffness(r, c2), scales.stiffness);
+        }
+    }
+    for (int p = 0; p < 3; ++p) {
+        check(panel.eigenTable()->item(p, 0), expected.eigenvalues(p), scales.stiffness);
+        QCOMPARE(panel.eigenTable()->item(p, 1)->text(), AnalysisFormat::eigenvalueUnit(expected.eigenvectors.col(p)));
+        for (int k = 0; k < 3; ++k) {
+            check(panel.eigenTable()->item(p, 2 + k), expected.eigenvectors(k, p), 1.0);
+        }
+    }
+    QCOMPARE(panel.torqueTable()->rowCount(), static_cast<int>(expected.fingers.size()));
+    for (int i = 0; i < static_cast<int>(expected.fingers.size()); ++i) {
+        for (int j = 0; j < expected.fingers[i].jointTorques.size(); ++j) {
+            check(panel.torqueTable()->item(i, j), expected.fingers[i].jointTorques(j), scales.torque);
+        }
+    }
+    // The edit changed the numbers: they are not the paper example's any more.
+    QVERIFY(std::abs(expected.stiffness(0, 0) - 620.704239) > 1e-3);
+}
+
+void CanvasInteractionTest::degenerateGraspShowsTheCoreErrorAndNoNumbers()
+{
+    AnalysisPanel panel(doc_.get());
+    Grasp g = doc_->grasp();
+    for (Finger& f : g.fingers) {
+        for (Joint& j : f.joints) {
+            j.link.contacts.clear();
+        }
+    }
+    doc_->reset(g);
+    QTRY_VERIFY(!doc_->analysisStale());
+    const Analysis expected = analyze(g);
+    QVERIFY(!expected.valid());
+    QVERIFY(!expected.problems.empty());
+    QVERIFY(panel.problemsText().contains(QString::fromStdString(expected.problems.front().message)));
+    QCOMPARE(panel.bannerText(), AnalysisFormat::verdictTitle(Verdict::Degenerate).toUpper());
+    QVERIFY(panel.stiffnessTable()->item(0, 0) == nullptr || panel.stiffnessTable()->item(0, 0)->text().isEmpty());
+    QVERIFY(!panel.stiffnessTable()->isVisibleTo(&panel));
+}
+
+QTEST_MAIN(CanvasInteractionTest)
+#include "CanvasInteractionTest.moc"

@@ -1,0 +1,137 @@
+// Open, edit, save, reopen gives the same grasp; a bad file shows its error and keeps the
+// current document; saving goes through QSaveFile and reports failures.
+#include "WidgetTestSupport.h"
+
+#include "document/ExampleGrasps.h"
+#include "window/FileController.h"
+#include "window/MainWindow.h"
+
+#include <QImage>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+using namespace prehensile;
+using namespace prehensile::widgets;
+using namespace prehensile::widgets::test;
+
+class FileRoundTripTest : public QObject {
+    Q_OBJECT
+private slots:
+    void openEditSaveReopenGivesEqualGrasps();
+    void badFileShowsItsErrorAndKeepsTheDocument();
+    void saveToAnUnwritablePlaceFailsAndKeepsTheModifiedMark();
+    void exampleProjectsOpen();
+    void windowRendersToAPng();
+};
+
+void FileRoundTripTest::openEditSaveReopenGivesEqualGrasps()
+{
+    QTemporaryDir dir;
+    GraspDocument doc;
+    doc.reset(ExampleGrasps::paperExample());
+    QString error;
+    const QString path = dir.filePath(QStringLiteral("a.grasp.json"));
+    QVERIFY2(doc.save(path, &error), qPrintable(error));
+    GraspDocument reopened;
+    QVERIFY2(reopened.load(path, &error), qPrintable(error));
+    QVERIFY(reopened.grasp() == doc.grasp());
+
+    reopened.setSelection(GraspRef::contactRef(0, 0, 0));
+    Contact c = reopened.contact(GraspRef::contactRef(0, 0, 0));
+    c.kappaObject = 87.5;
+    c.surfaceStiffness(0, 1) = c.surfaceStiffness(1, 0) = 12.0;
+    reopened.setContact(GraspRef::contactRef(0, 0, 0), c);
+    reopened.setJointValue(1, 1, -1.2345678901234567);
+    reopened.setFingerBase(0, {0.0123, -0.0011, 0.1});
+    QVERIFY2(reopened.save(path, &error), qPrintable(error));
+    QCOMPARE(reopened.filePath(), QFileInfo(path).absoluteFilePath());
+
+    GraspDocument third;
+    QVERIFY2(third.load(path, &error), qPrintable(error));
+    QVERIFY(third.grasp() == reopened.grasp());
+    QVERIFY(!third.isModified());
+}
+
+void FileRoundTripTest::badFileShowsItsErrorAndKeepsTheDocument()
+{
+    QTemporaryDir dir;
+    GraspDocument doc;
+    doc.reset(ExampleGrasps::paperExample());
+    doc.setJointValue(0, 0, 0.5); // an unsaved edit too
+    const Grasp before = doc.grasp();
+    FileController files(&doc, nullptr);
+    files.setInteractive(false);
+    QStringList errors;
+    connect(&files, &FileController::error, this, [&errors](const QString& m) { errors << m; });
+
+    const QString bad = dir.filePath(QStringLiteral("bad.grasp.json"));
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("{ \"format_version\": 1, \"fingers\": [ { \"joints\": [ { \"stiffness\": -3 } ] } ] ");
+    f.close();
+    QVERIFY(!files.openFile(bad));
+    QCOMPARE(errors.size(), 1);
+    QVERIFY(!errors[0].isEmpty());
+    QVERIFY(doc.grasp() == before);
+    QVERIFY(doc.filePath().isEmpty());
+
+    QVERIFY(!files.openFile(dir.filePath(QStringLiteral("missing.grasp.json"))));
+    QCOMPARE(errors.size(), 2);
+    QVERIFY(errors[1].contains(QStringLiteral("missing.grasp.json")));
+    QVERIFY(doc.grasp() == before);
+
+    // Every bad file of the core's test set is refused with a message.
+    const QDir badDir(QStringLiteral(PREHENSILE_SOURCE_DIR "/tests/data/bad"));
+    for (const QFileInfo& info : badDir.entryInfoList({QStringLiteral("*.json")}, QDir::Files)) {
+        QVERIFY2(!files.openFile(info.absoluteFilePath()), qPrintable(info.fileName()));
+        QVERIFY(!files.lastError().isEmpty());
+        QVERIFY(doc.grasp() == before);
+    }
+}
+
+void FileRoundTripTest::saveToAnUnwritablePlaceFailsAndKeepsTheModifiedMark()
+{
+    GraspDocument doc;
+    doc.reset(ExampleGrasps::paperExample());
+    doc.undoStack()->push(new QUndoCommand); // any entry: the document is modified
+    QVERIFY(doc.isModified());
+    QString error;
+    QVERIFY(!doc.save(QStringLiteral("/proc/no-such-dir/x.grasp.json"), &error));
+    QVERIFY(!error.isEmpty());
+    QVERIFY(doc.isModified());
+}
+
+void FileRoundTripTest::exampleProjectsOpen()
+{
+    const QDir dir(QStringLiteral(PREHENSILE_SOURCE_DIR "/projects"));
+    const auto files = dir.entryInfoList({QStringLiteral("*.grasp.json")}, QDir::Files);
+    if (files.isEmpty()) {
+        QSKIP("no example projects yet");
+    }
+    for (const QFileInfo& info : files) {
+        GraspDocument doc;
+        QString error;
+        QVERIFY2(doc.load(info.absoluteFilePath(), &error), qPrintable(info.fileName() + ": " + error));
+        QVERIFY(!doc.grasp().fingers.empty());
+    }
+}
+
+void FileRoundTripTest::windowRendersToAPng()
+{
+    QTemporaryDir dir;
+    MainWindow window;
+    window.files()->setInteractive(false);
+    window.openPaperExample();
+    window.resize(1200, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const QString png = dir.filePath(QStringLiteral("w.png"));
+    QVERIFY(window.saveScreenshot(png));
+    const QImage image(png);
+    QCOMPARE(image.width(), window.width() * static_cast<int>(window.devicePixelRatio()));
+    QVERIFY(window.windowTitle().contains(QStringLiteral("Prehensile")));
+}
+
+QTEST_MAIN(FileRoundTripTest)
+#include "FileRoundTripTest.moc"

@@ -1,0 +1,160 @@
+// The property panel: a value the core refuses leaves the document unchanged and shows the
+// core's message at the field; a slider drag is one undo step and updates the analysis live.
+#include "WidgetTestSupport.h"
+
+#include "document/ExampleGrasps.h"
+#include "mechanics/Validation.h"
+#include "panels/PropertiesPanel.h"
+#include "panels/PropertyPage.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QSlider>
+#include <QTest>
+#include <QUndoStack>
+
+using namespace prehensile;
+using namespace prehensile::widgets;
+
+class PropertiesTest : public QObject {
+    Q_OBJECT
+private slots:
+    void init();
+    void cleanup();
+    void rejectedKappaLeavesDocumentUnchangedAndShowsTheCoreMessage();
+    void rejectedJointStiffnessShowsTheCoreMessage();
+    void nonPressingForceIsRefused();
+    void sliderDragIsOneUndoStepAndUpdatesTheAnalysisLive();
+    void typedValuesUseDisplayUnits();
+    void panelFollowsTheSelection();
+
+private:
+    std::unique_ptr<GraspDocument> doc_;
+    std::unique_ptr<PropertiesPanel> panel_;
+};
+
+void PropertiesTest::init()
+{
+    doc_ = std::make_unique<GraspDocument>();
+    doc_->reset(ExampleGrasps::paperExample());
+    panel_ = std::make_unique<PropertiesPanel>(doc_.get());
+    panel_->show();
+}
+
+void PropertiesTest::cleanup()
+{
+    panel_.reset();
+    doc_.reset();
+}
+
+void PropertiesTest::rejectedKappaLeavesDocumentUnchangedAndShowsTheCoreMessage()
+{
+    const GraspRef ref = GraspRef::contactRef(1, 0, 0);
+    doc_->setSelection(ref);
+    const Grasp before = doc_->grasp();
+    auto* kappa = panel_->findChild<ValueField*>(QStringLiteral("kappaObject"));
+    QVERIFY(kappa != nullptr && kappa->isVisibleTo(panel_.get()));
+    kappa->spinBox()->setValue(-250.0); // kappa_o + kappa_f = -50 1/m
+
+    QVERIFY(doc_->grasp() == before);
+    QCOMPARE(doc_->undoStack()->count(), 0);
+    Contact refused = before.fingers[1].joints[0].link.contacts[0];
+    refused.kappaObject = -250.0;
+    const auto problems = validateContact(refused, contactPath(1, 0, 0));
+    QCOMPARE(problems.size(), std::size_t(1));
+    const QString message = QString::fromStdString(problems[0].message);
+    QCOMPARE(panel_->message(), message);
+    QCOMPARE(kappa->spinBox()->toolTip(), message);
+    QVERIFY(message.contains(QStringLiteral("fingers[1].joints[0].contacts[0].kappa_o")));
+    QCOMPARE(kappa->value(), 100.0); // the field shows the document's value again
+
+    // The next accepted edit clears the message.
+    kappa->spinBox()->setValue(120.0);
+    QCOMPARE(panel_->message(), QString());
+    QCOMPARE(doc_->contact(ref).kappaObject, 120.0);
+    QCOMPARE(doc_->undoStack()->count(), 1);
+}
+
+void PropertiesTest::rejectedJointStiffnessShowsTheCoreMessage()
+{
+    doc_->setSelection(GraspRef::jointRef(0, 1));
+    const Grasp before = doc_->grasp();
+    auto* stiffness = panel_->findChild<ValueField*>(QStringLiteral("stiffness"));
+    QVERIFY(stiffness != nullptr && stiffness->isVisibleTo(panel_.get()));
+    stiffness->spinBox()->setValue(-3.0);
+    QVERIFY(doc_->grasp() == before);
+    Joint refused = before.fingers[0].joints[1];
+    refused.stiffness = -3.0;
+    const auto problems = validateJoint(refused, jointPath(0, 1));
+    QVERIFY(!problems.empty());
+    QCOMPARE(panel_->message(), QString::fromStdString(problems[0].message));
+}
+
+void PropertiesTest::nonPressingForceIsRefused()
+{
+    doc_->setSelection(GraspRef::contactRef(0, 0, 0));
+    const Grasp before = doc_->grasp();
+    auto* force = panel_->findChild<ValueField*>(QStringLiteral("normalForce"));
+    force->spinBox()->setValue(0.0);
+    QVERIFY(doc_->grasp() == before);
+    QVERIFY(panel_->message().contains(QStringLiteral("normal_force")));
+}
+
+void PropertiesTest::sliderDragIsOneUndoStepAndUpdatesTheAnalysisLive()
+{
+    const GraspRef ref = GraspRef::contactRef(0, 0, 0);
+    doc_->setSelection(ref);
+    doc_->recomputeNow();
+    const Eigen::Vector3d lambda0 = doc_->analysis().eigenvalues;
+    auto* kappa = panel_->findChild<ValueField*>(QStringLiteral("kappaObject"));
+    QSlider* slider = kappa->slider();
+    QVERIFY(slider->isVisibleTo(panel_.get()));
+    emit slider->sliderPressed();
+    std::vector<double> seen;
+    for (int position = slider->value(); position < slider->value() + 200; position += 25) {
+        slider->setValue(position);
+        QTRY_VERIFY(!doc_->analysisStale()); // recomputed on the next event-loop pass
+        seen.push_back(doc_->analysis().eigenvalues(0));
+    }
+    emit slider->sliderReleased();
+    QCOMPARE(doc_->undoStack()->count(), 1);
+    QVERIFY(doc_->contact(ref).kappaObject > 100.0);
+    QVERIFY(doc_->analysis().eigenvalues != lambda0);
+    QVERIFY(seen.size() > 3 && seen.front() != seen.back());
+    doc_->undoStack()->undo();
+    QCOMPARE(doc_->contact(ref).kappaObject, 100.0);
+    QCOMPARE(kappa->value(), 100.0);
+}
+
+void PropertiesTest::typedValuesUseDisplayUnits()
+{
+    doc_->setSelection(GraspRef::contactRef(0, 1, 0));
+    auto* position = panel_->findChild<ValueField*>(QStringLiteral("position"));
+    QCOMPARE(position->spinBox()->suffix(), QStringLiteral(" mm"));
+    QCOMPARE(position->spinBox()->value(), 15.0);
+    position->spinBox()->setValue(12.5);
+    QCOMPARE(doc_->contact(GraspRef::contactRef(0, 1, 0)).position, 0.0125);
+
+    doc_->setSelection(GraspRef::jointRef(0, 0));
+    auto* q0 = panel_->findChild<ValueField*>(QStringLiteral("initialValue"));
+    QCOMPARE(q0->spinBox()->value(), 45.0);
+    auto* type = panel_->findChild<QComboBox*>(QStringLiteral("type"));
+    type->setCurrentIndex(1);
+    emit type->activated(1);
+    QCOMPARE(doc_->grasp().fingers[0].joints[0].type, JointType::Prismatic);
+    QCOMPARE(q0->spinBox()->suffix(), QStringLiteral(" mm"));
+    auto* stiffness = panel_->findChild<ValueField*>(QStringLiteral("stiffness"));
+    QCOMPARE(stiffness->spinBox()->suffix(), QStringLiteral(" N/m"));
+}
+
+void PropertiesTest::panelFollowsTheSelection()
+{
+    doc_->setSelection(GraspRef::fingerRef(1));
+    QCOMPARE(panel_->currentPage()->target(), GraspRef::fingerRef(1));
+    doc_->setSelection({});
+    QCOMPARE(panel_->currentPage()->target().kind, RefKind::None);
+    QVERIFY(panel_->findChild<ValueField*>(QStringLiteral("objectY"))->isVisibleTo(panel_.get()));
+}
+
+QTEST_MAIN(PropertiesTest)
+#include "PropertiesTest.moc"

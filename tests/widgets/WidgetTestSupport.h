@@ -1,0 +1,50 @@
+#pragma once
+
+#include "canvas/GraspCanvas.h"
+#include "document/GraspDocument.h"
+#include "geometry/Kinematics.h"
+
+#include <Eigen/Geometry>
+#include <QFile>
+#include <QPoint>
+#include <cmath>
+
+namespace prehensile::widgets::test {
+
+/// Pixel (rounded as QTest sends it) of a model point on the canvas.
+inline QPoint pixelOf(const GraspCanvas& canvas, const Eigen::Vector2d& model)
+{
+    return canvas.toPx(model).toPoint();
+}
+
+/// Model point under a pixel.
+inline Eigen::Vector2d modelAt(const GraspCanvas& canvas, const QPoint& px)
+{
+    return canvas.view().toModel(QPointF(px));
+}
+
+inline Eigen::Vector2d origin(const Transform2& t)
+{
+    return t.topRightCorner<2, 1>();
+}
+
+inline Eigen::Vector2d xAxis(const Transform2& t)
+{
+    return t.block<2, 1>(0, 0);
+}
+
+inline QByteArray readAll(const QString& path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        return {};
+    }
+    return f.readAll();
+}
+
+inline QString paperExamplePath()
+{
+    return QStringLiteral(PREHENSILE_SOURCE_DIR "/projects/paper-example.grasp.json");
+}
+
+} // namespace prehensile::widgets::test
