@@ -3,6 +3,7 @@
 #include "io/FieldError.h"
 
 #include <algorithm>
+#include <cctype>
 #include <optional>
 #include <string_view>
 #include <unordered_set>
@@ -28,6 +29,55 @@ TextPosition textPosition(const std::string& text, std::size_t byteOffset)
 
 namespace {
 
+/// Strings in messages are cut to this many bytes (at a character boundary).
+constexpr std::size_t maxQuotedBytes = 40;
+
+bool isPlainKey(std::string_view key)
+{
+    if (key.empty() || key.size() > maxQuotedBytes) {
+        return false;
+    }
+    return std::all_of(key.begin(), key.end(), [](char c) {
+        const auto byte = static_cast<unsigned char>(c);
+        return byte >= 0x80u || std::isalnum(byte) != 0 || c == '_' || c == '-';
+    });
+}
+
+} // namespace
+
+std::string quoteForMessage(const std::string& text)
+{
+    std::string shown = text;
+    if (shown.size() > maxQuotedBytes) {
+        std::size_t cut = maxQuotedBytes;
+        while (cut > 0 && (static_cast<unsigned char>(shown[cut]) & 0xC0u) == 0x80u) {
+            --cut;
+        }
+        shown = shown.substr(0, cut) + "...";
+    }
+    return Json(shown).dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+std::string memberPath(const std::string& objectPath, std::string_view key)
+{
+    if (!isPlainKey(key)) {
+        return objectPath + "[" + quoteForMessage(std::string(key)) + "]";
+    }
+    return objectPath.empty() ? std::string(key) : objectPath + "." + std::string(key);
+}
+
+std::string elementPath(const std::string& arrayPath, std::size_t index)
+{
+    std::string path = arrayPath;
+    path += '[';
+    path += std::to_string(index);
+    path += ']';
+    return path;
+}
+
+namespace {
+
+/// How much of nlohmann's "last read" text a syntax error shows.
 constexpr std::size_t maxLastReadShown = 24;
 
 /// nlohmann's exception text is "[json.exception.parse_error.101] parse error at line 1,
@@ -164,15 +214,9 @@ private:
             const OpenContainer& c = open_[i];
             if (c.value->is_array()) {
                 // An enclosing array already holds the open element; the innermost one not yet.
-                const std::size_t index = i + 1 < open_.size() ? c.count - 1 : c.count;
-                path += '[';
-                path += std::to_string(index);
-                path += ']';
+                path = elementPath(path, i + 1 < open_.size() ? c.count - 1 : c.count);
             } else {
-                if (!path.empty()) {
-                    path += '.';
-                }
-                path += c.key;
+                path = memberPath(path, c.key);
             }
         }
         return path;

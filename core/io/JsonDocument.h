@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 
 namespace prehensile {
 
@@ -21,6 +22,15 @@ struct TextPosition {
     std::size_t column = 1;
 };
 TextPosition textPosition(const std::string& text, std::size_t byteOffset);
+
+/// A string quoted and escaped as JSON for a message, cut short when long.
+std::string quoteForMessage(const std::string& text);
+
+/// Paths name values in messages: `fingers[1].joints[0].q0`. A key that is not a plain word
+/// (control characters, spaces, dots, brackets, quotes, or very long) is written quoted, as in
+/// `object["bad key"]`, so the path stays one readable line.
+std::string memberPath(const std::string& objectPath, std::string_view key);
+std::string elementPath(const std::string& arrayPath, std::size_t index);
 
 /// Parses strict JSON (no comments, nothing after the value). Beyond what the JSON grammar
 /// demands it rejects duplicate keys (JSON leaves their meaning open), numbers that overflow a

@@ -10,9 +10,6 @@ namespace prehensile {
 
 namespace {
 
-/// Strings in messages are cut to this many bytes (at a character boundary).
-constexpr std::size_t maxQuotedBytes = 40;
-
 std::string quotedList(std::initializer_list<std::string_view> names)
 {
     std::string list;
@@ -49,19 +46,6 @@ std::size_t editDistance(std::string_view a, std::string_view b)
 
 } // namespace
 
-std::string quoteForMessage(const std::string& text)
-{
-    std::string shown = text;
-    if (shown.size() > maxQuotedBytes) {
-        std::size_t cut = maxQuotedBytes;
-        while (cut > 0 && (static_cast<unsigned char>(shown[cut]) & 0xC0u) == 0x80u) {
-            --cut;
-        }
-        shown = shown.substr(0, cut) + "...";
-    }
-    return Json(shown).dump(-1, ' ', false, Json::error_handler_t::replace);
-}
-
 std::string describeJson(const Json& value)
 {
     switch (value.type()) {
@@ -84,16 +68,6 @@ std::string describeJson(const Json& value)
     default:
         return "a value of type " + std::string(value.type_name());
     }
-}
-
-std::string memberPath(const std::string& objectPath, std::string_view key)
-{
-    return objectPath.empty() ? std::string(key) : objectPath + "." + std::string(key);
-}
-
-std::string elementPath(const std::string& arrayPath, std::size_t index)
-{
-    return arrayPath + "[" + std::to_string(index) + "]";
 }
 
 double readNumber(const Json& value, const std::string& path)

@@ -18,11 +18,6 @@ namespace prehensile {
 /// A short description of a value for messages: `string "abc"`, `-3`, `true`, `null`,
 /// `an array`, `an object`.
 std::string describeJson(const Json& value);
-/// A string quoted and escaped as JSON, cut short when long.
-std::string quoteForMessage(const std::string& text);
-
-std::string memberPath(const std::string& objectPath, std::string_view key);
-std::string elementPath(const std::string& arrayPath, std::size_t index);
 
 /// A finite number; JSON integers are accepted.
 double readNumber(const Json& value, const std::string& path);

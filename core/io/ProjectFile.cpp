@@ -265,7 +265,7 @@ LoadResult parseProject(const std::string& text)
         }
         return {std::move(grasp), {}};
     } catch (const FieldError& e) {
-        return {std::nullopt, {e.path(), e.what()}};
+        return {std::nullopt, {e.path(), e.message()}};
     } catch (const nlohmann::json::exception& e) {
         // Not expected: every access above is checked first. Still a message, never a crash.
         return failure(std::string("cannot read the project: ") + e.what());

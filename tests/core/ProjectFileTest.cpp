@@ -615,6 +615,19 @@ TEST(ProjectFileBadFiles, OverflowInAnArrayNamesTheElement)
               "double");
 }
 
+TEST(ProjectFileBadFiles, UnusualKeysAreQuotedInPaths)
+{
+    const std::string head =
+        R"({"format": "prehensile-grasp", "version": 1, "object": {"pose": {"x": 0, "y": 0, "theta": 0}, )";
+    // An escaped NUL must not cut the message short.
+    EXPECT_EQ(parseProject(head + R"("\u0000": 1}})").error.message,
+              R"(object["\u0000"]: unknown key (allowed keys: "pose", "outline"))");
+    EXPECT_EQ(parseProject(head + R"("out line": 1}})").error.message,
+              R"(object["out line"]: unknown key (did you mean "outline"?))");
+    EXPECT_EQ(parseProject(head + "\"" + std::string(100, 'k') + "\": 1}}").error.message,
+              "object[\"" + std::string(40, 'k') + "...\"]: unknown key (allowed keys: \"pose\", \"outline\")");
+}
+
 // ---------------------------------------------------------------------------------------------
 // Hostile input: bounded, never a crash
 
