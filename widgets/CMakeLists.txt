@@ -24,6 +24,7 @@ add_library(prehensile-widgets STATIC
   canvas/PalmItem.cpp
   canvas/GridItem.cpp
   canvas/CanvasPicker.cpp
+  canvas/SpriteCache.cpp
   canvas/GraspCanvas.cpp
   canvas/tools/CanvasCursors.cpp
   canvas/tools/DragTool.cpp

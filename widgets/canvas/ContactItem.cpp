@@ -1,5 +1,7 @@
 #include "canvas/ContactItem.h"
 
+#include "canvas/SpriteCache.h"
+
 #include <QPainter>
 #include <QPainterPath>
 #include <algorithm>
@@ -31,7 +33,7 @@ QPainterPath arcPath(const ViewTransform& v, const Eigen::Vector2d& p, const Eig
         half = std::min(half, (70.0 * std::numbers::pi / 180.0) / std::abs(kappa));
     }
     QPainterPath path;
-    constexpr int steps = 24;
+    constexpr int steps = 14;
     for (int k = 0; k <= steps; ++k) {
         const double s = -half + 2.0 * half * k / steps;
         const QPointF q = v.toPx(arcPoint(p, n, t, kappa, s));
@@ -96,21 +98,19 @@ void ContactItem::paint(QPainter& painter, const CanvasState& state, double metr
     // The normal, and the force the link applies to the object along it.
     const double arrow = std::max(v.toPxLength(force_ * metresPerNewton), 8.0);
     const QPointF n(normal_.x(), -normal_.y());
-    painter.setPen(QPen(pal.normal, 1.0, Qt::DotLine));
+    QColor normal = pal.normal;
+    normal.setAlpha(150);
+    painter.setPen(QPen(normal, 1.0));
     painter.drawLine(p - n * 10.0, p + n * (arrow + 10.0));
     drawArrow(painter, p, p + n * arrow, pal.force, 2.2);
 
     if (selected || hovered) {
-        painter.setPen(Qt::NoPen);
         QColor glow = selected ? pal.selection : pal.hover;
         glow.setAlpha(110);
-        painter.setBrush(glow);
-        painter.drawEllipse(p, handleRadius + 5.0, handleRadius + 5.0);
+        SpriteCache::drawDisc(painter, p, handleRadius + 5.0, glow, glow, 0.0);
     }
-    painter.setPen(QPen(pal.force.darker(130), 1.5));
-    painter.setBrush(selected ? pal.selection : pal.jointFill);
-    painter.drawEllipse(p, handleRadius, handleRadius);
-    painter.setBrush(Qt::NoBrush);
+    SpriteCache::drawDisc(painter, p, handleRadius, selected ? pal.selection : pal.jointFill, pal.force.darker(130),
+                          1.5);
 }
 
 } // namespace prehensile::widgets

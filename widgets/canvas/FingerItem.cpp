@@ -1,5 +1,7 @@
 #include "canvas/FingerItem.h"
 
+#include "canvas/SpriteCache.h"
+
 #include <QPainter>
 #include <QPainterPath>
 #include <algorithm>
@@ -86,18 +88,28 @@ void FingerItem::paintLink(QPainter& painter, const CanvasState& state, int join
         painter.setPen(rail);
         painter.drawLine(v.toPx(link.railStart), a);
     }
+    // The body: one rounded rectangle along the link, filled and outlined (cheaper than stroking
+    // wide pens, which matters when a drag repaints every frame).
+    const QPointF d = b - a;
+    const double length = std::hypot(d.x(), d.y());
+    painter.save();
+    painter.translate(a);
+    painter.rotate(std::atan2(d.y(), d.x()) * 180.0 / M_PI);
+    const double r = 0.5 * width;
     if (selected || hovered || fingerSelected) {
         const QColor glow = selected || fingerSelected ? withAlpha(p.selection, 110) : withAlpha(p.hover, 120);
-        painter.setPen(QPen(glow, width + 8.0, Qt::SolidLine, Qt::RoundCap));
-        painter.drawLine(a, b);
+        painter.setPen(Qt::NoPen);
+        painter.setBrush(glow);
+        painter.drawRoundedRect(QRectF(-r - 4.0, -r - 4.0, length + width + 8.0, width + 8.0), r + 4.0, r + 4.0);
     }
-    painter.setPen(QPen(p.linkStroke, width + 2.5, Qt::SolidLine, Qt::RoundCap));
-    painter.drawLine(a, b);
-    painter.setPen(QPen(p.linkFill, width, Qt::SolidLine, Qt::RoundCap));
-    painter.drawLine(a, b);
-    // Centre line of the link axis.
+    painter.setPen(QPen(p.linkStroke, 1.4));
+    painter.setBrush(p.linkFill);
+    painter.drawRoundedRect(QRectF(-r, -r, length + width, width), r, r);
+    // The link axis.
     painter.setPen(QPen(withAlpha(p.linkStroke, 90), 1.0, Qt::DashLine));
-    painter.drawLine(a, b);
+    painter.drawLine(QPointF(0.0, 0.0), QPointF(length, 0.0));
+    painter.restore();
+    painter.setBrush(Qt::NoBrush);
 
     // The link end handle: shown when it can be grabbed (Shift) or is in use.
     const bool endActive = (state.hover.kind == RefKind::LinkEnd || state.selection.kind == RefKind::LinkEnd) &&
@@ -121,9 +133,7 @@ void FingerItem::paintJoint(QPainter& painter, const CanvasState& state, int joi
     painter.setPen(QPen(p.jointStroke, 1.6));
     painter.setBrush(p.jointFill);
     if (link.type == JointType::Revolute) {
-        painter.drawEllipse(a, r, r);
-        painter.setBrush(p.jointStroke);
-        painter.drawEllipse(a, 1.8, 1.8);
+        SpriteCache::drawDisc(painter, a, r, p.jointFill, p.jointStroke, 1.6, 1.8);
     } else {
         painter.save();
         painter.translate(a);
@@ -142,7 +152,11 @@ void FingerItem::paintBase(QPainter& painter, const CanvasState& state) const
     const QPointF b = v.toPx(base_);
     const bool selected = state.selection.kind == RefKind::Finger && state.selection.finger == index_;
     const bool hovered = state.hover.kind == RefKind::Finger && state.hover.finger == index_;
-    const double r = baseHandleRadius;
+    // Around the first joint when it sits on the base, so the mount shows behind it.
+    double r = baseHandleRadius;
+    if (!links_.empty() && (links_.front().railStart - base_).norm() < 1e-9) {
+        r = std::max(r, std::clamp(0.55 * linkWidthPx(links_.front(), v), 4.5, 14.0) + 3.5);
+    }
     if (selected || hovered) {
         painter.setPen(Qt::NoPen);
         painter.setBrush(selected ? withAlpha(p.selection, 90) : withAlpha(p.hover, 110));

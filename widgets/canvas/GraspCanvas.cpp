@@ -40,14 +40,28 @@ GraspCanvas::~GraspCanvas() = default;
 void GraspCanvas::setDark(bool dark)
 {
     state_.palette = dark ? CanvasPalette::dark() : CanvasPalette::light();
+    staticLayerValid_ = false;
     update();
 }
 
 void GraspCanvas::syncWithModel()
 {
     const Grasp& g = document_->grasp();
-    palm_.syncWithModel(g);
-    object_.syncWithModel(g);
+    // The grid, palm and outline are kept in a pixmap: redraw it only when they move.
+    std::vector<double> staticKey{g.objectPose.x, g.objectPose.y, g.objectPose.theta};
+    for (const Finger& f : g.fingers) {
+        staticKey.insert(staticKey.end(), {f.base.x, f.base.y, f.base.theta});
+        for (const Joint& j : f.joints) {
+            staticKey.push_back(j.link.thickness);
+        }
+    }
+    if (staticKey != staticKey_ || !(g.objectShape == shownShape_)) {
+        staticKey_ = std::move(staticKey);
+        shownShape_ = g.objectShape;
+        palm_.syncWithModel(g);
+        object_.syncWithModel(g);
+        staticLayerValid_ = false;
+    }
     fingers_.resize(g.fingers.size());
     contacts_.clear();
     double maxForce = 0.0;
@@ -158,10 +172,28 @@ void GraspCanvas::paintEvent(QPaintEvent*)
     painter.setRenderHint(QPainter::Antialiasing);
     painter.setRenderHint(QPainter::TextAntialiasing);
     const QRectF area = rect();
-    painter.fillRect(area, state_.palette.background);
-    grid_.paint(painter, state_, area);
-    object_.paintOutline(painter, state_);
-    palm_.paint(painter, state_);
+    // The grid only changes with the view: keep it in a pixmap between frames.
+    const qreal dpr = devicePixelRatioF();
+    const bool gridValid = staticLayerValid_ && gridCache_.size() == size() * dpr &&
+                           gridCacheScale_ == state_.view.scale && gridCacheOrigin_ == state_.view.origin &&
+                           gridCacheBackground_ == state_.palette.background;
+    if (!gridValid) {
+        gridCache_ = QPixmap(size() * dpr);
+        gridCache_.setDevicePixelRatio(dpr);
+        gridCache_.fill(state_.palette.background);
+        QPainter gp(&gridCache_);
+        gp.setRenderHint(QPainter::Antialiasing);
+        gp.setRenderHint(QPainter::TextAntialiasing);
+        gp.setFont(font());
+        grid_.paint(gp, state_, area);
+        object_.paintOutline(gp, state_);
+        palm_.paint(gp, state_);
+        staticLayerValid_ = true;
+        gridCacheScale_ = state_.view.scale;
+        gridCacheOrigin_ = state_.view.origin;
+        gridCacheBackground_ = state_.palette.background;
+    }
+    painter.drawPixmap(0, 0, gridCache_);
     for (const FingerItem& f : fingers_) {
         f.paint(painter, state_);
     }

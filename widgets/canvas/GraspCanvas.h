@@ -9,6 +9,7 @@
 #include "canvas/tools/DragTool.h"
 #include "canvas/tools/SelectTool.h"
 
+#include <QPixmap>
 #include <QWidget>
 #include <memory>
 #include <vector>
@@ -76,6 +77,13 @@ private:
     bool spaceHeld_ = false;
     bool fitPending_ = true;
     QPointF lastPanPx_;
+    QPixmap gridCache_;
+    double gridCacheScale_ = 0.0;
+    QPointF gridCacheOrigin_;
+    QColor gridCacheBackground_;
+    bool staticLayerValid_ = false;
+    std::vector<double> staticKey_;
+    ObjectShape shownShape_;
 };
 
 } // namespace prehensile::widgets

@@ -62,11 +62,17 @@ void GridItem::paint(QPainter& painter, const CanvasState& state, const QRectF& 
     const double step = fromMm(major);
     for (double x = std::ceil(lo.x() / step) * step; x <= hi.x(); x += step) {
         const double px = v.toPx({x, 0.0}).x();
+        if (px < viewport.left() + 34.0) {
+            continue; // keep the corner for the y labels
+        }
         painter.drawText(QRectF(px + 3.0, viewport.top() + 2.0, 60.0, 14.0), Qt::AlignLeft | Qt::AlignTop,
                          QString::number(std::round(toMm(x) * 1000.0) / 1000.0));
     }
     for (double y = std::ceil(lo.y() / step) * step; y <= hi.y(); y += step) {
         const double py = v.toPx({0.0, y}).y();
+        if (py < viewport.top() + 30.0) {
+            continue;
+        }
         painter.drawText(QRectF(viewport.left() + 3.0, py - 15.0, 60.0, 14.0), Qt::AlignLeft | Qt::AlignBottom,
                          QString::number(std::round(toMm(y) * 1000.0) / 1000.0));
     }

@@ -4,6 +4,7 @@
 #include <QPainterPathStroker>
 #include <QTransform>
 #include <algorithm>
+#include <cmath>
 
 namespace prehensile::widgets {
 
@@ -60,6 +61,21 @@ void PalmItem::syncWithModel(const Grasp& grasp)
         return;
     }
     const QPolygonF hull = convexHull(bases);
+    // A palm plate joins the bases only when they sit roughly on a line (a hand with a palm);
+    // fingers placed all around the object have no plate, only their base mounts.
+    if (hull.size() > 2) {
+        double area = 0.0;
+        double perimeter = 0.0;
+        for (int k = 0; k < hull.size(); ++k) {
+            const QPointF& a = hull[k];
+            const QPointF& b = hull[(k + 1) % hull.size()];
+            area += 0.5 * (a.x() * b.y() - b.x() * a.y());
+            perimeter += std::hypot(b.x() - a.x(), b.y() - a.y());
+        }
+        if (std::abs(area) > 0.25 * perimeter * width_) {
+            return;
+        }
+    }
     QPainterPath outline;
     outline.addPolygon(hull);
     if (hull.size() > 2) {

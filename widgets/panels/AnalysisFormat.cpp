@@ -5,9 +5,9 @@
 
 namespace prehensile::widgets {
 
-QString AnalysisFormat::number(double value)
+QString AnalysisFormat::number(double value, double scale)
 {
-    if (value == 0.0) {
+    if (value == 0.0 || std::abs(value) <= 1e-12 * std::abs(scale)) {
         return QStringLiteral("0");
     }
     return QString::number(value, 'g', 6);

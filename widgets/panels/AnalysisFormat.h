@@ -10,8 +10,9 @@ namespace prehensile::widgets {
 /// How the analysis panel writes numbers and names (tests compare against the same text).
 class AnalysisFormat {
 public:
-    /// Six significant digits; exact zeros as "0".
-    static QString number(double value);
+    /// Six significant digits. Round-off below 1e-12 of `scale` (the size of the quantity it
+    /// belongs to, e.g. max |H|) is shown as "0": it is not a digit the analysis resolves.
+    static QString number(double value, double scale = 0.0);
     /// Unit of H^fs entry (r, c): N/m, N/rad or Nm/rad.
     static QString stiffnessUnit(int row, int column);
     /// Unit of an eigenvalue, from its eigenvector: N/m when translation dominates, else Nm/rad.

@@ -8,6 +8,8 @@
 #include <QScrollArea>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
 
 namespace prehensile::widgets {
 
@@ -48,7 +50,9 @@ void setCell(QTableWidget* t, int r, int c, const QString& text)
         item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         t->setItem(r, c, item);
     }
-    item->setText(text);
+    if (item->text() != text) {
+        item->setText(text);
+    }
 }
 
 QLabel* heading(const QString& text)
@@ -72,6 +76,28 @@ void fitHeight(QTableWidget* t)
 }
 
 } // namespace
+
+AnalysisPanel::Scales AnalysisPanel::scalesOf(const Analysis& a, const Grasp& g)
+{
+    Scales s;
+    s.stiffness = a.stiffness.cwiseAbs().maxCoeff();
+    for (const Finger& f : g.fingers) {
+        for (const Contact& c : f.baseContacts) {
+            s.force += std::abs(c.normalForce);
+        }
+        for (const Joint& j : f.joints) {
+            for (const Contact& c : j.link.contacts) {
+                s.force += std::abs(c.normalForce);
+            }
+        }
+    }
+    for (const FingerAnalysis& f : a.fingers) {
+        if (f.jointTorques.size() > 0) {
+            s.torque = std::max(s.torque, f.jointTorques.cwiseAbs().maxCoeff());
+        }
+    }
+    return s;
+}
 
 AnalysisPanel::AnalysisPanel(GraspDocument* document, QWidget* parent)
     : QWidget(parent), document_(document), banner_(new QLabel), reason_(new QLabel), problems_(new QLabel),
@@ -113,6 +139,7 @@ AnalysisPanel::AnalysisPanel(GraspDocument* document, QWidget* parent)
                        {QStringLiteral("λ"), QStringLiteral("unit"), QStringLiteral("vₓ"), QStringLiteral("v_y"),
                         QStringLiteral("v_ζ")},
                        {QStringLiteral("1"), QStringLiteral("2"), QStringLiteral("3")});
+    eigen_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
     torques_ = makeTable(QStringLiteral("torques"), 0, 0, {}, {});
     numbers->addWidget(heading(tr("Wrench G<sup>fs</sup>")));
     numbers->addWidget(wrench_);
@@ -140,16 +167,24 @@ QString AnalysisPanel::bannerText() const
 
 QString AnalysisPanel::problemsText() const
 {
-    return problems_->isVisible() ? problems_->text() : QString();
+    return problems_->isHidden() ? QString() : problems_->text();
 }
 
 void AnalysisPanel::showAnalysis()
 {
     const Analysis& a = document_->analysis();
     const QColor colour = AnalysisFormat::verdictColour(a.verdict);
-    banner_->setText(AnalysisFormat::verdictTitle(a.verdict).toUpper());
-    banner_->setStyleSheet(QStringLiteral("QLabel { background: %1; color: white; padding: 6px; }").arg(colour.name()));
-    reason_->setText(QString::fromStdString(a.reason));
+    if (!shownVerdict_ || *shownVerdict_ != a.verdict) {
+        // Style sheets are costly to apply: only when the verdict changes.
+        banner_->setText(AnalysisFormat::verdictTitle(a.verdict).toUpper());
+        banner_->setStyleSheet(
+            QStringLiteral("QLabel { background: %1; color: white; padding: 6px; }").arg(colour.name()));
+        shownVerdict_ = a.verdict;
+    }
+    const QString reason = QString::fromStdString(a.reason);
+    if (reason_->text() != reason) {
+        reason_->setText(reason);
+    }
 
     if (!a.valid()) {
         QStringList lines;
@@ -168,22 +203,24 @@ void AnalysisPanel::showAnalysis()
             t->clearContents();
         }
         torques_->setRowCount(0);
+        shownFingerNames_.clear();
         return;
     }
     problems_->setVisible(false);
     numbers_->setVisible(true);
+    const Scales scales = scalesOf(a, document_->grasp());
     for (int c = 0; c < 3; ++c) {
-        setCell(wrench_, 0, c, AnalysisFormat::number(a.wrench(c)));
+        setCell(wrench_, 0, c, AnalysisFormat::number(a.wrench(c), scales.force));
         for (int r = 0; r < 3; ++r) {
-            setCell(stiffness_, r, c, AnalysisFormat::number(a.stiffness(r, c)));
+            setCell(stiffness_, r, c, AnalysisFormat::number(a.stiffness(r, c), scales.stiffness));
         }
     }
     for (int p = 0; p < 3; ++p) {
         const Eigen::Vector3d v = a.eigenvectors.col(p);
-        setCell(eigen_, p, 0, AnalysisFormat::number(a.eigenvalues(p)));
+        setCell(eigen_, p, 0, AnalysisFormat::number(a.eigenvalues(p), scales.stiffness));
         setCell(eigen_, p, 1, AnalysisFormat::eigenvalueUnit(v));
         for (int k = 0; k < 3; ++k) {
-            setCell(eigen_, p, 2 + k, AnalysisFormat::number(v(k)));
+            setCell(eigen_, p, 2 + k, AnalysisFormat::number(v(k), 1.0));
         }
         QColor tint = a.eigenvalues(p) > 0.0 ? QColor(0x2e, 0x9e, 0x5b) : QColor(0xd6, 0x3a, 0x3a);
         eigen_->item(p, 0)->setForeground(tint);
@@ -193,13 +230,17 @@ void AnalysisPanel::showAnalysis()
     for (const FingerAnalysis& f : a.fingers) {
         joints = std::max(joints, static_cast<int>(f.jointTorques.size()));
     }
-    torques_->setRowCount(static_cast<int>(a.fingers.size()));
-    torques_->setColumnCount(joints);
-    QStringList columns;
-    for (int j = 0; j < joints; ++j) {
-        columns << QStringLiteral("τ%1").arg(j + 1);
+    const bool reshaped =
+        torques_->rowCount() != static_cast<int>(a.fingers.size()) || torques_->columnCount() != joints;
+    if (reshaped) {
+        torques_->setRowCount(static_cast<int>(a.fingers.size()));
+        torques_->setColumnCount(joints);
+        QStringList columns;
+        for (int j = 0; j < joints; ++j) {
+            columns << QStringLiteral("τ%1").arg(j + 1);
+        }
+        torques_->setHorizontalHeaderLabels(columns);
     }
-    torques_->setHorizontalHeaderLabels(columns);
     QStringList rows;
     for (std::size_t i = 0; i < a.fingers.size(); ++i) {
         const std::string& name = i < g.fingers.size() ? g.fingers[i].name : std::string();
@@ -207,12 +248,18 @@ void AnalysisPanel::showAnalysis()
         const Eigen::VectorXd& tau = a.fingers[i].jointTorques;
         for (int j = 0; j < joints; ++j) {
             setCell(torques_, static_cast<int>(i), j,
-                    j < tau.size() ? AnalysisFormat::number(tau(j)) : QStringLiteral("—"));
+                    j < tau.size() ? AnalysisFormat::number(tau(j), scales.torque) : QStringLiteral("—"));
         }
     }
-    torques_->setVerticalHeaderLabels(rows);
-    for (QTableWidget* t : {wrench_, stiffness_, eigen_, torques_}) {
-        fitHeight(t);
+    if (rows != shownFingerNames_ || reshaped) {
+        torques_->setVerticalHeaderLabels(rows);
+        shownFingerNames_ = rows;
+    }
+    if (reshaped || !heightsFitted_) {
+        for (QTableWidget* t : {wrench_, stiffness_, eigen_, torques_}) {
+            fitHeight(t);
+        }
+        heightsFitted_ = true;
     }
 }
 

@@ -1,6 +1,10 @@
 #pragma once
 
+#include "mechanics/Analysis.h"
+
+#include <QStringList>
 #include <QWidget>
+#include <optional>
 
 class QLabel;
 class QTableWidget;
@@ -24,6 +28,14 @@ public:
     QString bannerText() const;
     QString problemsText() const;
 
+    /// Sizes the numbers are shown relative to (see AnalysisFormat::number).
+    struct Scales {
+        double stiffness = 0.0; ///< max |H^fs|
+        double force = 0.0;     ///< sum of the normal forces
+        double torque = 0.0;    ///< max |tau_a|
+    };
+    static Scales scalesOf(const Analysis& analysis, const Grasp& grasp);
+
 private:
     void showAnalysis();
 
@@ -36,6 +48,9 @@ private:
     QTableWidget* stiffness_;
     QTableWidget* eigen_;
     QTableWidget* torques_;
+    std::optional<Verdict> shownVerdict_;
+    QStringList shownFingerNames_;
+    bool heightsFitted_ = false;
 };
 
 } // namespace prehensile::widgets

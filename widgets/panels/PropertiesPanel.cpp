@@ -51,7 +51,7 @@ PropertyPage* PropertiesPanel::currentPage() const
 
 QString PropertiesPanel::message() const
 {
-    return message_->isVisible() ? message_->text() : QString();
+    return message_->isHidden() ? QString() : message_->text();
 }
 
 void PropertiesPanel::showMessage(const QString& message)

@@ -66,6 +66,9 @@ void ValueField::setSpec(const FieldSpec& spec)
 
 void ValueField::setValue(double si)
 {
+    if (std::abs(spin_->value() - si * spec_.displayPerSi) < 0.5 * std::pow(10.0, -spec_.decimals)) {
+        return; // shows the same digits already: nothing to redraw
+    }
     updating_ = true;
     spin_->setValue(si * spec_.displayPerSi);
     syncSlider();

@@ -216,8 +216,8 @@ void MainWindow::createDocks()
     historyDock_ = dock(history, tr("History"), QStringLiteral("historyDock"), Qt::LeftDockWidgetArea);
     analysisDock_ = dock(analysis_, tr("Analysis"), QStringLiteral("analysisDock"), Qt::RightDockWidgetArea);
     splitDockWidget(propertiesDock_, historyDock_, Qt::Vertical);
-    resizeDocks({propertiesDock_, analysisDock_}, {360, 420}, Qt::Horizontal);
-    resizeDocks({propertiesDock_, historyDock_}, {620, 180}, Qt::Vertical);
+    resizeDocks({propertiesDock_, analysisDock_}, {360, 480}, Qt::Horizontal);
+    resizeDocks({propertiesDock_, historyDock_}, {680, 140}, Qt::Vertical);
 }
 
 void MainWindow::openPaperExample()
@@ -249,6 +249,10 @@ void MainWindow::updateVerdict()
                 .arg(AnalysisFormat::number(a.eigenvalues(0)), AnalysisFormat::eigenvalueUnit(a.eigenvectors.col(0)));
     }
     verdictLabel_->setText(text);
+    if (verdictLabel_->property("verdict").toInt() == static_cast<int>(a.verdict) + 1) {
+        return;
+    }
+    verdictLabel_->setProperty("verdict", static_cast<int>(a.verdict) + 1);
     verdictLabel_->setStyleSheet(QStringLiteral("QLabel { color: white; background: %1; padding: 2px 10px; "
                                                 "border-radius: 3px; font-weight: bold; }")
                                      .arg(AnalysisFormat::verdictColour(a.verdict).name()));
