@@ -378,6 +378,24 @@ TEST(ProjectFile, InvalidUtf8InANameIsReplacedNotThrownOnSave)
     EXPECT_EQ(parsed(text).name, "bad \xef\xbf\xbd byte"); // U+FFFD
 }
 
+TEST(ProjectFile, ExampleProjectsLoadAndAreCanonical)
+{
+    int count = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(sourcePath("projects"))) {
+        if (!entry.path().string().ends_with(".grasp.json")) {
+            continue;
+        }
+        SCOPED_TRACE(entry.path().string());
+        std::ifstream in(entry.path(), std::ios::binary);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const LoadResult r = parseProject(text);
+        ASSERT_TRUE(r.ok()) << r.error.message;
+        EXPECT_EQ(serializeProject(*r.grasp), text) << "not in canonical form: load and save it once";
+        ++count;
+    }
+    EXPECT_GE(count, 1);
+}
+
 TEST(ProjectFile, ExampleInTheFormatDocumentLoads)
 {
     std::ifstream in(sourcePath("docs/file-format.md"));
