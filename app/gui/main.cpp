@@ -2,6 +2,7 @@
 //
 //   prehensile [FILE]                      open FILE (the paper example when none is given)
 //   prehensile --screenshot OUT.png FILE   render the window with FILE loaded to OUT.png and exit
+//   --dark                                 use the dark palette
 //
 // With no display (no DISPLAY / WAYLAND_DISPLAY and no QT_QPA_PLATFORM) it says so, writes
 // prehensile-screenshot.png and prints the analysis as text instead of failing.
@@ -13,6 +14,7 @@
 
 #include <QApplication>
 #include <QIcon>
+#include <QRegularExpression>
 #include <QTimer>
 #include <cstdio>
 #include <cstdlib>
@@ -30,10 +32,33 @@ bool hasDisplay()
 #endif
 }
 
+/// "object", "fingers[1]", "fingers[1].joints[0]", "fingers[1].joints[0].contacts[0]" or
+/// "fingers[1].contacts[0]" (a palm contact) as a selection.
+prehensile::widgets::GraspRef parseRef(const QString& path)
+{
+    using prehensile::widgets::GraspRef;
+    if (path == QStringLiteral("object")) {
+        return GraspRef::object();
+    }
+    static const QRegularExpression re(
+        QStringLiteral(R"(^fingers\[(\d+)\](?:\.joints\[(\d+)\])?(?:\.contacts\[(\d+)\])?$)"));
+    const QRegularExpressionMatch m = re.match(path);
+    if (!m.hasMatch()) {
+        return {};
+    }
+    const int f = m.captured(1).toInt();
+    const int j = m.captured(2).isEmpty() ? -1 : m.captured(2).toInt();
+    if (!m.captured(3).isEmpty()) {
+        return GraspRef::contactRef(f, j, m.captured(3).toInt());
+    }
+    return j >= 0 ? GraspRef::jointRef(f, j) : GraspRef::fingerRef(f);
+}
+
 void usage()
 {
     std::cout << "usage: prehensile [FILE]\n"
-                 "       prehensile --screenshot OUT.png [FILE]\n";
+                 "       prehensile --screenshot OUT.png [FILE]\n"
+                 "options: --dark (dark palette), --select PATH (e.g. fingers[0].joints[1].contacts[0]), --version\n";
 }
 
 } // namespace
@@ -43,6 +68,8 @@ int main(int argc, char* argv[])
     QString screenshot;
     QString file;
     bool headless = false;
+    bool dark = false;
+    QString select;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         if (arg == "--help" || arg == "-h") {
@@ -52,6 +79,14 @@ int main(int argc, char* argv[])
         if (arg == "--version") {
             std::cout << "prehensile " << PREHENSILE_VERSION << "\n";
             return 0;
+        }
+        if (arg == "--select" && i + 1 < argc) {
+            select = QString::fromLocal8Bit(argv[++i]);
+            continue;
+        }
+        if (arg == "--dark") {
+            dark = true;
+            continue;
         }
         if (arg == "--screenshot") {
             if (i + 1 >= argc) {
@@ -93,8 +128,11 @@ int main(int argc, char* argv[])
         }
     }
 
+    if (!select.isEmpty()) {
+        window.document()->setSelection(parseRef(select));
+    }
     if (!screenshot.isEmpty()) {
-        window.setDarkTheme(false);
+        window.setDarkTheme(dark);
         window.resize(1440, 900);
         window.show();
         window.canvas()->fitToView();
@@ -111,6 +149,9 @@ int main(int argc, char* argv[])
             std::cout << "wrote " << screenshot.toStdString() << "\n";
         }
         return 0;
+    }
+    if (dark) {
+        window.setDarkTheme(true);
     }
     window.show();
     return QApplication::exec();

@@ -106,8 +106,8 @@ void ContactItem::paint(QPainter& painter, const CanvasState& state, double metr
 
     if (selected || hovered) {
         QColor glow = selected ? pal.selection : pal.hover;
-        glow.setAlpha(110);
-        SpriteCache::drawDisc(painter, p, handleRadius + 5.0, glow, glow, 0.0);
+        glow.setAlpha(selected ? 150 : 120);
+        SpriteCache::drawDisc(painter, p, handleRadius + 6.0, glow, glow, 0.0);
     }
     SpriteCache::drawDisc(painter, p, handleRadius, selected ? pal.selection : pal.jointFill, pal.force.darker(130),
                           1.5);

@@ -8,6 +8,7 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QToolTip>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -36,6 +37,15 @@ GraspCanvas::GraspCanvas(GraspDocument* document, QWidget* parent)
 }
 
 GraspCanvas::~GraspCanvas() = default;
+
+CanvasOverlay* GraspCanvas::addOverlay(std::unique_ptr<CanvasOverlay> overlay)
+{
+    CanvasOverlay* o = overlay.get();
+    connect(o, &CanvasOverlay::changed, this, qOverload<>(&QWidget::update));
+    overlays_.push_back(std::move(overlay));
+    update();
+    return o;
+}
 
 void GraspCanvas::setDark(bool dark)
 {
@@ -200,6 +210,11 @@ void GraspCanvas::paintEvent(QPaintEvent*)
     for (const ContactItem& c : contacts_) {
         c.paint(painter, state_, metresPerNewton_);
     }
+    for (const auto& overlay : overlays_) {
+        if (overlay->isShown()) {
+            overlay->paint(painter, state_);
+        }
+    }
     palm_.paintBaseFrame(painter, state_);
     object_.paintFrame(painter, state_);
     grid_.paintScaleBar(painter, state_, area, metresPerNewton_);
@@ -261,6 +276,18 @@ void GraspCanvas::updateHover(const QPointF& px, Qt::KeyboardModifiers modifiers
         update();
     }
     setCursor(spaceHeld_ ? QCursor(Qt::OpenHandCursor) : select_.cursorFor(target, fingers_));
+    QString tip;
+    for (const auto& overlay : overlays_) {
+        const QString t = overlay->isShown() ? overlay->toolTipAt(px, state_) : QString();
+        if (!t.isEmpty()) {
+            tip += (tip.isEmpty() ? QString() : QStringLiteral("<br>")) + t;
+        }
+    }
+    if (tip.isEmpty()) {
+        QToolTip::hideText();
+    } else {
+        QToolTip::showText(mapToGlobal(px.toPoint()), tip, this);
+    }
 }
 
 void GraspCanvas::mousePressEvent(QMouseEvent* event)

@@ -5,6 +5,7 @@
 #include "canvas/FingerItem.h"
 #include "canvas/GridItem.h"
 #include "canvas/ObjectItem.h"
+#include "canvas/overlays/CanvasOverlay.h"
 #include "canvas/PalmItem.h"
 #include "canvas/tools/DragTool.h"
 #include "canvas/tools/SelectTool.h"
@@ -34,6 +35,8 @@ public:
     GraspRef hovered() const { return state_.hover; }
     bool dragging() const { return drag_ != nullptr; }
     const std::vector<FingerItem>& fingerItems() const { return fingers_; }
+    /// Adds a layer drawn over the grasp (in the order added); the canvas repaints when it changes.
+    CanvasOverlay* addOverlay(std::unique_ptr<CanvasOverlay> overlay);
 
 public slots:
     void fitToView();
@@ -84,6 +87,7 @@ private:
     bool staticLayerValid_ = false;
     std::vector<double> staticKey_;
     ObjectShape shownShape_;
+    std::vector<std::unique_ptr<CanvasOverlay>> overlays_;
 };
 
 } // namespace prehensile::widgets

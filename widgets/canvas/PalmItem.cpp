@@ -50,12 +50,13 @@ void PalmItem::syncWithModel(const Grasp& grasp)
     std::vector<QPointF> bases;
     double thickest = 0.0;
     for (const Finger& f : grasp.fingers) {
-        bases.emplace_back(f.base.x, f.base.y);
+        // In mm: the path operations below flatten curves with an absolute tolerance.
+        bases.emplace_back(1000.0 * f.base.x, 1000.0 * f.base.y);
         for (const Joint& j : f.joints) {
             thickest = std::max(thickest, j.link.thickness);
         }
     }
-    width_ = thickest > 0.0 ? 1.6 * thickest : 0.008;
+    width_ = 1000.0 * (thickest > 0.0 ? 1.6 * thickest : 0.008); // mm
     hull_ = QPainterPath();
     if (bases.empty()) {
         return;
@@ -94,7 +95,8 @@ void PalmItem::paint(QPainter& painter, const CanvasState& state) const
         return;
     }
     const ViewTransform& v = state.view;
-    const QTransform toPx(v.scale, 0.0, 0.0, -v.scale, v.origin.x(), v.origin.y());
+    const double s = v.scale / 1000.0; // px per mm
+    const QTransform toPx(s, 0.0, 0.0, -s, v.origin.x(), v.origin.y());
     painter.setPen(QPen(state.palette.palmStroke, 1.4));
     painter.setBrush(state.palette.palmFill);
     painter.drawPath(toPx.map(hull_));

@@ -17,8 +17,8 @@ public:
     void paintBaseFrame(QPainter& painter, const CanvasState& state) const;
 
 private:
-    QPainterPath hull_; ///< m
-    double width_ = 0.008;
+    QPainterPath hull_;  ///< mm
+    double width_ = 8.0; ///< mm
 };
 
 } // namespace prehensile::widgets

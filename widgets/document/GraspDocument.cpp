@@ -1,5 +1,6 @@
 #include "document/GraspDocument.h"
 
+#include "geometry/OutlineContacts.h"
 #include "io/ProjectFile.h"
 
 #include <QFileInfo>
@@ -46,6 +47,11 @@ void GraspDocument::recompute()
 
 void GraspDocument::changed(bool structural)
 {
+    // Contacts whose kappa_o follows the outline take its curvature as part of the same edit
+    // (and so of the same undo step). A file is shown as it was written.
+    if (followOutline_) {
+        applyOutlineCurvatures(grasp_);
+    }
     stale_ = true;
     if (!recomputeScheduled_) {
         recomputeScheduled_ = true;
@@ -70,7 +76,9 @@ void GraspDocument::reset(const Grasp& grasp, const QString& filePath)
     filePath_ = filePath;
     selection_ = {};
     emit selectionChanged();
+    followOutline_ = false;
     changed(true);
+    followOutline_ = true;
     undoStack_->setClean();
     emit fileChanged();
     emit modifiedChanged(false);
@@ -275,6 +283,35 @@ bool GraspDocument::setContactPosition(const GraspRef& ref, double position)
     Contact c = contact(ref);
     c.position = position;
     return setContact(ref, c);
+}
+
+bool GraspDocument::setObjectShape(const ObjectShape& shape)
+{
+    if (grasp_.objectShape == shape) {
+        return false;
+    }
+    grasp_.objectShape = shape;
+    changed(false);
+    return true;
+}
+
+bool GraspDocument::replaceGrasp(const Grasp& grasp)
+{
+    if (grasp_ == grasp) {
+        return false;
+    }
+    bool structural = grasp.fingers.size() != grasp_.fingers.size();
+    for (std::size_t i = 0; !structural && i < grasp.fingers.size(); ++i) {
+        const Finger& a = grasp.fingers[i];
+        const Finger& b = grasp_.fingers[i];
+        structural = a.joints.size() != b.joints.size() || a.baseContacts.size() != b.baseContacts.size();
+        for (std::size_t j = 0; !structural && j < a.joints.size(); ++j) {
+            structural = a.joints[j].link.contacts.size() != b.joints[j].link.contacts.size();
+        }
+    }
+    grasp_ = grasp;
+    changed(structural);
+    return true;
 }
 
 // ---- structure ---------------------------------------------------------------------------

@@ -53,6 +53,10 @@ public:
     bool setLinkLength(int finger, int joint, double length);
     bool setContact(const GraspRef& ref, const Contact& value);
     bool setContactPosition(const GraspRef& ref, double position);
+    bool setObjectShape(const ObjectShape& shape);
+    /// Replaces the whole grasp (balance forces, snap, scale the internal force); structural
+    /// when the fingers, joints or contacts differ in number.
+    bool replaceGrasp(const Grasp& grasp);
 
     void insertFinger(int index, const Finger& finger);
     Finger removeFinger(int index);
@@ -91,6 +95,7 @@ private:
     QString filePath_;
     GraspRef selection_;
     int gestureSerial_ = 0;
+    bool followOutline_ = true; ///< apply the outline's curvatures after an edit (not on load)
 };
 
 } // namespace prehensile::widgets

@@ -222,7 +222,11 @@ void AnalysisPanel::showAnalysis()
         for (int k = 0; k < 3; ++k) {
             setCell(eigen_, p, 2 + k, AnalysisFormat::number(v(k), 1.0));
         }
-        QColor tint = a.eigenvalues(p) > 0.0 ? QColor(0x2e, 0x9e, 0x5b) : QColor(0xd6, 0x3a, 0x3a);
+        // Green positive, red negative, amber for a zero (marginal) mode.
+        const QString shown = eigen_->item(p, 0)->text();
+        const QColor tint = shown == QStringLiteral("0") ? QColor(0xc8, 0x8a, 0x04)
+                            : a.eigenvalues(p) > 0.0     ? QColor(0x2e, 0x9e, 0x5b)
+                                                         : QColor(0xd6, 0x3a, 0x3a);
         eigen_->item(p, 0)->setForeground(tint);
     }
     const Grasp& g = document_->grasp();

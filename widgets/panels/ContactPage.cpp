@@ -26,9 +26,9 @@ FieldSpec curvatureSpec()
     return {QStringLiteral("1/m"), 1.0, 2, -1e6, 1e6, SliderScale::Linear, -500.0, 1000.0, 5.0};
 }
 
-FieldSpec logSpec(const QString& unit, double lo, double hi, double step)
+FieldSpec logSpec(const QString& unit, double lo, double hi, double step, int decimals)
 {
-    return {unit, 1.0, 4, -1e9, 1e9, SliderScale::Log, lo, hi, step};
+    return {unit, 1.0, decimals, -1e9, 1e9, SliderScale::Log, lo, hi, step};
 }
 
 } // namespace
@@ -58,26 +58,32 @@ ContactPage::ContactPage(GraspDocument* document, QWidget* parent) : PropertyPag
     kappaFinger_ = contactField(tr("κ_f (link)"), curvatureSpec(), QStringLiteral("kappaFinger"), tr("Edit κ_f"),
                                 [](Contact& c, double v) { c.kappaFinger = v; });
     stiffnessX_ =
-        contactField(tr("S_p x"), logSpec(QStringLiteral("N/m"), 1.0, 1e6, 10.0), QStringLiteral("stiffnessX"),
+        contactField(tr("S_p x"), logSpec(QStringLiteral("N/m"), 1.0, 1e6, 10.0, 2), QStringLiteral("stiffnessX"),
                      tr("Edit S_p"), [](Contact& c, double v) { c.surfaceStiffness(0, 0) = v; });
     stiffnessY_ =
-        contactField(tr("S_p y"), logSpec(QStringLiteral("N/m"), 1.0, 1e6, 10.0), QStringLiteral("stiffnessY"),
+        contactField(tr("S_p y"), logSpec(QStringLiteral("N/m"), 1.0, 1e6, 10.0, 2), QStringLiteral("stiffnessY"),
                      tr("Edit S_p"), [](Contact& c, double v) { c.surfaceStiffness(1, 1) = v; });
     stiffnessZeta_ =
-        contactField(tr("S_p ζ"), logSpec(QStringLiteral("Nm/rad"), 1e-3, 1e3, 0.1), QStringLiteral("stiffnessZeta"),
+        contactField(tr("S_p ζ"), logSpec(QStringLiteral("Nm/rad"), 1e-3, 1e3, 0.1, 4), QStringLiteral("stiffnessZeta"),
                      tr("Edit S_p"), [](Contact& c, double v) { c.surfaceStiffness(2, 2) = v; });
-    normalForce_ =
-        contactField(tr("Normal force"), logSpec(QStringLiteral("N"), 0.01, 100.0, 0.1), QStringLiteral("normalForce"),
-                     tr("Edit normal force"), [](Contact& c, double v) { c.normalForce = v; });
+    normalForce_ = contactField(tr("Normal force"), logSpec(QStringLiteral("N"), 0.01, 100.0, 0.1, 3),
+                                QStringLiteral("normalForce"), tr("Edit normal force"),
+                                [](Contact& c, double v) { c.normalForce = v; });
 
     // The off-diagonal entries of S_p, kept symmetric.
     advanced_ = new QGroupBox(tr("Full S_p matrix (off-diagonal)"), this);
     advanced_->setCheckable(true);
     advanced_->setChecked(false);
-    auto* advancedForm = new QFormLayout;
-    advanced_->setLayout(advancedForm);
+    auto* advancedBody = new QWidget(advanced_);
+    auto* advancedForm = new QFormLayout(advancedBody);
+    advancedForm->setContentsMargins(0, 0, 0, 0);
+    advancedForm->setLabelAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    auto* advancedLayout = new QVBoxLayout(advanced_);
+    advancedLayout->addWidget(advancedBody);
+    advancedBody->setVisible(false);
+    connect(advanced_, &QGroupBox::toggled, advancedBody, &QWidget::setVisible);
     auto offDiagonal = [&](const QString& label, const QString& unit, int r, int k, const QString& name) {
-        auto* field = new ValueField({unit, 1.0, 4, -1e9, 1e9, SliderScale::None, 0.0, 1.0, 1.0}, advanced_);
+        auto* field = new ValueField({unit, 1.0, 4, -1e9, 1e9, SliderScale::None, 0.0, 1.0, 1.0}, advancedBody);
         field->setObjectName(name);
         advancedForm->addRow(label, field);
         connect(field, &ValueField::edited, this, [this, field, r, k](double v) {
@@ -94,12 +100,8 @@ ContactPage::ContactPage(GraspDocument* document, QWidget* parent) : PropertyPag
     stiffnessXY_ = offDiagonal(tr("S_p xy"), QStringLiteral("N/m"), 0, 1, QStringLiteral("stiffnessXY"));
     stiffnessXZeta_ = offDiagonal(tr("S_p xζ"), QStringLiteral("N/rad"), 0, 2, QStringLiteral("stiffnessXZeta"));
     stiffnessYZeta_ = offDiagonal(tr("S_p yζ"), QStringLiteral("N/rad"), 1, 2, QStringLiteral("stiffnessYZeta"));
-    for (QWidget* w : {static_cast<QWidget*>(stiffnessXY_), static_cast<QWidget*>(stiffnessXZeta_),
-                       static_cast<QWidget*>(stiffnessYZeta_)}) {
-        w->setVisible(false);
-        connect(advanced_, &QGroupBox::toggled, w, &QWidget::setVisible);
-    }
     outerLayout()->addWidget(advanced_);
+    outerLayout()->addStretch(1);
 }
 
 ValueField* ContactPage::contactField(const QString& label, const FieldSpec& spec, const QString& name,

@@ -244,9 +244,9 @@ void MainWindow::updateVerdict()
     const Analysis& a = document_->analysis();
     QString text = AnalysisFormat::verdictTitle(a.verdict);
     if (a.valid()) {
-        text +=
-            tr("   λ_min %1 %2")
-                .arg(AnalysisFormat::number(a.eigenvalues(0)), AnalysisFormat::eigenvalueUnit(a.eigenvectors.col(0)));
+        text += tr("   λ_min %1 %2")
+                    .arg(AnalysisFormat::number(a.eigenvalues(0), a.stiffness.cwiseAbs().maxCoeff()),
+                         AnalysisFormat::eigenvalueUnit(a.eigenvectors.col(0)));
     }
     verdictLabel_->setText(text);
     if (verdictLabel_->property("verdict").toInt() == static_cast<int>(a.verdict) + 1) {
