@@ -16,6 +16,14 @@ add_library(prehensile-core STATIC
   mechanics/ContactJacobian.cpp
   mechanics/Analyze.cpp
   mechanics/Energy.cpp
+  mechanics/FingerEnergyFunction.cpp
+  mechanics/EnergyMinimizer.cpp
+  mechanics/LargeMotionSolver.cpp
+  mechanics/GraspPlacement.cpp
+  mechanics/FirstOrderMotion.cpp
+  mechanics/ModeEnergyCurve.cpp
+  mechanics/ParameterPath.cpp
+  mechanics/ParameterSweep.cpp
   io/ProjectFile.cpp
   io/ProjectFileWriter.cpp
   io/ProjectMigration.cpp

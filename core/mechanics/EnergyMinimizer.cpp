@@ -1,0 +1,95 @@
+#include "mechanics/EnergyMinimizer.h"
+
+#include "mechanics/Validation.h"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+namespace prehensile {
+
+MinimizeResult minimizeFingerEnergy(const FingerEnergyFunction& f, const Eigen::Vector3d& eps,
+                                    const Eigen::VectorXd& start, const MinimizeOptions& options)
+{
+    const int m = f.internalSize();
+    MinimizeResult r;
+    r.w = start;
+    if (start.size() != m || !start.allFinite() || !eps.allFinite()) {
+        r.message = "the start has " + std::to_string(start.size()) + " values for " + std::to_string(m) +
+                    " finger coordinates or is not finite";
+        r.w = Eigen::VectorXd::Zero(m);
+        return r;
+    }
+    const double tolerance = options.relativeTolerance * f.energyScale();
+    Eigen::VectorXd g;
+    Eigen::MatrixXd h;
+    Eigen::VectorXd w = start;
+    Eigen::VectorXd scale(m);
+    Eigen::VectorXd trial(m);
+    for (int it = 0; it <= options.maxIterations; ++it) {
+        const double e = f.evaluate(eps, w, &g, &h);
+        if (!std::isfinite(e) || !g.allFinite() || !h.allFinite()) {
+            r.message = "the energy is not finite at the object displacement (" + formatNumber(eps.x()) + ", " +
+                        formatNumber(eps.y()) + ", " + formatNumber(eps.z()) + ")";
+            return r;
+        }
+        r.w = w;
+        r.energy = e;
+        r.gradient = g.tail(m);
+        r.iterations = it;
+        if (m == 0) {
+            r.converged = true;
+            return r;
+        }
+        // Jacobi scaling: alpha (m) and beta (rad or m) on one footing.
+        for (int k = 0; k < m; ++k) {
+            const double d = std::abs(h(3 + k, 3 + k));
+            scale(k) = d > 0.0 ? 1.0 / std::sqrt(d) : 1.0;
+        }
+        Eigen::MatrixXd hs = scale.asDiagonal() * h.bottomRightCorner(m, m) * scale.asDiagonal();
+        const Eigen::VectorXd gs = scale.cwiseProduct(r.gradient);
+        Eigen::LLT<Eigen::MatrixXd> llt(hs);
+        for (double shift = 1e-10; llt.info() != Eigen::Success && shift < 1e10; shift *= 10.0) {
+            llt.compute(hs + shift * Eigen::MatrixXd::Identity(m, m)); // Levenberg-Marquardt shift
+        }
+        if (llt.info() != Eigen::Success) {
+            r.message = "the finger Hessian U_ww cannot be made positive definite";
+            return r;
+        }
+        const Eigen::VectorXd step = -scale.cwiseProduct(llt.solve(gs));
+        const double decrement = -r.gradient.dot(step);
+        r.decrement = decrement;
+        if (decrement <= tolerance) {
+            r.converged = true;
+            return r;
+        }
+        if (it == options.maxIterations) {
+            break;
+        }
+        double t = 1.0;
+        bool accepted = false;
+        for (int halving = 0; halving < 40; ++halving, t *= 0.5) {
+            trial = w + t * step;
+            const double et = f.evaluate(eps, trial);
+            if (std::isfinite(et) && et <= e - 1e-4 * t * decrement) {
+                accepted = true;
+                break;
+            }
+        }
+        if (!accepted) {
+            // Rounding: no further fall can be seen in the energy. Accept when the remaining
+            // decrement is at the level of rounding errors of the energy.
+            if (decrement <= 1e-12 * f.energyScale()) {
+                r.converged = true;
+                return r;
+            }
+            r.message = "the energy does not fall along Newton's step (decrement " + formatNumber(decrement) + " J)";
+            return r;
+        }
+        w = trial;
+    }
+    r.message = "no minimum within " + std::to_string(options.maxIterations) + " Newton iterations (decrement " +
+                formatNumber(r.decrement) + " J)";
+    return r;
+}
+
+} // namespace prehensile

@@ -1,0 +1,288 @@
+#include "mechanics/ParameterPath.h"
+
+#include <charconv>
+#include <initializer_list>
+#include <optional>
+#include <vector>
+
+namespace prehensile {
+
+namespace {
+
+/// One part of a path: a key with an optional [index].
+struct PathPart {
+    std::string key;
+    std::optional<std::size_t> index;
+    std::string text; ///< the part as written, for messages
+};
+
+/// Splits "a[1].b.c[2]" into parts; an error names the part that does not parse.
+bool splitPath(std::string_view path, std::vector<PathPart>& parts, std::string& error)
+{
+    std::string prefix;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t dot = path.find('.', start);
+        const std::string_view text =
+            path.substr(start, dot == std::string_view::npos ? path.size() - start : dot - start);
+        const std::string where = prefix + std::string(text);
+        PathPart part;
+        part.text = std::string(text);
+        const std::size_t open = text.find('[');
+        part.key = std::string(text.substr(0, open));
+        if (part.key.empty()) {
+            error = path.empty() ? std::string("parameter path: the path is empty") : where + ": expected a key";
+            return false;
+        }
+        if (open != std::string_view::npos) {
+            const std::string_view inside = text.substr(open + 1);
+            std::size_t value = 0;
+            const auto [end, ec] = std::from_chars(inside.data(), inside.data() + inside.size(), value);
+            if (ec != std::errc() || end == inside.data() || end != inside.data() + inside.size() - 1 ||
+                inside.back() != ']') {
+                error = where + ": expected a non-negative index in brackets, as in " + part.key + "[0]";
+                return false;
+            }
+            part.index = value;
+        }
+        parts.push_back(part);
+        if (dot == std::string_view::npos) {
+            return true;
+        }
+        prefix = where + ".";
+        start = dot + 1;
+    }
+}
+
+std::string allowedList(std::initializer_list<const char*> keys)
+{
+    std::string s = "(allowed: ";
+    bool first = true;
+    for (const char* k : keys) {
+        s += (first ? "\"" : ", \"") + std::string(k) + "\"";
+        first = false;
+    }
+    return s + ")";
+}
+
+/// Walks the parts of a path, keeping the text consumed so far for messages.
+class PathWalker {
+public:
+    PathWalker(const std::vector<PathPart>& parts, ParameterResolution& out) : parts_(parts), out_(out) {}
+
+    bool atEnd() const { return at_ >= parts_.size(); }
+    const PathPart* next()
+    {
+        if (atEnd()) {
+            return nullptr;
+        }
+        const PathPart* p = &parts_[at_++];
+        consumed_ += (consumed_.empty() ? "" : ".") + p->text;
+        return p;
+    }
+    std::string consumed() const { return consumed_; }
+    bool fail(const std::string& why)
+    {
+        out_.error = consumed_ + ": " + why;
+        return false;
+    }
+    /// The next part must be `key[index]` with index < count.
+    bool indexed(const PathPart& p, std::size_t count, const char* what)
+    {
+        if (!p.index) {
+            return fail("expected an index, as in " + p.key + "[0]");
+        }
+        if (*p.index >= count) {
+            const std::string owner = consumed_.substr(0, consumed_.size() - p.text.size());
+            return fail("there " + std::string(count == 1 ? "is " : "are ") + std::to_string(count) + " " + what +
+                        (count == 0 ? ""
+                                    : " (" + owner + p.key + "[0] to " + owner + p.key + "[" +
+                                          std::to_string(count - 1) + "])"));
+        }
+        return true;
+    }
+    bool notIndexed(const PathPart& p) { return p.index ? fail("is not a list; no index expected") : true; }
+    bool expectEnd()
+    {
+        if (!atEnd()) {
+            const PathPart* extra = next();
+            return fail("unexpected part \"" + extra->text + "\" after a scalar parameter");
+        }
+        return true;
+    }
+
+private:
+    const std::vector<PathPart>& parts_;
+    ParameterResolution& out_;
+    std::size_t at_ = 0;
+    std::string consumed_;
+};
+
+bool resolvePose(PathWalker& walk, Pose2& pose, ParameterResolution& out)
+{
+    const PathPart* p = walk.next();
+    if (p == nullptr) {
+        return walk.fail("expected one of x, y, theta " + allowedList({"x", "y", "theta"}));
+    }
+    if (!walk.notIndexed(*p)) {
+        return false;
+    }
+    double* entry = p->key == "x" ? &pose.x : p->key == "y" ? &pose.y : p->key == "theta" ? &pose.theta : nullptr;
+    if (entry == nullptr) {
+        return walk.fail("unknown parameter " + allowedList({"x", "y", "theta"}));
+    }
+    out.ref = ParameterRef(entry, nullptr, nullptr);
+    out.unit = p->key == "theta" ? "rad" : "m";
+    return walk.expectEnd();
+}
+
+bool resolveContact(PathWalker& walk, Contact& c, ParameterResolution& out)
+{
+    const PathPart* p = walk.next();
+    static constexpr const char* fieldsHelp =
+        "(allowed: \"position\", \"surface_offset\", \"normal_tilt\", \"kappa_f\", \"kappa_o\", \"normal_force\", "
+        "\"surface_stiffness\")";
+    if (p == nullptr) {
+        return walk.fail(std::string("expected a contact parameter ") + fieldsHelp);
+    }
+    if (!walk.notIndexed(*p)) {
+        return false;
+    }
+    struct Field {
+        const char* key;
+        double* entry;
+        const char* unit;
+    };
+    const Field fields[] = {{"position", &c.position, "m"},        {"surface_offset", &c.surfaceOffset, "m"},
+                            {"normal_tilt", &c.normalTilt, "rad"}, {"kappa_f", &c.kappaFinger, "1/m"},
+                            {"kappa_o", &c.kappaObject, "1/m"},    {"normal_force", &c.normalForce, "N"}};
+    for (const Field& f : fields) {
+        if (p->key == f.key) {
+            out.ref = ParameterRef(f.entry, nullptr, p->key == "kappa_o" ? &c.kappaObjectFromOutline : nullptr);
+            out.unit = f.unit;
+            return walk.expectEnd();
+        }
+    }
+    if (p->key != "surface_stiffness") {
+        return walk.fail(std::string("unknown parameter ") + fieldsHelp);
+    }
+    const PathPart* e = walk.next();
+    const auto entries = {"x", "y", "zeta", "xy", "x_zeta", "y_zeta"};
+    if (e == nullptr) {
+        return walk.fail("expected an entry of S_p " + allowedList(entries));
+    }
+    if (!walk.notIndexed(*e)) {
+        return false;
+    }
+    Eigen::Matrix3d& s = c.surfaceStiffness;
+    struct Entry {
+        const char* key;
+        int row;
+        int col;
+        const char* unit;
+    };
+    static constexpr Entry table[] = {{"x", 0, 0, "N/m"},  {"y", 1, 1, "N/m"},        {"zeta", 2, 2, "Nm/rad"},
+                                      {"xy", 0, 1, "N/m"}, {"x_zeta", 0, 2, "N/rad"}, {"y_zeta", 1, 2, "N/rad"}};
+    for (const Entry& t : table) {
+        if (e->key == t.key) {
+            out.ref = ParameterRef(&s(t.row, t.col), t.row == t.col ? nullptr : &s(t.col, t.row), nullptr);
+            out.unit = t.unit;
+            return walk.expectEnd();
+        }
+    }
+    return walk.fail("unknown entry of S_p " + allowedList(entries));
+}
+
+bool resolveJoint(PathWalker& walk, Joint& joint, ParameterResolution& out)
+{
+    const auto keys = {"q0", "offset_angle", "stiffness", "length", "contacts"};
+    const PathPart* p = walk.next();
+    if (p == nullptr) {
+        return walk.fail("expected a joint parameter " + allowedList(keys));
+    }
+    const bool revolute = joint.type == JointType::Revolute;
+    if (p->key == "contacts") {
+        return walk.indexed(*p, joint.link.contacts.size(), "contacts on this link") &&
+               resolveContact(walk, joint.link.contacts[*p->index], out);
+    }
+    if (!walk.notIndexed(*p)) {
+        return false;
+    }
+    if (p->key == "q0") {
+        out.ref = ParameterRef(&joint.initialValue, nullptr, nullptr);
+        out.unit = revolute ? "rad" : "m";
+    } else if (p->key == "offset_angle") {
+        out.ref = ParameterRef(&joint.offsetAngle, nullptr, nullptr);
+        out.unit = "rad";
+    } else if (p->key == "stiffness") {
+        out.ref = ParameterRef(&joint.stiffness, nullptr, nullptr);
+        out.unit = revolute ? "Nm/rad" : "N/m";
+    } else if (p->key == "length") {
+        out.ref = ParameterRef(&joint.link.length, nullptr, nullptr);
+        out.unit = "m";
+    } else {
+        return walk.fail("unknown parameter " + allowedList(keys));
+    }
+    return walk.expectEnd();
+}
+
+bool resolveFinger(PathWalker& walk, Finger& finger, ParameterResolution& out)
+{
+    const auto keys = {"base", "contacts", "joints"};
+    const PathPart* p = walk.next();
+    if (p == nullptr) {
+        return walk.fail("expected a finger parameter " + allowedList(keys));
+    }
+    if (p->key == "base") {
+        return walk.notIndexed(*p) && resolvePose(walk, finger.base, out);
+    }
+    if (p->key == "contacts") {
+        return walk.indexed(*p, finger.baseContacts.size(), "palm contacts on this finger") &&
+               resolveContact(walk, finger.baseContacts[*p->index], out);
+    }
+    if (p->key == "joints") {
+        return walk.indexed(*p, finger.joints.size(), "joints on this finger") &&
+               resolveJoint(walk, finger.joints[*p->index], out);
+    }
+    return walk.fail("unknown key " + allowedList(keys));
+}
+
+} // namespace
+
+ParameterResolution resolveParameter(Grasp& grasp, std::string_view path)
+{
+    ParameterResolution out;
+    std::vector<PathPart> parts;
+    if (!splitPath(path, parts, out.error)) {
+        return out;
+    }
+    PathWalker walk(parts, out);
+    const PathPart* p = walk.next();
+    bool ok = false;
+    if (p->key == "object") {
+        const PathPart* pose = walk.notIndexed(*p) ? walk.next() : nullptr;
+        if (out.error.empty()) {
+            if (pose == nullptr) {
+                ok = walk.fail("expected \"pose\"");
+            } else if (pose->key != "pose" || pose->index) {
+                ok = walk.fail("unknown key (allowed: \"pose\"; the outline does not enter the analysis)");
+            } else {
+                ok = resolvePose(walk, grasp.objectPose, out);
+            }
+        }
+    } else if (p->key == "fingers") {
+        ok = walk.indexed(*p, grasp.fingers.size(), "fingers") && resolveFinger(walk, grasp.fingers[*p->index], out);
+    } else {
+        ok = walk.fail("unknown key (allowed: \"object\", \"fingers\")");
+    }
+    if (!ok && out.error.empty()) {
+        out.error = std::string(path) + ": not a parameter";
+    }
+    if (!ok) {
+        out.ref = ParameterRef();
+        out.unit.clear();
+    }
+    return out;
+}
+
+} // namespace prehensile

@@ -1,0 +1,60 @@
+#pragma once
+
+#include "model/Grasp.h"
+
+#include <string>
+#include <string_view>
+
+namespace prehensile {
+
+/// A scalar parameter of a grasp, addressed by its path in the project file (docs/cli.md):
+///   object.pose.{x, y, theta}
+///   fingers[i].base.{x, y, theta}
+///   fingers[i].joints[j].{q0, offset_angle, stiffness, length}
+///   fingers[i].contacts[k].FIELD, fingers[i].joints[j].contacts[k].FIELD with FIELD one of
+///     position, surface_offset, normal_tilt, kappa_f, kappa_o, normal_force,
+///     surface_stiffness.{x, y, zeta, xy, x_zeta, y_zeta}
+/// It points into the grasp it was resolved in and stays valid while that grasp's fingers,
+/// joints and contacts are neither added nor removed.
+class ParameterRef {
+public:
+    ParameterRef() = default;
+    ParameterRef(double* entry, double* mirror, bool* followsOutline)
+        : entry_(entry), mirror_(mirror), followsOutline_(followsOutline)
+    {
+    }
+
+    double value() const { return *entry_; }
+    /// Sets the value; an off-diagonal of S_p sets both symmetric entries.
+    void set(double v) const
+    {
+        *entry_ = v;
+        if (mirror_ != nullptr) {
+            *mirror_ = v;
+        }
+    }
+    /// For kappa_o: the contact's kappaObjectFromOutline flag (a value set by hand no longer
+    /// follows the outline); null for every other parameter.
+    bool* followsOutline() const { return followsOutline_; }
+
+private:
+    double* entry_ = nullptr;
+    double* mirror_ = nullptr;
+    bool* followsOutline_ = nullptr;
+};
+
+/// The parameter at a path, or why there is none.
+struct ParameterResolution {
+    ParameterRef ref;
+    std::string unit;  ///< SI unit of the value: "m", "rad", "1/m", "N", "N/m", "Nm/rad", "N/rad"
+    std::string error; ///< starts with the path up to the bad part, then what is wrong; empty when ok
+
+    bool ok() const { return error.empty(); }
+};
+
+/// Resolves `path` in `grasp`, e.g. "fingers[0].joints[1].contacts[0].kappa_o". An error names
+/// the first part of the path that does not exist: "fingers[3]: the grasp has 2 fingers
+/// (fingers[0] to fingers[1])", "fingers[0].joints[0].kapa_o: unknown parameter (allowed: ...)".
+ParameterResolution resolveParameter(Grasp& grasp, std::string_view path);
+
+} // namespace prehensile

@@ -1,0 +1,98 @@
+#include "mechanics/ParameterSweep.h"
+
+#include "geometry/OutlineContacts.h"
+#include "mechanics/ParameterPath.h"
+#include "mechanics/Validation.h"
+
+#include <cmath>
+
+namespace prehensile {
+
+SweepResult sweepParameter(const Grasp& grasp, const std::string& path, double from, double to, int steps,
+                           const SweepOptions& options)
+{
+    SweepResult result;
+    result.path = path;
+    Grasp work = grasp;
+    const ParameterResolution resolved = resolveParameter(work, path);
+    if (!resolved.ok()) {
+        result.error = resolved.error;
+        return result;
+    }
+    if (!std::isfinite(from) || !std::isfinite(to)) {
+        result.error = "sweep range: expected finite numbers, got " + formatNumber(from) + " to " + formatNumber(to);
+        return result;
+    }
+    if (steps < 2) {
+        result.error = "steps: expected at least 2 points, got " + std::to_string(steps);
+        return result;
+    }
+    result.unit = resolved.unit;
+    result.currentValue = resolved.ref.value();
+    if (bool* follows = resolved.ref.followsOutline(); follows != nullptr) {
+        *follows = false; // a swept kappa_o is set by hand
+    }
+    result.ok = true;
+    result.points.reserve(static_cast<std::size_t>(steps));
+    for (int k = 0; k < steps; ++k) {
+        if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
+            result.cancelled = true;
+            break;
+        }
+        SweepPoint p;
+        // Exact ends: from at k = 0 and to at k = steps - 1.
+        const double t = static_cast<double>(k) / (steps - 1);
+        p.value = k == steps - 1 ? to : from + (to - from) * t;
+        resolved.ref.set(p.value);
+        if (options.followOutline) {
+            applyOutlineCurvatures(work);
+        }
+        const Analysis a = analyze(work, options.analysis);
+        p.verdict = a.verdict;
+        p.valid = a.valid();
+        if (p.valid) {
+            p.eigenvalues = a.eigenvalues;
+            p.wrench = a.wrench;
+        }
+        result.points.push_back(p);
+    }
+    result.zeroCrossings = eigenvalueZeroCrossings(result.points, options.analysis.tolerances.relativeEigenvalue);
+    return result;
+}
+
+std::vector<ZeroCrossing> eigenvalueZeroCrossings(const std::vector<SweepPoint>& points, double relativeZero)
+{
+    // The sign of lambda_1, 0 within the verdict's tolerance (a marginal grasp does not cross).
+    auto sign = [relativeZero](const SweepPoint& p) {
+        const double l = p.eigenvalues(0);
+        if (std::abs(l) <= relativeZero * p.eigenvalues.cwiseAbs().maxCoeff()) {
+            return 0;
+        }
+        return l > 0.0 ? 1 : -1;
+    };
+    std::vector<ZeroCrossing> crossings;
+    const SweepPoint* lastSigned = nullptr;
+    for (const SweepPoint& p : points) {
+        if (!p.valid) {
+            lastSigned = nullptr; // no crossing is claimed across a step without analysis
+            continue;
+        }
+        const int s = sign(p);
+        if (s == 0) {
+            continue;
+        }
+        if (lastSigned != nullptr && sign(*lastSigned) != s) {
+            const double l0 = lastSigned->eigenvalues(0);
+            const double l1 = p.eigenvalues(0);
+            ZeroCrossing z;
+            // lambda_1 linear between the steps: zero at v0 + (v1 - v0) l0 / (l0 - l1)
+            z.value = lastSigned->value + (p.value - lastSigned->value) * (l0 / (l0 - l1));
+            z.stabilityLost = s < 0;
+            crossings.push_back(z);
+        }
+        lastSigned = &p;
+    }
+    return crossings;
+}
+
+} // namespace prehensile
