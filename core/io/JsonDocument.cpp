@@ -108,6 +108,17 @@ std::string syntaxErrorDetail(std::string_view what)
     return detail;
 }
 
+/// A literal for a message: a 400-digit number is shown by its start.
+std::string shortened(const std::string& literal)
+{
+    if (literal.size() <= maxQuotedBytes) {
+        return literal;
+    }
+    std::string start = literal.substr(0, maxQuotedBytes);
+    start += "...";
+    return start;
+}
+
 /// nlohmann's out_of_range.406: a number literal that overflows a double.
 constexpr int numberOverflowId = 406;
 
@@ -120,13 +131,13 @@ public:
     Json takeDocument() { return std::move(root_); }
     const std::optional<FieldError>& error() const { return error_; }
 
-    bool null() override { return add(Json(nullptr)) != nullptr; }
-    bool boolean(bool value) override { return add(Json(value)) != nullptr; }
-    bool number_integer(number_integer_t value) override { return add(Json(value)) != nullptr; }
-    bool number_unsigned(number_unsigned_t value) override { return add(Json(value)) != nullptr; }
-    bool number_float(number_float_t value, const string_t&) override { return add(Json(value)) != nullptr; }
-    bool string(string_t& value) override { return add(Json(std::move(value))) != nullptr; }
-    bool binary(binary_t& value) override { return add(Json(std::move(value))) != nullptr; }
+    bool null() override { return add(Json(nullptr)); }
+    bool boolean(bool value) override { return add(Json(value)); }
+    bool number_integer(number_integer_t value) override { return add(Json(value)); }
+    bool number_unsigned(number_unsigned_t value) override { return add(Json(value)); }
+    bool number_float(number_float_t value, const string_t&) override { return add(Json(value)); }
+    bool string(string_t& value) override { return add(Json(std::move(value))); }
+    bool binary(binary_t& value) override { return add(Json(std::move(value))); }
 
     bool start_object(std::size_t) override { return open(Json::object()); }
     bool start_array(std::size_t) override { return open(Json::array()); }
@@ -146,7 +157,7 @@ public:
     bool parse_error(std::size_t bytesRead, const std::string& lastToken, const nlohmann::json::exception& ex) override
     {
         if (ex.id == numberOverflowId) {
-            return fail(FieldError(pendingPath(), "expected a finite number, got " + lastToken +
+            return fail(FieldError(pendingPath(), "expected a finite number, got " + shortened(lastToken) +
                                                       ", which is beyond the range of a double"));
         }
         // bytesRead counts the character the parser stopped at.
@@ -163,8 +174,15 @@ private:
         std::unordered_set<std::string> keys; ///< keys seen so far (objects)
     };
 
-    /// Appends a value where the parser is and returns it, or nullptr after an error.
-    Json* add(Json&& value)
+    /// Appends a value where the parser is; true, so SAX handlers can return it.
+    bool add(Json&& value)
+    {
+        added(std::move(value));
+        return true;
+    }
+
+    /// Appends a value where the parser is and returns where it now lives.
+    Json* added(Json&& value)
     {
         if (open_.empty()) {
             root_ = std::move(value);
@@ -189,7 +207,7 @@ private:
             // No path: at this depth it would be a line of [0][0][0]... that helps nobody.
             return fail(FieldError("", "JSON nested deeper than " + std::to_string(maxJsonDepth) + " levels"));
         }
-        Json* value = add(std::move(container));
+        Json* value = added(std::move(container));
         open_.push_back({value, 0, {}, {}});
         return true;
     }

@@ -633,6 +633,15 @@ TEST(ProjectFileBadFiles, OverflowInAnArrayNamesTheElement)
               "double");
 }
 
+TEST(ProjectFileBadFiles, LongOverflowingLiteralIsShownByItsStart)
+{
+    const std::string text =
+        R"({"format": "prehensile-grasp", "version": 1, "object": {"pose": {"x": 1)" + std::string(400, '0') + "}}}";
+    EXPECT_EQ(parseProject(text).error.message, "object.pose.x: expected a finite number, got 1" +
+                                                    std::string(39, '0') +
+                                                    "..., which is beyond the range of a double");
+}
+
 TEST(ProjectFileBadFiles, UnusualKeysAreQuotedInPaths)
 {
     const std::string head =
