@@ -12,7 +12,9 @@ std::optional<Grasp> loadForCommand(const std::string& path, RunState& state)
 {
     LoadResult r = loadProjectFile(path);
     if (!r.ok()) {
-        std::cerr << "prehensile-cli: " << path << ": " << r.error.message << "\n";
+        // File-level messages ("cannot open \"x\": ...") already name the file.
+        const bool namesFile = r.error.message.find("\"" + path + "\"") != std::string::npos;
+        std::cerr << "prehensile-cli: " << (namesFile ? "" : path + ": ") << r.error.message << "\n";
         state.exitCode = BadInput;
         return std::nullopt;
     }
@@ -32,6 +34,8 @@ int main(int argc, char** argv)
     addAnalyzeCommand(app, state);
     addCheckCommand(app, state);
     addBalanceCommand(app, state);
+    addSweepCommand(app, state);
+    addModeEnergyCommand(app, state);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -179,6 +179,66 @@ bool jointLooksValid(const Joint& j)
 
 } // namespace
 
+std::vector<GraspProblem> validateObjectShape(const ObjectShape& shape)
+{
+    std::vector<GraspProblem> out;
+    if (shape.kind == OutlineKind::None) {
+        return out;
+    }
+    const std::string p = "object.outline";
+    requireFinite(out, p + ".placement.x", shape.placement.x);
+    requireFinite(out, p + ".placement.y", shape.placement.y);
+    requireFinite(out, p + ".placement.theta", shape.placement.theta);
+    auto positive = [&out, &p](const char* key, double v) {
+        if (!(v > 0.0) || !std::isfinite(v)) {
+            add(out, ProblemKind::InvalidValue, p + "." + key, "expected a positive number, got " + formatNumber(v));
+        }
+    };
+    switch (shape.kind) {
+    case OutlineKind::None:
+        break;
+    case OutlineKind::Circle:
+        positive("radius", shape.radius);
+        break;
+    case OutlineKind::Ellipse:
+        positive("semi_axis_x", shape.semiAxisX);
+        positive("semi_axis_y", shape.semiAxisY);
+        break;
+    case OutlineKind::Stadium:
+        positive("radius", shape.radius);
+        positive("length", shape.length);
+        break;
+    case OutlineKind::RoundedPolygon: {
+        if (!(shape.radius >= 0.0) || !std::isfinite(shape.radius)) {
+            add(out, ProblemKind::InvalidValue, p + ".radius",
+                "expected a number >= 0 m, got " + formatNumber(shape.radius));
+        }
+        const std::size_t n = shape.vertices.size();
+        if (n < 3 || n > 256) {
+            add(out, ProblemKind::InvalidValue, p + ".vertices",
+                "a rounded polygon needs 3 to 256 vertices, got " + std::to_string(n));
+            break;
+        }
+        double twiceArea = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const Eigen::Vector2d& a = shape.vertices[i];
+            const Eigen::Vector2d& b = shape.vertices[(i + 1) % n];
+            if (!a.allFinite()) {
+                add(out, ProblemKind::InvalidValue, p + ".vertices[" + std::to_string(i) + "]",
+                    "expected finite numbers");
+                return out;
+            }
+            twiceArea += a.x() * b.y() - b.x() * a.y();
+        }
+        if (twiceArea == 0.0) {
+            add(out, ProblemKind::InvalidValue, p + ".vertices", "the vertices enclose no area (they lie on one line)");
+        }
+        break;
+    }
+    }
+    return out;
+}
+
 std::vector<GraspProblem> validateGrasp(const Grasp& g)
 {
     std::vector<GraspProblem> out;
@@ -190,6 +250,11 @@ std::vector<GraspProblem> validateGrasp(const Grasp& g)
     requireFinite(out, "object.pose.x", g.objectPose.x);
     requireFinite(out, "object.pose.y", g.objectPose.y);
     requireFinite(out, "object.pose.theta", g.objectPose.theta);
+    if (g.objectShape.kind != OutlineKind::None) {
+        for (GraspProblem& p : validateObjectShape(g.objectShape)) {
+            out.push_back(std::move(p));
+        }
+    }
     if (g.fingers.empty()) {
         add(out, ProblemKind::InvalidValue, "fingers", "a grasp needs at least one finger");
     }

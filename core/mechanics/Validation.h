@@ -34,6 +34,11 @@ std::vector<GraspProblem> validateGrasp(const Grasp& grasp);
 std::vector<GraspProblem> validateContact(const Contact& contact, const std::string& path);
 std::vector<GraspProblem> validateJoint(const Joint& joint, const std::string& path);
 
+/// Problems of the object outline (sizes > 0, a polygon of 3 to 256 vertices enclosing an area,
+/// finite numbers), with paths like "object.outline.radius". The file loader applies the same
+/// rules, so what an editor accepts always saves to a file that loads.
+std::vector<GraspProblem> validateObjectShape(const ObjectShape& shape);
+
 /// Formats a number for messages: shortest form that reads back the same.
 std::string formatNumber(double value);
 

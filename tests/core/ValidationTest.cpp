@@ -28,7 +28,10 @@ void expectProblem(const Grasp& g, Verdict verdict, const std::string& path, con
 
 } // namespace
 
-TEST(Validation, PaperExampleHasNoProblem) { EXPECT_TRUE(validateGrasp(test::paperExample()).empty()); }
+TEST(Validation, PaperExampleHasNoProblem)
+{
+    EXPECT_TRUE(validateGrasp(test::paperExample()).empty());
+}
 
 TEST(Validation, CurvatureSumMustBePositive)
 {
@@ -176,4 +179,19 @@ TEST(Verdict, StrongCurvatureMakesTheGraspUnstable)
     const Analysis a = analyze(g);
     EXPECT_EQ(a.verdict, Verdict::Unstable) << a.reason;
     EXPECT_LT(a.eigenvalues(0), 0.0);
+}
+
+TEST(Validation, OutlineSizesAreChecked)
+{
+    Grasp g = test::paperExample();
+    g.objectShape.kind = OutlineKind::Circle;
+    g.objectShape.radius = 0.0;
+    expectProblem(g, Verdict::Degenerate, "object.outline.radius",
+                  "object.outline.radius: expected a positive number, got 0");
+    g.objectShape.kind = OutlineKind::RoundedPolygon;
+    g.objectShape.vertices = {{0.0, 0.0}, {0.01, 0.0}, {0.02, 0.0}};
+    expectProblem(g, Verdict::Degenerate, "object.outline.vertices",
+                  "object.outline.vertices: the vertices enclose no area (they lie on one line)");
+    g.objectShape.vertices.push_back({0.0, 0.01});
+    EXPECT_TRUE(analyze(g).valid());
 }
