@@ -34,6 +34,21 @@ double readPositive(const ObjectReader& object, std::string_view key)
     return value;
 }
 
+/// An optional string (default empty) of at most maxBytes bytes of UTF-8.
+std::string readText(const ObjectReader& object, std::string_view key, std::size_t maxBytes)
+{
+    const Json* value = object.optional(key);
+    if (!value) {
+        return {};
+    }
+    std::string text = readString(*value, object.pathOf(key));
+    if (text.size() > maxBytes) {
+        throw FieldError(object.pathOf(key), "expected a string of at most " + std::to_string(maxBytes) +
+                                                 " bytes, got one of " + std::to_string(text.size()) + " bytes");
+    }
+    return text;
+}
+
 Eigen::Vector2d readVertex(const Json& value, const std::string& path)
 {
     if (!value.is_array() || value.size() != 2) {
@@ -182,7 +197,7 @@ Finger readFinger(const Json& value, const std::string& path)
 {
     const ObjectReader finger(value, path, {"name", "base", "contacts", "joints"});
     Finger f;
-    f.name = finger.string("name", "");
+    f.name = readText(finger, "name", maxNameBytes);
     f.base = readPose(finger.required("base"), finger.pathOf("base"));
     f.baseContacts = readContacts(finger, "contacts on a base");
     if (const Json* joints = finger.optional("joints")) {
@@ -201,8 +216,8 @@ Grasp readGrasp(const Json& document)
 {
     const ObjectReader root(document, "", {"format", "version", "name", "description", "object", "fingers"});
     Grasp g;
-    g.name = root.string("name", "");
-    g.description = root.string("description", "");
+    g.name = readText(root, "name", maxNameBytes);
+    g.description = readText(root, "description", maxDescriptionBytes);
     const ObjectReader object(root.required("object"), "object", {"pose", "outline"});
     g.objectPose = readPose(object.required("pose"), object.pathOf("pose"));
     if (const Json* outline = object.optional("outline")) {

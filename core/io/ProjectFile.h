@@ -14,6 +14,11 @@ inline constexpr int projectFormatVersion = 1;
 inline constexpr std::size_t maxProjectFileBytes = std::size_t{4} * 1024 * 1024;
 /// Most vertices a rounded-polygon outline may have.
 inline constexpr std::size_t maxOutlineVertices = 256;
+/// Longest name (of the grasp or of a finger) and description, in bytes of UTF-8. With the
+/// counts of GraspLimits they keep the canonical text of any grasp that loads far below
+/// maxProjectFileBytes, so whatever loads also saves to a file that loads.
+inline constexpr std::size_t maxNameBytes = 256;
+inline constexpr std::size_t maxDescriptionBytes = 64 * 1024;
 
 /// Why a project could not be read. `path` names the field as a JSON path
 /// ("fingers[1].joints[0].stiffness"), empty for problems of the whole file; `message` is the
