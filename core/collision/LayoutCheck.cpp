@@ -166,11 +166,55 @@ void checkContacts(const Grasp& grasp, const ObjectOutline& outline, const Layou
     }
 }
 
+/// A bound on how far any part of the layout lies from the base origin, in m: poses, link
+/// lengths and thicknesses, prismatic slides, contact positions and the outline's size, summed.
+double layoutExtentBound(const Grasp& grasp)
+{
+    const auto poseReach = [](const Pose2& p) { return std::abs(p.x) + std::abs(p.y); };
+    const ObjectShape& shape = grasp.objectShape;
+    double outlineSize =
+        std::abs(shape.radius) + std::abs(shape.semiAxisX) + std::abs(shape.semiAxisY) + std::abs(shape.length);
+    for (const Eigen::Vector2d& v : shape.vertices) {
+        outlineSize = std::max(outlineSize, std::abs(shape.radius) + v.cwiseAbs().sum());
+    }
+    double extent = poseReach(grasp.objectPose) + poseReach(shape.placement) + outlineSize;
+    const auto contactReach = [](const std::vector<Contact>& contacts) {
+        double reach = 0.0;
+        for (const Contact& c : contacts) {
+            reach = std::max(reach, std::abs(c.position) + std::abs(c.surfaceOffset));
+        }
+        return reach;
+    };
+    for (const Finger& f : grasp.fingers) {
+        double reach = poseReach(f.base) + contactReach(f.baseContacts);
+        for (const Joint& j : f.joints) {
+            reach += std::abs(j.link.length) + std::abs(j.link.thickness) + contactReach(j.link.contacts) +
+                     (j.type == JointType::Prismatic ? std::abs(j.initialValue) : 0.0);
+        }
+        extent = std::max(extent, reach);
+    }
+    return extent;
+}
+
 } // namespace
 
 std::vector<LayoutFinding> checkLayout(const Grasp& grasp, const LayoutCheckOptions& options)
 {
     std::vector<LayoutFinding> out;
+    // The collision geometry is single precision in mm: past this size it cannot resolve the
+    // tolerances (and past 3e35 m it would not even hold the numbers), so nothing is checked.
+    if (const double extent = layoutExtentBound(grasp); !(extent <= maxCheckedLayoutExtent)) {
+        out.push_back({FindingSeverity::Info,
+                       FindingKind::ChecksSkipped,
+                       {objectPart},
+                       Eigen::Vector2d::Zero(),
+                       0.0,
+                       "layout: the parts reach up to " + formatNumber(extent) + " m from the base, more than the " +
+                           formatNumber(maxCheckedLayoutExtent) +
+                           " m the layout checks can resolve; all checks "
+                           "are skipped"});
+        return out;
+    }
     const ObjectOutline outline(grasp);
     if (outline.empty()) {
         out.push_back({FindingSeverity::Info,

@@ -57,6 +57,10 @@ struct LayoutCheckOptions {
     double chordTolerance = 1e-6;            ///< m: the outline's polygons stray from it by at most this
 };
 
+/// Largest layout, in m from the base origin, that checkLayout checks; a larger one gets a single
+/// ChecksSkipped finding (the collision geometry is single precision, in mm).
+inline constexpr double maxCheckedLayoutExtent = 100.0;
+
 /// Every layout problem of the grasp in its drawn configuration: errors first, then warnings, then
 /// information. Links are boxes of length x thickness about their axis; the palm is a disc at each
 /// finger base of the first link's thickness; the object is its outline.

@@ -171,7 +171,10 @@ int arcChords(double radius, double angle, double tolerance)
         return 1;
     }
     const double step = 2.0 * std::acos(1.0 - tolerance / radius);
-    return std::clamp(static_cast<int>(std::ceil(angle / step)), 1, 4096);
+    // Clamped as a double: for a radius so large that step rounds to 0 the count is infinite,
+    // and converting that to int would be undefined.
+    const double chords = std::ceil(angle / step);
+    return chords >= 4096.0 ? 4096 : std::max(1, static_cast<int>(chords));
 }
 
 } // namespace
