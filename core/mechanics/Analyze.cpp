@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace prehensile {
 
@@ -221,6 +222,26 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     return result;
 }
 
+/// The first finger result or sensitivity that is not finite, as a problem; nullopt if none.
+std::optional<GraspProblem> firstNonFinite(const Analysis& a)
+{
+    const std::string why = " is not finite: the parameters span more orders of magnitude than a double holds";
+    for (std::size_t i = 0; i < a.fingers.size(); ++i) {
+        const FingerAnalysis& f = a.fingers[i];
+        if (!f.q.allFinite() || !f.jointTorques.allFinite()) {
+            const std::string path = "fingers[" + std::to_string(i) + "]";
+            return GraspProblem{ProblemKind::Degenerate, path, path + ": Q_i or a joint torque" + why};
+        }
+    }
+    for (const Sensitivity& s : a.sensitivities) {
+        if (!std::isfinite(s.coefficient) || !s.direction.allFinite() || !s.eigenvalueDerivatives.allFinite()) {
+            const std::string path = parameterPath(s);
+            return GraspProblem{ProblemKind::Degenerate, path, path + ": the sensitivity of H^fs to it" + why};
+        }
+    }
+    return std::nullopt;
+}
+
 } // namespace
 
 Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
@@ -274,6 +295,15 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
             const double proj = a.eigenvectors.col(p).dot(s.direction);
             s.eigenvalueDerivatives(p) = s.coefficient * proj * proj; // d lambda = v^T dH v
         }
+    }
+    // H^fs can be finite while Q_i or a sensitivity overflows (stiffnesses 1e300 apart):
+    // no analysis rather than one with infinities in it.
+    if (std::optional<GraspProblem> overflow = firstNonFinite(a)) {
+        a.verdict = Verdict::Degenerate;
+        a.reason = overflow->message;
+        a.problems.push_back(std::move(*overflow));
+        a.sensitivities.clear();
+        return a;
     }
 
     // Verdict (docs/analysis.md).
