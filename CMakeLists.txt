@@ -13,6 +13,7 @@ endif()
 option(PREHENSILE_BUILD_GUI "Build the Qt6 desktop application" ON)
 option(PREHENSILE_BUILD_TESTS "Build the tests" ON)
 option(PREHENSILE_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+option(PREHENSILE_BUILD_FUZZERS "Build the libFuzzer targets (clang only; see docs/fuzzing.md)" OFF)
 
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-Wall -Wextra -Wpedantic)

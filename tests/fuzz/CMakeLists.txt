@@ -1,0 +1,23 @@
+# The loading pipeline the fuzzer drives; the corpus test that runs its seeds and every
+# regression without libFuzzer (docs/fuzzing.md), and the tests of the loader's limits.
+add_library(prehensile-load-pipeline STATIC LoadPipeline.cpp)
+target_include_directories(prehensile-load-pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(prehensile-load-pipeline PUBLIC prehensile-core)
+
+add_executable(prehensile-fuzz-corpus-tests FuzzCorpusTest.cpp HostileFileTest.cpp)
+target_link_libraries(prehensile-fuzz-corpus-tests PRIVATE prehensile-load-pipeline GTest::gtest_main)
+target_compile_definitions(prehensile-fuzz-corpus-tests PRIVATE PREHENSILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(prehensile-fuzz-corpus-tests DISCOVERY_TIMEOUT 60)
+
+# libFuzzer needs clang; the rest of the tree is built with -fsanitize=fuzzer-no-link by the
+# `fuzz` preset so the loader is instrumented, and only this target links libFuzzer's main.
+if(PREHENSILE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(WARNING "PREHENSILE_BUILD_FUZZERS needs clang (libFuzzer); got ${CMAKE_CXX_COMPILER_ID}, no fuzzer built")
+  else()
+    add_executable(prehensile-project-fuzzer ProjectLoaderFuzzer.cpp)
+    target_link_libraries(prehensile-project-fuzzer PRIVATE prehensile-load-pipeline)
+    target_compile_options(prehensile-project-fuzzer PRIVATE -fsanitize=fuzzer)
+    target_link_options(prehensile-project-fuzzer PRIVATE -fsanitize=fuzzer)
+  endif()
+endif()

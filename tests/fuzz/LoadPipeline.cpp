@@ -1,0 +1,119 @@
+// The rules every input must keep on its way through the loader, the analysis, the layout checks
+// and a save; shared by the fuzzer and by the corpus test that CI runs.
+#include "LoadPipeline.h"
+
+#include "collision/LayoutFinding.h"
+
+#include <Eigen/Core>
+#include <cmath>
+#include <exception>
+
+namespace prehensile {
+
+namespace {
+
+template <typename Derived> bool allFinite(const Eigen::DenseBase<Derived>& m)
+{
+    return m.allFinite();
+}
+
+void checkAnalysis(const Analysis& a, std::vector<std::string>& broken)
+{
+    if (!a.valid()) {
+        if (a.problems.empty()) {
+            broken.push_back("a degenerate analysis without a problem to show");
+        }
+        for (const GraspProblem& p : a.problems) {
+            if (p.message.empty()) {
+                broken.push_back("an analysis problem without a message");
+            }
+        }
+        return;
+    }
+    if (!allFinite(a.wrench) || !allFinite(a.stiffness) || !allFinite(a.eigenvalues) || !allFinite(a.eigenvectors)) {
+        broken.push_back(std::string("a non-finite G^fs, H^fs or eigen decomposition in a ") + verdictName(a.verdict) +
+                         " analysis");
+    }
+    if (!(a.eigenvalues(0) <= a.eigenvalues(1) && a.eigenvalues(1) <= a.eigenvalues(2))) {
+        broken.push_back("eigenvalues not in ascending order");
+    }
+    for (const FingerAnalysis& f : a.fingers) {
+        if (!allFinite(f.wrench) || !allFinite(f.stiffness) || !allFinite(f.q) || !allFinite(f.jointTorques)) {
+            broken.push_back("a non-finite finger wrench, stiffness, Q_i or joint torque");
+            break;
+        }
+    }
+    for (const Sensitivity& s : a.sensitivities) {
+        if (!std::isfinite(s.coefficient) || !allFinite(s.direction) || !allFinite(s.eigenvalueDerivatives)) {
+            broken.push_back("a non-finite sensitivity of " + parameterPath(s));
+            break;
+        }
+    }
+}
+
+void checkLayoutFindings(const std::vector<LayoutFinding>& findings, std::vector<std::string>& broken)
+{
+    for (const LayoutFinding& f : findings) {
+        if (f.message.empty()) {
+            broken.push_back("a layout finding without a message");
+        }
+        if (!std::isfinite(f.value) || !allFinite(f.place)) {
+            broken.push_back(std::string("a non-finite ") + findingKindName(f.kind) + " finding: " + f.message);
+        }
+    }
+}
+
+void checkRoundTrip(const Grasp& grasp, std::vector<std::string>& broken)
+{
+    const std::string saved = serializeProject(grasp);
+    const LoadResult reloaded = parseProject(saved);
+    if (!reloaded.ok()) {
+        broken.push_back("the saved project does not load: " + reloaded.error.message);
+        return;
+    }
+    if (!(*reloaded.grasp == grasp)) {
+        broken.push_back("the saved project loads as a different grasp");
+    }
+    if (serializeProject(*reloaded.grasp) != saved) {
+        broken.push_back("saving the reloaded project gives a different text");
+    }
+}
+
+} // namespace
+
+PipelineOutcome runLoadPipeline(const std::string& text)
+{
+    PipelineOutcome out;
+    const char* stage = "parseProject";
+    try {
+        out.load = parseProject(text);
+        if (!out.load.ok()) {
+            const ProjectFileError& e = out.load.error;
+            if (e.message.empty()) {
+                out.broken.push_back("a refused file without a message");
+            } else if (!e.path.empty() && e.message.rfind(e.path + ": ", 0) != 0) {
+                out.broken.push_back("the message does not start with its path: " + e.message);
+            }
+            return out;
+        }
+        const Grasp& grasp = *out.load.grasp;
+        stage = "analyze";
+        const Analysis analysis = analyze(grasp);
+        out.verdict = analysis.verdict;
+        out.reason = analysis.reason;
+        checkAnalysis(analysis, out.broken);
+        stage = "checkLayout";
+        const std::vector<LayoutFinding> findings = checkLayout(grasp);
+        out.layoutFindings = static_cast<int>(findings.size());
+        checkLayoutFindings(findings, out.broken);
+        stage = "serializeProject";
+        checkRoundTrip(grasp, out.broken);
+    } catch (const std::exception& e) {
+        out.broken.push_back(std::string(stage) + " threw: " + e.what());
+    } catch (...) {
+        out.broken.push_back(std::string(stage) + " threw something that is not a std::exception");
+    }
+    return out;
+}
+
+} // namespace prehensile
