@@ -25,6 +25,8 @@ MinimizeResult minimizeFingerEnergy(const FingerEnergyFunction& f, const Eigen::
     Eigen::VectorXd w = start;
     Eigen::VectorXd scale(m);
     Eigen::VectorXd trial(m);
+    double previousDecrement = -1.0;
+    int fullSteps = 0;
     for (int it = 0; it <= options.maxIterations; ++it) {
         const double e = f.evaluate(eps, w, &g, &h);
         if (!std::isfinite(e) || !g.allFinite() || !h.allFinite()) {
@@ -65,6 +67,24 @@ MinimizeResult minimizeFingerEnergy(const FingerEnergyFunction& f, const Eigen::
         if (it == options.maxIterations) {
             break;
         }
+        // Near the minimum the energy cannot see Newton's gain any more (its rounding is about
+        // 1e-16 of the spring energies): there the full step is taken, as Newton converges
+        // quadratically, and a decrement that no longer falls fourfold per step is the floor of
+        // rounding.
+        const double roundingLevel = options.roundingTolerance * f.energyScale();
+        if (decrement <= roundingLevel) {
+            // From 1e-12 of the energy scale two quadratic steps reach the rounding floor.
+            if ((previousDecrement >= 0.0 && decrement > 0.25 * previousDecrement) || fullSteps >= 4) {
+                r.converged = true;
+                return r;
+            }
+            previousDecrement = decrement;
+            ++fullSteps;
+            w += step;
+            continue;
+        }
+        previousDecrement = -1.0;
+        fullSteps = 0;
         double t = 1.0;
         bool accepted = false;
         for (int halving = 0; halving < 40; ++halving, t *= 0.5) {
@@ -76,12 +96,6 @@ MinimizeResult minimizeFingerEnergy(const FingerEnergyFunction& f, const Eigen::
             }
         }
         if (!accepted) {
-            // Rounding: no further fall can be seen in the energy. Accept when the remaining
-            // decrement is at the level of rounding errors of the energy.
-            if (decrement <= 1e-12 * f.energyScale()) {
-                r.converged = true;
-                return r;
-            }
             r.message = "the energy does not fall along Newton's step (decrement " + formatNumber(decrement) + " J)";
             return r;
         }

@@ -11,7 +11,11 @@ struct MinimizeOptions {
     int maxIterations = 50;
     /// Converged when the Newton decrement -g^T dw (the energy Newton's step would still gain)
     /// is at most this times FingerEnergyFunction::energyScale().
-    double relativeTolerance = 1e-20;
+    double relativeTolerance = 1e-24;
+    /// Below this decrement (times the energy scale) the energy's rounding hides Newton's gain:
+    /// full steps are taken without a line search, and a decrement that stops falling
+    /// quadratically (or four such steps) counts as converged: the rounding floor.
+    double roundingTolerance = 1e-12;
 };
 
 /// The finger's (alpha, beta) that minimise its energy for a fixed object displacement.
@@ -28,7 +32,9 @@ struct MinimizeResult {
 /// min over w of U_iq(eps, w) (eq. 20; the fingers are independent once eps is fixed), by Newton's
 /// method on the exact Hessian U_ww, started from `start` (a warm start along a curve). A step
 /// is damped by halving until the energy falls (Armijo); where U_ww is not positive definite a
-/// multiple of the (Jacobi-scaled) identity is added, so every step goes downhill. Never returns
+/// multiple of the (Jacobi-scaled) identity is added, so every step goes downhill. Near the
+/// minimum, where rounding hides the energy's fall, full Newton steps are taken until the
+/// decrement reaches relativeTolerance or stops falling quadratically. Never returns
 /// a non-finite number: a non-finite energy, a line search that cannot fall or too many
 /// iterations give converged = false with the message.
 MinimizeResult minimizeFingerEnergy(const FingerEnergyFunction& energy, const Eigen::Vector3d& eps,

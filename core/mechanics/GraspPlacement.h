@@ -18,9 +18,10 @@ struct ContactPlacement {
     double alphaFinger = 0.0; ///< alpha_f: arc length slid along the link surface, m
     /// Lf(beta) A_Cf(alpha_f): the contact point on the link surface, x axis its outward normal.
     Transform2 fingerFrame = Transform2::Identity();
-    /// A_bo A_tr(eps) ^oA_Lo A_Co(alpha_o): the contact point on the object surface, x axis the
-    /// object's inward normal turned by pi (eq. 16). Coincides with fingerFrame turned by pi up to
-    /// the surface deformation q_dp (eq. 17), which is zero at first order.
+    /// A_bo A_tr(eps) ^oA_Lo A_Co(alpha_o): the contact point on the object surface (eq. 16: its
+    /// x axis is the link normal turned by pi). It differs from fingerFrame turned by pi by the
+    /// surface deformation q_dp of eq. (17), the spring compression the motion costs (first order
+    /// in eps: J_c [I; Q_i^T] eps).
     Transform2 objectFrame = Transform2::Identity();
 };
 

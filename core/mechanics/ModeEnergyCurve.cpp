@@ -34,10 +34,8 @@ ModeEnergyCurve modeEnergyCurve(const Grasp& grasp, const Analysis& analysis, in
     curve.points.resize(static_cast<std::size_t>(steps));
     for (int k = 0; k < steps; ++k) {
         ModeEnergyPoint& p = curve.points[static_cast<std::size_t>(k)];
-        p.amplitude = -amplitude + 2.0 * amplitude * k / (steps - 1);
-        if (2 * k == steps - 1) {
-            p.amplitude = 0.0; // exact zero in the middle of an odd count
-        }
+        // a_k = A (2k - (N - 1)) / (N - 1): exactly antisymmetric, exactly 0 in an odd count.
+        p.amplitude = amplitude * (2 * k - (steps - 1)) / (steps - 1);
         p.quadratic = 0.5 * curve.eigenvalue * p.amplitude * p.amplitude;
     }
 
