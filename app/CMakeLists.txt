@@ -6,6 +6,8 @@ add_executable(prehensile-cli
   cli/AnalyzeCommand.cpp
   cli/CheckCommand.cpp
   cli/BalanceCommand.cpp
+  cli/SweepCommand.cpp
+  cli/ModeEnergyCommand.cpp
 )
 target_link_libraries(prehensile-cli PRIVATE prehensile-core CLI11::CLI11)
 install(TARGETS prehensile-cli)

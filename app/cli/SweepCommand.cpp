@@ -1,0 +1,104 @@
+#include "Commands.h"
+
+#include "mechanics/ParameterSweep.h"
+#include "mechanics/Validation.h"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+namespace prehensile::cli {
+
+namespace {
+
+std::string sweepToCsv(const SweepResult& r)
+{
+    std::string out = "value,verdict,lambda_1,lambda_2,lambda_3,G_x,G_y,G_zeta\n";
+    for (const SweepPoint& p : r.points) {
+        out += formatNumber(p.value) + "," + verdictName(p.verdict);
+        for (int k = 0; k < 3; ++k) {
+            out += "," + (p.valid ? formatNumber(p.eigenvalues(k)) : std::string());
+        }
+        for (int k = 0; k < 3; ++k) {
+            out += "," + (p.valid ? formatNumber(p.wrench(k)) : std::string());
+        }
+        out += "\n";
+    }
+    return out;
+}
+
+std::string sweepToJson(const SweepResult& r)
+{
+    using Json = nlohmann::ordered_json;
+    Json j;
+    j["parameter"] = r.path;
+    j["unit"] = r.unit;
+    j["current_value"] = r.currentValue;
+    Json points = Json::array();
+    for (const SweepPoint& p : r.points) {
+        Json e;
+        e["value"] = p.value;
+        e["verdict"] = verdictName(p.verdict);
+        e["eigenvalues"] = p.valid ? Json{p.eigenvalues(0), p.eigenvalues(1), p.eigenvalues(2)} : Json(nullptr);
+        e["wrench"] = p.valid ? Json{p.wrench(0), p.wrench(1), p.wrench(2)} : Json(nullptr);
+        points.push_back(e);
+    }
+    j["points"] = points;
+    Json crossings = Json::array();
+    for (const ZeroCrossing& z : r.zeroCrossings) {
+        crossings.push_back({{"value", z.value}, {"stability", z.stabilityLost ? "lost" : "regained"}});
+    }
+    j["zero_crossings"] = crossings;
+    return j.dump(2) + "\n";
+}
+
+} // namespace
+
+void addSweepCommand(CLI::App& app, RunState& state)
+{
+    struct Options {
+        std::string file;
+        std::string param;
+        double from = 0.0;
+        double to = 0.0;
+        int steps = 0;
+        std::string format = "csv";
+    };
+    auto options = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("sweep", "Eigenvalues of H^fs, verdict and wrench G^fs while one parameter "
+                                                "runs over a range, and where lambda_1 crosses zero");
+    cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
+    cmd->add_option("--param", options->param, "path of the parameter, e.g. fingers[0].joints[1].contacts[0].kappa_o")
+        ->required();
+    cmd->add_option("--from", options->from, "first value (SI units)")->required();
+    cmd->add_option("--to", options->to, "last value (SI units)")->required();
+    cmd->add_option("--steps", options->steps, "number of values, both ends included (2 to 1000000)")
+        ->required()
+        ->check(CLI::Range(2, 1000000));
+    cmd->add_option("--format", options->format, "output format")->check(CLI::IsMember({"csv", "json"}));
+    cmd->callback([options, &state]() {
+        const std::optional<Grasp> grasp = loadForCommand(options->file, state);
+        if (!grasp) {
+            return;
+        }
+        const SweepResult r = sweepParameter(*grasp, options->param, options->from, options->to, options->steps);
+        if (!r.ok) {
+            std::cerr << "prehensile-cli: " << options->file << ": --param " << r.error << "\n";
+            state.exitCode = BadInput;
+            return;
+        }
+        std::cout << (options->format == "json" ? sweepToJson(r) : sweepToCsv(r));
+        bool any = false;
+        for (const SweepPoint& p : r.points) {
+            any = any || p.valid;
+        }
+        if (!any) {
+            std::cerr << "prehensile-cli: " << options->file << ": the grasp is degenerate at every value of " << r.path
+                      << "\n";
+            state.exitCode = Degenerate;
+        }
+    });
+}
+
+} // namespace prehensile::cli
