@@ -9,6 +9,9 @@ add_executable(prehensile-core-tests
   StiffnessOracleTest.cpp
   SensitivityTest.cpp
   ValidationTest.cpp
+  FingerMotionTest.cpp
+  ModeEnergyCurveTest.cpp
+  ParameterSweepTest.cpp
 )
 target_link_libraries(prehensile-core-tests PRIVATE prehensile-core GTest::gtest_main)
 target_compile_definitions(prehensile-core-tests PRIVATE PREHENSILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

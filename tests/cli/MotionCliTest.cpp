@@ -1,0 +1,233 @@
+// prehensile-cli sweep and mode-energy run as a user runs them: outputs parsed and checked
+// against `prehensile-cli analyze`, exit codes, messages on stderr.
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+namespace {
+
+struct CliResult {
+    int status = -1;
+    std::string out;
+    std::string err;
+};
+
+CliResult cli(const std::string& args)
+{
+    const fs::path errFile =
+        fs::temp_directory_path() / ("prehensile-motion-cli-" + std::to_string(::getpid()) + ".err");
+    const std::string command = std::string("\"") + PREHENSILE_CLI + "\" " + args + " 2>\"" + errFile.string() + "\"";
+    CliResult r;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    if (pipe == nullptr) {
+        return r;
+    }
+    std::array<char, 4096> buffer{};
+    std::size_t n = 0;
+    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
+        r.out.append(buffer.data(), n);
+    }
+    const int status = ::pclose(pipe);
+    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream e(errFile);
+    r.err.assign(std::istreambuf_iterator<char>(e), {});
+    fs::remove(errFile);
+    return r;
+}
+
+std::string paperExample()
+{
+    return std::string(PREHENSILE_SOURCE_DIR) + "/projects/paper-example.grasp.json";
+}
+
+Json readJson(const std::string& path)
+{
+    std::ifstream in(path);
+    return Json::parse(in);
+}
+
+/// The paper example with kappa_o of fingers[0].joints[1].contacts[0] set, written to a temp file.
+std::string paperExampleWithKappaO(double kappa, const std::string& tag)
+{
+    Json j = readJson(paperExample());
+    j["fingers"][0]["joints"][1]["contacts"][0]["kappa_o"] = kappa;
+    const fs::path file =
+        fs::temp_directory_path() / ("prehensile-motion-" + tag + "-" + std::to_string(::getpid()) + ".grasp.json");
+    std::ofstream(file) << j.dump(2);
+    return file.string();
+}
+
+std::vector<std::vector<std::string>> csvRows(const std::string& text)
+{
+    std::vector<std::vector<std::string>> rows;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+        std::vector<std::string> cells;
+        std::string cell;
+        std::istringstream l(line);
+        while (std::getline(l, cell, ',')) {
+            cells.push_back(cell);
+        }
+        if (!line.empty() && line.back() == ',') {
+            cells.emplace_back();
+        }
+        rows.push_back(cells);
+    }
+    return rows;
+}
+
+} // namespace
+
+// Every sweep point's eigenvalues, verdict and wrench equal `analyze` of the project with that value.
+TEST(CliSweep, JsonPointsEqualAnalyzeOfTheProjectWithTheValueSet)
+{
+    const std::string param = "fingers[0].joints[1].contacts[0].kappa_o";
+    const CliResult r =
+        cli("sweep \"" + paperExample() + "\" --param " + param + " --from 0 --to 300 --steps 4 --format json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Json j = Json::parse(r.out);
+    EXPECT_EQ(j["parameter"], param);
+    EXPECT_EQ(j["unit"], "1/m");
+    EXPECT_EQ(j["current_value"].get<double>(), 100.0);
+    ASSERT_EQ(j["points"].size(), 4u);
+    for (const Json& p : j["points"]) {
+        const double value = p["value"].get<double>();
+        const std::string file = paperExampleWithKappaO(value, "sweep");
+        const CliResult a = cli("analyze \"" + file + "\" --format json --no-sensitivities");
+        fs::remove(file);
+        ASSERT_EQ(a.status, 0) << a.err;
+        const Json aj = Json::parse(a.out);
+        EXPECT_EQ(p["verdict"], aj["verdict"]) << value;
+        for (int k = 0; k < 3; ++k) {
+            // Both print the shortest text that reads back the same double.
+            EXPECT_EQ(p["eigenvalues"][k].get<double>(), aj["eigenvalues"][k].get<double>()) << value;
+            EXPECT_EQ(p["wrench"][k].get<double>(), aj["wrench"][k].get<double>()) << value;
+        }
+    }
+    EXPECT_TRUE(j["zero_crossings"].is_array());
+}
+
+TEST(CliSweep, CsvHasOneRowPerValueWithTheEndsExact)
+{
+    const CliResult r =
+        cli("sweep \"" + paperExample() + "\" --param fingers[1].joints[0].stiffness --from 5 --to 15 --steps 11");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto rows = csvRows(r.out);
+    ASSERT_EQ(rows.size(), 12u);
+    EXPECT_EQ(rows[0], (std::vector<std::string>{"value", "verdict", "lambda_1", "lambda_2", "lambda_3", "G_x", "G_y",
+                                                 "G_zeta"}));
+    EXPECT_EQ(std::stod(rows[1][0]), 5.0);
+    EXPECT_EQ(std::stod(rows[6][0]), 10.0);
+    EXPECT_EQ(std::stod(rows[11][0]), 15.0);
+    // The file's own value (s_a = 10) gives the paper's eigenvalues (NOTES.md).
+    const Json a = Json::parse(cli("analyze \"" + paperExample() + "\" --format json").out);
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_EQ(std::stod(rows[6][2 + static_cast<std::size_t>(k)]), a["eigenvalues"][k].get<double>());
+    }
+    EXPECT_EQ(rows[6][1], "stable");
+}
+
+TEST(CliSweep, BadPathExitsTwoNamingThePart)
+{
+    const CliResult r = cli("sweep \"" + paperExample() + "\" --param fingers[0].joints[7].q0 --from 0 --to 1 --steps 3");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_NE(r.err.find("fingers[0].joints[7]: there are 2 joints"), std::string::npos) << r.err;
+    EXPECT_EQ(cli("sweep \"" + paperExample() + "\" --param object.pose.x --from 0 --to 1 --steps 1").status, 2);
+    EXPECT_EQ(
+        cli("sweep \"" + paperExample() + "\" --param object.pose.x --from 0 --to 1 --steps 3 --format xml").status, 2);
+    EXPECT_EQ(cli("sweep missing.grasp.json --param object.pose.x --from 0 --to 1 --steps 3").status, 2);
+}
+
+TEST(CliSweep, DegenerateAtEveryValueExitsOne)
+{
+    // kappa_o + kappa_f <= 0 at every value: no analysis anywhere.
+    const CliResult r = cli("sweep \"" + paperExample() +
+                      "\" --param fingers[0].joints[1].contacts[0].kappa_o --from -400 --to -300 --steps 3");
+    EXPECT_EQ(r.status, 1);
+    const auto rows = csvRows(r.out);
+    ASSERT_EQ(rows.size(), 4u);
+    EXPECT_EQ(rows[1][1], "degenerate");
+    EXPECT_EQ(rows[1][2], "");
+    EXPECT_NE(r.err.find("degenerate at every value"), std::string::npos) << r.err;
+}
+
+// mode-energy: P = 1..3 picks the P-th entry of analyze's ascending eigenvalues; the curve's
+// second difference at zero is lambda_P and the quadratic column is 1/2 lambda_P a^2.
+TEST(CliModeEnergy, JsonCurveMatchesTheEigenvalueOfAnalyze)
+{
+    const Json a = Json::parse(cli("analyze \"" + paperExample() + "\" --format json").out);
+    for (int mode = 1; mode <= 3; ++mode) {
+        const CliResult r = cli("mode-energy \"" + paperExample() + "\" --mode " + std::to_string(mode) +
+                          " --amplitude 0.0002 --steps 5 --format json");
+        ASSERT_EQ(r.status, 0) << r.err;
+        const Json j = Json::parse(r.out);
+        const double lambda = a["eigenvalues"][mode - 1].get<double>();
+        EXPECT_EQ(j["mode"], mode);
+        EXPECT_EQ(j["eigenvalue"].get<double>(), lambda);
+        for (int k = 0; k < 3; ++k) {
+            EXPECT_EQ(j["eigenvector"][k].get<double>(), a["eigenvectors"][mode - 1][k].get<double>());
+        }
+        EXPECT_EQ(j["finger_motion"], "minimised");
+        const Json& p = j["points"];
+        ASSERT_EQ(p.size(), 5u);
+        const double h = p[3]["amplitude"].get<double>();
+        EXPECT_DOUBLE_EQ(h, 1e-4);
+        const double second = (p[3]["energy"].get<double>() + p[1]["energy"].get<double>()) / (h * h);
+        // Plain second difference: O(h^2 / L^2) ~ 1e-4 relative error.
+        EXPECT_NEAR(second, lambda, 1e-3 * lambda) << mode;
+        for (const Json& pt : p) {
+            const double amp = pt["amplitude"].get<double>();
+            EXPECT_DOUBLE_EQ(pt["quadratic"].get<double>(), 0.5 * lambda * amp * amp);
+            EXPECT_LT(pt["relative_gradient"].get<double>(), 1e-10);
+        }
+    }
+}
+
+TEST(CliModeEnergy, CsvAndFirstOrder)
+{
+    const CliResult r = cli("mode-energy \"" + paperExample() + "\" --mode 1 --amplitude 0.1 --steps 101 --first-order");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto rows = csvRows(r.out);
+    ASSERT_EQ(rows.size(), 102u);
+    EXPECT_EQ(rows[0], (std::vector<std::string>{"amplitude", "energy", "quadratic"}));
+    EXPECT_EQ(std::stod(rows[1][0]), -0.1);
+    EXPECT_EQ(std::stod(rows[51][0]), 0.0);
+    EXPECT_EQ(std::stod(rows[51][1]), 0.0);
+    EXPECT_EQ(std::stod(rows[101][0]), 0.1);
+    const CliResult m = cli("mode-energy \"" + paperExample() + "\" --mode 1 --amplitude 0.1 --steps 101");
+    ASSERT_EQ(m.status, 0) << m.err;
+    const auto minimised = csvRows(m.out);
+    for (std::size_t k = 1; k < rows.size(); ++k) {
+        // The minimum over (alpha, beta) lies at or below the first-order fingers' energy.
+        EXPECT_LE(std::stod(minimised[k][1]), std::stod(rows[k][1]) + 1e-18) << k;
+    }
+}
+
+TEST(CliModeEnergy, BadArgumentsExitTwoDegenerateExitsOne)
+{
+    EXPECT_EQ(cli("mode-energy \"" + paperExample() + "\" --mode 0 --amplitude 0.1 --steps 5").status, 2);
+    EXPECT_EQ(cli("mode-energy \"" + paperExample() + "\" --mode 4 --amplitude 0.1 --steps 5").status, 2);
+    EXPECT_EQ(cli("mode-energy \"" + paperExample() + "\" --mode 1 --amplitude -1 --steps 5").status, 2);
+    EXPECT_EQ(cli("mode-energy \"" + paperExample() + "\" --mode 1 --amplitude 0.1 --steps 1").status, 2);
+    EXPECT_EQ(cli("mode-energy missing.grasp.json --mode 1 --amplitude 0.1 --steps 5").status, 2);
+    const std::string degenerate = paperExampleWithKappaO(-300.0, "degenerate");
+    const CliResult r = cli("mode-energy \"" + degenerate + "\" --mode 1 --amplitude 0.1 --steps 5");
+    fs::remove(degenerate);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_NE(r.err.find("kappa_o"), std::string::npos) << r.err;
+}
