@@ -4,6 +4,7 @@ find_package(benchmark REQUIRED)
 add_executable(prehensile-core-bench
   AnalyzeBench.cpp
   LayoutBench.cpp
+  MotionBench.cpp
 )
 target_include_directories(prehensile-core-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_link_libraries(prehensile-core-bench PRIVATE prehensile-core benchmark::benchmark benchmark::benchmark_main)
