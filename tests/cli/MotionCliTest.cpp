@@ -142,7 +142,8 @@ TEST(CliSweep, CsvHasOneRowPerValueWithTheEndsExact)
 
 TEST(CliSweep, BadPathExitsTwoNamingThePart)
 {
-    const CliResult r = cli("sweep \"" + paperExample() + "\" --param fingers[0].joints[7].q0 --from 0 --to 1 --steps 3");
+    const CliResult r =
+        cli("sweep \"" + paperExample() + "\" --param fingers[0].joints[7].q0 --from 0 --to 1 --steps 3");
     EXPECT_EQ(r.status, 2);
     EXPECT_TRUE(r.out.empty());
     EXPECT_NE(r.err.find("fingers[0].joints[7]: there are 2 joints"), std::string::npos) << r.err;
@@ -156,7 +157,7 @@ TEST(CliSweep, DegenerateAtEveryValueExitsOne)
 {
     // kappa_o + kappa_f <= 0 at every value: no analysis anywhere.
     const CliResult r = cli("sweep \"" + paperExample() +
-                      "\" --param fingers[0].joints[1].contacts[0].kappa_o --from -400 --to -300 --steps 3");
+                            "\" --param fingers[0].joints[1].contacts[0].kappa_o --from -400 --to -300 --steps 3");
     EXPECT_EQ(r.status, 1);
     const auto rows = csvRows(r.out);
     ASSERT_EQ(rows.size(), 4u);
@@ -172,7 +173,7 @@ TEST(CliModeEnergy, JsonCurveMatchesTheEigenvalueOfAnalyze)
     const Json a = Json::parse(cli("analyze \"" + paperExample() + "\" --format json").out);
     for (int mode = 1; mode <= 3; ++mode) {
         const CliResult r = cli("mode-energy \"" + paperExample() + "\" --mode " + std::to_string(mode) +
-                          " --amplitude 0.0002 --steps 5 --format json");
+                                " --amplitude 0.0002 --steps 5 --format json");
         ASSERT_EQ(r.status, 0) << r.err;
         const Json j = Json::parse(r.out);
         const double lambda = a["eigenvalues"][mode - 1].get<double>();
@@ -199,7 +200,8 @@ TEST(CliModeEnergy, JsonCurveMatchesTheEigenvalueOfAnalyze)
 
 TEST(CliModeEnergy, CsvAndFirstOrder)
 {
-    const CliResult r = cli("mode-energy \"" + paperExample() + "\" --mode 1 --amplitude 0.1 --steps 101 --first-order");
+    const CliResult r =
+        cli("mode-energy \"" + paperExample() + "\" --mode 1 --amplitude 0.1 --steps 101 --first-order");
     ASSERT_EQ(r.status, 0) << r.err;
     const auto rows = csvRows(r.out);
     ASSERT_EQ(rows.size(), 102u);
