@@ -18,6 +18,29 @@ add_library(prehensile-widgets STATIC
   commands/RemoveJointCommand.cpp
   commands/AddContactCommand.cpp
   commands/RemoveContactCommand.cpp
+  commands/ReplaceGraspCommand.cpp
+  commands/BalanceForcesCommand.cpp
+  commands/SnapContactCommand.cpp
+  commands/ScaleInternalForceCommand.cpp
+  document/LayoutChecker.cpp
+  canvas/overlays/OverlayPainting.cpp
+  canvas/overlays/LayoutOverlay.cpp
+  canvas/overlays/WrenchOverlay.cpp
+  canvas/overlays/SensitivityOverlay.cpp
+  canvas/overlays/ModeAnimator.cpp
+  canvas/overlays/ModeAnimationOverlay.cpp
+  panels/SensitivityTable.cpp
+  panels/ModeAnimationPanel.cpp
+  panels/KappaFromOutlineBox.cpp
+  panels/plots/PlotExport.cpp
+  panels/plots/EigenvaluePlot.cpp
+  panels/plots/SweepRunner.cpp
+  panels/plots/SweepPlot.cpp
+  panels/plots/ModeEnergyPlot.cpp
+  panels/plots/PlotsPanel.cpp
+  panels/ChecksPanel.cpp
+  panels/EquilibriumPanel.cpp
+  window/AnalysisViews.cpp
   canvas/FingerItem.cpp
   canvas/ContactItem.cpp
   canvas/ObjectItem.cpp
@@ -61,8 +84,28 @@ add_library(prehensile-widgets STATIC
   window/FileController.h
   window/EditController.h
   window/MainWindow.h
+  document/LayoutChecker.h
+  canvas/overlays/CanvasOverlay.h
+  canvas/overlays/LayoutOverlay.h
+  canvas/overlays/WrenchOverlay.h
+  canvas/overlays/SensitivityOverlay.h
+  canvas/overlays/ModeAnimator.h
+  canvas/overlays/ModeAnimationOverlay.h
+  panels/SensitivityTable.h
+  panels/ModeAnimationPanel.h
+  panels/KappaFromOutlineBox.h
+  panels/plots/EigenvaluePlot.h
+  panels/plots/SweepRunner.h
+  panels/plots/SweepPlot.h
+  panels/plots/ModeEnergyPlot.h
+  panels/plots/PlotsPanel.h
+  panels/ChecksPanel.h
+  panels/EquilibriumPanel.h
+  window/AnalysisViews.h
 )
 add_library(Prehensile::widgets ALIAS prehensile-widgets)
 target_include_directories(prehensile-widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(prehensile-widgets PUBLIC prehensile-core Qt6::Widgets)
+# Plots (QCustomPlot, Qt6 build) and their SVG and PDF export.
+target_link_libraries(prehensile-widgets PUBLIC QCustomPlotQt6::QCustomPlotQt6 Qt6::PrintSupport Qt6::Svg)
 target_compile_definitions(prehensile-widgets PRIVATE PREHENSILE_PROJECTS_DIR="${PROJECT_SOURCE_DIR}/projects")

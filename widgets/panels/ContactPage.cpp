@@ -4,6 +4,7 @@
 #include "document/GraspDocument.h"
 #include "document/Units.h"
 #include "mechanics/Validation.h"
+#include "panels/KappaFromOutlineBox.h"
 
 #include <QComboBox>
 #include <QFormLayout>
@@ -55,6 +56,8 @@ ContactPage::ContactPage(GraspDocument* document, QWidget* parent) : PropertyPag
         QStringLiteral("normalTilt"), tr("Edit normal tilt"), [](Contact& c, double v) { c.normalTilt = v; });
     kappaObject_ = contactField(tr("κ_o (object)"), curvatureSpec(), QStringLiteral("kappaObject"), tr("Edit κ_o"),
                                 [](Contact& c, double v) { c.kappaObject = v; });
+    kappaFromOutline_ = new KappaFromOutlineBox(document_, this);
+    addRow(QString(), kappaFromOutline_);
     kappaFinger_ = contactField(tr("κ_f (link)"), curvatureSpec(), QStringLiteral("kappaFinger"), tr("Edit κ_f"),
                                 [](Contact& c, double v) { c.kappaFinger = v; });
     stiffnessX_ =
@@ -143,6 +146,7 @@ void ContactPage::refresh()
     surfaceOffset_->setValue(c.surfaceOffset);
     normalTilt_->setValue(c.normalTilt);
     kappaObject_->setValue(c.kappaObject);
+    kappaFromOutline_->setTarget(target_);
     kappaFinger_->setValue(c.kappaFinger);
     stiffnessX_->setValue(c.surfaceStiffness(0, 0));
     stiffnessY_->setValue(c.surfaceStiffness(1, 1));

@@ -10,6 +10,8 @@ class QGroupBox;
 
 namespace prehensile::widgets {
 
+class KappaFromOutlineBox;
+
 /// Properties of one contact: where it sits on the link, the curvatures kappa_o and kappa_f,
 /// the surface stiffness S_p (diagonal with sliders; the full matrix in an advanced section)
 /// and the normal force.
@@ -29,6 +31,7 @@ private:
     ValueField* surfaceOffset_;
     ValueField* normalTilt_;
     ValueField* kappaObject_;
+    KappaFromOutlineBox* kappaFromOutline_;
     ValueField* kappaFinger_;
     ValueField* stiffnessX_;
     ValueField* stiffnessY_;

@@ -6,6 +6,7 @@
 #include "panels/AnalysisFormat.h"
 #include "panels/AnalysisPanel.h"
 #include "panels/PropertiesPanel.h"
+#include "window/AnalysisViews.h"
 #include "window/AppTheme.h"
 #include "window/EditController.h"
 #include "window/FileController.h"
@@ -38,6 +39,9 @@ MainWindow::MainWindow()
     createActions();
     createMenus();
     createDocks();
+    views_ = std::make_unique<AnalysisViews>(this, document_.get(), canvas_,
+                                             menuBar()->findChild<QMenu*>(QStringLiteral("viewMenu")));
+    connect(views_.get(), &AnalysisViews::status, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
 
     cursorLabel_ = new QLabel;
     zoomLabel_ = new QLabel;
@@ -80,6 +84,7 @@ MainWindow::~MainWindow()
     delete propertiesDock_;
     delete analysisDock_;
     delete historyDock_;
+    views_->deleteDocks();
 }
 
 void MainWindow::createActions()

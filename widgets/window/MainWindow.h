@@ -11,6 +11,7 @@ class QMenu;
 namespace prehensile::widgets {
 
 class AnalysisPanel;
+class AnalysisViews;
 class EditController;
 class FileController;
 class GraspCanvas;
@@ -32,6 +33,7 @@ public:
     AnalysisPanel* analysisPanel() const { return analysis_; }
     FileController* files() const { return files_.get(); }
     EditController* edits() const { return edits_.get(); }
+    AnalysisViews* analysisViews() const { return views_.get(); }
 
     /// Opens the paper example from projects/, or builds it when the file is not there.
     void openPaperExample();
@@ -57,6 +59,7 @@ private:
     std::unique_ptr<GraspDocument> document_;
     std::unique_ptr<FileController> files_;
     std::unique_ptr<EditController> edits_;
+    std::unique_ptr<AnalysisViews> views_;
     GraspCanvas* canvas_ = nullptr;
     PropertiesPanel* properties_ = nullptr;
     AnalysisPanel* analysis_ = nullptr;

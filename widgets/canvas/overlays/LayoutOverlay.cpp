@@ -129,7 +129,8 @@ QString LayoutOverlay::toolTipAt(const QPointF& px, const CanvasState& state) co
         const QPointF d = state.view.toPx(f.place) - px;
         if (std::hypot(d.x(), d.y()) <= 10.0) {
             lines << QStringLiteral("<b>%1</b>: %2")
-                         .arg(QString::fromUtf8(severityName(f.severity)), QString::fromStdString(f.message).toHtmlEscaped());
+                         .arg(QString::fromUtf8(severityName(f.severity)),
+                              QString::fromStdString(f.message).toHtmlEscaped());
         }
     }
     return lines.join(QStringLiteral("<br>"));

@@ -1,0 +1,411 @@
+// The views of issues 4 and 5: the eigenmode animation, sensitivity arrows, plots and their
+// export, live layout checks, and the equilibrium edits (balance, snap) as single undo steps.
+#include "WidgetTestSupport.h"
+
+#include "canvas/overlays/LayoutOverlay.h"
+#include "canvas/overlays/ModeAnimationOverlay.h"
+#include "canvas/overlays/ModeAnimator.h"
+#include "canvas/overlays/SensitivityOverlay.h"
+#include "canvas/overlays/WrenchOverlay.h"
+#include "commands/BalanceForcesCommand.h"
+#include "commands/EditContactCommand.h"
+#include "commands/SnapContactCommand.h"
+#include "document/LayoutChecker.h"
+#include "mechanics/FirstOrderMotion.h"
+#include "panels/ChecksPanel.h"
+#include "panels/SensitivityTable.h"
+#include "panels/plots/EigenvaluePlot.h"
+#include "panels/plots/ModeEnergyPlot.h"
+#include "panels/plots/PlotExport.h"
+#include "panels/plots/SweepPlot.h"
+#include "panels/plots/SweepRunner.h"
+
+#include <QImage>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+#include <functional>
+#include <numbers>
+#include <qcustomplot.h>
+
+using namespace prehensile;
+using namespace prehensile::widgets;
+using namespace prehensile::widgets::test;
+
+class AnalysisViewsTest : public QObject {
+    Q_OBJECT
+private slots:
+    void animationFirstOrderMotionIsQTimesTheObjectDisplacement();
+    void animationFrameDrawsTheMovedGrasp();
+    void sensitivityArrowsAreDrawnAndColouredBySign();
+    void sensitivityTableIsSortedByEffectOnTheWeakestEigenvalue();
+    void plotsShowTheirDataAndExportPngSvgPdf();
+    void sweepRunsOffTheGuiThreadAndShadesTheUnstableRegion();
+    void balanceForcesIsOneUndoStepAndUndoRestoresTheFile();
+    void snapContactIsOneUndoStepAndUndoRestoresTheFile();
+    void impossibleEditsSayWhy();
+    void penetrationIsDrawnRedAndClickingTheFindingSelectsItsParts();
+};
+
+namespace {
+
+void loadPaperExample(GraspDocument& doc)
+{
+    QString error;
+    QVERIFY2(doc.load(paperExamplePath(), &error), qPrintable(error));
+    doc.recomputeNow();
+}
+
+/// Pixels of `image` inside `region` for which `pick` holds.
+int countPixels(const QImage& image, const QRect& region, const std::function<bool(QColor)>& pick)
+{
+    int n = 0;
+    const QRect r = region.intersected(image.rect());
+    for (int y = r.top(); y <= r.bottom(); ++y) {
+        for (int x = r.left(); x <= r.right(); ++x) {
+            n += pick(image.pixelColor(x, y)) ? 1 : 0;
+        }
+    }
+    return n;
+}
+
+int differingPixels(const QImage& a, const QImage& b)
+{
+    int n = 0;
+    for (int y = 0; y < std::min(a.height(), b.height()); ++y) {
+        for (int x = 0; x < std::min(a.width(), b.width()); ++x) {
+            n += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
+        }
+    }
+    return n;
+}
+
+bool isRed(QColor c)
+{
+    return c.red() > 170 && c.green() < 110 && c.blue() < 110;
+}
+
+bool isBlue(QColor c)
+{
+    return c.blue() > 150 && c.red() < 110 && c.blue() - c.green() > 40;
+}
+
+bool isInk(QColor c)
+{
+    return c.lightness() < 235;
+}
+
+QImage grabPlot(QCustomPlot* plot)
+{
+    plot->resize(640, 420);
+    plot->replot();
+    return plot->toPixmap(640, 420).toImage();
+}
+
+QByteArray savedBytes(GraspDocument& doc, const QString& path)
+{
+    QString error;
+    if (!doc.save(path, &error)) {
+        qWarning("%s", qPrintable(error));
+        return {};
+    }
+    return readAll(path);
+}
+
+} // namespace
+
+void AnalysisViewsTest::animationFirstOrderMotionIsQTimesTheObjectDisplacement()
+{
+    GraspDocument doc;
+    loadPaperExample(doc);
+    ModeAnimator animator(&doc);
+    const Analysis& a = doc.analysis();
+    QVERIFY(a.valid());
+    for (int mode = 0; mode < 3; ++mode) {
+        animator.setMode(mode);
+        animator.setAmplitude(0.004);
+        animator.step(); // active, a quarter of nothing yet: move to the peak
+        animator.setPhase(std::numbers::pi / 2.0);
+        const Eigen::Vector3d eps = animator.displacement();
+        QVERIFY((eps - 0.004 * a.eigenvectors.col(mode)).norm() < 1e-15);
+        const std::vector<FingerDisplacement> d = animator.fingerDisplacements(eps);
+        QCOMPARE(d.size(), a.fingers.size());
+        for (std::size_t i = 0; i < d.size(); ++i) {
+            // eq. (30): (alpha_i, beta_i) = Q_i^T eps_o
+            const Eigen::VectorXd w = a.fingers[i].q.transpose() * eps;
+            const auto na = d[i].alpha.size();
+            QCOMPARE(na + d[i].beta.size(), w.size());
+            QVERIFY((d[i].alpha - w.head(na)).norm() <= 1e-12 * std::max(1.0, w.norm()));
+            QVERIFY((d[i].beta - w.tail(d[i].beta.size())).norm() <= 1e-12 * std::max(1.0, w.norm()));
+            // The frame drawn has the joints at q0 + beta.
+            const auto& placement = animator.placement();
+            QVERIFY(placement.has_value());
+            const Finger& f = doc.grasp().fingers[i];
+            for (std::size_t j = 0; j < f.joints.size(); ++j) {
+                QVERIFY(std::abs(placement->fingers[i].jointValues(static_cast<Eigen::Index>(j)) -
+                                 (f.joints[j].initialValue + d[i].beta(static_cast<Eigen::Index>(j)))) < 1e-12);
+            }
+        }
+    }
+}
+
+void AnalysisViewsTest::animationFrameDrawsTheMovedGrasp()
+{
+    GraspDocument doc;
+    loadPaperExample(doc);
+    GraspCanvas canvas(&doc);
+    canvas.resize(800, 600);
+    canvas.fitToView();
+    auto animatorOwner = std::make_unique<ModeAnimator>(&doc);
+    ModeAnimator* animator = animatorOwner.get();
+    canvas.addOverlay(std::make_unique<ModeAnimationOverlay>(&doc, animator));
+    const QImage rest = canvas.grab().toImage();
+    animator->setAmplitude(0.004);
+    animator->play();
+    QVERIFY(animator->playing());
+    QTest::qWait(120); // a few 60 fps frames
+    animator->pause();
+    animator->setPhase(std::numbers::pi / 2.0);
+    const QImage moving = canvas.grab().toImage();
+    QVERIFY(animator->placement().has_value());
+    // The moved frame differs from the rest over a large area and has the mode label top left.
+    QVERIFY2(differingPixels(rest, moving) > 5000, "the animated frame looks like the rest pose");
+    QVERIFY(countPixels(moving, QRect(12, 12, 200, 20), [](QColor c) { return c.lightness() < 80; }) > 500);
+    // The links are drawn where Q_i moves them: the first joint of finger 0 after beta_0.
+    const auto& fp = animator->placement()->fingers[0];
+    const Eigen::Vector2d linkMid =
+        origin(fp.frames.joints[0]) + xAxis(fp.frames.joints[0]) * (0.5 * doc.grasp().fingers[0].joints[0].link.length);
+    const QPoint p = pixelOf(canvas, linkMid);
+    QVERIFY(countPixels(moving, QRect(p - QPoint(3, 3), QSize(7, 7)),
+                        [](QColor c) { return c.saturation() > 40 && c.lightness() < 230; }) > 10);
+    animator->stop();
+    QVERIFY(!animator->placement().has_value());
+    moving.save(QDir::temp().filePath(QStringLiteral("prehensile-animation-test.png")));
+}
+
+void AnalysisViewsTest::sensitivityArrowsAreDrawnAndColouredBySign()
+{
+    GraspDocument doc;
+    loadPaperExample(doc);
+    GraspCanvas canvas(&doc);
+    canvas.resize(800, 600);
+    canvas.fitToView();
+    auto* overlay = static_cast<SensitivityOverlay*>(canvas.addOverlay(std::make_unique<SensitivityOverlay>(&doc)));
+    overlay->setShown(false);
+    const QImage without = canvas.grab().toImage();
+    overlay->setShown(true);
+    const QImage with = canvas.grab().toImage();
+    const Analysis& a = doc.analysis();
+    QCOMPARE(static_cast<int>(overlay->arrows().size()), static_cast<int>(a.sensitivities.size()));
+    QVERIFY2(differingPixels(without, with) > 1500, "no arrows drawn");
+    // A kappa_o arrow lowers lambda_min (c = f_x < 0): red pixels appear near its contact.
+    int red = countPixels(with, with.rect(), isRed) - countPixels(without, without.rect(), isRed);
+    int blue = countPixels(with, with.rect(), isBlue) - countPixels(without, without.rect(), isBlue);
+    QVERIFY2(red + blue > 300, qPrintable(QStringLiteral("red %1 blue %2").arg(red).arg(blue)));
+    // Hiding a family removes its arrows.
+    const std::size_t all = overlay->arrows().size();
+    overlay->setFamilyShown(SensitivityFamily::SurfaceStiffness, false);
+    QVERIFY(overlay->arrows().size() < all);
+    // Hovering the tip of an arrow names the parameter.
+    overlay->setFamilyShown(SensitivityFamily::SurfaceStiffness, true);
+    CanvasState state;
+    state.view = canvas.view();
+    const auto& arrow = overlay->arrows().front();
+    const QPointF from = canvas.toPx(arrow.anchor);
+    const QString tip = overlay->toolTipAt(from, state);
+    QVERIFY2(tip.contains(QStringLiteral("fingers[")), qPrintable(tip));
+    with.save(QDir::temp().filePath(QStringLiteral("prehensile-arrows-test.png")));
+}
+
+void AnalysisViewsTest::sensitivityTableIsSortedByEffectOnTheWeakestEigenvalue()
+{
+    GraspDocument doc;
+    loadPaperExample(doc);
+    SensitivityTable table(&doc);
+    const Analysis& a = doc.analysis();
+    QCOMPARE(table.rowCount(), static_cast<int>(a.sensitivities.size()));
+    for (int r = 1; r < table.rowCount(); ++r) {
+        QVERIFY(std::abs(table.weakestDerivativeAt(r - 1)) >= std::abs(table.weakestDerivativeAt(r)));
+    }
+    QVERIFY(table.pathAt(0).startsWith(QStringLiteral("fingers[")));
+}
+
+void AnalysisViewsTest::plotsShowTheirDataAndExportPngSvgPdf()
+{
+    GraspDocument doc;
+    loadPaperExample(doc);
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    EigenvaluePlot bars(&doc);
+    ModeEnergyPlot energy(&doc);
+    energy.refresh();
+    QVERIFY2(energy.curve().ok, energy.curve().message.c_str());
+    QCOMPARE(static_cast<int>(energy.curve().points.size()), 101);
+    for (auto [plot, name] : {std::pair{bars.plot(), "bars"}, std::pair{energy.plot(), "energy"}}) {
+        const QImage image = grabPlot(plot);
+        const QRect inner = plot->axisRect()->rect().adjusted(2, 2, -2, -2);
+        QVERIFY2(countPixels(image, inner, [](QColor c) { return c.saturation() > 80; }) > 800, name);
+        image.save(dir.filePath(QStringLiteral("%1-screen.png").arg(QLatin1String(name))));
+        for (const char* ext : {"png", "svg", "pdf"}) {
+            const QString path = dir.filePath(QStringLiteral("%1.%2").arg(QLatin1String(name), QLatin1String(ext)));
+            QString error;
+            QVERIFY2(PlotExport::save(plot, path, &error), qPrintable(error));
+            QVERIFY(QFileInfo(path).size() > 500);
+        }
+    }
+    bars.setLogScale(true);
+    QVERIFY(countPixels(grabPlot(bars.plot()), bars.plot()->axisRect()->rect(),
+                        [](QColor c) { return c.saturation() > 80; }) > 800);
+    QString error;
+    QVERIFY(!PlotExport::save(bars.plot(), dir.filePath(QStringLiteral("x.bmp")), &error));
+    QVERIFY(error.contains(QStringLiteral(".svg")));
+}
+
+void AnalysisViewsTest::sweepRunsOffTheGuiThreadAndShadesTheUnstableRegion()
+{
+    GraspDocument doc;
+    loadPaperExample(doc);
+    SweepPlot sweep(&doc);
+    const QString path = QStringLiteral("fingers[0].joints[0].contacts[0].kappa_o");
+    // A long sweep can be cancelled.
+    sweep.setSweep(path, 0.0, 300.0, 200000);
+    sweep.run();
+    QVERIFY(sweep.runner()->running());
+    sweep.cancel();
+    QVERIFY(!sweep.runner()->running());
+    // kappa_o of one contact from 0 to 3000 1/m: stability is lost on the way (kappa_o lowers lambda_min).
+    sweep.setSweep(path, 0.0, 3000.0, 301);
+    sweep.run();
+    QTRY_VERIFY_WITH_TIMEOUT(!sweep.result().points.empty(), 10000);
+    const SweepResult& r = sweep.result();
+    QVERIFY(r.ok);
+    QCOMPARE(static_cast<int>(r.points.size()), 301);
+    QCOMPARE(r.currentValue, 100.0);
+    // Each point equals analyze() of the grasp with the value set.
+    Grasp g = doc.grasp();
+    g.fingers[0].joints[0].link.contacts[0].kappaObject = r.points[150].value;
+    const Analysis direct = analyze(g, AnalysisOptions{.sensitivities = false, .tolerances = {}});
+    QVERIFY((direct.eigenvalues - r.points[150].eigenvalues).norm() <= 1e-9 * direct.eigenvalues.norm());
+    const QImage image = grabPlot(sweep.plot());
+    const QRect inner = sweep.plot()->axisRect()->rect().adjusted(2, 2, -2, -2);
+    QVERIFY(countPixels(image, inner, [](QColor c) { return c.saturation() > 80; }) > 800);
+    if (!r.zeroCrossings.empty()) {
+        // The shaded region: pale red pixels where lambda_1 < 0.
+        QVERIFY(countPixels(image, inner, [](QColor c) {
+                    return c.red() > 230 && c.green() < 235 && c.green() > 170 && c.blue() > 170 && c.blue() < 235;
+                }) > 1000);
+    }
+    image.save(QDir::temp().filePath(QStringLiteral("prehensile-sweep-test.png")));
+}
+
+void AnalysisViewsTest::balanceForcesIsOneUndoStepAndUndoRestoresTheFile()
+{
+    QTemporaryDir dir;
+    GraspDocument doc;
+    loadPaperExample(doc);
+    const GraspRef c0 = GraspRef::contactRef(0, 0, 0);
+    Contact perturbed = doc.contact(c0);
+    perturbed.normalForce = 3.1;
+    doc.undoStack()->push(new EditContactCommand(&doc, c0, doc.contact(c0), perturbed));
+    doc.recomputeNow();
+    QVERIFY(!doc.analysis().inEquilibrium);
+    const QByteArray before = savedBytes(doc, dir.filePath(QStringLiteral("before.grasp.json")));
+    QVERIFY(!before.isEmpty());
+    const int count = doc.undoStack()->count();
+    QString why;
+    auto command = BalanceForcesCommand::create(&doc, 0.5, &why);
+    QVERIFY2(command != nullptr, qPrintable(why));
+    doc.undoStack()->push(command.release());
+    QCOMPARE(doc.undoStack()->count(), count + 1);
+    doc.recomputeNow();
+    QVERIFY(doc.analysis().inEquilibrium);
+    QVERIFY(doc.analysis().wrench.norm() < 1e-9);
+    doc.undoStack()->undo();
+    QCOMPARE(savedBytes(doc, dir.filePath(QStringLiteral("after.grasp.json"))), before);
+}
+
+void AnalysisViewsTest::snapContactIsOneUndoStepAndUndoRestoresTheFile()
+{
+    QTemporaryDir dir;
+    GraspDocument doc;
+    loadPaperExample(doc);
+    const GraspRef c0 = GraspRef::contactRef(0, 1, 0);
+    Contact moved = doc.contact(c0);
+    moved.position += 0.002;
+    doc.undoStack()->push(new EditContactCommand(&doc, c0, doc.contact(c0), moved));
+    const QByteArray before = savedBytes(doc, dir.filePath(QStringLiteral("before.grasp.json")));
+    const int count = doc.undoStack()->count();
+    QString why;
+    auto command = SnapContactCommand::create(&doc, c0, &why);
+    QVERIFY2(command != nullptr, qPrintable(why));
+    doc.undoStack()->push(command.release());
+    QCOMPARE(doc.undoStack()->count(), count + 1);
+    // Snapped: no contact-gap finding for that contact.
+    LayoutChecker checker(&doc);
+    for (const LayoutFinding& f : checker.findings()) {
+        QVERIFY2(f.kind != FindingKind::ContactGap, f.message.c_str());
+    }
+    doc.undoStack()->undo();
+    QCOMPARE(savedBytes(doc, dir.filePath(QStringLiteral("after.grasp.json"))), before);
+}
+
+void AnalysisViewsTest::impossibleEditsSayWhy()
+{
+    GraspDocument doc;
+    loadPaperExample(doc);
+    QString why;
+    QVERIFY(SnapContactCommand::create(&doc, GraspRef::fingerRef(0), &why) == nullptr);
+    QVERIFY(why.contains(QStringLiteral("contact")));
+    // Every contact pushing the object the same way: nothing balances it.
+    Grasp g = doc.grasp();
+    g.fingers.resize(1);
+    doc.reset(g);
+    why.clear();
+    QVERIFY(BalanceForcesCommand::create(&doc, 0.1, &why) == nullptr);
+    QVERIFY2(why.startsWith(QStringLiteral("No balanced forces")), qPrintable(why));
+    QCOMPARE(doc.undoStack()->count(), 0);
+}
+
+void AnalysisViewsTest::penetrationIsDrawnRedAndClickingTheFindingSelectsItsParts()
+{
+    GraspDocument doc;
+    loadPaperExample(doc);
+    LayoutChecker checker(&doc);
+    checker.checkNow();
+    QVERIFY2(checker.errorCount() == 0, "the paper example has a clean layout");
+    GraspCanvas canvas(&doc);
+    canvas.resize(800, 600);
+    canvas.fitToView();
+    canvas.addOverlay(std::make_unique<LayoutOverlay>(&doc, &checker));
+    const QImage clean = canvas.grab().toImage();
+    // Push the object down into the fingers.
+    Pose2 pose = doc.grasp().objectPose;
+    pose.y -= 0.006;
+    doc.setObjectPose(pose);
+    checker.checkNow();
+    QVERIFY(checker.errorCount() > 0);
+    const QImage bad = canvas.grab().toImage();
+    const int redBefore = countPixels(clean, clean.rect(), isRed);
+    const int redAfter = countPixels(bad, bad.rect(), isRed);
+    QVERIFY2(redAfter > redBefore + 300, qPrintable(QStringLiteral("%1 -> %2").arg(redBefore).arg(redAfter)));
+    bad.save(QDir::temp().filePath(QStringLiteral("prehensile-checks-test.png")));
+
+    ChecksPanel panel(&doc, &checker);
+    QCOMPARE(panel.rowCount(), static_cast<int>(checker.findings().size()));
+    const LayoutFinding& first = checker.findings().front();
+    panel.activateFinding(0);
+    QCOMPARE(checker.focusedFinding(), 0);
+    const GraspRef sel = doc.selection();
+    bool selectsAPart = false;
+    for (const LayoutPart& part : first.parts) {
+        selectsAPart |= (part.kind == LayoutPart::Kind::Link && sel == GraspRef::jointRef(part.finger, part.joint)) ||
+                        (part.kind == LayoutPart::Kind::Contact &&
+                         sel == GraspRef::contactRef(part.finger, part.joint, part.contact)) ||
+                        (part.kind == LayoutPart::Kind::Object && sel == GraspRef::object()) ||
+                        (part.kind == LayoutPart::Kind::Palm && sel == GraspRef::fingerRef(part.finger));
+    }
+    QVERIFY(selectsAPart);
+}
+
+QTEST_MAIN(AnalysisViewsTest)
+#include "AnalysisViewsTest.moc"

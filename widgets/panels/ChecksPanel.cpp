@@ -1,0 +1,157 @@
+#include "panels/ChecksPanel.h"
+
+#include "document/GraspDocument.h"
+#include "document/LayoutChecker.h"
+
+#include <QApplication>
+#include <QHeaderView>
+#include <QLabel>
+#include <QStyle>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+namespace prehensile::widgets {
+
+namespace {
+
+GraspRef refOf(const LayoutPart& part)
+{
+    switch (part.kind) {
+    case LayoutPart::Kind::Object:
+        return GraspRef::object();
+    case LayoutPart::Kind::Palm:
+        return GraspRef::fingerRef(part.finger);
+    case LayoutPart::Kind::Link:
+        return GraspRef::jointRef(part.finger, part.joint);
+    case LayoutPart::Kind::Contact:
+        return GraspRef::contactRef(part.finger, part.joint, part.contact);
+    }
+    return {};
+}
+
+QString kindTitle(FindingKind k)
+{
+    switch (k) {
+    case FindingKind::LinkObjectPenetration:
+        return QObject::tr("Link in object");
+    case FindingKind::LinkLinkOverlap:
+        return QObject::tr("Links overlap");
+    case FindingKind::ContactGap:
+        return QObject::tr("Contact gap");
+    case FindingKind::NormalMismatch:
+        return QObject::tr("Normal mismatch");
+    case FindingKind::CurvatureSum:
+        return QObject::tr("κ_o + κ_f ≤ 0");
+    case FindingKind::CurvatureMismatch:
+        return QObject::tr("κ_o differs from outline");
+    case FindingKind::ChecksSkipped:
+        return QObject::tr("Checks skipped");
+    }
+    return {};
+}
+
+} // namespace
+
+ChecksPanel::ChecksPanel(GraspDocument* document, LayoutChecker* checker, QWidget* parent)
+    : QWidget(parent), document_(document), checker_(checker), summary_(new QLabel(this)), list_(new QTreeWidget(this))
+{
+    setObjectName(QStringLiteral("checksPanel"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(6, 6, 6, 6);
+    summary_->setObjectName(QStringLiteral("checksSummary"));
+    summary_->setWordWrap(true);
+    layout->addWidget(summary_);
+    list_->setObjectName(QStringLiteral("checksList"));
+    list_->setColumnCount(2);
+    list_->setHeaderLabels({tr("Finding"), tr("Details")});
+    list_->setRootIsDecorated(false);
+    list_->setAlternatingRowColors(true);
+    list_->setWordWrap(true);
+    list_->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    list_->header()->setStretchLastSection(true);
+    layout->addWidget(list_, 1);
+    connect(checker_, &LayoutChecker::findingsChanged, this, &ChecksPanel::rebuild);
+    connect(list_, &QTreeWidget::itemClicked, this,
+            [this](QTreeWidgetItem* item, int) { activateFinding(list_->indexOfTopLevelItem(item)); });
+    connect(list_, &QTreeWidget::itemActivated, this,
+            [this](QTreeWidgetItem* item, int) { activateFinding(list_->indexOfTopLevelItem(item)); });
+    rebuild();
+}
+
+int ChecksPanel::rowCount() const
+{
+    return list_->topLevelItemCount();
+}
+
+void ChecksPanel::activateFinding(int index)
+{
+    const auto& findings = checker_->findings();
+    if (index < 0 || index >= static_cast<int>(findings.size())) {
+        return;
+    }
+    checker_->setFocusedFinding(index);
+    const LayoutFinding& f = findings[static_cast<std::size_t>(index)];
+    // Select the most specific part: a contact or a link before the palm or the object.
+    GraspRef best;
+    for (const LayoutPart& p : f.parts) {
+        const GraspRef r = refOf(p);
+        if (best.isNone() || p.kind == LayoutPart::Kind::Contact ||
+            (p.kind == LayoutPart::Kind::Link && best.kind != RefKind::Contact)) {
+            best = r;
+        }
+        if (p.kind == LayoutPart::Kind::Contact) {
+            break;
+        }
+    }
+    document_->setSelection(best);
+    if (list_->currentItem() != list_->topLevelItem(index)) {
+        list_->setCurrentItem(list_->topLevelItem(index));
+    }
+}
+
+void ChecksPanel::rebuild()
+{
+    const auto& findings = checker_->findings();
+    list_->clear();
+    QStyle* s = style();
+    int errors = 0;
+    int warnings = 0;
+    for (const LayoutFinding& f : findings) {
+        auto* item = new QTreeWidgetItem(list_);
+        QIcon icon;
+        switch (f.severity) {
+        case FindingSeverity::Error:
+            icon = s->standardIcon(QStyle::SP_MessageBoxCritical);
+            ++errors;
+            break;
+        case FindingSeverity::Warning:
+            icon = s->standardIcon(QStyle::SP_MessageBoxWarning);
+            ++warnings;
+            break;
+        case FindingSeverity::Info:
+            icon = s->standardIcon(QStyle::SP_MessageBoxInformation);
+            break;
+        }
+        item->setIcon(0, icon);
+        item->setText(0, kindTitle(f.kind));
+        item->setText(1, QString::fromStdString(f.message));
+        item->setToolTip(1, QString::fromStdString(f.message));
+        QStringList parts;
+        for (const LayoutPart& p : f.parts) {
+            parts << QString::fromStdString(partPath(p));
+        }
+        item->setToolTip(0, parts.join(QStringLiteral(", ")));
+    }
+    if (findings.empty()) {
+        summary_->setText(tr("<span style='color:#2e9e5b'><b>✓ Layout clean</b></span> — no penetration, overlap, "
+                             "gap or normal mismatch."));
+    } else {
+        summary_->setText(tr("<b>%1</b> error(s), <b>%2</b> warning(s), %3 note(s). Click a finding to select "
+                             "its parts.")
+                              .arg(errors)
+                              .arg(warnings)
+                              .arg(static_cast<int>(findings.size()) - errors - warnings));
+    }
+}
+
+} // namespace prehensile::widgets

@@ -1,0 +1,83 @@
+#include "panels/ModeAnimationPanel.h"
+
+#include "canvas/overlays/ModeAnimator.h"
+#include "document/GraspDocument.h"
+#include "panels/AnalysisFormat.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSlider>
+
+namespace prehensile::widgets {
+
+ModeAnimationPanel::ModeAnimationPanel(GraspDocument* document, ModeAnimator* animator, QWidget* parent)
+    : QWidget(parent), document_(document), animator_(animator), mode_(new QComboBox(this)),
+      amplitude_(new QDoubleSpinBox(this)), speed_(new QSlider(Qt::Horizontal, this)),
+      play_(new QPushButton(tr("▶ Play"), this)), step_(new QPushButton(tr("Step"), this)),
+      stop_(new QPushButton(tr("■ Stop"), this)), large_(new QCheckBox(tr("Large motion (energy minimum)"), this)),
+      info_(new QLabel(this))
+{
+    setObjectName(QStringLiteral("modeAnimationPanel"));
+    auto* form = new QFormLayout(this);
+    mode_->addItems({tr("1 (weakest)"), tr("2"), tr("3")});
+    amplitude_->setRange(0.05, 100.0);
+    amplitude_->setDecimals(2);
+    amplitude_->setValue(animator_->amplitude() * 1000.0);
+    amplitude_->setSuffix(tr(" mm / mrad"));
+    amplitude_->setToolTip(tr("a of eps = a v_p; v_p is a unit vector of (m, m, rad)"));
+    speed_->setRange(5, 300); // cycles per second × 100
+    speed_->setValue(static_cast<int>(animator_->speed() * 100.0));
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(play_);
+    buttons->addWidget(step_);
+    buttons->addWidget(stop_);
+    info_->setWordWrap(true);
+    info_->setTextFormat(Qt::RichText);
+    form->addRow(tr("Mode"), mode_);
+    form->addRow(tr("Amplitude"), amplitude_);
+    form->addRow(tr("Speed"), speed_);
+    form->addRow(buttons);
+    form->addRow(large_);
+    form->addRow(info_);
+    play_->setObjectName(QStringLiteral("modePlay"));
+    connect(mode_, &QComboBox::currentIndexChanged, this, [this](int i) {
+        animator_->setMode(i);
+        refresh();
+    });
+    connect(amplitude_, &QDoubleSpinBox::valueChanged, this, [this](double v) { animator_->setAmplitude(v / 1000.0); });
+    connect(speed_, &QSlider::valueChanged, this, [this](int v) { animator_->setSpeed(v / 100.0); });
+    connect(play_, &QPushButton::clicked, this,
+            [this] { animator_->playing() ? animator_->pause() : animator_->play(); });
+    connect(step_, &QPushButton::clicked, animator_, &ModeAnimator::step);
+    connect(stop_, &QPushButton::clicked, animator_, &ModeAnimator::stop);
+    connect(large_, &QCheckBox::toggled, animator_, &ModeAnimator::setLargeMotion);
+    connect(animator_, &ModeAnimator::playingChanged, this,
+            [this](bool playing) { play_->setText(playing ? tr("❚❚ Pause") : tr("▶ Play")); });
+    connect(document_, &GraspDocument::analysisChanged, this, &ModeAnimationPanel::refresh);
+    refresh();
+}
+
+void ModeAnimationPanel::refresh()
+{
+    const Analysis& a = document_->analysis();
+    if (!a.valid()) {
+        info_->setText(tr("<span style='color:gray'>No analysis.</span>"));
+        return;
+    }
+    const int p = animator_->mode();
+    const Eigen::Vector3d v = a.eigenvectors.col(p);
+    info_->setText(tr("λ<sub>%1</sub> = <b>%2 %3</b><br>v<sub>%1</sub> = (%4, %5, %6)")
+                       .arg(p + 1)
+                       .arg(a.eigenvalues(p), 0, 'g', 5)
+                       .arg(AnalysisFormat::eigenvalueUnit(v))
+                       .arg(v.x(), 0, 'f', 3)
+                       .arg(v.y(), 0, 'f', 3)
+                       .arg(v.z(), 0, 'f', 3));
+}
+
+} // namespace prehensile::widgets

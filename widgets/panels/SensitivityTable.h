@@ -1,0 +1,34 @@
+#pragma once
+
+#include <QWidget>
+
+class QLabel;
+class QTableWidget;
+
+namespace prehensile::widgets {
+
+class GraspDocument;
+
+/// Every parameter the analysis differentiates (eq. 34-38) with d lambda_p / dp for the three
+/// eigenvalues, sorted by |d lambda_min / dp| (largest effect first), its current value and unit.
+/// Clicking a row selects the contact or joint the parameter belongs to.
+class SensitivityTable : public QWidget {
+    Q_OBJECT
+public:
+    explicit SensitivityTable(GraspDocument* document, QWidget* parent = nullptr);
+
+    int rowCount() const;
+    /// The project-file path of row `row`.
+    QString pathAt(int row) const;
+    /// d lambda_min / dp of row `row`.
+    double weakestDerivativeAt(int row) const;
+
+private:
+    void rebuild();
+
+    GraspDocument* document_;
+    QLabel* note_;
+    QTableWidget* table_;
+};
+
+} // namespace prehensile::widgets

@@ -1,0 +1,66 @@
+#include "panels/plots/PlotsPanel.h"
+
+#include "panels/plots/EigenvaluePlot.h"
+#include "panels/plots/ModeEnergyPlot.h"
+#include "panels/plots/PlotExport.h"
+#include "panels/plots/SweepPlot.h"
+
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QPushButton>
+#include <QTabWidget>
+#include <QVBoxLayout>
+#include <qcustomplot.h>
+
+namespace prehensile::widgets {
+
+PlotsPanel::PlotsPanel(GraspDocument* document, QWidget* parent)
+    : QWidget(parent), tabs_(new QTabWidget(this)), eigenvalues_(new EigenvaluePlot(document)),
+      sweep_(new SweepPlot(document)), energy_(new ModeEnergyPlot(document))
+{
+    setObjectName(QStringLiteral("plotsPanel"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(2, 2, 2, 2);
+    tabs_->addTab(eigenvalues_, tr("Eigenvalues"));
+    tabs_->addTab(sweep_, tr("Sweep"));
+    tabs_->addTab(energy_, tr("Mode energy"));
+    layout->addWidget(tabs_, 1);
+    auto* row = new QHBoxLayout;
+    auto* exportButton = new QPushButton(tr("Export…"), this);
+    exportButton->setObjectName(QStringLiteral("exportPlot"));
+    exportButton->setToolTip(tr("Save the plot shown as PNG, SVG or PDF"));
+    row->addStretch(1);
+    row->addWidget(exportButton);
+    layout->addLayout(row);
+    connect(exportButton, &QPushButton::clicked, this, &PlotsPanel::exportWithDialog);
+}
+
+QCustomPlot* PlotsPanel::currentPlot() const
+{
+    QWidget* w = tabs_->currentWidget();
+    if (w == eigenvalues_) {
+        return eigenvalues_->plot();
+    }
+    if (w == sweep_) {
+        return sweep_->plot();
+    }
+    return energy_->plot();
+}
+
+bool PlotsPanel::exportCurrent(const QString& filePath, QString* error)
+{
+    return PlotExport::save(currentPlot(), filePath, error);
+}
+
+void PlotsPanel::exportWithDialog()
+{
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export Plot"), QString(), tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"));
+    if (path.isEmpty()) {
+        return;
+    }
+    QString error;
+    emit status(exportCurrent(path, &error) ? tr("Plot written to %1").arg(path) : error);
+}
+
+} // namespace prehensile::widgets

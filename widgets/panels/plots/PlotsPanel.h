@@ -1,0 +1,43 @@
+#pragma once
+
+#include <QWidget>
+
+class QCustomPlot;
+class QTabWidget;
+
+namespace prehensile::widgets {
+
+class EigenvaluePlot;
+class GraspDocument;
+class ModeEnergyPlot;
+class SweepPlot;
+
+/// The Plots dock: eigenvalue bars, a parameter sweep and the energy along a mode, in tabs, each
+/// exported to PNG, SVG or PDF with the Export button.
+class PlotsPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit PlotsPanel(GraspDocument* document, QWidget* parent = nullptr);
+
+    EigenvaluePlot* eigenvalues() const { return eigenvalues_; }
+    SweepPlot* sweep() const { return sweep_; }
+    ModeEnergyPlot* modeEnergy() const { return energy_; }
+    QTabWidget* tabs() const { return tabs_; }
+    /// The plot of the tab shown.
+    QCustomPlot* currentPlot() const;
+    /// Exports the plot shown; false with `error` when it cannot be written.
+    bool exportCurrent(const QString& filePath, QString* error = nullptr);
+
+signals:
+    void status(const QString& message);
+
+private:
+    void exportWithDialog();
+
+    QTabWidget* tabs_;
+    EigenvaluePlot* eigenvalues_;
+    SweepPlot* sweep_;
+    ModeEnergyPlot* energy_;
+};
+
+} // namespace prehensile::widgets

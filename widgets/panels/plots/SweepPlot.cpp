@@ -1,0 +1,236 @@
+#include "panels/plots/SweepPlot.h"
+
+#include "document/GraspDocument.h"
+#include "panels/plots/PlotExport.h"
+#include "panels/plots/SweepRunner.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QGridLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <qcustomplot.h>
+
+namespace prehensile::widgets {
+
+namespace {
+
+const QColor eigenColours[3] = {QColor(0xd6, 0x2b, 0x2b), QColor(0x1c, 0x64, 0xd8), QColor(0x2e, 0x9e, 0x5b)};
+
+} // namespace
+
+SweepPlot::SweepPlot(GraspDocument* document, QWidget* parent)
+    : QWidget(parent), document_(document), path_(new QComboBox(this)), from_(new QDoubleSpinBox(this)),
+      to_(new QDoubleSpinBox(this)), steps_(new QSpinBox(this)), run_(new QPushButton(tr("Sweep"), this)),
+      cancel_(new QPushButton(tr("Cancel"), this)), status_(new QLabel(this)), plot_(new QCustomPlot(this)),
+      runner_(new SweepRunner(this)), rerun_(new QTimer(this))
+{
+    setObjectName(QStringLiteral("sweepPlot"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    auto* grid = new QGridLayout;
+    path_->setEditable(true);
+    path_->setObjectName(QStringLiteral("sweepPath"));
+    path_->setInsertPolicy(QComboBox::NoInsert);
+    path_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    path_->setMinimumContentsLength(24);
+    for (QDoubleSpinBox* s : {from_, to_}) {
+        s->setRange(-1e9, 1e9);
+        s->setDecimals(6);
+    }
+    from_->setValue(0.0);
+    to_->setValue(300.0);
+    steps_->setRange(2, 100000);
+    steps_->setValue(201);
+    grid->addWidget(new QLabel(tr("Parameter")), 0, 0);
+    grid->addWidget(path_, 0, 1, 1, 5);
+    grid->addWidget(new QLabel(tr("from")), 1, 0);
+    grid->addWidget(from_, 1, 1);
+    grid->addWidget(new QLabel(tr("to")), 1, 2);
+    grid->addWidget(to_, 1, 3);
+    grid->addWidget(new QLabel(tr("steps")), 1, 4);
+    grid->addWidget(steps_, 1, 5);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(run_);
+    buttons->addWidget(cancel_);
+    buttons->addWidget(status_, 1);
+    layout->addLayout(grid);
+    layout->addLayout(buttons);
+    layout->addWidget(plot_, 1);
+    cancel_->setEnabled(false);
+    status_->setWordWrap(true);
+
+    PlotExport::style(plot_);
+    for (int p = 0; p < 3; ++p) {
+        QCPGraph* g = plot_->addGraph();
+        g->setName(tr("λ%1").arg(p + 1));
+        g->setPen(QPen(eigenColours[p], p == 0 ? 2.4 : 1.6));
+    }
+    plot_->yAxis->setLabel(tr("eigenvalues of H^fs"));
+    plot_->legend->setVisible(true);
+    plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+
+    rerun_->setSingleShot(true);
+    rerun_->setInterval(150);
+    connect(rerun_, &QTimer::timeout, this, &SweepPlot::run);
+    connect(run_, &QPushButton::clicked, this, &SweepPlot::run);
+    connect(cancel_, &QPushButton::clicked, this, &SweepPlot::cancel);
+    connect(runner_, &SweepRunner::finished, this, &SweepPlot::show);
+    connect(runner_, &SweepRunner::runningChanged, this, [this](bool running) {
+        cancel_->setEnabled(running);
+        if (running) {
+            status_->setText(tr("sweeping…"));
+        }
+    });
+    connect(document_, &GraspDocument::structureChanged, this, &SweepPlot::fillPaths);
+    connect(document_, &GraspDocument::graspChanged, this, [this] {
+        if (!result_.points.empty()) {
+            rerun_->start(); // the design changed: sweep again once the edits pause
+        }
+    });
+    fillPaths();
+}
+
+SweepPlot::~SweepPlot() = default;
+
+void SweepPlot::fillPaths()
+{
+    const QString current = path_->currentText();
+    path_->clear();
+    const Analysis& a = document_->analysis();
+    QStringList paths;
+    for (const Sensitivity& s : a.sensitivities) {
+        paths << QString::fromStdString(parameterPath(s));
+    }
+    paths << QStringLiteral("object.pose.x") << QStringLiteral("object.pose.y") << QStringLiteral("object.pose.theta");
+    std::stable_sort(paths.begin(), paths.end(), [](const QString& x, const QString& y) {
+        return x.endsWith(QLatin1String("kappa_o")) && !y.endsWith(QLatin1String("kappa_o"));
+    });
+    paths.removeDuplicates();
+    path_->addItems(paths);
+    if (!current.isEmpty()) {
+        path_->setCurrentText(current);
+    }
+}
+
+void SweepPlot::setSweep(const QString& path, double from, double to, int steps)
+{
+    path_->setCurrentText(path);
+    from_->setValue(from);
+    to_->setValue(to);
+    steps_->setValue(steps);
+}
+
+void SweepPlot::run()
+{
+    rerun_->stop();
+    runner_->start(document_->grasp(), path_->currentText().trimmed().toStdString(), from_->value(), to_->value(),
+                   steps_->value());
+}
+
+void SweepPlot::cancel()
+{
+    runner_->cancel();
+    status_->setText(tr("cancelled"));
+}
+
+void SweepPlot::show(const SweepResult& result)
+{
+    result_ = result;
+    plot_->clearItems();
+    if (!result.ok) {
+        status_->setText(QStringLiteral("<span style='color:#c62828'>%1</span>")
+                             .arg(QString::fromStdString(result.error).toHtmlEscaped()));
+        for (int p = 0; p < 3; ++p) {
+            plot_->graph(p)->data()->clear();
+        }
+        plot_->replot();
+        return;
+    }
+    QVector<double> x;
+    QVector<double> y[3];
+    double lo = 0.0;
+    double hi = 0.0;
+    for (const SweepPoint& pt : result.points) {
+        if (!pt.valid) {
+            continue;
+        }
+        x.push_back(pt.value);
+        for (int p = 0; p < 3; ++p) {
+            y[p].push_back(pt.eigenvalues(p));
+            lo = std::min(lo, pt.eigenvalues(p));
+            hi = std::max(hi, pt.eigenvalues(p));
+        }
+    }
+    for (int p = 0; p < 3; ++p) {
+        plot_->graph(p)->setData(x, y[p], true);
+    }
+    const double x0 = std::min(from_->value(), to_->value());
+    const double x1 = std::max(from_->value(), to_->value());
+    plot_->xAxis->setRange(x0, x1 > x0 ? x1 : x0 + 1.0);
+    const double span = std::max(hi - lo, 1e-12);
+    plot_->yAxis->setRange(lo - 0.06 * span, hi + 0.08 * span);
+    plot_->xAxis->setLabel(
+        QStringLiteral("%1 (%2)").arg(QString::fromStdString(result.path), QString::fromStdString(result.unit)));
+    // Shade where lambda_min < 0: from each run of negative points' neighbouring crossings.
+    auto shade = [this](double a, double b) {
+        auto* rect = new QCPItemRect(plot_);
+        rect->topLeft->setTypeX(QCPItemPosition::ptPlotCoords);
+        rect->topLeft->setTypeY(QCPItemPosition::ptAxisRectRatio);
+        rect->bottomRight->setTypeX(QCPItemPosition::ptPlotCoords);
+        rect->bottomRight->setTypeY(QCPItemPosition::ptAxisRectRatio);
+        rect->topLeft->setCoords(a, 0.0);
+        rect->bottomRight->setCoords(b, 1.0);
+        rect->setPen(Qt::NoPen);
+        rect->setBrush(QColor(0xd6, 0x2b, 0x2b, 40));
+        rect->setLayer(QStringLiteral("background"));
+    };
+    const auto& pts = result.points;
+    for (std::size_t i = 0; i < pts.size();) {
+        if (!(pts[i].valid && pts[i].eigenvalues(0) < 0)) {
+            ++i;
+            continue;
+        }
+        std::size_t j = i;
+        while (j + 1 < pts.size() && pts[j + 1].valid && pts[j + 1].eigenvalues(0) < 0) {
+            ++j;
+        }
+        auto cross = [&](std::size_t a, std::size_t b) { // linear zero of lambda_1 between a and b
+            const double la = pts[a].eigenvalues(0);
+            const double lb = pts[b].eigenvalues(0);
+            return la == lb ? pts[a].value : pts[a].value + (pts[b].value - pts[a].value) * la / (la - lb);
+        };
+        const double start = i > 0 && pts[i - 1].valid ? cross(i - 1, i) : pts[i].value;
+        const double end = j + 1 < pts.size() && pts[j + 1].valid ? cross(j, j + 1) : pts[j].value;
+        shade(std::min(start, end), std::max(start, end));
+        i = j + 1;
+    }
+    auto* current = new QCPItemStraightLine(plot_);
+    current->point1->setCoords(result.currentValue, 0.0);
+    current->point2->setCoords(result.currentValue, 1.0);
+    current->setPen(QPen(QColor(0x33, 0x33, 0x33), 1.2, Qt::DashLine));
+    auto* label = new QCPItemText(plot_);
+    label->position->setTypeX(QCPItemPosition::ptPlotCoords);
+    label->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+    label->position->setCoords(result.currentValue, 0.02);
+    label->setPositionAlignment(Qt::AlignTop | Qt::AlignLeft);
+    label->setText(tr(" current %1").arg(result.currentValue, 0, 'g', 4));
+    label->setColor(QColor(0x33, 0x33, 0x33));
+    QStringList crossings;
+    for (const ZeroCrossing& z : result.zeroCrossings) {
+        crossings
+            << QStringLiteral("%1 %2").arg(z.stabilityLost ? tr("lost at") : tr("regained at")).arg(z.value, 0, 'g', 5);
+    }
+    status_->setText(
+        crossings.isEmpty()
+            ? tr("%1 points; λ₁ keeps its sign").arg(result.points.size())
+            : tr("%1 points; stability %2").arg(result.points.size()).arg(crossings.join(QStringLiteral(", "))));
+    plot_->replot();
+}
+
+} // namespace prehensile::widgets

@@ -1,0 +1,123 @@
+#include "window/AnalysisViews.h"
+
+#include "canvas/GraspCanvas.h"
+#include "canvas/overlays/LayoutOverlay.h"
+#include "canvas/overlays/ModeAnimationOverlay.h"
+#include "canvas/overlays/ModeAnimator.h"
+#include "canvas/overlays/SensitivityOverlay.h"
+#include "canvas/overlays/WrenchOverlay.h"
+#include "document/GraspDocument.h"
+#include "document/LayoutChecker.h"
+#include "panels/ChecksPanel.h"
+#include "panels/EquilibriumPanel.h"
+#include "panels/ModeAnimationPanel.h"
+#include "panels/SensitivityTable.h"
+#include "panels/plots/PlotsPanel.h"
+
+#include <QCheckBox>
+#include <QHBoxLayout>
+
+#include <QDockWidget>
+#include <QMainWindow>
+#include <QMenu>
+#include <QSplitter>
+#include <QVBoxLayout>
+
+namespace prehensile::widgets {
+
+AnalysisViews::AnalysisViews(QMainWindow* window, GraspDocument* document, GraspCanvas* canvas, QMenu* viewMenu)
+    : window_(window), document_(document), canvas_(canvas), viewMenu_(viewMenu),
+      checker_(std::make_unique<LayoutChecker>(document)), animator_(std::make_unique<ModeAnimator>(document))
+{
+    layoutOverlay_ =
+        static_cast<LayoutOverlay*>(canvas_->addOverlay(std::make_unique<LayoutOverlay>(document_, checker_.get())));
+    wrenchOverlay_ = static_cast<WrenchOverlay*>(canvas_->addOverlay(std::make_unique<WrenchOverlay>(document_)));
+    sensitivityOverlay_ =
+        static_cast<SensitivityOverlay*>(canvas_->addOverlay(std::make_unique<SensitivityOverlay>(document_)));
+    animationOverlay_ = static_cast<ModeAnimationOverlay*>(
+        canvas_->addOverlay(std::make_unique<ModeAnimationOverlay>(document_, animator_.get())));
+
+    auto* checksPage = new QWidget;
+    auto* checksLayout = new QVBoxLayout(checksPage);
+    checksLayout->setContentsMargins(0, 0, 0, 0);
+    checks_ = new ChecksPanel(document_, checker_.get());
+    equilibrium_ = new EquilibriumPanel(document_);
+    checksLayout->addWidget(checks_, 1);
+    checksLayout->addWidget(equilibrium_);
+    checksDock_ = addDock(checksPage, tr("Checks"), QStringLiteral("checksDock"), Qt::RightDockWidgetArea);
+    if (auto* analysisDock = window_->findChild<QDockWidget*>(QStringLiteral("analysisDock"))) {
+        window_->splitDockWidget(analysisDock, checksDock_, Qt::Vertical);
+        window_->resizeDocks({analysisDock, checksDock_}, {560, 320}, Qt::Vertical);
+    }
+    connect(equilibrium_, &EquilibriumPanel::status, this, &AnalysisViews::status);
+
+    sensitivityDock_ = addDock(buildSensitivityPage(), tr("Sensitivities"), QStringLiteral("sensitivityDock"),
+                               Qt::RightDockWidgetArea);
+    window_->tabifyDockWidget(checksDock_, sensitivityDock_);
+    checksDock_->raise();
+    modeDock_ = addDock(new ModeAnimationPanel(document_, animator_.get()), tr("Mode Animation"),
+                        QStringLiteral("modeDock"), Qt::LeftDockWidgetArea);
+    plots_ = new PlotsPanel(document_);
+    plotsDock_ = addDock(plots_, tr("Plots"), QStringLiteral("plotsDock"), Qt::BottomDockWidgetArea);
+    connect(plots_, &PlotsPanel::status, this, &AnalysisViews::status);
+}
+
+QWidget* AnalysisViews::buildSensitivityPage()
+{
+    auto* page = new QWidget;
+    auto* layout = new QVBoxLayout(page);
+    layout->setContentsMargins(0, 0, 0, 0);
+    auto* row = new QHBoxLayout;
+    row->setContentsMargins(6, 6, 6, 0);
+    auto* all = new QCheckBox(tr("Arrows"), page);
+    all->setObjectName(QStringLiteral("sensitivityArrows"));
+    all->setChecked(sensitivityOverlay_->isShown());
+    connect(all, &QCheckBox::toggled, sensitivityOverlay_, &CanvasOverlay::setShown);
+    row->addWidget(all);
+    const std::pair<SensitivityFamily, QString> families[] = {
+        {SensitivityFamily::ObjectCurvature, tr("b_o")},
+        {SensitivityFamily::FingerCurvature, tr("b_f")},
+        {SensitivityFamily::SurfaceStiffness, tr("b_sp")},
+        {SensitivityFamily::JointStiffness, tr("b_sa")},
+    };
+    for (const auto& [family, name] : families) {
+        auto* box = new QCheckBox(name, page);
+        box->setChecked(sensitivityOverlay_->familyShown(family));
+        connect(box, &QCheckBox::toggled, sensitivityOverlay_,
+                [this, f = family](bool on) { sensitivityOverlay_->setFamilyShown(f, on); });
+        connect(all, &QCheckBox::toggled, box, &QWidget::setEnabled);
+        row->addWidget(box);
+    }
+    row->addStretch(1);
+    layout->addLayout(row);
+    sensitivityTable_ = new SensitivityTable(document_);
+    layout->addWidget(sensitivityTable_, 1);
+    return page;
+}
+
+AnalysisViews::~AnalysisViews() = default;
+
+void AnalysisViews::deleteDocks()
+{
+    animator_->stop();
+    for (QDockWidget** d : {&checksDock_, &sensitivityDock_, &plotsDock_, &modeDock_}) {
+        delete *d;
+        *d = nullptr;
+    }
+    checks_ = nullptr;
+    equilibrium_ = nullptr;
+}
+
+QDockWidget* AnalysisViews::addDock(QWidget* content, const QString& title, const QString& name, int area)
+{
+    auto* d = new QDockWidget(title, window_);
+    d->setObjectName(name);
+    d->setWidget(content);
+    window_->addDockWidget(static_cast<Qt::DockWidgetArea>(area), d);
+    if (viewMenu_ != nullptr) {
+        viewMenu_->addAction(d->toggleViewAction());
+    }
+    return d;
+}
+
+} // namespace prehensile::widgets

@@ -1,0 +1,76 @@
+#pragma once
+
+#include <QObject>
+#include <memory>
+
+class QDockWidget;
+class QMainWindow;
+class QMenu;
+
+namespace prehensile::widgets {
+
+class ChecksPanel;
+class EquilibriumPanel;
+class GraspCanvas;
+class GraspDocument;
+class LayoutChecker;
+class LayoutOverlay;
+class ModeAnimationOverlay;
+class ModeAnimator;
+class PlotsPanel;
+class SensitivityOverlay;
+class SensitivityTable;
+class WrenchOverlay;
+
+/// The views that show why a grasp is (not) stable and physically possible: live layout checks
+/// (Checks dock and red overlays), the residual wrench, equilibrium edits, sensitivities, plots
+/// and the eigenmode animation. Creates their docks in the main window and their canvas overlays.
+class AnalysisViews : public QObject {
+    Q_OBJECT
+public:
+    AnalysisViews(QMainWindow* window, GraspDocument* document, GraspCanvas* canvas, QMenu* viewMenu);
+    ~AnalysisViews() override;
+
+    LayoutChecker* checker() const { return checker_.get(); }
+    ChecksPanel* checksPanel() const { return checks_; }
+    EquilibriumPanel* equilibriumPanel() const { return equilibrium_; }
+    LayoutOverlay* layoutOverlay() const { return layoutOverlay_; }
+    WrenchOverlay* wrenchOverlay() const { return wrenchOverlay_; }
+    QDockWidget* checksDock() const { return checksDock_; }
+    SensitivityOverlay* sensitivityOverlay() const { return sensitivityOverlay_; }
+    SensitivityTable* sensitivityTable() const { return sensitivityTable_; }
+    PlotsPanel* plotsPanel() const { return plots_; }
+    ModeAnimator* animator() const { return animator_.get(); }
+    ModeAnimationOverlay* animationOverlay() const { return animationOverlay_; }
+
+    /// Deletes the docks (the main window calls this before the document goes).
+    void deleteDocks();
+
+signals:
+    void status(const QString& message);
+
+private:
+    QWidget* buildSensitivityPage();
+    QDockWidget* addDock(QWidget* content, const QString& title, const QString& name, int area);
+
+    QMainWindow* window_;
+    GraspDocument* document_;
+    GraspCanvas* canvas_;
+    QMenu* viewMenu_;
+    std::unique_ptr<LayoutChecker> checker_;
+    ChecksPanel* checks_ = nullptr;
+    EquilibriumPanel* equilibrium_ = nullptr;
+    LayoutOverlay* layoutOverlay_ = nullptr;
+    WrenchOverlay* wrenchOverlay_ = nullptr;
+    QDockWidget* checksDock_ = nullptr;
+    std::unique_ptr<ModeAnimator> animator_;
+    SensitivityOverlay* sensitivityOverlay_ = nullptr;
+    ModeAnimationOverlay* animationOverlay_ = nullptr;
+    SensitivityTable* sensitivityTable_ = nullptr;
+    PlotsPanel* plots_ = nullptr;
+    QDockWidget* sensitivityDock_ = nullptr;
+    QDockWidget* plotsDock_ = nullptr;
+    QDockWidget* modeDock_ = nullptr;
+};
+
+} // namespace prehensile::widgets
