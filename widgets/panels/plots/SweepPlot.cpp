@@ -73,7 +73,7 @@ SweepPlot::SweepPlot(GraspDocument* document, QWidget* parent)
     }
     plot_->yAxis->setLabel(tr("eigenvalues of H^fs"));
     plot_->legend->setVisible(true);
-    plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+    plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
 
     rerun_->setSingleShot(true);
     rerun_->setInterval(150);
