@@ -133,7 +133,7 @@ int main(int argc, char* argv[])
     }
     if (!screenshot.isEmpty()) {
         window.setDarkTheme(dark);
-        window.resize(1440, 900);
+        window.resize(1680, 1050);
         window.show();
         window.canvas()->fitToView();
         QApplication::processEvents();

@@ -5,6 +5,7 @@
 #include "document/Units.h"
 
 #include <Eigen/Geometry>
+#include <QContextMenuEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -410,6 +411,16 @@ void GraspCanvas::keyReleaseEvent(QKeyEvent* event)
         update();
     }
     QWidget::keyReleaseEvent(event);
+}
+
+void GraspCanvas::contextMenuEvent(QContextMenuEvent* event)
+{
+    if (drag_) {
+        return;
+    }
+    const GraspRef target = CanvasPicker(fingers_, contacts_, object_, state_.view).pick(event->pos(), false);
+    document_->setSelection(target);
+    emit contextMenuRequested(event->globalPos());
 }
 
 void GraspCanvas::leaveEvent(QEvent*)

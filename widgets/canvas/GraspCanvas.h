@@ -5,8 +5,8 @@
 #include "canvas/FingerItem.h"
 #include "canvas/GridItem.h"
 #include "canvas/ObjectItem.h"
-#include "canvas/overlays/CanvasOverlay.h"
 #include "canvas/PalmItem.h"
+#include "canvas/overlays/CanvasOverlay.h"
 #include "canvas/tools/DragTool.h"
 #include "canvas/tools/SelectTool.h"
 
@@ -46,6 +46,8 @@ public slots:
 signals:
     void cursorMoved(double xMm, double yMm);
     void zoomChanged(double pxPerMm);
+    /// Right click: the target under the mouse is selected first.
+    void contextMenuRequested(const QPoint& globalPos);
 
 protected:
     void paintEvent(QPaintEvent* event) override;
@@ -57,6 +59,7 @@ protected:
     void keyReleaseEvent(QKeyEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
     void leaveEvent(QEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
     bool focusNextPrevChild(bool next) override;
 
 private:

@@ -19,6 +19,13 @@ PropertyPage::PropertyPage(GraspDocument* document, const QString& title, QWidge
     font.setPointSizeF(font.pointSizeF() * 1.1);
     heading->setFont(font);
     outer_->addWidget(heading);
+    subtitle_ = new QLabel(this);
+    subtitle_->setObjectName(QStringLiteral("pageSubtitle"));
+    subtitle_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    QPalette muted = subtitle_->palette();
+    muted.setColor(QPalette::WindowText, muted.color(QPalette::PlaceholderText));
+    subtitle_->setPalette(muted);
+    outer_->addWidget(subtitle_);
     form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
     form_->setLabelAlignment(Qt::AlignRight | Qt::AlignVCenter);
     form_->setHorizontalSpacing(10);
@@ -29,6 +36,23 @@ PropertyPage::PropertyPage(GraspDocument* document, const QString& title, QWidge
 void PropertyPage::setTarget(const GraspRef& ref)
 {
     target_ = ref;
+    // Where the selection is, named as in the project file and by the finger's name.
+    QString where;
+    if (ref.finger >= 0 && document_->isValidRef(ref)) {
+        const std::string& name = document_->grasp().fingers.at(ref.finger).name;
+        if (ref.kind == RefKind::Contact) {
+            where = QString::fromStdString(contactPath(ref.finger, ref.joint, ref.contact));
+        } else if (ref.joint >= 0) {
+            where = QString::fromStdString(jointPath(ref.finger, ref.joint));
+        } else {
+            where = QStringLiteral("fingers[%1]").arg(ref.finger);
+        }
+        if (!name.empty()) {
+            where += QStringLiteral("  ·  ") + QString::fromStdString(name);
+        }
+    }
+    subtitle_->setText(where);
+    subtitle_->setVisible(!where.isEmpty());
     clearErrors();
     refresh();
 }

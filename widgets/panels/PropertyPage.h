@@ -8,6 +8,7 @@
 #include <vector>
 
 class QFormLayout;
+class QLabel;
 class QVBoxLayout;
 
 namespace prehensile {
@@ -52,6 +53,7 @@ protected:
 
 private:
     QVBoxLayout* outer_;
+    QLabel* subtitle_;
     QFormLayout* form_;
     std::vector<ValueField*> fields_;
     int gestureSerial_ = 0;

@@ -41,7 +41,8 @@ MainWindow::MainWindow()
     createDocks();
     views_ = std::make_unique<AnalysisViews>(this, document_.get(), canvas_,
                                              menuBar()->findChild<QMenu*>(QStringLiteral("viewMenu")));
-    connect(views_.get(), &AnalysisViews::status, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+    connect(views_.get(), &AnalysisViews::status, this,
+            [this](const QString& m) { statusBar()->showMessage(m, 8000); });
 
     cursorLabel_ = new QLabel;
     zoomLabel_ = new QLabel;
@@ -56,6 +57,17 @@ MainWindow::MainWindow()
     });
     connect(canvas_, &GraspCanvas::zoomChanged, this,
             [this](double pxPerMm) { zoomLabel_->setText(tr("%1 px/mm").arg(pxPerMm, 0, 'g', 3)); });
+    connect(canvas_, &GraspCanvas::contextMenuRequested, this, [this](const QPoint& at) {
+        QMenu menu(this);
+        menu.addAction(addJointAction_);
+        menu.addAction(addContactAction_);
+        menu.addAction(addFingerAction_);
+        menu.addSeparator();
+        menu.addAction(removeAction_);
+        menu.addSeparator();
+        menu.addAction(fitAction_);
+        menu.exec(at);
+    });
     connect(files_.get(), &FileController::status, this,
             [this](const QString& m) { statusBar()->showMessage(m, 5000); });
     connect(files_.get(), &FileController::recentFilesChanged, this, &MainWindow::rebuildRecentMenu);
