@@ -173,7 +173,15 @@ ObjectBody objectBody(const ObjectOutline& outline, double chordTolerance, const
         object.bounds = circleBounds(object.circle);
         return object;
     }
-    const std::vector<Polygon2> pieces = convexPieces(outline.tessellate(chordTolerance), b2_maxPolygonVertices);
+    // Ear clipping is quadratic in the vertices: a polygon of many reflex corners with large
+    // fillets would tessellate into some 10^5 points. Past maxObjectVertices the chords are
+    // coarsened (four times the tolerance halves the chords of an arc) until it fits.
+    Polygon2 polygon = outline.tessellate(chordTolerance);
+    for (double tolerance = chordTolerance; polygon.size() > maxObjectVertices;) {
+        tolerance *= 4.0;
+        polygon = outline.tessellate(tolerance);
+    }
+    const std::vector<Polygon2> pieces = convexPieces(polygon, b2_maxPolygonVertices);
     bool first = true;
     for (const Polygon2& piece : pieces) {
         std::vector<b2Vec2> v;

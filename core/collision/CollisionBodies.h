@@ -58,6 +58,8 @@ struct Overlap {
 /// a palm disc at each finger base whose first link has a thickness (radius half of it).
 std::vector<Body> layoutBodies(const Grasp& grasp, const BoxUnits& units);
 
+/// Most vertices of the object's polygon; a finer tessellation is coarsened to fit.
+inline constexpr std::size_t maxObjectVertices = 512;
 ObjectBody objectBody(const ObjectOutline& outline, double chordTolerance, const BoxUnits& units);
 
 /// Deepest overlap of two bodies, or nothing when they are apart.
