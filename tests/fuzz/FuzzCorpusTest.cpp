@@ -92,6 +92,11 @@ const std::map<std::string, std::string>& regressionOutcomes()
         {"link-thickness-1e200-beyond-float-range.json", "loads: stable"},
         // kappa and S_p of 1e-300 against joint stiffnesses of 1e300: H^fs finite, a sensitivity
         // infinite. Now a degenerate analysis that says so.
+        // Found by the fuzzer (a timeout): a rounded polygon whose large fillets tessellate finely,
+        // ear clipping being quadratic; and a star of 256 filleted corners, some 10^5 points. The
+        // collision polygon now has at most 512 vertices.
+        {"rounded-polygon-large-fillet-slow-ear-clipping.json", "loads: not in equilibrium"},
+        {"star-polygon-256-fillets-huge-outline.json", "loads: stable"},
         {"sensitivity-overflow-with-finite-stiffness.json",
          "loads: degenerate: fingers[0].joints[0].contacts[0].kappa_o: the sensitivity of H^fs to it is not finite"},
     };
