@@ -734,15 +734,13 @@ TEST(ProjectFileLoad, DirectoryIsRejected)
     EXPECT_EQ(r.error.message, "cannot open \"" + dir.path() + "\": Is a directory");
 }
 
-TEST(ProjectFileLoad, UnreadableFileNamesThePath)
+TEST(ProjectFileLoad, UnreachableFileNamesThePath)
 {
-    if (::geteuid() == 0) {
-        GTEST_SKIP() << "root reads files regardless of their permissions";
-    }
+    // A path through a regular file cannot be opened by anyone, root included (unlike a file
+    // without read permission), so the test runs the same everywhere.
     const TempDir dir;
-    const std::string path = dir.file("locked.json", minimalText);
-    std::filesystem::permissions(path, std::filesystem::perms::none);
-    EXPECT_EQ(loadProjectFile(path).error.message, "cannot open \"" + path + "\": Permission denied");
+    const std::string path = dir.file("plain.json", minimalText) + "/inner.grasp.json";
+    EXPECT_EQ(loadProjectFile(path).error.message, "cannot open \"" + path + "\": Not a directory");
 }
 
 TEST(ProjectFileLoad, TooLargeFileIsRejectedBeforeReading)
