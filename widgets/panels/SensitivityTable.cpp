@@ -7,6 +7,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QTableWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -42,7 +43,11 @@ SensitivityTable::SensitivityTable(GraspDocument* document, QWidget* parent)
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setStretchLastSection(true);
     layout->addWidget(table_, 1);
-    connect(document_, &GraspDocument::analysisChanged, this, &SensitivityTable::rebuild);
+    pending_ = new QTimer(this);
+    pending_->setSingleShot(true);
+    pending_->setInterval(120);
+    connect(pending_, &QTimer::timeout, this, &SensitivityTable::rebuild);
+    connect(document_, &GraspDocument::analysisChanged, this, &SensitivityTable::scheduleRebuild);
     connect(table_, &QTableWidget::cellClicked, this, [this](int row, int) {
         const Analysis& a = document_->analysis();
         const int i = table_->item(row, Parameter)->data(sensitivityRole).toInt();
@@ -56,23 +61,51 @@ SensitivityTable::SensitivityTable(GraspDocument* document, QWidget* parent)
     rebuild();
 }
 
+void SensitivityTable::scheduleRebuild()
+{
+    dirty_ = true;
+    if (isVisible()) {
+        pending_->start();
+    }
+}
+
+void SensitivityTable::showEvent(QShowEvent* event)
+{
+    QWidget::showEvent(event);
+    if (dirty_) {
+        rebuild();
+    }
+}
+
+void SensitivityTable::flush() const
+{
+    if (dirty_) {
+        const_cast<SensitivityTable*>(this)->rebuild();
+    }
+}
+
 int SensitivityTable::rowCount() const
 {
+    flush();
     return table_->rowCount();
 }
 
 QString SensitivityTable::pathAt(int row) const
 {
+    flush();
     return table_->item(row, Parameter)->text();
 }
 
 double SensitivityTable::weakestDerivativeAt(int row) const
 {
+    flush();
     return table_->item(row, Weakest)->data(Qt::UserRole).toDouble();
 }
 
 void SensitivityTable::rebuild()
 {
+    dirty_ = false;
+    pending_->stop();
     const Analysis& a = document_->analysis();
     table_->setSortingEnabled(false);
     if (!a.valid()) {

@@ -4,6 +4,7 @@
 
 class QLabel;
 class QTableWidget;
+class QTimer;
 
 namespace prehensile::widgets {
 
@@ -23,8 +24,19 @@ public:
     /// d lambda_min / dp of row `row`.
     double weakestDerivativeAt(int row) const;
 
+protected:
+    void showEvent(QShowEvent* event) override;
+
 private:
     void rebuild();
+    /// Rebuilds now if an analysis arrived since the last rebuild (for the accessors).
+    void flush() const;
+    /// Called on analysisChanged: the table is rebuilt once edits pause, and only when shown,
+    /// so a drag (one analysis per mouse move) never waits for a full table layout.
+    void scheduleRebuild();
+
+    bool dirty_ = false;
+    QTimer* pending_ = nullptr;
 
     GraspDocument* document_;
     QLabel* note_;
