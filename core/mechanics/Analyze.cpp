@@ -113,23 +113,38 @@ bool schurComplement(const Finger& finger, const FingerJacobians& jac, int m, Fi
             cs(r, c) = scale(r) * u(3 + r, 3 + c) * scale(c);
         }
     }
-    const Eigen::LDLT<Matrix> ldlt(cs);
-    // Singularity test on the pivoted factorisation of the scaled matrix: the ratio of the
-    // smallest to the largest pivot (cheaper than a condition estimate; an exact singularity
-    // shows up as a zero pivot).
-    rcond = 0.0;
-    if (ldlt.info() == Eigen::Success) {
-        const Vector d = ldlt.vectorD().cwiseAbs();
-        rcond = d.maxCoeff() > 0.0 ? d.minCoeff() / d.maxCoeff() : 0.0;
-    }
-    if (!(rcond > 1e-11)) {
-        return false;
-    }
-    out.internalNegativeModes = static_cast<int>((ldlt.vectorD().array() < 0.0).count());
     const Block bt = u.bottomLeftCorner(m, 3); // U_w eps
-    // X = C^-1 U_w eps, Q = -X^T (eq. 30)
-    const Block x = scale.asDiagonal() * ldlt.solve(scale.asDiagonal() * bt);
-    out.q = -x.transpose();
+    Block x;
+    // Cholesky first: U_ww is positive definite whenever the finger is stable by itself, the
+    // common case, and LLT is much cheaper than the pivoted LDLT needed for an indefinite U_ww.
+    // The singularity test is the ratio of the smallest to the largest pivot of the scaled
+    // matrix (an exact singularity shows up as a zero pivot).
+    const Eigen::LLT<Matrix> llt(cs);
+    bool factored = false;
+    if (llt.info() == Eigen::Success) {
+        const Vector d = llt.matrixLLT().diagonal();
+        const double ratio = d.minCoeff() / d.maxCoeff();
+        rcond = ratio * ratio;
+        if (rcond > 1e-11) {
+            out.internalNegativeModes = 0;
+            x = scale.asDiagonal() * llt.solve(scale.asDiagonal() * bt); // X = C^-1 U_w eps
+            factored = true;
+        }
+    }
+    if (!factored) {
+        const Eigen::LDLT<Matrix> ldlt(cs);
+        rcond = 0.0;
+        if (ldlt.info() == Eigen::Success) {
+            const Vector d = ldlt.vectorD().cwiseAbs();
+            rcond = d.maxCoeff() > 0.0 ? d.minCoeff() / d.maxCoeff() : 0.0;
+        }
+        if (!(rcond > 1e-11)) {
+            return false;
+        }
+        out.internalNegativeModes = static_cast<int>((ldlt.vectorD().array() < 0.0).count());
+        x = scale.asDiagonal() * ldlt.solve(scale.asDiagonal() * bt);
+    }
+    out.q = -x.transpose(); // eq. (30): Q = -X^T
     // eq. (31): H_i = U_ee + Q_i U_w e
     const Eigen::Matrix3d h = u.template topLeftCorner<3, 3>() - x.transpose().lazyProduct(bt);
     out.stiffness = 0.5 * (h + h.transpose());

@@ -45,7 +45,10 @@ CliRun runCli(const std::string& args)
     return r;
 }
 
-std::string source(const std::string& rel) { return std::string(PREHENSILE_SOURCE_DIR) + "/" + rel; }
+std::string source(const std::string& rel)
+{
+    return std::string(PREHENSILE_SOURCE_DIR) + "/" + rel;
+}
 
 std::vector<fs::path> projects()
 {
@@ -59,8 +62,22 @@ std::vector<fs::path> projects()
     return files;
 }
 
+double largestNumber(const Json& value)
+{
+    if (value.is_number()) {
+        return std::abs(value.get<double>());
+    }
+    double largest = 0.0;
+    if (value.is_array()) {
+        for (const Json& v : value) {
+            largest = std::max(largest, largestNumber(v));
+        }
+    }
+    return largest;
+}
+
 /// Compares two JSON values: numbers to a relative 1e-9 (of the larger of the two and of the
-/// largest number in the same array), everything else exactly.
+/// largest number in the enclosing array, nested arrays included), everything else exactly.
 void expectClose(const Json& actual, const Json& expected, const std::string& where, double arrayScale = 0.0)
 {
     if (expected.is_number()) {
@@ -72,12 +89,9 @@ void expectClose(const Json& actual, const Json& expected, const std::string& wh
     } else if (expected.is_array()) {
         ASSERT_TRUE(actual.is_array()) << where;
         ASSERT_EQ(actual.size(), expected.size()) << where;
-        double scale = 0.0;
-        for (const Json& v : expected) {
-            if (v.is_number()) {
-                scale = std::max(scale, std::abs(v.get<double>()));
-            }
-        }
+        // Round-off is relative to the whole quantity (a matrix, not one of its rows): a row of
+        // structural zeros holds 1e-14 noise of the matrix's scale.
+        const double scale = std::max(arrayScale, largestNumber(expected));
         for (std::size_t k = 0; k < expected.size(); ++k) {
             expectClose(actual[k], expected[k], where + "[" + std::to_string(k) + "]", scale);
         }
