@@ -8,6 +8,7 @@
 #include "mechanics/Analysis.h"
 
 #include <benchmark/benchmark.h>
+#include <cmath>
 #include <stdexcept>
 
 using namespace prehensile;
@@ -23,28 +24,34 @@ Grasp fiveFingerHand()
     return *r.grasp;
 }
 
-/// Ten fingers of ten joints, one contact per link: the largest model the file format allows
-/// in joints per finger.
+/// Ten fingers of ten revolute joints around a circle, one contact on every link: the largest
+/// chain the file format allows.
 Grasp tenByTen()
 {
-    test::RandomGraspSpec spec;
-    spec.minFingers = 10;
-    spec.maxFingers = 10;
-    spec.maxJoints = 10;
-    Grasp g = test::randomGrasp(7, spec);
-    for (Finger& f : g.fingers) {
-        f.baseContacts.clear();
-        while (f.joints.size() < 10) {
-            f.joints.push_back(f.joints.empty() ? Joint{} : f.joints.back());
+    Grasp g;
+    g.name = "ten by ten";
+    for (int i = 0; i < 10; ++i) {
+        Finger f;
+        const double angle = 2.0 * 3.141592653589793 * i / 10.0;
+        f.base = {0.09 * std::cos(angle), 0.09 * std::sin(angle), angle + 1.7};
+        for (int j = 0; j < 10; ++j) {
+            Joint joint;
+            joint.initialValue = j == 0 ? 0.0 : 0.12;
+            joint.stiffness = 2.0;
+            joint.link.length = 0.008;
+            joint.link.thickness = 0.004;
+            Contact c;
+            c.position = 0.004;
+            c.side = Side::Left;
+            c.surfaceOffset = 0.002;
+            c.kappaObject = 20.0;
+            c.kappaFinger = 100.0;
+            c.surfaceStiffness = Eigen::Vector3d(800.0, 800.0, 5.0).asDiagonal();
+            c.normalForce = 1.0;
+            joint.link.contacts.push_back(c);
+            f.joints.push_back(joint);
         }
-        for (Joint& j : f.joints) {
-            if (j.link.length == 0.0) {
-                j.link.length = 0.02;
-                j.stiffness = 5.0;
-            }
-            j.link.contacts.resize(1, j.link.contacts.empty() ? test::randomGrasp(3).fingers[0].joints[0].link.contacts.at(0)
-                                                              : j.link.contacts[0]);
-        }
+        g.fingers.push_back(f);
     }
     return g;
 }
@@ -63,12 +70,30 @@ void run(benchmark::State& state, const Grasp& g, bool sensitivities)
     }
 }
 
-void BM_AnalyzePaperExample(benchmark::State& s) { run(s, test::paperExample(), false); }
-void BM_AnalyzePaperExampleWithSensitivities(benchmark::State& s) { run(s, test::paperExample(), true); }
-void BM_AnalyzeFiveByFour(benchmark::State& s) { run(s, fiveFingerHand(), false); }
-void BM_AnalyzeFiveByFourWithSensitivities(benchmark::State& s) { run(s, fiveFingerHand(), true); }
-void BM_AnalyzeTenByTen(benchmark::State& s) { run(s, tenByTen(), false); }
-void BM_AnalyzeTenByTenWithSensitivities(benchmark::State& s) { run(s, tenByTen(), true); }
+void BM_AnalyzePaperExample(benchmark::State& s)
+{
+    run(s, test::paperExample(), false);
+}
+void BM_AnalyzePaperExampleWithSensitivities(benchmark::State& s)
+{
+    run(s, test::paperExample(), true);
+}
+void BM_AnalyzeFiveByFour(benchmark::State& s)
+{
+    run(s, fiveFingerHand(), false);
+}
+void BM_AnalyzeFiveByFourWithSensitivities(benchmark::State& s)
+{
+    run(s, fiveFingerHand(), true);
+}
+void BM_AnalyzeTenByTen(benchmark::State& s)
+{
+    run(s, tenByTen(), false);
+}
+void BM_AnalyzeTenByTenWithSensitivities(benchmark::State& s)
+{
+    run(s, tenByTen(), true);
+}
 
 void BM_OraclePaperExample(benchmark::State& state)
 {
