@@ -127,7 +127,17 @@ bool schurComplement(const Finger& finger, const FingerJacobians& jac, int m, Fi
         rcond = ratio * ratio;
         if (rcond > 1e-11) {
             out.internalNegativeModes = 0;
-            x = scale.asDiagonal() * llt.solve(scale.asDiagonal() * bt); // X = C^-1 U_w eps
+            // X = C^-1 U_w eps; for small fingers a column at a time: vector solves avoid the
+            // blocked matrix kernels, which cost more than the work at these sizes.
+            if (m <= 8) {
+                x.resize(m, 3);
+                for (int k = 0; k < 3; ++k) {
+                    const Vector rhs = scale.asDiagonal() * bt.col(k);
+                    x.col(k) = scale.asDiagonal() * llt.solve(rhs);
+                }
+            } else {
+                x = scale.asDiagonal() * llt.solve(scale.asDiagonal() * bt);
+            }
             factored = true;
         }
     }
@@ -157,7 +167,7 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
                            FingerAnalysis& out, std::vector<Sensitivity>& sens)
 {
     const Finger& finger = grasp.fingers[static_cast<std::size_t>(fingerIndex)];
-    const FingerJacobians jac = fingerJacobians(finger, objectPose);
+    FingerJacobians jac = fingerJacobians(finger, objectPose);
     const int nc = static_cast<int>(jac.contacts.size());
     const int n = static_cast<int>(finger.joints.size());
     const int m = 2 * nc + n;
@@ -166,7 +176,7 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     for (const ContactJacobian& cj : jac.contacts) {
         out.contacts.push_back(cj.ref);
     }
-    out.jointTorques = jac.jointTorques;
+    out.jointTorques = std::move(jac.jointTorques);
     out.wrench = jac.wrench;
     FingerResult result;
     for (const ContactJacobian& cj : jac.contacts) {

@@ -2,12 +2,28 @@
 
 #include "geometry/Kinematics.h"
 
+#include <array>
+
 namespace prehensile {
 
 namespace {
 
+/// Joint frames of a finger in the drawn configuration, without the heap (analyze() runs on
+/// every drag event). Same result as fingerFrames(finger).joints.
+using JointFrames = std::array<Transform2, GraspLimits::maxJoints>;
+
+void jointFramesOf(const Finger& finger, JointFrames& frames)
+{
+    Transform2 end = fromPose(finger.base);
+    for (std::size_t j = 0; j < finger.joints.size() && j < frames.size(); ++j) {
+        const Joint& joint = finger.joints[j];
+        frames[j] = jointFrame(end, joint, joint.initialValue);
+        end = frames[j] * translation(Eigen::Vector2d(joint.link.length, 0.0));
+    }
+}
+
 void fillContact(ContactJacobian& cj, const Contact& contact, const Transform2& lf, const Transform2& objectPose,
-                 const FingerFrames& frames, const Finger& finger, int linkJoint, int contactCount)
+                 const JointFrames& frames, const Finger& finger, int linkJoint, int contactCount)
 {
     cj.normalForce = contact.normalForce;
     cj.surfaceStiffness = contact.surfaceStiffness;
@@ -19,7 +35,7 @@ void fillContact(ContactJacobian& cj, const Contact& contact, const Transform2& 
     int col = 0;
     // beta_j ... beta_1: Lf0^-1(beta) puts J_k(-beta_k) in the frame of joint k.
     for (int k = linkJoint; k >= 0; --k) {
-        const Transform2 g = lfInverse * frames.joints[static_cast<std::size_t>(k)];
+        const Transform2 g = lfInverse * frames[static_cast<std::size_t>(k)];
         const bool revolute = finger.joints[static_cast<std::size_t>(k)].type == JointType::Revolute;
         const Twist2 xi = revolute ? Twist2(0.0, 0.0, 1.0) : Twist2(1.0, 0.0, 0.0);
         cj.twists.col(col) = -adjoint(g, xi);
@@ -47,7 +63,9 @@ void fillContact(ContactJacobian& cj, const Contact& contact, const Transform2& 
 FingerJacobians fingerJacobians(const Finger& finger, const Transform2& objectPose)
 {
     FingerJacobians out;
-    const FingerFrames frames = fingerFrames(finger);
+    JointFrames frames;
+    jointFramesOf(finger, frames);
+    const Transform2 base = fromPose(finger.base);
     int contactCount = static_cast<int>(finger.baseContacts.size());
     for (const Joint& j : finger.joints) {
         contactCount += static_cast<int>(j.link.contacts.size());
@@ -75,12 +93,12 @@ FingerJacobians fingerJacobians(const Finger& finger, const Transform2& objectPo
         ++c;
     };
     for (std::size_t k = 0; k < finger.baseContacts.size(); ++k) {
-        add(finger.baseContacts[k], frames.baseContacts[k], -1, static_cast<int>(k));
+        add(finger.baseContacts[k], base * contactFrameOnLink(finger.baseContacts[k]), -1, static_cast<int>(k));
     }
     for (std::size_t j = 0; j < finger.joints.size(); ++j) {
         const auto& contacts = finger.joints[j].link.contacts;
         for (std::size_t k = 0; k < contacts.size(); ++k) {
-            add(contacts[k], frames.linkContacts[j][k], static_cast<int>(j), static_cast<int>(k));
+            add(contacts[k], frames[j] * contactFrameOnLink(contacts[k]), static_cast<int>(j), static_cast<int>(k));
         }
     }
     return out;
