@@ -55,7 +55,11 @@ ContactPage::ContactPage(GraspDocument* document, QWidget* parent) : PropertyPag
         tr("Normal tilt"), {QStringLiteral("°"), degPerRad, 2, -180.0, 180.0, SliderScale::Linear, -45.0, 45.0, 0.5},
         QStringLiteral("normalTilt"), tr("Edit normal tilt"), [](Contact& c, double v) { c.normalTilt = v; });
     kappaObject_ = contactField(tr("κ_o (object)"), curvatureSpec(), QStringLiteral("kappaObject"), tr("Edit κ_o"),
-                                [](Contact& c, double v) { c.kappaObject = v; });
+                                [](Contact& c, double v) {
+                                    // A value typed by hand stops following the outline.
+                                    c.kappaObject = v;
+                                    c.kappaObjectFromOutline = false;
+                                });
     kappaFromOutline_ = new KappaFromOutlineBox(document_, this);
     addRow(QString(), kappaFromOutline_);
     kappaFinger_ = contactField(tr("κ_f (link)"), curvatureSpec(), QStringLiteral("kappaFinger"), tr("Edit κ_f"),
