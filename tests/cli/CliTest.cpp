@@ -1,6 +1,8 @@
 // prehensile-cli run as a user runs it. Golden analyses live in tests/data/golden/; to renew
 // them after an intended change: PREHENSILE_UPDATE_GOLDEN=1 build/release/tests/cli/prehensile-cli-tests
 
+#include "CliRunner.h"
+
 #include <nlohmann/json.hpp>
 
 #include <array>
@@ -17,33 +19,8 @@ using Json = nlohmann::json;
 
 namespace {
 
-struct CliRun {
-    int status = -1;
-    std::string out;
-    std::string err;
-};
-
-CliRun runCli(const std::string& args)
-{
-    const fs::path errFile = fs::temp_directory_path() / ("prehensile-cli-test-" + std::to_string(::getpid()) + ".err");
-    const std::string command = std::string("\"") + PREHENSILE_CLI + "\" " + args + " 2>\"" + errFile.string() + "\"";
-    CliRun r;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (pipe == nullptr) {
-        return r;
-    }
-    std::array<char, 4096> buffer{};
-    std::size_t n = 0;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
-        r.out.append(buffer.data(), n);
-    }
-    const int status = ::pclose(pipe);
-    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream e(errFile);
-    r.err.assign(std::istreambuf_iterator<char>(e), {});
-    fs::remove(errFile);
-    return r;
-}
+using prehensile::test::CliRun;
+using prehensile::test::runCli;
 
 std::string source(const std::string& rel)
 {

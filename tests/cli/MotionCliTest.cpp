@@ -1,6 +1,8 @@
 // prehensile-cli sweep and mode-energy run as a user runs them: outputs parsed and checked
 // against `prehensile-cli analyze`, exit codes, messages on stderr.
 
+#include "CliRunner.h"
+
 #include <nlohmann/json.hpp>
 
 #include <array>
@@ -18,33 +20,11 @@ using Json = nlohmann::json;
 
 namespace {
 
-struct CliResult {
-    int status = -1;
-    std::string out;
-    std::string err;
-};
+using CliResult = prehensile::test::CliRun;
 
 CliResult cli(const std::string& args)
 {
-    const fs::path errFile =
-        fs::temp_directory_path() / ("prehensile-motion-cli-" + std::to_string(::getpid()) + ".err");
-    const std::string command = std::string("\"") + PREHENSILE_CLI + "\" " + args + " 2>\"" + errFile.string() + "\"";
-    CliResult r;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (pipe == nullptr) {
-        return r;
-    }
-    std::array<char, 4096> buffer{};
-    std::size_t n = 0;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
-        r.out.append(buffer.data(), n);
-    }
-    const int status = ::pclose(pipe);
-    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream e(errFile);
-    r.err.assign(std::istreambuf_iterator<char>(e), {});
-    fs::remove(errFile);
-    return r;
+    return prehensile::test::runCli(args);
 }
 
 std::string paperExample()
