@@ -31,6 +31,7 @@ add_library(prehensile-core STATIC
   io/JsonDocument.cpp
   io/JsonReader.cpp
   io/AnalysisJson.cpp
+  io/SafeWrite.cpp
 )
 add_library(Prehensile::core ALIAS prehensile-core)
 target_include_directories(prehensile-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

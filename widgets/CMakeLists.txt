@@ -6,6 +6,7 @@ add_library(prehensile-widgets STATIC
   document/ExampleGrasps.cpp
   document/RecoveryStore.cpp
   document/AutosaveController.cpp
+  document/SafeSave.cpp
   commands/MoveFingerCommand.cpp
   commands/MoveJointCommand.cpp
   commands/ResizeLinkCommand.cpp

@@ -7,7 +7,6 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -45,15 +44,12 @@ void addBalanceCommand(CLI::App& app, RunState& state)
             state.exitCode = Degenerate;
             return;
         }
-        {
-            std::ofstream out(options->output, std::ios::binary | std::ios::trunc);
-            out << serializeProject(*b.grasp);
-            out.flush();
-            if (!out) {
-                std::cerr << "prehensile-cli: " << options->output << ": cannot write the balanced project\n";
-                state.exitCode = BadInput;
-                return;
-            }
+        // Written safely: on a full disk or a read-only folder the file named by -o, which may be
+        // the input itself, keeps its bytes and the message says why.
+        if (const SafeWriteResult written = saveProjectFile(options->output, *b.grasp); !written.ok()) {
+            std::cerr << "prehensile-cli: " << written.error << "\n";
+            state.exitCode = WriteFailed;
+            return;
         }
         for (std::size_t c = 0; c < b.contacts.size(); ++c) {
             const ContactRef& r = b.contacts[c];

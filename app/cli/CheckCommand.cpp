@@ -18,7 +18,7 @@ void addCheckCommand(CLI::App& app, RunState& state)
     auto options = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("check", "Layout checks of a grasp project: link-object penetration, "
                                                 "link-link overlap, contact gap, normal mismatch, curvatures. "
-                                                "Exits 1 when any finding is an error");
+                                                "Exits 1 when any finding is an error or the checks could not run");
     cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
     cmd->add_option("--format", options->format, "output format")->check(CLI::IsMember({"text", "json"}));
     cmd->callback([options, &state]() {
@@ -28,7 +28,7 @@ void addCheckCommand(CLI::App& app, RunState& state)
         }
         const std::vector<LayoutFinding> findings = checkLayout(*grasp);
         std::cout << (options->format == "json" ? layoutFindingsToJson(findings) : layoutFindingsToText(findings));
-        if (hasErrors(findings)) {
+        if (hasErrors(findings) || checksIncomplete(findings)) {
             state.exitCode = Degenerate;
         }
     });

@@ -12,7 +12,7 @@ class App;
 namespace prehensile::cli {
 
 /// Exit codes of prehensile-cli.
-enum ExitCode : int { Success = 0, Degenerate = 1, BadInput = 2 };
+enum ExitCode : int { Success = 0, Degenerate = 1, BadInput = 2, WriteFailed = 3 };
 
 /// Shared state of one run: the exit code the chosen subcommand sets.
 struct RunState {

@@ -5,6 +5,7 @@
 #include "mechanics/Validation.h"
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -76,6 +77,12 @@ void addModeEnergyCommand(CLI::App& app, RunState& state)
     cmd->add_flag("--first-order", options->firstOrder,
                   "let the fingers follow at first order, (alpha, beta) = Q_i^T eps (eq. 30), instead of minimising");
     cmd->callback([options, &state]() {
+        if (!(options->amplitude > 0.0) || !std::isfinite(options->amplitude)) {
+            std::cerr << "prehensile-cli: --amplitude: expected a finite number > 0, got "
+                      << formatNumber(options->amplitude) << "\n";
+            state.exitCode = BadInput;
+            return;
+        }
         const std::optional<Grasp> grasp = loadForCommand(options->file, state);
         if (!grasp) {
             return;

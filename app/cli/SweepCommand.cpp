@@ -4,6 +4,7 @@
 #include "mechanics/Validation.h"
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -12,45 +13,44 @@ namespace prehensile::cli {
 
 namespace {
 
-std::string sweepToCsv(const SweepResult& r)
+void writeSweepCsv(const SweepResult& r, std::ostream& out)
 {
-    std::string out = "value,verdict,lambda_1,lambda_2,lambda_3,G_x,G_y,G_zeta\n";
+    out << "value,verdict,lambda_1,lambda_2,lambda_3,G_x,G_y,G_zeta\n";
     for (const SweepPoint& p : r.points) {
-        out += formatNumber(p.value) + "," + verdictName(p.verdict);
+        std::string line = formatNumber(p.value) + "," + verdictName(p.verdict);
         for (int k = 0; k < 3; ++k) {
-            out += "," + (p.valid ? formatNumber(p.eigenvalues(k)) : std::string());
+            line += "," + (p.valid ? formatNumber(p.eigenvalues(k)) : std::string());
         }
         for (int k = 0; k < 3; ++k) {
-            out += "," + (p.valid ? formatNumber(p.wrench(k)) : std::string());
+            line += "," + (p.valid ? formatNumber(p.wrench(k)) : std::string());
         }
-        out += "\n";
+        line += "\n";
+        out << line;
     }
-    return out;
 }
 
-std::string sweepToJson(const SweepResult& r)
+/// Streamed point by point: a million-point sweep costs its points, not a JSON tree of them.
+void writeSweepJson(const SweepResult& r, std::ostream& out)
 {
     using Json = nlohmann::ordered_json;
-    Json j;
-    j["parameter"] = r.path;
-    j["unit"] = r.unit;
-    j["current_value"] = r.currentValue;
-    Json points = Json::array();
-    for (const SweepPoint& p : r.points) {
+    out << "{\n  \"parameter\": " << Json(r.path).dump() << ",\n  \"unit\": " << Json(r.unit).dump()
+        << ",\n  \"current_value\": " << Json(r.currentValue).dump() << ",\n  \"points\": [";
+    for (std::size_t k = 0; k < r.points.size(); ++k) {
+        const SweepPoint& p = r.points[k];
         Json e;
         e["value"] = p.value;
         e["verdict"] = verdictName(p.verdict);
         e["eigenvalues"] = p.valid ? Json{p.eigenvalues(0), p.eigenvalues(1), p.eigenvalues(2)} : Json(nullptr);
         e["wrench"] = p.valid ? Json{p.wrench(0), p.wrench(1), p.wrench(2)} : Json(nullptr);
-        points.push_back(e);
+        out << (k == 0 ? "\n    " : ",\n    ") << e.dump();
     }
-    j["points"] = points;
-    Json crossings = Json::array();
-    for (const ZeroCrossing& z : r.zeroCrossings) {
-        crossings.push_back({{"value", z.value}, {"stability", z.stabilityLost ? "lost" : "regained"}});
+    out << (r.points.empty() ? "]" : "\n  ]") << ",\n  \"zero_crossings\": [";
+    for (std::size_t k = 0; k < r.zeroCrossings.size(); ++k) {
+        const ZeroCrossing& z = r.zeroCrossings[k];
+        const Json e = {{"value", z.value}, {"stability", z.stabilityLost ? "lost" : "regained"}};
+        out << (k == 0 ? "\n    " : ",\n    ") << e.dump();
     }
-    j["zero_crossings"] = crossings;
-    return j.dump(2) + "\n";
+    out << (r.zeroCrossings.empty() ? "]" : "\n  ]") << "\n}\n";
 }
 
 } // namespace
@@ -82,13 +82,26 @@ void addSweepCommand(CLI::App& app, RunState& state)
         if (!grasp) {
             return;
         }
+        // Every value of the range must be a number: NaN, infinity or a span beyond double range
+        // would print NaN and inf rows.
+        if (!std::isfinite(options->from) || !std::isfinite(options->to) ||
+            !std::isfinite(options->to - options->from)) {
+            std::cerr << "prehensile-cli: --from/--to: expected finite numbers whose difference is finite, got from "
+                      << formatNumber(options->from) << " to " << formatNumber(options->to) << "\n";
+            state.exitCode = BadInput;
+            return;
+        }
         const SweepResult r = sweepParameter(*grasp, options->param, options->from, options->to, options->steps);
         if (!r.ok) {
             std::cerr << "prehensile-cli: " << options->file << ": --param " << r.error << "\n";
             state.exitCode = BadInput;
             return;
         }
-        std::cout << (options->format == "json" ? sweepToJson(r) : sweepToCsv(r));
+        if (options->format == "json") {
+            writeSweepJson(r, std::cout);
+        } else {
+            writeSweepCsv(r, std::cout);
+        }
         bool any = false;
         for (const SweepPoint& p : r.points) {
             any = any || p.valid;

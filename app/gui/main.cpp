@@ -221,8 +221,8 @@ int main(int argc, char* argv[])
         window.show();
         window.canvas()->fitToView();
         QApplication::processEvents();
-        if (!window.saveScreenshot(screenshot)) {
-            std::cerr << "prehensile: cannot write " << screenshot.toStdString() << "\n";
+        if (QString why; !window.saveScreenshot(screenshot, &why)) {
+            std::cerr << "prehensile: " << why.toStdString() << "\n";
             return 1;
         }
         if (headless) {

@@ -204,15 +204,16 @@ std::vector<LayoutFinding> checkLayout(const Grasp& grasp, const LayoutCheckOpti
     // The collision geometry is single precision in mm: past this size it cannot resolve the
     // tolerances (and past 3e35 m it would not even hold the numbers), so nothing is checked.
     if (const double extent = layoutExtentBound(grasp); !(extent <= maxCheckedLayoutExtent)) {
-        out.push_back({FindingSeverity::Info,
+        // A warning, not information: nothing about the layout is known, and `check` fails.
+        out.push_back({FindingSeverity::Warning,
                        FindingKind::ChecksSkipped,
                        {objectPart},
                        Eigen::Vector2d::Zero(),
-                       0.0,
+                       extent,
                        "layout: the parts reach up to " + formatNumber(extent) + " m from the base, more than the " +
                            formatNumber(maxCheckedLayoutExtent) +
-                           " m the layout checks can resolve; all checks "
-                           "are skipped"});
+                           " m the layout checks can resolve, so none of them ran (lengths are in metres: is a "
+                           "length in mm written as m?)"});
         return out;
     }
     const ObjectOutline outline(grasp);
@@ -231,6 +232,13 @@ std::vector<LayoutFinding> checkLayout(const Grasp& grasp, const LayoutCheckOpti
         return static_cast<int>(a.severity) < static_cast<int>(b.severity);
     });
     return out;
+}
+
+bool checksIncomplete(const std::vector<LayoutFinding>& findings)
+{
+    return std::any_of(findings.begin(), findings.end(), [](const LayoutFinding& f) {
+        return f.kind == FindingKind::ChecksSkipped && f.severity != FindingSeverity::Info;
+    });
 }
 
 bool hasErrors(const std::vector<LayoutFinding>& findings)

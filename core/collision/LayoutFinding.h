@@ -18,7 +18,7 @@ enum class FindingKind {
     NormalMismatch,        ///< a finger normal is not opposite the outline normal
     CurvatureSum,          ///< kappa_o + kappa_f <= 0 at a contact
     CurvatureMismatch,     ///< a hand-set kappa_o differs from the outline's curvature there
-    ChecksSkipped          ///< checks that could not run (no outline)
+    ChecksSkipped          ///< checks that could not run: no outline (info), a layout too large (warning)
 };
 
 /// A part of the layout a finding is about.
@@ -67,6 +67,9 @@ inline constexpr double maxCheckedLayoutExtent = 100.0;
 std::vector<LayoutFinding> checkLayout(const Grasp& grasp, const LayoutCheckOptions& options = {});
 
 bool hasErrors(const std::vector<LayoutFinding>& findings);
+/// True when checks that should have run could not (a ChecksSkipped warning): the layout is
+/// then unknown, and `prehensile-cli check` fails as it does on an error.
+bool checksIncomplete(const std::vector<LayoutFinding>& findings);
 const char* severityName(FindingSeverity severity); ///< "error", "warning", "info"
 const char* findingKindName(FindingKind kind);      ///< e.g. "link-object-penetration"
 const char* partKindName(LayoutPart::Kind kind);    ///< "object", "palm", "link", "contact"

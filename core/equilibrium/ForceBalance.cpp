@@ -144,6 +144,47 @@ void explainInfeasible(const Grasp& grasp, const ScaledWrenches& s, ForceBalance
 
 } // namespace
 
+std::vector<Eigen::Index> pressingContacts(const Eigen::MatrixXd& wrenches)
+{
+    // Contact c presses in some f >= 0 with W f = 0 exactly when no y has W^T y >= 0 with
+    // w_c . y > 0 (Gordan's alternative). So peel: on the contacts R still in, find y with
+    // W_R^T y >= 0 and sum(W_R^T y) >= 1, a least-distance problem in 3 unknowns (NNLS on 4 rows,
+    // O(|R|) per iteration); drop the contacts with w_c . y > 0, which cannot press; stop when no
+    // such y exists, when Gordan gives an f > 0 on all of R with W_R f = 0. After a round the
+    // wrenches left lie in the plane y^perp, so at most 4 rounds run: linear in the contacts,
+    // where one least-distance problem in n - 3 unknowns per contact was quintic.
+    std::vector<Eigen::Index> remaining(static_cast<std::size_t>(wrenches.cols()));
+    for (Eigen::Index c = 0; c < wrenches.cols(); ++c) {
+        remaining[static_cast<std::size_t>(c)] = c;
+    }
+    while (!remaining.empty()) {
+        const auto r = static_cast<Eigen::Index>(remaining.size());
+        Eigen::MatrixXd g(r + 1, 3);
+        for (Eigen::Index k = 0; k < r; ++k) {
+            g.row(k) = wrenches.col(remaining[static_cast<std::size_t>(k)]).transpose();
+        }
+        g.row(r) = g.topRows(r).colwise().sum();
+        Eigen::VectorXd h = Eigen::VectorXd::Zero(r + 1);
+        h(r) = 1.0;
+        const std::optional<Eigen::VectorXd> y = leastDistance(g, h);
+        if (!y) {
+            break;
+        }
+        const double tolerance = 1e-9 * (1.0 + y->norm() * g.topRows(r).rowwise().norm().maxCoeff());
+        std::vector<Eigen::Index> kept;
+        for (Eigen::Index k = 0; k < r; ++k) {
+            if (!(g.row(k).dot(*y) > tolerance)) {
+                kept.push_back(remaining[static_cast<std::size_t>(k)]);
+            }
+        }
+        if (kept.size() == remaining.size()) {
+            break; // the certificate is at round-off: nothing more can be told apart
+        }
+        remaining = std::move(kept);
+    }
+    return remaining;
+}
+
 ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
 {
     ForceBalance out;
@@ -201,15 +242,9 @@ InternalForces internalForces(const Grasp& grasp)
     if (out.nullSpaceDimension == 0) {
         return out;
     }
-    // Contact c can press in equilibrium when some z has N z >= 0 and (N z)_c >= 1.
-    std::vector<Eigen::Index> pressing;
-    for (int c = 0; c < n; ++c) {
-        Eigen::VectorXd h = Eigen::VectorXd::Zero(n);
-        h(c) = 1.0;
-        if (leastDistance(s.basis, h)) {
-            out.canPress[static_cast<std::size_t>(c)] = true;
-            pressing.push_back(c);
-        }
+    const std::vector<Eigen::Index> pressing = pressingContacts(s.scaled);
+    for (const Eigen::Index c : pressing) {
+        out.canPress[static_cast<std::size_t>(c)] = true;
     }
     if (pressing.empty()) {
         return out;

@@ -52,6 +52,10 @@ struct InternalForces {
 
 InternalForces internalForces(const Grasp& grasp);
 
+/// The columns c of a 3 x n wrench matrix W for which some f >= 0 with W f = 0 has f_c > 0 (the
+/// contacts that can press in equilibrium), ascending. Linear in n (see the .cpp).
+std::vector<Eigen::Index> pressingContacts(const Eigen::MatrixXd& wrenches);
+
 /// The grasp with its internal force scaled: f = f_r + f_n with f_n the projection of the forces
 /// on the null space of W becomes f_r + factor f_n, so G^fs is unchanged (for a balanced grasp
 /// all forces scale by factor). Fails (message) for factor <= 0 or when a force would not press.

@@ -187,17 +187,17 @@ ObjectShape outlineOfKind(const ObjectShape& shape, OutlineKind kind, const std:
     return out;
 }
 
-bool isSimplePolygon(const std::vector<Eigen::Vector2d>& vertices)
+std::optional<PolygonFault> polygonFault(const std::vector<Eigen::Vector2d>& vertices)
 {
     const std::size_t n = vertices.size();
     if (n < 3) {
-        return false;
+        return PolygonFault{0, 0};
     }
     for (std::size_t i = 0; i < n; ++i) {
         const Eigen::Vector2d& a = vertices[i];
         const Eigen::Vector2d& b = vertices[(i + 1) % n];
         if (a == b) {
-            return false;
+            return PolygonFault{i, i};
         }
         for (std::size_t j = i + 1; j < n; ++j) {
             const Eigen::Vector2d& c = vertices[j];
@@ -205,7 +205,7 @@ bool isSimplePolygon(const std::vector<Eigen::Vector2d>& vertices)
             const bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
             if (!adjacent) {
                 if (segmentsMeet(a, b, c, d)) {
-                    return false;
+                    return PolygonFault{i, j};
                 }
                 continue;
             }
@@ -216,11 +216,16 @@ bool isSimplePolygon(const std::vector<Eigen::Vector2d>& vertices)
             const Eigen::Vector2d u = p - shared;
             const Eigen::Vector2d w = q - shared;
             if (cross(u, w) == 0.0 && u.dot(w) > 0.0) {
-                return false;
+                return PolygonFault{i, j};
             }
         }
     }
-    return true;
+    return std::nullopt;
+}
+
+bool isSimplePolygon(const std::vector<Eigen::Vector2d>& vertices)
+{
+    return !polygonFault(vertices).has_value();
 }
 
 } // namespace prehensile

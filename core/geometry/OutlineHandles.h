@@ -52,4 +52,13 @@ ObjectShape outlineOfKind(const ObjectShape& shape, OutlineKind kind, const std:
 /// adjacent edges overlap nowhere but at their shared vertex.
 bool isSimplePolygon(const std::vector<Eigen::Vector2d>& vertices);
 
+/// Why a closed polygon is not simple: edge k runs from vertex k to vertex k + 1 (mod n).
+/// first == second: edge `first` has zero length; otherwise the two edges meet (cross, touch, or
+/// fold back onto each other). {0, 0} for fewer than 3 vertices.
+struct PolygonFault {
+    std::size_t first = 0;
+    std::size_t second = 0;
+};
+std::optional<PolygonFault> polygonFault(const std::vector<Eigen::Vector2d>& vertices);
+
 } // namespace prehensile

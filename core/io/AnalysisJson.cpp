@@ -65,6 +65,10 @@ std::string analysisToJson(const Analysis& a, const Grasp& g, int indent)
     j["stiffness"] = rows(a.stiffness);
     j["eigenvalues"] = vec(a.eigenvalues);
     j["eigenvectors"] = rows(a.eigenvectors.transpose());
+    j["accuracy"] = {{"digits", a.accuracy.digits},
+                     {"lambda_1_digits", a.accuracy.lambdaMinDigits},
+                     {"stiffness_error", a.accuracy.stiffnessError},
+                     {"warning", a.accuracy.warning}};
     Json torques = Json::array();
     Json fingers = Json::array();
     for (std::size_t i = 0; i < a.fingers.size(); ++i) {
@@ -112,6 +116,9 @@ std::string analysisToText(const Analysis& a, const Grasp& g)
             out << fmt(a.stiffness(r, c), "%14.7g");
         }
         out << "\n";
+    }
+    if (!a.accuracy.warning.empty()) {
+        out << "\nwarning: " << a.accuracy.warning << "\n";
     }
     out << "\neigenvalues (ascending) and unit eigenvectors (x, y, zeta):\n";
     for (int p = 0; p < 3; ++p) {

@@ -248,8 +248,40 @@ private:
 
 } // namespace
 
+namespace {
+
+/// A text that is not UTF-8 JSON says so in words before the parser sees it: UTF-16 and UTF-32
+/// (with or without a byte-order mark) and NUL bytes, which the JSON grammar never allows and
+/// which would otherwise end the text early for a C-string reader.
+void rejectNonTextBytes(const std::string& text)
+{
+    auto startsWith = [&](std::string_view prefix) { return std::string_view(text).starts_with(prefix); };
+    using namespace std::string_view_literals;
+    if (startsWith("\x00\x00\xFE\xFF"sv) || startsWith("\xFF\xFE\x00\x00"sv)) {
+        throw FieldError("", "the file is UTF-32 text (it starts with a UTF-32 byte-order mark); save it as UTF-8");
+    }
+    if (startsWith("\xFE\xFF"sv) || startsWith("\xFF\xFE"sv)) {
+        throw FieldError("", "the file is UTF-16 text (it starts with a UTF-16 byte-order mark); save it as UTF-8");
+    }
+    const std::size_t nul = text.find('\0');
+    if (nul == std::string::npos) {
+        return;
+    }
+    // ASCII in UTF-16 has every other byte zero: "{\0" or "\0{" at the start.
+    if (text.size() >= 2 && (text[0] == '\0') != (text[1] == '\0')) {
+        throw FieldError("", "the file looks like UTF-16 text (every other byte is zero); save it as UTF-8");
+    }
+    const TextPosition at = textPosition(text, nul);
+    throw FieldError("", "line " + std::to_string(at.line) + ", column " + std::to_string(at.column) +
+                             ": the file contains a NUL byte (byte " + std::to_string(nul) +
+                             "), which a JSON text cannot have: is it a binary or a damaged file?");
+}
+
+} // namespace
+
 Json parseJsonDocument(const std::string& text)
 {
+    rejectNonTextBytes(text);
     DocumentBuilder builder(text);
     const bool ok = Json::sax_parse(text, &builder, nlohmann::json::input_format_t::json, true, false);
     if (builder.error()) {

@@ -325,4 +325,18 @@ LoadResult loadProjectFile(const std::string& filePath)
     return parseProject(text);
 }
 
+SafeWriteResult saveProjectFile(const std::string& filePath, const Grasp& grasp)
+{
+    const std::string text = serializeProject(grasp);
+    if (const LoadResult back = parseProject(text); !back.ok()) {
+        return {"cannot write " + filePath + ": the project would not load back: " + back.error.message};
+    }
+    SafeWriteOptions options;
+    options.verify = [](std::string_view bytes) -> std::string {
+        const LoadResult back = parseProject(std::string(bytes));
+        return back.ok() ? std::string() : "the bytes on disk do not load: " + back.error.message;
+    };
+    return writeFileSafely(filePath, text, options);
+}
+
 } // namespace prehensile

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "io/SafeWrite.h"
 #include "model/Grasp.h"
 
 #include <cstddef>
@@ -47,5 +48,10 @@ LoadResult loadProjectFile(const std::string& filePath);
 /// exactly, a final newline. parseProject(serializeProject(g)) == g for every grasp that loads,
 /// that is a valid grasp whose outline sets only the fields of its kind.
 std::string serializeProject(const Grasp& grasp);
+
+/// Writes the canonical text of a project through writeFileSafely, and only a text that parses
+/// back to the same grasp: a project that would not open again is refused before the disk is
+/// touched, and the bytes read back from the disk are parsed again before they replace the file.
+SafeWriteResult saveProjectFile(const std::string& filePath, const Grasp& grasp);
 
 } // namespace prehensile

@@ -4,6 +4,7 @@
 #include "io/ProjectVocabulary.h"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 
@@ -33,8 +34,19 @@ int projectFormatVersionOf(const Json& document)
         throw FieldError("format", "expected \"" + std::string(projectFormatName) + "\", got " + describeJson(format));
     }
     const Json& version = root.required("version");
+    // JSON has one kind of number: 1e0 and 1.0 are the integer 1 as much as 1 is.
+    if (version.is_number_float()) {
+        const double value = version.get<double>();
+        if (std::isfinite(value) && value == std::floor(value) && std::abs(value) < 1e9) {
+            const auto number = static_cast<std::int64_t>(value);
+            if (number < oldestProjectFormatVersion || number > projectFormatVersion) {
+                throw FieldError("version", unsupportedVersion(describeJson(version)));
+            }
+            return static_cast<int>(number);
+        }
+    }
     if (!version.is_number_integer()) {
-        throw FieldError("version", "expected an integer, got " + describeJson(version));
+        throw FieldError("version", "expected a whole number, got " + describeJson(version));
     }
     if (version.is_number_unsigned() && version.get<std::uint64_t>() > std::uint64_t{projectFormatVersion}) {
         throw FieldError("version", unsupportedVersion(describeJson(version)));

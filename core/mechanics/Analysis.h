@@ -14,10 +14,12 @@ enum class Verdict {
     Marginal,         ///< G^fs = 0, H^fs positive semi-definite with lambda_min ~ 0
     Unstable,         ///< G^fs = 0 and H^fs (or a finger's U_ww) has a negative eigenvalue
     NotInEquilibrium, ///< G^fs != 0: the contact forces do not balance
+    Unresolved,       ///< G^fs = 0, but H^fs keeps too few digits to tell the sign of lambda_1
     Degenerate        ///< no analysis: see Analysis::problems
 };
 
-const char* verdictName(Verdict v); ///< "stable", "marginal", "unstable", "not in equilibrium", "degenerate"
+/// "stable", "marginal", "unstable", "not in equilibrium", "unresolved", "degenerate"
+const char* verdictName(Verdict v);
 
 /// Tolerances of the verdict (documented in docs/analysis.md).
 struct VerdictTolerances {
@@ -81,6 +83,23 @@ std::string parameterPath(const Sensitivity& s);
 /// Unit of the parameter: "1/m", "Nm/rad", "N/m".
 const char* parameterUnit(const Sensitivity& s, const Grasp& grasp);
 
+/// How many digits of H^fs survive rounding (docs/analysis.md, "Accuracy"). stiffnessError is a
+/// bound on ||delta H^fs||_2 in H^fs's own units, from the conditioning of each finger's solve
+/// (the Schur complement U_ee - U_ew U_ww^-1 U_we cancels when U_ww spans many orders of
+/// magnitude) and from the distance of the grasp from the base origin against its size (every
+/// lever arm is a difference of coordinates). By Weyl's theorem it bounds each eigenvalue's error.
+struct AnalysisAccuracy {
+    double stiffnessError = 0.0;
+    double digits = 16.0;       ///< log10(max |lambda| / stiffnessError), 0 to 16
+    double lambdaMinDigits = 16.0; ///< log10(|lambda_1| / stiffnessError), 0 to 16
+    /// When digits < 6, or lambda_1 lies outside the verdict's zero band with lambdaMinDigits < 3:
+    /// what costs the digits, in words.
+    std::string warning;
+};
+
+/// Fewer significant digits of H^fs than this are reported (panel, CLI text, JSON warning).
+inline constexpr double accuracyWarningDigits = 6.0;
+
 struct Analysis {
     Verdict verdict = Verdict::Degenerate;
     std::vector<GraspProblem> problems; ///< why the grasp is degenerate or invalid; empty otherwise
@@ -91,6 +110,7 @@ struct Analysis {
     Eigen::Vector3d eigenvalues = Eigen::Vector3d::Zero();  ///< ascending
     Eigen::Matrix3d eigenvectors = Eigen::Matrix3d::Zero(); ///< column p is the unit vector of eigenvalue p
     bool inEquilibrium = false;
+    AnalysisAccuracy accuracy;
     std::vector<FingerAnalysis> fingers;
     std::vector<Sensitivity> sensitivities;
 

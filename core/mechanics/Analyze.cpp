@@ -7,6 +7,8 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <optional>
 
 namespace prehensile {
@@ -22,6 +24,8 @@ const char* verdictName(Verdict v)
         return "unstable";
     case Verdict::NotInEquilibrium:
         return "not in equilibrium";
+    case Verdict::Unresolved:
+        return "unresolved";
     case Verdict::Degenerate:
         return "degenerate";
     }
@@ -87,6 +91,11 @@ struct FingerResult {
     std::string singularWhy;
     double forceSum = 0.0; ///< sum of the normal forces, N
     double leverArm = 0.0; ///< largest distance of a contact from the object origin, m
+    /// Rounding of H_i: (3 + m) (||U_ee|| + kappa(U_ww) ||X|| ||U_we||), Frobenius norms, X = U_ww^-1 U_we
+    /// and kappa of the Jacobi-scaled U_ww; times the unit round-off it bounds ||delta H_i||.
+    double solveRoundoff = 0.0;
+    /// ||U_ee|| + ||X|| ||U_we||: the size of the terms whose difference is H_i.
+    double termSize = 0.0;
 };
 
 /// Fingers up to this many variables (3 + 2 contacts + joints) are solved without the heap.
@@ -94,7 +103,8 @@ constexpr int smallFinger = 32;
 
 /// Q_i and H_i from U_zz (eq. 30-31). False when U_ww is singular (a free motion).
 template <int MaxSize>
-bool schurComplement(const Finger& finger, const FingerJacobians& jac, int m, FingerAnalysis& out, double& rcond)
+bool schurComplement(const Finger& finger, const FingerJacobians& jac, int m, FingerAnalysis& out, double& rcond,
+                     FingerResult& result)
 {
     using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MaxSize, MaxSize>;
     using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MaxSize, 1>;
@@ -158,6 +168,12 @@ bool schurComplement(const Finger& finger, const FingerJacobians& jac, int m, Fi
     // eq. (31): H_i = U_ee + Q_i U_w e
     const Eigen::Matrix3d h = u.template topLeftCorner<3, 3>() - x.transpose().lazyProduct(bt);
     out.stiffness = 0.5 * (h + h.transpose());
+    // Accuracy (docs/analysis.md): the solve for X loses log10 kappa digits of X, and the
+    // difference U_ee - X^T U_we loses those of its terms' size over its own.
+    const double uee = u.template topLeftCorner<3, 3>().norm();
+    const double xb = x.norm() * bt.norm();
+    result.termSize = uee + xb;
+    result.solveRoundoff = static_cast<double>(3 + m) * (uee + xb / rcond);
     return true;
 }
 
@@ -191,11 +207,13 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
         assembleEnergyHessianInto(finger, jac, u);
         out.q.resize(3, 0);
         out.stiffness = u;
+        result.termSize = u.norm();
+        result.solveRoundoff = 3.0 * result.termSize;
         return result;
     }
     double rcond = 0.0;
-    const bool solved = 3 + m <= smallFinger ? schurComplement<smallFinger>(finger, jac, m, out, rcond)
-                                             : schurComplement<Eigen::Dynamic>(finger, jac, m, out, rcond);
+    const bool solved = 3 + m <= smallFinger ? schurComplement<smallFinger>(finger, jac, m, out, rcond, result)
+                                             : schurComplement<Eigen::Dynamic>(finger, jac, m, out, rcond, result);
     if (!solved) {
         result.singular = true;
         result.singularWhy = "fingers[" + std::to_string(fingerIndex) +
@@ -247,6 +265,70 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     return result;
 }
 
+/// A bound on the distance from the base origin of every point the analysis places (bases, joints,
+/// contacts, the object frame), m: lever arms are differences of such coordinates.
+double coordinateReach(const Grasp& grasp)
+{
+    double reach = std::hypot(grasp.objectPose.x, grasp.objectPose.y);
+    for (const Finger& f : grasp.fingers) {
+        double r = std::hypot(f.base.x, f.base.y);
+        for (const Contact& c : f.baseContacts) {
+            r = std::max(r, std::hypot(f.base.x, f.base.y) + std::abs(c.position) + std::abs(c.surfaceOffset));
+        }
+        for (const Joint& j : f.joints) {
+            double along = 0.0;
+            for (const Contact& c : j.link.contacts) {
+                along = std::max(along, std::abs(c.position) + std::abs(c.surfaceOffset));
+            }
+            // The thickness is the layout's only: the mechanics place contacts by surface_offset.
+            r += std::abs(j.link.length) + along +
+                 (j.type == JointType::Prismatic ? std::abs(j.initialValue) : 0.0);
+        }
+        reach = std::max(reach, r);
+    }
+    return reach;
+}
+
+/// Fills a.accuracy and says, in a.accuracy.warning, what costs the digits.
+void estimateAccuracy(const Grasp& grasp, double solveRoundoff, double termSize, double size, double zeroBand,
+                      Analysis& a)
+{
+    constexpr double eps = std::numeric_limits<double>::epsilon();
+    const double reach = coordinateReach(grasp);
+    const double geometry = reach / size; // lever arms keep log10(size / (eps reach)) digits
+    const double fromSolve = eps * solveRoundoff;
+    const double fromGeometry = eps * geometry * termSize;
+    AnalysisAccuracy& acc = a.accuracy;
+    acc.stiffnessError = fromSolve + fromGeometry;
+    auto digitsOf = [&](double value) {
+        if (!(acc.stiffnessError > 0.0)) {
+            return 16.0;
+        }
+        return std::clamp(std::log10(std::abs(value) / acc.stiffnessError), 0.0, 16.0);
+    };
+    acc.digits = digitsOf(a.eigenvalues.cwiseAbs().maxCoeff());
+    acc.lambdaMinDigits = digitsOf(a.eigenvalues(0));
+    // A lambda_1 that is zero within the verdict's tolerance (a marginal grasp) has no digits of
+    // its own to lose; one outside it should keep a few.
+    const bool lambdaMinShort = std::abs(a.eigenvalues(0)) > zeroBand && acc.lambdaMinDigits < 3.0;
+    if (acc.digits >= accuracyWarningDigits && !lambdaMinShort) {
+        return;
+    }
+    char head[160];
+    std::snprintf(head, sizeof head, "H^fs keeps about %.0f significant digits and lambda_1 about %.0f (rounding error up to %s)",
+                  std::floor(acc.digits), std::floor(acc.lambdaMinDigits), formatNumber(acc.stiffnessError).c_str());
+    std::string why;
+    if (fromGeometry >= fromSolve) {
+        why = "the grasp lies up to " + formatNumber(reach) + " m from the base origin, " + formatNumber(geometry) +
+              " times its own size of " + formatNumber(size) +
+              " m, and every lever arm is a difference of such coordinates: put the base origin near the grasp";
+    } else {
+        why = "a finger's U_ww spans too many orders of magnitude (stiffnesses or curvatures far apart, such as a "
+              "very stiff surface on a soft joint), and the Schur complement U_ee - U_ew U_ww^-1 U_we cancels";
+    }
+    acc.warning = std::string(head) + ": " + why;
+}
+
 /// The first finger result or sensitivity that is not finite, as a problem; nullopt if none.
 std::optional<GraspProblem> firstNonFinite(const Analysis& a)
 {
@@ -286,6 +368,8 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
     int internalUnstableFinger = -1;
     double forceScale = 0.0;
     double lengthScale = 0.0;
+    double solveRoundoff = 0.0;
+    double termSize = 0.0;
     for (std::size_t i = 0; i < grasp.fingers.size(); ++i) {
         FingerResult r =
             analyzeFinger(grasp, static_cast<int>(i), objectPose, options.sensitivities, a.fingers[i], a.sensitivities);
@@ -298,6 +382,8 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
         }
         forceScale += r.forceSum;
         lengthScale = std::max(lengthScale, r.leverArm);
+        solveRoundoff += r.solveRoundoff;
+        termSize += r.termSize;
         if (a.fingers[i].internalNegativeModes > 0 && internalUnstableFinger < 0) {
             internalUnstableFinger = static_cast<int>(i);
         }
@@ -339,6 +425,11 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
     const double lambdaScale = a.eigenvalues.cwiseAbs().maxCoeff();
     const double tolLambda = options.tolerances.relativeEigenvalue * lambdaScale;
     const double lambdaMin = a.eigenvalues(0);
+    estimateAccuracy(grasp, solveRoundoff + 3.0 * a.stiffness.norm(), termSize, std::max(lengthScale, 1e-6), tolLambda,
+                     a);
+    // The sign of lambda_1 is known when the rounding bound is below |lambda_1|; a zero within
+    // tolerance is known when the bound is below the tolerance.
+    const bool resolved = a.accuracy.stiffnessError < std::max(std::abs(lambdaMin), tolLambda);
     if (!a.inEquilibrium) {
         a.verdict = Verdict::NotInEquilibrium;
         a.reason = "G^fs = (" + formatNumber(a.wrench.x()) + " N, " + formatNumber(a.wrench.y()) + " N, " +
@@ -349,6 +440,11 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
                    "]: the finger is unstable by itself (U_ww has " +
                    std::to_string(a.fingers[static_cast<std::size_t>(internalUnstableFinger)].internalNegativeModes) +
                    " negative eigenvalue(s)): its contacts slide away or its joints give way";
+    } else if (!resolved) {
+        a.verdict = Verdict::Unresolved;
+        a.reason = "the sign of lambda_1 = " + formatNumber(lambdaMin) +
+                   " is not known: the rounding error of H^fs may be " + formatNumber(a.accuracy.stiffnessError) +
+                   "; " + a.accuracy.warning;
     } else if (lambdaMin < -tolLambda) {
         a.verdict = Verdict::Unstable;
         a.reason = "H^fs has a negative eigenvalue, lambda_1 = " + formatNumber(lambdaMin);
@@ -358,6 +454,9 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
     } else {
         a.verdict = Verdict::Stable;
         a.reason = "G^fs = 0 and H^fs is positive definite";
+    }
+    if (a.verdict != Verdict::Unresolved && !a.accuracy.warning.empty()) {
+        a.reason += " (" + a.accuracy.warning + ")";
     }
     return a;
 }

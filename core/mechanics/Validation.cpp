@@ -1,5 +1,7 @@
 #include "mechanics/Validation.h"
 
+#include "geometry/OutlineHandles.h"
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <charconv>
@@ -232,6 +234,16 @@ std::vector<GraspProblem> validateObjectShape(const ObjectShape& shape)
         }
         if (twiceArea == 0.0) {
             add(out, ProblemKind::InvalidValue, p + ".vertices", "the vertices enclose no area (they lie on one line)");
+        } else if (const std::optional<PolygonFault> fault = polygonFault(shape.vertices)) {
+            auto edge = [n](std::size_t k) {
+                return "edge " + std::to_string(k) + " (vertices " + std::to_string(k) + " to " +
+                       std::to_string((k + 1) % n) + ")";
+            };
+            add(out, ProblemKind::InvalidValue, p + ".vertices",
+                fault->first == fault->second
+                    ? edge(fault->first) + " has zero length: two consecutive vertices are the same point"
+                    : "the outline crosses itself: " + edge(fault->first) + " meets " + edge(fault->second) +
+                          "; list the vertices in order around the outline");
         }
         break;
     }

@@ -203,3 +203,71 @@ TEST(CliAnalyze, DegenerateGraspExitsOne)
         << r.err;
     fs::remove(bad);
 }
+
+namespace {
+
+std::string readBytes(const fs::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+} // namespace
+
+TEST(CliBalance, AFullDiskLeavesTheFileItWouldReplace)
+{
+    // balance FILE -o FILE on a disk that fills up at 1 KiB (a file size limit, SIGXFSZ ignored
+    // as a shell does with trap): the input keeps every byte, the message says why, exit 3.
+    const fs::path file = fs::temp_directory_path() / ("prehensile-cli-full-" + std::to_string(::getpid()) + ".grasp.json");
+    fs::copy_file(source("projects/paper-example.grasp.json"), file, fs::copy_options::overwrite_existing);
+    const std::string before = readBytes(file);
+    ASSERT_GT(before.size(), 2048u);
+    const std::string command = "sh -c 'trap \"\" XFSZ; ulimit -f 2; exec \"" + std::string(PREHENSILE_CLI) +
+                                "\" balance \"" + file.string() + "\" -o \"" + file.string() + "\"' 2>&1";
+    FILE* pipe = ::popen(command.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string out;
+    std::array<char, 4096> buffer{};
+    std::size_t n = 0;
+    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
+        out.append(buffer.data(), n);
+    }
+    const int status = ::pclose(pipe);
+    ASSERT_TRUE(WIFEXITED(status)) << out;
+    EXPECT_EQ(WEXITSTATUS(status), 3) << out;
+    EXPECT_NE(out.find("prehensile-cli: cannot write " + file.string() + ": File too large"), std::string::npos) << out;
+    EXPECT_EQ(readBytes(file), before);
+    // No temporary file is left beside it.
+    for (const auto& entry : fs::directory_iterator(file.parent_path())) {
+        EXPECT_EQ(entry.path().filename().string().find("." + file.filename().string() + ".tmp-"), std::string::npos)
+            << entry.path();
+    }
+    // Without the limit the same command balances the file in place, and it still loads.
+    const CliRun ok = runCli("balance \"" + file.string() + "\" -o \"" + file.string() + "\"");
+    EXPECT_EQ(ok.status, 0) << ok.err;
+    EXPECT_EQ(runCli("analyze \"" + file.string() + "\"").status, 0);
+    fs::remove(file);
+}
+
+TEST(CliBalance, AMissingOutputFolderIsNamed)
+{
+    const CliRun r = runCli("balance \"" + source("projects/paper-example.grasp.json") + "\" -o /nonexistent-folder/x.json");
+    EXPECT_EQ(r.status, 3);
+    EXPECT_EQ(r.err, "prehensile-cli: cannot write /nonexistent-folder/x.json: the folder /nonexistent-folder does not "
+                     "exist\n");
+}
+
+TEST(CliCheck, ALayoutTooLargeToCheckFails)
+{
+    // One link of 150 m (a length in mm written as m): the checks cannot run, and check says so
+    // with a warning and exit 1 instead of passing.
+    Json j = Json::parse(readBytes(source("projects/paper-example.grasp.json")));
+    j["fingers"][0]["joints"][1]["length"] = 150.0;
+    const fs::path file = fs::temp_directory_path() / ("prehensile-cli-150m-" + std::to_string(::getpid()) + ".grasp.json");
+    std::ofstream(file) << j.dump(2);
+    const CliRun r = runCli("check \"" + file.string() + "\"");
+    fs::remove(file);
+    EXPECT_EQ(r.status, 1) << r.out;
+    EXPECT_NE(r.out.find("warning"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("is a length in mm written as m?"), std::string::npos) << r.out;
+}

@@ -206,10 +206,43 @@ TEST(CliModeEnergy, BadArgumentsExitTwoDegenerateExitsOne)
     EXPECT_EQ(cli("mode-energy \"" + paperExample() + "\" --mode 1 --amplitude -1 --steps 5").status, 2);
     EXPECT_EQ(cli("mode-energy \"" + paperExample() + "\" --mode 1 --amplitude 0.1 --steps 1").status, 2);
     EXPECT_EQ(cli("mode-energy missing.grasp.json --mode 1 --amplitude 0.1 --steps 5").status, 2);
+    for (const char* amplitude : {"nan", "inf"}) {
+        const CliResult r = cli("mode-energy \"" + paperExample() + "\" --mode 1 --amplitude " + amplitude + " --steps 5");
+        EXPECT_EQ(r.status, 2) << amplitude;
+        EXPECT_NE(r.err.find("--amplitude"), std::string::npos) << r.err;
+        EXPECT_TRUE(r.out.empty());
+    }
     const std::string degenerate = paperExampleWithKappaO(-300.0, "degenerate");
     const CliResult r = cli("mode-energy \"" + degenerate + "\" --mode 1 --amplitude 0.1 --steps 5");
     fs::remove(degenerate);
     EXPECT_EQ(r.status, 1);
     EXPECT_TRUE(r.out.empty());
     EXPECT_NE(r.err.find("kappa_o"), std::string::npos) << r.err;
+}
+
+TEST(CliSweep, ARangeBeyondDoubleRangeIsBadInput)
+{
+    // The span of -1e308 .. 1e308 overflows to infinity: no NaN or inf rows, a message and exit 2.
+    for (const std::string range : {"--from -1e308 --to 1e308", "--from nan --to 1", "--from 0 --to inf"}) {
+        const CliResult r = cli("sweep \"" + paperExample() +
+                                "\" --param fingers[0].joints[0].contacts[0].kappa_o " + range + " --steps 5");
+        EXPECT_EQ(r.status, 2) << range;
+        EXPECT_TRUE(r.out.empty()) << r.out;
+        EXPECT_NE(r.err.find("--from/--to: expected finite numbers whose difference is finite"), std::string::npos)
+            << r.err;
+    }
+}
+
+TEST(CliSweep, JsonIsStreamedAndParses)
+{
+    // The streamed writer gives the same document shape as before: points and crossings.
+    const CliResult r = cli("sweep \"" + paperExample() +
+                            "\" --param fingers[0].joints[1].contacts[0].kappa_o --from 50 --to 400 --steps 41 "
+                            "--format json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Json j = Json::parse(r.out);
+    EXPECT_EQ(j["parameter"], "fingers[0].joints[1].contacts[0].kappa_o");
+    EXPECT_EQ(j["points"].size(), 41u);
+    EXPECT_DOUBLE_EQ(j["points"][40]["value"].get<double>(), 400.0);
+    EXPECT_TRUE(j["zero_crossings"].is_array());
 }

@@ -5,7 +5,9 @@
 #include "mechanics/Analysis.h"
 
 #include <gtest/gtest.h>
+#include <Eigen/QR>
 #include <numbers>
+#include <random>
 
 using namespace prehensile;
 
@@ -194,4 +196,97 @@ TEST(InternalForces, ScalingKeepsTheWrench)
     ASSERT_TRUE(u.grasp) << u.message;
     EXPECT_LE((analyze(*u.grasp).wrench - analyze(g).wrench).norm(), 1e-14);
     EXPECT_FALSE(scaleInternalForce(g, -1.0).grasp);
+}
+
+namespace {
+
+/// The definition, one problem per contact: c presses when some z has N z >= 0 and (N z)_c >= 1
+/// over an orthonormal basis N of null(W) (a least-distance problem in n - rank unknowns).
+std::vector<Eigen::Index> pressingByDefinition(const Eigen::MatrixXd& w)
+{
+    const Eigen::Index n = w.cols();
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(w.transpose());
+    qr.setThreshold(1e-10);
+    const Eigen::MatrixXd q = qr.householderQ();
+    const Eigen::MatrixXd basis = q.rightCols(n - qr.rank());
+    std::vector<Eigen::Index> out;
+    if (basis.cols() == 0) {
+        return out;
+    }
+    for (Eigen::Index c = 0; c < n; ++c) {
+        Eigen::VectorXd h = Eigen::VectorXd::Zero(n);
+        h(c) = 1.0;
+        if (leastDistance(basis, h)) {
+            out.push_back(c);
+        }
+    }
+    return out;
+}
+
+/// Unit contact wrenches (normal, moment of the normal about the origin over a length of 1):
+/// normals drawn from `spread` around a direction, so that some sets press everywhere, some
+/// nowhere and some in part; a few contacts are copies or opposites of others.
+Eigen::MatrixXd randomWrenches(std::mt19937& rng, int n)
+{
+    auto uni = [&rng](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+    const double spread = uni(0.5, 2.0 * std::numbers::pi);
+    const double centre = uni(-std::numbers::pi, std::numbers::pi);
+    const bool throughOrigin = uni(0.0, 1.0) < 0.3;
+    Eigen::MatrixXd w(3, n);
+    for (int c = 0; c < n; ++c) {
+        if (c > 2 && uni(0.0, 1.0) < 0.15) {
+            const int other = std::uniform_int_distribution<int>(0, c - 1)(rng);
+            w.col(c) = (uni(0.0, 1.0) < 0.5 ? 1.0 : -1.0) * w.col(other);
+            continue;
+        }
+        const double a = centre + uni(-0.5, 0.5) * spread;
+        const Eigen::Vector2d normal(std::cos(a), std::sin(a));
+        const Eigen::Vector2d point = throughOrigin ? Eigen::Vector2d(-0.5 * normal) : Eigen::Vector2d(uni(-1, 1), uni(-1, 1));
+        w.col(c) << normal, point.x() * normal.y() - point.y() * normal.x();
+    }
+    return w;
+}
+
+} // namespace
+
+TEST(InternalForces, PressingContactsMatchTheDefinitionOnRandomWrenchSets)
+{
+    // 400 random sets of 1 to 24 contacts: the linear peeling gives exactly the contacts that the
+    // per-contact definition finds. Mixed outcomes are counted, so the test cannot pass on sets
+    // that all press or all fail.
+    std::mt19937 rng(20261215);
+    int all = 0;
+    int none = 0;
+    int some = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        const int n = std::uniform_int_distribution<int>(1, 24)(rng);
+        const Eigen::MatrixXd w = randomWrenches(rng, n);
+        const std::vector<Eigen::Index> expected = pressingByDefinition(w);
+        EXPECT_EQ(pressingContacts(w), expected) << "trial " << trial << ", " << n << " contacts";
+        if (expected.empty()) {
+            ++none;
+        } else if (static_cast<int>(expected.size()) == n) {
+            ++all;
+        } else {
+            ++some;
+        }
+    }
+    EXPECT_GE(all, 40);
+    EXPECT_GE(none, 40);
+    EXPECT_GE(some, 25);
+}
+
+TEST(InternalForces, ExamplesKeepTheirPressingContacts)
+{
+    for (const Grasp& g : {test::paperExample(), test::envelopingHand(4, 3), test::envelopingHand(5, 4)}) {
+        const InternalForces in = internalForces(g);
+        std::vector<Eigen::Index> pressing;
+        for (std::size_t c = 0; c < in.canPress.size(); ++c) {
+            if (in.canPress[c]) {
+                pressing.push_back(static_cast<Eigen::Index>(c));
+            }
+        }
+        Eigen::MatrixXd w = contactWrenches(g).unit;
+        EXPECT_EQ(pressing, pressingByDefinition(w));
+    }
 }

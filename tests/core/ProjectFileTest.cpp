@@ -512,7 +512,7 @@ const std::vector<BadFile> badFiles = {
     {"wrong-format.json", "format", "format: expected \"prehensile-grasp\", got string \"some-other-tool\""},
     {"version-too-new.json", "version", "version: unsupported format version 7 (this build reads versions 1 to 1)"},
     {"version-zero.json", "version", "version: unsupported format version 0 (this build reads versions 1 to 1)"},
-    {"version-not-integer.json", "version", "version: expected an integer, got 1.5"},
+    {"version-not-integer.json", "version", "version: expected a whole number, got 1.5"},
     {"unknown-key-typo.json", "fingers[0].joints[0].stifness",
      "fingers[0].joints[0].stifness: unknown key (did you mean \"stiffness\"?)"},
     {"unknown-key.json", "author",

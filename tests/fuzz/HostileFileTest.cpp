@@ -184,7 +184,10 @@ TEST(HostileFile, ALayoutBeyondSinglePrecisionIsNotChecked)
     const std::vector<LayoutFinding> findings = checkLayout(*loaded.grasp);
     ASSERT_EQ(findings.size(), 1u);
     EXPECT_EQ(findings[0].kind, FindingKind::ChecksSkipped);
-    EXPECT_EQ(findings[0].severity, FindingSeverity::Info);
+    // Nothing is known about this layout: a warning, which fails `check`, not information.
+    EXPECT_EQ(findings[0].severity, FindingSeverity::Warning);
+    EXPECT_TRUE(checksIncomplete(findings));
+    EXPECT_FALSE(hasErrors(findings));
     EXPECT_EQ(findings[0].message.rfind("layout: the parts reach up to 1e+200 m from the base, more than the 100 m", 0),
               0u)
         << findings[0].message;

@@ -105,8 +105,9 @@ void FileRoundTripTest::aProjectThatWouldNotLoadBackIsNotWritten()
     g.fingers[0].name = std::string(300, 'x');
     doc.replaceGrasp(g);
     QVERIFY(!doc.save(path, &error));
-    QVERIFY2(error.contains(QStringLiteral("not saved: the project would not load back: fingers[0].name: expected a "
-                                           "string of at most 256 bytes, got one of 300 bytes")),
+    QVERIFY2(error == QStringLiteral("cannot write %1: the project would not load back: fingers[0].name: expected a "
+                                     "string of at most 256 bytes, got one of 300 bytes")
+                          .arg(path),
              qPrintable(error));
     QCOMPARE(readAll(path), saved); // the file on disk is untouched
 }

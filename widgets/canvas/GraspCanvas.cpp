@@ -3,6 +3,7 @@
 #include "canvas/CanvasPicker.h"
 #include "document/GraspDocument.h"
 #include "document/Units.h"
+#include "panels/AnalysisFormat.h"
 
 #include <Eigen/Geometry>
 #include <QContextMenuEvent>
@@ -226,24 +227,7 @@ void GraspCanvas::paintEvent(QPaintEvent*)
 void GraspCanvas::paintStatusBadge(QPainter& painter)
 {
     const Analysis& a = document_->analysis();
-    QColor colour;
-    switch (a.verdict) {
-    case Verdict::Stable:
-        colour = QColor(0x2e, 0x9e, 0x5b);
-        break;
-    case Verdict::Marginal:
-        colour = QColor(0xd9, 0x9a, 0x06);
-        break;
-    case Verdict::Unstable:
-        colour = QColor(0xd6, 0x3a, 0x3a);
-        break;
-    case Verdict::NotInEquilibrium:
-        colour = QColor(0xc9, 0x6a, 0x12);
-        break;
-    case Verdict::Degenerate:
-        colour = QColor(0x6b, 0x72, 0x80);
-        break;
-    }
+    const QColor colour = AnalysisFormat::verdictColour(a.verdict); // one source for the verdict colours
     const QString text = QString::fromUtf8(verdictName(a.verdict)).toUpper();
     QFont font = painter.font();
     font.setBold(true);

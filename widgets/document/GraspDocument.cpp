@@ -5,7 +5,6 @@
 #include "io/ProjectFile.h"
 
 #include <QFileInfo>
-#include <QSaveFile>
 #include <QTimer>
 #include <QUndoStack>
 #include <stdexcept>
@@ -108,30 +107,14 @@ bool GraspDocument::load(const QString& filePath, QString* error)
 
 bool GraspDocument::save(const QString& filePath, QString* error)
 {
-    const std::string text = serializeProject(grasp_);
-    QSaveFile file(filePath);
-    auto fail = [&](const QString& what) {
+    // Never write a file that would not open again, and never replace the file on disk unless
+    // the new bytes are on the disk and read back: the file is the one thing that must not be
+    // lost (saveProjectFile: temporary file, checked writes, fsync, verify, rename).
+    if (const SafeWriteResult written = saveProjectFile(filePath.toStdString(), grasp_); !written.ok()) {
         if (error != nullptr) {
-            *error = QStringLiteral("%1: %2").arg(filePath, what);
+            *error = QString::fromStdString(written.error);
         }
         return false;
-    };
-    // Never write a file that would not open again: what the editor refuses at its fields, the
-    // loader refuses too, but the file on disk is the one thing that must not be lost.
-    if (const LoadResult back = parseProject(text); !back.ok()) {
-        return fail(QStringLiteral("not saved: the project would not load back: %1")
-                        .arg(QString::fromStdString(back.error.message)));
-    }
-    if (!file.open(QIODevice::WriteOnly)) {
-        return fail(file.errorString());
-    }
-    const auto size = static_cast<qint64>(text.size());
-    if (file.write(text.data(), size) != size) {
-        file.cancelWriting();
-        return fail(file.errorString());
-    }
-    if (!file.commit()) {
-        return fail(file.errorString());
     }
     const QString absolute = QFileInfo(filePath).absoluteFilePath();
     const bool renamed = absolute != filePath_;

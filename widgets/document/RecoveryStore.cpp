@@ -1,6 +1,7 @@
 #include "document/RecoveryStore.h"
 
 #include "io/ProjectFile.h"
+#include "io/SafeWrite.h"
 
 #include <QDir>
 #include <QFile>
@@ -8,7 +9,6 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLockFile>
-#include <QSaveFile>
 #include <QStandardPaths>
 #include <algorithm>
 #include <exception>
@@ -125,22 +125,23 @@ bool RecoveryStore::write(const Grasp& grasp, const QString& originalPath, const
     const QByteArray bytes = QJsonDocument(object).toJson(QJsonDocument::Indented);
 
     const QString path = recoveryPath();
-    QSaveFile file(path);
-    auto fail = [&](const QString& what) {
-        setError(error, QStringLiteral("%1: %2").arg(path, what));
-        return false;
+    // Unsaved designs are nobody else's business: owner-only permissions. The bytes read back
+    // must parse as JSON before they replace the previous recovery file.
+    SafeWriteOptions options;
+    options.newFileMode = 0600;
+    options.verify = [](std::string_view back) -> std::string {
+        QJsonParseError parse{};
+        QJsonDocument::fromJson(QByteArray(back.data(), static_cast<qsizetype>(back.size())), &parse);
+        return parse.error == QJsonParseError::NoError ? std::string()
+                                                       : "the recovery file read back is not JSON: " +
+                                                             parse.errorString().toStdString();
     };
-    if (!file.open(QIODevice::WriteOnly)) {
-        return fail(file.errorString());
-    }
-    // Unsaved designs are nobody else's business.
-    file.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
-    if (file.write(bytes) != bytes.size()) {
-        file.cancelWriting();
-        return fail(file.errorString());
-    }
-    if (!file.commit()) {
-        return fail(file.errorString());
+    const SafeWriteResult written =
+        writeFileSafely(path.toStdString(), std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
+                        options);
+    if (!written.ok()) {
+        setError(error, QString::fromStdString(written.error));
+        return false;
     }
     return true;
 }

@@ -35,6 +35,8 @@ QString AnalysisFormat::verdictTitle(Verdict verdict)
         return QObject::tr("Unstable");
     case Verdict::NotInEquilibrium:
         return QObject::tr("Not in equilibrium");
+    case Verdict::Unresolved:
+        return QObject::tr("Unresolved: too few digits");
     case Verdict::Degenerate:
         return QObject::tr("No analysis");
     }
@@ -51,6 +53,7 @@ QColor AnalysisFormat::verdictColour(Verdict verdict)
     case Verdict::Unstable:
         return {0xd6, 0x3a, 0x3a};
     case Verdict::NotInEquilibrium:
+    case Verdict::Unresolved:
         return {0xc9, 0x6a, 0x12};
     case Verdict::Degenerate:
         return {0x6b, 0x72, 0x80};

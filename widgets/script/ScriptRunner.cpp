@@ -12,6 +12,7 @@
 #include "document/GraspDocument.h"
 #include "document/GraspRefPath.h"
 #include "document/LayoutChecker.h"
+#include "document/SafeSave.h"
 #include "geometry/OutlineHandles.h"
 #include "io/AnalysisJson.h"
 #include "io/ProjectFile.h"
@@ -25,8 +26,8 @@
 #include <QApplication>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QMouseEvent>
-#include <QSaveFile>
 #include <QUndoStack>
 #include <cmath>
 
@@ -113,10 +114,10 @@ bool ScriptRunner::writeOutputs(const QString& stem)
     GraspDocument* doc = window_->document();
     bool ok = true;
     auto write = [&](const QString& path, const std::string& text) {
-        QSaveFile f(path);
-        if (!f.open(QIODevice::WriteOnly) ||
-            f.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) || !f.commit()) {
-            out_ << "prehensile: cannot write " << path.toStdString() << ": " << f.errorString().toStdString() << "\n";
+        QString why;
+        if (replacesProject(path, &why) ||
+            !writeBytesSafely(path, QByteArray(text.data(), static_cast<qsizetype>(text.size())), &why)) {
+            out_ << "prehensile: " << why.toStdString() << "\n";
             ok = false;
             return;
         }
@@ -126,13 +127,33 @@ bool ScriptRunner::writeOutputs(const QString& stem)
     write(QDir(outputDir_).filePath(stem + QStringLiteral(".analysis.json")),
           analysisToJson(doc->analysis(), doc->grasp()) + "\n");
     const QString png = QDir(outputDir_).filePath(stem + QStringLiteral(".png"));
-    if (window_->saveScreenshot(png)) {
+    if (QString why; window_->saveScreenshot(png, &why)) {
         out_ << "wrote " << png.toStdString() << "\n";
     } else {
-        out_ << "prehensile: cannot write " << png.toStdString() << "\n";
+        out_ << "prehensile: " << why.toStdString() << "\n";
         ok = false;
     }
     return ok;
+}
+
+bool ScriptRunner::replacesProject(const QString& path, QString* why) const
+{
+    // The outputs of a run never replace the project it edits (a script whose stem is the
+    // project's, run with the project's folder as the output folder): only a save step does.
+    const QString project = window_->document()->filePath();
+    if (project.isEmpty()) {
+        return false;
+    }
+    const QFileInfo a(path);
+    const QFileInfo b(project);
+    const bool same = a.exists() ? a.canonicalFilePath() == b.canonicalFilePath()
+                                 : a.absoluteFilePath() == b.absoluteFilePath();
+    if (same && why != nullptr) {
+        *why = QStringLiteral("not written: %1 is the project this script edits; choose another --output-dir "
+                              "or script name")
+                   .arg(path);
+    }
+    return same;
 }
 
 bool ScriptRunner::step(const ScriptStep& s)
@@ -212,19 +233,18 @@ bool ScriptRunner::step(const ScriptStep& s)
     }
     case ScriptAction::Screenshot: {
         const QString path = outputPath(s.file);
-        if (!window_->saveScreenshot(path)) {
-            return error(s, "cannot write " + path.toStdString());
+        if (QString why; !window_->saveScreenshot(path, &why)) {
+            return error(s, why.toStdString());
         }
         say(s, "wrote " + path.toStdString());
         return true;
     }
     case ScriptAction::WriteAnalysis: {
         const QString path = outputPath(s.file);
-        QSaveFile f(path);
         const std::string text = analysisToJson(doc->analysis(), doc->grasp()) + "\n";
-        if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), static_cast<qint64>(text.size())) < 0 ||
-            !f.commit()) {
-            return error(s, "cannot write " + path.toStdString() + ": " + f.errorString().toStdString());
+        if (QString why; replacesProject(path, &why) ||
+                         !writeBytesSafely(path, QByteArray(text.data(), static_cast<qsizetype>(text.size())), &why)) {
+            return error(s, why.toStdString());
         }
         say(s, "wrote " + path.toStdString());
         return true;

@@ -32,6 +32,8 @@ private:
     bool set(const ScriptStep& s);
     bool expect(const ScriptStep& s);
     bool writeOutputs(const QString& stem);
+    /// True (with `why`) when `path` is the file of the project being edited.
+    bool replacesProject(const QString& path, QString* why) const;
     QString outputPath(const std::string& file) const;
     void settle();
     void say(const ScriptStep& s, const std::string& what);

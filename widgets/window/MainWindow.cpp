@@ -3,6 +3,7 @@
 #include "canvas/GraspCanvas.h"
 #include "document/ExampleGrasps.h"
 #include "document/GraspDocument.h"
+#include "document/SafeSave.h"
 #include "panels/AnalysisFormat.h"
 #include "panels/AnalysisPanel.h"
 #include "panels/PropertiesPanel.h"
@@ -365,11 +366,11 @@ void MainWindow::closeEvent(QCloseEvent* event)
     event->accept();
 }
 
-bool MainWindow::saveScreenshot(const QString& filePath)
+bool MainWindow::saveScreenshot(const QString& filePath, QString* error)
 {
     document_->recomputeNow();
     QApplication::processEvents();
-    return grab().save(filePath, "PNG");
+    return saveImageSafely(grab().toImage(), filePath, error);
 }
 
 // ---- autosave and recovery ---------------------------------------------------------------

@@ -40,8 +40,9 @@ public:
     /// Opens the paper example from projects/, or builds it when the file is not there.
     void openPaperExample();
     void setDarkTheme(bool dark);
-    /// Renders the window to a PNG (works with the offscreen platform).
-    bool saveScreenshot(const QString& filePath);
+    /// Renders the window to a PNG (works with the offscreen platform), written safely; false
+    /// with `error` naming the file and the reason when it cannot be written.
+    bool saveScreenshot(const QString& filePath, QString* error = nullptr);
 
     /// Starts autosaving the document (docs/gui.md, "Autosave and recovery"); with offerRestore,
     /// first offers the work of every session that did not close normally, one question each.

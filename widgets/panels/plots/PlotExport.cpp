@@ -1,6 +1,11 @@
 #include "panels/plots/PlotExport.h"
 
+#include "document/SafeSave.h"
+
+#include <QBuffer>
 #include <QFileInfo>
+#include <QPageSize>
+#include <QPdfWriter>
 #include <QSvgGenerator>
 #include <qcustomplot.h>
 
@@ -8,17 +13,33 @@ namespace prehensile::widgets::PlotExport {
 
 bool save(QCustomPlot* plot, const QString& filePath, QString* error)
 {
+    // Rendered in memory, then written through the one safe write: an export that fails leaves
+    // any earlier file of that name as it was.
     const QString suffix = QFileInfo(filePath).suffix().toLower();
     const int w = std::max(plot->width(), 640);
     const int h = std::max(plot->height(), 400);
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
     bool ok = false;
     if (suffix == QLatin1String("png")) {
-        ok = plot->savePng(filePath, w, h, 2.0);
+        ok = plot->toPixmap(w, h, 2.0).save(&buffer, "PNG");
     } else if (suffix == QLatin1String("pdf")) {
-        ok = plot->savePdf(filePath, w, h);
+        QPdfWriter pdf(&buffer);
+        pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
+        pdf.setPageSize(QPageSize(QSizeF(w, h), QPageSize::Point));
+        pdf.setResolution(72);
+        pdf.setTitle(QStringLiteral("Prehensile plot"));
+        QCPPainter painter;
+        if (painter.begin(&pdf)) {
+            painter.setMode(QCPPainter::pmVectorized);
+            painter.setMode(QCPPainter::pmNoCaching);
+            plot->toPainter(&painter, w, h);
+            ok = painter.end();
+        }
     } else if (suffix == QLatin1String("svg")) {
         QSvgGenerator svg;
-        svg.setFileName(filePath);
+        svg.setOutputDevice(&buffer);
         svg.setSize(QSize(w, h));
         svg.setViewBox(QRect(0, 0, w, h));
         svg.setTitle(QStringLiteral("Prehensile plot"));
@@ -33,10 +54,14 @@ bool save(QCustomPlot* plot, const QString& filePath, QString* error)
         }
         return false;
     }
-    if (!ok && error != nullptr) {
-        *error = QObject::tr("%1: could not be written").arg(filePath);
+    buffer.close();
+    if (!ok || bytes.isEmpty()) {
+        if (error != nullptr) {
+            *error = QObject::tr("cannot write %1: the plot could not be rendered as %2").arg(filePath, suffix);
+        }
+        return false;
     }
-    return ok && QFileInfo(filePath).size() > 0;
+    return writeBytesSafely(filePath, bytes, error);
 }
 
 void style(QCustomPlot* plot)
