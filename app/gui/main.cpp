@@ -21,6 +21,7 @@
 #include "window/MainWindow.h"
 
 #include <QApplication>
+#include <QCommandLineParser>
 #include <QFile>
 #include <QDir>
 #include <QFileInfo>
@@ -96,87 +97,99 @@ void scriptMessages(QtMsgType type, const QMessageLogContext& context, const QSt
     std::cerr << qPrintable(qFormatLogMessage(type, context, message)) << "\n";
 }
 
+/// Whether argv asks for an option, before QApplication exists: the platform must be chosen
+/// first, and only these two options decide it.
+bool argvHas(int argc, char* argv[], const char* option)
+{
+    const std::string name(option);
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == name || arg.rfind(name + "=", 0) == 0) {
+            return true;
+        }
+    }
+    return false;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
 {
-    QString screenshot;
-    QString file;
-    QString script;
-    QString outputDir = QStringLiteral(".");
+    const bool scriptMode = argvHas(argc, argv, "--headless");
     bool headless = false;
-    bool scriptMode = false;
-    bool dark = false;
-    QString select;
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        auto value = [&](QString& into) {
-            if (i + 1 >= argc) {
-                std::cerr << "prehensile: " << arg << " needs a value\n";
-                usage();
-                return false;
-            }
-            into = QString::fromLocal8Bit(argv[++i]);
-            return true;
-        };
-        if (arg == "--help" || arg == "-h") {
-            usage();
-            return 0;
-        }
-        if (arg == "--version") {
-            std::cout << "prehensile " << PREHENSILE_VERSION << "\n";
-            return 0;
-        }
-        if (arg == "--select") {
-            if (!value(select)) {
-                return 2;
-            }
-        } else if (arg == "--dark") {
-            dark = true;
-        } else if (arg == "--headless") {
-            scriptMode = true;
-        } else if (arg == "--script") {
-            if (!value(script)) {
-                return 2;
-            }
-        } else if (arg == "--output-dir") {
-            if (!value(outputDir)) {
-                return 2;
-            }
-        } else if (arg == "--screenshot") {
-            if (!value(screenshot)) {
-                return 2;
-            }
-        } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
-            // Qt's own options (-platform, -style, ...) are left to QApplication.
-            continue;
-        } else if (file.isEmpty()) {
-            file = QString::fromLocal8Bit(argv[i]);
-        }
-    }
-    if (scriptMode != !script.isEmpty()) {
-        std::cerr << "prehensile: --headless and --script go together\n";
-        usage();
-        return 2;
-    }
     if (scriptMode) {
         qInstallMessageHandler(scriptMessages);
         if (std::getenv("QT_QPA_PLATFORM") == nullptr) {
             qputenv("QT_QPA_PLATFORM", "offscreen");
         }
     } else if (!hasDisplay()) {
-        headless = true;
         qputenv("QT_QPA_PLATFORM", "offscreen");
-        if (screenshot.isEmpty()) {
-            screenshot = QStringLiteral("prehensile-screenshot.png");
-        }
+        headless = !argvHas(argc, argv, "--help") && !argvHas(argc, argv, "--version");
     }
 
+    // QApplication takes its own options (-platform NAME, -style NAME, ...) out of argv first;
+    // QCommandLineParser then reads what is left, so "-platform offscreen FILE" opens FILE.
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("Prehensile"));
     QApplication::setApplicationName(QStringLiteral("Prehensile"));
     QApplication::setApplicationVersion(QStringLiteral(PREHENSILE_VERSION));
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/prehensile.svg")));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Prehensile: stability of planar enveloping grasps."));
+    const QCommandLineOption helpOption = parser.addHelpOption();
+    const QCommandLineOption versionOption = parser.addVersionOption();
+    const QCommandLineOption screenshotOption(QStringLiteral("screenshot"),
+                                              QStringLiteral("Render the window with FILE loaded to OUT.png and exit."),
+                                              QStringLiteral("OUT.png"));
+    const QCommandLineOption headlessOption(QStringLiteral("headless"),
+                                            QStringLiteral("Run an edit script without a display (with --script)."));
+    const QCommandLineOption scriptOption(QStringLiteral("script"),
+                                          QStringLiteral("The edit script to run (docs/headless.md)."),
+                                          QStringLiteral("SCRIPT"));
+    const QCommandLineOption outputDirOption(QStringLiteral("output-dir"),
+                                             QStringLiteral("Where the script mode writes its outputs (default: .)."),
+                                             QStringLiteral("DIR"), QStringLiteral("."));
+    const QCommandLineOption darkOption(QStringLiteral("dark"), QStringLiteral("Use the dark palette."));
+    const QCommandLineOption selectOption(QStringLiteral("select"),
+                                          QStringLiteral("Select a part, e.g. fingers[0].joints[1].contacts[0]."),
+                                          QStringLiteral("PATH"));
+    parser.addOptions({screenshotOption, headlessOption, scriptOption, outputDirOption, darkOption, selectOption});
+    parser.addPositionalArgument(QStringLiteral("FILE"),
+                                 QStringLiteral("The project to open (the paper example when none is given)."));
+    if (!parser.parse(QApplication::arguments())) {
+        std::cerr << "prehensile: " << parser.errorText().toStdString() << "\n";
+        usage();
+        return 2;
+    }
+    if (parser.isSet(helpOption)) {
+        usage();
+        std::cout << "\n" << parser.helpText().toStdString();
+        return 0;
+    }
+    if (parser.isSet(versionOption)) {
+        std::cout << "prehensile " << PREHENSILE_VERSION << "\n";
+        return 0;
+    }
+    const QStringList positional = parser.positionalArguments();
+    if (positional.size() > 1) {
+        std::cerr << "prehensile: one project at a time, got " << positional.size() << " files\n";
+        return 2;
+    }
+    QString file = positional.isEmpty() ? QString() : positional.front();
+    QString screenshot = parser.value(screenshotOption);
+    const QString script = parser.value(scriptOption);
+    const QString outputDir = parser.value(outputDirOption);
+    const bool dark = parser.isSet(darkOption);
+    const QString select = parser.value(selectOption);
+    if (scriptMode != !script.isEmpty()) {
+        std::cerr << "prehensile: --headless and --script go together\n";
+        usage();
+        return 2;
+    }
+    if (headless && screenshot.isEmpty()) {
+        screenshot = QStringLiteral("prehensile-screenshot.png");
+    }
 
     std::optional<prehensile::widgets::EditScript> parsedScript;
     if (scriptMode) {

@@ -265,26 +265,30 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     return result;
 }
 
-/// A bound on the distance from the base origin of every point the analysis places (bases, joints,
-/// contacts, the object frame), m: lever arms are differences of such coordinates.
+/// A bound on the distance from the base origin of every point the analysis places (bases, joint
+/// origins, contacts, the object frame), m: lever arms are differences of such coordinates. A
+/// link's length moves the joints after it only; the far end of the last link is no coordinate.
 double coordinateReach(const Grasp& grasp)
 {
+    auto contactReach = [](const std::vector<Contact>& contacts) {
+        double along = 0.0;
+        for (const Contact& c : contacts) {
+            along = std::max(along, std::abs(c.position) + std::abs(c.surfaceOffset));
+        }
+        return along;
+    };
     double reach = std::hypot(grasp.objectPose.x, grasp.objectPose.y);
     for (const Finger& f : grasp.fingers) {
-        double r = std::hypot(f.base.x, f.base.y);
-        for (const Contact& c : f.baseContacts) {
-            r = std::max(r, std::hypot(f.base.x, f.base.y) + std::abs(c.position) + std::abs(c.surfaceOffset));
-        }
+        double origin = std::hypot(f.base.x, f.base.y); // of the joint being placed
+        reach = std::max(reach, origin + contactReach(f.baseContacts));
         for (const Joint& j : f.joints) {
-            double along = 0.0;
-            for (const Contact& c : j.link.contacts) {
-                along = std::max(along, std::abs(c.position) + std::abs(c.surfaceOffset));
+            if (j.type == JointType::Prismatic) {
+                origin += std::abs(j.initialValue);
             }
             // The thickness is the layout's only: the mechanics place contacts by surface_offset.
-            r += std::abs(j.link.length) + along +
-                 (j.type == JointType::Prismatic ? std::abs(j.initialValue) : 0.0);
+            reach = std::max(reach, origin + contactReach(j.link.contacts));
+            origin += std::abs(j.link.length);
         }
-        reach = std::max(reach, r);
     }
     return reach;
 }
@@ -442,9 +446,7 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
                    " negative eigenvalue(s)): its contacts slide away or its joints give way";
     } else if (!resolved) {
         a.verdict = Verdict::Unresolved;
-        a.reason = "the sign of lambda_1 = " + formatNumber(lambdaMin) +
-                   " is not known: the rounding error of H^fs may be " + formatNumber(a.accuracy.stiffnessError) +
-                   "; " + a.accuracy.warning;
+        a.reason = "the sign of lambda_1 = " + formatNumber(lambdaMin) + " is not known: " + a.accuracy.warning;
     } else if (lambdaMin < -tolLambda) {
         a.verdict = Verdict::Unstable;
         a.reason = "H^fs has a negative eigenvalue, lambda_1 = " + formatNumber(lambdaMin);

@@ -3,6 +3,7 @@
 #include "LoadPipeline.h"
 
 #include "collision/LayoutFinding.h"
+#include "equilibrium/ForceBalance.h"
 
 #include <Eigen/Core>
 #include <cmath>
@@ -36,6 +37,15 @@ void checkAnalysis(const Analysis& a, std::vector<std::string>& broken)
     }
     if (!(a.eigenvalues(0) <= a.eigenvalues(1) && a.eigenvalues(1) <= a.eigenvalues(2))) {
         broken.push_back("eigenvalues not in ascending order");
+    }
+    const AnalysisAccuracy& acc = a.accuracy;
+    if (!(acc.digits >= 0.0 && acc.digits <= 16.0) || !(acc.lambdaMinDigits >= 0.0 && acc.lambdaMinDigits <= 16.0) ||
+        !(acc.stiffnessError >= 0.0) || std::isnan(acc.stiffnessError)) {
+        broken.push_back("an accuracy estimate outside its range");
+    }
+    if ((a.verdict == Verdict::Stable || a.verdict == Verdict::Unstable) &&
+        !(acc.stiffnessError < std::abs(a.eigenvalues(0)))) {
+        broken.push_back(std::string("a ") + verdictName(a.verdict) + " verdict whose lambda_1 is within its rounding");
     }
     for (const FingerAnalysis& f : a.fingers) {
         if (!allFinite(f.wrench) || !allFinite(f.stiffness) || !allFinite(f.q) || !allFinite(f.jointTorques)) {
@@ -102,6 +112,13 @@ PipelineOutcome runLoadPipeline(const std::string& text)
         out.verdict = analysis.verdict;
         out.reason = analysis.reason;
         checkAnalysis(analysis, out.broken);
+        stage = "internalForces";
+        // What the editor's Equilibrium panel computes on every open: linear in the contacts.
+        const InternalForces in = internalForces(grasp);
+        if (in.dimension < 0 || in.dimension > in.nullSpaceDimension ||
+            static_cast<int>(in.canPress.size()) != in.contactCount) {
+            out.broken.push_back("inconsistent internal forces");
+        }
         stage = "checkLayout";
         const std::vector<LayoutFinding> findings = checkLayout(grasp);
         out.layoutFindings = static_cast<int>(findings.size());

@@ -1,5 +1,7 @@
 #include "canvas/ObjectItem.h"
 
+#include "canvas/PixelLimits.h"
+
 #include "geometry/ObjectOutline.h"
 
 #include <QPainter>
@@ -83,8 +85,9 @@ void ObjectItem::paintFrame(QPainter& painter, const CanvasState& state) const
         painter.drawPolygon(head);
         painter.setBrush(Qt::NoBrush);
         painter.setPen(colour);
-        painter.drawText(QRectF(tip.x() + u.x() * 8.0 - 10.0, tip.y() + u.y() * 8.0 - 8.0, 20.0, 16.0), Qt::AlignCenter,
-                         label);
+        if (const QRectF box(tip.x() + u.x() * 8.0 - 10.0, tip.y() + u.y() * 8.0 - 8.0, 20.0, 16.0); isDrawable(box)) {
+            painter.drawText(box, Qt::AlignCenter, label);
+        }
     };
     axis(ux, p.frameX, QStringLiteral("x"));
     axis(uy, p.frameY, QStringLiteral("y"));

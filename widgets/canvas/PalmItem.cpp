@@ -1,5 +1,7 @@
 #include "canvas/PalmItem.h"
 
+#include "canvas/PixelLimits.h"
+
 #include <QPainter>
 #include <QPainterPathStroker>
 #include <QTransform>
@@ -113,7 +115,9 @@ void PalmItem::paintBaseFrame(QPainter& painter, const CanvasState& state) const
     painter.setPen(QPen(p.frameY.darker(115), 1.4));
     painter.drawLine(o, o + QPointF(0.0, -length));
     painter.setPen(p.text);
-    painter.drawText(QRectF(o.x() + 4.0, o.y() + 2.0, 30.0, 16.0), Qt::AlignLeft | Qt::AlignTop, QStringLiteral("b"));
+    if (const QRectF box(o.x() + 4.0, o.y() + 2.0, 30.0, 16.0); isDrawable(box)) {
+        painter.drawText(box, Qt::AlignLeft | Qt::AlignTop, QStringLiteral("b"));
+    }
     painter.setPen(QPen(p.text, 1.2));
     painter.drawEllipse(o, 2.5, 2.5);
 }

@@ -1,5 +1,7 @@
 #include "canvas/SpriteCache.h"
 
+#include "canvas/PixelLimits.h"
+
 #include <QHash>
 #include <QPainter>
 #include <cmath>
@@ -9,6 +11,9 @@ namespace prehensile::widgets {
 void SpriteCache::drawDisc(QPainter& painter, const QPointF& centre, double radius, const QColor& fill,
                            const QColor& stroke, double strokeWidth, double dotRadius)
 {
+    if (!isDrawable(centre) || !(radius < maxDrawnPixel)) {
+        return; // far off the screen (or not a number): nothing of it would show
+    }
     static QHash<QString, QPixmap> cache;
     const double r = std::round(radius * 4.0) / 4.0;
     const qreal dpr = painter.device() != nullptr ? painter.device()->devicePixelRatioF() : 1.0;

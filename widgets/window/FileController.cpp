@@ -84,7 +84,10 @@ bool FileController::openFile(const QString& filePath)
     }
     QString error;
     if (!document_->load(filePath, &error)) {
-        fail(tr("Cannot open"), error.isEmpty() ? tr("%1: cannot be read").arg(filePath) : error);
+        // The loader names the field; the message names the file too (file-level errors already do).
+        fail(tr("Cannot open"), error.isEmpty()              ? tr("%1: cannot be read").arg(filePath)
+                                : error.contains(filePath) ? error
+                                                           : QStringLiteral("%1: %2").arg(filePath, error));
         return false;
     }
     addRecent(filePath);

@@ -1,5 +1,7 @@
 #include "canvas/overlays/SensitivityOverlay.h"
 
+#include "canvas/PixelLimits.h"
+
 #include "canvas/overlays/OverlayPainting.h"
 #include "document/GraspDocument.h"
 #include "geometry/Kinematics.h"
@@ -167,8 +169,9 @@ void SensitivityOverlay::paint(QPainter& painter, const CanvasState& state) cons
         const QPointF label =
             tip == from ? from + QPointF(16, -10)
                         : tip + (tip - from) * (8.0 / std::max(1.0, std::hypot((tip - from).x(), (tip - from).y())));
-        painter.drawText(QRectF(label - QPointF(8, 8), QSizeF(16, 16)), Qt::AlignCenter,
-                         QString::fromUtf8(familyLetter(s.kind)));
+        if (const QRectF box(label - QPointF(8, 8), QSizeF(16, 16)); isDrawable(box)) {
+            painter.drawText(box, Qt::AlignCenter, QString::fromUtf8(familyLetter(s.kind)));
+        }
     }
     painter.restore();
 }

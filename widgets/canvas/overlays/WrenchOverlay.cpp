@@ -1,5 +1,7 @@
 #include "canvas/overlays/WrenchOverlay.h"
 
+#include "canvas/PixelLimits.h"
+
 #include "canvas/overlays/OverlayPainting.h"
 #include "document/GraspDocument.h"
 #include "document/Units.h"
@@ -83,7 +85,9 @@ void WrenchOverlay::paint(QPainter& painter, const CanvasState& state) const
     painter.setBrush(bg);
     painter.drawRoundedRect(box, 3, 3);
     painter.setPen(colour);
-    painter.drawText(box, Qt::AlignCenter, text);
+    if (isDrawable(box)) {
+        painter.drawText(box, Qt::AlignCenter, text);
+    }
     painter.restore();
 }
 

@@ -1,0 +1,190 @@
+// The accuracy estimate of H^fs (Analysis::accuracy, docs/analysis.md "Accuracy") measured, not
+// trusted: it must bound the rounding error that exact symmetries of the mechanics expose, and
+// the verdict must never be stable or unstable on digits the estimate says are not there.
+//
+// Two symmetries leave the true H^fs unchanged and move only the rounding:
+// - translating the whole grasp (object frame and every finger base) by t: H^fs is expressed in
+//   the object frame, so it does not depend on where the base origin is; computed in double, the
+//   lever arms are differences of coordinates of size |t| and keep eps |t| of them;
+// - turning the whole grasp about the base origin: the object frame turns with it, so H^fs is
+//   the same; every entry of U_zz is rounded anew, which exposes the cancellation of the Schur
+//   complement when U_ww is stiff.
+#include "ExampleProjects.h"
+#include "RandomGrasps.h"
+#include "TestGrasps.h"
+#include "mechanics/Analysis.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+#include <numbers>
+#include <random>
+
+using namespace prehensile;
+
+namespace {
+
+Grasp translated(Grasp g, const Eigen::Vector2d& t)
+{
+    g.objectPose.x += t.x();
+    g.objectPose.y += t.y();
+    for (Finger& f : g.fingers) {
+        f.base.x += t.x();
+        f.base.y += t.y();
+    }
+    return g;
+}
+
+/// The whole grasp turned by phi about the base origin.
+Grasp turned(Grasp g, double phi)
+{
+    const Eigen::Rotation2Dd r(phi);
+    auto turn = [&](Pose2& p) {
+        const Eigen::Vector2d q = r * Eigen::Vector2d(p.x, p.y);
+        p.x = q.x();
+        p.y = q.y();
+        p.theta += phi;
+    };
+    turn(g.objectPose);
+    for (Finger& f : g.fingers) {
+        turn(f.base);
+    }
+    return g;
+}
+
+Grasp withSurfaceStiffnessScaled(Grasp g, double factor)
+{
+    for (Finger& f : g.fingers) {
+        for (Contact& c : f.baseContacts) {
+            c.surfaceStiffness *= factor;
+        }
+        for (Joint& j : f.joints) {
+            for (Contact& c : j.link.contacts) {
+                c.surfaceStiffness *= factor;
+            }
+        }
+    }
+    return g;
+}
+
+double spectralNorm(const Eigen::Matrix3d& m)
+{
+    return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(0.5 * (m + m.transpose())).eigenvalues().cwiseAbs().maxCoeff();
+}
+
+AnalysisOptions quick()
+{
+    return AnalysisOptions{.sensitivities = false, .tolerances = {}};
+}
+
+} // namespace
+
+TEST(Accuracy, ExamplesAndRandomGraspsKeepTheirDigits)
+{
+    // Well-posed grasps near the origin: at least 10 digits of H^fs, no warning.
+    for (const auto& [name, grasp] : test::exampleGrasps()) {
+        const Analysis a = analyze(grasp, quick());
+        ASSERT_TRUE(a.valid()) << name;
+        EXPECT_GE(a.accuracy.digits, 10.0) << name;
+        EXPECT_TRUE(a.accuracy.warning.empty()) << name << ": " << a.accuracy.warning;
+    }
+    int analysed = 0;
+    for (std::uint32_t seed = 1; seed <= 120; ++seed) {
+        const Analysis a = analyze(test::randomGrasp(seed), quick());
+        if (!a.valid()) {
+            continue;
+        }
+        ++analysed;
+        EXPECT_GE(a.accuracy.digits, 8.0) << "seed " << seed;
+        EXPECT_NE(a.verdict, Verdict::Unresolved) << "seed " << seed << ": " << a.reason;
+    }
+    EXPECT_GE(analysed, 100);
+}
+
+TEST(Accuracy, TheEstimateBoundsTheErrorOfATranslatedGrasp)
+{
+    // For each grasp and each distance, the change of H^fs under a translation (all rounding) is
+    // within the sum of the two estimates; and the estimate is no vacuous bound: where the
+    // change is well above round-off, the estimate is within a factor 1e4 of it.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> angle(0.0, 2.0 * std::numbers::pi);
+    int compared = 0;
+    int large = 0;
+    for (std::uint32_t seed = 1; seed <= 60; ++seed) {
+        const Grasp g = test::randomGrasp(seed);
+        const Analysis a0 = analyze(g, quick());
+        if (!a0.valid()) {
+            continue;
+        }
+        for (const double distance : {1e-2, 1.0, 1e3, 1e6, 1e9, 1e12}) {
+            const double phi = angle(rng);
+            const Analysis at = analyze(translated(g, distance * Eigen::Vector2d(std::cos(phi), std::sin(phi))), quick());
+            if (!at.valid()) {
+                continue; // far away a finger may come out singular: degenerate, with its reason
+            }
+            const double observed = spectralNorm(at.stiffness - a0.stiffness);
+            const double bound = at.accuracy.stiffnessError + a0.accuracy.stiffnessError;
+            EXPECT_LE(observed, bound) << "seed " << seed << ", moved " << distance << " m";
+            ++compared;
+            if (observed > 1e3 * a0.accuracy.stiffnessError) {
+                ++large;
+                EXPECT_LE(bound, 1e4 * observed) << "seed " << seed << ", moved " << distance << " m";
+            }
+        }
+    }
+    EXPECT_GE(compared, 300);
+    EXPECT_GE(large, 60);
+}
+
+TEST(Accuracy, TheEstimateBoundsTheCancellationOfStiffSurfaces)
+{
+    // Surface stiffness scaled from 1e2 to 1e16 times: the rounding exposed by turning the whole
+    // grasp stays within the estimate, and the estimate grows to cover the digits lost.
+    int compared = 0;
+    int lost = 0;
+    for (std::uint32_t seed = 1; seed <= 40; ++seed) {
+        const Grasp g = test::randomGrasp(seed);
+        for (double factor = 1e2; factor <= 1e16; factor *= 100.0) {
+            const Grasp stiff = withSurfaceStiffnessScaled(g, factor);
+            const Analysis a = analyze(stiff, quick());
+            const Analysis b = analyze(turned(stiff, 0.1 * seed), quick());
+            if (!a.valid() || !b.valid()) {
+                continue;
+            }
+            const double observed = spectralNorm(b.stiffness - a.stiffness);
+            EXPECT_LE(observed, a.accuracy.stiffnessError + b.accuracy.stiffnessError)
+                << "seed " << seed << ", S_p x " << factor;
+            ++compared;
+            lost += a.accuracy.digits < 6.0 ? 1 : 0;
+        }
+    }
+    EXPECT_GE(compared, 200);
+    EXPECT_GE(lost, 20); // the stiffest cases do lose digits, and the estimate says so
+}
+
+TEST(Accuracy, NoConfidentVerdictOnDigitsThatAreNotThere)
+{
+    // The paper example moved 1e15 m and with S_p of 1e20: the verdict is unresolved and the
+    // reason says why; the paper example itself is stable with all its digits.
+    const Grasp paper = test::paperExample();
+    EXPECT_EQ(analyze(paper).verdict, Verdict::Stable);
+    const Analysis moved = analyze(translated(paper, {1e15, 0.0}));
+    EXPECT_EQ(moved.verdict, Verdict::Unresolved) << moved.reason;
+    EXPECT_NE(moved.reason.find("from the base origin"), std::string::npos) << moved.reason;
+    Grasp stiff = paper;
+    for (Finger& f : stiff.fingers) {
+        for (Joint& j : f.joints) {
+            for (Contact& c : j.link.contacts) {
+                c.surfaceStiffness = Eigen::Vector3d(1e20, 1e20, 1e20).asDiagonal();
+            }
+        }
+    }
+    const Analysis s = analyze(stiff);
+    EXPECT_EQ(s.verdict, Verdict::Unresolved) << s.reason;
+    EXPECT_NE(s.reason.find("U_ww spans too many orders of magnitude"), std::string::npos) << s.reason;
+    EXPECT_LT(s.accuracy.digits, 1.0);
+    // Stable or unstable verdicts keep lambda_1 above the rounding bound everywhere above.
+    for (const Analysis& a : {moved, s}) {
+        EXPECT_FALSE(a.stable());
+    }
+}
