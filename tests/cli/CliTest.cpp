@@ -271,3 +271,48 @@ TEST(CliCheck, ALayoutTooLargeToCheckFails)
     EXPECT_NE(r.out.find("warning"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("is a length in mm written as m?"), std::string::npos) << r.out;
 }
+
+TEST(CliHostile, EveryHostileFileHasItsPinnedOutcome)
+{
+    // tests/data/hostile/: files the loader accepts or refuses at the edge of double precision,
+    // of int pixels and of text encodings. analyze exits 0 with the verdict (1 when
+    // degenerate), or 2 with the refusal naming the file; check fails where it cannot run.
+    const Json outcomes = Json::parse(readBytes(source("tests/data/hostile/outcomes.json")))["files"];
+    std::size_t files = 0;
+    for (const auto& entry : fs::directory_iterator(source("tests/data/hostile"))) {
+        const std::string name = entry.path().filename().string();
+        if (!name.ends_with(".grasp.json")) {
+            continue;
+        }
+        ++files;
+        ASSERT_TRUE(outcomes.contains(name)) << name << " has no pinned outcome in outcomes.json";
+        const Json& expected = outcomes[name];
+        const CliRun r = runCli("analyze \"" + entry.path().string() + "\" --format json");
+        if (expected.contains("refused")) {
+            EXPECT_EQ(r.status, 2) << name;
+            EXPECT_EQ(r.err.rfind("prehensile-cli: " + entry.path().string() + ": " +
+                                      expected["refused"].get<std::string>(),
+                                  0),
+                      0u)
+                << name << ": " << r.err;
+            continue;
+        }
+        const std::string verdict = expected["verdict"];
+        EXPECT_EQ(r.status, verdict == "degenerate" ? 1 : 0) << name << ": " << r.err;
+        const Json j = Json::parse(r.out);
+        EXPECT_EQ(j["verdict"], verdict) << name;
+        if (expected.contains("reason")) {
+            EXPECT_EQ(j["reason"].get<std::string>().rfind(expected["reason"].get<std::string>(), 0), 0u)
+                << name << ": " << j["reason"];
+        }
+        if (verdict != "degenerate") {
+            EXPECT_TRUE(j["stiffness"].is_array()) << name;
+        }
+        const CliRun check = runCli("check \"" + entry.path().string() + "\"");
+        if (expected.value("check_fails", false)) {
+            EXPECT_EQ(check.status, 1) << name << ": " << check.out;
+        }
+        EXPECT_NE(check.status, 2) << name << ": " << check.err;
+    }
+    EXPECT_EQ(files, outcomes.size());
+}

@@ -43,7 +43,13 @@ void checkAnalysis(const Analysis& a, std::vector<std::string>& broken)
         !(acc.stiffnessError >= 0.0) || std::isnan(acc.stiffnessError)) {
         broken.push_back("an accuracy estimate outside its range");
     }
-    if ((a.verdict == Verdict::Stable || a.verdict == Verdict::Unstable) &&
+    // A verdict that rests on the sign of lambda_1 (not one of a finger unstable by itself, which
+    // the sign of U_ww's pivots decides) needs lambda_1 above its rounding bound.
+    bool fingerUnstable = false;
+    for (const FingerAnalysis& f : a.fingers) {
+        fingerUnstable = fingerUnstable || f.internalNegativeModes > 0;
+    }
+    if ((a.verdict == Verdict::Stable || (a.verdict == Verdict::Unstable && !fingerUnstable)) &&
         !(acc.stiffnessError < std::abs(a.eigenvalues(0)))) {
         broken.push_back(std::string("a ") + verdictName(a.verdict) + " verdict whose lambda_1 is within its rounding");
     }

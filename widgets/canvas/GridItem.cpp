@@ -5,7 +5,9 @@
 #include <QCoreApplication>
 #include <QFontMetricsF>
 #include <QPainter>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace prehensile::widgets {
 
@@ -22,6 +24,28 @@ double GridItem::niceStepMm(const ViewTransform& view, double minPx)
     return 10.0 * decade;
 }
 
+namespace {
+
+/// The multiples of `step` in [lo, hi], counted by an integer so that the loop ends: far from
+/// the origin (a view at 1e15 m) x += step no longer changes x. None when there would be more
+/// than `cap` of them or when neighbouring multiples are no longer apart in double precision.
+std::vector<double> gridValues(double lo, double hi, double step, int cap)
+{
+    std::vector<double> out;
+    const double first = std::ceil(lo / step);
+    const double last = std::floor(hi / step);
+    if (!std::isfinite(first) || !std::isfinite(last) || !(last - first < cap) ||
+        std::max(std::abs(first), std::abs(last)) > 1e15) {
+        return out;
+    }
+    for (double k = first; k <= last; k += 1.0) {
+        out.push_back(k * step);
+    }
+    return out;
+}
+
+} // namespace
+
 void GridItem::paint(QPainter& painter, const CanvasState& state, const QRectF& viewport) const
 {
     const ViewTransform& v = state.view;
@@ -31,14 +55,16 @@ void GridItem::paint(QPainter& painter, const CanvasState& state, const QRectF& 
     const Eigen::Vector2d lo = v.toModel(viewport.bottomLeft());
     const Eigen::Vector2d hi = v.toModel(viewport.topRight());
     painter.setRenderHint(QPainter::Antialiasing, false);
+    // Lines are at least 12 px apart: a viewport holds this many of them.
+    const int cap = static_cast<int>(std::max(viewport.width(), viewport.height()) / 12.0) + 2;
     auto lines = [&](double stepMm, const QColor& colour) {
         painter.setPen(QPen(colour, 1.0));
         const double step = fromMm(stepMm);
-        for (double x = std::ceil(lo.x() / step) * step; x <= hi.x(); x += step) {
+        for (const double x : gridValues(lo.x(), hi.x(), step, cap)) {
             const double px = std::round(v.toPx({x, 0.0}).x()) + 0.5;
             painter.drawLine(QPointF(px, viewport.top()), QPointF(px, viewport.bottom()));
         }
-        for (double y = std::ceil(lo.y() / step) * step; y <= hi.y(); y += step) {
+        for (const double y : gridValues(lo.y(), hi.y(), step, cap)) {
             const double py = std::round(v.toPx({0.0, y}).y()) + 0.5;
             painter.drawLine(QPointF(viewport.left(), py), QPointF(viewport.right(), py));
         }
@@ -60,7 +86,7 @@ void GridItem::paint(QPainter& painter, const CanvasState& state, const QRectF& 
     painter.setFont(font);
     painter.setPen(p.text);
     const double step = fromMm(major);
-    for (double x = std::ceil(lo.x() / step) * step; x <= hi.x(); x += step) {
+    for (const double x : gridValues(lo.x(), hi.x(), step, cap)) {
         const double px = v.toPx({x, 0.0}).x();
         if (px < viewport.left() + 34.0) {
             continue; // keep the corner for the y labels
@@ -68,7 +94,7 @@ void GridItem::paint(QPainter& painter, const CanvasState& state, const QRectF& 
         painter.drawText(QRectF(px + 3.0, viewport.top() + 2.0, 60.0, 14.0), Qt::AlignLeft | Qt::AlignTop,
                          QString::number(std::round(toMm(x) * 1000.0) / 1000.0));
     }
-    for (double y = std::ceil(lo.y() / step) * step; y <= hi.y(); y += step) {
+    for (const double y : gridValues(lo.y(), hi.y(), step, cap)) {
         const double py = v.toPx({0.0, y}).y();
         if (py < viewport.top() + 30.0) {
             continue;

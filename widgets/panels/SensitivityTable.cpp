@@ -41,6 +41,8 @@ SensitivityTable::SensitivityTable(GraspDocument* document, QWidget* parent)
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
     table_->setAlternatingRowColors(true);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    // Columns are sized from the first rows only: a grasp at the file limits has 7,200 rows.
+    table_->horizontalHeader()->setResizeContentsPrecision(200);
     table_->horizontalHeader()->setStretchLastSection(true);
     layout->addWidget(table_, 1);
     pending_ = new QTimer(this);
@@ -124,6 +126,10 @@ void SensitivityTable::rebuild()
     for (const Sensitivity& s : a.sensitivities) {
         maxEffect = std::max(maxEffect, std::abs(s.eigenvalueDerivatives(0)));
     }
+    // Filled with the columns fixed and sized once at the end: with ResizeToContents every
+    // setItem re-measured its column, quadratic in the rows (minutes at the file limits).
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    table_->setUpdatesEnabled(false);
     table_->setRowCount(static_cast<int>(order.size()));
     for (int row = 0; row < static_cast<int>(order.size()); ++row) {
         const Sensitivity& s = a.sensitivities[order[row]];
@@ -150,6 +156,8 @@ void SensitivityTable::rebuild()
             table_->setItem(row, Weakest + p, item);
         }
     }
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table_->setUpdatesEnabled(true);
     note_->setText(tr("d λ<sub>p</sub> / dp for every parameter, largest effect on λ<sub>min</sub> first. "
                       "<span style='color:#1c64d8'>Blue</span>: increasing p stiffens the weakest mode; "
                       "<span style='color:#d62b2b'>red</span>: it weakens it. λ<sub>1</sub> is in %1.")
