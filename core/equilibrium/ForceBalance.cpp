@@ -27,11 +27,14 @@ struct ScaledWrenches {
     ContactWrenches w;
     double length = 1.0;
     Eigen::MatrixXd scaled; ///< 3 x n
-    Eigen::MatrixXd basis;  ///< n x k, orthonormal null space of W
+    Eigen::MatrixXd basis;     ///< n x k, orthonormal null space of W (withBasis only)
+    Eigen::MatrixXd rowSpace;  ///< n x rank, orthonormal basis of the range of W^T
     int rank = 0;
 };
 
-ScaledWrenches scaledWrenches(const Grasp& grasp)
+/// With withBasis the n x (n - rank) null-space basis too, which costs O(n^2) memory and time:
+/// only balanceForces needs it; the rank and the row space are O(n).
+ScaledWrenches scaledWrenches(const Grasp& grasp, bool withBasis)
 {
     ScaledWrenches s;
     s.w = contactWrenches(grasp);
@@ -49,8 +52,11 @@ ScaledWrenches scaledWrenches(const Grasp& grasp)
         Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(s.scaled.transpose());
         qr.setThreshold(1e-10);
         s.rank = static_cast<int>(qr.rank());
-        const Eigen::MatrixXd q = qr.householderQ();
-        s.basis = q.rightCols(n - s.rank);
+        s.rowSpace = qr.householderQ() * Eigen::MatrixXd::Identity(n, s.rank);
+        if (withBasis) {
+            const Eigen::MatrixXd q = qr.householderQ();
+            s.basis = q.rightCols(n - s.rank);
+        }
     }
     return s;
 }
@@ -192,7 +198,7 @@ ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
         out.reason = "the minimum normal force must be a number > 0 N, got " + formatNumber(options.minimumForce);
         return out;
     }
-    const ScaledWrenches s = scaledWrenches(grasp);
+    const ScaledWrenches s = scaledWrenches(grasp, true);
     out.contacts = s.w.contacts;
     const int n = s.w.count();
     if (n == 0) {
@@ -232,12 +238,11 @@ ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
 InternalForces internalForces(const Grasp& grasp)
 {
     InternalForces out;
-    const ScaledWrenches s = scaledWrenches(grasp);
+    const ScaledWrenches s = scaledWrenches(grasp, false);
     const int n = s.w.count();
     out.contactCount = n;
     out.rank = s.rank;
     out.nullSpaceDimension = n - s.rank;
-    out.basis = s.basis;
     out.canPress.assign(static_cast<std::size_t>(n), false);
     if (out.nullSpaceDimension == 0) {
         return out;
@@ -266,9 +271,11 @@ ScaledForces scaleInternalForce(const Grasp& grasp, double factor)
         out.message = "the internal force scale must be a number > 0, got " + formatNumber(factor);
         return out;
     }
-    const ScaledWrenches s = scaledWrenches(grasp);
+    const ScaledWrenches s = scaledWrenches(grasp, false);
     const Eigen::VectorXd& f = s.w.normalForces;
-    const Eigen::VectorXd internal = s.basis * (s.basis.transpose() * f);
+    // The projection on null(W) is f less its projection on the row space of W: O(n).
+    const Eigen::VectorXd internal =
+        s.w.count() > 0 ? Eigen::VectorXd(f - s.rowSpace * (s.rowSpace.transpose() * f)) : Eigen::VectorXd(f);
     const Eigen::VectorXd scaled = (f - internal) + factor * internal;
     for (int c = 0; c < s.w.count(); ++c) {
         if (!(scaled(c) > 0.0)) {

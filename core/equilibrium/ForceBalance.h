@@ -47,7 +47,6 @@ struct InternalForces {
     /// every contact; 0 when no contact can press in equilibrium.
     int dimension = 0;
     std::vector<bool> canPress; ///< contact c carries force in some internal force f >= 0
-    Eigen::MatrixXd basis;      ///< n x nullSpaceDimension, orthonormal columns spanning null(W)
 };
 
 InternalForces internalForces(const Grasp& grasp);

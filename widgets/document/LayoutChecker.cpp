@@ -2,13 +2,18 @@
 
 #include "document/GraspDocument.h"
 
+#include <QElapsedTimer>
 #include <QTimer>
 #include <algorithm>
 
 namespace prehensile::widgets {
 
-LayoutChecker::LayoutChecker(GraspDocument* document, QObject* parent) : QObject(parent), document_(document)
+LayoutChecker::LayoutChecker(GraspDocument* document, QObject* parent)
+    : QObject(parent), document_(document), pause_(new QTimer(this))
 {
+    pause_->setSingleShot(true);
+    pause_->setInterval(pauseMs);
+    connect(pause_, &QTimer::timeout, this, &LayoutChecker::check);
     connect(document_, &GraspDocument::graspChanged, this, &LayoutChecker::markStale);
     markStale();
 }
@@ -16,10 +21,19 @@ LayoutChecker::LayoutChecker(GraspDocument* document, QObject* parent) : QObject
 void LayoutChecker::markStale()
 {
     stale_ = true;
+    if (slow()) {
+        pause_->start(); // restarted by every change: runs once the edits pause
+        return;
+    }
     if (!scheduled_) {
         scheduled_ = true;
         QTimer::singleShot(0, this, &LayoutChecker::check);
     }
+}
+
+bool LayoutChecker::slow() const
+{
+    return lastCheckMs_ > slowCheckMs;
 }
 
 void LayoutChecker::checkNow()
@@ -31,7 +45,9 @@ void LayoutChecker::checkNow()
 
 const std::vector<LayoutFinding>& LayoutChecker::findings()
 {
-    checkNow();
+    if (!slow()) {
+        checkNow();
+    }
     return findings_;
 }
 
@@ -71,7 +87,10 @@ void LayoutChecker::check()
     }
     checked_ = g;
     hasChecked_ = true;
+    QElapsedTimer clock;
+    clock.start();
     findings_ = checkLayout(g);
+    lastCheckMs_ = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
     focused_ = -1;
     emit findingsChanged();
 }

@@ -4,6 +4,8 @@
 #include "model/Grasp.h"
 
 #include <QObject>
+
+class QTimer;
 #include <vector>
 
 namespace prehensile::widgets {
@@ -12,13 +14,19 @@ class GraspDocument;
 
 /// Live layout checks: runs checkLayout() on the document's grasp once per event-loop pass after
 /// it changed (many drag events, one check) and keeps the findings until the grasp changes again.
-/// A grasp equal to the one last checked is not checked again.
+/// A grasp equal to the one last checked is not checked again. When a check takes longer than
+/// slowCheckMs (hundreds of links and contacts), it leaves the drag path: the findings shown stay
+/// those of the last check until the edits pause for pauseMs, and then the check runs.
 class LayoutChecker : public QObject {
     Q_OBJECT
 public:
     explicit LayoutChecker(GraspDocument* document, QObject* parent = nullptr);
 
-    /// The findings of the current grasp; checks first if they are stale.
+    static constexpr double slowCheckMs = 8.0;
+    static constexpr int pauseMs = 150;
+
+    /// The findings of the current grasp; checks first if they are stale (unless checks are slow:
+    /// then the last findings, until the edits pause).
     const std::vector<LayoutFinding>& findings();
     int errorCount();
     int warningCount();
@@ -36,8 +44,11 @@ signals:
 private:
     void markStale();
     void check();
+    bool slow() const;
 
     GraspDocument* document_;
+    QTimer* pause_;
+    double lastCheckMs_ = 0.0;
     Grasp checked_;
     bool hasChecked_ = false;
     bool stale_ = true;

@@ -10,11 +10,16 @@
 #include "geometry/Kinematics.h"
 #include "window/FileController.h"
 #include "window/MainWindow.h"
+#include "window/AnalysisViews.h"
+#include "document/LayoutChecker.h"
+#include "io/ProjectFile.h"
+#include "../../core/LimitGrasp.h"
 
 #include <Eigen/Geometry>
 #include <benchmark/benchmark.h>
 
 #include <QApplication>
+#include <QDir>
 #include <QFileInfo>
 #include <QMouseEvent>
 #include <QUndoStack>
@@ -123,8 +128,86 @@ void BM_DragMoveFiveFingerHand(benchmark::State& state)
     state.counters["undo_steps"] = steps; // the whole drag merged into one
 }
 
+/// The grasp at every file limit (16 x 10 x 8 contacts, 256-vertex outline), written once.
+QString limitGraspFile()
+{
+    static const QString path = [] {
+        const QString p = QDir::temp().filePath(QStringLiteral("prehensile-bench-limits.grasp.json"));
+        saveProjectFile(p.toStdString(), prehensile::test::limitGrasp());
+        return p;
+    }();
+    return path;
+}
+
+/// Opening the limit grasp in the window as a user does: load, analysis, layout checks, every
+/// panel and the first paint of the whole window. The acceptance budget is 2 s.
+void BM_OpenGraspAtEveryLimit(benchmark::State& state)
+{
+    const QString path = limitGraspFile();
+    for (auto _ : state) {
+        MainWindow window;
+        window.files()->setInteractive(false);
+        window.resize(1680, 1050);
+        window.show();
+        QApplication::processEvents();
+        const auto start = std::chrono::steady_clock::now();
+        if (!window.files()->openFile(path)) {
+            state.SkipWithError(window.files()->lastError().toStdString().c_str());
+            return;
+        }
+        window.canvas()->fitToView();
+        window.document()->recomputeNow();
+        window.analysisViews()->checker()->checkNow();
+        QApplication::processEvents();
+        benchmark::DoNotOptimize(window.grab());
+        const auto stop = std::chrono::steady_clock::now();
+        state.SetIterationTime(std::chrono::duration<double>(stop - start).count());
+    }
+}
+
+/// Drag moves on the limit grasp (on link 3 of the first finger: whatever part the press picks).
+void BM_DragMoveGraspAtEveryLimit(benchmark::State& state)
+{
+    MainWindow window;
+    window.files()->setInteractive(false);
+    window.files()->openFile(limitGraspFile());
+    window.resize(1400, 880);
+    window.show();
+    QApplication::processEvents();
+    GraspCanvas* canvas = window.canvas();
+    canvas->fitToView();
+    QApplication::processEvents();
+    GraspDocument* doc = window.document();
+    const std::optional<QPointF> grab = canvas->grabPoint(GraspRef::jointRef(0, 3), 0.5);
+    if (!grab) {
+        state.SkipWithError("the first link is not on the canvas");
+        return;
+    }
+    sendMouse(canvas, QEvent::MouseButtonPress, *grab, Qt::LeftButton);
+    std::vector<double> times;
+    int k = 0;
+    for (auto _ : state) {
+        const QPointF p = *grab + QPointF(0.0, 8.0 * std::sin(2.0 * std::numbers::pi * (k + 1) / 25.0));
+        const auto start = std::chrono::steady_clock::now();
+        sendMouse(canvas, QEvent::MouseMove, p, Qt::LeftButton);
+        QApplication::processEvents();
+        const auto stop = std::chrono::steady_clock::now();
+        const double seconds = std::chrono::duration<double>(stop - start).count();
+        state.SetIterationTime(seconds);
+        times.push_back(seconds);
+        ++k;
+    }
+    sendMouse(canvas, QEvent::MouseButtonRelease, *grab, Qt::NoButton);
+    std::sort(times.begin(), times.end());
+    state.counters["median_ms"] = times[times.size() / 2] * 1e3;
+    state.counters["p95_ms"] = times[std::min(times.size() - 1, times.size() * 95 / 100)] * 1e3;
+    state.counters["undo_steps"] = doc->undoStack()->count();
+}
+
 } // namespace
 
+BENCHMARK(BM_OpenGraspAtEveryLimit)->Iterations(3)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DragMoveGraspAtEveryLimit)->Iterations(50)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DragMoveFiveFingerHand)->Iterations(500)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv)

@@ -119,6 +119,17 @@ void SensitivityOverlay::rebuild()
         maxE[fam] = std::max(maxE[fam], std::abs(arrow.relativeEffect));
         arrows_.push_back(arrow);
     }
+    // The arrows of the largest effects on lambda_1 only: beyond a few dozen the canvas is a
+    // thicket nobody reads, and a grasp at the file limits has 7,200 of them (a repaint then took
+    // most of a second). The table lists them all.
+    constexpr std::size_t maxArrows = 48;
+    if (arrows_.size() > maxArrows) {
+        std::partial_sort(arrows_.begin(), arrows_.begin() + maxArrows, arrows_.end(),
+                          [](const Arrow& x, const Arrow& y) {
+                              return std::abs(x.relativeEffect) > std::abs(y.relativeEffect);
+                          });
+        arrows_.resize(maxArrows);
+    }
     for (Arrow& arrow : arrows_) {
         const int fam = static_cast<int>(familyOf(a.sensitivities[arrow.sensitivity].kind));
         arrow.translation = maxT[fam] > 0.0 ? Eigen::Vector2d(arrow.translation / maxT[fam]) : Eigen::Vector2d::Zero();

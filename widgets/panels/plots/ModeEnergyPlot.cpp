@@ -9,7 +9,10 @@
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QShowEvent>
+#include <QThread>
 #include <QTimer>
+#include <memory>
 #include <QVBoxLayout>
 #include <qcustomplot.h>
 
@@ -53,18 +56,80 @@ ModeEnergyPlot::ModeEnergyPlot(GraspDocument* document, QWidget* parent)
     plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignHCenter);
     pending_->setSingleShot(true);
     pending_->setInterval(60);
-    connect(pending_, &QTimer::timeout, this, &ModeEnergyPlot::refresh);
+    connect(pending_, &QTimer::timeout, this, &ModeEnergyPlot::recomputeInBackground);
     connect(document_, &GraspDocument::analysisChanged, pending_, qOverload<>(&QTimer::start));
-    connect(mode_, &QComboBox::currentIndexChanged, this, &ModeEnergyPlot::refresh);
+    connect(mode_, &QComboBox::currentIndexChanged, this, &ModeEnergyPlot::recomputeInBackground);
     connect(amplitude_, &QDoubleSpinBox::valueChanged, pending_, qOverload<>(&QTimer::start));
-    connect(firstOrder_, &QCheckBox::toggled, this, &ModeEnergyPlot::refresh);
-    refresh();
+    connect(firstOrder_, &QCheckBox::toggled, this, &ModeEnergyPlot::recomputeInBackground);
+    stale_ = true; // computed when first shown
 }
 
 void ModeEnergyPlot::setMode(int mode)
 {
     mode_->setCurrentIndex(mode);
     refresh();
+}
+
+void ModeEnergyPlot::recomputeInBackground()
+{
+    // The curve minimises every finger's energy at 101 amplitudes: milliseconds for the examples,
+    // seconds at the file limits. It runs on one worker thread, only while the plot is shown; a
+    // change while it runs asks for one more run with the design as it is then.
+    pending_->stop();
+    if (!isVisible()) {
+        stale_ = true;
+        return;
+    }
+    stale_ = false;
+    const Analysis& a = document_->analysis();
+    if (!a.valid()) {
+        refresh();
+        return;
+    }
+    if (worker_ != nullptr) {
+        rerun_ = true;
+        return;
+    }
+    ModeEnergyOptions options;
+    options.firstOrder = firstOrder_->isChecked();
+    auto result = std::make_shared<ModeEnergyCurve>();
+    QThread* thread = QThread::create([result, grasp = document_->grasp(), analysis = a, mode = mode_->currentIndex(),
+                                       amplitude = amplitude_->value() / 1000.0, options] {
+        try {
+            *result = modeEnergyCurve(grasp, analysis, mode, amplitude, 101, options);
+        } catch (const std::exception& e) {
+            *result = {};
+            result->message = e.what();
+        }
+    });
+    worker_ = thread;
+    connect(thread, &QThread::finished, this, [this, thread, result] {
+        thread->deleteLater();
+        worker_ = nullptr;
+        if (rerun_) {
+            rerun_ = false;
+            recomputeInBackground();
+            return;
+        }
+        display(*result);
+    });
+    thread->start(QThread::LowPriority);
+}
+
+void ModeEnergyPlot::showEvent(QShowEvent* event)
+{
+    QWidget::showEvent(event);
+    if (stale_) {
+        pending_->start();
+    }
+}
+
+ModeEnergyPlot::~ModeEnergyPlot()
+{
+    if (worker_ != nullptr) {
+        disconnect(worker_, nullptr, this, nullptr);
+        worker_->wait();
+    }
 }
 
 void ModeEnergyPlot::refresh()
@@ -84,12 +149,21 @@ void ModeEnergyPlot::refresh()
     ModeEnergyOptions options;
     options.firstOrder = firstOrder_->isChecked();
     const double amplitude = amplitude_->value() / 1000.0;
+    ModeEnergyCurve curve;
     try {
-        curve_ = modeEnergyCurve(document_->grasp(), a, mode_->currentIndex(), amplitude, 101, options);
+        curve = modeEnergyCurve(document_->grasp(), a, mode_->currentIndex(), amplitude, 101, options);
     } catch (const std::exception& e) {
-        curve_ = {};
-        curve_.message = e.what();
+        curve = {};
+        curve.message = e.what();
     }
+    display(curve);
+}
+
+void ModeEnergyPlot::display(const ModeEnergyCurve& curve)
+{
+    curve_ = curve;
+    plot_->graph(0)->setName(firstOrder_->isChecked() ? tr("U^fs(a v_p), fingers at first order")
+                                                      : tr("U^fs(a v_p), energy minimised"));
     QVector<double> x, u, q;
     for (const ModeEnergyPoint& p : curve_.points) {
         x.push_back(p.amplitude * 1000.0);

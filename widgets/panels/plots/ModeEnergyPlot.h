@@ -21,14 +21,22 @@ class ModeEnergyPlot : public QWidget {
     Q_OBJECT
 public:
     explicit ModeEnergyPlot(GraspDocument* document, QWidget* parent = nullptr);
+    ~ModeEnergyPlot() override;
 
     QCustomPlot* plot() const { return plot_; }
-    /// Recomputes now (the design changes schedule it).
+    /// Recomputes now, on this thread (design changes schedule recomputeInBackground instead).
     void refresh();
+    /// Recomputes on a worker thread while the plot is shown; marks the curve stale otherwise.
+    void recomputeInBackground();
     const ModeEnergyCurve& curve() const { return curve_; }
     void setMode(int mode);
 
+protected:
+    void showEvent(QShowEvent* event) override;
+
 private:
+    void display(const ModeEnergyCurve& curve);
+
     GraspDocument* document_;
     QComboBox* mode_;
     QDoubleSpinBox* amplitude_;
@@ -37,6 +45,9 @@ private:
     QCustomPlot* plot_;
     QTimer* pending_;
     ModeEnergyCurve curve_;
+    QThread* worker_ = nullptr;
+    bool rerun_ = false;
+    bool stale_ = false;
 };
 
 } // namespace prehensile::widgets
