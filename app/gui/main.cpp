@@ -22,8 +22,8 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QFile>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QIcon>
 #include <QTimer>

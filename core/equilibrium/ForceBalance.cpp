@@ -26,9 +26,9 @@ namespace {
 struct ScaledWrenches {
     ContactWrenches w;
     double length = 1.0;
-    Eigen::MatrixXd scaled; ///< 3 x n
-    Eigen::MatrixXd basis;     ///< n x k, orthonormal null space of W (withBasis only)
-    Eigen::MatrixXd rowSpace;  ///< n x rank, orthonormal basis of the range of W^T
+    Eigen::MatrixXd scaled;   ///< 3 x n
+    Eigen::MatrixXd basis;    ///< n x k, orthonormal null space of W (withBasis only)
+    Eigen::MatrixXd rowSpace; ///< n x rank, orthonormal basis of the range of W^T
     int rank = 0;
 };
 

@@ -101,8 +101,7 @@ std::optional<ObjectShape> moveOutlineHandle(const ObjectShape& shape, const Pos
     case OutlineHandleRole::Length:
         out.length = std::max(2.0 * (std::abs(local.x()) - shape.radius), minimumOutlineSize);
         break;
-    case OutlineHandleRole::Vertex:
-    {
+    case OutlineHandleRole::Vertex: {
         const std::size_t n = out.vertices.size();
         const std::size_t k = static_cast<std::size_t>(h.vertex);
         out.vertices[k] = local;

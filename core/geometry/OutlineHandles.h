@@ -21,7 +21,7 @@ enum class OutlineHandleRole {
 /// A point of the outline the user can drag to change its size or shape.
 struct OutlineHandle {
     OutlineHandleRole role = OutlineHandleRole::Radius;
-    int vertex = -1;                               ///< the vertex index for Vertex, else -1
+    int vertex = -1;                                 ///< the vertex index for Vertex, else -1
     Eigen::Vector2d point = Eigen::Vector2d::Zero(); ///< where the handle is drawn, base frame (m)
 };
 

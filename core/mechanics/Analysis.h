@@ -90,7 +90,7 @@ const char* parameterUnit(const Sensitivity& s, const Grasp& grasp);
 /// lever arm is a difference of coordinates). By Weyl's theorem it bounds each eigenvalue's error.
 struct AnalysisAccuracy {
     double stiffnessError = 0.0;
-    double digits = 16.0;       ///< log10(max |lambda| / stiffnessError), 0 to 16
+    double digits = 16.0;          ///< log10(max |lambda| / stiffnessError), 0 to 16
     double lambdaMinDigits = 16.0; ///< log10(|lambda_1| / stiffnessError), 0 to 16
     /// When digits < 6, or lambda_1 lies outside the verdict's zero band with lambdaMinDigits < 3:
     /// what costs the digits, in words.

@@ -319,7 +319,8 @@ void estimateAccuracy(const Grasp& grasp, double solveRoundoff, double termSize,
         return;
     }
     char head[160];
-    std::snprintf(head, sizeof head, "H^fs keeps about %.0f significant digits and lambda_1 about %.0f (rounding error up to %s)",
+    std::snprintf(head, sizeof head,
+                  "H^fs keeps about %.0f significant digits and lambda_1 about %.0f (rounding error up to %s)",
                   std::floor(acc.digits), std::floor(acc.lambdaMinDigits), formatNumber(acc.stiffnessError).c_str());
     std::string why;
     if (fromGeometry >= fromSolve) {

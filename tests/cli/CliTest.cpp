@@ -218,7 +218,8 @@ TEST(CliBalance, AFullDiskLeavesTheFileItWouldReplace)
 {
     // balance FILE -o FILE on a disk that fills up at 1 KiB (a file size limit, SIGXFSZ ignored
     // as a shell does with trap): the input keeps every byte, the message says why, exit 3.
-    const fs::path file = fs::temp_directory_path() / ("prehensile-cli-full-" + std::to_string(::getpid()) + ".grasp.json");
+    const fs::path file =
+        fs::temp_directory_path() / ("prehensile-cli-full-" + std::to_string(::getpid()) + ".grasp.json");
     fs::copy_file(source("projects/paper-example.grasp.json"), file, fs::copy_options::overwrite_existing);
     const std::string before = readBytes(file);
     ASSERT_GT(before.size(), 2048u);
@@ -251,7 +252,8 @@ TEST(CliBalance, AFullDiskLeavesTheFileItWouldReplace)
 
 TEST(CliBalance, AMissingOutputFolderIsNamed)
 {
-    const CliRun r = runCli("balance \"" + source("projects/paper-example.grasp.json") + "\" -o /nonexistent-folder/x.json");
+    const CliRun r =
+        runCli("balance \"" + source("projects/paper-example.grasp.json") + "\" -o /nonexistent-folder/x.json");
     EXPECT_EQ(r.status, 3);
     EXPECT_EQ(r.err, "prehensile-cli: cannot write /nonexistent-folder/x.json: the folder /nonexistent-folder does not "
                      "exist\n");
@@ -263,7 +265,8 @@ TEST(CliCheck, ALayoutTooLargeToCheckFails)
     // with a warning and exit 1 instead of passing.
     Json j = Json::parse(readBytes(source("projects/paper-example.grasp.json")));
     j["fingers"][0]["joints"][1]["length"] = 150.0;
-    const fs::path file = fs::temp_directory_path() / ("prehensile-cli-150m-" + std::to_string(::getpid()) + ".grasp.json");
+    const fs::path file =
+        fs::temp_directory_path() / ("prehensile-cli-150m-" + std::to_string(::getpid()) + ".grasp.json");
     std::ofstream(file) << j.dump(2);
     const CliRun r = runCli("check \"" + file.string() + "\"");
     fs::remove(file);
@@ -290,10 +293,10 @@ TEST(CliHostile, EveryHostileFileHasItsPinnedOutcome)
         const CliRun r = runCli("analyze \"" + entry.path().string() + "\" --format json");
         if (expected.contains("refused")) {
             EXPECT_EQ(r.status, 2) << name;
-            EXPECT_EQ(r.err.rfind("prehensile-cli: " + entry.path().string() + ": " +
-                                      expected["refused"].get<std::string>(),
-                                  0),
-                      0u)
+            EXPECT_EQ(
+                r.err.rfind("prehensile-cli: " + entry.path().string() + ": " + expected["refused"].get<std::string>(),
+                            0),
+                0u)
                 << name << ": " << r.err;
             continue;
         }

@@ -207,7 +207,8 @@ TEST(CliModeEnergy, BadArgumentsExitTwoDegenerateExitsOne)
     EXPECT_EQ(cli("mode-energy \"" + paperExample() + "\" --mode 1 --amplitude 0.1 --steps 1").status, 2);
     EXPECT_EQ(cli("mode-energy missing.grasp.json --mode 1 --amplitude 0.1 --steps 5").status, 2);
     for (const char* amplitude : {"nan", "inf"}) {
-        const CliResult r = cli("mode-energy \"" + paperExample() + "\" --mode 1 --amplitude " + amplitude + " --steps 5");
+        const CliResult r =
+            cli("mode-energy \"" + paperExample() + "\" --mode 1 --amplitude " + amplitude + " --steps 5");
         EXPECT_EQ(r.status, 2) << amplitude;
         EXPECT_NE(r.err.find("--amplitude"), std::string::npos) << r.err;
         EXPECT_TRUE(r.out.empty());
@@ -224,8 +225,8 @@ TEST(CliSweep, ARangeBeyondDoubleRangeIsBadInput)
 {
     // The span of -1e308 .. 1e308 overflows to infinity: no NaN or inf rows, a message and exit 2.
     for (const std::string range : {"--from -1e308 --to 1e308", "--from nan --to 1", "--from 0 --to inf"}) {
-        const CliResult r = cli("sweep \"" + paperExample() +
-                                "\" --param fingers[0].joints[0].contacts[0].kappa_o " + range + " --steps 5");
+        const CliResult r = cli("sweep \"" + paperExample() + "\" --param fingers[0].joints[0].contacts[0].kappa_o " +
+                                range + " --steps 5");
         EXPECT_EQ(r.status, 2) << range;
         EXPECT_TRUE(r.out.empty()) << r.out;
         EXPECT_NE(r.err.find("--from/--to: expected finite numbers whose difference is finite"), std::string::npos)

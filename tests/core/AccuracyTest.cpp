@@ -69,7 +69,10 @@ Grasp withSurfaceStiffnessScaled(Grasp g, double factor)
 
 double spectralNorm(const Eigen::Matrix3d& m)
 {
-    return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(0.5 * (m + m.transpose())).eigenvalues().cwiseAbs().maxCoeff();
+    return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(0.5 * (m + m.transpose()))
+        .eigenvalues()
+        .cwiseAbs()
+        .maxCoeff();
 }
 
 AnalysisOptions quick()
@@ -118,7 +121,8 @@ TEST(Accuracy, TheEstimateBoundsTheErrorOfATranslatedGrasp)
         }
         for (const double distance : {1e-2, 1.0, 1e3, 1e6, 1e9, 1e12}) {
             const double phi = angle(rng);
-            const Analysis at = analyze(translated(g, distance * Eigen::Vector2d(std::cos(phi), std::sin(phi))), quick());
+            const Analysis at =
+                analyze(translated(g, distance * Eigen::Vector2d(std::cos(phi), std::sin(phi))), quick());
             if (!at.valid()) {
                 continue; // far away a finger may come out singular: degenerate, with its reason
             }

@@ -4,8 +4,8 @@
 #include "equilibrium/LeastDistance.h"
 #include "mechanics/Analysis.h"
 
-#include <gtest/gtest.h>
 #include <Eigen/QR>
+#include <gtest/gtest.h>
 #include <numbers>
 #include <random>
 
@@ -241,7 +241,8 @@ Eigen::MatrixXd randomWrenches(std::mt19937& rng, int n)
         }
         const double a = centre + uni(-0.5, 0.5) * spread;
         const Eigen::Vector2d normal(std::cos(a), std::sin(a));
-        const Eigen::Vector2d point = throughOrigin ? Eigen::Vector2d(-0.5 * normal) : Eigen::Vector2d(uni(-1, 1), uni(-1, 1));
+        const Eigen::Vector2d point =
+            throughOrigin ? Eigen::Vector2d(-0.5 * normal) : Eigen::Vector2d(uni(-1, 1), uni(-1, 1));
         w.col(c) << normal, point.x() * normal.y() - point.y() * normal.x();
     }
     return w;

@@ -2,10 +2,10 @@
 // limit, so that the test runs anywhere), read-only, missing folders, a folder in the way, a
 // check that refuses the bytes. In every failure the original bytes are unchanged, no temporary
 // file is left behind, and the message names the file and the reason in words.
+#include "io/SafeWrite.h"
 #include "FileSizeLimit.h"
 #include "TestGrasps.h"
 #include "io/ProjectFile.h"
-#include "io/SafeWrite.h"
 
 #include <algorithm>
 #include <cstring>

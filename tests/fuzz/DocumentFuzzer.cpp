@@ -46,10 +46,12 @@ struct Harness {
     std::vector<Grasp> examples;
 };
 
+/// Lives as long as the process and is never destroyed: Qt's own statics are gone by the time
+/// exit handlers would run a window's destructor.
 Harness& harness()
 {
-    static Harness h;
-    return h;
+    static Harness* h = new Harness;
+    return *h;
 }
 
 [[noreturn]] void broken(const std::string& rule)
@@ -94,9 +96,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string edits = nul == std::string::npos ? std::string() : input.substr(nul + 1);
 
     const LoadResult loaded = parseProject(text);
-    const Grasp start = loaded.ok() ? *loaded.grasp
-                                    : h.examples[(text.empty() ? 0u : static_cast<unsigned char>(text[0])) %
-                                                 h.examples.size()];
+    const Grasp start = loaded.ok()
+                            ? *loaded.grasp
+                            : h.examples[(text.empty() ? 0u : static_cast<unsigned char>(text[0])) % h.examples.size()];
     GraspDocument& doc = *h.window->document();
     doc.reset(start);
     doc.undoStack()->clear();

@@ -64,6 +64,8 @@ private slots:
     void shippedScriptsHoldAndWriteTheirOutputs();
     void undoingEveryEditWritesTheOriginalFileBack();
     void aFailedExpectationExitsOneAndSaysWhat();
+    void theOutputsNeverReplaceTheProjectTheScriptEdits();
+    void aSaveOnAFullDiskFailsAndKeepsTheProject();
     void aBadScriptExitsTwoNamingTheField();
     void aPartTheGraspDoesNotHaveStopsTheScript();
     void anUnreadableProjectExitsTwoNamingTheFile();
@@ -129,6 +131,65 @@ void HeadlessScriptTest::aFailedExpectationExitsOneAndSaysWhat()
     QVERIFY(r.out.contains(QStringLiteral("3 step(s), 3 expectation(s), 2 failed")));
     // The outputs are written all the same, to look at what failed.
     QVERIFY(QFile::exists(out.filePath(QStringLiteral("expectation-fails.png"))));
+}
+
+void HeadlessScriptTest::theOutputsNeverReplaceTheProjectTheScriptEdits()
+{
+    // A failing script whose stem is the project's, with the project's folder as the output
+    // folder: its STEM.grasp.json would be the project. The project keeps its bytes; the run
+    // says why it did not write that output, still writes the others, and exits 2 (its outputs
+    // cannot all be written), not 1.
+    QTemporaryDir dir;
+    const QString project = dir.filePath(QStringLiteral("hand.grasp.json"));
+    QVERIFY(QFile::copy(source(QStringLiteral("projects/paper-example.grasp.json")), project));
+    const QByteArray before = readAll(project);
+    const QString script = dir.filePath(QStringLiteral("hand.script.json"));
+    {
+        QFile f(script);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"project": "hand.grasp.json", "steps": [
+            {"do": "set", "parameter": "fingers[0].joints[0].stiffness", "value": 99},
+            {"do": "expect", "verdict": "unstable"}]})");
+    }
+    const Run r = runApp(
+        {QStringLiteral("--headless"), QStringLiteral("--script"), script, QStringLiteral("--output-dir"), dir.path()});
+    QCOMPARE(r.exitCode, 2);
+    QCOMPARE(readAll(project), before);
+    QVERIFY2(r.out.contains(QStringLiteral("not written: %1 is the project this script edits").arg(project)),
+             qPrintable(r.out));
+    QVERIFY(QFile::exists(dir.filePath(QStringLiteral("hand.analysis.json"))));
+}
+
+void HeadlessScriptTest::aSaveOnAFullDiskFailsAndKeepsTheProject()
+{
+    // The headless save step (the editor's Save) on a disk that fills up at 1 KiB: the step
+    // fails naming the file and the reason, the project keeps its bytes, no temporary file stays.
+    QTemporaryDir dir;
+    const QString project = dir.filePath(QStringLiteral("hand.grasp.json"));
+    QVERIFY(QFile::copy(source(QStringLiteral("projects/paper-example.grasp.json")), project));
+    const QByteArray before = readAll(project);
+    const QString script = dir.filePath(QStringLiteral("save.script.json"));
+    {
+        QFile f(script);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"project": "hand.grasp.json", "steps": [
+            {"do": "set", "parameter": "fingers[0].joints[0].stiffness", "value": 12},
+            {"do": "save"}]})");
+    }
+    QProcess p;
+    p.setProgram(QStringLiteral("sh"));
+    p.setArguments({QStringLiteral("-c"), QStringLiteral("trap '' XFSZ; ulimit -f 2; exec \"$0\" \"$@\""),
+                    QStringLiteral(PREHENSILE_GUI_BINARY), QStringLiteral("--headless"), QStringLiteral("--script"),
+                    script, QStringLiteral("--output-dir"), dir.filePath(QStringLiteral("out"))});
+    QVERIFY(QDir().mkpath(dir.filePath(QStringLiteral("out"))));
+    p.start();
+    QVERIFY(p.waitForFinished(120000));
+    const QString out = QString::fromUtf8(p.readAllStandardOutput()) + QString::fromUtf8(p.readAllStandardError());
+    QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(p.exitCode(), 2);
+    QVERIFY2(out.contains(QStringLiteral("cannot write %1: File too large").arg(project)), qPrintable(out));
+    QCOMPARE(readAll(project), before);
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).filter(QStringLiteral(".tmp-")).size(), 0);
 }
 
 void HeadlessScriptTest::aBadScriptExitsTwoNamingTheField()

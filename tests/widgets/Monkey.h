@@ -37,7 +37,6 @@
 #include <QTest>
 #include <QUndoStack>
 
-
 namespace prehensile::widgets::test {
 
 /// Every contact of the grasp, palm contacts included.
@@ -112,8 +111,7 @@ QString badAnalysis(const Analysis& a)
 /// Random steps on the window's document, drawing every choice from `Random` (uniformInt(lo, hi),
 /// uniform(lo, hi), normal(sigma)): a seeded generator in the monkey test, the fuzzer's bytes in
 /// the document fuzzer (tests/fuzz/DocumentFuzzer.cpp).
-template <class Random>
-class Monkey {
+template <class Random> class Monkey {
 public:
     Monkey(MainWindow& window, Random& random) : window_(window), doc_(*window.document()), random_(random) {}
 
@@ -213,7 +211,8 @@ private:
         case 2:
         case 3:
             if (!contacts.empty()) {
-                const GraspRef c = contacts[static_cast<std::size_t>(uniformInt(0, static_cast<int>(contacts.size()) - 1))];
+                const GraspRef c =
+                    contacts[static_cast<std::size_t>(uniformInt(0, static_cast<int>(contacts.size()) - 1))];
                 const double p = doc_.contact(c).position;
                 push(new SlideContactCommand(&doc_, c, p, p + normal(0.003)));
                 return "slide a contact";
@@ -229,7 +228,8 @@ private:
             return "no joint";
         case 5: {
             const Pose2 b = finger.base;
-            push(new MoveFingerCommand(&doc_, f, b, {b.x + normal(0.002), b.y + normal(0.002), b.theta + normal(0.05)}));
+            push(
+                new MoveFingerCommand(&doc_, f, b, {b.x + normal(0.002), b.y + normal(0.002), b.theta + normal(0.05)}));
             return "move a finger base";
         }
         case 6: {
@@ -240,7 +240,8 @@ private:
         case 7:
         case 8:
             if (!contacts.empty()) {
-                const GraspRef c = contacts[static_cast<std::size_t>(uniformInt(0, static_cast<int>(contacts.size()) - 1))];
+                const GraspRef c =
+                    contacts[static_cast<std::size_t>(uniformInt(0, static_cast<int>(contacts.size()) - 1))];
                 const Contact before = doc_.contact(c);
                 Contact after = before;
                 switch (uniformInt(0, 4)) {
@@ -281,8 +282,8 @@ private:
                 return "no outline";
             }
             const int k = uniformInt(0, static_cast<int>(handles.size()) - 1);
-            const Eigen::Vector2d target = handles[static_cast<std::size_t>(k)].point +
-                                           Eigen::Vector2d(normal(0.003), normal(0.003));
+            const Eigen::Vector2d target =
+                handles[static_cast<std::size_t>(k)].point + Eigen::Vector2d(normal(0.003), normal(0.003));
             if (const auto moved = moveOutlineHandle(g.objectShape, g.objectPose, k, target)) {
                 push(new EditObjectShapeCommand(&doc_, g.objectShape, *moved));
             }
@@ -295,13 +296,14 @@ private:
                 const int j = uniformInt(0, nj - 1);
                 if (static_cast<int>(finger.joints[j].link.contacts.size()) < GraspLimits::maxContactsPerLink) {
                     const int at = static_cast<int>(finger.joints[j].link.contacts.size());
-                    push(new AddContactCommand(&doc_, GraspRef::contactRef(f, j, at),
-                                               ExampleGrasps::defaultContact(0.5 * finger.joints[j].link.length,
-                                                                             0.005, Side::Left)));
+                    push(new AddContactCommand(
+                        &doc_, GraspRef::contactRef(f, j, at),
+                        ExampleGrasps::defaultContact(0.5 * finger.joints[j].link.length, 0.005, Side::Left)));
                     return "add a contact";
                 }
             } else if (what == 1 && !contacts.empty()) {
-                const GraspRef c = contacts[static_cast<std::size_t>(uniformInt(0, static_cast<int>(contacts.size()) - 1))];
+                const GraspRef c =
+                    contacts[static_cast<std::size_t>(uniformInt(0, static_cast<int>(contacts.size()) - 1))];
                 push(new RemoveContactCommand(&doc_, c, doc_.contact(c)));
                 return "remove a contact";
             } else if (what == 2 && nj < GraspLimits::maxJoints) {
@@ -312,7 +314,8 @@ private:
                 push(new RemoveJointCommand(&doc_, f, j, finger.joints[j]));
                 return "remove a joint";
             } else if (what == 4 && nf < GraspLimits::maxFingers) {
-                push(new AddFingerCommand(&doc_, nf, ExampleGrasps::defaultFinger("monkey", {normal(0.03), normal(0.03), 0.0})));
+                push(new AddFingerCommand(&doc_, nf,
+                                          ExampleGrasps::defaultFinger("monkey", {normal(0.03), normal(0.03), 0.0})));
                 return "add a finger";
             } else if (what == 5 && nf > 1) {
                 push(new RemoveFingerCommand(&doc_, f, finger));
@@ -339,7 +342,8 @@ private:
         case 14:
             if (!contacts.empty()) {
                 QString why;
-                const GraspRef c = contacts[static_cast<std::size_t>(uniformInt(0, static_cast<int>(contacts.size()) - 1))];
+                const GraspRef c =
+                    contacts[static_cast<std::size_t>(uniformInt(0, static_cast<int>(contacts.size()) - 1))];
                 if (auto cmd = SnapContactCommand::create(&doc_, c, &why)) {
                     push(cmd.release());
                     return "snap a contact";
@@ -349,7 +353,8 @@ private:
         default: {
             // A selection change (not an undo step), as clicks do.
             if (!contacts.empty()) {
-                doc_.setSelection(contacts[static_cast<std::size_t>(uniformInt(0, static_cast<int>(contacts.size()) - 1))]);
+                doc_.setSelection(
+                    contacts[static_cast<std::size_t>(uniformInt(0, static_cast<int>(contacts.size()) - 1))]);
             } else {
                 doc_.setSelection(GraspRef::fingerRef(f));
             }

@@ -82,7 +82,8 @@ void MonkeyTest::tenThousandRandomStepsThenUndoAll()
         }
         doc->recomputeNow();
         const QString bad = badAnalysis(doc->analysis());
-        QVERIFY2(bad.isEmpty(), qPrintable(QStringLiteral("step %1 (%2, seed %3): %4").arg(i).arg(what).arg(seed).arg(bad)));
+        QVERIFY2(bad.isEmpty(),
+                 qPrintable(QStringLiteral("step %1 (%2, seed %3): %4").arg(i).arg(what).arg(seed).arg(bad)));
         if (i % 25 == 0) { // every state the editor reaches saves to a file that opens again
             const LoadResult back = parseProject(serializeProject(doc->grasp()));
             QVERIFY2(back.ok() && *back.grasp == doc->grasp(),
@@ -98,8 +99,9 @@ void MonkeyTest::tenThousandRandomStepsThenUndoAll()
                 (void)window.grab(); // paint everything, plots included
             }
             const QString shown = shownNonFinite(window);
-            QVERIFY2(shown.isEmpty(),
-                     qPrintable(QStringLiteral("step %1 (%2, seed %3) shows: %4").arg(i).arg(what).arg(seed).arg(shown)));
+            QVERIFY2(
+                shown.isEmpty(),
+                qPrintable(QStringLiteral("step %1 (%2, seed %3) shows: %4").arg(i).arg(what).arg(seed).arg(shown)));
         }
     }
     qInfo("%s: %d steps, %d undo steps in the history, %zu fingers at the end", qPrintable(QFileInfo(file).fileName()),

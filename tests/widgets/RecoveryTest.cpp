@@ -580,8 +580,9 @@ void RecoveryTest::theWindowRestoresDiscardsOrKeepsOrphans()
     QVERIFY(!autosave->autosaveNow());
     QCOMPARE(failures.count(), 1);
     const QString shown = window.statusBar()->currentMessage();
-    QVERIFY2(shown.startsWith(QStringLiteral("Autosave failed: cannot write ") + own + QStringLiteral(": it is a folder")),
-             qPrintable(shown));
+    QVERIFY2(
+        shown.startsWith(QStringLiteral("Autosave failed: cannot write ") + own + QStringLiteral(": it is a folder")),
+        qPrintable(shown));
     QVERIFY(doc.isModified());
     QVERIFY(QDir(own).removeRecursively());
     QVERIFY(autosave->autosaveNow());

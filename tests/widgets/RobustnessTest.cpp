@@ -57,7 +57,8 @@ void settle()
 /// The text of the Equilibrium panel's internal-force line.
 QString internalForcesText(MainWindow& window)
 {
-    const auto* label = window.analysisViews()->equilibriumPanel()->findChild<QLabel*>(QStringLiteral("internalForces"));
+    const auto* label =
+        window.analysisViews()->equilibriumPanel()->findChild<QLabel*>(QStringLiteral("internalForces"));
     return label != nullptr ? label->text() : QString();
 }
 
@@ -88,7 +89,8 @@ void RobustnessTest::aGraspAtEveryLimitOpensAnalysesChecksAndDraws()
     QVERIFY(a.stiffness.allFinite());
     QCOMPARE(static_cast<int>(a.sensitivities.size()), GraspLimits::maxFingers * (88 * 5 + 10));
     // Every contact of the equilibrium panel's internal forces, computed on the open.
-    QVERIFY2(internalForcesText(window).contains(QStringLiteral("1408 contacts")), qPrintable(internalForcesText(window)));
+    QVERIFY2(internalForcesText(window).contains(QStringLiteral("1408 contacts")),
+             qPrintable(internalForcesText(window)));
     // The layout checks ran over every link and contact (a finding or a clean list, not "skipped").
     const std::vector<LayoutFinding>& findings = window.analysisViews()->checker()->findings();
     for (const LayoutFinding& f : findings) {
@@ -193,7 +195,8 @@ void RobustnessTest::aFullDiskKeepsTheFilesAndTheUnsavedWork()
         QVERIFY(full.ok());
         QVERIFY(!window.files()->saveTo(path));
         const QString saveError = window.files()->lastError();
-        QVERIFY2(saveError.startsWith(QStringLiteral("cannot write %1: File too large").arg(path)), qPrintable(saveError));
+        QVERIFY2(saveError.startsWith(QStringLiteral("cannot write %1: File too large").arg(path)),
+                 qPrintable(saveError));
         QVERIFY(!autosave.autosaveNow());
         QString why;
         QVERIFY(!window.analysisViews()->plotsPanel()->exportCurrent(plot, &why));

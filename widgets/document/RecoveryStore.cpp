@@ -132,13 +132,12 @@ bool RecoveryStore::write(const Grasp& grasp, const QString& originalPath, const
     options.verify = [](std::string_view back) -> std::string {
         QJsonParseError parse{};
         QJsonDocument::fromJson(QByteArray(back.data(), static_cast<qsizetype>(back.size())), &parse);
-        return parse.error == QJsonParseError::NoError ? std::string()
-                                                       : "the recovery file read back is not JSON: " +
-                                                             parse.errorString().toStdString();
+        return parse.error == QJsonParseError::NoError
+                   ? std::string()
+                   : "the recovery file read back is not JSON: " + parse.errorString().toStdString();
     };
-    const SafeWriteResult written =
-        writeFileSafely(path.toStdString(), std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
-                        options);
+    const SafeWriteResult written = writeFileSafely(
+        path.toStdString(), std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())), options);
     if (!written.ok()) {
         setError(error, QString::fromStdString(written.error));
         return false;

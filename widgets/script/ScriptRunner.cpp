@@ -146,8 +146,8 @@ bool ScriptRunner::replacesProject(const QString& path, QString* why) const
     }
     const QFileInfo a(path);
     const QFileInfo b(project);
-    const bool same = a.exists() ? a.canonicalFilePath() == b.canonicalFilePath()
-                                 : a.absoluteFilePath() == b.absoluteFilePath();
+    const bool same =
+        a.exists() ? a.canonicalFilePath() == b.canonicalFilePath() : a.absoluteFilePath() == b.absoluteFilePath();
     if (same && why != nullptr) {
         *why = QStringLiteral("not written: %1 is the project this script edits; choose another --output-dir "
                               "or script name")

@@ -18,12 +18,14 @@ constexpr int maxRecent = 10;
 
 FileController::FileController(GraspDocument* document, QWidget* window) : document_(document), window_(window) {}
 
-void FileController::fail(const QString& title, const QString& message)
+void FileController::fail(const QString& title, const QString& message, const QString& detail)
 {
     lastError_ = message;
     emit error(message);
     if (interactive_) {
-        QMessageBox::warning(window_, title, message);
+        QMessageBox box(QMessageBox::Warning, title, message, QMessageBox::Ok, window_);
+        box.setInformativeText(detail);
+        box.exec();
     }
 }
 
@@ -85,7 +87,7 @@ bool FileController::openFile(const QString& filePath)
     QString error;
     if (!document_->load(filePath, &error)) {
         // The loader names the field; the message names the file too (file-level errors already do).
-        fail(tr("Cannot open"), error.isEmpty()              ? tr("%1: cannot be read").arg(filePath)
+        fail(tr("Cannot open"), error.isEmpty()            ? tr("%1: cannot be read").arg(filePath)
                                 : error.contains(filePath) ? error
                                                            : QStringLiteral("%1: %2").arg(filePath, error));
         return false;
@@ -123,7 +125,10 @@ bool FileController::saveTo(const QString& filePath)
 {
     QString error;
     if (!document_->save(filePath, &error)) {
-        fail(tr("Cannot save"), error);
+        fail(tr("Cannot save"), error,
+             tr("Nothing was lost: the file on disk is as it was, and your changes are still here, unsaved. "
+                "Free some space or choose another folder with File > Save As."));
+        emit status(tr("Not saved: %1").arg(error));
         return false;
     }
     addRecent(filePath);

@@ -40,7 +40,7 @@ signals:
 
 private:
     void addRecent(const QString& filePath);
-    void fail(const QString& title, const QString& message);
+    void fail(const QString& title, const QString& message, const QString& detail = {});
 
     GraspDocument* document_;
     QWidget* window_;

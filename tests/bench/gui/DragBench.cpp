@@ -4,16 +4,16 @@
 // the 95th percentile of one move.
 //
 //   QT_QPA_PLATFORM=offscreen build/tests/bench/gui/prehensile-gui-bench
+#include "../../core/LimitGrasp.h"
 #include "canvas/GraspCanvas.h"
 #include "document/ExampleGrasps.h"
 #include "document/GraspDocument.h"
+#include "document/LayoutChecker.h"
 #include "geometry/Kinematics.h"
+#include "io/ProjectFile.h"
+#include "window/AnalysisViews.h"
 #include "window/FileController.h"
 #include "window/MainWindow.h"
-#include "window/AnalysisViews.h"
-#include "document/LayoutChecker.h"
-#include "io/ProjectFile.h"
-#include "../../core/LimitGrasp.h"
 
 #include <Eigen/Geometry>
 #include <benchmark/benchmark.h>

@@ -124,10 +124,9 @@ void SensitivityOverlay::rebuild()
     // most of a second). The table lists them all.
     constexpr std::size_t maxArrows = 48;
     if (arrows_.size() > maxArrows) {
-        std::partial_sort(arrows_.begin(), arrows_.begin() + maxArrows, arrows_.end(),
-                          [](const Arrow& x, const Arrow& y) {
-                              return std::abs(x.relativeEffect) > std::abs(y.relativeEffect);
-                          });
+        std::partial_sort(
+            arrows_.begin(), arrows_.begin() + maxArrows, arrows_.end(),
+            [](const Arrow& x, const Arrow& y) { return std::abs(x.relativeEffect) > std::abs(y.relativeEffect); });
         arrows_.resize(maxArrows);
     }
     for (Arrow& arrow : arrows_) {

@@ -12,8 +12,8 @@
 #include <QShowEvent>
 #include <QThread>
 #include <QTimer>
-#include <memory>
 #include <QVBoxLayout>
+#include <memory>
 #include <qcustomplot.h>
 
 namespace prehensile::widgets {
