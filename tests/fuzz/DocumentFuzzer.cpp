@@ -20,7 +20,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <fuzzer/FuzzedDataProvider.h>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -31,13 +30,32 @@ using namespace prehensile::widgets;
 
 namespace {
 
-/// The monkey's choices from the fuzzer's bytes; when they run out, the script ends.
-struct BytesRandom {
-    explicit BytesRandom(FuzzedDataProvider& p) : bytes(p) {}
-    int uniformInt(int lo, int hi) { return bytes.ConsumeIntegralInRange<int>(lo, hi); }
-    double uniform(double lo, double hi) { return bytes.ConsumeFloatingPointInRange<double>(lo, hi); }
-    double normal(double sigma) { return sigma * bytes.ConsumeFloatingPointInRange<double>(-3.0, 3.0); }
-    FuzzedDataProvider& bytes;
+/// The monkey's choices from the fuzzer's bytes, a byte or two per choice (written here rather
+/// than clang's FuzzedDataProvider so that the replay of regressions builds with any compiler);
+/// when they run out, the script ends.
+class BytesRandom {
+public:
+    BytesRandom(const std::uint8_t* data, std::size_t size) : data_(data), left_(size) {}
+    std::size_t remaining() const { return left_; }
+    int uniformInt(int lo, int hi)
+    {
+        const auto range = static_cast<std::uint64_t>(static_cast<std::int64_t>(hi) - lo);
+        return range == 0 ? lo : lo + static_cast<int>(take(range < 256 ? 1 : 2) % (range + 1));
+    }
+    double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(take(2)) / 65535.0; }
+    double normal(double sigma) { return sigma * uniform(-3.0, 3.0); }
+
+private:
+    std::uint64_t take(int bytes)
+    {
+        std::uint64_t v = 0;
+        for (int k = 0; k < bytes && left_ > 0; ++k, --left_) {
+            v = (v << 8) | *data_++;
+        }
+        return v;
+    }
+    const std::uint8_t* data_;
+    std::size_t left_;
 };
 
 struct Harness {
@@ -102,10 +120,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     GraspDocument& doc = *h.window->document();
     doc.reset(start);
     doc.undoStack()->clear();
-    FuzzedDataProvider bytes(reinterpret_cast<const std::uint8_t*>(edits.data()), edits.size());
-    BytesRandom random(bytes);
+    BytesRandom random(reinterpret_cast<const std::uint8_t*>(edits.data()), edits.size());
     test::Monkey<BytesRandom> monkey(*h.window, random);
-    for (int step = 0; step < 64 && bytes.remaining_bytes() > 0; ++step) {
+    for (int step = 0; step < 64 && random.remaining() > 0; ++step) {
         QUndoStack* stack = doc.undoStack();
         switch (random.uniformInt(0, 9)) {
         case 0:

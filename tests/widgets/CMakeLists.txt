@@ -42,3 +42,16 @@ add_test(NAME widgets.MonkeyTest COMMAND MonkeyTest)
 set_tests_properties(widgets.MonkeyTest PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data"
   TIMEOUT 900)
+
+# The document fuzzer (tests/fuzz/DocumentFuzzer.cpp) replayed without libFuzzer on every input
+# it found a fault with, and on the example projects (docs/fuzzing.md).
+add_executable(prehensile-document-fuzz-replay ${PROJECT_SOURCE_DIR}/tests/fuzz/DocumentFuzzer.cpp
+  ${PROJECT_SOURCE_DIR}/tests/fuzz/FuzzReplayMain.cpp)
+target_link_libraries(prehensile-document-fuzz-replay PRIVATE prehensile-widgets Qt6::Test)
+target_compile_definitions(prehensile-document-fuzz-replay PRIVATE PREHENSILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME widgets.DocumentFuzzRegressions
+  COMMAND prehensile-document-fuzz-replay ${PROJECT_SOURCE_DIR}/tests/data/document-fuzz-regressions
+    ${PROJECT_SOURCE_DIR}/projects)
+set_tests_properties(widgets.DocumentFuzzRegressions PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config"
+  TIMEOUT 300)

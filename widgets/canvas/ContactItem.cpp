@@ -50,7 +50,7 @@ void drawArrow(QPainter& painter, const QPointF& from, const QPointF& to, const 
 {
     const QPointF d = to - from;
     const double length = std::hypot(d.x(), d.y());
-    if (length < 1.0) {
+    if (!(length >= 1.0) || !std::isfinite(length)) { // NaN and infinity too: nothing to draw
         return;
     }
     const QPointF u = d / length;

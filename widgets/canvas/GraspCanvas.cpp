@@ -106,7 +106,9 @@ void GraspCanvas::syncWithModel()
     }
     // Force arrows: the largest force is drawn at 15 % of the hand's size.
     const double extent = std::max(box.diagonal().norm(), 0.01);
-    metresPerNewton_ = maxForce > 0.0 && std::isfinite(maxForce) ? 0.15 * extent / maxForce : 0.0;
+    // A hand 1e300 m across has an infinite diagonal: no scale then, rather than infinite arrows.
+    const double scale = 0.15 * extent / maxForce;
+    metresPerNewton_ = maxForce > 0.0 && std::isfinite(scale) ? scale : 0.0;
     state_.selection = document_->selection();
     if (!document_->isValidRef(state_.hover)) {
         state_.hover = {};

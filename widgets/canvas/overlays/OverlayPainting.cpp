@@ -12,7 +12,7 @@ void arrow(QPainter& painter, const QPointF& from, const QPointF& to, const QCol
 {
     const QPointF d = to - from;
     const double len = std::hypot(d.x(), d.y());
-    if (len < 1e-9) {
+    if (!(len >= 1e-9) || !std::isfinite(len)) { // NaN and infinity too: nothing to draw
         return;
     }
     const QPointF u = d / len;
