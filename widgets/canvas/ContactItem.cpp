@@ -79,7 +79,7 @@ void ContactItem::syncWithModel(const Contact& contact, const Transform2& frame,
     force_ = contact.normalForce;
 }
 
-void ContactItem::paint(QPainter& painter, const CanvasState& state, double metresPerNewton) const
+void ContactItem::paint(QPainter& painter, const CanvasState& state, double metresPerNewton, bool detailed) const
 {
     const ViewTransform& v = state.view;
     const CanvasPalette& pal = state.palette;
@@ -90,18 +90,22 @@ void ContactItem::paint(QPainter& painter, const CanvasState& state, double metr
     // Local geometry: the link surface bends away from the object (centre at -n / kappa_f), the
     // object surface bends the other way (centre at +n / kappa_o).
     painter.setBrush(Qt::NoBrush);
-    painter.setPen(QPen(pal.fingerSurface, 2.2, Qt::SolidLine, Qt::RoundCap));
-    painter.drawPath(arcPath(v, point_, normal_, tangent_, kappaFinger_));
-    painter.setPen(QPen(pal.objectSurface, 2.2, Qt::SolidLine, Qt::RoundCap));
-    painter.drawPath(arcPath(v, point_, -normal_, tangent_, kappaObject_));
+    if (detailed || selected || hovered) {
+        painter.setPen(QPen(pal.fingerSurface, 2.2, Qt::SolidLine, Qt::RoundCap));
+        painter.drawPath(arcPath(v, point_, normal_, tangent_, kappaFinger_));
+        painter.setPen(QPen(pal.objectSurface, 2.2, Qt::SolidLine, Qt::RoundCap));
+        painter.drawPath(arcPath(v, point_, -normal_, tangent_, kappaObject_));
+    }
 
     // The normal, and the force the link applies to the object along it.
     const double arrow = std::max(v.toPxLength(force_ * metresPerNewton), 8.0);
     const QPointF n(normal_.x(), -normal_.y());
     QColor normal = pal.normal;
     normal.setAlpha(150);
-    painter.setPen(QPen(normal, 1.0));
-    painter.drawLine(p - n * 10.0, p + n * (arrow + 10.0));
+    if (detailed || selected || hovered) {
+        painter.setPen(QPen(normal, 1.0));
+        painter.drawLine(p - n * 10.0, p + n * (arrow + 10.0));
+    }
     drawArrow(painter, p, p + n * arrow, pal.force, 2.2);
 
     if (selected || hovered) {

@@ -16,7 +16,8 @@ namespace prehensile::widgets {
 class ContactItem {
 public:
     void syncWithModel(const Contact& contact, const Transform2& frame, const GraspRef& ref);
-    void paint(QPainter& painter, const CanvasState& state, double metresPerNewton) const;
+    /// detailed: with the surface arcs and the normal (off when hundreds of contacts are shown).
+    void paint(QPainter& painter, const CanvasState& state, double metresPerNewton, bool detailed = true) const;
 
     const GraspRef& ref() const { return ref_; }
     Eigen::Vector2d point() const { return point_; }

@@ -211,8 +211,17 @@ void GraspCanvas::paintEvent(QPaintEvent*)
     for (const FingerItem& f : fingers_) {
         f.paint(painter, state_);
     }
+    // Level of detail: with more than 256 contacts on the screen their surface arcs and normals
+    // are an unreadable thicket that costs most of a repaint (a grasp at the file limits has
+    // 1,408); the dots and force arrows stay, and zooming in brings the arcs back.
+    constexpr int maxDetailedContacts = 256;
+    const QRectF screen = rect();
+    const int onScreen = static_cast<int>(std::count_if(contacts_.begin(), contacts_.end(), [&](const ContactItem& c) {
+        return screen.contains(state_.view.toPx(c.point()));
+    }));
+    const bool detailed = onScreen <= maxDetailedContacts;
     for (const ContactItem& c : contacts_) {
-        c.paint(painter, state_, metresPerNewton_);
+        c.paint(painter, state_, metresPerNewton_, detailed);
     }
     for (const auto& overlay : overlays_) {
         if (overlay->isShown()) {

@@ -68,10 +68,11 @@ void LayoutOverlay::paint(QPainter& painter, const CanvasState& state) const
     }
     const ViewTransform& view = state.view;
     painter.save();
-    // The parts of the first findings (errors come first) and of the focused one are filled; past
-    // that only the markers are drawn, so that hundreds of findings (a grasp at the file limits)
-    // keep a repaint within a drag's frame. The Checks list has them all.
+    // The parts of the first findings (errors come first) and of the focused one are filled, and
+    // the first 256 get a marker; past that nothing is drawn, so that a thousand findings (a grasp
+    // at the file limits) keep a repaint within a drag's frame. The Checks list has them all.
     constexpr std::size_t maxHighlighted = 64;
+    constexpr std::size_t maxMarked = 256;
     for (std::size_t i = 0; i < findings.size(); ++i) {
         const LayoutFinding& finding = findings[i];
         if (finding.severity == FindingSeverity::Info) {
@@ -79,6 +80,9 @@ void LayoutOverlay::paint(QPainter& painter, const CanvasState& state) const
         }
         const bool emphasised = static_cast<int>(i) == checker_->focusedFinding();
         const bool highlighted = emphasised || i < maxHighlighted;
+        if (!emphasised && i >= maxMarked) {
+            continue;
+        }
         const QColor colour = severityColour(finding.severity);
         for (const LayoutPart& part : highlighted ? finding.parts : std::vector<LayoutPart>{}) {
             const bool fingerOk = part.finger >= 0 && part.finger < static_cast<int>(g.fingers.size());
