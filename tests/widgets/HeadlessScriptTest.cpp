@@ -56,6 +56,27 @@ QByteArray readAll(const QString& path)
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
+/// A copy of the paper example as DIR/hand.grasp.json and a script DIR/NAME with `text`.
+struct ScriptedProject {
+    QString project;
+    QString script;
+    QByteArray before; ///< the project's bytes before the run
+};
+
+ScriptedProject scriptedProject(const QTemporaryDir& dir, const QString& scriptName, const QByteArray& text)
+{
+    ScriptedProject s;
+    s.project = dir.filePath(QStringLiteral("hand.grasp.json"));
+    QFile::copy(source(QStringLiteral("projects/paper-example.grasp.json")), s.project);
+    s.before = readAll(s.project);
+    s.script = dir.filePath(scriptName);
+    QFile f(s.script);
+    if (f.open(QIODevice::WriteOnly)) {
+        f.write(text);
+    }
+    return s;
+}
+
 } // namespace
 
 class HeadlessScriptTest : public QObject {
@@ -140,17 +161,14 @@ void HeadlessScriptTest::theOutputsNeverReplaceTheProjectTheScriptEdits()
     // says why it did not write that output, still writes the others, and exits 2 (its outputs
     // cannot all be written), not 1.
     QTemporaryDir dir;
-    const QString project = dir.filePath(QStringLiteral("hand.grasp.json"));
-    QVERIFY(QFile::copy(source(QStringLiteral("projects/paper-example.grasp.json")), project));
-    const QByteArray before = readAll(project);
-    const QString script = dir.filePath(QStringLiteral("hand.script.json"));
-    {
-        QFile f(script);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(R"({"project": "hand.grasp.json", "steps": [
+    const ScriptedProject s =
+        scriptedProject(dir, QStringLiteral("hand.script.json"), R"({"project": "hand.grasp.json", "steps": [
             {"do": "set", "parameter": "fingers[0].joints[0].stiffness", "value": 99},
             {"do": "expect", "verdict": "unstable"}]})");
-    }
+    const QString& project = s.project;
+    const QString& script = s.script;
+    const QByteArray& before = s.before;
+    QVERIFY(!before.isEmpty());
     const Run r = runApp(
         {QStringLiteral("--headless"), QStringLiteral("--script"), script, QStringLiteral("--output-dir"), dir.path()});
     QCOMPARE(r.exitCode, 2);
@@ -165,17 +183,14 @@ void HeadlessScriptTest::aSaveOnAFullDiskFailsAndKeepsTheProject()
     // The headless save step (the editor's Save) on a disk that fills up at 1 KiB: the step
     // fails naming the file and the reason, the project keeps its bytes, no temporary file stays.
     QTemporaryDir dir;
-    const QString project = dir.filePath(QStringLiteral("hand.grasp.json"));
-    QVERIFY(QFile::copy(source(QStringLiteral("projects/paper-example.grasp.json")), project));
-    const QByteArray before = readAll(project);
-    const QString script = dir.filePath(QStringLiteral("save.script.json"));
-    {
-        QFile f(script);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(R"({"project": "hand.grasp.json", "steps": [
+    const ScriptedProject s =
+        scriptedProject(dir, QStringLiteral("save.script.json"), R"({"project": "hand.grasp.json", "steps": [
             {"do": "set", "parameter": "fingers[0].joints[0].stiffness", "value": 12},
             {"do": "save"}]})");
-    }
+    const QString& project = s.project;
+    const QString& script = s.script;
+    const QByteArray& before = s.before;
+    QVERIFY(!before.isEmpty());
     QProcess p;
     p.setProgram(QStringLiteral("sh"));
     p.setArguments({QStringLiteral("-c"), QStringLiteral("trap '' XFSZ; ulimit -f 2; exec \"$0\" \"$@\""),
