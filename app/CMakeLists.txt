@@ -6,6 +6,7 @@ add_executable(prehensile-cli
   cli/AnalyzeCommand.cpp
   cli/CheckCommand.cpp
   cli/BalanceCommand.cpp
+  cli/CloseCommand.cpp
   cli/SweepCommand.cpp
   cli/ModeEnergyCommand.cpp
 )

@@ -7,8 +7,11 @@ add_library(prehensile-core STATIC
   geometry/PlacedContacts.cpp
   geometry/OutlineContacts.cpp
   geometry/OutlineHandles.cpp
+  geometry/LinkSurface.cpp
+  geometry/PlaceContact.cpp
   collision/CollisionBodies.cpp
   collision/LayoutCheck.cpp
+  collision/CloseHand.cpp
   collision/LayoutFindingFormat.cpp
   equilibrium/ContactWrenches.cpp
   equilibrium/LeastDistance.cpp

@@ -23,6 +23,7 @@ add_library(prehensile-widgets STATIC
   commands/RemoveContactCommand.cpp
   commands/ReplaceGraspCommand.cpp
   commands/BalanceForcesCommand.cpp
+  commands/CloseHandCommand.cpp
   commands/SnapContactCommand.cpp
   commands/ScaleInternalForceCommand.cpp
   commands/EditObjectShapeCommand.cpp

@@ -1,5 +1,6 @@
 #include "Commands.h"
 
+#include "collision/LayoutFinding.h"
 #include "io/AnalysisJson.h"
 #include "mechanics/Analysis.h"
 
@@ -15,6 +16,7 @@ void addAnalyzeCommand(CLI::App& app, RunState& state)
         std::string file;
         std::string format = "text";
         bool noSensitivities = false;
+        bool requireValidLayout = false;
     };
     auto options = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("analyze", "Wrench G^fs, stiffness H^fs, eigenvalues, verdict, joint torques "
@@ -22,6 +24,8 @@ void addAnalyzeCommand(CLI::App& app, RunState& state)
     cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
     cmd->add_option("--format", options->format, "output format")->check(CLI::IsMember({"text", "json"}));
     cmd->add_flag("--no-sensitivities", options->noSensitivities, "skip the sensitivities");
+    cmd->add_flag("--require-valid-layout", options->requireValidLayout,
+                  "exit 1 when the layout checks find an error (or cannot run): the grasp cannot exist as drawn");
     cmd->callback([options, &state]() {
         const std::optional<Grasp> grasp = loadForCommand(options->file, state);
         if (!grasp) {
@@ -36,6 +40,14 @@ void addAnalyzeCommand(CLI::App& app, RunState& state)
                 std::cerr << "prehensile-cli: " << options->file << ": " << p.message << "\n";
             }
             state.exitCode = Degenerate;
+        }
+        if (options->requireValidLayout) {
+            const LayoutSummary layout = summarizeLayout(checkLayout(*grasp));
+            if (layout.errors > 0 || layout.incomplete) {
+                std::cerr << "prehensile-cli: " << options->file << ": layout invalid: " << layoutSummaryText(layout)
+                          << " (prehensile-cli check " << options->file << " lists them)\n";
+                state.exitCode = Degenerate;
+            }
         }
     });
 }

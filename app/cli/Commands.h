@@ -27,6 +27,7 @@ std::optional<Grasp> loadForCommand(const std::string& path, RunState& state);
 void addAnalyzeCommand(CLI::App& app, RunState& state);
 void addCheckCommand(CLI::App& app, RunState& state);
 void addBalanceCommand(CLI::App& app, RunState& state);
+void addCloseCommand(CLI::App& app, RunState& state);
 void addSweepCommand(CLI::App& app, RunState& state);
 void addModeEnergyCommand(CLI::App& app, RunState& state);
 

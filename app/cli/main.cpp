@@ -34,6 +34,7 @@ int main(int argc, char** argv)
     addAnalyzeCommand(app, state);
     addCheckCommand(app, state);
     addBalanceCommand(app, state);
+    addCloseCommand(app, state);
     addSweepCommand(app, state);
     addModeEnergyCommand(app, state);
     try {

@@ -2,6 +2,7 @@
 
 #include "geometry/ConvexDecomposition.h"
 #include "geometry/Kinematics.h"
+#include "geometry/LinkSurface.h"
 
 #include <algorithm>
 #include <cmath>
@@ -154,6 +155,21 @@ std::vector<Body> layoutBodies(const Grasp& grasp, const BoxUnits& units)
             if (setPolygon(body.polygon, v)) {
                 body.bounds = polygonBounds(body.polygon);
                 bodies.push_back(body);
+            }
+            // The pads: part of the link, so the same body for every check.
+            for (const Contact& c : link.contacts) {
+                for (const auto& piece : padSurface(c, link.thickness).bodyPieces(padPolygonSegments)) {
+                    std::vector<b2Vec2> pv;
+                    for (const Eigen::Vector2d& p : piece) {
+                        pv.push_back(units.toBox(f.topLeftCorner<2, 2>() * p + f.topRightCorner<2, 1>()));
+                    }
+                    Body pad;
+                    pad.part = body.part;
+                    if (setPolygon(pad.polygon, pv)) {
+                        pad.bounds = polygonBounds(pad.polygon);
+                        bodies.push_back(pad);
+                    }
+                }
             }
         }
     }

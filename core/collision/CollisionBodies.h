@@ -54,8 +54,12 @@ struct Overlap {
     Eigen::Vector2d place = Eigen::Vector2d::Zero();
 };
 
-/// Links as boxes (length x thickness about the axis; none for a zero length or thickness) and
-/// a palm disc at each finger base whose first link has a thickness (radius half of it).
+/// Chords along a pad's surface in its polygons (with the two roots, Box2D's 8 vertices at most).
+inline constexpr int padPolygonSegments = 5;
+
+/// Links as boxes (length x thickness about the axis; none for a zero length or thickness) with
+/// the pads of their contacts (PadSurface, each piece a body of the link), and a palm disc at each
+/// finger base whose first link has a thickness (radius half of it).
 std::vector<Body> layoutBodies(const Grasp& grasp, const BoxUnits& units);
 
 /// Most vertices of the object's polygon; a finer tessellation is coarsened to fit.

@@ -57,6 +57,21 @@ std::string bodyName(const LayoutPart& p)
     return p.kind == LayoutPart::Kind::Palm ? "palm at " + partPath(p) + ".base" : partPath(p);
 }
 
+/// A link is its box and its pads, several bodies of one part: one finding per pair of parts,
+/// the deepest.
+void keepDeepest(std::vector<LayoutFinding>& out, LayoutFinding finding)
+{
+    for (LayoutFinding& f : out) {
+        if (f.kind == finding.kind && f.parts == finding.parts) {
+            if (finding.value > f.value) {
+                f = std::move(finding);
+            }
+            return;
+        }
+    }
+    out.push_back(std::move(finding));
+}
+
 void checkBodies(const Grasp& grasp, const ObjectOutline& outline, const LayoutCheckOptions& options,
                  std::vector<LayoutFinding>& out)
 {
@@ -68,13 +83,13 @@ void checkBodies(const Grasp& grasp, const ObjectOutline& outline, const LayoutC
         for (const Body& body : bodies) {
             const auto o = collision::overlap(body, object, units);
             if (o && o->depth > options.penetrationTolerance) {
-                out.push_back({FindingSeverity::Error,
-                               FindingKind::LinkObjectPenetration,
-                               {body.part, objectPart},
-                               o->place,
-                               o->depth,
-                               bodyName(body.part) + ": goes " + mm(o->depth) + " into the object (tolerance " +
-                                   mm(options.penetrationTolerance) + ")"});
+                keepDeepest(out, {FindingSeverity::Error,
+                                  FindingKind::LinkObjectPenetration,
+                                  {body.part, objectPart},
+                                  o->place,
+                                  o->depth,
+                                  bodyName(body.part) + ": goes " + mm(o->depth) + " into the object (tolerance " +
+                                      mm(options.penetrationTolerance) + ")"});
             }
         }
     }
@@ -85,13 +100,13 @@ void checkBodies(const Grasp& grasp, const ObjectOutline& outline, const LayoutC
             }
             const auto o = collision::overlap(bodies[a], bodies[b], units);
             if (o && o->depth > options.linkOverlapTolerance) {
-                out.push_back({FindingSeverity::Error,
-                               FindingKind::LinkLinkOverlap,
-                               {bodies[a].part, bodies[b].part},
-                               o->place,
-                               o->depth,
-                               bodyName(bodies[a].part) + " and " + bodyName(bodies[b].part) + ": overlap by " +
-                                   mm(o->depth) + " (tolerance " + mm(options.linkOverlapTolerance) + ")"});
+                keepDeepest(out, {FindingSeverity::Error,
+                                  FindingKind::LinkLinkOverlap,
+                                  {bodies[a].part, bodies[b].part},
+                                  o->place,
+                                  o->depth,
+                                  bodyName(bodies[a].part) + " and " + bodyName(bodies[b].part) + ": overlap by " +
+                                      mm(o->depth) + " (tolerance " + mm(options.linkOverlapTolerance) + ")"});
             }
         }
     }
@@ -239,6 +254,29 @@ bool checksIncomplete(const std::vector<LayoutFinding>& findings)
     return std::any_of(findings.begin(), findings.end(), [](const LayoutFinding& f) {
         return f.kind == FindingKind::ChecksSkipped && f.severity != FindingSeverity::Info;
     });
+}
+
+LayoutSummary summarizeLayout(const std::vector<LayoutFinding>& findings)
+{
+    LayoutSummary s;
+    for (const LayoutFinding& f : findings) {
+        switch (f.severity) {
+        case FindingSeverity::Error:
+            ++s.errors;
+            break;
+        case FindingSeverity::Warning:
+            ++s.warnings;
+            break;
+        case FindingSeverity::Info:
+            ++s.info;
+            break;
+        }
+        if (f.kind == FindingKind::ChecksSkipped && f.severity == FindingSeverity::Info) {
+            s.hasOutline = false;
+        }
+    }
+    s.incomplete = checksIncomplete(findings);
+    return s;
 }
 
 bool hasErrors(const std::vector<LayoutFinding>& findings)

@@ -67,6 +67,25 @@ inline constexpr double maxCheckedLayoutExtent = 100.0;
 std::vector<LayoutFinding> checkLayout(const Grasp& grasp, const LayoutCheckOptions& options = {});
 
 bool hasErrors(const std::vector<LayoutFinding>& findings);
+
+/// The layout half of the verdict, in counts.
+struct LayoutSummary {
+    int errors = 0;
+    int warnings = 0;
+    int info = 0;
+    bool incomplete = false; ///< checks that should have run could not (checksIncomplete)
+    bool hasOutline = true;  ///< false: the object has no outline, so nothing was checked against it
+};
+
+LayoutSummary summarizeLayout(const std::vector<LayoutFinding>& findings);
+
+/// A grasp is valid when it is mechanically stable and its layout has no error and was checked
+/// (docs/analysis.md, "Valid grasps"): stable numbers about contacts that float off the object,
+/// or links inside it, are about a grasp that cannot exist.
+inline bool graspValid(bool stable, const LayoutSummary& layout)
+{
+    return stable && layout.errors == 0 && !layout.incomplete;
+}
 /// True when checks that should have run could not (a ChecksSkipped warning): the layout is
 /// then unknown, and `prehensile-cli check` fails as it does on an error.
 bool checksIncomplete(const std::vector<LayoutFinding>& findings);

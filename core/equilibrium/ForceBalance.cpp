@@ -32,6 +32,13 @@ struct ScaledWrenches {
     int rank = 0;
 };
 
+/// A direction of W whose pivot is below this fraction of the largest is no constraint: every
+/// normal of a disc passes through its centre, so the moment row of W is rounding noise (1e-10
+/// relative after a joint moves 1e-10 rad), and balancing that noise exactly would move the
+/// forces by O(1). What it leaves unbalanced is at most this relative to the forces, far inside
+/// the analysis' equilibrium tolerance (1e-6 relative).
+constexpr double wrenchRankTolerance = 1e-8;
+
 /// With withBasis the n x (n - rank) null-space basis too, which costs O(n^2) memory and time:
 /// only balanceForces needs it; the rank and the row space are O(n).
 ScaledWrenches scaledWrenches(const Grasp& grasp, bool withBasis)
@@ -50,7 +57,7 @@ ScaledWrenches scaledWrenches(const Grasp& grasp, bool withBasis)
     if (n > 0) {
         s.scaled.row(2) /= s.length;
         Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(s.scaled.transpose());
-        qr.setThreshold(1e-10);
+        qr.setThreshold(wrenchRankTolerance);
         s.rank = static_cast<int>(qr.rank());
         s.rowSpace = qr.householderQ() * Eigen::MatrixXd::Identity(n, s.rank);
         if (withBasis) {

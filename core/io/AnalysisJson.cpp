@@ -1,5 +1,7 @@
 #include "io/AnalysisJson.h"
 
+#include "collision/LayoutFinding.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -46,12 +48,28 @@ std::string jointName(const Grasp& g, int finger, int joint)
 
 } // namespace
 
+std::string layoutSummaryText(const LayoutSummary& layout)
+{
+    if (layout.incomplete) {
+        return "not checked (the layout is too large for the checks)";
+    }
+    const auto count = [](int n, const char* what) { return std::to_string(n) + " " + what + (n == 1 ? "" : "s"); };
+    return count(layout.errors, "error") + ", " + count(layout.warnings, "warning") +
+           (layout.hasOutline ? "" : " (no outline: contacts not checked against the object)");
+}
+
 std::string analysisToJson(const Analysis& a, const Grasp& g, int indent)
 {
     Json j;
     j["verdict"] = verdictName(a.verdict);
     j["stable"] = a.stable();
     j["reason"] = a.reason;
+    const LayoutSummary layout = summarizeLayout(checkLayout(g));
+    j["layout"] = {{"errors", layout.errors},
+                   {"warnings", layout.warnings},
+                   {"checked", !layout.incomplete},
+                   {"has_outline", layout.hasOutline}};
+    j["grasp_valid"] = graspValid(a.stable(), layout);
     if (!a.valid()) {
         Json problems = Json::array();
         for (const GraspProblem& p : a.problems) {
@@ -100,7 +118,14 @@ std::string analysisToText(const Analysis& a, const Grasp& g)
 {
     std::ostringstream out;
     out << "grasp: " << (g.name.empty() ? "(unnamed)" : g.name) << "\n";
+    const LayoutSummary layout = summarizeLayout(checkLayout(g));
+    if (layout.errors > 0 || layout.incomplete) {
+        out << "LAYOUT INVALID: " << layoutSummaryText(layout)
+            << " (prehensile-cli check lists them); the numbers below are about a grasp that cannot exist\n";
+    }
     out << "verdict: " << verdictName(a.verdict) << " (" << a.reason << ")\n";
+    out << "layout: " << layoutSummaryText(layout)
+        << "; grasp valid: " << (graspValid(a.stable(), layout) ? "yes" : "no") << "\n";
     if (!a.valid()) {
         for (const GraspProblem& p : a.problems) {
             out << "  " << p.message << "\n";

@@ -7,7 +7,13 @@
 
 namespace prehensile {
 
-/// The analysis as JSON text (docs/cli.md lists the keys): wrench, stiffness, eigenvalues,
+struct LayoutSummary;
+
+/// The layout counts in words: "8 errors, 0 warnings", "not checked (...)".
+std::string layoutSummaryText(const LayoutSummary& layout);
+
+/// The analysis as JSON text (docs/cli.md lists the keys): verdict, stable, reason, layout
+/// (error and warning counts of checkLayout), grasp_valid (stable and no layout error), wrench, stiffness, eigenvalues,
 /// eigenvectors (row p belongs to eigenvalue p), stable, verdict, reason, in_equilibrium,
 /// joint_torques, fingers (per-finger wrench, stiffness, Q), sensitivities, problems.
 std::string analysisToJson(const Analysis& analysis, const Grasp& grasp, int indent = 2);

@@ -180,13 +180,22 @@ std::vector<Contact> readContacts(const ObjectReader& owner, std::string_view to
 
 Joint readJoint(const Json& value, const std::string& path)
 {
-    const ObjectReader joint(value, path,
-                             {"type", "offset_angle", "q0", "stiffness", "length", "thickness", "contacts"});
+    const ObjectReader joint(
+        value, path,
+        {"type", "offset_angle", "q0", "stiffness", "closing_direction", "length", "thickness", "contacts"});
     Joint j;
     j.type = readChoice(joint.required("type"), joint.pathOf("type"), jointTypeNames);
     j.offsetAngle = joint.number("offset_angle", 0.0);
     j.initialValue = joint.number("q0");
     j.stiffness = joint.number("stiffness");
+    if (const Json* closing = joint.optional("closing_direction")) {
+        const bool whole = closing->is_number() && (closing->get<double>() == 1.0 || closing->get<double>() == -1.0);
+        if (!whole) {
+            throw FieldError(joint.pathOf("closing_direction"),
+                             "expected 1 or -1 (the sense of q that closes the joint), got " + describeJson(*closing));
+        }
+        j.closingDirection = closing->get<double>() > 0.0 ? 1 : -1;
+    }
     j.link.length = joint.number("length");
     j.link.thickness = joint.number("thickness", 0.0);
     j.link.contacts = readContacts(joint, "contacts per link");

@@ -89,6 +89,9 @@ Json jointJson(const Joint& joint)
     j["offset_angle"] = joint.offsetAngle;
     j["q0"] = joint.initialValue;
     j["stiffness"] = joint.stiffness;
+    if (joint.closingDirection != 0) {
+        j["closing_direction"] = joint.closingDirection > 0 ? 1 : -1;
+    }
     j["length"] = joint.link.length;
     j["thickness"] = joint.link.thickness;
     j["contacts"] = contactsJson(joint.link.contacts);

@@ -14,9 +14,34 @@ namespace {
 
 using Migration = Json (*)(Json);
 
-/// migrations[k] lifts version oldestProjectFormatVersion + k to the next one. Version 1 is the
-/// only one so far; version 2 adds `Json migrate1To2(Json)` here and bumps projectFormatVersion.
-constexpr std::array<Migration, projectFormatVersion - oldestProjectFormatVersion> migrations{};
+/// Version 2 adds the optional per-joint key `closing_direction`; a version 1 document has none,
+/// so every joint keeps the default closing direction and nothing else changes. A version 1
+/// document that has the key was not written by a version 1 writer: it is refused.
+Json migrate1To2(Json document)
+{
+    const Json* fingers = document.is_object() && document.contains("fingers") ? &document["fingers"] : nullptr;
+    if (fingers == nullptr || !fingers->is_array()) {
+        return document;
+    }
+    for (std::size_t f = 0; f < fingers->size(); ++f) {
+        const Json& finger = (*fingers)[f];
+        if (!finger.is_object() || !finger.contains("joints") || !finger["joints"].is_array()) {
+            continue;
+        }
+        for (std::size_t j = 0; j < finger["joints"].size(); ++j) {
+            const Json& joint = finger["joints"][j];
+            if (joint.is_object() && joint.contains("closing_direction")) {
+                throw FieldError("fingers[" + std::to_string(f) + "].joints[" + std::to_string(j) +
+                                     "].closing_direction",
+                                 "format version 1 has no closing_direction (it came with version 2)");
+            }
+        }
+    }
+    return document;
+}
+
+/// migrations[k] lifts version oldestProjectFormatVersion + k to the next one.
+constexpr std::array<Migration, projectFormatVersion - oldestProjectFormatVersion> migrations{migrate1To2};
 
 std::string unsupportedVersion(const std::string& version)
 {

@@ -27,6 +27,9 @@ struct Joint {
     double offsetAngle = 0.0;  ///< rad
     double initialValue = 0.0; ///< q0: rad (revolute) or m (prismatic)
     double stiffness = 1.0;    ///< s_a: Nm/rad (revolute) or N/m (prismatic), > 0
+    /// The sense of q that closes the hand (+1 or -1); 0: the default, towards the side the
+    /// contacts of this link and the links after it face (closingDirection in CloseHand.h).
+    int closingDirection = 0;
     Link link;
 
     friend bool operator==(const Joint&, const Joint&) = default;

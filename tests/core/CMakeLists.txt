@@ -15,6 +15,7 @@ add_executable(prehensile-core-tests
   OutlineHandlesTest.cpp
   SafeWriteTest.cpp
   AccuracyTest.cpp
+  CloseHandTest.cpp
 )
 target_link_libraries(prehensile-core-tests PRIVATE prehensile-core GTest::gtest_main)
 target_compile_definitions(prehensile-core-tests PRIVATE PREHENSILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

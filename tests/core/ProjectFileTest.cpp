@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -219,7 +221,7 @@ TEST(ProjectFile, ArbitraryDoublesReadBackBitExactly)
 /// S_p off-diagonals only when non-zero, two-space indent, final newline.
 const char* const canonicalText = R"({
   "format": "prehensile-grasp",
-  "version": 1,
+  "version": 2,
   "name": "canonical",
   "description": "",
   "object": {
@@ -510,8 +512,8 @@ const std::vector<BadFile> badFiles = {
     {"duplicate-key.json", "fingers[0].joints[0].q0", "fingers[0].joints[0].q0: duplicate key"},
     {"missing-format.json", "", "missing required key \"format\""},
     {"wrong-format.json", "format", "format: expected \"prehensile-grasp\", got string \"some-other-tool\""},
-    {"version-too-new.json", "version", "version: unsupported format version 7 (this build reads versions 1 to 1)"},
-    {"version-zero.json", "version", "version: unsupported format version 0 (this build reads versions 1 to 1)"},
+    {"version-too-new.json", "version", "version: unsupported format version 7 (this build reads versions 1 to 2)"},
+    {"version-zero.json", "version", "version: unsupported format version 0 (this build reads versions 1 to 2)"},
     {"version-not-integer.json", "version", "version: expected a whole number, got 1.5"},
     {"unknown-key-typo.json", "fingers[0].joints[0].stifness",
      "fingers[0].joints[0].stifness: unknown key (did you mean \"stiffness\"?)"},
@@ -611,9 +613,9 @@ TEST(ProjectFileBadFiles, HugeVersionNumbersAreUnsupportedNotWrapped)
 {
     const std::string text = R"({"format": "prehensile-grasp", "version": 18446744073709551615})";
     EXPECT_EQ(parseProject(text).error.message,
-              "version: unsupported format version 18446744073709551615 (this build reads versions 1 to 1)");
+              "version: unsupported format version 18446744073709551615 (this build reads versions 1 to 2)");
     EXPECT_EQ(parseProject(R"({"format": "prehensile-grasp", "version": -4294967295})").error.message,
-              "version: unsupported format version -4294967295 (this build reads versions 1 to 1)");
+              "version: unsupported format version -4294967295 (this build reads versions 1 to 2)");
 }
 
 TEST(ProjectFileBadFiles, SyntaxErrorColumnsCountCharactersNotBytes)
@@ -793,6 +795,43 @@ TEST(JsonDocument, TextPositionIsOneBasedInCharacters)
     EXPECT_EQ(textPosition(text, 3).column, 1u);
     EXPECT_EQ(textPosition(text, 5).column, 2u); // after the two bytes of one character
     EXPECT_EQ(textPosition(text, 100).line, 3u);
+}
+
+TEST(ProjectFileVersion2, ClosingDirectionIsReadWrittenAndOptional)
+{
+    // Version 2 adds joints[].closing_direction (+1 or -1); absent means the default (0).
+    std::string text = serializeProject(canonicalGrasp());
+    EXPECT_EQ(text.find("closing_direction"), std::string::npos);
+    Grasp g = canonicalGrasp();
+    g.fingers[0].joints[0].closingDirection = -1;
+    text = serializeProject(g);
+    EXPECT_NE(text.find("\"closing_direction\": -1"), std::string::npos);
+    EXPECT_EQ(parsed(text), g);
+    const std::string wrong =
+        std::regex_replace(text, std::regex("\"closing_direction\": -1"), "\"closing_direction\": 0.5");
+    EXPECT_EQ(
+        parseProject(wrong).error.message,
+        "fingers[0].joints[0].closing_direction: expected 1 or -1 (the sense of q that closes the joint), got 0.5");
+}
+
+TEST(ProjectFileVersion2, AVersion1FileReadsAsTheSameGrasp)
+{
+    // The migration from version 1 changes nothing: the same text as version 1 and as version 2
+    // gives the same grasp, every joint with the default closing direction.
+    const std::string v2 = serializeProject(canonicalGrasp());
+    const std::string v1 = std::regex_replace(v2, std::regex("\"version\": 2"), "\"version\": 1");
+    ASSERT_NE(v1, v2);
+    const Grasp a = parsed(v1);
+    EXPECT_EQ(a, parsed(v2));
+    EXPECT_EQ(a, canonicalGrasp());
+    EXPECT_EQ(a.fingers[0].joints[0].closingDirection, 0);
+    EXPECT_EQ(serializeProject(a), v2);
+    // A version 1 file with the new key is refused: version 1 did not have it.
+    Grasp g = canonicalGrasp();
+    g.fingers[0].joints[0].closingDirection = 1;
+    const std::string newKeyInOld =
+        std::regex_replace(serializeProject(g), std::regex("\"version\": 2"), "\"version\": 1");
+    EXPECT_FALSE(parseProject(newKeyInOld).ok());
 }
 
 } // namespace

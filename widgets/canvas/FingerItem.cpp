@@ -1,6 +1,7 @@
 #include "canvas/FingerItem.h"
 
 #include "canvas/SpriteCache.h"
+#include "geometry/LinkSurface.h"
 
 #include <QPainter>
 #include <QPainterPath>
@@ -20,6 +21,9 @@ Eigen::Vector2d xAxis(const Transform2& t)
 {
     return t.block<2, 1>(0, 0);
 }
+
+/// Chords along a pad's surface when drawn.
+constexpr int padDrawSegments = 16;
 
 QColor withAlpha(QColor c, int alpha)
 {
@@ -47,6 +51,13 @@ void FingerItem::syncWithModel(const Finger& finger, int index)
         link.end = link.start + joint.link.length * link.axis;
         link.railStart = origin(end * rotation(joint.offsetAngle));
         link.thickness = joint.link.thickness;
+        for (const Contact& c : joint.link.contacts) {
+            std::vector<Eigen::Vector2d> outline = padSurface(c, joint.link.thickness).bodyOutline(padDrawSegments);
+            for (Eigen::Vector2d& q : outline) {
+                q = frame.topLeftCorner<2, 2>() * q + frame.topRightCorner<2, 1>();
+            }
+            link.pads.push_back(std::move(outline));
+        }
         links_.push_back(link);
         end = frame * translation(Eigen::Vector2d(joint.link.length, 0.0));
     }
@@ -102,13 +113,26 @@ void FingerItem::paintLink(QPainter& painter, const CanvasState& state, int join
         painter.setBrush(glow);
         painter.drawRoundedRect(QRectF(-r - 4.0, -r - 4.0, length + width + 8.0, width + 8.0), r + 4.0, r + 4.0);
     }
+    // The box the layout checks and closing use: [0, length] x [-thickness/2, thickness/2].
     painter.setPen(QPen(p.linkStroke, 1.4));
     painter.setBrush(p.linkFill);
-    painter.drawRoundedRect(QRectF(-r, -r, length + width, width), r, r);
+    painter.drawRect(QRectF(0.0, -r, length, width));
     // The link axis.
     painter.setPen(QPen(withAlpha(p.linkStroke, 90), 1.0, Qt::DashLine));
     painter.drawLine(QPointF(0.0, 0.0), QPointF(length, 0.0));
     painter.restore();
+    // The pads, exactly as the layout sees them (too small to see below a few px: skipped).
+    if (width >= 6.0) {
+        painter.setPen(QPen(p.linkStroke, 1.2));
+        painter.setBrush(p.linkFill);
+        for (const auto& pad : link.pads) {
+            QPolygonF polygon;
+            for (const Eigen::Vector2d& q : pad) {
+                polygon << v.toPx(q);
+            }
+            painter.drawPolygon(polygon);
+        }
+    }
     painter.setBrush(Qt::NoBrush);
 
     // The link end handle: shown when it can be grabbed (Shift) or is in use.

@@ -22,6 +22,8 @@ public:
         Eigen::Vector2d axis = Eigen::Vector2d::UnitX();     ///< link direction (joint frame x)
         Eigen::Vector2d railStart = Eigen::Vector2d::Zero(); ///< prismatic: position at q = 0
         double thickness = 0.0;
+        /// The pads of its contacts (PadSurface::bodyOutline), base frame: drawn on the box.
+        std::vector<std::vector<Eigen::Vector2d>> pads;
     };
 
     void syncWithModel(const Finger& finger, int index);

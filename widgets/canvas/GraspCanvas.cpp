@@ -2,6 +2,7 @@
 
 #include "canvas/CanvasPicker.h"
 #include "document/GraspDocument.h"
+#include "document/LayoutChecker.h"
 #include "document/Units.h"
 #include "panels/AnalysisFormat.h"
 
@@ -235,11 +236,28 @@ void GraspCanvas::paintEvent(QPaintEvent*)
     paintStatusBadge(painter);
 }
 
+void GraspCanvas::setLayoutChecker(LayoutChecker* checker)
+{
+    checker_ = checker;
+    connect(checker_, &LayoutChecker::findingsChanged, this, qOverload<>(&QWidget::update));
+    update();
+}
+
+QString GraspCanvas::badgeText() const
+{
+    const Analysis& a = document_->analysis();
+    const LayoutSummary layout = checker_ != nullptr ? summarizeLayout(checker_->findings()) : LayoutSummary{};
+    const AnalysisFormat::ShownVerdict shown = AnalysisFormat::shownVerdict(a.verdict, layout);
+    return shown.layoutInvalid ? shown.title.toUpper() : QString::fromUtf8(verdictName(a.verdict)).toUpper();
+}
+
 void GraspCanvas::paintStatusBadge(QPainter& painter)
 {
     const Analysis& a = document_->analysis();
-    const QColor colour = AnalysisFormat::verdictColour(a.verdict); // one source for the verdict colours
-    const QString text = QString::fromUtf8(verdictName(a.verdict)).toUpper();
+    const LayoutSummary layout = checker_ != nullptr ? summarizeLayout(checker_->findings()) : LayoutSummary{};
+    // One source for the verdict colours, and a layout error before the verdict.
+    const AnalysisFormat::ShownVerdict shown = AnalysisFormat::shownVerdict(a.verdict, layout);
+    const QString text = badgeText();
     QFont font = painter.font();
     font.setBold(true);
     painter.setFont(font);
@@ -247,10 +265,23 @@ void GraspCanvas::paintStatusBadge(QPainter& painter)
     const QRectF pill(width() - fm.horizontalAdvance(text) - 40.0, 12.0, fm.horizontalAdvance(text) + 24.0,
                       fm.height() + 10.0);
     painter.setPen(Qt::NoPen);
-    painter.setBrush(colour);
+    painter.setBrush(shown.colour);
     painter.drawRoundedRect(pill, pill.height() / 2.0, pill.height() / 2.0);
     painter.setPen(Qt::white);
     painter.drawText(pill, Qt::AlignCenter, text);
+    if (shown.layoutInvalid) {
+        // The mechanical verdict beneath, in small type.
+        QFont small = font;
+        small.setBold(false);
+        small.setPointSizeF(font.pointSizeF() * 0.85);
+        painter.setFont(small);
+        const QString detail = tr("mechanically %1").arg(AnalysisFormat::verdictTitle(a.verdict).toLower());
+        const QFontMetricsF sm(small);
+        const QRectF below(width() - sm.horizontalAdvance(detail) - 28.0, pill.bottom() + 3.0,
+                           sm.horizontalAdvance(detail) + 12.0, sm.height() + 2.0);
+        painter.setPen(shown.colour);
+        painter.drawText(below, Qt::AlignCenter, detail);
+    }
     painter.setBrush(Qt::NoBrush);
     font.setBold(false);
     painter.setFont(font);

@@ -19,6 +19,7 @@
 namespace prehensile::widgets {
 
 class GraspDocument;
+class LayoutChecker;
 
 /// The 2D view of the grasp. Thin items mirror the model (syncWithModel on every change); the
 /// SelectTool and the drag tools turn mouse and keys into undoable commands. Wheel zooms about
@@ -44,6 +45,10 @@ public:
     std::optional<QPointF> grabPoint(const GraspRef& ref, double along = 0.5) const;
     /// Adds a layer drawn over the grasp (in the order added); the canvas repaints when it changes.
     CanvasOverlay* addOverlay(std::unique_ptr<CanvasOverlay> overlay);
+    /// The status badge counts the layout: a layout error is shown before the verdict.
+    void setLayoutChecker(LayoutChecker* checker);
+    /// The text of the status badge (tests read it).
+    QString badgeText() const;
 
 public slots:
     void fitToView();
@@ -75,6 +80,7 @@ private:
     void updateHover(const QPointF& px, Qt::KeyboardModifiers modifiers);
     CanvasMouse mouseAt(const QPointF& px, Qt::KeyboardModifiers modifiers) const;
     void paintStatusBadge(QPainter& painter);
+    LayoutChecker* checker_ = nullptr;
 
     GraspDocument* document_;
     CanvasState state_;

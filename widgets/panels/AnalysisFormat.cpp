@@ -61,4 +61,21 @@ QColor AnalysisFormat::verdictColour(Verdict verdict)
     return {};
 }
 
+AnalysisFormat::ShownVerdict AnalysisFormat::shownVerdict(Verdict verdict, const LayoutSummary& layout)
+{
+    ShownVerdict shown;
+    if (layout.errors > 0) {
+        shown.layoutInvalid = true;
+        shown.title = layout.errors == 1 ? QObject::tr("Layout invalid: 1 error")
+                                         : QObject::tr("Layout invalid: %1 errors").arg(layout.errors);
+        shown.detail =
+            QObject::tr("mechanically %1, for a grasp that cannot exist as drawn").arg(verdictTitle(verdict).toLower());
+        shown.colour = layoutInvalidColour();
+        return shown;
+    }
+    shown.title = verdictTitle(verdict);
+    shown.colour = verdictColour(verdict);
+    return shown;
+}
+
 } // namespace prehensile::widgets

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "collision/LayoutFinding.h"
 #include "mechanics/Analysis.h"
 
 #include <QColor>
@@ -19,6 +20,18 @@ public:
     static QString eigenvalueUnit(const Eigen::Vector3d& eigenvector);
     static QString verdictTitle(Verdict verdict);
     static QColor verdictColour(Verdict verdict);
+
+    /// The verdict as the banner, the status bar and the canvas badge show it: a layout error
+    /// comes first ("Layout invalid: 8 errors", the mechanical verdict beneath it in small
+    /// type), never a plain stable over a grasp that cannot exist (docs/analysis.md).
+    struct ShownVerdict {
+        QString title;  ///< e.g. "Stable", "Layout invalid: 8 errors"
+        QString detail; ///< beneath it: the mechanical verdict when the layout is invalid, else empty
+        QColor colour;
+        bool layoutInvalid = false;
+    };
+    static ShownVerdict shownVerdict(Verdict verdict, const LayoutSummary& layout);
+    static QColor layoutInvalidColour() { return {0xa3, 0x1f, 0x5c}; }
 };
 
 } // namespace prehensile::widgets

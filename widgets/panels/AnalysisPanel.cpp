@@ -1,6 +1,7 @@
 #include "panels/AnalysisPanel.h"
 
 #include "document/GraspDocument.h"
+#include "document/LayoutChecker.h"
 #include "panels/AnalysisFormat.h"
 
 #include <QHeaderView>
@@ -100,8 +101,8 @@ AnalysisPanel::Scales AnalysisPanel::scalesOf(const Analysis& a, const Grasp& g)
 }
 
 AnalysisPanel::AnalysisPanel(GraspDocument* document, QWidget* parent)
-    : QWidget(parent), document_(document), banner_(new QLabel), reason_(new QLabel), problems_(new QLabel),
-      numbers_(new QWidget)
+    : QWidget(parent), document_(document), banner_(new QLabel), bannerDetail_(new QLabel), reason_(new QLabel),
+      problems_(new QLabel), numbers_(new QWidget)
 {
     auto* outer = new QVBoxLayout(this);
     outer->setContentsMargins(0, 0, 0, 0);
@@ -112,7 +113,13 @@ AnalysisPanel::AnalysisPanel(GraspDocument* document, QWidget* parent)
     bf.setPointSizeF(bf.pointSizeF() * 1.25);
     banner_->setFont(bf);
     banner_->setMinimumHeight(38);
+    outer->setSpacing(0);
     outer->addWidget(banner_);
+    bannerDetail_->setObjectName(QStringLiteral("verdictBannerDetail"));
+    bannerDetail_->setAlignment(Qt::AlignCenter);
+    bannerDetail_->setWordWrap(true);
+    bannerDetail_->setVisible(false);
+    outer->addWidget(bannerDetail_);
 
     auto* scroll = new QScrollArea;
     scroll->setWidgetResizable(true);
@@ -165,6 +172,18 @@ QString AnalysisPanel::bannerText() const
     return banner_->text();
 }
 
+QString AnalysisPanel::bannerDetailText() const
+{
+    return bannerDetail_->isHidden() ? QString() : bannerDetail_->text();
+}
+
+void AnalysisPanel::setLayoutChecker(LayoutChecker* checker)
+{
+    checker_ = checker;
+    connect(checker_, &LayoutChecker::findingsChanged, this, &AnalysisPanel::showAnalysis);
+    showAnalysis();
+}
+
 QString AnalysisPanel::problemsText() const
 {
     return problems_->isHidden() ? QString() : problems_->text();
@@ -174,12 +193,19 @@ void AnalysisPanel::showAnalysis()
 {
     const Analysis& a = document_->analysis();
     const QColor colour = AnalysisFormat::verdictColour(a.verdict);
-    if (!shownVerdict_ || *shownVerdict_ != a.verdict) {
+    const LayoutSummary layout = checker_ != nullptr ? summarizeLayout(checker_->findings()) : LayoutSummary{};
+    if (!shownVerdict_ || *shownVerdict_ != a.verdict || shownLayoutErrors_ != layout.errors) {
         // Style sheets are costly to apply: only when the verdict changes.
-        banner_->setText(AnalysisFormat::verdictTitle(a.verdict).toUpper());
+        const AnalysisFormat::ShownVerdict shown = AnalysisFormat::shownVerdict(a.verdict, layout);
+        banner_->setText(shown.title.toUpper());
         banner_->setStyleSheet(
-            QStringLiteral("QLabel { background: %1; color: white; padding: 6px; }").arg(colour.name()));
+            QStringLiteral("QLabel { background: %1; color: white; padding: 6px; }").arg(shown.colour.name()));
+        bannerDetail_->setText(shown.detail);
+        bannerDetail_->setStyleSheet(QStringLiteral("QLabel { background: %1; color: white; padding: 0 6px 5px 6px; }")
+                                         .arg(shown.colour.name()));
+        bannerDetail_->setVisible(!shown.detail.isEmpty());
         shownVerdict_ = a.verdict;
+        shownLayoutErrors_ = layout.errors;
     }
     const QString reason = QString::fromStdString(a.reason);
     if (reason_->text() != reason) {

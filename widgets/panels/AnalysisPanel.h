@@ -12,6 +12,7 @@ class QTableWidget;
 namespace prehensile::widgets {
 
 class GraspDocument;
+class LayoutChecker;
 
 /// The live analysis: a verdict banner in colour, G^fs, H^fs, the eigenvalues with units and
 /// their eigenvectors, and the joint torques. On a degenerate grasp it shows the core's
@@ -26,6 +27,10 @@ public:
     QTableWidget* eigenTable() const { return eigen_; }
     QTableWidget* torqueTable() const { return torques_; }
     QString bannerText() const;
+    /// The small line beneath the banner: the mechanical verdict when the layout is invalid.
+    QString bannerDetailText() const;
+    /// The banner counts the layout: with a checker, a layout error is shown first.
+    void setLayoutChecker(LayoutChecker* checker);
     QString problemsText() const;
 
     /// Sizes the numbers are shown relative to (see AnalysisFormat::number).
@@ -41,6 +46,9 @@ private:
 
     GraspDocument* document_;
     QLabel* banner_;
+    QLabel* bannerDetail_;
+    LayoutChecker* checker_ = nullptr;
+    int shownLayoutErrors_ = -1;
     QLabel* reason_;
     QLabel* problems_;
     QWidget* numbers_;

@@ -20,9 +20,9 @@ struct ActionSpec {
     std::set<std::string> keys; ///< allowed besides "do" and "comment"
 };
 
-const std::array<ActionSpec, 14>& actions()
+const std::array<ActionSpec, 15>& actions()
 {
-    static const std::array<ActionSpec, 14> specs{{
+    static const std::array<ActionSpec, 15> specs{{
         {"drag", ScriptAction::Drag, {"target", "by_mm", "to_mm", "moves", "shift"}},
         {"set", ScriptAction::Set, {"parameter", "value", "expect_refused"}},
         {"select", ScriptAction::Select, {"target"}},
@@ -31,13 +31,14 @@ const std::array<ActionSpec, 14>& actions()
         {"balance", ScriptAction::Balance, {"minimum_force"}},
         {"scale_squeeze", ScriptAction::ScaleSqueeze, {"factor"}},
         {"snap", ScriptAction::Snap, {"target"}},
+        {"close", ScriptAction::Close, {"squeeze"}},
         {"save", ScriptAction::Save, {"file"}},
         {"screenshot", ScriptAction::Screenshot, {"file"}},
         {"write_analysis", ScriptAction::WriteAnalysis, {"file"}},
         {"expect",
          ScriptAction::Expect,
          {"verdict", "eigenvalue", "min", "max", "parameter", "value", "tolerance", "no_check_errors", "max_residual",
-          "modified"}},
+          "modified", "grasp_valid", "banner"}},
         {"wait", ScriptAction::Wait, {"seconds"}},
         {"autosave", ScriptAction::Autosave, {}},
     }};
@@ -115,8 +116,9 @@ ScriptStep parseStep(const json& j, const std::string& where)
         fail(where, "expected an object such as {\"do\": \"undo\"}, got " + shown(j));
     }
     if (!j.contains("do")) {
-        fail(where + ".do", "missing (what the step does: drag, set, select, undo, redo, balance, scale_squeeze, "
-                            "snap, save, screenshot, write_analysis, expect, wait, autosave)");
+        fail(where + ".do",
+             "missing (what the step does: drag, set, select, undo, redo, balance, close, scale_squeeze, "
+             "snap, save, screenshot, write_analysis, expect, wait, autosave)");
     }
     const std::string name = text(j.at("do"), where + ".do");
     const auto spec =
@@ -197,6 +199,14 @@ ScriptStep parseStep(const json& j, const std::string& where)
             s.minimumForce = number(at("minimum_force"), field("minimum_force"));
             if (s.minimumForce < 0.0) {
                 fail(field("minimum_force"), "expected a force >= 0 N, got " + shown(at("minimum_force")));
+            }
+        }
+        break;
+    case ScriptAction::Close:
+        if (has("squeeze")) {
+            s.squeeze = number(at("squeeze"), field("squeeze"));
+            if (!(s.squeeze > 0.0)) {
+                fail(field("squeeze"), "expected a total normal force > 0 N, got " + shown(at("squeeze")));
             }
         }
         break;
@@ -287,10 +297,16 @@ ScriptStep parseStep(const json& j, const std::string& where)
         if (has("modified")) {
             s.modified = flag(at("modified"), field("modified"));
         }
+        if (has("grasp_valid")) {
+            s.graspValid = flag(at("grasp_valid"), field("grasp_valid"));
+        }
+        if (has("banner")) {
+            s.banner = text(at("banner"), field("banner"));
+        }
         if (s.verdicts.empty() && !s.eigenvalue && s.parameter.empty() && !s.noCheckErrors && !s.maxResidual &&
-            !s.modified) {
+            !s.modified && !s.graspValid && !s.banner) {
             fail(where, "an expect needs something to check: verdict, eigenvalue, parameter, no_check_errors, "
-                        "max_residual or modified");
+                        "max_residual, modified, grasp_valid or banner");
         }
         break;
     }

@@ -17,6 +17,7 @@ enum class ScriptAction {
     Balance,       ///< Balance forces with a minimum normal force
     ScaleSqueeze,  ///< Scale the internal (squeezing) force
     Snap,          ///< Snap a contact to the outline
+    Close,         ///< Close the hand onto the outline (closeHand), with an optional squeeze
     Save,          ///< save the project (to `file`, or to the file it came from)
     Screenshot,    ///< render the window to a PNG
     WriteAnalysis, ///< the analysis as JSON, as prehensile-cli analyze --format json writes it
@@ -45,6 +46,7 @@ struct ScriptStep {
     int count = 1;             ///< undo, redo
     double minimumForce = 0.1; ///< balance, N
     double factor = 1.0;       ///< scale_squeeze
+    double squeeze = 0.0;      ///< close: total normal force, N (0: keep the grasp's)
     std::string file;          ///< save, screenshot, write_analysis (relative to the output folder)
     double seconds = 0.0;      ///< wait
 
@@ -57,6 +59,8 @@ struct ScriptStep {
     std::optional<bool> noCheckErrors; ///< no layout-check error
     std::optional<double> maxResidual; ///< |G^fs| (force in N and moment in Nm, each) at most this
     std::optional<bool> modified;      ///< the document's modified mark
+    std::optional<bool> graspValid;    ///< stable and no layout error (as analyze's grasp_valid)
+    std::optional<std::string> banner; ///< the analysis banner's text, exactly (e.g. "LAYOUT INVALID: 8 ERRORS")
 };
 
 struct EditScript {

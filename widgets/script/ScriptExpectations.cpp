@@ -3,7 +3,9 @@
 #include "collision/LayoutFindingFormat.h"
 #include "document/GraspDocument.h"
 #include "document/LayoutChecker.h"
+#include "io/AnalysisJson.h"
 #include "mechanics/ParameterPath.h"
+#include "panels/AnalysisPanel.h"
 #include "window/AnalysisViews.h"
 #include "window/MainWindow.h"
 
@@ -156,6 +158,21 @@ ExpectationResult evaluateExpectations(const ScriptStep& s, MainWindow& window)
             line += ", got " + std::to_string(errors) + (text.empty() ? "" : ":\n      " + indented);
         }
         (ok ? held : failed).push_back(line);
+    }
+    if (s.graspValid || s.banner) {
+        const LayoutSummary layout = summarizeLayout(window.analysisViews()->checker()->findings());
+        if (s.graspValid) {
+            const bool valid = graspValid(a.stable(), layout);
+            const std::string line = std::string(*s.graspValid ? "grasp valid" : "grasp not valid") +
+                                     " (stable: " + (a.stable() ? "yes" : "no") +
+                                     ", layout: " + layoutSummaryText(layout) + ")";
+            (valid == *s.graspValid ? held : failed).push_back(line);
+        }
+        if (s.banner) {
+            const std::string shown = window.analysisPanel()->bannerText().toStdString();
+            (shown == *s.banner ? held : failed)
+                .push_back("banner \"" + *s.banner + "\"" + (shown == *s.banner ? "" : ", got \"" + shown + "\""));
+        }
     }
     if (s.maxResidual) {
         const double force = a.wrench.head<2>().norm();

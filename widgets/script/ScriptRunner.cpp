@@ -4,6 +4,7 @@
 
 #include "canvas/GraspCanvas.h"
 #include "commands/BalanceForcesCommand.h"
+#include "commands/CloseHandCommand.h"
 #include "commands/EditObjectShapeCommand.h"
 #include "commands/ReplaceGraspCommand.h"
 #include "commands/ScaleInternalForceCommand.h"
@@ -207,6 +208,17 @@ bool ScriptRunner::step(const ScriptStep& s)
         }
         stack->push(command.release());
         say(s, "forces balanced, every normal force >= " + num(s.minimumForce) + " N");
+        return true;
+    }
+    case ScriptAction::Close: {
+        QString why;
+        auto command = CloseHandCommand::create(doc, s.squeeze, &why);
+        if (!command) {
+            return error(s, why.toStdString());
+        }
+        stack->push(command.release());
+        say(s, s.squeeze > 0.0 ? "hand closed onto the object, squeeze " + num(s.squeeze) + " N"
+                               : "hand closed onto the object");
         return true;
     }
     case ScriptAction::ScaleSqueeze: {

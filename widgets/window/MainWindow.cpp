@@ -1,8 +1,10 @@
 #include "window/MainWindow.h"
 
 #include "canvas/GraspCanvas.h"
+#include "commands/CloseHandCommand.h"
 #include "document/ExampleGrasps.h"
 #include "document/GraspDocument.h"
+#include "document/LayoutChecker.h"
 #include "document/SafeSave.h"
 #include "panels/AnalysisFormat.h"
 #include "panels/AnalysisPanel.h"
@@ -80,6 +82,9 @@ MainWindow::MainWindow()
     connect(document_.get(), &GraspDocument::fileChanged, this, &MainWindow::updateTitle);
     connect(document_.get(), &GraspDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(document_.get(), &GraspDocument::analysisChanged, this, &MainWindow::updateVerdict);
+    connect(views_->checker(), &LayoutChecker::findingsChanged, this, &MainWindow::updateVerdict);
+    analysis_->setLayoutChecker(views_->checker());
+    canvas_->setLayoutChecker(views_->checker());
     connect(document_.get(), &GraspDocument::selectionChanged, this, &MainWindow::updateActions);
     connect(document_.get(), &GraspDocument::structureChanged, this, &MainWindow::updateActions);
     connect(document_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateActions);
@@ -135,6 +140,10 @@ void MainWindow::createActions()
     addJointAction_ = make(tr("Add &Joint"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_J));
     addContactAction_ = make(tr("Add &Contact"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C));
     removeAction_ = make(tr("&Delete"), QKeySequence::Delete, s->standardIcon(QStyle::SP_TrashIcon));
+    closeHandAction_ = make(tr("&Close Hand"), QKeySequence(Qt::CTRL | Qt::Key_K));
+    closeHandAction_->setObjectName(QStringLiteral("closeHandAction"));
+    closeHandAction_->setToolTip(tr("Close every finger onto the object outline, base to tip, place the contacts "
+                                    "where the pads touch and balance the forces (Ctrl+K)"));
     fitAction_ = make(tr("&Fit to View"), QKeySequence(Qt::Key_F));
     zoomInAction_ = make(tr("Zoom &In"), QKeySequence::ZoomIn);
     zoomOutAction_ = make(tr("Zoom &Out"), QKeySequence::ZoomOut);
@@ -158,6 +167,7 @@ void MainWindow::createActions()
     connect(addJointAction_, &QAction::triggered, edits_.get(), &EditController::addJoint);
     connect(addContactAction_, &QAction::triggered, edits_.get(), &EditController::addContact);
     connect(removeAction_, &QAction::triggered, edits_.get(), &EditController::removeSelected);
+    connect(closeHandAction_, &QAction::triggered, this, [this] { closeHand(); });
     connect(fitAction_, &QAction::triggered, canvas_, &GraspCanvas::fitToView);
     connect(zoomInAction_, &QAction::triggered, canvas_, &GraspCanvas::zoomIn);
     connect(zoomOutAction_, &QAction::triggered, canvas_, &GraspCanvas::zoomOut);
@@ -194,6 +204,8 @@ void MainWindow::createMenus()
     edit->addAction(addJointAction_);
     edit->addAction(addContactAction_);
     edit->addAction(removeAction_);
+    edit->addSeparator();
+    edit->addAction(closeHandAction_);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->setObjectName(QStringLiteral("viewMenu"));
@@ -219,6 +231,7 @@ void MainWindow::createMenus()
     bar->addSeparator();
     bar->addAction(addFingerAction_);
     bar->addAction(addJointAction_);
+    bar->addAction(closeHandAction_);
     bar->addAction(addContactAction_);
     bar->addAction(removeAction_);
     bar->addSeparator();
@@ -274,20 +287,45 @@ void MainWindow::updateTitle()
 void MainWindow::updateVerdict()
 {
     const Analysis& a = document_->analysis();
-    QString text = AnalysisFormat::verdictTitle(a.verdict);
-    if (a.valid()) {
+    const LayoutSummary layout = summarizeLayout(views_->checker()->findings());
+    const AnalysisFormat::ShownVerdict shown = AnalysisFormat::shownVerdict(a.verdict, layout);
+    QString text = shown.title;
+    if (shown.layoutInvalid) {
+        text += tr("   (%1)").arg(AnalysisFormat::verdictTitle(a.verdict).toLower());
+    } else if (a.valid()) {
         text += tr("   λ_min %1 %2")
                     .arg(AnalysisFormat::number(a.eigenvalues(0), a.stiffness.cwiseAbs().maxCoeff()),
                          AnalysisFormat::eigenvalueUnit(a.eigenvectors.col(0)));
     }
     verdictLabel_->setText(text);
-    if (verdictLabel_->property("verdict").toInt() == static_cast<int>(a.verdict) + 1) {
+    const int key = (static_cast<int>(a.verdict) + 1) * (shown.layoutInvalid ? -1 : 1);
+    if (verdictLabel_->property("verdict").toInt() == key) {
         return;
     }
-    verdictLabel_->setProperty("verdict", static_cast<int>(a.verdict) + 1);
+    verdictLabel_->setProperty("verdict", key);
     verdictLabel_->setStyleSheet(QStringLiteral("QLabel { color: white; background: %1; padding: 2px 10px; "
                                                 "border-radius: 3px; font-weight: bold; }")
-                                     .arg(AnalysisFormat::verdictColour(a.verdict).name()));
+                                     .arg(shown.colour.name()));
+}
+
+bool MainWindow::closeHand()
+{
+    QString why;
+    auto command = CloseHandCommand::create(document_.get(), 0.0, &why);
+    if (!command) {
+        statusBar()->showMessage(why.section(QLatin1Char('\n'), 0, 1).replace(QLatin1Char('\n'), QLatin1Char(' ')),
+                                 15000);
+        if (isVisible() && why.contains(QLatin1Char('\n'))) {
+            QMessageBox box(QMessageBox::Warning, tr("Close Hand"), why.section(QLatin1Char('\n'), 0, 0),
+                            QMessageBox::Ok, this);
+            box.setInformativeText(why.section(QLatin1Char('\n'), 1));
+            box.exec();
+        }
+        return false;
+    }
+    document_->undoStack()->push(command.release());
+    statusBar()->showMessage(tr("Hand closed onto the object"), 5000);
+    return true;
 }
 
 void MainWindow::updateActions()

@@ -33,6 +33,9 @@ public:
     GraspCanvas* canvas() const { return canvas_; }
     PropertiesPanel* propertiesPanel() const { return properties_; }
     AnalysisPanel* analysisPanel() const { return analysis_; }
+    /// Edit > Close Hand (Ctrl+K): closes every finger onto the outline as one undo step; the
+    /// problems, when it cannot, go to the status bar and a message box. Returns whether it closed.
+    bool closeHand();
     FileController* files() const { return files_.get(); }
     EditController* edits() const { return edits_.get(); }
     AnalysisViews* analysisViews() const { return views_.get(); }
@@ -107,6 +110,7 @@ private:
     QAction* addJointAction_ = nullptr;
     QAction* addContactAction_ = nullptr;
     QAction* removeAction_ = nullptr;
+    QAction* closeHandAction_ = nullptr;
     QAction* fitAction_ = nullptr;
     QAction* zoomInAction_ = nullptr;
     QAction* zoomOutAction_ = nullptr;

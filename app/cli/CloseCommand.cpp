@@ -1,0 +1,82 @@
+#include "Commands.h"
+
+#include "collision/CloseHand.h"
+#include "io/ProjectFile.h"
+#include "mechanics/Validation.h"
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <numbers>
+
+namespace prehensile::cli {
+
+void addCloseCommand(CLI::App& app, RunState& state)
+{
+    struct Options {
+        std::string file;
+        std::string output;
+        double squeeze = 0.0;
+        double minimumForce = BalanceOptions{}.minimumForce;
+    };
+    auto options = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand(
+        "close", "Close the hand onto the object outline: each joint, base to tip, turns in its closing direction "
+                 "until a link touches; the contacts are placed where the pads touch and the forces balanced; "
+                 "writes the closed project. Exits 1 when a finger cannot reach or links would collide");
+    cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
+    cmd->add_option("-o,--output", options->output, "closed project file to write")->required();
+    cmd->add_option("--squeeze", options->squeeze,
+                    "total of the normal forces after closing, N (> 0; default: the project's total)");
+    cmd->add_option("--min-force", options->minimumForce, "smallest normal force, N (> 0)");
+    cmd->callback([options, &state]() {
+        if (!(options->minimumForce > 0.0) || !std::isfinite(options->minimumForce)) {
+            std::cerr << "prehensile-cli: --min-force: expected a number > 0 N, got " << options->minimumForce << "\n";
+            state.exitCode = BadInput;
+            return;
+        }
+        if (!(options->squeeze >= 0.0) || !std::isfinite(options->squeeze)) {
+            std::cerr << "prehensile-cli: --squeeze: expected a number > 0 N, got " << options->squeeze << "\n";
+            state.exitCode = BadInput;
+            return;
+        }
+        const std::optional<Grasp> grasp = loadForCommand(options->file, state);
+        if (!grasp) {
+            return;
+        }
+        CloseHandOptions co;
+        co.squeeze = options->squeeze;
+        co.balanceOptions.minimumForce = options->minimumForce;
+        const CloseHandResult r = closeHand(*grasp, co);
+        if (!r.ok()) {
+            for (const std::string& p : r.problems) {
+                std::cerr << "prehensile-cli: " << options->file << ": " << p << "\n";
+            }
+            std::cerr << "prehensile-cli: nothing written\n";
+            state.exitCode = Degenerate;
+            return;
+        }
+        if (const SafeWriteResult written = saveProjectFile(options->output, *r.grasp); !written.ok()) {
+            std::cerr << "prehensile-cli: " << written.error << "\n";
+            state.exitCode = WriteFailed;
+            return;
+        }
+        for (const ClosedJoint& j : r.joints) {
+            const Joint& joint =
+                r.grasp->fingers[static_cast<std::size_t>(j.finger)].joints[static_cast<std::size_t>(j.joint)];
+            const bool revolute = joint.type == JointType::Revolute;
+            const double unit = revolute ? 180.0 / std::numbers::pi : 1000.0;
+            std::printf("%s.q0 = %.9g %s (%+.6g %s%s)\n", jointPath(j.finger, j.joint).c_str(), j.to * unit,
+                        revolute ? "deg" : "mm", (j.to - j.from) * unit, revolute ? "deg" : "mm",
+                        j.touched ? "" : ", no touch");
+        }
+        if (r.createdContacts > 0) {
+            std::printf("%d contact%s created where links touch\n", r.createdContacts,
+                        r.createdContacts == 1 ? "" : "s");
+        }
+    });
+}
+
+} // namespace prehensile::cli

@@ -1,0 +1,631 @@
+#include "collision/CloseHand.h"
+
+#include "collision/CollisionBodies.h"
+#include "geometry/Kinematics.h"
+#include "geometry/LinkSurface.h"
+#include "geometry/ObjectOutline.h"
+#include "geometry/PlaceContact.h"
+#include "geometry/PlacedContacts.h"
+#include "mechanics/Validation.h"
+
+#include <box2d/b2_distance.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numbers>
+
+namespace prehensile {
+
+using collision::BoxUnits;
+
+namespace {
+
+constexpr int padSegments = collision::padPolygonSegments;
+/// The object's polygons stray from the outline by at most this while closing, m.
+constexpr double closingChordTolerance = 2e-5;
+/// Box2D computes in float in mm about an origin near the object: its distances are good to
+/// about this for layouts of some 100 mm, m.
+constexpr double floatDistanceError = 1e-6;
+/// Conservative advancement hands over to the exact refinement this far from a touch, m.
+constexpr double handOverDistance = 1e-5;
+/// Two links this near count as colliding, m.
+constexpr double linkContactDistance = 1e-6;
+
+/// A link's layout shape in its joint frame: convex polygons (box and pads) or a palm disc.
+struct LinkShape {
+    int finger = 0;
+    int joint = -1; ///< -1: the palm disc at the finger base
+    double radius = 0.0;
+    std::vector<std::vector<Eigen::Vector2d>> pieces;
+    double sagitta = 0.0; ///< farthest a polygon's chord strays inside a pad's surface, m
+};
+
+LinkShape linkShape(const Link& link, int finger, int joint)
+{
+    LinkShape shape;
+    shape.finger = finger;
+    shape.joint = joint;
+    if (link.length > 0.0 && link.thickness > 0.0) {
+        shape.pieces.push_back(linkBox(link));
+    }
+    for (const Contact& c : link.contacts) {
+        const PadSurface pad = padSurface(c, link.thickness);
+        for (auto& piece : pad.bodyPieces(padSegments)) {
+            shape.pieces.push_back(std::move(piece));
+        }
+        shape.sagitta = std::max(shape.sagitta, pad.sagitta(padSegments));
+    }
+    return shape;
+}
+
+struct WorldPiece {
+    std::array<b2Vec2, b2_maxPolygonVertices> v{};
+    int count = 0;
+    b2AABB box{};
+};
+
+/// A link shape placed in the base frame, in Box2D units.
+struct WorldShape {
+    const LinkShape* shape = nullptr;
+    bool disc = false;
+    b2Vec2 centre{0.0f, 0.0f};
+    float radius = 0.0f;
+    std::vector<WorldPiece> pieces;
+    b2AABB box{};
+};
+
+WorldShape place(const LinkShape& shape, const Transform2& frame, const BoxUnits& units)
+{
+    WorldShape w;
+    w.shape = &shape;
+    if (shape.joint < 0) {
+        w.disc = true;
+        w.centre = units.toBox(frame.topRightCorner<2, 1>());
+        w.radius = static_cast<float>(shape.radius * BoxUnits::perMetre);
+        w.box.lowerBound = w.centre - b2Vec2(w.radius, w.radius);
+        w.box.upperBound = w.centre + b2Vec2(w.radius, w.radius);
+        return w;
+    }
+    bool first = true;
+    for (const auto& local : shape.pieces) {
+        WorldPiece p;
+        for (const Eigen::Vector2d& v : local) {
+            if (p.count == b2_maxPolygonVertices) {
+                break;
+            }
+            p.v[static_cast<std::size_t>(p.count++)] =
+                units.toBox(frame.topLeftCorner<2, 2>() * v + frame.topRightCorner<2, 1>());
+        }
+        p.box.lowerBound = p.box.upperBound = p.v[0];
+        for (int k = 1; k < p.count; ++k) {
+            p.box.lowerBound = b2Min(p.box.lowerBound, p.v[static_cast<std::size_t>(k)]);
+            p.box.upperBound = b2Max(p.box.upperBound, p.v[static_cast<std::size_t>(k)]);
+        }
+        if (first) {
+            w.box = p.box;
+            first = false;
+        } else {
+            w.box.Combine(p.box);
+        }
+        w.pieces.push_back(p);
+    }
+    return w;
+}
+
+/// Distance between two boxes, Box2D units (0 when they overlap).
+float boxDistance(const b2AABB& a, const b2AABB& b)
+{
+    const float dx = std::max({0.0f, a.lowerBound.x - b.upperBound.x, b.lowerBound.x - a.upperBound.x});
+    const float dy = std::max({0.0f, a.lowerBound.y - b.upperBound.y, b.lowerBound.y - a.upperBound.y});
+    return std::sqrt(dx * dx + dy * dy);
+}
+
+float proxyDistance(const b2DistanceProxy& a, const b2DistanceProxy& b)
+{
+    b2DistanceInput input;
+    input.proxyA = a;
+    input.proxyB = b;
+    input.transformA.SetIdentity();
+    input.transformB.SetIdentity();
+    input.useRadii = true;
+    b2SimplexCache cache;
+    cache.count = 0;
+    b2DistanceOutput output;
+    b2Distance(&output, &cache, &input);
+    return output.distance;
+}
+
+/// Proxies of a placed shape: one per polygon, or the disc.
+std::vector<std::pair<b2DistanceProxy, b2AABB>> proxies(const WorldShape& w)
+{
+    std::vector<std::pair<b2DistanceProxy, b2AABB>> out;
+    if (w.disc) {
+        b2DistanceProxy p;
+        p.Set(&w.centre, 1, w.radius);
+        out.emplace_back(p, w.box);
+        return out;
+    }
+    for (const WorldPiece& piece : w.pieces) {
+        b2DistanceProxy p;
+        p.Set(piece.v.data(), piece.count, 0.0f);
+        out.emplace_back(p, piece.box);
+    }
+    return out;
+}
+
+/// Least distance between two placed shapes, Box2D units, or `bound` when it is no less.
+float shapeDistance(const WorldShape& a, const WorldShape& b, float bound)
+{
+    if (boxDistance(a.box, b.box) >= bound) {
+        return bound;
+    }
+    float best = bound;
+    const auto pa = proxies(a);
+    const auto pb = proxies(b);
+    for (const auto& [proxyA, boxA] : pa) {
+        for (const auto& [proxyB, boxB] : pb) {
+            if (boxDistance(boxA, boxB) < best) {
+                best = std::min(best, proxyDistance(proxyA, proxyB));
+            }
+        }
+    }
+    return best;
+}
+
+/// Least distance between a placed shape and the object, Box2D units, or `bound`.
+float objectDistance(const WorldShape& a, const collision::ObjectBody& object, float bound)
+{
+    if (boxDistance(a.box, object.bounds) >= bound) {
+        return bound;
+    }
+    float best = bound;
+    for (const auto& [proxyA, boxA] : proxies(a)) {
+        if (object.disc) {
+            b2DistanceProxy disc;
+            disc.Set(&object.circle.m_p, 1, object.circle.m_radius);
+            best = std::min(best, proxyDistance(proxyA, disc));
+            continue;
+        }
+        for (std::size_t k = 0; k < object.pieces.size(); ++k) {
+            if (boxDistance(boxA, object.pieceBounds[k]) >= best) {
+                continue;
+            }
+            b2DistanceProxy piece;
+            piece.Set(object.pieces[k].m_vertices, object.pieces[k].m_count, 0.0f);
+            best = std::min(best, proxyDistance(proxyA, piece));
+        }
+    }
+    return best;
+}
+
+std::string fingerLabel(const Grasp& grasp, int finger)
+{
+    const std::string& name = grasp.fingers[static_cast<std::size_t>(finger)].name;
+    return "fingers[" + std::to_string(finger) + "]" + (name.empty() ? "" : " (" + name + ")");
+}
+
+std::string shapeName(const LinkShape& s)
+{
+    return s.joint < 0 ? "the palm at fingers[" + std::to_string(s.finger) + "].base" : jointPath(s.finger, s.joint);
+}
+
+std::string jointValue(const Joint& joint, double q)
+{
+    return joint.type == JointType::Revolute
+               ? formatNumber(std::round(q * 180.0 / std::numbers::pi * 1e4) / 1e4) + " deg"
+               : formatNumber(std::round(q * 1e7) / 1e4) + " mm";
+}
+
+/// Root of g(t) on [a, b] with g(a) > 0 >= g(b): Illinois false position to the tolerance.
+double touchRoot(const std::function<double(double)>& g, double a, double b, double ga, double gb, double tolerance)
+{
+    int side = 0;
+    for (int i = 0; i < 200 && b - a > tolerance; ++i) {
+        double c = (a * gb - b * ga) / (gb - ga);
+        if (!(c > a && c < b)) {
+            c = 0.5 * (a + b);
+        }
+        const double gc = g(c);
+        if (gc > 0.0) {
+            a = c;
+            ga = gc;
+            if (side == 1) {
+                gb *= 0.5;
+            }
+            side = 1;
+        } else {
+            b = c;
+            gb = gc;
+            if (side == -1) {
+                ga *= 0.5;
+            }
+            side = -1;
+        }
+    }
+    // The side that does not go into the object.
+    return a;
+}
+
+/// Closes one finger's joints in turn. Returns the problems found.
+class FingerCloser {
+public:
+    FingerCloser(Grasp& grasp, int finger, const ObjectOutline& outline, const collision::ObjectBody& object,
+                 const BoxUnits& units, const CloseHandOptions& options, CloseHandResult& result)
+        : grasp_(grasp), finger_(finger), outline_(outline), object_(object), units_(units), options_(options),
+          result_(result)
+    {
+        for (std::size_t f = 0; f < grasp.fingers.size(); ++f) {
+            const Finger& other = grasp.fingers[f];
+            const int fi = static_cast<int>(f);
+            if (!other.joints.empty() && other.joints.front().link.thickness > 0.0) {
+                LinkShape palm;
+                palm.finger = fi;
+                palm.radius = 0.5 * other.joints.front().link.thickness;
+                shapes_.push_back(palm);
+            }
+            for (std::size_t j = 0; j < other.joints.size(); ++j) {
+                shapes_.push_back(linkShape(other.joints[j].link, fi, static_cast<int>(j)));
+            }
+        }
+    }
+
+    void close()
+    {
+        Finger& finger = grasp_.fingers[static_cast<std::size_t>(finger_)];
+        for (std::size_t j = 0; j < finger.joints.size(); ++j) {
+            if (!closeJoint(j)) {
+                return; // a collision: the joints after it stay as they are
+            }
+        }
+    }
+
+private:
+    Finger& finger() { return grasp_.fingers[static_cast<std::size_t>(finger_)]; }
+
+    /// Exact least gap between the outline and the links from `joint` on, m.
+    double exactGap(std::size_t joint)
+    {
+        const FingerFrames frames = fingerFrames(finger());
+        double gap = std::numeric_limits<double>::infinity();
+        for (std::size_t k = joint; k < finger().joints.size(); ++k) {
+            gap = std::min(gap, linkGap(finger().joints[k].link, frames.joints[k], outline_).gap.gap);
+        }
+        return gap;
+    }
+
+    /// The frame of a shape's carrier in the present posture.
+    Transform2 frameOf(const LinkShape& s, const std::vector<FingerFrames>& frames) const
+    {
+        const FingerFrames& f = frames[static_cast<std::size_t>(s.finger)];
+        return s.joint < 0 ? f.base : f.joints[static_cast<std::size_t>(s.joint)];
+    }
+
+    bool moving(const LinkShape& s, std::size_t joint) const
+    {
+        return s.finger == finger_ && s.joint >= static_cast<int>(joint);
+    }
+
+    bool adjacentToMoving(const LinkShape& s, std::size_t joint) const
+    {
+        // The link before the joint turns with it at the pivot; the palm disc adjoins link 0.
+        return s.finger == finger_ && s.joint == static_cast<int>(joint) - 1;
+    }
+
+    bool closeJoint(std::size_t j)
+    {
+        Joint& joint = finger().joints[j];
+        const int direction = closingDirection(finger(), j);
+        const double start = joint.initialValue;
+        ClosedJoint record{finger_, static_cast<int>(j), direction, start, start, false};
+
+        // Speed bound: how far any point of the moving links goes per unit of q.
+        std::vector<FingerFrames> frames;
+        for (const Finger& f : grasp_.fingers) {
+            frames.push_back(fingerFrames(f));
+        }
+        double reach = 1.0;
+        double margin = closingChordTolerance + floatDistanceError;
+        const Eigen::Vector2d pivot = frames[static_cast<std::size_t>(finger_)].joints[j].topRightCorner<2, 1>();
+        if (joint.type == JointType::Revolute) {
+            reach = 0.0;
+            for (const LinkShape& s : shapes_) {
+                if (!moving(s, j)) {
+                    continue;
+                }
+                const Transform2 f = frameOf(s, frames);
+                for (const auto& piece : s.pieces) {
+                    for (const Eigen::Vector2d& v : piece) {
+                        reach =
+                            std::max(reach, (f.topLeftCorner<2, 2>() * v + f.topRightCorner<2, 1>() - pivot).norm());
+                    }
+                }
+            }
+            for (std::size_t k = j; k < finger().joints.size(); ++k) {
+                reach = std::max(
+                    reach, (frames[static_cast<std::size_t>(finger_)].joints[k].topRightCorner<2, 1>() - pivot).norm() +
+                               finger().joints[k].link.length);
+            }
+        }
+        for (const LinkShape& s : shapes_) {
+            if (moving(s, j)) {
+                margin = std::max(margin, s.sagitta + closingChordTolerance + floatDistanceError);
+            }
+        }
+        reach += margin;
+        if (!(reach > 0.0)) {
+            result_.joints.push_back(record);
+            return true;
+        }
+        const double range =
+            joint.type == JointType::Revolute
+                ? options_.maxTurn
+                : (pivot - outline_.frame().topRightCorner<2, 1>()).norm() + outline_.boundingRadius() + 2.0 * reach;
+
+        auto setTravel = [&](double t) { joint.initialValue = start + direction * t; };
+        // The links that do not move while this joint closes, placed once.
+        std::vector<WorldShape> statics;
+        for (const LinkShape& s : shapes_) {
+            if (!moving(s, j) && !adjacentToMoving(s, j) && !(s.finger == finger_ && s.joint < 0 && j == 0)) {
+                statics.push_back(place(s, frameOf(s, frames), units_));
+            }
+        }
+        double travelled = 0.0;
+        bool reached = false;
+        // Conservative advancement on Box2D distances.
+        for (int iteration = 0; iteration < 1000; ++iteration) {
+            setTravel(travelled);
+            frames[static_cast<std::size_t>(finger_)] = fingerFrames(finger());
+            std::vector<WorldShape> movingShapes;
+            for (const LinkShape& s : shapes_) {
+                if (moving(s, j) && !s.pieces.empty()) {
+                    movingShapes.push_back(place(s, frameOf(s, frames), units_));
+                }
+            }
+            const float far = std::numeric_limits<float>::max();
+            float objectBox = far;
+            for (const WorldShape& w : movingShapes) {
+                objectBox = std::min(objectBox, objectDistance(w, object_, objectBox));
+            }
+            const double toObject = objectBox / BoxUnits::perMetre - margin;
+            if (toObject <= handOverDistance) {
+                reached = true;
+                break;
+            }
+            // Other links, nearer than the object only.
+            float linkBox = static_cast<float>((toObject + margin) * BoxUnits::perMetre);
+            const LinkShape* hit = nullptr;
+            const LinkShape* hitBy = nullptr;
+            for (const WorldShape& other : statics) {
+                for (const WorldShape& w : movingShapes) {
+                    const float d = shapeDistance(w, other, linkBox);
+                    if (d < linkBox) {
+                        linkBox = d;
+                        hit = other.shape;
+                        hitBy = w.shape;
+                    }
+                }
+            }
+            const double toLink = linkBox / BoxUnits::perMetre - floatDistanceError;
+            if (hit != nullptr && toLink <= linkContactDistance) {
+                result_.problems.push_back(fingerLabel(grasp_, finger_) + ": closing " +
+                                           jointPath(finger_, static_cast<int>(j)) + " makes " + shapeName(*hitBy) +
+                                           " touch " + shapeName(*hit) +
+                                           " at q0 = " + jointValue(joint, joint.initialValue) + ", before the object");
+                record.to = joint.initialValue;
+                result_.joints.push_back(record);
+                return false;
+            }
+            const double step = std::min(toObject, hit != nullptr ? toLink : toObject) / reach;
+            if (travelled + step > range) {
+                break;
+            }
+            travelled += step;
+        }
+        if (reached) {
+            // Exact refinement on the outline: bracket the touch, then false position.
+            auto gapAt = [&](double t) {
+                setTravel(t);
+                return exactGap(j);
+            };
+            double a = travelled;
+            double ga = gapAt(a);
+            double b = a;
+            double gb = ga;
+            bool bracketed = false;
+            if (ga <= 0.0) {
+                // Already in (the start can be): back off until clear.
+                double back = std::max(-ga / reach, options_.tolerance);
+                for (int k = 0; k < 200 && gb <= 0.0; ++k, back *= 2.0) {
+                    a = b - back;
+                    ga = gapAt(a);
+                    if (ga > 0.0) {
+                        bracketed = true;
+                        break;
+                    }
+                }
+                if (!bracketed) {
+                    a = b;
+                }
+            } else {
+                double step = std::max(2.0 * ga / reach, options_.tolerance);
+                for (int k = 0; k < 400; ++k) {
+                    b = a + step;
+                    if (b - travelled > range + 1.0) {
+                        break;
+                    }
+                    gb = gapAt(b);
+                    if (gb <= 0.0) {
+                        bracketed = true;
+                        break;
+                    }
+                    a = b;
+                    ga = gb;
+                    step = std::max(2.0 * ga / reach, step * 1.25);
+                }
+            }
+            if (bracketed) {
+                travelled = touchRoot(gapAt, a, b, ga, gb, options_.tolerance);
+                record.touched = true;
+            }
+        }
+        setTravel(record.touched ? travelled : 0.0);
+        record.to = joint.initialValue;
+        result_.joints.push_back(record);
+        return true;
+    }
+
+    Grasp& grasp_;
+    int finger_;
+    const ObjectOutline& outline_;
+    const collision::ObjectBody& object_;
+    const BoxUnits& units_;
+    const CloseHandOptions& options_;
+    CloseHandResult& result_;
+    std::vector<LinkShape> shapes_;
+};
+
+double totalForce(const Grasp& grasp, int& count)
+{
+    double total = 0.0;
+    count = 0;
+    for (const PlacedContact& pc : placedContacts(grasp)) {
+        total += pc.contact->normalForce;
+        ++count;
+    }
+    return total;
+}
+
+/// The stiffness a created contact takes: that of the grasp's first contact, else the paper's.
+Eigen::Matrix3d createdStiffness(const Grasp& grasp)
+{
+    for (const PlacedContact& pc : placedContacts(grasp)) {
+        return pc.contact->surfaceStiffness;
+    }
+    return Eigen::Vector3d(500.0, 500.0, 10.0).asDiagonal();
+}
+
+} // namespace
+
+int closingDirection(const Finger& finger, std::size_t joint)
+{
+    if (joint >= finger.joints.size()) {
+        return 1;
+    }
+    if (finger.joints[joint].closingDirection != 0) {
+        return finger.joints[joint].closingDirection > 0 ? 1 : -1;
+    }
+    const FingerFrames frames = fingerFrames(finger);
+    const Transform2& axis = frames.joints[joint];
+    const Eigen::Vector2d pivot = axis.topRightCorner<2, 1>();
+    const Eigen::Vector2d slide = axis.topLeftCorner<2, 1>();
+    double sum = 0.0;
+    for (std::size_t k = joint; k < finger.joints.size(); ++k) {
+        for (const Transform2& lf : frames.linkContacts[k]) {
+            const Eigen::Vector2d p = lf.topRightCorner<2, 1>() - pivot;
+            const Eigen::Vector2d n = lf.topLeftCorner<2, 1>();
+            sum += finger.joints[joint].type == JointType::Revolute ? p.x() * n.y() - p.y() * n.x() : n.dot(slide);
+        }
+    }
+    return sum < 0.0 ? -1 : 1;
+}
+
+CloseHandResult closeHand(const Grasp& input, const CloseHandOptions& options)
+{
+    CloseHandResult result;
+    const ObjectOutline outline(input);
+    if (outline.empty()) {
+        result.problems.push_back("object: it has no outline to close the hand onto");
+        return result;
+    }
+    Grasp grasp = input;
+    int contactCount = 0;
+    const double total = totalForce(input, contactCount);
+    BoxUnits units;
+    units.origin = outline.frame().topRightCorner<2, 1>();
+    const collision::ObjectBody object = collision::objectBody(outline, closingChordTolerance, units);
+
+    for (std::size_t f = 0; f < grasp.fingers.size(); ++f) {
+        FingerCloser(grasp, static_cast<int>(f), outline, object, units, options, result).close();
+    }
+
+    // Which links touch; a finger none of whose links touch cannot reach.
+    for (std::size_t f = 0; f < grasp.fingers.size(); ++f) {
+        Finger& finger = grasp.fingers[f];
+        const int fi = static_cast<int>(f);
+        if (finger.joints.empty()) {
+            continue;
+        }
+        const FingerFrames frames = fingerFrames(finger);
+        double nearest = std::numeric_limits<double>::infinity();
+        for (std::size_t j = 0; j < finger.joints.size(); ++j) {
+            Link& link = finger.joints[j].link;
+            const LinkGap g = linkGap(link, frames.joints[j], outline);
+            nearest = std::min(nearest, g.gap.gap);
+            if (!link.contacts.empty() || !(std::abs(g.gap.gap) <= options.touchTolerance) ||
+                static_cast<int>(link.contacts.size()) >= GraspLimits::maxContactsPerLink) {
+                continue;
+            }
+            // A link that touches with none: a flat contact where it touches.
+            const Transform2 toLink = rigidInverse(frames.joints[j]);
+            const Eigen::Vector2d p = toLink.topLeftCorner<2, 2>() * g.gap.point + toLink.topRightCorner<2, 1>();
+            const Eigen::Vector2d n = -(toLink.topLeftCorner<2, 2>() * g.gap.nearest.normal);
+            Contact c;
+            c.side = p.y() >= 0.0 ? Side::Left : Side::Right;
+            const double sigma = c.side == Side::Left ? 1.0 : -1.0;
+            c.position = p.x();
+            c.surfaceOffset = std::abs(p.y());
+            c.normalTilt =
+                std::remainder(std::atan2(n.y(), n.x()) - sigma * std::numbers::pi / 2.0, 2.0 * std::numbers::pi);
+            c.kappaFinger = 0.0;
+            c.kappaObject = g.gap.nearest.curvature;
+            c.kappaObjectFromOutline = true;
+            c.surfaceStiffness = createdStiffness(input);
+            c.normalForce = contactCount > 0 ? total / contactCount : 1.0;
+            link.contacts.push_back(c);
+            ++result.createdContacts;
+        }
+        if (!(nearest <= options.touchTolerance)) {
+            result.problems.push_back(fingerLabel(grasp, fi) +
+                                      ": cannot reach the object: with every joint closed it stays " +
+                                      formatNumber(std::round(nearest * 1e7) / 1e4) + " mm away");
+        }
+    }
+
+    // Every contact on the outline where its pad touches.
+    PlaceContactOptions place;
+    place.maxGap = options.touchTolerance;
+    for (const PlacedContact& pc : placedContacts(grasp)) {
+        const ContactOnOutline placed = placeContactOnOutline(grasp, pc.ref, place);
+        if (placed.contact) {
+            *contactAt(grasp, pc.ref) = *placed.contact;
+        } else {
+            result.problems.push_back(placed.message);
+        }
+    }
+
+    if (options.balance && result.problems.empty()) {
+        int count = 0;
+        totalForce(grasp, count);
+        const double squeeze = options.squeeze > 0.0 ? options.squeeze : (contactCount > 0 ? total : count * 1.0);
+        const ForceBalance balanced = balanceForces(grasp, options.balanceOptions);
+        if (!balanced.balanced) {
+            result.problems.push_back("forces: " + balanced.reason);
+        } else {
+            const double sum = balanced.forces.sum();
+            const ScaledForces scaled = scaleInternalForce(*balanced.grasp, squeeze / sum);
+            if (scaled.grasp) {
+                grasp = *scaled.grasp;
+            } else {
+                result.problems.push_back("forces: " + scaled.message);
+                grasp = *balanced.grasp;
+            }
+        }
+    }
+    result.grasp = std::move(grasp);
+    return result;
+}
+
+} // namespace prehensile

@@ -1,0 +1,284 @@
+#include "geometry/LinkSurface.h"
+
+#include "geometry/Kinematics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numbers>
+
+namespace prehensile {
+
+namespace {
+
+/// sin(k s) / k and (1 - cos(k s)) / k, with their limits for small k s.
+void arcTerms(double k, double s, double& along, double& drop)
+{
+    const double phi = k * s;
+    if (std::abs(phi) < 1e-4) {
+        along = s * (1.0 - phi * phi / 6.0);
+        drop = 0.5 * phi * s * (1.0 - phi * phi / 12.0);
+        return;
+    }
+    along = std::sin(phi) / k;
+    drop = (1.0 - std::cos(phi)) / k;
+}
+
+Eigen::Vector2d apply(const Transform2& frame, const Eigen::Vector2d& p)
+{
+    return frame.topLeftCorner<2, 2>() * p + frame.topRightCorner<2, 1>();
+}
+
+/// Root of h on [a, b] with h(a) < 0 < h(b): Illinois false position, to rounding.
+double illinois(const std::function<double(double)>& h, double a, double b, double ha, double hb)
+{
+    int side = 0;
+    for (int i = 0; i < 100; ++i) {
+        const double c = (a * hb - b * ha) / (hb - ha);
+        if (!(c > a && c < b) ||
+            b - a <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(a), std::abs(b))) {
+            return std::clamp(c, a, b);
+        }
+        const double hc = h(c);
+        if (hc == 0.0) {
+            return c;
+        }
+        if (hc < 0.0) {
+            a = c;
+            ha = hc;
+            if (side == -1) {
+                hb *= 0.5;
+            }
+            side = -1;
+        } else {
+            b = c;
+            hb = hc;
+            if (side == 1) {
+                ha *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    return 0.5 * (a + b);
+}
+
+/// Least signed distance along a smooth curve c(s), s in [s0, s1], with unit tangent t(s): the
+/// ends and every stationary point of sd(c(s)) (a root of n_o . t going from - to +) among
+/// `intervals` equal pieces. One piece suffices when sd is convex along the curve (a straight
+/// curve and a convex object).
+SurfaceGap minimiseAlong(const std::function<Eigen::Vector2d(double)>& curve,
+                         const std::function<Eigen::Vector2d(double)>& tangent, double s0, double s1, int intervals,
+                         const ObjectOutline& outline)
+{
+    auto sample = [&](double s) {
+        SurfaceGap g;
+        g.s = s;
+        g.point = curve(s);
+        g.nearest = outline.closestPoint(g.point);
+        g.gap = g.nearest.signedDistance;
+        return g;
+    };
+    auto slope = [&](const SurfaceGap& g) { return g.nearest.normal.dot(tangent(g.s)); };
+    // Ties (a flat stretch along a flat stretch touches all along) go to the point nearest s = 0,
+    // for a pad its contact point: a contact that touches already stays where it is.
+    auto better = [](const SurfaceGap& a, const SurfaceGap& b) {
+        constexpr double tie = 1e-14; // m
+        return a.gap < b.gap - tie || (a.gap <= b.gap + tie && std::abs(a.s) < std::abs(b.s));
+    };
+    SurfaceGap best = sample(s0);
+    if (!(s1 > s0)) {
+        return best;
+    }
+    SurfaceGap previous = best;
+    double previousSlope = slope(previous);
+    for (int i = 1; i <= intervals; ++i) {
+        const double s = i == intervals ? s1 : s0 + (s1 - s0) * i / intervals;
+        SurfaceGap next = sample(s);
+        const double nextSlope = slope(next);
+        if (previousSlope < 0.0 && nextSlope > 0.0) {
+            const auto h = [&](double x) { return slope(sample(x)); };
+            const SurfaceGap root = sample(illinois(h, previous.s, next.s, previousSlope, nextSlope));
+            if (better(root, best)) {
+                best = root;
+            }
+        }
+        if (better(next, best)) {
+            best = next;
+        }
+        previous = next;
+        previousSlope = nextSlope;
+    }
+    return best;
+}
+
+} // namespace
+
+Eigen::Vector2d PadSurface::pointAt(double s) const
+{
+    double along = 0.0;
+    double drop = 0.0;
+    arcTerms(curvature, s, along, drop);
+    return point + along * tangent() - drop * normal;
+}
+
+Eigen::Vector2d PadSurface::normalAt(double s) const
+{
+    const double phi = curvature * s;
+    return std::cos(phi) * normal + std::sin(phi) * tangent();
+}
+
+double PadSurface::sagitta(int segments) const
+{
+    if (curvature == 0.0 || segments <= 0) {
+        return 0.0;
+    }
+    const double half = 0.5 * std::abs(curvature) * 2.0 * halfWidth / segments;
+    return (1.0 - std::cos(half)) / std::abs(curvature);
+}
+
+std::vector<Eigen::Vector2d> PadSurface::bodyOutline(int segments) const
+{
+    segments = std::max(1, segments);
+    std::vector<Eigen::Vector2d> surface;
+    std::vector<Eigen::Vector2d> roots;
+    for (int i = 0; i <= segments; ++i) {
+        const Eigen::Vector2d s = pointAt(-halfWidth + 2.0 * halfWidth * i / segments);
+        surface.push_back(s);
+        roots.push_back(s - std::max(0.0, (s - point).dot(normal) + depth) * normal);
+    }
+    std::vector<Eigen::Vector2d> out = surface;
+    out.push_back(roots.back());
+    out.push_back(roots.front());
+    return out;
+}
+
+std::vector<std::vector<Eigen::Vector2d>> PadSurface::bodyPieces(int segments) const
+{
+    segments = std::max(1, segments);
+    std::vector<std::vector<Eigen::Vector2d>> pieces;
+    const std::vector<Eigen::Vector2d> outline = bodyOutline(segments);
+    const std::size_t n = static_cast<std::size_t>(segments) + 1;
+    bool rootsBehind = true;
+    for (std::size_t i = 0; i < n; ++i) {
+        rootsBehind = rootsBehind && (outline[i] - point).dot(normal) + depth > 0.0;
+    }
+    if (curvature >= 0.0 && rootsBehind && outline.size() <= 8) {
+        pieces.push_back(outline); // convex: the whole boss is one polygon
+        return pieces;
+    }
+    // Otherwise strips between the surface and the root line, each a convex trapezoid.
+    const Eigen::Vector2d rootFirst = outline[n + 1];
+    const Eigen::Vector2d rootLast = outline[n];
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        const double a = static_cast<double>(i) / segments;
+        const double b = static_cast<double>(i + 1) / segments;
+        const Eigen::Vector2d ra = (1.0 - a) * rootFirst + a * rootLast;
+        const Eigen::Vector2d rb = (1.0 - b) * rootFirst + b * rootLast;
+        const Eigen::Vector2d sa = outline[i];
+        const Eigen::Vector2d sb = outline[i + 1];
+        const double height = std::min((sa - ra).norm(), (sb - rb).norm());
+        if (height > 1e-12) {
+            pieces.push_back({sa, sb, rb, ra});
+        }
+    }
+    return pieces;
+}
+
+PadSurface padSurface(const Contact& contact, double linkThickness)
+{
+    const Transform2 lf = contactFrameOnLink(contact);
+    PadSurface pad;
+    pad.point = lf.topRightCorner<2, 1>();
+    pad.normal = lf.topLeftCorner<2, 1>();
+    pad.curvature = contact.kappaFinger;
+    pad.halfWidth = 0.5 * std::max(0.0, linkThickness);
+    if (contact.kappaFinger != 0.0) {
+        pad.halfWidth = std::min(pad.halfWidth, 0.5 * std::numbers::pi / std::abs(contact.kappaFinger));
+    }
+    pad.depth = std::max(0.0, contact.surfaceOffset);
+    return pad;
+}
+
+PadSurface transformed(const PadSurface& pad, const Transform2& frame)
+{
+    PadSurface out = pad;
+    out.point = apply(frame, pad.point);
+    out.normal = frame.topLeftCorner<2, 2>() * pad.normal;
+    return out;
+}
+
+std::vector<Eigen::Vector2d> linkBox(const Link& link)
+{
+    const double h = 0.5 * link.thickness;
+    return {{0.0, -h}, {link.length, -h}, {link.length, h}, {0.0, h}};
+}
+
+SurfaceGap padGap(const PadSurface& pad, const ObjectOutline& outline)
+{
+    if (pad.curvature > 0.0) {
+        // The arc's points nearest the object: its centre's nearest direction, when on the arc.
+        const double r = 1.0 / pad.curvature;
+        const Eigen::Vector2d centre = pad.point - r * pad.normal;
+        const OutlinePoint q = outline.closestPoint(centre);
+        const Eigen::Vector2d towards = -q.normal;
+        const double phi = std::atan2(towards.dot(pad.tangent()), towards.dot(pad.normal));
+        const double s = phi * r;
+        if (std::abs(s) <= pad.halfWidth) {
+            SurfaceGap g;
+            g.gap = q.signedDistance - r;
+            g.s = s;
+            g.point = centre + r * towards;
+            g.nearest = q;
+            g.nearest.signedDistance = g.gap;
+            return g;
+        }
+    }
+    const auto curve = [&](double s) { return pad.pointAt(s); };
+    const auto tangent = [&](double s) {
+        const double phi = pad.curvature * s;
+        return Eigen::Vector2d(std::cos(phi) * pad.tangent() - std::sin(phi) * pad.normal);
+    };
+    // A flat pad on a convex object: sd is convex along it, two halves suffice (the middle one
+    // sampled, for ties); otherwise 8 pieces.
+    const int intervals = pad.curvature == 0.0 && outline.convex() ? 2 : 8;
+    return minimiseAlong(curve, tangent, -pad.halfWidth, pad.halfWidth, intervals, outline);
+}
+
+SurfaceGap segmentGap(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const ObjectOutline& outline)
+{
+    const double length = (b - a).norm();
+    const Eigen::Vector2d t = length > 0.0 ? Eigen::Vector2d((b - a) / length) : Eigen::Vector2d::UnitX();
+    const auto curve = [&](double s) { return Eigen::Vector2d(a + s * t); };
+    const auto tangent = [&](double) { return t; };
+    return minimiseAlong(curve, tangent, 0.0, length, outline.convex() ? 1 : 8, outline);
+}
+
+LinkGap linkGap(const Link& link, const Transform2& frame, const ObjectOutline& outline)
+{
+    LinkGap best;
+    bool any = false;
+    if (link.length > 0.0 && link.thickness > 0.0) {
+        const std::vector<Eigen::Vector2d> box = linkBox(link);
+        for (std::size_t k = 0; k < box.size(); ++k) {
+            const SurfaceGap g = segmentGap(apply(frame, box[k]), apply(frame, box[(k + 1) % box.size()]), outline);
+            if (!any || g.gap < best.gap.gap) {
+                best = {g, -1};
+                any = true;
+            }
+        }
+    }
+    for (std::size_t c = 0; c < link.contacts.size(); ++c) {
+        const SurfaceGap g = padGap(transformed(padSurface(link.contacts[c], link.thickness), frame), outline);
+        if (!any || g.gap < best.gap.gap) {
+            best = {g, static_cast<int>(c)};
+            any = true;
+        }
+    }
+    if (!any) {
+        best.gap.gap = std::numeric_limits<double>::infinity();
+    }
+    return best;
+}
+
+} // namespace prehensile
