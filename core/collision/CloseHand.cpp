@@ -450,6 +450,8 @@ private:
                     a = b;
                 }
             } else {
+                // Steps of twice the speed bound, or 1.2 times the secant's estimate of the touch
+                // when the gap falls faster: the touch is passed in a few steps and bracketed.
                 double step = std::max(2.0 * ga / reach, options_.tolerance);
                 for (int k = 0; k < 400; ++k) {
                     b = a + step;
@@ -461,9 +463,10 @@ private:
                         bracketed = true;
                         break;
                     }
+                    const double secant = gb < ga ? 1.2 * gb * (b - a) / (ga - gb) : 0.0;
                     a = b;
                     ga = gb;
-                    step = std::max(2.0 * ga / reach, step * 1.25);
+                    step = std::max({2.0 * ga / reach, secant, options_.tolerance});
                 }
             }
             if (bracketed) {

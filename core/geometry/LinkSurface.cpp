@@ -3,6 +3,7 @@
 #include "geometry/Kinematics.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -259,12 +260,38 @@ LinkGap linkGap(const Link& link, const Transform2& frame, const ObjectOutline& 
     LinkGap best;
     bool any = false;
     if (link.length > 0.0 && link.thickness > 0.0) {
-        const std::vector<Eigen::Vector2d> box = linkBox(link);
-        for (std::size_t k = 0; k < box.size(); ++k) {
-            const SurfaceGap g = segmentGap(apply(frame, box[k]), apply(frame, box[(k + 1) % box.size()]), outline);
-            if (!any || g.gap < best.gap.gap) {
-                best = {g, -1};
-                any = true;
+        const std::vector<Eigen::Vector2d> local = linkBox(link);
+        if (outline.convex()) {
+            // sd is convex along each edge: its least value is at a corner, or inside an edge
+            // whose slope n_o . t changes sign between its corners. The corners are looked up
+            // once for the four edges.
+            std::array<SurfaceGap, 4> corner;
+            for (std::size_t k = 0; k < 4; ++k) {
+                corner[k].point = apply(frame, local[k]);
+                corner[k].nearest = outline.closestPoint(corner[k].point);
+                corner[k].gap = corner[k].nearest.signedDistance;
+            }
+            for (std::size_t k = 0; k < 4; ++k) {
+                const SurfaceGap& a = corner[k];
+                const SurfaceGap& b = corner[(k + 1) % 4];
+                SurfaceGap g = a;
+                const Eigen::Vector2d t = (b.point - a.point).normalized();
+                if (a.nearest.normal.dot(t) < 0.0 && b.nearest.normal.dot(t) > 0.0) {
+                    g = segmentGap(a.point, b.point, outline);
+                }
+                if (!any || g.gap < best.gap.gap) {
+                    best = {g, -1};
+                    any = true;
+                }
+            }
+        } else {
+            for (std::size_t k = 0; k < local.size(); ++k) {
+                const SurfaceGap g =
+                    segmentGap(apply(frame, local[k]), apply(frame, local[(k + 1) % local.size()]), outline);
+                if (!any || g.gap < best.gap.gap) {
+                    best = {g, -1};
+                    any = true;
+                }
             }
         }
     }

@@ -1,9 +1,11 @@
 // Layout checks, force balancing and snapping; target: all checks for a 5-finger 4-joint hand
 // <= 1 ms (issue 5), so they can run on every drag event.
 #include "LayoutTestGrasps.h"
+#include "collision/CloseHand.h"
 #include "collision/LayoutFinding.h"
 #include "equilibrium/ForceBalance.h"
 #include "geometry/OutlineContacts.h"
+#include "geometry/PlaceContact.h"
 
 #include <benchmark/benchmark.h>
 #include <cmath>
@@ -93,5 +95,56 @@ void BM_SnapContact_PaperExample(benchmark::State& state)
     }
 }
 BENCHMARK(BM_SnapContact_PaperExample)->Unit(benchmark::kMicrosecond);
+
+// Issue 11 targets: placeContactOnOutline <= 5 us, closeHand on the five-finger hand <= 1 ms.
+void BM_PlaceContactOnOutline_PaperExample(benchmark::State& state)
+{
+    const Grasp g = test::paperExampleWithOutline();
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(placeContactOnOutline(g, {0, 1, 0}));
+    }
+}
+BENCHMARK(BM_PlaceContactOnOutline_PaperExample)->Unit(benchmark::kMicrosecond);
+
+/// A grasp with every joint turned against its closing direction by `by` rad.
+Grasp opened(Grasp g, double by)
+{
+    for (Finger& f : g.fingers) {
+        for (std::size_t j = 0; j < f.joints.size(); ++j) {
+            f.joints[j].initialValue -= closingDirection(f, j) * by;
+        }
+    }
+    return g;
+}
+
+void BM_CloseHand_PaperExampleOpened20deg(benchmark::State& state)
+{
+    const Grasp g = opened(test::paperExampleWithOutline(), 20.0 * std::numbers::pi / 180.0);
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(closeHand(g));
+    }
+}
+BENCHMARK(BM_CloseHand_PaperExampleOpened20deg)->Unit(benchmark::kMicrosecond);
+
+/// The five-finger, four-joint hand round a 30 mm disc (20 links, 20 contacts), every joint
+/// opened by 5 degrees.
+void BM_CloseHand_Hand5x4Opened5deg(benchmark::State& state)
+{
+    const Grasp g = opened(test::envelopingHand(5, 4), 5.0 * std::numbers::pi / 180.0);
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(closeHand(g));
+    }
+}
+BENCHMARK(BM_CloseHand_Hand5x4Opened5deg)->Unit(benchmark::kMicrosecond);
+
+/// The same hand closed already: what keeping the fingers on the object costs when nothing moved.
+void BM_CloseHand_Hand5x4Closed(benchmark::State& state)
+{
+    const Grasp g = test::envelopingHand(5, 4);
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(closeHand(g));
+    }
+}
+BENCHMARK(BM_CloseHand_Hand5x4Closed)->Unit(benchmark::kMicrosecond);
 
 } // namespace

@@ -319,3 +319,98 @@ TEST(CliHostile, EveryHostileFileHasItsPinnedOutcome)
     }
     EXPECT_EQ(files, outcomes.size());
 }
+
+namespace {
+
+/// The paper example with one text replacement, written to a temporary file.
+fs::path paperExampleWith(const std::string& name, const std::string& from, const std::string& to)
+{
+    std::ifstream in(source("projects/paper-example.grasp.json"));
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    const fs::path file = fs::temp_directory_path() / name;
+    std::ofstream(file) << text;
+    return file;
+}
+
+} // namespace
+
+TEST(CliAnalyze, TheVerdictCountsTheLayout)
+{
+    // The paper example is valid; with its object frame 5 mm higher the contacts float off the
+    // outline: still stable in numbers, but not a valid grasp, and --require-valid-layout fails.
+    const CliRun valid = runCli("analyze \"" + source("projects/paper-example.grasp.json") +
+                                "\" --format json --no-sensitivities --require-valid-layout");
+    ASSERT_EQ(valid.status, 0) << valid.err;
+    const Json v = Json::parse(valid.out);
+    EXPECT_TRUE(v["grasp_valid"].get<bool>());
+    EXPECT_EQ(v["layout"]["errors"], 0);
+    EXPECT_EQ(v["layout"]["warnings"], 0);
+    EXPECT_TRUE(v["layout"]["checked"].get<bool>());
+
+    const fs::path moved = paperExampleWith("prehensile-cli-moved.grasp.json", "\"y\": 0.021213203435596427",
+                                            "\"y\": 0.026213203435596427");
+    const CliRun json = runCli("analyze \"" + moved.string() + "\" --format json --no-sensitivities");
+    ASSERT_EQ(json.status, 0) << json.err; // without the flag the numbers are still reported
+    const Json j = Json::parse(json.out);
+    EXPECT_EQ(j["verdict"], "stable");
+    EXPECT_FALSE(j["grasp_valid"].get<bool>());
+    EXPECT_EQ(j["layout"]["errors"], 10); // 4 gaps, 4 normals, 2 distal links into the object
+    const CliRun text = runCli("analyze \"" + moved.string() + "\" --no-sensitivities");
+    EXPECT_EQ(text.out.rfind("grasp: ", 0), 0u);
+    EXPECT_NE(text.out.find("LAYOUT INVALID: 10 errors, 0 warnings"), std::string::npos) << text.out;
+    EXPECT_LT(text.out.find("LAYOUT INVALID"), text.out.find("verdict: stable")) << text.out;
+    const CliRun strict = runCli("analyze \"" + moved.string() + "\" --require-valid-layout");
+    EXPECT_EQ(strict.status, 1);
+    EXPECT_NE(strict.err.find("layout invalid: 10 errors"), std::string::npos) << strict.err;
+    fs::remove(moved);
+}
+
+TEST(CliClose, ClosesAnOpenedFingerAndWritesTheClosedProject)
+{
+    // The right finger's first joint opened by 20 degrees: close turns it back to 45 degrees.
+    const fs::path opened = paperExampleWith("prehensile-cli-opened.grasp.json", "\"q0\": 0.7853981633974483",
+                                             "\"q0\": 0.4363323129985824");
+    const fs::path out = fs::temp_directory_path() / "prehensile-cli-closed.grasp.json";
+    fs::remove(out);
+    const CliRun r = runCli("close \"" + opened.string() + "\" -o \"" + out.string() + "\"");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("fingers[0].joints[0].q0 = 45 deg (+20 deg)"), std::string::npos) << r.out;
+    const CliRun a = runCli("analyze \"" + out.string() + "\" --format json --no-sensitivities --require-valid-layout");
+    ASSERT_EQ(a.status, 0) << a.err;
+    const Json j = Json::parse(a.out);
+    EXPECT_EQ(j["verdict"], "stable");
+    EXPECT_NEAR(j["stiffness"][0][0].get<double>(), 620.704239, 1e-3);
+    // --squeeze sets the total normal force: 8 N in the paper, 12 N asked.
+    const CliRun squeezed = runCli("close \"" + opened.string() + "\" -o \"" + out.string() + "\" --squeeze 12");
+    ASSERT_EQ(squeezed.status, 0) << squeezed.err;
+    std::ifstream in(out);
+    const Json project = Json::parse(in);
+    double total = 0.0;
+    for (const Json& f : project["fingers"]) {
+        for (const Json& jt : f["joints"]) {
+            for (const Json& c : jt["contacts"]) {
+                total += c["normal_force"].get<double>();
+            }
+        }
+    }
+    EXPECT_NEAR(total, 12.0, 1e-9);
+    fs::remove(opened);
+    fs::remove(out);
+}
+
+TEST(CliClose, AFingerThatCannotReachWritesNothingAndExitsOne)
+{
+    const fs::path far = paperExampleWith("prehensile-cli-far.grasp.json", "\"x\": -0.01", "\"x\": -0.2");
+    const fs::path out = fs::temp_directory_path() / "prehensile-cli-far-closed.grasp.json";
+    fs::remove(out);
+    const CliRun r = runCli("close \"" + far.string() + "\" -o \"" + out.string() + "\"");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("fingers[1] (left): cannot reach the object"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("nothing written"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_EQ(runCli("close \"" + far.string() + "\" -o \"" + out.string() + "\" --squeeze -1").status, 2);
+    fs::remove(far);
+}
