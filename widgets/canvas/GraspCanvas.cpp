@@ -239,7 +239,15 @@ void GraspCanvas::paintEvent(QPaintEvent*)
 void GraspCanvas::setLayoutChecker(LayoutChecker* checker)
 {
     checker_ = checker;
-    connect(checker_, &LayoutChecker::findingsChanged, this, qOverload<>(&QWidget::update));
+    // Repaint for the badge only when the error count it shows changes: the layout overlay
+    // repaints for the findings themselves, and a second paint per drag move costs.
+    connect(checker_, &LayoutChecker::findingsChanged, this, [this] {
+        const int errors = checker_->errorCount();
+        if (errors != badgeErrors_) {
+            badgeErrors_ = errors;
+            update();
+        }
+    });
     update();
 }
 

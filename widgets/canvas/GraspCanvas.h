@@ -81,6 +81,7 @@ private:
     CanvasMouse mouseAt(const QPointF& px, Qt::KeyboardModifiers modifiers) const;
     void paintStatusBadge(QPainter& painter);
     LayoutChecker* checker_ = nullptr;
+    int badgeErrors_ = 0;
 
     GraspDocument* document_;
     CanvasState state_;

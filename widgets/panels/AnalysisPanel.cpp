@@ -180,7 +180,12 @@ QString AnalysisPanel::bannerDetailText() const
 void AnalysisPanel::setLayoutChecker(LayoutChecker* checker)
 {
     checker_ = checker;
-    connect(checker_, &LayoutChecker::findingsChanged, this, &AnalysisPanel::showAnalysis);
+    // Only the banner depends on the findings, and only on their error count.
+    connect(checker_, &LayoutChecker::findingsChanged, this, [this] {
+        if (checker_->errorCount() != shownLayoutErrors_) {
+            showAnalysis();
+        }
+    });
     showAnalysis();
 }
 

@@ -82,7 +82,12 @@ MainWindow::MainWindow()
     connect(document_.get(), &GraspDocument::fileChanged, this, &MainWindow::updateTitle);
     connect(document_.get(), &GraspDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(document_.get(), &GraspDocument::analysisChanged, this, &MainWindow::updateVerdict);
-    connect(views_->checker(), &LayoutChecker::findingsChanged, this, &MainWindow::updateVerdict);
+    connect(views_->checker(), &LayoutChecker::findingsChanged, this, [this] {
+        if (const int errors = views_->checker()->errorCount(); errors != shownLayoutErrors_) {
+            shownLayoutErrors_ = errors;
+            updateVerdict();
+        }
+    });
     analysis_->setLayoutChecker(views_->checker());
     canvas_->setLayoutChecker(views_->checker());
     connect(document_.get(), &GraspDocument::selectionChanged, this, &MainWindow::updateActions);
