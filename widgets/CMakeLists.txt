@@ -24,6 +24,7 @@ add_library(prehensile-widgets STATIC
   commands/ReplaceGraspCommand.cpp
   commands/BalanceForcesCommand.cpp
   commands/CloseHandCommand.cpp
+  commands/DocumentCommand.cpp
   commands/SnapContactCommand.cpp
   commands/ScaleInternalForceCommand.cpp
   commands/EditObjectShapeCommand.cpp

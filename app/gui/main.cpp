@@ -221,6 +221,8 @@ int main(int argc, char* argv[])
     }
     if (scriptMode) {
         window.setDarkTheme(dark);
+        // A script says what it wants: the user's remembered setting does not carry into it.
+        window.document()->setKeepFingersClosed(false);
         window.resize(1680, 1050);
         window.show();
         window.canvas()->fitToView();

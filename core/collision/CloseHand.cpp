@@ -10,6 +10,8 @@
 
 #include <box2d/b2_distance.h>
 
+#include <Eigen/QR>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -510,6 +512,42 @@ Eigen::Matrix3d createdStiffness(const Grasp& grasp)
     return Eigen::Vector3d(500.0, 500.0, 10.0).asDiagonal();
 }
 
+/// Every contact on the outline where its pad touches, then the forces balanced and scaled to the
+/// squeeze (the options', else `total` of the grasp's `contactCount` contacts before).
+void placeAndBalance(Grasp& grasp, double total, int contactCount, const CloseHandOptions& options,
+                     CloseHandResult& result)
+{
+    PlaceContactOptions place;
+    place.maxGap = options.touchTolerance;
+    for (const PlacedContact& pc : placedContacts(grasp)) {
+        const ContactOnOutline placed = placeContactOnOutline(grasp, pc.ref, place);
+        if (placed.contact) {
+            *contactAt(grasp, pc.ref) = *placed.contact;
+        } else {
+            result.problems.push_back(placed.message);
+        }
+    }
+
+    if (options.balance && result.problems.empty()) {
+        int count = 0;
+        totalForce(grasp, count);
+        const double squeeze = options.squeeze > 0.0 ? options.squeeze : (contactCount > 0 ? total : count * 1.0);
+        const ForceBalance balanced = balanceForces(grasp, options.balanceOptions);
+        if (!balanced.balanced) {
+            result.problems.push_back("forces: " + balanced.reason);
+        } else {
+            const double sum = balanced.forces.sum();
+            const ScaledForces scaled = scaleInternalForce(*balanced.grasp, squeeze / sum);
+            if (scaled.grasp) {
+                grasp = *scaled.grasp;
+            } else {
+                result.problems.push_back("forces: " + scaled.message);
+                grasp = *balanced.grasp;
+            }
+        }
+    }
+}
+
 } // namespace
 
 int closingDirection(const Finger& finger, std::size_t joint)
@@ -597,38 +635,89 @@ CloseHandResult closeHand(const Grasp& input, const CloseHandOptions& options)
         }
     }
 
-    // Every contact on the outline where its pad touches.
-    PlaceContactOptions place;
-    place.maxGap = options.touchTolerance;
-    for (const PlacedContact& pc : placedContacts(grasp)) {
-        const ContactOnOutline placed = placeContactOnOutline(grasp, pc.ref, place);
-        if (placed.contact) {
-            *contactAt(grasp, pc.ref) = *placed.contact;
-        } else {
-            result.problems.push_back(placed.message);
-        }
-    }
-
-    if (options.balance && result.problems.empty()) {
-        int count = 0;
-        totalForce(grasp, count);
-        const double squeeze = options.squeeze > 0.0 ? options.squeeze : (contactCount > 0 ? total : count * 1.0);
-        const ForceBalance balanced = balanceForces(grasp, options.balanceOptions);
-        if (!balanced.balanced) {
-            result.problems.push_back("forces: " + balanced.reason);
-        } else {
-            const double sum = balanced.forces.sum();
-            const ScaledForces scaled = scaleInternalForce(*balanced.grasp, squeeze / sum);
-            if (scaled.grasp) {
-                grasp = *scaled.grasp;
-            } else {
-                result.problems.push_back("forces: " + scaled.message);
-                grasp = *balanced.grasp;
-            }
-        }
-    }
+    placeAndBalance(grasp, total, contactCount, options, result);
     result.grasp = std::move(grasp);
     return result;
+}
+
+CloseHandResult keepFingersClosed(const Grasp& input, const CloseHandOptions& options)
+{
+    const ObjectOutline outline(input);
+    if (outline.empty()) {
+        CloseHandResult result;
+        result.problems.push_back("object: it has no outline to keep the fingers on");
+        return result;
+    }
+    Grasp grasp = input;
+    int contactCount = 0;
+    const double total = totalForce(input, contactCount);
+    constexpr double converged = 1e-11; // m
+    constexpr int maxIterations = 12;
+    bool ok = true;
+    for (Finger& finger : grasp.fingers) {
+        const std::size_t n = finger.joints.size();
+        std::vector<std::pair<std::size_t, std::size_t>> contacts; // (joint, contact)
+        for (std::size_t j = 0; j < n; ++j) {
+            for (std::size_t c = 0; c < finger.joints[j].link.contacts.size(); ++c) {
+                contacts.emplace_back(j, c);
+            }
+        }
+        if (n == 0 || contacts.empty()) {
+            continue;
+        }
+        const auto m = static_cast<Eigen::Index>(contacts.size());
+        bool done = false;
+        for (int iteration = 0; iteration <= maxIterations && !done; ++iteration) {
+            const FingerFrames frames = fingerFrames(finger);
+            Eigen::VectorXd g(m);
+            Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(m, static_cast<Eigen::Index>(n));
+            for (Eigen::Index r = 0; r < m; ++r) {
+                const auto [k, c] = contacts[static_cast<std::size_t>(r)];
+                const Link& link = finger.joints[k].link;
+                const SurfaceGap gap =
+                    padGap(transformed(padSurface(link.contacts[c], link.thickness), frames.joints[k]), outline);
+                g(r) = gap.gap;
+                // d gap / d q_j = n_o . (velocity of the touching point): the touch point slides on
+                // the pad, but to first order the least distance moves as the fixed point does.
+                for (std::size_t j = 0; j <= k; ++j) {
+                    const Transform2& axis = frames.joints[j];
+                    const Eigen::Vector2d velocity =
+                        finger.joints[j].type == JointType::Revolute
+                            ? Eigen::Vector2d(-(gap.point.y() - axis(1, 2)), gap.point.x() - axis(0, 2))
+                            : Eigen::Vector2d(axis(0, 0), axis(1, 0));
+                    jacobian(r, static_cast<Eigen::Index>(j)) = gap.nearest.normal.dot(velocity);
+                }
+            }
+            if (g.cwiseAbs().maxCoeff() <= converged) {
+                done = true;
+                break;
+            }
+            if (iteration == maxIterations) {
+                break;
+            }
+            // The least-norm step: the joints move as little as the conditions allow.
+            const Eigen::VectorXd step = jacobian.completeOrthogonalDecomposition().solve(-g);
+            if (!step.allFinite()) {
+                break;
+            }
+            for (std::size_t j = 0; j < n; ++j) {
+                finger.joints[j].initialValue += step(static_cast<Eigen::Index>(j));
+            }
+        }
+        ok = ok && done;
+        if (!ok) {
+            break;
+        }
+    }
+    CloseHandResult result;
+    if (ok) {
+        placeAndBalance(grasp, total, contactCount, options, result);
+        if (result.problems.empty()) {
+            result.grasp = std::move(grasp);
+            return result;
+        }
+    }
+    return closeHand(input, options);
 }
 
 } // namespace prehensile

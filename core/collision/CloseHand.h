@@ -66,4 +66,12 @@ struct CloseHandResult {
 /// and the normal forces are balanced (balanceForces) and scaled to the squeeze.
 CloseHandResult closeHand(const Grasp& grasp, const CloseHandOptions& options = {});
 
+/// Keeps a closed hand on the object after the object, a finger base, a link length or the
+/// outline moved: from the present posture, Newton on the tangency conditions (every contact's
+/// pad gap to the outline zero; the joints take the least-norm step of the linearised conditions,
+/// to 1e-11 m), then the contacts placed on the outline, and the forces balanced and scaled to
+/// the grasp's total. When Newton does not converge in a few steps (a contact the joints cannot
+/// keep on the object), it falls back to closeHand.
+CloseHandResult keepFingersClosed(const Grasp& grasp, const CloseHandOptions& options = {});
+
 } // namespace prehensile

@@ -458,3 +458,46 @@ TEST(CloseHand, CreatesAContactWhereALinkTouchesWithNone)
         EXPECT_LT(std::abs(outline.signedDistance(pc.point())), 1e-9);
     }
 }
+
+TEST(KeepFingersClosed, FollowsAMovedObjectAndComesBack)
+{
+    // The paper example's object moved 0.5 mm right and 0.3 mm up: the fingers follow it (every
+    // contact on the outline with opposite normals, 1e-9), the forces balance to the same total
+    // (8 N); moved back, the paper's posture returns to 1e-9 rad (two joints, two contacts a
+    // finger: the tangency conditions fix the posture).
+    const Grasp paper = test::paperExampleWithOutline();
+    Grasp moved = paper;
+    moved.objectPose.x += 0.0005;
+    moved.objectPose.y += 0.0003;
+    const CloseHandResult r = keepFingersClosed(moved);
+    ASSERT_TRUE(r.ok()) << (r.problems.empty() ? "" : r.problems.front());
+    const ObjectOutline outline(*r.grasp);
+    double total = 0.0;
+    for (const PlacedContact& pc : placedContacts(*r.grasp)) {
+        const OutlinePoint q = outline.closestPoint(pc.point());
+        EXPECT_LT(std::abs(q.signedDistance), 1e-9);
+        EXPECT_LT((pc.normal() + q.normal).norm(), 1e-9);
+        total += pc.contact->normalForce;
+    }
+    EXPECT_NEAR(total, 8.0, 1e-9);
+    EXPECT_GT(jointDistance(*r.grasp, paper), 1e-3); // it did move
+    const Analysis a = analyze(*r.grasp);
+    EXPECT_LT(a.wrench.norm(), 1e-9);
+    EXPECT_FALSE(hasErrors(checkLayout(*r.grasp)));
+
+    Grasp back = *r.grasp;
+    back.objectPose = paper.objectPose;
+    const CloseHandResult b = keepFingersClosed(back);
+    ASSERT_TRUE(b.ok());
+    EXPECT_LT(jointDistance(*b.grasp, paper), 1e-9);
+    EXPECT_LT(contactDistance(*b.grasp, paper), 1e-9);
+}
+
+TEST(KeepFingersClosed, ReachesThePaperPostureFromEveryJointOpened20Degrees)
+{
+    // Far from touching (Newton on the tangency conditions, or closing when it does not converge).
+    const Grasp opened = openedPaperExample(20.0 * deg);
+    const CloseHandResult r = keepFingersClosed(opened);
+    ASSERT_TRUE(r.ok()) << (r.problems.empty() ? "" : r.problems.front());
+    EXPECT_LT(jointDistance(*r.grasp, test::paperExampleWithOutline()), 1e-6);
+}

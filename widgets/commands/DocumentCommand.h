@@ -1,6 +1,11 @@
 #pragma once
 
+#include "model/Finger.h"
+
 #include <QUndoCommand>
+#include <functional>
+#include <optional>
+#include <vector>
 
 namespace prehensile::widgets {
 
@@ -43,6 +48,16 @@ public:
 protected:
     virtual void undoChange() = 0;
 
+    /// For the commands that move what the fingers rest on (the object frame, a finger base, a
+    /// link length, the outline): with "Keep fingers on the object" on, redo applies `change` and
+    /// then re-places the fingers (keepFingersClosed) as part of the same command; the fingers
+    /// before and after are kept, so undo and redo restore them exactly.
+    void redoKeepingClosed(const std::function<void()>& change);
+    /// Undoes `change` and puts the fingers back as they were before the command.
+    void undoKeepingClosed(const std::function<void()>& change);
+    /// In mergeWith: the fingers after are those after the merged command (the document's now).
+    void mergeKeptFingers(const DocumentCommand& other);
+
     /// True when `other` continues the same gesture as this command.
     bool sameGesture(const QUndoCommand* other) const
     {
@@ -55,6 +70,8 @@ protected:
 private:
     int serial_;
     bool cancelled_ = false;
+    std::optional<std::vector<Finger>> fingersBefore_;
+    std::optional<std::vector<Finger>> fingersAfter_;
 };
 
 } // namespace prehensile::widgets

@@ -21,17 +21,23 @@ bool EditJointCommand::mergeWith(const QUndoCommand* other)
         return false;
     }
     after_ = o->after_;
+    mergeKeptFingers(*o);
     return true;
 }
 
 void EditJointCommand::redo()
 {
-    document_->setJoint(finger_, joint_, after_);
+    // A new link length moves what the fingers rest on; a new q0 is the user's own posture.
+    if (before_.link.length != after_.link.length) {
+        redoKeepingClosed([this] { document_->setJoint(finger_, joint_, after_); });
+    } else {
+        document_->setJoint(finger_, joint_, after_);
+    }
 }
 
 void EditJointCommand::undoChange()
 {
-    document_->setJoint(finger_, joint_, before_);
+    undoKeepingClosed([this] { document_->setJoint(finger_, joint_, before_); });
 }
 
 } // namespace prehensile::widgets

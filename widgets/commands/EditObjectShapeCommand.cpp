@@ -6,8 +6,8 @@ namespace prehensile::widgets {
 
 EditObjectShapeCommand::EditObjectShapeCommand(GraspDocument* document, const ObjectShape& before,
                                                const ObjectShape& after, int serial, const QString& text)
-    : DocumentCommand(document, serial, text.isEmpty() ? QObject::tr("Edit object outline") : text),
-      before_(before), after_(after)
+    : DocumentCommand(document, serial, text.isEmpty() ? QObject::tr("Edit object outline") : text), before_(before),
+      after_(after)
 {
 }
 
@@ -17,17 +17,18 @@ bool EditObjectShapeCommand::mergeWith(const QUndoCommand* other)
         return false;
     }
     after_ = static_cast<const EditObjectShapeCommand*>(other)->after_;
+    mergeKeptFingers(*static_cast<const DocumentCommand*>(other));
     return true;
 }
 
 void EditObjectShapeCommand::redo()
 {
-    document_->setObjectShape(after_);
+    redoKeepingClosed([this] { document_->setObjectShape(after_); });
 }
 
 void EditObjectShapeCommand::undoChange()
 {
-    document_->setObjectShape(before_);
+    undoKeepingClosed([this] { document_->setObjectShape(before_); });
 }
 
 } // namespace prehensile::widgets

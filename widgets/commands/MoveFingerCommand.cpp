@@ -20,17 +20,18 @@ bool MoveFingerCommand::mergeWith(const QUndoCommand* other)
         return false;
     }
     after_ = o->after_;
+    mergeKeptFingers(*static_cast<const DocumentCommand*>(other));
     return true;
 }
 
 void MoveFingerCommand::redo()
 {
-    document_->setFingerBase(finger_, after_);
+    redoKeepingClosed([this] { document_->setFingerBase(finger_, after_); });
 }
 
 void MoveFingerCommand::undoChange()
 {
-    document_->setFingerBase(finger_, before_);
+    undoKeepingClosed([this] { document_->setFingerBase(finger_, before_); });
 }
 
 } // namespace prehensile::widgets

@@ -15,17 +15,18 @@ bool MoveObjectCommand::mergeWith(const QUndoCommand* other)
         return false;
     }
     after_ = static_cast<const MoveObjectCommand*>(other)->after_;
+    mergeKeptFingers(*static_cast<const DocumentCommand*>(other));
     return true;
 }
 
 void MoveObjectCommand::redo()
 {
-    document_->setObjectPose(after_);
+    redoKeepingClosed([this] { document_->setObjectPose(after_); });
 }
 
 void MoveObjectCommand::undoChange()
 {
-    document_->setObjectPose(before_);
+    undoKeepingClosed([this] { document_->setObjectPose(before_); });
 }
 
 } // namespace prehensile::widgets

@@ -21,17 +21,18 @@ bool ResizeLinkCommand::mergeWith(const QUndoCommand* other)
         return false;
     }
     after_ = o->after_;
+    mergeKeptFingers(*static_cast<const DocumentCommand*>(other));
     return true;
 }
 
 void ResizeLinkCommand::redo()
 {
-    document_->setLinkLength(finger_, joint_, after_);
+    redoKeepingClosed([this] { document_->setLinkLength(finger_, joint_, after_); });
 }
 
 void ResizeLinkCommand::undoChange()
 {
-    document_->setLinkLength(finger_, joint_, before_);
+    undoKeepingClosed([this] { document_->setLinkLength(finger_, joint_, before_); });
 }
 
 } // namespace prehensile::widgets

@@ -196,6 +196,14 @@ void GraspDocument::setSelection(const GraspRef& ref)
 
 // ---- setters -----------------------------------------------------------------------------
 
+void GraspDocument::setKeepFingersClosed(bool on)
+{
+    if (keepFingersClosed_ != on) {
+        keepFingersClosed_ = on;
+        emit keepFingersClosedChanged(on);
+    }
+}
+
 bool GraspDocument::setObjectPose(const Pose2& pose)
 {
     if (grasp_.objectPose == pose) {

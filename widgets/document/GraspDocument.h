@@ -47,6 +47,13 @@ public:
     void setSelection(const GraspRef& ref);
     bool isValidRef(const GraspRef& ref) const;
 
+    /// "Keep fingers on the object" (Edit menu): the commands that move the object, a finger base,
+    /// a link length or the outline re-place the fingers as part of the same undo step.
+    bool keepsFingersClosed() const { return keepFingersClosed_; }
+    void setKeepFingersClosed(bool on);
+    /// A command could not keep the fingers on the object: the reason, for the status bar.
+    void reportKeepClosedProblem(const QString& problem) { emit keepClosedProblem(problem); }
+
     // Setters used by commands.
     bool setObjectPose(const Pose2& pose);
     bool setFingerBase(int finger, const Pose2& base);
@@ -84,6 +91,8 @@ signals:
     void selectionChanged();
     void fileChanged();
     void modifiedChanged(bool modified);
+    void keepFingersClosedChanged(bool on);
+    void keepClosedProblem(const QString& problem);
 
 private:
     void changed(bool structural);
@@ -98,6 +107,7 @@ private:
     QString filePath_;
     GraspRef selection_;
     int gestureSerial_ = 0;
+    bool keepFingersClosed_ = false;
     bool followOutline_ = true; ///< apply the outline's curvatures after an edit (not on load)
 };
 

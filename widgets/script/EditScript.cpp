@@ -20,9 +20,9 @@ struct ActionSpec {
     std::set<std::string> keys; ///< allowed besides "do" and "comment"
 };
 
-const std::array<ActionSpec, 15>& actions()
+const std::array<ActionSpec, 16>& actions()
 {
-    static const std::array<ActionSpec, 15> specs{{
+    static const std::array<ActionSpec, 16> specs{{
         {"drag", ScriptAction::Drag, {"target", "by_mm", "to_mm", "moves", "shift"}},
         {"set", ScriptAction::Set, {"parameter", "value", "expect_refused"}},
         {"select", ScriptAction::Select, {"target"}},
@@ -32,6 +32,7 @@ const std::array<ActionSpec, 15>& actions()
         {"scale_squeeze", ScriptAction::ScaleSqueeze, {"factor"}},
         {"snap", ScriptAction::Snap, {"target"}},
         {"close", ScriptAction::Close, {"squeeze"}},
+        {"keep_closed", ScriptAction::KeepClosed, {"on"}},
         {"save", ScriptAction::Save, {"file"}},
         {"screenshot", ScriptAction::Screenshot, {"file"}},
         {"write_analysis", ScriptAction::WriteAnalysis, {"file"}},
@@ -117,7 +118,7 @@ ScriptStep parseStep(const json& j, const std::string& where)
     }
     if (!j.contains("do")) {
         fail(where + ".do",
-             "missing (what the step does: drag, set, select, undo, redo, balance, close, scale_squeeze, "
+             "missing (what the step does: drag, set, select, undo, redo, balance, close, keep_closed, scale_squeeze, "
              "snap, save, screenshot, write_analysis, expect, wait, autosave)");
     }
     const std::string name = text(j.at("do"), where + ".do");
@@ -208,6 +209,11 @@ ScriptStep parseStep(const json& j, const std::string& where)
             if (!(s.squeeze > 0.0)) {
                 fail(field("squeeze"), "expected a total normal force > 0 N, got " + shown(at("squeeze")));
             }
+        }
+        break;
+    case ScriptAction::KeepClosed:
+        if (has("on")) {
+            s.on = flag(at("on"), field("on"));
         }
         break;
     case ScriptAction::ScaleSqueeze:

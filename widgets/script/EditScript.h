@@ -18,6 +18,7 @@ enum class ScriptAction {
     ScaleSqueeze,  ///< Scale the internal (squeezing) force
     Snap,          ///< Snap a contact to the outline
     Close,         ///< Close the hand onto the outline (closeHand), with an optional squeeze
+    KeepClosed,    ///< Turn "Keep fingers on the object" on or off
     Save,          ///< save the project (to `file`, or to the file it came from)
     Screenshot,    ///< render the window to a PNG
     WriteAnalysis, ///< the analysis as JSON, as prehensile-cli analyze --format json writes it
@@ -47,6 +48,7 @@ struct ScriptStep {
     double minimumForce = 0.1; ///< balance, N
     double factor = 1.0;       ///< scale_squeeze
     double squeeze = 0.0;      ///< close: total normal force, N (0: keep the grasp's)
+    bool on = true;            ///< keep_closed
     std::string file;          ///< save, screenshot, write_analysis (relative to the output folder)
     double seconds = 0.0;      ///< wait
 

@@ -221,6 +221,10 @@ bool ScriptRunner::step(const ScriptStep& s)
                                : "hand closed onto the object");
         return true;
     }
+    case ScriptAction::KeepClosed:
+        doc->setKeepFingersClosed(s.on);
+        say(s, s.on ? "fingers kept on the object" : "fingers no longer kept on the object");
+        return true;
     case ScriptAction::ScaleSqueeze: {
         QString why;
         auto command = ScaleInternalForceCommand::create(doc, s.factor, &why);

@@ -147,6 +147,11 @@ void MainWindow::createActions()
     removeAction_ = make(tr("&Delete"), QKeySequence::Delete, s->standardIcon(QStyle::SP_TrashIcon));
     closeHandAction_ = make(tr("&Close Hand"), QKeySequence(Qt::CTRL | Qt::Key_K));
     closeHandAction_->setObjectName(QStringLiteral("closeHandAction"));
+    keepClosedAction_ = make(tr("&Keep Fingers on the Object"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_K));
+    keepClosedAction_->setObjectName(QStringLiteral("keepClosedAction"));
+    keepClosedAction_->setCheckable(true);
+    keepClosedAction_->setToolTip(tr("Moving the object, a finger base, a link length or the outline re-places the "
+                                     "fingers on the object and re-balances the forces, in the same undo step"));
     closeHandAction_->setToolTip(tr("Close every finger onto the object outline, base to tip, place the contacts "
                                     "where the pads touch and balance the forces (Ctrl+K)"));
     fitAction_ = make(tr("&Fit to View"), QKeySequence(Qt::Key_F));
@@ -173,6 +178,11 @@ void MainWindow::createActions()
     connect(addContactAction_, &QAction::triggered, edits_.get(), &EditController::addContact);
     connect(removeAction_, &QAction::triggered, edits_.get(), &EditController::removeSelected);
     connect(closeHandAction_, &QAction::triggered, this, [this] { closeHand(); });
+    connect(keepClosedAction_, &QAction::toggled, document_.get(), &GraspDocument::setKeepFingersClosed);
+    connect(document_.get(), &GraspDocument::keepFingersClosedChanged, keepClosedAction_, &QAction::setChecked);
+    connect(document_.get(), &GraspDocument::keepClosedProblem, this, [this](const QString& problem) {
+        statusBar()->showMessage(tr("Fingers not kept on the object: %1").arg(problem), 8000);
+    });
     connect(fitAction_, &QAction::triggered, canvas_, &GraspCanvas::fitToView);
     connect(zoomInAction_, &QAction::triggered, canvas_, &GraspCanvas::zoomIn);
     connect(zoomOutAction_, &QAction::triggered, canvas_, &GraspCanvas::zoomOut);
@@ -211,6 +221,7 @@ void MainWindow::createMenus()
     edit->addAction(removeAction_);
     edit->addSeparator();
     edit->addAction(closeHandAction_);
+    edit->addAction(keepClosedAction_);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->setObjectName(QStringLiteral("viewMenu"));
@@ -386,6 +397,7 @@ void MainWindow::readSettings()
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
     setDarkTheme(settings.value(QStringLiteral("window/dark"), false).toBool());
+    document_->setKeepFingersClosed(settings.value(QStringLiteral("edit/keepFingersClosed"), false).toBool());
 }
 
 void MainWindow::writeSettings()
@@ -394,6 +406,7 @@ void MainWindow::writeSettings()
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("window/state"), saveState());
     settings.setValue(QStringLiteral("window/dark"), darkAction_->isChecked());
+    settings.setValue(QStringLiteral("edit/keepFingersClosed"), document_->keepsFingersClosed());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

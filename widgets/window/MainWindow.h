@@ -111,6 +111,7 @@ private:
     QAction* addContactAction_ = nullptr;
     QAction* removeAction_ = nullptr;
     QAction* closeHandAction_ = nullptr;
+    QAction* keepClosedAction_ = nullptr;
     int shownLayoutErrors_ = 0;
     QAction* fitAction_ = nullptr;
     QAction* zoomInAction_ = nullptr;
