@@ -9,6 +9,7 @@ add_library(prehensile-core STATIC
   geometry/OutlineHandles.cpp
   geometry/LinkSurface.cpp
   geometry/PlaceContact.cpp
+  geometry/FingerMirror.cpp
   collision/CollisionBodies.cpp
   collision/LayoutCheck.cpp
   collision/CloseHand.cpp

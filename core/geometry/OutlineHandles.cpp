@@ -1,5 +1,7 @@
 #include "geometry/OutlineHandles.h"
 
+#include "geometry/ObjectOutline.h"
+#include "geometry/PlacedContacts.h"
 #include "geometry/Transform2.h"
 #include "mechanics/Validation.h"
 
@@ -118,6 +120,72 @@ std::optional<ObjectShape> moveOutlineHandle(const ObjectShape& shape, const Pos
     return out;
 }
 
+namespace {
+
+/// The shape scaled about the outline frame's origin by s.
+ObjectShape scaledShape(ObjectShape shape, double s)
+{
+    shape.radius *= s;
+    shape.semiAxisX *= s;
+    shape.semiAxisY *= s;
+    shape.length *= s;
+    for (Eigen::Vector2d& v : shape.vertices) {
+        v *= s;
+    }
+    return shape;
+}
+
+/// The scale of `shape` (in the object frame) that puts the points on its outline in the least
+/// squares sense, min sum sd(p)^2 over s: golden section on log s in [1/100, 100], the sum being
+/// unimodal in s for points about a star-shaped outline. The shape itself without points.
+ObjectShape fittedToPoints(const ObjectShape& shape, const std::vector<Eigen::Vector2d>& points)
+{
+    std::vector<Eigen::Vector2d> finite;
+    for (const Eigen::Vector2d& p : points) {
+        if (p.allFinite() && p.norm() > 1e-6) {
+            finite.push_back(p);
+        }
+    }
+    if (finite.empty()) {
+        return shape;
+    }
+    const auto cost = [&](double logScale) {
+        const ObjectOutline outline(scaledShape(shape, std::exp(logScale)), Pose2{});
+        double sum = 0.0;
+        for (const Eigen::Vector2d& p : finite) {
+            const double d = outline.signedDistance(p);
+            sum += d * d;
+        }
+        return sum;
+    };
+    double lo = std::log(0.01);
+    double hi = std::log(100.0);
+    const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
+    double a = hi - ratio * (hi - lo);
+    double b = lo + ratio * (hi - lo);
+    double fa = cost(a);
+    double fb = cost(b);
+    for (int i = 0; i < 90; ++i) {
+        if (fa < fb) {
+            hi = b;
+            b = a;
+            fb = fa;
+            a = hi - ratio * (hi - lo);
+            fa = cost(a);
+        } else {
+            lo = a;
+            a = b;
+            fa = fb;
+            b = lo + ratio * (hi - lo);
+            fb = cost(b);
+        }
+    }
+    const ObjectShape fitted = scaledShape(shape, std::exp(0.5 * (lo + hi)));
+    return fitted;
+}
+
+} // namespace
+
 ObjectShape outlineOfKind(const ObjectShape& shape, OutlineKind kind, const std::vector<Eigen::Vector2d>& points)
 {
     if (kind == shape.kind) {
@@ -183,7 +251,20 @@ ObjectShape outlineOfKind(const ObjectShape& shape, OutlineKind kind, const std:
         out.radius = 0.2 * std::min(ex, ey);
         break;
     }
+    if (shape.kind == OutlineKind::None) {
+        out = fittedToPoints(out, points);
+    }
     return out;
+}
+
+ObjectShape outlineOfKindFor(const Grasp& grasp, OutlineKind kind)
+{
+    std::vector<Eigen::Vector2d> points;
+    const Transform2 toObject = rigidInverse(fromPose(grasp.objectPose));
+    for (const PlacedContact& c : placedContacts(grasp)) {
+        points.push_back(toObject.topLeftCorner<2, 2>() * c.point() + toObject.topRightCorner<2, 1>());
+    }
+    return outlineOfKind(grasp.objectShape, kind, points);
 }
 
 std::optional<PolygonFault> polygonFault(const std::vector<Eigen::Vector2d>& vertices)

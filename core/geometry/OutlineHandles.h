@@ -1,5 +1,6 @@
 #pragma once
 
+#include "model/Grasp.h"
 #include "model/ObjectShape.h"
 #include "model/Pose2.h"
 
@@ -45,8 +46,14 @@ std::optional<ObjectShape> moveOutlineHandle(const ObjectShape& shape, const Pos
 /// (a circle takes the larger half-extent, a stadium lies along the longer axis, a rounded
 /// polygon is the bounding rectangle with corners rounded by a fifth of the shorter half-extent).
 /// From no outline, the half-extents are those of `points` (the contact points, object frame)
-/// about the object frame's origin, or 20 mm when they give nothing larger than 0.1 mm.
+/// about the object frame's origin, or 20 mm when they give nothing larger than 0.1 mm, and the
+/// new outline is then scaled about its centre so that it touches the points: the least-squares
+/// fit of its signed distances to them (a circle round contacts 25 mm from the origin gets a
+/// radius of 25 mm).
 ObjectShape outlineOfKind(const ObjectShape& shape, OutlineKind kind, const std::vector<Eigen::Vector2d>& points);
+
+/// outlineOfKind with the grasp's contact points: what the editor and scripts use.
+ObjectShape outlineOfKindFor(const Grasp& grasp, OutlineKind kind);
 
 /// True when the closed polygon has at least 3 vertices, no two non-adjacent edges meet and
 /// adjacent edges overlap nowhere but at their shared vertex.

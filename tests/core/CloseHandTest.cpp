@@ -4,6 +4,7 @@
 #include "LayoutTestGrasps.h"
 #include "TestGrasps.h"
 #include "collision/LayoutFinding.h"
+#include "geometry/FingerMirror.h"
 #include "geometry/LinkSurface.h"
 #include "geometry/ObjectOutline.h"
 #include "geometry/PlaceContact.h"
@@ -500,4 +501,76 @@ TEST(KeepFingersClosed, ReachesThePaperPostureFromEveryJointOpened20Degrees)
     const CloseHandResult r = keepFingersClosed(opened);
     ASSERT_TRUE(r.ok()) << (r.problems.empty() ? "" : r.problems.front());
     EXPECT_LT(jointDistance(*r.grasp, test::paperExampleWithOutline()), 1e-6);
+}
+
+TEST(FingerMirror, TheRightFingerMirroredIsTheLeftOne)
+{
+    // The paper's left finger is the mirror image of its right one about the object's y axis:
+    // mirrored, the right finger's contacts land where the left finger's are (1e-15 m), normals
+    // too, and the analysis with it in place of the left finger is the paper's.
+    const Grasp paper = test::paperExampleWithOutline();
+    Grasp g = paper;
+    g.fingers[1] = mirroredFinger(paper, paper.fingers[0]);
+    g.fingers[1].name = paper.fingers[1].name;
+    const auto a = placedContacts(g);
+    const auto b = placedContacts(paper);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        EXPECT_LT((a[k].point() - b[k].point()).norm(), 1e-15);
+        EXPECT_LT((a[k].normal() - b[k].normal()).norm(), 1e-15);
+    }
+    EXPECT_LT((analyze(g).stiffness - analyze(paper).stiffness).norm(), 1e-10);
+    // Mirroring twice gives the finger back.
+    const Finger twice = mirroredFinger(paper, mirroredFinger(paper, paper.fingers[0]));
+    EXPECT_NEAR(twice.base.x, paper.fingers[0].base.x, 1e-15);
+    EXPECT_NEAR(std::remainder(twice.base.theta - paper.fingers[0].base.theta, 2.0 * std::numbers::pi), 0.0, 1e-15);
+    EXPECT_EQ(twice.joints[0].link.contacts[0].side, paper.fingers[0].joints[0].link.contacts[0].side);
+}
+
+TEST(FingerMirror, MirrorsAboutATurnedObjectWithCoupledStiffness)
+{
+    // A random-ish finger about an object turned by 0.4 rad and off the origin: every contact
+    // point and normal is the reflection of the original's, and S_p keeps its energy: the
+    // mirrored grasp (object mirrored in place: a circle) has the mirrored H^fs.
+    Grasp g;
+    g.objectPose = {0.003, 0.02, 0.4};
+    g.objectShape.kind = OutlineKind::Circle;
+    g.objectShape.radius = 0.01;
+    Finger f;
+    f.base = {0.02, -0.01, 0.3};
+    for (int k = 0; k < 3; ++k) {
+        Joint j = test::layoutJoint(0.2 + 0.3 * k, 0.02, 0.006);
+        Contact c = test::layoutContact(0.01, k % 2 == 0 ? Side::Left : Side::Right, 0.004, 150.0, 100.0, 1.0);
+        c.normalTilt = 0.1 * (k + 1);
+        c.surfaceStiffness << 500.0, 30.0, 2.0, 30.0, 400.0, 1.5, 2.0, 1.5, 10.0;
+        j.link.contacts.push_back(c);
+        f.joints.push_back(j);
+    }
+    const Finger m = mirroredFinger(g, f);
+    const double phi = g.objectPose.theta + std::numbers::pi / 2.0;
+    const Eigen::Vector2d o(g.objectPose.x, g.objectPose.y);
+    const Eigen::Vector2d d(std::cos(phi), std::sin(phi));
+    const auto reflect = [&](const Eigen::Vector2d& p) {
+        return Eigen::Vector2d(o + 2.0 * (p - o).dot(d) * d - (p - o));
+    };
+    const auto reflectDirection = [&](const Eigen::Vector2d& v) { return Eigen::Vector2d(2.0 * v.dot(d) * d - v); };
+    Grasp one = g;
+    one.fingers = {f};
+    Grasp other = g;
+    other.fingers = {m};
+    const auto a = placedContacts(one);
+    const auto b = placedContacts(other);
+    ASSERT_EQ(a.size(), 3u);
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        EXPECT_LT((reflect(a[k].point()) - b[k].point()).norm(), 1e-15);
+        EXPECT_LT((reflectDirection(a[k].normal()) - b[k].normal()).norm(), 1e-15);
+    }
+    // In the object frame the mirror takes (x, y, zeta) to (-x, y, -zeta): H^fs becomes D H D
+    // with D = diag(-1, 1, -1), to rounding (1e-9 relative).
+    const Analysis ha = analyze(one);
+    const Analysis hb = analyze(other);
+    ASSERT_TRUE(ha.valid()) << ha.reason;
+    ASSERT_TRUE(hb.valid()) << hb.reason;
+    const Eigen::Matrix3d dm = Eigen::Vector3d(-1.0, 1.0, -1.0).asDiagonal();
+    EXPECT_LT((dm * ha.stiffness * dm - hb.stiffness).norm(), 1e-9 * ha.stiffness.norm());
 }

@@ -1,5 +1,5 @@
-#include "geometry/ObjectOutline.h"
 #include "geometry/OutlineHandles.h"
+#include "geometry/ObjectOutline.h"
 
 #include <gtest/gtest.h>
 #include <numbers>
@@ -165,11 +165,23 @@ TEST(OutlineHandles, ChangingTheKindKeepsTheExtents)
     EXPECT_EQ(ts.radius, 0.015);
     EXPECT_NEAR(0.5 * ts.length + ts.radius, 0.04, 1e-15);
 
-    // From no outline: the half-extents of the contact points.
-    const ObjectShape fromPoints = outlineOfKind({}, OutlineKind::Ellipse, {{0.03, 0.001}, {-0.01, -0.02}});
-    EXPECT_EQ(fromPoints.semiAxisX, 0.03);
-    EXPECT_EQ(fromPoints.semiAxisY, 0.02);
+    // From no outline: the half-extents of the contact points, then scaled to touch them in the
+    // least-squares sense: two points on the ellipse 30 x 20 mm keep it (golden section to
+    // rounding, 1e-12 m), and its axes keep their ratio.
+    const double t = 0.3;
+    const Eigen::Vector2d onIt(0.03 * std::cos(t), 0.02 * std::sin(t));
+    const ObjectShape fromPoints = outlineOfKind({}, OutlineKind::Ellipse, {{0.03, 0.0}, {0.0, -0.02}, onIt});
+    EXPECT_NEAR(fromPoints.semiAxisX, 0.03, 1e-12);
+    EXPECT_NEAR(fromPoints.semiAxisY, 0.02, 1e-12);
     EXPECT_EQ(fromPoints.placement, Pose2{});
+    // Contacts 25 mm from the origin in every direction: the circle through them.
+    const ObjectShape circle =
+        outlineOfKind({}, OutlineKind::Circle, {{0.025, 0.0}, {0.0, 0.025}, {-0.0125, -0.0216506350946}});
+    EXPECT_NEAR(circle.radius, 0.025, 1e-12);
+    // Points 24 and 26 mm away: the least-squares radius is their mean. A minimum that is not
+    // zero is found to about sqrt(machine epsilon) of the scale (golden section on a quadratic):
+    // 1e-9 m.
+    EXPECT_NEAR(outlineOfKind({}, OutlineKind::Circle, {{0.024, 0.0}, {0.0, 0.026}}).radius, 0.025, 1e-9);
     EXPECT_EQ(outlineOfKind({}, OutlineKind::Circle, {}).radius, 0.02);
     EXPECT_EQ(outlineOfKind(e, OutlineKind::None, {}).kind, OutlineKind::None);
 }

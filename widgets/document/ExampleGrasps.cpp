@@ -1,5 +1,7 @@
 #include "document/ExampleGrasps.h"
 
+#include "collision/CloseHand.h"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
@@ -46,6 +48,22 @@ Finger ExampleGrasps::defaultFinger(const std::string& name, const Pose2& base)
         f.joints.push_back(j);
     }
     return f;
+}
+
+Grasp ExampleGrasps::newGrasp()
+{
+    Grasp g = paperExample();
+    g.name = "untitled";
+    g.description.clear();
+    for (Finger& f : g.fingers) {
+        for (Joint& j : f.joints) {
+            for (Contact& c : j.link.contacts) {
+                c.kappaObjectFromOutline = true;
+            }
+        }
+    }
+    const CloseHandResult closed = closeHand(g);
+    return closed.ok() ? *closed.grasp : g;
 }
 
 Grasp ExampleGrasps::paperExample()

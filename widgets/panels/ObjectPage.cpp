@@ -10,11 +10,11 @@
 #include "mechanics/Validation.h"
 
 #include <QComboBox>
+#include <QEvent>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
-#include <QEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
@@ -208,13 +208,8 @@ void ObjectPage::changeKind(int index)
     if (kind == g.objectShape.kind) {
         return;
     }
-    // From no outline, size it to the contacts (in the object frame).
-    std::vector<Eigen::Vector2d> points;
-    const Transform2 toObject = rigidInverse(fromPose(g.objectPose));
-    for (const PlacedContact& c : placedContacts(g)) {
-        points.push_back(toObject.topLeftCorner<2, 2>() * c.point() + toObject.topRightCorner<2, 1>());
-    }
-    const ObjectShape after = outlineOfKind(g.objectShape, kind, points);
+    // From no outline, sized to touch the contacts.
+    const ObjectShape after = outlineOfKindFor(g, kind);
     editShape([&after](ObjectShape& s) { s = after; }, nullptr, tr("Change outline to %1").arg(kind_->itemText(index)));
 }
 
@@ -262,8 +257,7 @@ void ObjectPage::removeVertex()
     const int n = static_cast<int>(document_->grasp().objectShape.vertices.size());
     const int current = vertices_->currentRow();
     const int k = current >= 0 && current < n ? current : n - 1;
-    editShape([k](ObjectShape& s) { s.vertices.erase(s.vertices.begin() + k); }, nullptr,
-              tr("Remove outline vertex"));
+    editShape([k](ObjectShape& s) { s.vertices.erase(s.vertices.begin() + k); }, nullptr, tr("Remove outline vertex"));
 }
 
 void ObjectPage::refresh()
@@ -285,9 +279,9 @@ void ObjectPage::refresh()
     const bool any = s.kind != OutlineKind::None;
     const bool polygon = s.kind == OutlineKind::RoundedPolygon;
     outlineForm_->setRowVisible(radius_, s.kind == OutlineKind::Circle || s.kind == OutlineKind::Stadium || polygon);
-    outlineForm_->labelForField(radius_)->setProperty("text", polygon                         ? tr("Corner radius")
+    outlineForm_->labelForField(radius_)->setProperty("text", polygon                          ? tr("Corner radius")
                                                               : s.kind == OutlineKind::Stadium ? tr("End radius")
-                                                                                              : tr("Radius"));
+                                                                                               : tr("Radius"));
     outlineForm_->setRowVisible(semiAxisX_, s.kind == OutlineKind::Ellipse);
     outlineForm_->setRowVisible(semiAxisY_, s.kind == OutlineKind::Ellipse);
     outlineForm_->setRowVisible(length_, s.kind == OutlineKind::Stadium);

@@ -20,9 +20,9 @@ struct ActionSpec {
     std::set<std::string> keys; ///< allowed besides "do" and "comment"
 };
 
-const std::array<ActionSpec, 16>& actions()
+const std::array<ActionSpec, 19>& actions()
 {
-    static const std::array<ActionSpec, 16> specs{{
+    static const std::array<ActionSpec, 19> specs{{
         {"drag", ScriptAction::Drag, {"target", "by_mm", "to_mm", "moves", "shift"}},
         {"set", ScriptAction::Set, {"parameter", "value", "expect_refused"}},
         {"select", ScriptAction::Select, {"target"}},
@@ -33,6 +33,9 @@ const std::array<ActionSpec, 16>& actions()
         {"snap", ScriptAction::Snap, {"target"}},
         {"close", ScriptAction::Close, {"squeeze"}},
         {"keep_closed", ScriptAction::KeepClosed, {"on"}},
+        {"new", ScriptAction::New, {}},
+        {"add_finger", ScriptAction::AddFinger, {"target"}},
+        {"delete", ScriptAction::Delete, {"target"}},
         {"save", ScriptAction::Save, {"file"}},
         {"screenshot", ScriptAction::Screenshot, {"file"}},
         {"write_analysis", ScriptAction::WriteAnalysis, {"file"}},
@@ -117,9 +120,9 @@ ScriptStep parseStep(const json& j, const std::string& where)
         fail(where, "expected an object such as {\"do\": \"undo\"}, got " + shown(j));
     }
     if (!j.contains("do")) {
-        fail(where + ".do",
-             "missing (what the step does: drag, set, select, undo, redo, balance, close, keep_closed, scale_squeeze, "
-             "snap, save, screenshot, write_analysis, expect, wait, autosave)");
+        fail(where + ".do", "missing (what the step does: new, drag, set, select, add_finger, delete, undo, redo, "
+                            "balance, close, keep_closed, scale_squeeze, "
+                            "snap, save, screenshot, write_analysis, expect, wait, autosave)");
     }
     const std::string name = text(j.at("do"), where + ".do");
     const auto spec =
@@ -209,6 +212,14 @@ ScriptStep parseStep(const json& j, const std::string& where)
             if (!(s.squeeze > 0.0)) {
                 fail(field("squeeze"), "expected a total normal force > 0 N, got " + shown(at("squeeze")));
             }
+        }
+        break;
+    case ScriptAction::New:
+        break;
+    case ScriptAction::AddFinger:
+    case ScriptAction::Delete:
+        if (has("target")) {
+            s.target = text(at("target"), field("target"));
         }
         break;
     case ScriptAction::KeepClosed:

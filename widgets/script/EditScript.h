@@ -19,6 +19,9 @@ enum class ScriptAction {
     Snap,          ///< Snap a contact to the outline
     Close,         ///< Close the hand onto the outline (closeHand), with an optional squeeze
     KeepClosed,    ///< Turn "Keep fingers on the object" on or off
+    New,           ///< File > New: the closed two-finger grasp round a stadium
+    AddFinger,     ///< Add Finger: the mirror image of the selected finger (else a default one)
+    Delete,        ///< Delete the selected part
     Save,          ///< save the project (to `file`, or to the file it came from)
     Screenshot,    ///< render the window to a PNG
     WriteAnalysis, ///< the analysis as JSON, as prehensile-cli analyze --format json writes it

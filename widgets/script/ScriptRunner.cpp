@@ -21,6 +21,7 @@
 #include "mechanics/ParameterPath.h"
 #include "mechanics/Validation.h"
 #include "window/AnalysisViews.h"
+#include "window/EditController.h"
 #include "window/FileController.h"
 #include "window/MainWindow.h"
 
@@ -221,6 +222,43 @@ bool ScriptRunner::step(const ScriptStep& s)
                                : "hand closed onto the object");
         return true;
     }
+    case ScriptAction::New:
+        if (!window_->files()->newDocument()) {
+            return error(s, "File > New did not open a new grasp");
+        }
+        say(s, "new grasp: " + doc->grasp().name);
+        return true;
+    case ScriptAction::AddFinger: {
+        if (!s.target.empty()) {
+            const GraspRef ref = parseRefPath(s.target);
+            if (ref.isNone() || !doc->isValidRef(ref)) {
+                return error(s, "target \"" + s.target + "\" names no part of this grasp");
+            }
+            doc->setSelection(ref);
+        }
+        const GraspRef selected = doc->selection();
+        if (!window_->edits()->addFinger()) {
+            return error(s, "Add Finger: the grasp has the most fingers a grasp may have");
+        }
+        say(s, selected.finger >= 0 ? "added the mirror image of fingers[" + std::to_string(selected.finger) + "]"
+                                    : "added a finger");
+        return true;
+    }
+    case ScriptAction::Delete: {
+        if (!s.target.empty()) {
+            const GraspRef ref = parseRefPath(s.target);
+            if (ref.isNone() || !doc->isValidRef(ref)) {
+                return error(s, "target \"" + s.target + "\" names no part of this grasp");
+            }
+            doc->setSelection(ref);
+        }
+        const std::string what = refPath(doc->selection());
+        if (!window_->edits()->removeSelected()) {
+            return error(s, "Delete: nothing deletable is selected");
+        }
+        say(s, "deleted " + what);
+        return true;
+    }
     case ScriptAction::KeepClosed:
         doc->setKeepFingersClosed(s.on);
         say(s, s.on ? "fingers kept on the object" : "fingers no longer kept on the object");
@@ -370,8 +408,7 @@ bool ScriptRunner::set(const ScriptStep& s)
             return error(s, "object.outline.kind: expected none, circle, ellipse, stadium or rounded_polygon, got \"" +
                                 s.text + "\"");
         }
-        std::vector<Eigen::Vector2d> none;
-        after.objectShape = outlineOfKind(before.objectShape, kind, none);
+        after.objectShape = outlineOfKindFor(before, kind);
     } else if (!s.value) {
         return error(s, s.parameter + ": expected a number (SI units), got \"" + s.text + "\"");
     } else if (s.parameter.rfind("object.outline.", 0) == 0) {

@@ -8,6 +8,7 @@
 #include "commands/RemoveJointCommand.h"
 #include "document/ExampleGrasps.h"
 #include "document/GraspDocument.h"
+#include "geometry/FingerMirror.h"
 
 #include <QUndoStack>
 #include <algorithm>
@@ -27,6 +28,15 @@ bool EditController::addFinger()
         right = std::max(right, f.base.x);
     }
     const int index = static_cast<int>(g.fingers.size());
+    const GraspRef s = document_->selection();
+    if (s.finger >= 0 && s.finger < index && document_->isValidRef(s)) {
+        // The mirror image of the selected finger about the object's y axis.
+        Finger m = mirroredFinger(g, g.fingers[static_cast<std::size_t>(s.finger)]);
+        m.name = "finger " + std::to_string(index + 1);
+        document_->undoStack()->push(new AddFingerCommand(document_, index, m));
+        document_->setSelection(GraspRef::fingerRef(index));
+        return true;
+    }
     const Finger f = ExampleGrasps::defaultFinger("finger " + std::to_string(index + 1), {right + 0.020, 0.0, 0.0});
     document_->undoStack()->push(new AddFingerCommand(document_, index, f));
     return true;

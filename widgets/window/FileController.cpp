@@ -49,11 +49,7 @@ bool FileController::newDocument()
     if (!maybeSave()) {
         return false;
     }
-    Grasp g;
-    g.name = "untitled";
-    g.objectPose = {0.0, 0.03, 0.0};
-    g.fingers.push_back(ExampleGrasps::defaultFinger("finger 1", {0.015, 0.0, 0.0}));
-    document_->reset(g);
+    document_->reset(ExampleGrasps::newGrasp());
     emit status(tr("New grasp"));
     return true;
 }
