@@ -4,6 +4,7 @@
 #include "geometry/Kinematics.h"
 #include "geometry/LinkSurface.h"
 #include "geometry/ObjectOutline.h"
+#include "geometry/OutlineContacts.h"
 #include "geometry/PlaceContact.h"
 #include "geometry/PlacedContacts.h"
 #include "mechanics/Validation.h"
@@ -528,6 +529,11 @@ void placeAndBalance(Grasp& grasp, double total, int contactCount, const CloseHa
         }
     }
 
+    // Contacts that follow the outline take kappa_o exactly as the editor derives it (at the outline
+    // point nearest the contact point): the same number as the touch's to rounding, and then the
+    // stored and the derived value are one.
+    applyOutlineCurvatures(grasp);
+
     if (options.balance && result.problems.empty()) {
         int count = 0;
         totalForce(grasp, count);
@@ -652,7 +658,8 @@ CloseHandResult keepFingersClosed(const Grasp& input, const CloseHandOptions& op
     int contactCount = 0;
     const double total = totalForce(input, contactCount);
     constexpr double converged = 1e-11; // m
-    constexpr int maxIterations = 12;
+    constexpr int maxIterations = 40;
+    constexpr double maxNewtonStep = 0.1; // rad (m for a prismatic joint) per iteration
     bool ok = true;
     for (Finger& finger : grasp.fingers) {
         const std::size_t n = finger.joints.size();
@@ -666,43 +673,70 @@ CloseHandResult keepFingersClosed(const Grasp& input, const CloseHandOptions& op
             continue;
         }
         const auto m = static_cast<Eigen::Index>(contacts.size());
-        bool done = false;
-        for (int iteration = 0; iteration <= maxIterations && !done; ++iteration) {
+        // The gaps and their derivatives: d gap / d q_j = n_o . (velocity of the touching point);
+        // the touch point slides on the pad, but to first order the least distance moves as the
+        // fixed point does.
+        Eigen::VectorXd g(m);
+        Eigen::MatrixXd jacobian(m, static_cast<Eigen::Index>(n));
+        const auto evaluate = [&](Eigen::VectorXd& gaps, Eigen::MatrixXd* derivative) {
             const FingerFrames frames = fingerFrames(finger);
-            Eigen::VectorXd g(m);
-            Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(m, static_cast<Eigen::Index>(n));
+            if (derivative != nullptr) {
+                derivative->setZero();
+            }
             for (Eigen::Index r = 0; r < m; ++r) {
                 const auto [k, c] = contacts[static_cast<std::size_t>(r)];
                 const Link& link = finger.joints[k].link;
                 const SurfaceGap gap =
                     padGap(transformed(padSurface(link.contacts[c], link.thickness), frames.joints[k]), outline);
-                g(r) = gap.gap;
-                // d gap / d q_j = n_o . (velocity of the touching point): the touch point slides on
-                // the pad, but to first order the least distance moves as the fixed point does.
-                for (std::size_t j = 0; j <= k; ++j) {
+                gaps(r) = gap.gap;
+                for (std::size_t j = 0; derivative != nullptr && j <= k; ++j) {
                     const Transform2& axis = frames.joints[j];
                     const Eigen::Vector2d velocity =
                         finger.joints[j].type == JointType::Revolute
                             ? Eigen::Vector2d(-(gap.point.y() - axis(1, 2)), gap.point.x() - axis(0, 2))
                             : Eigen::Vector2d(axis(0, 0), axis(1, 0));
-                    jacobian(r, static_cast<Eigen::Index>(j)) = gap.nearest.normal.dot(velocity);
+                    (*derivative)(r, static_cast<Eigen::Index>(j)) = gap.nearest.normal.dot(velocity);
                 }
             }
+        };
+        const auto move = [&](const Eigen::VectorXd& step) {
+            for (std::size_t j = 0; j < n; ++j) {
+                finger.joints[j].initialValue += step(static_cast<Eigen::Index>(j));
+            }
+        };
+        evaluate(g, &jacobian);
+        bool done = false;
+        for (int iteration = 0; iteration < maxIterations; ++iteration) {
             if (g.cwiseAbs().maxCoeff() <= converged) {
                 done = true;
                 break;
             }
-            if (iteration == maxIterations) {
-                break;
-            }
-            // The least-norm step: the joints move as little as the conditions allow.
-            const Eigen::VectorXd step = jacobian.completeOrthogonalDecomposition().solve(-g);
+            // The least-norm Newton step (the joints move as little as the conditions allow),
+            // at most maxTurn a joint, halved until the gaps shrink: pads on a curved object can
+            // leave the finger nearly free to roll, and the full step overshoots there.
+            Eigen::VectorXd step = jacobian.completeOrthogonalDecomposition().solve(-g);
             if (!step.allFinite()) {
                 break;
             }
-            for (std::size_t j = 0; j < n; ++j) {
-                finger.joints[j].initialValue += step(static_cast<Eigen::Index>(j));
+            if (const double largest = step.cwiseAbs().maxCoeff(); largest > maxNewtonStep) {
+                step *= maxNewtonStep / largest;
             }
+            bool accepted = false;
+            Eigen::VectorXd trial(m);
+            for (int halving = 0; halving < 12 && !accepted; ++halving) {
+                move(step);
+                evaluate(trial, nullptr);
+                if (trial.norm() < g.norm()) {
+                    accepted = true;
+                } else {
+                    move(-step);
+                    step *= 0.5;
+                }
+            }
+            if (!accepted) {
+                break;
+            }
+            evaluate(g, &jacobian);
         }
         ok = ok && done;
         if (!ok) {

@@ -7,22 +7,44 @@ namespace prehensile {
 
 namespace {
 
-/// Root s of F(s) = (r0 z0 / (s + r0))^2 + (z1 / (s + 1))^2 - 1 by bisection, as in Eberly's
-/// robust method; e0 >= e1, z = y / e in the first quadrant.
+/// Root s of F(s) = (r0 z0 / (s + r0))^2 + (z1 / (s + 1))^2 - 1, as in Eberly's robust method;
+/// e0 >= e1, z = y / e in the first quadrant. F is convex and decreasing on the bracket
+/// [z1 - 1, hypot(r0 z0, z1) - 1] (F >= 0 at its left end), so Newton's iterates from the left
+/// end rise monotonically to the root without passing it: some 6 steps instead of bisection's 64.
+/// Bisection takes over if rounding ever sends an iterate out of the bracket.
 double ellipseRoot(double r0, double z0, double z1, double g)
 {
     const double n0 = r0 * z0;
     double s0 = z1 - 1.0;
     double s1 = g < 0.0 ? 0.0 : std::hypot(n0, z1) - 1.0;
-    double s = 0.0;
+    const auto value = [&](double s, double* slope) {
+        const double ratio0 = n0 / (s + r0);
+        const double ratio1 = z1 / (s + 1.0);
+        if (slope != nullptr) {
+            *slope = -2.0 * (ratio0 * ratio0 / (s + r0) + ratio1 * ratio1 / (s + 1.0));
+        }
+        return ratio0 * ratio0 + ratio1 * ratio1 - 1.0;
+    };
+    double s = s0;
+    for (int i = 0; i < 60; ++i) {
+        double slope = 0.0;
+        const double f = value(s, &slope);
+        if (!(f > 0.0)) {
+            return s; // at the root, to rounding
+        }
+        const double next = s - f / slope;
+        if (!(next > s) || !(next <= s1)) {
+            s0 = s;
+            break; // rounding: finish by bisection from here
+        }
+        s = next;
+    }
     for (int i = 0; i < 1100; ++i) {
         s = 0.5 * (s0 + s1);
         if (s == s0 || s == s1) {
             break;
         }
-        const double ratio0 = n0 / (s + r0);
-        const double ratio1 = z1 / (s + 1.0);
-        const double f = ratio0 * ratio0 + ratio1 * ratio1 - 1.0;
+        const double f = value(s, nullptr);
         if (f > 0.0) {
             s0 = s;
         } else if (f < 0.0) {

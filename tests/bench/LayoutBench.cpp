@@ -6,10 +6,13 @@
 #include "equilibrium/ForceBalance.h"
 #include "geometry/OutlineContacts.h"
 #include "geometry/PlaceContact.h"
+#include "io/ProjectFile.h"
 
 #include <benchmark/benchmark.h>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 using namespace prehensile;
 
@@ -136,6 +139,37 @@ void BM_CloseHand_Hand5x4Opened5deg(benchmark::State& state)
     }
 }
 BENCHMARK(BM_CloseHand_Hand5x4Opened5deg)->Unit(benchmark::kMicrosecond);
+
+Grasp fiveFingerHandProject()
+{
+    LoadResult r = loadProjectFile(std::string(PREHENSILE_SOURCE_DIR) + "/projects/five-finger-hand.grasp.json");
+    if (!r.ok()) {
+        throw std::runtime_error(r.error.message);
+    }
+    return *r.grasp;
+}
+
+/// projects/five-finger-hand.grasp.json (five fingers of three joints round an ellipse, 10 pads),
+/// every joint opened by 5 degrees.
+void BM_CloseHand_FiveFingerHandOpened5deg(benchmark::State& state)
+{
+    const Grasp g = opened(fiveFingerHandProject(), 5.0 * std::numbers::pi / 180.0);
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(closeHand(g));
+    }
+}
+BENCHMARK(BM_CloseHand_FiveFingerHandOpened5deg)->Unit(benchmark::kMicrosecond);
+
+/// Keeping that hand on its object after the object moved 0.2 mm (one drag move's worth).
+void BM_KeepFingersClosed_FiveFingerHandMoved(benchmark::State& state)
+{
+    Grasp g = fiveFingerHandProject();
+    g.objectPose.x += 0.0002;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(keepFingersClosed(g));
+    }
+}
+BENCHMARK(BM_KeepFingersClosed_FiveFingerHandMoved)->Unit(benchmark::kMicrosecond);
 
 /// The same hand closed already: what keeping the fingers on the object costs when nothing moved.
 void BM_CloseHand_Hand5x4Closed(benchmark::State& state)

@@ -128,6 +128,68 @@ void BM_DragMoveFiveFingerHand(benchmark::State& state)
     state.counters["undo_steps"] = steps; // the whole drag merged into one
 }
 
+/// Keep fingers on the object while the object frame is dragged round a 1 mm circle: the five-
+/// finger hand (five fingers of three joints round an ellipse, 10 pads, closed), every move
+/// re-places all of them (Newton on the tangency conditions), re-balances the forces, re-analyses
+/// and repaints.
+void BM_DragObjectKeepClosedFiveFingerHand(benchmark::State& state)
+{
+    MainWindow window;
+    window.files()->setInteractive(false);
+    const QString path = QStringLiteral(PREHENSILE_SOURCE_DIR "/projects/five-finger-hand.grasp.json");
+    if (!window.files()->openFile(path)) {
+        state.SkipWithError("projects/five-finger-hand.grasp.json does not load");
+        return;
+    }
+    window.document()->setKeepFingersClosed(true);
+    window.resize(1400, 880);
+    window.show();
+    QApplication::processEvents();
+    GraspCanvas* canvas = window.canvas();
+    canvas->fitToView();
+    QApplication::processEvents();
+    PaintCounter counter;
+    canvas->installEventFilter(&counter);
+    GraspDocument* doc = window.document();
+    const Eigen::Vector2d origin(doc->grasp().objectPose.x, doc->grasp().objectPose.y);
+    const std::optional<QPointF> grab = canvas->grabPoint(GraspRef::object());
+    if (!grab || canvas->pickAt(*grab, false).kind != RefKind::Object) {
+        state.SkipWithError("the object frame cannot be grabbed on the canvas");
+        return;
+    }
+    const QPointF offset = *grab - canvas->toPx(origin);
+    sendMouse(canvas, QEvent::MouseButtonPress, *grab, Qt::LeftButton);
+    std::vector<double> times;
+    times.reserve(static_cast<std::size_t>(state.max_iterations));
+    int k = 0;
+    for (auto _ : state) {
+        const double a = 2.0 * std::numbers::pi * (k + 1) / 125.0;
+        const QPointF p = canvas->toPx(origin + 0.001 * Eigen::Vector2d(std::cos(a) - 1.0, std::sin(a))) + offset;
+        const auto start = std::chrono::steady_clock::now();
+        sendMouse(canvas, QEvent::MouseMove, p, Qt::LeftButton);
+        QApplication::processEvents();
+        const auto stop = std::chrono::steady_clock::now();
+        const double seconds = std::chrono::duration<double>(stop - start).count();
+        state.SetIterationTime(seconds);
+        times.push_back(seconds);
+        ++k;
+    }
+    const int steps = doc->undoStack()->count();
+    const int errors = window.analysisViews()->checker()->errorCount();
+    sendMouse(canvas, QEvent::MouseButtonRelease, *grab, Qt::NoButton);
+    std::sort(times.begin(), times.end());
+    const auto at = [&](double q) {
+        return times[std::min(times.size() - 1, static_cast<std::size_t>(q * times.size()))];
+    };
+    state.counters["median_ms"] = at(0.5) * 1e3;
+    state.counters["p95_ms"] = at(0.95) * 1e3;
+    state.counters["max_ms"] = times.back() * 1e3;
+    state.counters["paints_per_move"] = static_cast<double>(counter.paints) / static_cast<double>(times.size());
+    state.counters["undo_steps"] = steps;
+    state.counters["layout_errors_at_end"] = errors; // 0: the fingers stayed on the object
+}
+BENCHMARK(BM_DragObjectKeepClosedFiveFingerHand)->Iterations(500)->UseManualTime()->Unit(benchmark::kMillisecond);
+
 /// The grasp at every file limit (16 x 10 x 8 contacts, 256-vertex outline), written once.
 QString limitGraspFile()
 {

@@ -14,6 +14,9 @@ namespace prehensile::widgets {
 EigenvaluePlot::EigenvaluePlot(GraspDocument* document, QWidget* parent)
     : QWidget(parent), document_(document), plot_(new QCustomPlot(this)), log_(new QCheckBox(tr("Log scale"), this))
 {
+    // Replots paint with the rest of the window (update, not repaint): an immediate repaint
+    // flushed the whole window in the middle of an edit and painted the canvas twice a move.
+    plot_->setPlottingHint(QCP::phImmediateRefresh, false);
     setObjectName(QStringLiteral("eigenvaluePlot"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);

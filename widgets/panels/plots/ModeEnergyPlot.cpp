@@ -23,6 +23,9 @@ ModeEnergyPlot::ModeEnergyPlot(GraspDocument* document, QWidget* parent)
       firstOrder_(new QCheckBox(tr("first-order fingers"), this)), status_(new QLabel(this)),
       plot_(new QCustomPlot(this)), pending_(new QTimer(this))
 {
+    // Replots paint with the rest of the window (update, not repaint): an immediate repaint
+    // flushed the whole window in the middle of an edit and painted the canvas twice a move.
+    plot_->setPlottingHint(QCP::phImmediateRefresh, false);
     setObjectName(QStringLiteral("modeEnergyPlot"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);

@@ -30,6 +30,9 @@ SweepPlot::SweepPlot(GraspDocument* document, QWidget* parent)
       cancel_(new QPushButton(tr("Cancel"), this)), status_(new QLabel(this)), plot_(new QCustomPlot(this)),
       runner_(new SweepRunner(this)), rerun_(new QTimer(this))
 {
+    // Replots paint with the rest of the window (update, not repaint): an immediate repaint
+    // flushed the whole window in the middle of an edit and painted the canvas twice a move.
+    plot_->setPlottingHint(QCP::phImmediateRefresh, false);
     setObjectName(QStringLiteral("sweepPlot"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
