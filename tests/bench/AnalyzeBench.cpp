@@ -78,11 +78,11 @@ void BM_AnalyzePaperExampleWithSensitivities(benchmark::State& s)
 {
     run(s, test::paperExample(), true);
 }
-void BM_AnalyzeFiveByFour(benchmark::State& s)
+void BM_AnalyzeFiveFingerHand(benchmark::State& s)
 {
     run(s, fiveFingerHand(), false);
 }
-void BM_AnalyzeFiveByFourWithSensitivities(benchmark::State& s)
+void BM_AnalyzeFiveFingerHandWithSensitivities(benchmark::State& s)
 {
     run(s, fiveFingerHand(), true);
 }
@@ -108,8 +108,8 @@ void BM_OraclePaperExample(benchmark::State& state)
 
 BENCHMARK(BM_AnalyzePaperExample)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AnalyzePaperExampleWithSensitivities)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_AnalyzeFiveByFour)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_AnalyzeFiveByFourWithSensitivities)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AnalyzeFiveFingerHand)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AnalyzeFiveFingerHandWithSensitivities)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AnalyzeTenByTen)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AnalyzeTenByTenWithSensitivities)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OraclePaperExample)->Unit(benchmark::kMicrosecond);
