@@ -34,6 +34,8 @@ constexpr double closingChordTolerance = 2e-5;
 constexpr double floatDistanceError = 1e-6;
 /// Conservative advancement hands over to the exact refinement this far from a touch, m.
 constexpr double handOverDistance = 1e-5;
+/// A link this near the outline, either way, touches it already: its joint does not move, m.
+constexpr double touchingAlready = 1e-12;
 /// Two links this near count as colliding, m.
 constexpr double linkContactDistance = 1e-6;
 
@@ -438,6 +440,13 @@ private:
             double b = a;
             double gb = ga;
             bool bracketed = false;
+            if (travelled == 0.0 && std::abs(ga) <= touchingAlready) {
+                // Touching as it stands (a closed hand closed again): it does not move.
+                record.touched = true;
+                record.to = joint.initialValue = start;
+                result_.joints.push_back(record);
+                return true;
+            }
             if (ga <= 0.0) {
                 // Already in (the start can be): back off until clear.
                 double back = std::max(-ga / reach, options_.tolerance);

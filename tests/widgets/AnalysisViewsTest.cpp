@@ -8,7 +8,10 @@
 #include "canvas/overlays/SensitivityOverlay.h"
 #include "canvas/overlays/WrenchOverlay.h"
 #include "commands/BalanceForcesCommand.h"
+#include "commands/CloseHandCommand.h"
 #include "commands/EditContactCommand.h"
+#include "commands/EditJointCommand.h"
+#include "commands/MoveObjectCommand.h"
 #include "commands/SnapContactCommand.h"
 #include "document/LayoutChecker.h"
 #include "mechanics/FirstOrderMotion.h"
@@ -43,6 +46,9 @@ private slots:
     void sweepRunsOffTheGuiThreadAndShadesTheUnstableRegion();
     void balanceForcesIsOneUndoStepAndUndoRestoresTheFile();
     void snapContactIsOneUndoStepAndUndoRestoresTheFile();
+    void closeHandIsOneUndoStepAndUndoRestoresTheFile();
+    void keepingFingersClosedFollowsTheObjectInTheSameUndoStep();
+    void theBadgeSaysTheLayoutIsInvalidBeforeTheVerdict();
     void impossibleEditsSayWhy();
     void penetrationIsDrawnRedAndClickingTheFindingSelectsItsParts();
 };
@@ -405,6 +411,87 @@ void AnalysisViewsTest::penetrationIsDrawnRedAndClickingTheFindingSelectsItsPart
                         (part.kind == LayoutPart::Kind::Palm && sel == GraspRef::fingerRef(part.finger));
     }
     QVERIFY(selectsAPart);
+}
+
+void AnalysisViewsTest::closeHandIsOneUndoStepAndUndoRestoresTheFile()
+{
+    // Both joints of the right finger opened by 20 degrees: Close Hand turns them back to 45 and
+    // 90 degrees (1e-9 rad) as one undo step; undo gives the opened grasp back byte for byte.
+    QTemporaryDir dir;
+    GraspDocument doc;
+    loadPaperExample(doc);
+    for (int j = 0; j < 2; ++j) {
+        Joint opened = doc.grasp().fingers[0].joints[static_cast<std::size_t>(j)];
+        opened.initialValue -= 20.0 * std::numbers::pi / 180.0;
+        doc.undoStack()->push(
+            new EditJointCommand(&doc, 0, j, doc.grasp().fingers[0].joints[static_cast<std::size_t>(j)], opened));
+    }
+    const QByteArray before = savedBytes(doc, dir.filePath(QStringLiteral("before.grasp.json")));
+    const int count = doc.undoStack()->count();
+    QString why;
+    auto command = CloseHandCommand::create(&doc, 0.0, &why);
+    QVERIFY2(command != nullptr, qPrintable(why));
+    doc.undoStack()->push(command.release());
+    QCOMPARE(doc.undoStack()->count(), count + 1);
+    QVERIFY(std::abs(doc.grasp().fingers[0].joints[0].initialValue - std::numbers::pi / 4.0) < 1e-9);
+    QVERIFY(std::abs(doc.grasp().fingers[0].joints[1].initialValue - std::numbers::pi / 2.0) < 1e-9);
+    doc.recomputeNow();
+    QCOMPARE(doc.analysis().verdict, Verdict::Stable);
+    // Closed already: nothing to do, and it says so.
+    QVERIFY(CloseHandCommand::create(&doc, 0.0, &why) == nullptr);
+    QCOMPARE(why, QStringLiteral("The hand is closed already."));
+    doc.undoStack()->undo();
+    QCOMPARE(savedBytes(doc, dir.filePath(QStringLiteral("after.grasp.json"))), before);
+}
+
+void AnalysisViewsTest::keepingFingersClosedFollowsTheObjectInTheSameUndoStep()
+{
+    // With the toggle on, moving the object frame 0.5 mm re-places the fingers in the same
+    // command: the layout stays clean, G^fs = 0; undo restores the file byte for byte, redo
+    // the kept fingers exactly. With it off the same move leaves contacts off the outline.
+    QTemporaryDir dir;
+    GraspDocument doc;
+    loadPaperExample(doc);
+    LayoutChecker checker(&doc);
+    const QByteArray before = savedBytes(doc, dir.filePath(QStringLiteral("before.grasp.json")));
+    Pose2 moved = doc.grasp().objectPose;
+    moved.x += 0.0005;
+    doc.setKeepFingersClosed(true);
+    doc.undoStack()->push(new MoveObjectCommand(&doc, doc.grasp().objectPose, moved));
+    QCOMPARE(doc.undoStack()->count(), 1);
+    checker.checkNow();
+    QCOMPARE(checker.errorCount(), 0);
+    doc.recomputeNow();
+    QVERIFY(doc.analysis().wrench.norm() < 1e-9);
+    const Grasp kept = doc.grasp();
+    QVERIFY(kept.fingers[0].joints[0].initialValue != std::numbers::pi / 4.0);
+    doc.undoStack()->undo();
+    QCOMPARE(savedBytes(doc, dir.filePath(QStringLiteral("undone.grasp.json"))), before);
+    doc.undoStack()->redo();
+    QVERIFY(doc.grasp() == kept);
+    doc.undoStack()->undo();
+    doc.setKeepFingersClosed(false);
+    doc.undoStack()->push(new MoveObjectCommand(&doc, doc.grasp().objectPose, moved));
+    checker.checkNow();
+    QVERIFY(checker.errorCount() > 0);
+}
+
+void AnalysisViewsTest::theBadgeSaysTheLayoutIsInvalidBeforeTheVerdict()
+{
+    GraspDocument doc;
+    loadPaperExample(doc);
+    LayoutChecker checker(&doc);
+    auto canvas = shownCanvas(&doc);
+    QVERIFY(canvas != nullptr);
+    canvas->setLayoutChecker(&checker);
+    QCOMPARE(canvas->badgeText(), QStringLiteral("STABLE"));
+    Pose2 moved = doc.grasp().objectPose;
+    moved.y += 0.005;
+    doc.undoStack()->push(new MoveObjectCommand(&doc, doc.grasp().objectPose, moved));
+    doc.recomputeNow();
+    checker.checkNow();
+    QCOMPARE(doc.analysis().verdict, Verdict::Stable); // the numbers alone still say stable
+    QCOMPARE(canvas->badgeText(), QStringLiteral("LAYOUT INVALID: 10 ERRORS"));
 }
 
 QTEST_MAIN(AnalysisViewsTest)

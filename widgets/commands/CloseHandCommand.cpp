@@ -4,8 +4,56 @@
 #include "document/GraspDocument.h"
 
 #include <QStringList>
+#include <algorithm>
+#include <cmath>
 
 namespace prehensile::widgets {
+
+namespace {
+
+/// Closing changed nothing but rounding: every joint, contact parameter and force within 1e-12
+/// (m, rad, relative for forces and curvatures).
+bool closedAlready(const Grasp& closed, const Grasp& g)
+{
+    if (closed.fingers.size() != g.fingers.size()) {
+        return false;
+    }
+    const auto near = [](double a, double b, double scale) { return std::abs(a - b) <= 1e-12 * scale; };
+    const auto sameContact = [&](const Contact& a, const Contact& b) {
+        return a.side == b.side && near(a.position, b.position, 1.0) && near(a.surfaceOffset, b.surfaceOffset, 1.0) &&
+               near(a.normalTilt, b.normalTilt, 1.0) &&
+               near(a.kappaObject, b.kappaObject, std::max(1.0, std::abs(b.kappaObject))) &&
+               near(a.normalForce, b.normalForce, std::max(1.0, std::abs(b.normalForce)));
+    };
+    for (std::size_t f = 0; f < g.fingers.size(); ++f) {
+        const Finger& a = closed.fingers[f];
+        const Finger& b = g.fingers[f];
+        if (a.joints.size() != b.joints.size() || a.baseContacts.size() != b.baseContacts.size()) {
+            return false;
+        }
+        for (std::size_t c = 0; c < b.baseContacts.size(); ++c) {
+            if (!sameContact(a.baseContacts[c], b.baseContacts[c])) {
+                return false;
+            }
+        }
+        for (std::size_t j = 0; j < b.joints.size(); ++j) {
+            const Link& la = a.joints[j].link;
+            const Link& lb = b.joints[j].link;
+            if (!near(a.joints[j].initialValue, b.joints[j].initialValue, 1.0) ||
+                la.contacts.size() != lb.contacts.size()) {
+                return false;
+            }
+            for (std::size_t c = 0; c < lb.contacts.size(); ++c) {
+                if (!sameContact(la.contacts[c], lb.contacts[c])) {
+                    return false;
+                }
+            }
+        }
+    }
+    return true;
+}
+
+} // namespace
 
 CloseHandCommand::CloseHandCommand(GraspDocument* document, const Grasp& before, const Grasp& after)
     : ReplaceGraspCommand(document, QObject::tr("Close hand"), before, after)
@@ -28,7 +76,7 @@ std::unique_ptr<CloseHandCommand> CloseHandCommand::create(GraspDocument* docume
         }
         return nullptr;
     }
-    if (*r.grasp == g) {
+    if (closedAlready(*r.grasp, g)) {
         if (why != nullptr) {
             *why = QObject::tr("The hand is closed already.");
         }

@@ -40,8 +40,10 @@ JointPage::JointPage(GraspDocument* document, QWidget* parent) : PropertyPage(do
     });
     offsetAngle_ = jointField(tr("Offset angle"), angleSpec(-180.0, 180.0), QStringLiteral("offsetAngle"),
                               tr("Edit offset angle"), [](Joint& j, double v) { j.offsetAngle = v; });
-    initialValue_ = jointField(tr("q₀"), angleSpec(-180.0, 180.0), QStringLiteral("initialValue"), tr("Move joint"),
-                               [](Joint& j, double v) { j.initialValue = v; });
+    initialValue_ = jointField(tr("q₀ (to previous link)"), angleSpec(-180.0, 180.0), QStringLiteral("initialValue"),
+                               tr("Move joint"), [](Joint& j, double v) { j.initialValue = v; });
+    initialValue_->setToolTip(tr("The joint value in the drawn posture, measured from the previous link (the finger "
+                                 "base for the first joint), after the offset angle"));
     stiffness_ =
         jointField(tr("s_a"), {QStringLiteral("Nm/rad"), 1.0, 4, -1e9, 1e9, SliderScale::Log, 0.01, 1000.0, 0.5},
                    QStringLiteral("stiffness"), tr("Edit s_a"), [](Joint& j, double v) { j.stiffness = v; });
@@ -49,6 +51,17 @@ JointPage::JointPage(GraspDocument* document, QWidget* parent) : PropertyPage(do
                          [](Joint& j, double v) { j.link.length = v; });
     thickness_ = jointField(tr("Link thickness"), lengthSpec(0.0, 30.0), QStringLiteral("thickness"),
                             tr("Change link thickness"), [](Joint& j, double v) { j.link.thickness = v; });
+    closing_ = new QComboBox(this);
+    closing_->setObjectName(QStringLiteral("closingDirection"));
+    closing_->addItems({tr("Automatic"), tr("q increases"), tr("q decreases")});
+    closing_->setToolTip(tr("The sense in which Close Hand moves this joint. Automatic: towards the side the "
+                            "contacts of this link and the links after it face."));
+    addRow(tr("Closes"), closing_);
+    connect(closing_, &QComboBox::activated, this, [this](int index) {
+        Joint j = document_->grasp().fingers.at(target_.finger).joints.at(target_.joint);
+        j.closingDirection = index == 0 ? 0 : (index == 1 ? 1 : -1);
+        push(j, tr("Change closing direction"), nullptr);
+    });
     outerLayout()->addStretch(1);
 }
 
@@ -106,6 +119,10 @@ void JointPage::refresh()
     {
         const QSignalBlocker block(type_);
         type_->setCurrentIndex(j.type == JointType::Revolute ? 0 : 1);
+    }
+    {
+        const QSignalBlocker block(closing_);
+        closing_->setCurrentIndex(j.closingDirection == 0 ? 0 : (j.closingDirection > 0 ? 1 : 2));
     }
     offsetAngle_->setValue(j.offsetAngle);
     initialValue_->setValue(j.initialValue);

@@ -26,6 +26,7 @@ private:
     void applyUnits(JointType type);
 
     QComboBox* type_;
+    QComboBox* closing_;
     ValueField* offsetAngle_;
     ValueField* initialValue_;
     ValueField* stiffness_;
