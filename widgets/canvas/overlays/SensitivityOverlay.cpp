@@ -59,9 +59,13 @@ SensitivityOverlay::SensitivityOverlay(GraspDocument* document, QObject* parent)
 {
     connect(document_, &GraspDocument::analysisChanged, this, [this] {
         rebuild();
-        emit changed();
+        if (isShown()) {
+            emit changed(); // hidden arrows need no repaint
+        }
     });
     rebuild();
+    // Off until asked for (the Sensitivities dock's Arrows box): at low zoom they crowd the grasp.
+    setShown(false);
 }
 
 void SensitivityOverlay::setFamilyShown(SensitivityFamily family, bool shown)
