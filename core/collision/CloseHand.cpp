@@ -96,6 +96,9 @@ WorldShape place(const LinkShape& shape, const Transform2& frame, const BoxUnits
     }
     bool first = true;
     for (const auto& local : shape.pieces) {
+        if (local.empty()) {
+            continue;
+        }
         WorldPiece p;
         for (const Eigen::Vector2d& v : local) {
             if (p.count == b2_maxPolygonVertices) {
