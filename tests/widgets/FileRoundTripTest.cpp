@@ -6,6 +6,8 @@
 #include "window/FileController.h"
 #include "window/MainWindow.h"
 
+#include <QAction>
+#include <QFile>
 #include <QImage>
 #include <QTemporaryDir>
 #include <QTest>
@@ -24,6 +26,8 @@ private slots:
     void aProjectThatWouldNotLoadBackIsNotWritten();
     void exampleProjectsOpen();
     void windowRendersToAPng();
+    void examplesOpenAsUntitledCopies();
+    void saveAsHasItsShortcut();
 };
 
 void FileRoundTripTest::openEditSaveReopenGivesEqualGrasps()
@@ -128,9 +132,7 @@ void FileRoundTripTest::exampleProjectsOpen()
 {
     const QDir dir(QStringLiteral(PREHENSILE_SOURCE_DIR "/projects"));
     const auto files = dir.entryInfoList({QStringLiteral("*.grasp.json")}, QDir::Files);
-    if (files.isEmpty()) {
-        QSKIP("no example projects yet");
-    }
+    QVERIFY(files.size() >= 8); // the shipped examples: none missing, none skipped
     for (const QFileInfo& info : files) {
         GraspDocument doc;
         QString error;
@@ -153,6 +155,35 @@ void FileRoundTripTest::windowRendersToAPng()
     const QImage image(png);
     QCOMPARE(image.width(), window.width() * static_cast<int>(window.devicePixelRatio()));
     QVERIFY(window.windowTitle().contains(QStringLiteral("Prehensile")));
+}
+
+void FileRoundTripTest::examplesOpenAsUntitledCopies()
+{
+    // File > Open Example and the paper example shown at start are untitled copies: Save asks
+    // where (here, without a dialog, it saves nothing) and the shipped file keeps its bytes.
+    MainWindow window;
+    window.files()->setInteractive(false);
+    const QString shipped = QStringLiteral(PREHENSILE_SOURCE_DIR "/projects/paper-example.grasp.json");
+    QFile in(shipped);
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    const QByteArray bytes = in.readAll();
+    in.close();
+    QVERIFY(window.files()->openExample(shipped));
+    QVERIFY(window.document()->filePath().isEmpty());
+    QCOMPARE(window.document()->grasp().name, std::string("Paper example (Section 6)"));
+    window.openPaperExample();
+    QVERIFY(window.document()->filePath().isEmpty());
+    QVERIFY(!window.files()->save()); // no file to save to without asking
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    QCOMPARE(in.readAll(), bytes);
+}
+
+void FileRoundTripTest::saveAsHasItsShortcut()
+{
+    MainWindow window;
+    const auto* saveAs = window.findChild<QAction*>(QStringLiteral("saveAsAction"));
+    QVERIFY(saveAs != nullptr);
+    QCOMPARE(saveAs->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
 }
 
 QTEST_MAIN(FileRoundTripTest)

@@ -1,5 +1,7 @@
 #include "window/FileController.h"
 
+#include "io/ProjectFile.h"
+
 #include "document/ExampleGrasps.h"
 #include "document/GraspDocument.h"
 
@@ -93,6 +95,22 @@ bool FileController::openFile(const QString& filePath)
     return true;
 }
 
+bool FileController::openExample(const QString& filePath)
+{
+    if (!maybeSave()) {
+        return false;
+    }
+    const LoadResult r = loadProjectFile(filePath.toStdString());
+    if (!r.ok()) {
+        fail(tr("Cannot open"), QString::fromStdString(r.error.message));
+        return false;
+    }
+    document_->reset(*r.grasp);
+    emit status(tr("Opened the example %1 as an untitled copy: Save asks where to keep it")
+                    .arg(QFileInfo(filePath).fileName()));
+    return true;
+}
+
 bool FileController::save()
 {
     if (document_->filePath().isEmpty()) {
@@ -106,6 +124,11 @@ bool FileController::saveAs()
     QString start = document_->filePath();
     if (start.isEmpty()) {
         start = QDir::homePath() + QLatin1Char('/') + document_->displayName() + QStringLiteral(".grasp.json");
+    }
+    if (!interactive_) {
+        // No one to ask where (scripts, screenshots, tests): nothing is written.
+        lastError_ = tr("Save As needs a file name, and there is no one to ask");
+        return false;
     }
     QString path = QFileDialog::getSaveFileName(window_, tr("Save grasp as"), start, fileFilter);
     if (path.isEmpty()) {

@@ -22,6 +22,9 @@ public:
     bool newDocument();
     bool open();
     bool openFile(const QString& filePath);
+    /// Opens a shipped example as an untitled copy: Save asks where to keep it, so the example
+    /// in projects/ is never overwritten.
+    bool openExample(const QString& filePath);
     bool save();
     bool saveAs();
     bool saveTo(const QString& filePath);

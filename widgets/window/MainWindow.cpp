@@ -6,6 +6,7 @@
 #include "document/GraspDocument.h"
 #include "document/LayoutChecker.h"
 #include "document/SafeSave.h"
+#include "io/ProjectFile.h"
 #include "panels/AnalysisFormat.h"
 #include "panels/AnalysisPanel.h"
 #include "panels/PropertiesPanel.h"
@@ -130,7 +131,9 @@ void MainWindow::createActions()
     newAction_ = make(tr("&New"), QKeySequence::New, s->standardIcon(QStyle::SP_FileIcon));
     openAction_ = make(tr("&Open…"), QKeySequence::Open, s->standardIcon(QStyle::SP_DialogOpenButton));
     saveAction_ = make(tr("&Save"), QKeySequence::Save, s->standardIcon(QStyle::SP_DialogSaveButton));
-    saveAsAction_ = make(tr("Save &As…"), QKeySequence::SaveAs);
+    // Spelled out: QKeySequence::SaveAs is empty on some platforms (no shortcut at all on X11 here).
+    saveAsAction_ = make(tr("Save &As…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+    saveAsAction_->setObjectName(QStringLiteral("saveAsAction"));
     revertAction_ = make(tr("&Revert"), {});
     recoverAction_ = make(tr("Recover Unsaved &Work…"), {});
     recoverAction_->setEnabled(false); // until startRecovery()
@@ -283,13 +286,13 @@ void MainWindow::createDocks()
 
 void MainWindow::openPaperExample()
 {
+    // An untitled copy, as Open Example gives: Save never overwrites the shipped file.
     const QString path = ExampleGrasps::projectsDirectory() + QStringLiteral("/paper-example.grasp.json");
-    QString error;
-    if (!QFileInfo::exists(path) || !document_->load(path, &error)) {
-        document_->reset(ExampleGrasps::paperExample());
-        if (!error.isEmpty()) {
-            statusBar()->showMessage(tr("%1 (showing the built-in paper example)").arg(error), 8000);
-        }
+    const LoadResult r = QFileInfo::exists(path) ? loadProjectFile(path.toStdString()) : LoadResult{};
+    document_->reset(r.ok() ? *r.grasp : ExampleGrasps::paperExample());
+    if (QFileInfo::exists(path) && !r.ok()) {
+        statusBar()->showMessage(
+            tr("%1 (showing the built-in paper example)").arg(QString::fromStdString(r.error.message)), 8000);
     }
 }
 
@@ -370,7 +373,7 @@ void MainWindow::rebuildExampleMenu()
         QString name = QFileInfo(path).fileName();
         name.chop(QStringLiteral(".grasp.json").size());
         QAction* a = exampleMenu_->addAction(name);
-        connect(a, &QAction::triggered, this, [this, path] { files_->openFile(path); });
+        connect(a, &QAction::triggered, this, [this, path] { files_->openExample(path); });
     }
     if (exampleMenu_->isEmpty()) {
         QAction* a = exampleMenu_->addAction(tr("paper-example (built in)"));
