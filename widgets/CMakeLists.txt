@@ -69,6 +69,7 @@ add_library(prehensile-widgets STATIC
   canvas/tools/SelectTool.cpp
   canvas/tools/OutlineHandleTool.cpp
   panels/ValueField.cpp
+  panels/WheelGuard.cpp
   panels/PropertyPage.cpp
   panels/ContactPage.cpp
   panels/JointPage.cpp

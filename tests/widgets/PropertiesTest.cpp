@@ -7,14 +7,16 @@
 #include "panels/PropertiesPanel.h"
 #include "panels/PropertyPage.h"
 
+#include <QApplication>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
-#include <QDoubleSpinBox>
 #include <QSlider>
 #include <QTest>
 #include <QUndoStack>
+#include <QWheelEvent>
 
 using namespace prehensile;
 using namespace prehensile::widgets;
@@ -31,6 +33,7 @@ private slots:
     void typedValuesUseDisplayUnits();
     void panelFollowsTheSelection();
     void namesAndDescriptionAreUndoableAndLimitedToWhatAFileHolds();
+    void theWheelEditsOnlyAFocusedField();
 
 private:
     std::unique_ptr<GraspDocument> doc_;
@@ -188,9 +191,9 @@ void PropertiesTest::namesAndDescriptionAreUndoableAndLimitedToWhatAFileHolds()
     QCOMPARE(doc_->undoStack()->count(), 2);
     auto* message = panel_->findChild<QLabel*>(QStringLiteral("propertyMessage"));
     QVERIFY(message != nullptr);
-    QVERIFY2(message->text().contains(
-                 QStringLiteral("name: expected a string of at most 256 bytes, got one of 260 bytes")),
-             qPrintable(message->text()));
+    QVERIFY2(
+        message->text().contains(QStringLiteral("name: expected a string of at most 256 bytes, got one of 260 bytes")),
+        qPrintable(message->text()));
     doc_->undoStack()->undo();
     doc_->undoStack()->undo();
     QCOMPARE(doc_->grasp().name, std::string("paper example"));
@@ -212,6 +215,41 @@ void PropertiesTest::namesAndDescriptionAreUndoableAndLimitedToWhatAFileHolds()
     fingerName->setText(QStringLiteral("thumb"));
     emit fingerName->editingFinished();
     QCOMPARE(doc_->grasp().fingers[1].name, std::string("thumb"));
+}
+
+namespace {
+
+void wheel(QWidget* w, int steps)
+{
+    const QPointF at(w->width() / 2.0, w->height() / 2.0);
+    QWheelEvent e(at, w->mapToGlobal(at), QPoint(), QPoint(0, 120 * steps), Qt::NoButton, Qt::NoModifier,
+                  Qt::NoScrollPhase, false);
+    QApplication::sendEvent(w, &e);
+}
+
+} // namespace
+
+void PropertiesTest::theWheelEditsOnlyAFocusedField()
+{
+    // Scrolling over the object's x field while the panel scrolls past it changes nothing (it
+    // moved the object by -1.5 mm before); clicked into, the wheel steps it.
+    doc_->setSelection(GraspRef{});
+    auto* x = panel_->findChild<ValueField*>(QStringLiteral("objectX"));
+    QVERIFY(x != nullptr);
+    const double before = doc_->grasp().objectPose.x;
+    QVERIFY(!x->spinBox()->hasFocus());
+    wheel(x->spinBox(), -3);
+    wheel(x->slider(), -3);
+    QCOMPARE(doc_->grasp().objectPose.x, before);
+    QCOMPARE(doc_->undoStack()->count(), 0);
+    panel_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(panel_.get()));
+    x->spinBox()->setFocus(Qt::MouseFocusReason);
+    if (!x->spinBox()->hasFocus()) {
+        QFAIL("the spin box could not take the focus on this platform");
+    }
+    wheel(x->spinBox(), -3);
+    QVERIFY(doc_->grasp().objectPose.x < before);
 }
 
 QTEST_MAIN(PropertiesTest)

@@ -5,6 +5,7 @@
 #include "document/Units.h"
 #include "mechanics/Validation.h"
 #include "panels/KappaFromOutlineBox.h"
+#include "panels/WheelGuard.h"
 
 #include <QComboBox>
 #include <QFormLayout>
@@ -39,6 +40,7 @@ ContactPage::ContactPage(GraspDocument* document, QWidget* parent) : PropertyPag
     position_ = contactField(tr("Position"), lengthSpec(0.0, 100.0), QStringLiteral("position"), tr("Move contact"),
                              [](Contact& c, double v) { c.position = v; });
     side_ = new QComboBox(this);
+    wheelOnlyWhenFocused(side_);
     side_->setObjectName(QStringLiteral("side"));
     side_->addItems({tr("Left of the link"), tr("Right of the link")});
     addRow(tr("Side"), side_);

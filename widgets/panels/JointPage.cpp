@@ -4,6 +4,7 @@
 #include "document/GraspDocument.h"
 #include "document/Units.h"
 #include "mechanics/Validation.h"
+#include "panels/WheelGuard.h"
 
 #include <QComboBox>
 #include <QSignalBlocker>
@@ -29,6 +30,7 @@ FieldSpec lengthSpec(double lo, double hi)
 JointPage::JointPage(GraspDocument* document, QWidget* parent) : PropertyPage(document, tr("Joint and link"), parent)
 {
     type_ = new QComboBox(this);
+    wheelOnlyWhenFocused(type_);
     type_->setObjectName(QStringLiteral("type"));
     type_->addItems({tr("Revolute"), tr("Prismatic")});
     addRow(tr("Type"), type_);
@@ -52,6 +54,7 @@ JointPage::JointPage(GraspDocument* document, QWidget* parent) : PropertyPage(do
     thickness_ = jointField(tr("Link thickness"), lengthSpec(0.0, 30.0), QStringLiteral("thickness"),
                             tr("Change link thickness"), [](Joint& j, double v) { j.link.thickness = v; });
     closing_ = new QComboBox(this);
+    wheelOnlyWhenFocused(closing_);
     closing_->setObjectName(QStringLiteral("closingDirection"));
     closing_->addItems({tr("Automatic"), tr("q increases"), tr("q decreases")});
     closing_->setToolTip(tr("The sense in which Close Hand moves this joint. Automatic: towards the side the "

@@ -8,6 +8,7 @@
 #include "geometry/OutlineHandles.h"
 #include "geometry/PlacedContacts.h"
 #include "mechanics/Validation.h"
+#include "panels/WheelGuard.h"
 
 #include <QComboBox>
 #include <QEvent>
@@ -64,6 +65,7 @@ ObjectPage::ObjectPage(GraspDocument* document, QWidget* parent) : PropertyPage(
     outlineForm_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
     outlineForm_->setLabelAlignment(Qt::AlignRight | Qt::AlignVCenter);
     kind_ = new QComboBox(outlineBox_);
+    wheelOnlyWhenFocused(kind_);
     kind_->setObjectName(QStringLiteral("outlineKind"));
     kind_->addItems({tr("None"), tr("Circle"), tr("Ellipse"), tr("Stadium"), tr("Rounded polygon")});
     kind_->setToolTip(tr("The object's outline, for drawing, the layout checks and kappa_o from the outline. "

@@ -1,5 +1,7 @@
 #include "panels/ValueField.h"
 
+#include "panels/WheelGuard.h"
+
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QSignalBlocker>
@@ -16,6 +18,8 @@ constexpr int sliderSteps = 1000;
 ValueField::ValueField(const FieldSpec& spec, QWidget* parent)
     : QWidget(parent), spin_(new QDoubleSpinBox(this)), slider_(new QSlider(Qt::Horizontal, this))
 {
+    wheelOnlyWhenFocused(spin_);
+    wheelOnlyWhenFocused(slider_);
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(8);
