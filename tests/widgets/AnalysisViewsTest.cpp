@@ -20,6 +20,7 @@
 #include "panels/plots/EigenvaluePlot.h"
 #include "panels/plots/ModeEnergyPlot.h"
 #include "panels/plots/PlotExport.h"
+#include "panels/plots/PlotsPanel.h"
 #include "panels/plots/SweepPlot.h"
 #include "panels/plots/SweepRunner.h"
 
@@ -49,6 +50,7 @@ private slots:
     void closeHandIsOneUndoStepAndUndoRestoresTheFile();
     void keepingFingersClosedFollowsTheObjectInTheSameUndoStep();
     void theBadgeSaysTheLayoutIsInvalidBeforeTheVerdict();
+    void plotsTakeTheDarkTheme();
     void impossibleEditsSayWhy();
     void penetrationIsDrawnRedAndClickingTheFindingSelectsItsParts();
 };
@@ -492,6 +494,28 @@ void AnalysisViewsTest::theBadgeSaysTheLayoutIsInvalidBeforeTheVerdict()
     checker.checkNow();
     QCOMPARE(doc.analysis().verdict, Verdict::Stable); // the numbers alone still say stable
     QCOMPARE(canvas->badgeText(), QStringLiteral("LAYOUT INVALID: 10 ERRORS"));
+}
+
+void AnalysisViewsTest::plotsTakeTheDarkTheme()
+{
+    // The plot area was left white in the dark theme: under a dark palette the background, the
+    // tick labels and the title take dark-theme colours, and back to light with a light one.
+    GraspDocument doc;
+    loadPaperExample(doc);
+    PlotsPanel panel(&doc);
+    QPalette dark = panel.palette();
+    dark.setColor(QPalette::Base, QColor(0x22, 0x25, 0x2b));
+    dark.setColor(QPalette::Window, QColor(0x2b, 0x2f, 0x36));
+    panel.setPalette(dark);
+    for (QCustomPlot* plot : {panel.eigenvalues()->plot(), panel.sweep()->plot(), panel.modeEnergy()->plot()}) {
+        QCOMPARE(QColor(grabPlot(plot).pixel(3, 3)), QColor(0x22, 0x25, 0x2b)); // the background
+        QVERIFY(plot->xAxis->tickLabelColor().lightness() > 160);
+    }
+    QPalette light = dark;
+    light.setColor(QPalette::Base, Qt::white);
+    panel.setPalette(light);
+    QCOMPARE(QColor(grabPlot(panel.eigenvalues()->plot()).pixel(3, 3)), QColor(Qt::white));
+    QVERIFY(panel.eigenvalues()->plot()->xAxis->tickLabelColor().lightness() < 100);
 }
 
 QTEST_MAIN(AnalysisViewsTest)

@@ -66,19 +66,41 @@ bool save(QCustomPlot* plot, const QString& filePath, QString* error)
 
 void style(QCustomPlot* plot)
 {
-    plot->setBackground(QBrush(QColor(0xff, 0xff, 0xff)));
+    style(plot, plot->palette());
+}
+
+void style(QCustomPlot* plot, const QPalette& palette)
+{
+    // The colours follow the palette: light on a light theme, dark on a dark one.
+    const bool dark = palette.color(QPalette::Base).lightness() < 128;
+    const QColor background = dark ? palette.color(QPalette::Base) : QColor(0xff, 0xff, 0xff);
+    const QColor grid = dark ? QColor(0x3a, 0x40, 0x49) : QColor(0xe3, 0xe7, 0xec);
+    const QColor zero = dark ? QColor(0x7a, 0x84, 0x93) : QColor(0x8a, 0x94, 0xa3);
+    const QColor axisColour = dark ? QColor(0xa8, 0xb0, 0xbc) : QColor(0x5b, 0x67, 0x78);
+    const QColor subTick = dark ? QColor(0x7a, 0x84, 0x93) : QColor(0x8a, 0x94, 0xa3);
+    const QColor tickLabel = dark ? QColor(0xd0, 0xd5, 0xdc) : QColor(0x3a, 0x44, 0x52);
+    const QColor label = dark ? QColor(0xe3, 0xe6, 0xea) : QColor(0x2a, 0x33, 0x40);
+    plot->setBackground(QBrush(background));
     plot->setAntialiasedElements(QCP::aeAll);
-    for (QCPAxis* axis : {plot->xAxis, plot->yAxis}) {
-        axis->grid()->setPen(QPen(QColor(0xe3, 0xe7, 0xec), 1));
-        axis->grid()->setZeroLinePen(QPen(QColor(0x8a, 0x94, 0xa3), 1));
-        axis->setBasePen(QPen(QColor(0x5b, 0x67, 0x78)));
-        axis->setTickPen(QPen(QColor(0x5b, 0x67, 0x78)));
-        axis->setSubTickPen(QPen(QColor(0x8a, 0x94, 0xa3)));
-        axis->setTickLabelColor(QColor(0x3a, 0x44, 0x52));
-        axis->setLabelColor(QColor(0x2a, 0x33, 0x40));
+    for (QCPAxisRect* rect : plot->axisRects()) {
+        for (QCPAxis* axis : rect->axes()) {
+            axis->grid()->setPen(QPen(grid, 1));
+            axis->grid()->setZeroLinePen(QPen(zero, 1));
+            axis->setBasePen(QPen(axisColour));
+            axis->setTickPen(QPen(axisColour));
+            axis->setSubTickPen(QPen(subTick));
+            axis->setTickLabelColor(tickLabel);
+            axis->setLabelColor(label);
+        }
     }
-    plot->legend->setBrush(QBrush(QColor(255, 255, 255, 220)));
-    plot->legend->setBorderPen(QPen(QColor(0xd0, 0xd6, 0xdd)));
+    for (int k = 0; k < plot->plotLayout()->elementCount(); ++k) {
+        if (auto* title = qobject_cast<QCPTextElement*>(plot->plotLayout()->elementAt(k))) {
+            title->setTextColor(label);
+        }
+    }
+    plot->legend->setBrush(QBrush(dark ? QColor(0x2b, 0x2f, 0x36, 230) : QColor(255, 255, 255, 220)));
+    plot->legend->setBorderPen(QPen(dark ? QColor(0x4a, 0x50, 0x5a) : QColor(0xd0, 0xd6, 0xdd)));
+    plot->legend->setTextColor(label);
 }
 
 } // namespace prehensile::widgets::PlotExport

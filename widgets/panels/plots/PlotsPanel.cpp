@@ -5,6 +5,7 @@
 #include "panels/plots/PlotExport.h"
 #include "panels/plots/SweepPlot.h"
 
+#include <QEvent>
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QPushButton>
@@ -33,6 +34,23 @@ PlotsPanel::PlotsPanel(GraspDocument* document, QWidget* parent)
     row->addWidget(exportButton);
     layout->addLayout(row);
     connect(exportButton, &QPushButton::clicked, this, &PlotsPanel::exportWithDialog);
+    restyle();
+}
+
+void PlotsPanel::changeEvent(QEvent* event)
+{
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::PaletteChange) {
+        restyle();
+    }
+}
+
+void PlotsPanel::restyle()
+{
+    for (QCustomPlot* plot : {eigenvalues_->plot(), sweep_->plot(), energy_->plot()}) {
+        PlotExport::style(plot, palette()); // the panel's: its children may not have it yet
+        plot->replot(QCustomPlot::rpQueuedReplot);
+    }
 }
 
 QCustomPlot* PlotsPanel::currentPlot() const

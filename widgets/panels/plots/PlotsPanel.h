@@ -31,8 +31,13 @@ public:
 signals:
     void status(const QString& message);
 
+protected:
+    /// A new palette (light or dark theme): the plots take its colours.
+    void changeEvent(QEvent* event) override;
+
 private:
     void exportWithDialog();
+    void restyle();
 
     QTabWidget* tabs_;
     EigenvaluePlot* eigenvalues_;
