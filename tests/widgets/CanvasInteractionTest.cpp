@@ -23,6 +23,7 @@ class CanvasInteractionTest : public QObject {
     Q_OBJECT
 private slots:
     void init();
+    void theViewStaysFittedThroughResizesUntilTheUserZooms();
     void cleanup();
     void dragLinkTurnsRevoluteJointByTheSweptAngle();
     void dragContactSlidesItAlongTheLink();
@@ -282,6 +283,29 @@ void CanvasInteractionTest::degenerateGraspShowsTheCoreErrorAndNoNumbers()
     QCOMPARE(panel.bannerText(), AnalysisFormat::verdictTitle(Verdict::Degenerate).toUpper());
     QVERIFY(panel.stiffnessTable()->item(0, 0) == nullptr || panel.stiffnessTable()->item(0, 0)->text().isEmpty());
     QVERIFY(!panel.stiffnessTable()->isVisibleTo(&panel));
+}
+
+void CanvasInteractionTest::theViewStaysFittedThroughResizesUntilTheUserZooms()
+{
+    // The first view was left at the scale of the canvas's first size: now every resize refits
+    // until the user zooms or pans; F (fitToView) fits again.
+    GraspDocument doc;
+    doc.reset(ExampleGrasps::paperExample());
+    auto canvas = shownCanvas(&doc);
+    QVERIFY(canvas != nullptr);
+    const double small = canvas->view().scale;
+    canvas->resize(1800, 1400);
+    QVERIFY(canvas->view().scale > 1.5 * small);
+    const QPointF centre = canvas->toPx(Eigen::Vector2d(0.0, doc.grasp().objectPose.y));
+    QVERIFY(std::abs(centre.x() - 900.0) < 120.0);
+    const double fitted = canvas->view().scale;
+    canvas->zoomIn();
+    const double zoomed = canvas->view().scale;
+    canvas->resize(900, 700);
+    QCOMPARE(canvas->view().scale, zoomed); // the user's zoom is kept
+    canvas->fitToView();
+    canvas->resize(1800, 1400);
+    QCOMPARE(canvas->view().scale, fitted);
 }
 
 QTEST_MAIN(CanvasInteractionTest)

@@ -34,6 +34,7 @@ GraspCanvas::GraspCanvas(GraspDocument* document, QWidget* parent)
     });
     connect(document_, &GraspDocument::fileChanged, this, [this] {
         drag_.reset();
+        autoFit_ = true; // a new file is shown whole, and stays fitted until the user zooms or pans
         fitToView();
     });
     syncWithModel();
@@ -147,13 +148,14 @@ void GraspCanvas::fitToView()
     state_.view.scale = std::min(sx, sy);
     const Eigen::Vector2d c = box.center();
     state_.view.origin = QPointF(width() / 2.0 - c.x() * state_.view.scale, height() / 2.0 + c.y() * state_.view.scale);
-    fitPending_ = false;
+    autoFit_ = true; // and stays so through resizes until the user zooms or pans
     emit zoomChanged(state_.view.scale / mmPerMetre);
     update();
 }
 
 void GraspCanvas::zoomAt(const QPointF& px, double factor)
 {
+    autoFit_ = false;
     const Eigen::Vector2d anchor = state_.view.toModel(px);
     state_.view.scale = std::clamp(state_.view.scale * factor, 50.0, 5.0e7);
     const QPointF moved = state_.view.toPx(anchor);
@@ -174,7 +176,9 @@ void GraspCanvas::zoomOut()
 
 void GraspCanvas::resizeEvent(QResizeEvent*)
 {
-    if (fitPending_) {
+    // Until the user zooms or pans, the view follows the canvas's size: the window's first
+    // layout, a restored geometry or a maximised window each resize it after the first fit.
+    if (autoFit_) {
         fitToView();
     }
 }
@@ -376,6 +380,7 @@ void GraspCanvas::mousePressEvent(QMouseEvent* event)
     const QPointF px = event->position();
     if (event->button() == Qt::MiddleButton || (event->button() == Qt::LeftButton && spaceHeld_)) {
         panning_ = true;
+        autoFit_ = false;
         lastPanPx_ = px;
         setCursor(Qt::ClosedHandCursor);
         return;

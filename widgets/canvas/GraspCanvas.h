@@ -95,7 +95,7 @@ private:
     std::unique_ptr<DragTool> drag_;
     bool panning_ = false;
     bool spaceHeld_ = false;
-    bool fitPending_ = true;
+    bool autoFit_ = true; ///< fit on every resize until the user zooms or pans
     QPointF lastPanPx_;
     QPixmap gridCache_;
     double gridCacheScale_ = 0.0;
