@@ -27,9 +27,7 @@ void addBalanceCommand(CLI::App& app, RunState& state)
     cmd->add_option("-o,--output", options->output, "balanced project file to write")->required();
     cmd->add_option("--min-force", options->minimumForce, "smallest normal force, N (> 0)");
     cmd->callback([options, &state]() {
-        if (!(options->minimumForce > 0.0) || !std::isfinite(options->minimumForce)) {
-            std::cerr << "prehensile-cli: --min-force: expected a number > 0 N, got " << options->minimumForce << "\n";
-            state.exitCode = BadInput;
+        if (!requirePositiveForce("--min-force", options->minimumForce, state)) {
             return;
         }
         const std::optional<Grasp> grasp = loadForCommand(options->file, state);

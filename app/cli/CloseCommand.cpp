@@ -32,14 +32,11 @@ void addCloseCommand(CLI::App& app, RunState& state)
                     "total of the normal forces after closing, N (> 0; default: the project's total)");
     cmd->add_option("--min-force", options->minimumForce, "smallest normal force, N (> 0)");
     cmd->callback([options, &state]() {
-        if (!(options->minimumForce > 0.0) || !std::isfinite(options->minimumForce)) {
-            std::cerr << "prehensile-cli: --min-force: expected a number > 0 N, got " << options->minimumForce << "\n";
-            state.exitCode = BadInput;
+        if (!requirePositiveForce("--min-force", options->minimumForce, state)) {
             return;
         }
-        if (!(options->squeeze >= 0.0) || !std::isfinite(options->squeeze)) {
-            std::cerr << "prehensile-cli: --squeeze: expected a number > 0 N, got " << options->squeeze << "\n";
-            state.exitCode = BadInput;
+        // 0, the default, keeps the project's total.
+        if (options->squeeze != 0.0 && !requirePositiveForce("--squeeze", options->squeeze, state)) {
             return;
         }
         const std::optional<Grasp> grasp = loadForCommand(options->file, state);

@@ -23,6 +23,10 @@ struct RunState {
 /// returns nothing.
 std::optional<Grasp> loadForCommand(const std::string& path, RunState& state);
 
+/// True when an option's force is a finite number > 0; otherwise prints "OPTION: expected a
+/// number > 0 N, got VALUE", sets BadInput and returns false.
+bool requirePositiveForce(const char* option, double value, RunState& state);
+
 /// Each subcommand lives in its own file and registers itself here.
 void addAnalyzeCommand(CLI::App& app, RunState& state);
 void addCheckCommand(CLI::App& app, RunState& state);

@@ -4,9 +4,20 @@
 #include "io/ProjectFile.h"
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <iostream>
 
 namespace prehensile::cli {
+
+bool requirePositiveForce(const char* option, double value, RunState& state)
+{
+    if (value > 0.0 && std::isfinite(value)) {
+        return true;
+    }
+    std::cerr << "prehensile-cli: " << option << ": expected a number > 0 N, got " << value << "\n";
+    state.exitCode = BadInput;
+    return false;
+}
 
 std::optional<Grasp> loadForCommand(const std::string& path, RunState& state)
 {

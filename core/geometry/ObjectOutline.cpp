@@ -63,17 +63,8 @@ OutlinePoint closestOnPiece(const Piece& piece, const Eigen::Vector2d& p)
         const double sign = piece.sweep >= 0.0 ? 1.0 : -1.0;
         const Eigen::Vector2d r = p - piece.centre;
         double angle = piece.start;
-        if (std::abs(piece.sweep) >= twoPi && r.squaredNorm() > 0.0) {
-            // A whole circle: the nearest point is along r, no angle needed.
-            const Eigen::Vector2d u = r.normalized();
-            out.point = piece.centre + piece.radius * u;
-            out.normal = sign * u;
-            out.curvature = piece.radius > 0.0 ? sign / piece.radius : 0.0;
-            const double distance = (p - out.point).norm();
-            out.signedDistance = (p - out.point).dot(out.normal) < 0.0 ? -distance : distance;
-            return out;
-        }
-        if (r.squaredNorm() > 0.0) {
+        const bool wholeCircle = std::abs(piece.sweep) >= twoPi && r.squaredNorm() > 0.0;
+        if (!wholeCircle && r.squaredNorm() > 0.0) {
             const double theta = std::atan2(r.y(), r.x());
             // Angle travelled from the start in the direction of the sweep, in [0, 2 pi).
             double along = std::fmod(sign * (theta - piece.start), twoPi);
@@ -90,7 +81,8 @@ OutlinePoint closestOnPiece(const Piece& piece, const Eigen::Vector2d& p)
                 angle = (p - first).squaredNorm() <= (p - last).squaredNorm() ? piece.start : piece.start + piece.sweep;
             }
         }
-        const Eigen::Vector2d u = direction(angle);
+        // A whole circle: the nearest point is along r, no angle needed.
+        const Eigen::Vector2d u = wholeCircle ? Eigen::Vector2d(r.normalized()) : direction(angle);
         out.point = piece.centre + piece.radius * u;
         out.normal = sign * u;
         out.curvature = piece.radius > 0.0 ? sign / piece.radius : 0.0;

@@ -74,6 +74,19 @@ void sendMouse(QWidget* w, QEvent::Type type, const QPointF& p, Qt::MouseButtons
     QApplication::sendEvent(w, &e);
 }
 
+/// The median, 95th percentile and longest of the move times, and the paints per move.
+void reportMoves(benchmark::State& state, std::vector<double> times, int paints)
+{
+    std::sort(times.begin(), times.end());
+    const auto at = [&](double q) {
+        return times[std::min(times.size() - 1, static_cast<std::size_t>(q * times.size()))];
+    };
+    state.counters["median_ms"] = at(0.5) * 1e3;
+    state.counters["p95_ms"] = at(0.95) * 1e3;
+    state.counters["max_ms"] = times.back() * 1e3;
+    state.counters["paints_per_move"] = static_cast<double>(paints) / static_cast<double>(times.size());
+}
+
 void BM_DragMoveFiveFingerHand(benchmark::State& state)
 {
     MainWindow window;
@@ -117,14 +130,7 @@ void BM_DragMoveFiveFingerHand(benchmark::State& state)
     }
     const int steps = doc->undoStack()->count();
     sendMouse(canvas, QEvent::MouseButtonRelease, canvas->toPx(pivot + arm), Qt::NoButton);
-    std::sort(times.begin(), times.end());
-    const auto at = [&](double q) {
-        return times[std::min(times.size() - 1, static_cast<std::size_t>(q * times.size()))];
-    };
-    state.counters["median_ms"] = at(0.5) * 1e3;
-    state.counters["p95_ms"] = at(0.95) * 1e3;
-    state.counters["max_ms"] = times.back() * 1e3;
-    state.counters["paints_per_move"] = static_cast<double>(counter.paints) / static_cast<double>(times.size());
+    reportMoves(state, times, counter.paints);
     state.counters["undo_steps"] = steps; // the whole drag merged into one
 }
 
@@ -177,14 +183,7 @@ void BM_DragObjectKeepClosedFiveFingerHand(benchmark::State& state)
     const int steps = doc->undoStack()->count();
     const int errors = window.analysisViews()->checker()->errorCount();
     sendMouse(canvas, QEvent::MouseButtonRelease, *grab, Qt::NoButton);
-    std::sort(times.begin(), times.end());
-    const auto at = [&](double q) {
-        return times[std::min(times.size() - 1, static_cast<std::size_t>(q * times.size()))];
-    };
-    state.counters["median_ms"] = at(0.5) * 1e3;
-    state.counters["p95_ms"] = at(0.95) * 1e3;
-    state.counters["max_ms"] = times.back() * 1e3;
-    state.counters["paints_per_move"] = static_cast<double>(counter.paints) / static_cast<double>(times.size());
+    reportMoves(state, times, counter.paints);
     state.counters["undo_steps"] = steps;
     state.counters["layout_errors_at_end"] = errors; // 0: the fingers stayed on the object
 }
