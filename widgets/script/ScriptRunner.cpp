@@ -169,11 +169,10 @@ bool ScriptRunner::step(const ScriptStep& s)
         return set(s);
     case ScriptAction::Select:
     case ScriptAction::Snap: {
-        const GraspRef ref = parseRefPath(s.target);
-        if (ref.isNone() || !doc->isValidRef(ref)) {
-            return error(s, "target \"" + s.target + "\" names no part of this grasp");
+        if (!selectTarget(s)) {
+            return false;
         }
-        doc->setSelection(ref);
+        const GraspRef ref = doc->selection();
         if (s.action == ScriptAction::Select) {
             say(s, s.target);
             return true;
@@ -229,12 +228,8 @@ bool ScriptRunner::step(const ScriptStep& s)
         say(s, "new grasp: " + doc->grasp().name);
         return true;
     case ScriptAction::AddFinger: {
-        if (!s.target.empty()) {
-            const GraspRef ref = parseRefPath(s.target);
-            if (ref.isNone() || !doc->isValidRef(ref)) {
-                return error(s, "target \"" + s.target + "\" names no part of this grasp");
-            }
-            doc->setSelection(ref);
+        if (!s.target.empty() && !selectTarget(s)) {
+            return false;
         }
         const GraspRef selected = doc->selection();
         if (!window_->edits()->addFinger()) {
@@ -245,12 +240,8 @@ bool ScriptRunner::step(const ScriptStep& s)
         return true;
     }
     case ScriptAction::Delete: {
-        if (!s.target.empty()) {
-            const GraspRef ref = parseRefPath(s.target);
-            if (ref.isNone() || !doc->isValidRef(ref)) {
-                return error(s, "target \"" + s.target + "\" names no part of this grasp");
-            }
-            doc->setSelection(ref);
+        if (!s.target.empty() && !selectTarget(s)) {
+            return false;
         }
         const std::string what = refPath(doc->selection());
         if (!window_->edits()->removeSelected()) {
@@ -386,6 +377,17 @@ bool ScriptRunner::drag(const ScriptStep& s)
         say(s,
             s.target + " from " + from_ + " to " + to_ + ": \"" + stack->text(stack->index() - 1).toStdString() + "\"");
     }
+    return true;
+}
+
+bool ScriptRunner::selectTarget(const ScriptStep& s)
+{
+    GraspDocument* doc = window_->document();
+    const GraspRef ref = parseRefPath(s.target);
+    if (ref.isNone() || !doc->isValidRef(ref)) {
+        return error(s, "target \"" + s.target + "\" names no part of this grasp");
+    }
+    doc->setSelection(ref);
     return true;
 }
 

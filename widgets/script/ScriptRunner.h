@@ -30,6 +30,8 @@ private:
     bool step(const ScriptStep& s);
     bool drag(const ScriptStep& s);
     bool set(const ScriptStep& s);
+    /// Selects the step's target; false (reported) when it names no part of the grasp.
+    bool selectTarget(const ScriptStep& s);
     bool expect(const ScriptStep& s);
     bool writeOutputs(const QString& stem);
     /// True (with `why`) when `path` is the file of the project being edited.

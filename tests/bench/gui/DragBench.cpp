@@ -74,6 +74,30 @@ void sendMouse(QWidget* w, QEvent::Type type, const QPointF& p, Qt::MouseButtons
     QApplication::sendEvent(w, &e);
 }
 
+/// One mouse move of a drag and everything it sets off (the command, the batched analysis and
+/// checks, the repaint of what changed), timed; the time is the benchmark iteration's.
+double timedMove(benchmark::State& state, GraspCanvas* canvas, const QPointF& p)
+{
+    const auto start = std::chrono::steady_clock::now();
+    sendMouse(canvas, QEvent::MouseMove, p, Qt::LeftButton);
+    QApplication::processEvents(); // batched analysis, panels, repaint of the dirty widgets
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    state.SetIterationTime(seconds);
+    return seconds;
+}
+
+/// The window at 1400 x 880, shown, its canvas fitted to the grasp.
+GraspCanvas* showFitted(MainWindow& window)
+{
+    window.resize(1400, 880);
+    window.show();
+    QApplication::processEvents();
+    GraspCanvas* canvas = window.canvas();
+    canvas->fitToView();
+    QApplication::processEvents();
+    return canvas;
+}
+
 /// The median, 95th percentile and longest of the move times, and the paints per move.
 void reportMoves(benchmark::State& state, std::vector<double> times, int paints)
 {
@@ -95,12 +119,7 @@ void BM_DragMoveFiveFingerHand(benchmark::State& state)
     if (!QFileInfo::exists(path) || !window.files()->openFile(path)) {
         window.document()->reset(fiveFingerHand());
     }
-    window.resize(1400, 880);
-    window.show();
-    QApplication::processEvents();
-    GraspCanvas* canvas = window.canvas();
-    canvas->fitToView();
-    QApplication::processEvents();
+    GraspCanvas* canvas = showFitted(window);
     PaintCounter counter;
     canvas->installEventFilter(&counter);
 
@@ -119,13 +138,7 @@ void BM_DragMoveFiveFingerHand(benchmark::State& state)
     for (auto _ : state) {
         const double angle = 0.3 * std::sin(2.0 * std::numbers::pi * (k + 1) / 125.0);
         const QPointF p = canvas->toPx(pivot + Eigen::Rotation2Dd(angle) * arm);
-        const auto start = std::chrono::steady_clock::now();
-        sendMouse(canvas, QEvent::MouseMove, p, Qt::LeftButton);
-        QApplication::processEvents(); // batched analysis, panels, repaint of the dirty widgets
-        const auto stop = std::chrono::steady_clock::now();
-        const double seconds = std::chrono::duration<double>(stop - start).count();
-        state.SetIterationTime(seconds);
-        times.push_back(seconds);
+        times.push_back(timedMove(state, canvas, p));
         ++k;
     }
     const int steps = doc->undoStack()->count();
@@ -148,12 +161,7 @@ void BM_DragObjectKeepClosedFiveFingerHand(benchmark::State& state)
         return;
     }
     window.document()->setKeepFingersClosed(true);
-    window.resize(1400, 880);
-    window.show();
-    QApplication::processEvents();
-    GraspCanvas* canvas = window.canvas();
-    canvas->fitToView();
-    QApplication::processEvents();
+    GraspCanvas* canvas = showFitted(window);
     PaintCounter counter;
     canvas->installEventFilter(&counter);
     GraspDocument* doc = window.document();
@@ -171,13 +179,7 @@ void BM_DragObjectKeepClosedFiveFingerHand(benchmark::State& state)
     for (auto _ : state) {
         const double a = 2.0 * std::numbers::pi * (k + 1) / 125.0;
         const QPointF p = canvas->toPx(origin + 0.001 * Eigen::Vector2d(std::cos(a) - 1.0, std::sin(a))) + offset;
-        const auto start = std::chrono::steady_clock::now();
-        sendMouse(canvas, QEvent::MouseMove, p, Qt::LeftButton);
-        QApplication::processEvents();
-        const auto stop = std::chrono::steady_clock::now();
-        const double seconds = std::chrono::duration<double>(stop - start).count();
-        state.SetIterationTime(seconds);
-        times.push_back(seconds);
+        times.push_back(timedMove(state, canvas, p));
         ++k;
     }
     const int steps = doc->undoStack()->count();
@@ -249,13 +251,7 @@ void BM_DragMoveGraspAtEveryLimit(benchmark::State& state)
     int k = 0;
     for (auto _ : state) {
         const QPointF p = *grab + QPointF(0.0, 8.0 * std::sin(2.0 * std::numbers::pi * (k + 1) / 25.0));
-        const auto start = std::chrono::steady_clock::now();
-        sendMouse(canvas, QEvent::MouseMove, p, Qt::LeftButton);
-        QApplication::processEvents();
-        const auto stop = std::chrono::steady_clock::now();
-        const double seconds = std::chrono::duration<double>(stop - start).count();
-        state.SetIterationTime(seconds);
-        times.push_back(seconds);
+        times.push_back(timedMove(state, canvas, p));
         ++k;
     }
     sendMouse(canvas, QEvent::MouseButtonRelease, *grab, Qt::NoButton);
