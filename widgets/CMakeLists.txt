@@ -7,14 +7,6 @@ add_library(prehensile-widgets STATIC
   document/RecoveryStore.cpp
   document/AutosaveController.cpp
   document/SafeSave.cpp
-  commands/MoveFingerCommand.cpp
-  commands/MoveJointCommand.cpp
-  commands/ResizeLinkCommand.cpp
-  commands/SlideContactCommand.cpp
-  commands/MoveObjectCommand.cpp
-  commands/EditContactCommand.cpp
-  commands/EditJointCommand.cpp
-  commands/RenameFingerCommand.cpp
   commands/AddFingerCommand.cpp
   commands/RemoveFingerCommand.cpp
   commands/AddJointCommand.cpp
@@ -25,9 +17,9 @@ add_library(prehensile-widgets STATIC
   commands/BalanceForcesCommand.cpp
   commands/CloseHandCommand.cpp
   commands/DocumentCommand.cpp
+  commands/ValueCommands.cpp
   commands/SnapContactCommand.cpp
   commands/ScaleInternalForceCommand.cpp
-  commands/EditObjectShapeCommand.cpp
   document/LayoutChecker.cpp
   document/GraspRefPath.cpp
   script/EditScript.cpp

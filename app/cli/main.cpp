@@ -29,6 +29,9 @@ std::optional<Grasp> loadForCommand(const std::string& path, RunState& state)
         state.exitCode = BadInput;
         return std::nullopt;
     }
+    for (const std::string& note : r.notes) {
+        std::cerr << "prehensile-cli: " << path << ": note: " << note << "\n";
+    }
     return std::move(r.grasp);
 }
 

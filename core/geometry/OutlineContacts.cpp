@@ -24,7 +24,7 @@ std::vector<ContactOutlinePoint> outlineCurvatureAtContacts(const Grasp& grasp)
     return out;
 }
 
-bool applyOutlineCurvatures(Grasp& grasp)
+bool applyOutlineCurvatures(Grasp& grasp, std::vector<OutlineCurvatureChange>* changes)
 {
     // Only the contacts that follow the outline need its nearest point (on every edit, hence on
     // every drag move: 1,408 closest-point searches on a 256-vertex outline were a third of one).
@@ -54,6 +54,9 @@ bool applyOutlineCurvatures(Grasp& grasp)
         }
         const double curvature = outline.closestPoint(pc.point()).curvature;
         if (contact->kappaObject != curvature) {
+            if (changes != nullptr) {
+                changes->push_back({pc.ref, contact->kappaObject, curvature});
+            }
             contact->kappaObject = curvature;
             changed = true;
         }

@@ -2,6 +2,7 @@
 // Every step throws FieldError, caught once at the boundary, so nothing half-built escapes.
 #include "io/ProjectFile.h"
 
+#include "geometry/OutlineContacts.h"
 #include "io/FieldError.h"
 #include "io/JsonDocument.h"
 #include "io/JsonReader.h"
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 #include <system_error>
 
 namespace prehensile {
@@ -262,9 +264,44 @@ bool isBlank(const std::string& text)
     return text.find_first_not_of(" \t\r\n") == std::string::npos;
 }
 
+/// The two numbers with the fewest significant digits (6 at least) that tell them apart.
+std::pair<std::string, std::string> distinguished(double a, double b)
+{
+    for (int digits = 6;; ++digits) {
+        std::ostringstream x;
+        std::ostringstream y;
+        x.precision(digits);
+        y.precision(digits);
+        x << a;
+        y << b;
+        if (x.str() != y.str() || digits >= 17) {
+            return {x.str(), y.str()};
+        }
+    }
+}
+
+/// One source of truth for kappa_o: a contact whose kappa_o follows the outline takes the
+/// outline's curvature at load, as every edit in the editor does, so the editor and the CLI
+/// analyse the same grasp whatever the file's stored value. Each value changed is a note. (An
+/// outline's curvature is finite, so the grasp stays valid; kappa_o + kappa_f <= 0 is a degenerate
+/// grasp, which loads and whose analysis names the field.)
+void takeOutlineCurvatures(Grasp& grasp, std::vector<std::string>& notes)
+{
+    std::vector<OutlineCurvatureChange> changes;
+    if (!applyOutlineCurvatures(grasp, &changes)) {
+        return;
+    }
+    for (const OutlineCurvatureChange& c : changes) {
+        const auto [before, after] = distinguished(c.before, c.after);
+        notes.push_back(contactPath(c.ref.finger, c.ref.joint, c.ref.contact) + ".kappa_o: " + before +
+                        " 1/m in the file, but kappa_o_from_outline is set and the outline's curvature there is " +
+                        after + " 1/m; the outline's value is used (saving writes it)");
+    }
+}
+
 LoadResult failure(const std::string& message)
 {
-    return {std::nullopt, {"", message}};
+    return {std::nullopt, {"", message}, {}};
 }
 
 } // namespace
@@ -285,11 +322,13 @@ LoadResult parseProject(const std::string& text)
         const int version = projectFormatVersionOf(document);
         Grasp grasp = readGrasp(migrate(std::move(document), version));
         if (std::optional<ProjectFileError> invalid = firstInvalidValue(grasp)) {
-            return {std::nullopt, std::move(*invalid)};
+            return {std::nullopt, std::move(*invalid), {}};
         }
-        return {std::move(grasp), {}};
+        std::vector<std::string> notes;
+        takeOutlineCurvatures(grasp, notes);
+        return {std::move(grasp), {}, std::move(notes)};
     } catch (const FieldError& e) {
-        return {std::nullopt, {e.path(), e.message()}};
+        return {std::nullopt, {e.path(), e.message()}, {}};
     } catch (const nlohmann::json::exception& e) {
         // Not expected: every access above is checked first. Still a message, never a crash.
         return failure(std::string("cannot read the project: ") + e.what());

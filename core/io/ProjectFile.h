@@ -29,16 +29,20 @@ struct ProjectFileError {
     std::string message;
 };
 
-/// Either a grasp or the error; never a half-loaded grasp.
+/// Either a grasp or the error; never a half-loaded grasp. `notes` are the values the loader
+/// changed, one line each naming the field (a kappa_o that follows the outline is taken from it):
+/// the grasp differs from the file's text, and an editor shows it as modified.
 struct LoadResult {
     std::optional<Grasp> grasp;
     ProjectFileError error;
+    std::vector<std::string> notes;
 
     bool ok() const { return grasp.has_value(); }
 };
 
 /// Parses a project from its text. Rejects unknown format versions, unknown keys, wrong types,
 /// non-finite numbers and values the model does not accept (see validateGrasp), naming the field.
+/// A contact with kappa_o_from_outline takes kappa_o from the outline (a note when it differs).
 LoadResult parseProject(const std::string& text);
 
 /// Reads and parses a file; file-level errors (missing, unreadable, too large) name the file.

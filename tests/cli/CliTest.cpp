@@ -414,3 +414,24 @@ TEST(CliClose, AFingerThatCannotReachWritesNothingAndExitsOne)
     EXPECT_EQ(runCli("close \"" + far.string() + "\" -o \"" + out.string() + "\" --squeeze -1").status, 2);
     fs::remove(far);
 }
+
+TEST(CliAnalyze, AKappaThatFollowsTheOutlineIsTheOutlinesWithANote)
+{
+    // The first contact follows the outline (a stadium end, 100 1/m) but stores 90: the CLI
+    // analyses 100, as the editor does, and says so on stderr; the output equals the example's.
+    const fs::path stale = paperExampleWith("prehensile-cli-stale-kappa.grasp.json",
+                                            "\"kappa_o\": 100.0,\n              \"kappa_o_from_outline\": false",
+                                            "\"kappa_o\": 90.0,\n              \"kappa_o_from_outline\": true");
+    const CliRun run = runCli("analyze \"" + stale.string() + "\" --format json --no-sensitivities");
+    ASSERT_EQ(run.status, 0) << run.err;
+    EXPECT_NE(run.err.find("note: fingers[0].joints[0].contacts[0].kappa_o: 90 1/m in the file"), std::string::npos)
+        << run.err;
+    const CliRun example = runCli("analyze \"" + source("projects/paper-example.grasp.json") +
+                                  "\" --format json --no-sensitivities");
+    ASSERT_EQ(example.status, 0) << example.err;
+    EXPECT_TRUE(example.err.empty()) << example.err;
+    const Json expected = Json::parse(example.out)["eigenvalues"];
+    ASSERT_TRUE(expected.is_array() && expected.size() == 3u) << example.out;
+    EXPECT_EQ(Json::parse(run.out)["eigenvalues"], expected);
+    fs::remove(stale);
+}

@@ -4,7 +4,10 @@
 #include "io/JsonReader.h"
 #include "io/ProjectMigration.h"
 
+#include "LayoutTestGrasps.h"
 #include "TestGrasps.h"
+#include "geometry/OutlineContacts.h"
+#include "mechanics/Analysis.h"
 
 #include <gtest/gtest.h>
 
@@ -136,6 +139,7 @@ Grasp everyFeatureGrasp()
     palm.baseContacts.push_back(makeContact(0.0, Side::Left, 100.0, 0.0));
     palm.baseContacts.push_back(makeContact(0.004, Side::Left, 100.0, 0.0));
     g.fingers.push_back(palm);
+    applyOutlineCurvatures(g); // as every grasp that loads: a kappa_o that follows the outline is its value
     return g;
 }
 
@@ -213,6 +217,7 @@ TEST(ProjectFile, ArbitraryDoublesReadBackBitExactly)
                 }
             }
         }
+        applyOutlineCurvatures(g); // the contacts moved on the outline
         EXPECT_EQ(parsed(serializeProject(g)), g) << "trial " << trial;
     }
 }
@@ -292,7 +297,7 @@ const char* const canonicalText = R"({
           "surface_offset": 0.0,
           "normal_tilt": 0.1,
           "kappa_f": 0.0,
-          "kappa_o": 100.0,
+          "kappa_o": 0.0,
           "kappa_o_from_outline": true,
           "surface_stiffness": {
             "x": 500.0,
@@ -336,6 +341,7 @@ Grasp canonicalGrasp()
     Contact p = makeContact(0.0, Side::Left, 100.0, 0.0);
     p.surfaceOffset = 0.0;
     p.normalTilt = 0.1;
+    p.kappaObject = 0.0; // the stadium's flat side, where it follows the outline
     p.kappaObjectFromOutline = true;
     p.surfaceStiffness << 500.0, 0.0, 1.5, //
         0.0, 400.0, 0.0,                   //
@@ -393,6 +399,7 @@ TEST(ProjectFile, ExampleProjectsLoadAndAreCanonical)
         const LoadResult r = parseProject(text);
         ASSERT_TRUE(r.ok()) << r.error.message;
         EXPECT_EQ(serializeProject(*r.grasp), text) << "not in canonical form: load and save it once";
+        EXPECT_TRUE(r.notes.empty()) << r.notes.front(); // every kappa_o that follows the outline is its value
         ++count;
     }
     EXPECT_GE(count, 1);
@@ -835,4 +842,82 @@ TEST(ProjectFileVersion2, AVersion1FileReadsAsTheSameGrasp)
 }
 
 } // namespace
+// ---------------------------------------------------------------------------------------------
+// One source of truth for kappa_o: a contact that follows the outline takes its curvature at load
+
+namespace {
+
+/// The paper's grasp on its stadium, the first contact following the outline.
+Grasp followingGrasp(double storedKappa, double kappaF)
+{
+    Grasp g = test::paperExampleWithOutline();
+    Contact& c = g.fingers[0].joints[0].link.contacts[0];
+    c.kappaObjectFromOutline = true;
+    c.kappaObject = storedKappa;
+    c.kappaFinger = kappaF;
+    return g;
+}
+
+double outlineKappaAtFirstContact(const Grasp& g)
+{
+    for (const ContactOutlinePoint& p : outlineCurvatureAtContacts(g)) {
+        if (p.ref.finger == 0 && p.ref.joint == 0 && p.ref.contact == 0) {
+            return p.nearest.curvature;
+        }
+    }
+    ADD_FAILURE() << "no contact at fingers[0].joints[0].contacts[0]";
+    return 0.0;
+}
+
+} // namespace
+
+TEST(ProjectFileOutlineCurvature, AStoredValueThatDiffersIsTakenFromTheOutlineWithANote)
+{
+    const Grasp file = followingGrasp(90.0, 0.0);
+    const double outlineKappa = outlineKappaAtFirstContact(file);
+    ASSERT_NEAR(outlineKappa, 100.0, 1e-9); // the stadium's end, radius 10 mm
+    const LoadResult r = parseProject(serializeProject(file));
+    ASSERT_TRUE(r.ok()) << r.error.message;
+    EXPECT_EQ(r.grasp->fingers[0].joints[0].link.contacts[0].kappaObject, outlineKappa);
+    ASSERT_EQ(r.notes.size(), 1u);
+    EXPECT_NE(r.notes[0].find("fingers[0].joints[0].contacts[0].kappa_o: 90 1/m in the file"), std::string::npos)
+        << r.notes[0];
+    EXPECT_NE(r.notes[0].find("curvature there is 100 1/m"), std::string::npos) << r.notes[0];
+    // What is analysed is the grasp on its outline, not the stored 90.
+    Grasp expected = file;
+    applyOutlineCurvatures(expected);
+    EXPECT_EQ(*r.grasp, expected);
+    EXPECT_EQ(analyze(*r.grasp).eigenvalues, analyze(expected).eigenvalues);
+    // Saved and loaded again, nothing more changes.
+    const LoadResult again = parseProject(serializeProject(*r.grasp));
+    ASSERT_TRUE(again.ok());
+    EXPECT_TRUE(again.notes.empty());
+    EXPECT_EQ(*again.grasp, *r.grasp);
+}
+
+TEST(ProjectFileOutlineCurvature, ANoteTellsApartValuesThatAgreeToSixDigits)
+{
+    const double outlineKappa = outlineKappaAtFirstContact(followingGrasp(0.0, 0.0));
+    const LoadResult r = parseProject(serializeProject(followingGrasp(outlineKappa * (1.0 + 1e-9), 0.0)));
+    ASSERT_TRUE(r.ok()) << r.error.message;
+    ASSERT_EQ(r.notes.size(), 1u);
+    EXPECT_EQ(r.notes[0].find("100 1/m in the file"), std::string::npos) << r.notes[0]; // not "100 ... 100"
+    EXPECT_NE(r.notes[0].find("100.0000001 1/m in the file"), std::string::npos) << r.notes[0];
+}
+
+TEST(ProjectFileOutlineCurvature, TheAnalysisSeesTheOutlinesValueNotTheStoredOne)
+{
+    // kappa_o + kappa_f = 150 - 120 > 0 as stored, 100 - 120 < 0 on the outline: the grasp loads
+    // (a degenerate grasp still opens) and its analysis names the overlapping surfaces.
+    const LoadResult r = parseProject(serializeProject(followingGrasp(150.0, -120.0)));
+    ASSERT_TRUE(r.ok()) << r.error.message;
+    ASSERT_EQ(r.notes.size(), 1u);
+    const Analysis a = analyze(*r.grasp);
+    ASSERT_FALSE(a.valid());
+    ASSERT_FALSE(a.problems.empty());
+    EXPECT_EQ(a.problems.front().path, "fingers[0].joints[0].contacts[0].kappa_o");
+    EXPECT_NE(a.problems.front().message.find("100 + -120"), std::string::npos) << a.problems.front().message;
+}
+
 } // namespace prehensile
+

@@ -9,9 +9,7 @@
 #include "canvas/overlays/WrenchOverlay.h"
 #include "commands/BalanceForcesCommand.h"
 #include "commands/CloseHandCommand.h"
-#include "commands/EditContactCommand.h"
-#include "commands/EditJointCommand.h"
-#include "commands/MoveObjectCommand.h"
+#include "commands/ValueCommands.h"
 #include "commands/SnapContactCommand.h"
 #include "document/LayoutChecker.h"
 #include "mechanics/FirstOrderMotion.h"
@@ -50,6 +48,7 @@ private slots:
     void closeHandIsOneUndoStepAndUndoRestoresTheFile();
     void keepingFingersClosedFollowsTheObjectInTheSameUndoStep();
     void theBadgeSaysTheLayoutIsInvalidBeforeTheVerdict();
+    void aGestureBackWhereItBeganLeavesNoUndoStep();
     void plotsTakeTheDarkTheme();
     void impossibleEditsSayWhy();
     void penetrationIsDrawnRedAndClickingTheFindingSelectsItsParts();
@@ -96,11 +95,6 @@ bool isRed(QColor c)
 bool isBlue(QColor c)
 {
     return c.blue() > 150 && c.red() < 110 && c.blue() - c.green() > 40;
-}
-
-bool isInk(QColor c)
-{
-    return c.lightness() < 235;
 }
 
 QImage grabPlot(QCustomPlot* plot)
@@ -314,7 +308,7 @@ void AnalysisViewsTest::balanceForcesIsOneUndoStepAndUndoRestoresTheFile()
     const GraspRef c0 = GraspRef::contactRef(0, 0, 0);
     Contact perturbed = doc.contact(c0);
     perturbed.normalForce = 3.1;
-    doc.undoStack()->push(new EditContactCommand(&doc, c0, doc.contact(c0), perturbed));
+    doc.undoStack()->push(editContactCommand(&doc, c0, doc.contact(c0), perturbed).release());
     doc.recomputeNow();
     QVERIFY(!doc.analysis().inEquilibrium);
     const QByteArray before = savedBytes(doc, dir.filePath(QStringLiteral("before.grasp.json")));
@@ -340,7 +334,7 @@ void AnalysisViewsTest::snapContactIsOneUndoStepAndUndoRestoresTheFile()
     const GraspRef c0 = GraspRef::contactRef(0, 1, 0);
     Contact moved = doc.contact(c0);
     moved.position += 0.002;
-    doc.undoStack()->push(new EditContactCommand(&doc, c0, doc.contact(c0), moved));
+    doc.undoStack()->push(editContactCommand(&doc, c0, doc.contact(c0), moved).release());
     const QByteArray before = savedBytes(doc, dir.filePath(QStringLiteral("before.grasp.json")));
     const int count = doc.undoStack()->count();
     QString why;
@@ -426,7 +420,7 @@ void AnalysisViewsTest::closeHandIsOneUndoStepAndUndoRestoresTheFile()
         Joint opened = doc.grasp().fingers[0].joints[static_cast<std::size_t>(j)];
         opened.initialValue -= 20.0 * std::numbers::pi / 180.0;
         doc.undoStack()->push(
-            new EditJointCommand(&doc, 0, j, doc.grasp().fingers[0].joints[static_cast<std::size_t>(j)], opened));
+            editJointCommand(&doc, 0, j, doc.grasp().fingers[0].joints[static_cast<std::size_t>(j)], opened).release());
     }
     const QByteArray before = savedBytes(doc, dir.filePath(QStringLiteral("before.grasp.json")));
     const int count = doc.undoStack()->count();
@@ -459,7 +453,7 @@ void AnalysisViewsTest::keepingFingersClosedFollowsTheObjectInTheSameUndoStep()
     Pose2 moved = doc.grasp().objectPose;
     moved.x += 0.0005;
     doc.setKeepFingersClosed(true);
-    doc.undoStack()->push(new MoveObjectCommand(&doc, doc.grasp().objectPose, moved));
+    doc.undoStack()->push(moveObjectCommand(&doc, doc.grasp().objectPose, moved).release());
     QCOMPARE(doc.undoStack()->count(), 1);
     checker.checkNow();
     QCOMPARE(checker.errorCount(), 0);
@@ -473,9 +467,45 @@ void AnalysisViewsTest::keepingFingersClosedFollowsTheObjectInTheSameUndoStep()
     QVERIFY(doc.grasp() == kept);
     doc.undoStack()->undo();
     doc.setKeepFingersClosed(false);
-    doc.undoStack()->push(new MoveObjectCommand(&doc, doc.grasp().objectPose, moved));
+    doc.undoStack()->push(moveObjectCommand(&doc, doc.grasp().objectPose, moved).release());
     checker.checkNow();
     QVERIFY(checker.errorCount() > 0);
+}
+
+void AnalysisViewsTest::aGestureBackWhereItBeganLeavesNoUndoStep()
+{
+    // One gesture (one serial) out and back: the merged command is obsolete and the stack drops
+    // it, with "Keep fingers on the object" on too, and the file is as it was, byte for byte.
+    QTemporaryDir dir;
+    GraspDocument doc;
+    loadPaperExample(doc);
+    const QByteArray before = savedBytes(doc, dir.filePath(QStringLiteral("before.grasp.json")));
+    QVERIFY(!doc.isModified());
+    for (const bool keep : {false, true}) {
+        doc.setKeepFingersClosed(keep);
+        const int serial = doc.nextGestureSerial();
+        const Pose2 start = doc.grasp().objectPose;
+        Pose2 moved = start;
+        for (int step = 1; step <= 3; ++step) {
+            moved.x = start.x + 0.0002 * step;
+            doc.undoStack()->push(moveObjectCommand(&doc, start, moved, serial).release());
+        }
+        QCOMPARE(doc.undoStack()->count(), 1);
+        QVERIFY(doc.isModified());
+        doc.undoStack()->push(moveObjectCommand(&doc, start, start, serial).release());
+        QCOMPARE(doc.undoStack()->count(), 0);
+        QVERIFY(!doc.isModified());
+        QCOMPARE(savedBytes(doc, dir.filePath(QStringLiteral("back.grasp.json"))), before);
+    }
+    // A command whose value does not change is never pushed; one of another value or gesture is.
+    const Joint j = doc.grasp().fingers[0].joints[0];
+    doc.undoStack()->push(editJointCommand(&doc, 0, 0, j, j).release());
+    QCOMPARE(doc.undoStack()->count(), 0);
+    Joint stiffer = j;
+    stiffer.stiffness *= 2.0;
+    doc.undoStack()->push(editJointCommand(&doc, 0, 0, j, stiffer).release());
+    QCOMPARE(doc.undoStack()->count(), 1);
+    QCOMPARE(doc.grasp().fingers[0].joints[0].stiffness, 2.0 * j.stiffness);
 }
 
 void AnalysisViewsTest::theBadgeSaysTheLayoutIsInvalidBeforeTheVerdict()
@@ -489,7 +519,7 @@ void AnalysisViewsTest::theBadgeSaysTheLayoutIsInvalidBeforeTheVerdict()
     QCOMPARE(canvas->badgeText(), QStringLiteral("STABLE"));
     Pose2 moved = doc.grasp().objectPose;
     moved.y += 0.005;
-    doc.undoStack()->push(new MoveObjectCommand(&doc, doc.grasp().objectPose, moved));
+    doc.undoStack()->push(moveObjectCommand(&doc, doc.grasp().objectPose, moved).release());
     doc.recomputeNow();
     checker.checkNow();
     QCOMPARE(doc.analysis().verdict, Verdict::Stable); // the numbers alone still say stable

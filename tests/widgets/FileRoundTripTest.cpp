@@ -3,6 +3,8 @@
 #include "WidgetTestSupport.h"
 
 #include "document/ExampleGrasps.h"
+#include "commands/ValueCommands.h"
+#include "io/ProjectFile.h"
 #include "window/FileController.h"
 #include "window/MainWindow.h"
 
@@ -28,6 +30,7 @@ private slots:
     void windowRendersToAPng();
     void examplesOpenAsUntitledCopies();
     void saveAsHasItsShortcut();
+    void aStoredKappaThatDiffersFromTheOutlineIsTakenFromItAtOpen();
 };
 
 void FileRoundTripTest::openEditSaveReopenGivesEqualGrasps()
@@ -184,6 +187,55 @@ void FileRoundTripTest::saveAsHasItsShortcut()
     const auto* saveAs = window.findChild<QAction*>(QStringLiteral("saveAsAction"));
     QVERIFY(saveAs != nullptr);
     QCOMPARE(saveAs->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+}
+
+void FileRoundTripTest::aStoredKappaThatDiffersFromTheOutlineIsTakenFromItAtOpen()
+{
+    // A file whose contact follows the outline (a stadium end, 100 1/m) but stores 90: the editor
+    // opens it with 100, says so and marks the document modified; a move and its undo keep 100
+    // and the mark; what is saved is what the CLI analyses, and the editor analysed the same.
+    QTemporaryDir dir;
+    GraspDocument source;
+    source.reset(ExampleGrasps::paperExample());
+    Grasp g = source.grasp();
+    QVERIFY(g.objectShape.kind != OutlineKind::None);
+    Contact& c = g.fingers[0].joints[0].link.contacts[0];
+    c.kappaObjectFromOutline = true;
+    c.kappaObject = 90.0;
+    const QString path = dir.filePath(QStringLiteral("stale.grasp.json"));
+    QFile out(path);
+    QVERIFY(out.open(QIODevice::WriteOnly));
+    out.write(QByteArray::fromStdString(serializeProject(g)));
+    out.close();
+
+    GraspDocument doc;
+    FileController files(&doc, nullptr);
+    files.setInteractive(false);
+    QStringList statuses;
+    connect(&files, &FileController::status, this, [&statuses](const QString& m) { statuses << m; });
+    QVERIFY(files.openFile(path));
+    const GraspRef ref = GraspRef::contactRef(0, 0, 0);
+    QCOMPARE(doc.contact(ref).kappaObject, 100.0);
+    QVERIFY(doc.isModified());
+    QVERIFY(!statuses.isEmpty() && statuses.last().contains(QStringLiteral("taken from it")));
+
+    Pose2 moved = doc.grasp().objectPose;
+    moved.x += 0.001;
+    doc.undoStack()->push(moveObjectCommand(&doc, doc.grasp().objectPose, moved).release());
+    doc.undoStack()->undo();
+    QCOMPARE(doc.contact(ref).kappaObject, 100.0);
+    QVERIFY(doc.isModified());
+
+    doc.recomputeNow();
+    const LoadResult cli = loadProjectFile(path.toStdString()); // what prehensile-cli analyses
+    QVERIFY(cli.ok());
+    QCOMPARE(cli.notes.size(), std::size_t(1));
+    QVERIFY(analyze(*cli.grasp).eigenvalues == doc.analysis().eigenvalues);
+    QString error;
+    QVERIFY2(doc.save(path, &error), qPrintable(error));
+    const LoadResult saved = loadProjectFile(path.toStdString());
+    QVERIFY(saved.ok() && saved.notes.empty());
+    QVERIFY(*saved.grasp == doc.grasp());
 }
 
 QTEST_MAIN(FileRoundTripTest)

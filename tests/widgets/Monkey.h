@@ -9,19 +9,12 @@
 #include "commands/AddFingerCommand.h"
 #include "commands/AddJointCommand.h"
 #include "commands/BalanceForcesCommand.h"
-#include "commands/EditContactCommand.h"
-#include "commands/EditJointCommand.h"
-#include "commands/EditObjectShapeCommand.h"
-#include "commands/MoveFingerCommand.h"
-#include "commands/MoveJointCommand.h"
-#include "commands/MoveObjectCommand.h"
 #include "commands/RemoveContactCommand.h"
 #include "commands/RemoveFingerCommand.h"
 #include "commands/RemoveJointCommand.h"
-#include "commands/ResizeLinkCommand.h"
 #include "commands/ScaleInternalForceCommand.h"
-#include "commands/SlideContactCommand.h"
 #include "commands/SnapContactCommand.h"
+#include "commands/ValueCommands.h"
 #include "document/ExampleGrasps.h"
 #include "geometry/OutlineHandles.h"
 #include "io/ProjectFile.h"
@@ -185,7 +178,7 @@ private:
         *(ref.joint < 0 ? &g.fingers[ref.finger].baseContacts[ref.contact]
                         : &g.fingers[ref.finger].joints[ref.joint].link.contacts[ref.contact]) = after;
         if (validateGrasp(g).empty()) {
-            push(new EditContactCommand(&doc_, ref, before, after));
+            push(editContactCommand(&doc_, ref, before, after).release());
         }
     }
 
@@ -204,7 +197,7 @@ private:
                 const int j = uniformInt(0, nj - 1);
                 const Joint& joint = finger.joints[j];
                 const double step = joint.type == JointType::Revolute ? normal(0.1) : normal(0.002);
-                push(new MoveJointCommand(&doc_, f, j, joint.initialValue, joint.initialValue + step));
+                push(moveJointCommand(&doc_, f, j, joint.initialValue, joint.initialValue + step).release());
                 return "turn or slide a joint";
             }
             return "no joint";
@@ -214,7 +207,7 @@ private:
                 const GraspRef c =
                     contacts[static_cast<std::size_t>(uniformInt(0, static_cast<int>(contacts.size()) - 1))];
                 const double p = doc_.contact(c).position;
-                push(new SlideContactCommand(&doc_, c, p, p + normal(0.003)));
+                push(slideContactCommand(&doc_, c, p, p + normal(0.003)).release());
                 return "slide a contact";
             }
             return "no contact";
@@ -222,19 +215,20 @@ private:
             if (nj > 0) {
                 const int j = uniformInt(0, nj - 1);
                 const double l = finger.joints[j].link.length;
-                push(new ResizeLinkCommand(&doc_, f, j, l, std::max(0.0005, l * uniform(0.8, 1.25))));
+                push(resizeLinkCommand(&doc_, f, j, l, std::max(0.0005, l * uniform(0.8, 1.25))).release());
                 return "resize a link";
             }
             return "no joint";
         case 5: {
             const Pose2 b = finger.base;
-            push(
-                new MoveFingerCommand(&doc_, f, b, {b.x + normal(0.002), b.y + normal(0.002), b.theta + normal(0.05)}));
+            push(moveFingerCommand(&doc_, f, b, {b.x + normal(0.002), b.y + normal(0.002), b.theta + normal(0.05)})
+                     .release());
             return "move a finger base";
         }
         case 6: {
             const Pose2 o = g.objectPose;
-            push(new MoveObjectCommand(&doc_, o, {o.x + normal(0.002), o.y + normal(0.002), o.theta + normal(0.05)}));
+            push(moveObjectCommand(&doc_, o, {o.x + normal(0.002), o.y + normal(0.002), o.theta + normal(0.05)})
+                     .release());
             return "move the object frame";
         }
         case 7:
@@ -272,7 +266,7 @@ private:
                 const Joint before = finger.joints[j];
                 Joint after = before;
                 after.stiffness *= std::exp(normal(0.7));
-                push(new EditJointCommand(&doc_, f, j, before, after));
+                push(editJointCommand(&doc_, f, j, before, after).release());
                 return "edit a joint stiffness";
             }
             return "no joint";
@@ -285,7 +279,7 @@ private:
             const Eigen::Vector2d target =
                 handles[static_cast<std::size_t>(k)].point + Eigen::Vector2d(normal(0.003), normal(0.003));
             if (const auto moved = moveOutlineHandle(g.objectShape, g.objectPose, k, target)) {
-                push(new EditObjectShapeCommand(&doc_, g.objectShape, *moved));
+                push(editObjectShapeCommand(&doc_, g.objectShape, *moved).release());
             }
             return "drag an outline handle";
         }

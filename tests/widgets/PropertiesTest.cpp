@@ -12,6 +12,7 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMouseEvent>
 #include <QPlainTextEdit>
 #include <QSlider>
 #include <QTest>
@@ -34,6 +35,8 @@ private slots:
     void panelFollowsTheSelection();
     void namesAndDescriptionAreUndoableAndLimitedToWhatAFileHolds();
     void theWheelEditsOnlyAFocusedField();
+    void aSliderDraggedBackToItsStartLeavesNoUndoStep();
+    void shiftMakesASliderDragTenTimesFiner();
 
 private:
     std::unique_ptr<GraspDocument> doc_;
@@ -250,6 +253,75 @@ void PropertiesTest::theWheelEditsOnlyAFocusedField()
     }
     wheel(x->spinBox(), -3);
     QVERIFY(doc_->grasp().objectPose.x < before);
+}
+
+void PropertiesTest::aSliderDraggedBackToItsStartLeavesNoUndoStep()
+{
+    // A force the field shows rounded (2.0000123 N as 2.000 N): back at the press, the slider gives
+    // the document's value to the last digit, the command is obsolete and the stack drops it.
+    const GraspRef ref = GraspRef::contactRef(0, 0, 0);
+    Contact c = doc_->contact(ref);
+    c.normalForce = 2.0000123;
+    doc_->setContact(ref, c);
+    doc_->setSelection(ref);
+    const Grasp before = doc_->grasp();
+    QVERIFY(!doc_->isModified());
+    auto* force = panel_->findChild<ValueField*>(QStringLiteral("normalForce"));
+    QSlider* slider = force->slider();
+    const int start = slider->value();
+    emit slider->sliderPressed();
+    slider->setValue(start + 40);
+    slider->setValue(start + 80);
+    QVERIFY(doc_->contact(ref).normalForce > 2.5);
+    QCOMPARE(doc_->undoStack()->count(), 1);
+    QVERIFY(doc_->isModified());
+    slider->setValue(start);
+    emit slider->sliderReleased();
+    QCOMPARE(doc_->undoStack()->count(), 0);
+    QVERIFY(!doc_->isModified());
+    QVERIFY(doc_->grasp() == before);
+    QCOMPARE(doc_->contact(ref).normalForce, 2.0000123);
+
+    // A drag that ends elsewhere is one step, as before.
+    emit slider->sliderPressed();
+    slider->setValue(start - 30);
+    emit slider->sliderReleased();
+    QCOMPARE(doc_->undoStack()->count(), 1);
+    QVERIFY(doc_->contact(ref).normalForce < 2.0);
+}
+
+void PropertiesTest::shiftMakesASliderDragTenTimesFiner()
+{
+    // The normal force slider spans 0.01 to 100 N in 1000 steps: 50 steps multiply the force by
+    // 10^(4 * 50 / 1000) = 1.585 without Shift, by 10^(4 * 5 / 1000) = 1.047 with Shift held.
+    const GraspRef ref = GraspRef::contactRef(0, 0, 0);
+    doc_->setSelection(ref);
+    auto* force = panel_->findChild<ValueField*>(QStringLiteral("normalForce"));
+    QSlider* slider = force->slider();
+    const double f0 = doc_->contact(ref).normalForce;
+    auto modifiers = [slider](Qt::KeyboardModifiers m) {
+        // A move with the button held, as in a drag (Qt does not deliver button-less moves to a
+        // widget without mouse tracking); the slider itself ignores it, as nothing was pressed.
+        QMouseEvent move(QEvent::MouseMove, QPointF(4, 4), slider->mapToGlobal(QPointF(4, 4)), Qt::NoButton,
+                         Qt::LeftButton, m);
+        QApplication::sendEvent(slider, &move);
+    };
+    const int start = slider->value();
+    emit slider->sliderPressed();
+    modifiers(Qt::ShiftModifier);
+    slider->setValue(start + 50);
+    const double fine = doc_->contact(ref).normalForce / f0;
+    QVERIFY2(std::abs(fine - std::pow(10.0, 0.02)) < 1e-3, qPrintable(QString::number(fine, 'g', 10)));
+    // Shift let go in the same drag: the next 50 steps are coarse, from where the value is (no jump).
+    modifiers(Qt::NoModifier);
+    slider->setValue(start + 100);
+    const double both = doc_->contact(ref).normalForce / f0;
+    QVERIFY2(std::abs(both - std::pow(10.0, 0.22)) < 2e-3 * both, qPrintable(QString::number(both, 'g', 10)));
+    emit slider->sliderReleased();
+    QCOMPARE(doc_->undoStack()->count(), 1);
+    // After the drag the handle shows the value, not where the mouse let go.
+    QCOMPARE(slider->value(),
+             static_cast<int>(std::lround(1000.0 * (std::log10(doc_->contact(ref).normalForce) + 2.0) / 4.0)));
 }
 
 QTEST_MAIN(PropertiesTest)

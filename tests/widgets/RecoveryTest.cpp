@@ -4,7 +4,7 @@
 // work as chosen; a damaged recovery file is reported, never crashes and is not deleted unasked.
 #include "WidgetTestSupport.h"
 
-#include "commands/MoveJointCommand.h"
+#include "commands/ValueCommands.h"
 #include "document/AutosaveController.h"
 #include "document/ExampleGrasps.h"
 #include "document/RecoveryStore.h"
@@ -43,7 +43,7 @@ constexpr double childEdit = 0.125; ///< rad added to finger 0, joint 0 by the c
 void turnJoint(GraspDocument& doc, double delta)
 {
     const double q = doc.grasp().fingers.at(0).joints.at(0).initialValue;
-    doc.undoStack()->push(new MoveJointCommand(&doc, 0, 0, q, q + delta));
+    doc.undoStack()->push(moveJointCommand(&doc, 0, 0, q, q + delta).release());
 }
 
 void openPaperExample(GraspDocument& doc)

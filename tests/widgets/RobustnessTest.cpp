@@ -9,7 +9,7 @@
 #include "WidgetTestSupport.h"
 
 #include "canvas/GraspCanvas.h"
-#include "commands/MoveJointCommand.h"
+#include "commands/ValueCommands.h"
 #include "document/AutosaveController.h"
 #include "document/GraspDocument.h"
 #include "document/LayoutChecker.h"
@@ -174,15 +174,15 @@ void RobustnessTest::aFullDiskKeepsTheFilesAndTheUnsavedWork()
     // An edit, autosaved while the disk has room: the recovery file holds it.
     Grasp edited = doc.grasp();
     edited.fingers[0].joints[0].initialValue += 0.05;
-    doc.undoStack()->push(new MoveJointCommand(&doc, 0, 0, doc.grasp().fingers[0].joints[0].initialValue,
-                                               edited.fingers[0].joints[0].initialValue));
+    doc.undoStack()->push(moveJointCommand(&doc, 0, 0, doc.grasp().fingers[0].joints[0].initialValue,
+                                               edited.fingers[0].joints[0].initialValue).release());
     QVERIFY(autosave.autosaveNow());
     const QString recovery = autosave.store().recoveryPath();
     const QByteArray firstRecovery = readAll(recovery);
     QVERIFY(!firstRecovery.isEmpty());
     // A second edit, then the disk is full.
-    doc.undoStack()->push(new MoveJointCommand(&doc, 1, 0, doc.grasp().fingers[1].joints[0].initialValue,
-                                               doc.grasp().fingers[1].joints[0].initialValue - 0.05));
+    doc.undoStack()->push(moveJointCommand(&doc, 1, 0, doc.grasp().fingers[1].joints[0].initialValue,
+                                               doc.grasp().fingers[1].joints[0].initialValue - 0.05).release());
     const Grasp unsaved = doc.grasp();
     const QString plot = dir.filePath(QStringLiteral("eigenvalues.png"));
     const QString shot = dir.filePath(QStringLiteral("window.png"));

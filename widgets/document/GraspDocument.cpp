@@ -92,7 +92,7 @@ void GraspDocument::restoreRecovered(const Grasp& grasp, const QString& filePath
     undoStack_->resetClean(); // emits cleanChanged(false), hence modifiedChanged(true)
 }
 
-bool GraspDocument::load(const QString& filePath, QString* error)
+bool GraspDocument::load(const QString& filePath, QString* error, QStringList* notes)
 {
     const LoadResult result = loadProjectFile(filePath.toStdString());
     if (!result.ok()) {
@@ -102,6 +102,17 @@ bool GraspDocument::load(const QString& filePath, QString* error)
         return false;
     }
     reset(*result.grasp, QFileInfo(filePath).absoluteFilePath());
+    if (!result.notes.empty()) {
+        // The loader changed values (kappa_o taken from the outline): the grasp is no longer the
+        // file's text, so the document is modified and Save writes what is analysed.
+        undoStack_->resetClean();
+    }
+    if (notes != nullptr) {
+        notes->clear();
+        for (const std::string& note : result.notes) {
+            notes->append(QString::fromStdString(note));
+        }
+    }
     return true;
 }
 

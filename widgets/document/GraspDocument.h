@@ -6,6 +6,7 @@
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <memory>
 
 class QUndoStack;
@@ -30,8 +31,10 @@ public:
     bool analysisStale() const { return stale_; }
     QUndoStack* undoStack() const { return undoStack_.get(); }
 
-    // Files. load() keeps the current document when the file cannot be read.
-    bool load(const QString& filePath, QString* error);
+    // Files. load() keeps the current document when the file cannot be read. When the loader
+    // changed values (LoadResult::notes: a kappa_o taken from the outline), `notes` gets them and
+    // the document is modified.
+    bool load(const QString& filePath, QString* error, QStringList* notes = nullptr);
     bool save(const QString& filePath, QString* error);
     bool revert(QString* error);
     void reset(const Grasp& grasp, const QString& filePath = {});

@@ -1,6 +1,6 @@
 #include "panels/ContactPage.h"
 
-#include "commands/EditContactCommand.h"
+#include "commands/ValueCommands.h"
 #include "document/GraspDocument.h"
 #include "document/Units.h"
 #include "mechanics/Validation.h"
@@ -48,7 +48,7 @@ ContactPage::ContactPage(GraspDocument* document, QWidget* parent) : PropertyPag
         Contact c = document_->contact(target_);
         c.side = index == 0 ? Side::Left : Side::Right;
         if (accept(validateContact(c, contactPath(target_.finger, target_.joint, target_.contact)), nullptr)) {
-            document_->undoStack()->push(new EditContactCommand(document_, target_, document_->contact(target_), c, 0));
+            document_->undoStack()->push(editContactCommand(document_, target_, document_->contact(target_), c, 0).release());
         }
     });
     surfaceOffset_ = contactField(tr("Surface offset"), lengthSpec(0.0, 20.0), QStringLiteral("surfaceOffset"),
@@ -133,9 +133,7 @@ void ContactPage::edit(ValueField* field, const QString& what, const std::functi
     if (!accept(validateContact(after, contactPath(target_.finger, target_.joint, target_.contact)), field)) {
         return;
     }
-    auto* command = new EditContactCommand(document_, target_, before, after, serial());
-    command->setText(what);
-    document_->undoStack()->push(command);
+    document_->undoStack()->push(editContactCommand(document_, target_, before, after, serial(), what).release());
 }
 
 void ContactPage::refresh()

@@ -1,7 +1,6 @@
 #include "panels/FingerPage.h"
 
-#include "commands/MoveFingerCommand.h"
-#include "commands/RenameFingerCommand.h"
+#include "commands/ValueCommands.h"
 #include "document/GraspDocument.h"
 #include "document/Units.h"
 #include "mechanics/Validation.h"
@@ -32,7 +31,7 @@ FingerPage::FingerPage(GraspDocument* document, QWidget* parent) : PropertyPage(
             return;
         }
         if (before != after) {
-            document_->undoStack()->push(new RenameFingerCommand(document_, target_.finger, before, after));
+            document_->undoStack()->push(renameFingerCommand(document_, target_.finger, before, after).release());
         }
     });
     const FieldSpec length{QStringLiteral("mm"), mmPerMetre, 3, -1e4, 1e4, SliderScale::Linear, -100.0, 100.0, 0.5};
@@ -59,7 +58,7 @@ void FingerPage::editBase(int component, double value)
     Pose2 after = before;
     (component == 0 ? after.x : component == 1 ? after.y : after.theta) = value;
     accept({}, nullptr);
-    document_->undoStack()->push(new MoveFingerCommand(document_, target_.finger, before, after, serial()));
+    document_->undoStack()->push(moveFingerCommand(document_, target_.finger, before, after, serial()).release());
 }
 
 void FingerPage::refresh()

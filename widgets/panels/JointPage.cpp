@@ -1,6 +1,6 @@
 #include "panels/JointPage.h"
 
-#include "commands/EditJointCommand.h"
+#include "commands/ValueCommands.h"
 #include "document/GraspDocument.h"
 #include "document/Units.h"
 #include "mechanics/Validation.h"
@@ -93,9 +93,8 @@ void JointPage::push(const Joint& after, const QString& what, ValueField* field)
         return;
     }
     const Joint& before = document_->grasp().fingers.at(target_.finger).joints.at(target_.joint);
-    auto* command = new EditJointCommand(document_, target_.finger, target_.joint, before, after, serial());
-    command->setText(what);
-    document_->undoStack()->push(command);
+    document_->undoStack()->push(
+        editJointCommand(document_, target_.finger, target_.joint, before, after, serial(), what).release());
 }
 
 void JointPage::applyUnits(JointType type)

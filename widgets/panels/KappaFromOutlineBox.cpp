@@ -1,6 +1,6 @@
 #include "panels/KappaFromOutlineBox.h"
 
-#include "commands/EditContactCommand.h"
+#include "commands/ValueCommands.h"
 #include "document/GraspDocument.h"
 
 #include <QSignalBlocker>
@@ -39,9 +39,9 @@ void KappaFromOutlineBox::toggledByUser(bool on)
     const Contact before = document_->contact(target_);
     Contact after = before;
     after.kappaObjectFromOutline = on;
-    auto* command = new EditContactCommand(document_, target_, before, after, 0);
-    command->setText(on ? tr("κ_o from outline") : tr("κ_o set by hand"));
-    document_->undoStack()->push(command);
+    document_->undoStack()->push(
+        editContactCommand(document_, target_, before, after, 0, on ? tr("κ_o from outline") : tr("κ_o set by hand"))
+            .release());
 }
 
 } // namespace prehensile::widgets

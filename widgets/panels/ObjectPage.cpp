@@ -1,7 +1,6 @@
 #include "panels/ObjectPage.h"
 
-#include "commands/EditObjectShapeCommand.h"
-#include "commands/MoveObjectCommand.h"
+#include "commands/ValueCommands.h"
 #include "commands/ReplaceGraspCommand.h"
 #include "document/GraspDocument.h"
 #include "document/Units.h"
@@ -158,7 +157,7 @@ void ObjectPage::editPose(int component, double value)
     Pose2 after = before;
     (component == 0 ? after.x : component == 1 ? after.y : after.theta) = value;
     accept({}, nullptr);
-    document_->undoStack()->push(new MoveObjectCommand(document_, before, after, serial()));
+    document_->undoStack()->push(moveObjectCommand(document_, before, after, serial()).release());
 }
 
 bool ObjectPage::eventFilter(QObject* watched, QEvent* event)
@@ -199,7 +198,7 @@ void ObjectPage::editShape(const std::function<void(ObjectShape&)>& change, Valu
         return;
     }
     if (!(after == before)) {
-        document_->undoStack()->push(new EditObjectShapeCommand(document_, before, after, serial(), text));
+        document_->undoStack()->push(editObjectShapeCommand(document_, before, after, serial(), text).release());
     }
 }
 

@@ -3,7 +3,9 @@
 #include "panels/WheelGuard.h"
 
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QHBoxLayout>
+#include <QMouseEvent>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <algorithm>
@@ -13,7 +15,19 @@ namespace prehensile::widgets {
 
 namespace {
 constexpr int sliderSteps = 1000;
+/// With Shift held, a slider drag moves the value this many times more slowly.
+constexpr int fineFactor = 10;
+
+/// `shown` rounded to `digits` significant digits.
+double significant(double shown, int digits)
+{
+    if (!(shown != 0.0) || !std::isfinite(shown)) {
+        return shown;
+    }
+    const double magnitude = std::pow(10.0, std::floor(std::log10(std::abs(shown))) - (digits - 1));
+    return std::round(shown / magnitude) * magnitude;
 }
+} // namespace
 
 ValueField::ValueField(const FieldSpec& spec, QWidget* parent)
     : QWidget(parent), spin_(new QDoubleSpinBox(this)), slider_(new QSlider(Qt::Horizontal, this))
@@ -28,6 +42,8 @@ ValueField::ValueField(const FieldSpec& spec, QWidget* parent)
     spin_->setMinimumWidth(118);
     slider_->setRange(0, sliderSteps);
     slider_->setMinimumWidth(80);
+    slider_->setToolTip(tr("Drag to change the value; hold Shift for fine control (%1 times finer)").arg(fineFactor));
+    slider_->installEventFilter(this);
     layout->addWidget(spin_, 3);
     layout->addWidget(slider_, 2);
     setSpec(spec);
@@ -37,21 +53,64 @@ ValueField::ValueField(const FieldSpec& spec, QWidget* parent)
             return;
         }
         syncSlider();
-        emit edited(shown / spec_.displayPerSi);
+        si_ = shown / spec_.displayPerSi;
+        emit edited(si_);
     });
     connect(slider_, &QSlider::valueChanged, this, [this](int position) {
         if (updating_) {
             return;
         }
-        const double shown = sliderValue(position);
+        const double shown = dragging_ ? dragValue(position) : sliderValue(position);
         {
             const QSignalBlocker block(spin_);
             spin_->setValue(shown);
         }
-        emit edited(spin_->value() / spec_.displayPerSi);
+        // Back at the press: the value the field had, to the last digit (not its shown rounding).
+        si_ = dragging_ && offset_ == 0 ? pressSi_ : spin_->value() / spec_.displayPerSi;
+        emit edited(si_);
     });
-    connect(slider_, &QSlider::sliderPressed, this, &ValueField::gestureStarted);
-    connect(slider_, &QSlider::sliderReleased, this, &ValueField::gestureFinished);
+    connect(slider_, &QSlider::sliderPressed, this, [this] {
+        dragging_ = true;
+        pressShown_ = spin_->value();
+        pressSi_ = si_;
+        lastPosition_ = slider_->value();
+        offset_ = 0;
+        emit gestureStarted();
+    });
+    connect(slider_, &QSlider::sliderReleased, this, [this] {
+        dragging_ = false;
+        syncSlider(); // the handle to the value (a fine drag moved the value less than the handle)
+        emit gestureFinished();
+    });
+}
+
+bool ValueField::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched == slider_ && (event->type() == QEvent::MouseButtonPress || event->type() == QEvent::MouseMove)) {
+        fine_ = (static_cast<QMouseEvent*>(event)->modifiers() & Qt::ShiftModifier) != 0;
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+double ValueField::dragValue(int position)
+{
+    // Relative to the value at the press, in steps of 1/fineFactor of a slider step: each move adds
+    // its distance, fineFactor times less with Shift held, so Shift can be pressed and released in
+    // a drag without a jump, and back at the start the value is exactly the one at the press.
+    offset_ += (position - lastPosition_) * (fine_ ? 1 : fineFactor);
+    lastPosition_ = position;
+    if (offset_ == 0) {
+        return pressShown_;
+    }
+    const double dt = static_cast<double>(offset_) / (static_cast<double>(sliderSteps) * fineFactor);
+    double shown = 0.0;
+    if (spec_.scale == SliderScale::Log && pressShown_ > 0.0) {
+        shown = significant(pressShown_ * std::pow(spec_.sliderMaximum / spec_.sliderMinimum, dt), fine_ ? 4 : 3);
+    } else {
+        shown = pressShown_ + dt * (spec_.sliderMaximum - spec_.sliderMinimum);
+    }
+    // Within the slider's range, or as far out as the value already was.
+    return std::clamp(shown, std::min(spec_.sliderMinimum, pressShown_), std::max(spec_.sliderMaximum, pressShown_));
 }
 
 void ValueField::setSpec(const FieldSpec& spec)
@@ -70,6 +129,7 @@ void ValueField::setSpec(const FieldSpec& spec)
 
 void ValueField::setValue(double si)
 {
+    si_ = si;
     if (std::abs(spin_->value() - si * spec_.displayPerSi) < 0.5 * std::pow(10.0, -spec_.decimals)) {
         return; // shows the same digits already: nothing to redraw
     }
@@ -118,10 +178,8 @@ double ValueField::sliderValue(int position) const
     const double t = static_cast<double>(position) / sliderSteps;
     double shown = 0.0;
     if (spec_.scale == SliderScale::Log) {
-        shown = spec_.sliderMinimum * std::pow(spec_.sliderMaximum / spec_.sliderMinimum, t);
         // Three significant digits read better than the raw exponential.
-        const double magnitude = std::pow(10.0, std::floor(std::log10(shown)) - 2.0);
-        shown = std::round(shown / magnitude) * magnitude;
+        shown = significant(spec_.sliderMinimum * std::pow(spec_.sliderMaximum / spec_.sliderMinimum, t), 3);
     } else {
         shown = spec_.sliderMinimum + t * (spec_.sliderMaximum - spec_.sliderMinimum);
     }

@@ -24,7 +24,9 @@ struct FieldSpec {
 };
 
 /// One parameter: a spin box with its unit and a slider. edited() carries the SI value; a slider
-/// drag is bracketed by gestureStarted() / gestureFinished() so it becomes one undo step.
+/// drag is bracketed by gestureStarted() / gestureFinished() so it becomes one undo step. A drag
+/// moves the value relative to where it was at the press, ten times more finely with Shift held,
+/// and gives back exactly the pressed value when it returns to the press position.
 class ValueField : public QWidget {
     Q_OBJECT
 public:
@@ -44,7 +46,11 @@ signals:
     void gestureStarted();
     void gestureFinished();
 
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
+    double dragValue(int position);
     int sliderPosition(double display) const;
     double sliderValue(int position) const;
     void syncSlider();
@@ -53,6 +59,13 @@ private:
     QDoubleSpinBox* spin_;
     QSlider* slider_;
     bool updating_ = false;
+    bool dragging_ = false;   ///< between sliderPressed and sliderReleased
+    bool fine_ = false;       ///< Shift held at the last mouse event on the slider
+    double si_ = 0.0;         ///< the SI value last shown or edited, to the last digit
+    double pressShown_ = 0.0; ///< the shown value at the press
+    double pressSi_ = 0.0;    ///< si_ at the press
+    int lastPosition_ = 0;    ///< the slider position at the last move
+    int offset_ = 0;          ///< distance dragged since the press, in 1/fineFactor slider steps
 };
 
 } // namespace prehensile::widgets

@@ -5,7 +5,7 @@
 #include "canvas/GraspCanvas.h"
 #include "commands/BalanceForcesCommand.h"
 #include "commands/CloseHandCommand.h"
-#include "commands/EditObjectShapeCommand.h"
+#include "commands/ValueCommands.h"
 #include "commands/ReplaceGraspCommand.h"
 #include "commands/ScaleInternalForceCommand.h"
 #include "commands/SnapContactCommand.h"
@@ -448,7 +448,7 @@ bool ScriptRunner::set(const ScriptStep& s)
     }
     const QString text = QObject::tr("Set %1").arg(QString::fromStdString(s.parameter));
     if (s.parameter.rfind("object.outline.", 0) == 0) {
-        doc->undoStack()->push(new EditObjectShapeCommand(doc, before.objectShape, after.objectShape, 0, text));
+        doc->undoStack()->push(editObjectShapeCommand(doc, before.objectShape, after.objectShape, 0, text).release());
     } else {
         doc->undoStack()->push(new ReplaceGraspCommand(doc, text, before, after));
     }

@@ -31,6 +31,26 @@ void FileController::fail(const QString& title, const QString& message, const QS
     }
 }
 
+void FileController::opened(const QString& filePath, const QStringList& notes)
+{
+    const QString where = QDir::toNativeSeparators(filePath);
+    if (notes.isEmpty()) {
+        emit status(tr("Opened %1").arg(where));
+        return;
+    }
+    const QString message =
+        tr("Opened %1: %n value(s) differed from the outline and were taken from it; the document is modified.", "",
+           static_cast<int>(notes.size()))
+            .arg(where);
+    emit status(message);
+    if (interactive_) {
+        QMessageBox box(QMessageBox::Information, tr("Values taken from the outline"), message, QMessageBox::Ok,
+                        window_);
+        box.setInformativeText(notes.join(QLatin1Char('\n')));
+        box.exec();
+    }
+}
+
 bool FileController::maybeSave()
 {
     if (!document_->isModified() || !interactive_) {
@@ -68,12 +88,13 @@ bool FileController::open()
         return false;
     }
     QString error;
-    if (!document_->load(path, &error)) {
+    QStringList notes;
+    if (!document_->load(path, &error, &notes)) {
         fail(tr("Cannot open"), error);
         return false;
     }
     addRecent(path);
-    emit status(tr("Opened %1").arg(QDir::toNativeSeparators(path)));
+    opened(path, notes);
     return true;
 }
 
@@ -83,7 +104,8 @@ bool FileController::openFile(const QString& filePath)
         return false;
     }
     QString error;
-    if (!document_->load(filePath, &error)) {
+    QStringList notes;
+    if (!document_->load(filePath, &error, &notes)) {
         // The loader names the field; the message names the file too (file-level errors already do).
         fail(tr("Cannot open"), error.isEmpty()            ? tr("%1: cannot be read").arg(filePath)
                                 : error.contains(filePath) ? error
@@ -91,7 +113,7 @@ bool FileController::openFile(const QString& filePath)
         return false;
     }
     addRecent(filePath);
-    emit status(tr("Opened %1").arg(QDir::toNativeSeparators(filePath)));
+    opened(filePath, notes);
     return true;
 }
 

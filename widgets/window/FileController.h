@@ -44,6 +44,8 @@ signals:
 private:
     void addRecent(const QString& filePath);
     void fail(const QString& title, const QString& message, const QString& detail = {});
+    /// Says a file was opened; the values the loader changed (notes) in a message too.
+    void opened(const QString& filePath, const QStringList& notes);
 
     GraspDocument* document_;
     QWidget* window_;

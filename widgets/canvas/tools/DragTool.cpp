@@ -27,11 +27,13 @@ void DragTool::move(const CanvasMouse& mouse)
     if (!command) {
         return;
     }
-    DocumentCommand* raw = command.get();
-    document_->undoStack()->push(command.release()); // merges into first_ after the first push
-    if (first_ == nullptr) {
-        first_ = raw;
-    }
+    QUndoStack* stack = document_->undoStack();
+    stack->push(command.release()); // merges into the gesture's command after the first push
+    // The gesture's command is the stack's current one, unless it ended where it began: then it
+    // was obsolete and the stack dropped it (a later move pushes a new one).
+    const auto* current =
+        stack->index() > 0 ? dynamic_cast<const DocumentCommand*>(stack->command(stack->index() - 1)) : nullptr;
+    first_ = current != nullptr && current->serial() == serial_ ? const_cast<DocumentCommand*>(current) : nullptr;
 }
 
 void DragTool::release()

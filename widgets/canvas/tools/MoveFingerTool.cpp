@@ -1,6 +1,6 @@
 #include "canvas/tools/MoveFingerTool.h"
 
-#include "commands/MoveFingerCommand.h"
+#include "commands/ValueCommands.h"
 #include "document/GraspDocument.h"
 
 namespace prehensile::widgets {
@@ -14,7 +14,7 @@ std::unique_ptr<DocumentCommand> MoveFingerTool::commandFor(const CanvasMouse& m
 {
     const Eigen::Vector2d d = mouse.model - press_.model;
     const Pose2 after{start_.x + d.x(), start_.y + d.y(), start_.theta};
-    return std::make_unique<MoveFingerCommand>(document_, finger_, start_, after, serial_);
+    return moveFingerCommand(document_, finger_, start_, after, serial_);
 }
 
 bool MoveFingerTool::changedFromStart() const

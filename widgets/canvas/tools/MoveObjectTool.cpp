@@ -1,6 +1,6 @@
 #include "canvas/tools/MoveObjectTool.h"
 
-#include "commands/MoveObjectCommand.h"
+#include "commands/ValueCommands.h"
 #include "document/GraspDocument.h"
 
 namespace prehensile::widgets {
@@ -14,7 +14,7 @@ std::unique_ptr<DocumentCommand> MoveObjectTool::commandFor(const CanvasMouse& m
 {
     const Eigen::Vector2d d = mouse.model - press_.model;
     const Pose2 after{start_.x + d.x(), start_.y + d.y(), start_.theta};
-    return std::make_unique<MoveObjectCommand>(document_, start_, after, serial_);
+    return moveObjectCommand(document_, start_, after, serial_);
 }
 
 bool MoveObjectTool::changedFromStart() const

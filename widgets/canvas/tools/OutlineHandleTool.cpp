@@ -1,6 +1,6 @@
 #include "canvas/tools/OutlineHandleTool.h"
 
-#include "commands/EditObjectShapeCommand.h"
+#include "commands/ValueCommands.h"
 #include "document/GraspDocument.h"
 #include "geometry/OutlineHandles.h"
 
@@ -24,7 +24,7 @@ std::unique_ptr<DocumentCommand> OutlineHandleTool::commandFor(const CanvasMouse
     if (!moved) {
         return nullptr;
     }
-    return std::make_unique<EditObjectShapeCommand>(document_, start_, *moved, serial_);
+    return editObjectShapeCommand(document_, start_, *moved, serial_);
 }
 
 bool OutlineHandleTool::changedFromStart() const

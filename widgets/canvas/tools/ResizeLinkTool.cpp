@@ -1,7 +1,7 @@
 #include "canvas/tools/ResizeLinkTool.h"
 
 #include "canvas/tools/CanvasCursors.h"
-#include "commands/ResizeLinkCommand.h"
+#include "commands/ValueCommands.h"
 #include "document/GraspDocument.h"
 
 #include <algorithm>
@@ -24,7 +24,7 @@ std::unique_ptr<DocumentCommand> ResizeLinkTool::commandFor(const CanvasMouse& m
 {
     constexpr double shortest = 0.0005;
     const double after = std::max(shortest, start_ + (mouse.model - press_.model).dot(axis_));
-    return std::make_unique<ResizeLinkCommand>(document_, finger_, joint_, start_, after, serial_);
+    return resizeLinkCommand(document_, finger_, joint_, start_, after, serial_);
 }
 
 bool ResizeLinkTool::changedFromStart() const

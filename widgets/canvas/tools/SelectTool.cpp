@@ -7,12 +7,7 @@
 #include "canvas/tools/ResizeLinkTool.h"
 #include "canvas/tools/SlideContactTool.h"
 #include "canvas/tools/TurnJointTool.h"
-#include "commands/MoveFingerCommand.h"
-#include "commands/MoveJointCommand.h"
-#include "commands/EditObjectShapeCommand.h"
-#include "commands/MoveObjectCommand.h"
-#include "commands/ResizeLinkCommand.h"
-#include "commands/SlideContactCommand.h"
+#include "commands/ValueCommands.h"
 #include "document/GraspDocument.h"
 #include "document/Units.h"
 #include "geometry/OutlineHandles.h"
@@ -99,7 +94,7 @@ bool SelectTool::nudge(const GraspRef& selection, int dx, int dy, bool coarse, b
     case RefKind::Object: {
         const Pose2 before = g.objectPose;
         const Pose2 after{before.x + dx * lengthStep, before.y + dy * lengthStep, before.theta};
-        stack->push(new MoveObjectCommand(document_, before, after, nudgeSerial_));
+        stack->push(moveObjectCommand(document_, before, after, nudgeSerial_).release());
         return true;
     }
     case RefKind::OutlineHandle: {
@@ -110,31 +105,31 @@ bool SelectTool::nudge(const GraspRef& selection, int dx, int dy, bool coarse, b
         if (!moved) {
             return false;
         }
-        stack->push(new EditObjectShapeCommand(document_, g.objectShape, *moved, nudgeSerial_));
+        stack->push(editObjectShapeCommand(document_, g.objectShape, *moved, nudgeSerial_).release());
         return true;
     }
     case RefKind::Finger: {
         const Pose2 before = g.fingers.at(selection.finger).base;
         const Pose2 after{before.x + dx * lengthStep, before.y + dy * lengthStep, before.theta};
-        stack->push(new MoveFingerCommand(document_, selection.finger, before, after, nudgeSerial_));
+        stack->push(moveFingerCommand(document_, selection.finger, before, after, nudgeSerial_).release());
         return true;
     }
     case RefKind::Joint: {
         const Joint& j = g.fingers.at(selection.finger).joints.at(selection.joint);
         const double step = j.type == JointType::Revolute ? angleStep : lengthStep;
-        stack->push(new MoveJointCommand(document_, selection.finger, selection.joint, j.initialValue,
-                                         j.initialValue + along * step, nudgeSerial_));
+        stack->push(moveJointCommand(document_, selection.finger, selection.joint, j.initialValue,
+                                         j.initialValue + along * step, nudgeSerial_).release());
         return true;
     }
     case RefKind::LinkEnd: {
         const double before = g.fingers.at(selection.finger).joints.at(selection.joint).link.length;
         const double after = std::max(fromMm(0.5), before + along * lengthStep);
-        stack->push(new ResizeLinkCommand(document_, selection.finger, selection.joint, before, after, nudgeSerial_));
+        stack->push(resizeLinkCommand(document_, selection.finger, selection.joint, before, after, nudgeSerial_).release());
         return true;
     }
     case RefKind::Contact: {
         const double before = document_->contact(selection).position;
-        stack->push(new SlideContactCommand(document_, selection, before, before + along * lengthStep, nudgeSerial_));
+        stack->push(slideContactCommand(document_, selection, before, before + along * lengthStep, nudgeSerial_).release());
         return true;
     }
     }

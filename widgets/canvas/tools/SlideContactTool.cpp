@@ -1,7 +1,7 @@
 #include "canvas/tools/SlideContactTool.h"
 
 #include "canvas/tools/CanvasCursors.h"
-#include "commands/SlideContactCommand.h"
+#include "commands/ValueCommands.h"
 #include "document/GraspDocument.h"
 
 #include <algorithm>
@@ -30,7 +30,7 @@ QCursor SlideContactTool::cursor() const
 std::unique_ptr<DocumentCommand> SlideContactTool::commandFor(const CanvasMouse& mouse)
 {
     const double after = std::clamp(start_ + (mouse.model - press_.model).dot(axis_), lowest_, highest_);
-    return std::make_unique<SlideContactCommand>(document_, contact_, start_, after, serial_);
+    return slideContactCommand(document_, contact_, start_, after, serial_);
 }
 
 bool SlideContactTool::changedFromStart() const

@@ -1,7 +1,7 @@
 #include "canvas/tools/TurnJointTool.h"
 
 #include "canvas/tools/CanvasCursors.h"
-#include "commands/MoveJointCommand.h"
+#include "commands/ValueCommands.h"
 #include "document/GraspDocument.h"
 
 #include <cmath>
@@ -52,7 +52,7 @@ std::unique_ptr<DocumentCommand> TurnJointTool::commandFor(const CanvasMouse& mo
     } else {
         after = start_ + (mouse.model - press_.model).dot(axis_);
     }
-    return std::make_unique<MoveJointCommand>(document_, finger_, joint_, start_, after, serial_);
+    return moveJointCommand(document_, finger_, joint_, start_, after, serial_);
 }
 
 bool TurnJointTool::changedFromStart() const
