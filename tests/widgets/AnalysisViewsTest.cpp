@@ -9,8 +9,8 @@
 #include "canvas/overlays/WrenchOverlay.h"
 #include "commands/BalanceForcesCommand.h"
 #include "commands/CloseHandCommand.h"
-#include "commands/ValueCommands.h"
 #include "commands/SnapContactCommand.h"
+#include "commands/ValueCommands.h"
 #include "document/LayoutChecker.h"
 #include "mechanics/FirstOrderMotion.h"
 #include "panels/ChecksPanel.h"
@@ -23,8 +23,11 @@
 #include "panels/plots/SweepRunner.h"
 
 #include <QImage>
+#include <QLabel>
+#include <QSet>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTreeWidget>
 #include <QUndoStack>
 #include <functional>
 #include <numbers>
@@ -49,6 +52,7 @@ private slots:
     void keepingFingersClosedFollowsTheObjectInTheSameUndoStep();
     void theBadgeSaysTheLayoutIsInvalidBeforeTheVerdict();
     void aGestureBackWhereItBeganLeavesNoUndoStep();
+    void theChecksListFollowsEveryChangeAndEachRowSelectsThePartItNames();
     void plotsTakeTheDarkTheme();
     void impossibleEditsSayWhy();
     void penetrationIsDrawnRedAndClickingTheFindingSelectsItsParts();
@@ -506,6 +510,95 @@ void AnalysisViewsTest::aGestureBackWhereItBeganLeavesNoUndoStep()
     doc.undoStack()->push(editJointCommand(&doc, 0, 0, j, stiffer).release());
     QCOMPARE(doc.undoStack()->count(), 1);
     QCOMPARE(doc.grasp().fingers[0].joints[0].stiffness, 2.0 * j.stiffness);
+}
+
+void AnalysisViewsTest::theChecksListFollowsEveryChangeAndEachRowSelectsThePartItNames()
+{
+    // Through a series of edits and their undos, with the event loop running as in the editor:
+    // one row per finding, the header's counts those of the rows, no two rows alike, and a click
+    // on a row selects the part its message names first (of the most specific kind).
+    GraspDocument doc;
+    loadPaperExample(doc);
+    LayoutChecker checker(&doc);
+    ChecksPanel panel(&doc, &checker);
+    auto* summary = panel.findChild<QLabel*>(QStringLiteral("checksSummary"));
+    auto* list = panel.findChild<QTreeWidget*>(QStringLiteral("checksList"));
+    QVERIFY(summary != nullptr && list != nullptr);
+    auto verify = [&](const char* state) {
+        QTest::qWait(1); // the check runs on the next event-loop pass, as in the editor
+        const std::vector<LayoutFinding> findings = checker.findings();
+        QVERIFY2(panel.rowCount() == static_cast<int>(findings.size()), state);
+        int errors = 0;
+        int warnings = 0;
+        QSet<QString> rows;
+        for (int i = 0; i < panel.rowCount(); ++i) {
+            const QTreeWidgetItem* item = list->topLevelItem(i);
+            QCOMPARE(item->text(1), QString::fromStdString(findings[static_cast<std::size_t>(i)].message));
+            rows.insert(item->text(0) + QLatin1Char('|') + item->text(1));
+            errors += findings[static_cast<std::size_t>(i)].severity == FindingSeverity::Error ? 1 : 0;
+            warnings += findings[static_cast<std::size_t>(i)].severity == FindingSeverity::Warning ? 1 : 0;
+        }
+        QVERIFY2(rows.size() == panel.rowCount(), state);
+        if (findings.empty()) {
+            QVERIFY2(summary->text().contains(QStringLiteral("Layout clean")), state);
+        } else {
+            QVERIFY2(summary->text().contains(
+                         QStringLiteral("<b>%1</b> error(s), <b>%2</b> warning(s)").arg(errors).arg(warnings)),
+                     qPrintable(QString::fromLatin1(state) + QStringLiteral(": ") + summary->text()));
+        }
+        for (int i = 0; i < panel.rowCount(); ++i) {
+            const LayoutFinding& f = findings[static_cast<std::size_t>(i)];
+            panel.activateFinding(i);
+            const GraspRef sel = doc.selection();
+            const QString message = QString::fromStdString(f.message);
+            QString selected;
+            QStringList sameKind;
+            for (const LayoutPart& part : f.parts) {
+                const bool isSelected =
+                    (part.kind == LayoutPart::Kind::Link && sel == GraspRef::jointRef(part.finger, part.joint)) ||
+                    (part.kind == LayoutPart::Kind::Contact &&
+                     sel == GraspRef::contactRef(part.finger, part.joint, part.contact)) ||
+                    (part.kind == LayoutPart::Kind::Palm && sel == GraspRef::fingerRef(part.finger)) ||
+                    (part.kind == LayoutPart::Kind::Object && sel == GraspRef::object());
+                if (isSelected && selected.isEmpty()) {
+                    selected = QString::fromStdString(partPath(part));
+                    for (const LayoutPart& other : f.parts) {
+                        if (other.kind == part.kind) {
+                            sameKind << QString::fromStdString(partPath(other));
+                        }
+                    }
+                }
+            }
+            QVERIFY2(!selected.isEmpty(), qPrintable(message));
+            QVERIFY2(message.contains(selected), qPrintable(selected + QStringLiteral(" not in ") + message));
+            for (const QString& other : sameKind) {
+                QVERIFY2(!message.contains(other) || message.indexOf(selected) <= message.indexOf(other),
+                         qPrintable(selected + QStringLiteral(" selected, ") + other +
+                                    QStringLiteral(" named first: ") + message));
+            }
+        }
+    };
+    verify("paper example");
+    QCOMPARE(panel.rowCount(), 0);
+    Pose2 up = doc.grasp().objectPose;
+    up.y += 0.005;
+    doc.undoStack()->push(moveObjectCommand(&doc, doc.grasp().objectPose, up).release());
+    verify("object 5 mm up");
+    QVERIFY(panel.rowCount() >= 10);
+    // The left finger's base moved onto the right one's: its links overlap the right finger's.
+    const Pose2 right = doc.grasp().fingers[0].base;
+    Pose2 left = doc.grasp().fingers[1].base;
+    left.x = right.x - 0.004;
+    doc.undoStack()->push(moveFingerCommand(&doc, 1, doc.grasp().fingers[1].base, left).release());
+    verify("left finger onto the right one");
+    const auto& findings = checker.findings();
+    QVERIFY(std::any_of(findings.begin(), findings.end(),
+                        [](const LayoutFinding& f) { return f.kind == FindingKind::LinkLinkOverlap; }));
+    doc.undoStack()->undo();
+    verify("finger move undone");
+    doc.undoStack()->undo();
+    verify("object move undone");
+    QCOMPARE(panel.rowCount(), 0);
 }
 
 void AnalysisViewsTest::theBadgeSaysTheLayoutIsInvalidBeforeTheVerdict()

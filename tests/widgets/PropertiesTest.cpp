@@ -37,6 +37,7 @@ private slots:
     void theWheelEditsOnlyAFocusedField();
     void aSliderDraggedBackToItsStartLeavesNoUndoStep();
     void shiftMakesASliderDragTenTimesFiner();
+    void aRefusalsMarksGoWithTheNextChangeToTheGrasp();
 
 private:
     std::unique_ptr<GraspDocument> doc_;
@@ -322,6 +323,28 @@ void PropertiesTest::shiftMakesASliderDragTenTimesFiner()
     // After the drag the handle shows the value, not where the mouse let go.
     QCOMPARE(slider->value(),
              static_cast<int>(std::lround(1000.0 * (std::log10(doc_->contact(ref).normalForce) + 2.0) / 4.0)));
+}
+
+void PropertiesTest::aRefusalsMarksGoWithTheNextChangeToTheGrasp()
+{
+    // An accepted edit, then a refused one: the banner and the red outline show the refusal;
+    // undoing the accepted edit changes the grasp and takes them away.
+    const GraspRef ref = GraspRef::contactRef(1, 0, 0);
+    doc_->setSelection(ref);
+    auto* kappa = panel_->findChild<ValueField*>(QStringLiteral("kappaObject"));
+    kappa->spinBox()->setValue(120.0);
+    QCOMPARE(doc_->undoStack()->count(), 1);
+    kappa->spinBox()->setValue(-250.0);
+    QVERIFY(!panel_->message().isEmpty());
+    QVERIFY(!kappa->property("error").toString().isEmpty());
+    QVERIFY(!kappa->spinBox()->styleSheet().isEmpty());
+    doc_->undoStack()->undo();
+    QCOMPARE(doc_->contact(ref).kappaObject, 100.0);
+    QCOMPARE(panel_->message(), QString());
+    QCOMPARE(kappa->property("error").toString(), QString());
+    QCOMPARE(kappa->spinBox()->styleSheet(), QString());
+    QCOMPARE(kappa->spinBox()->toolTip(), QString());
+    QCOMPARE(kappa->value(), 100.0);
 }
 
 QTEST_MAIN(PropertiesTest)

@@ -91,16 +91,27 @@ void ChecksPanel::activateFinding(int index)
     }
     checker_->setFocusedFinding(index);
     const LayoutFinding& f = findings[static_cast<std::size_t>(index)];
-    // Select the most specific part: a contact or a link before the palm or the object.
-    GraspRef best;
-    for (const LayoutPart& p : f.parts) {
-        const GraspRef r = refOf(p);
-        if (best.isNone() || p.kind == LayoutPart::Kind::Contact ||
-            (p.kind == LayoutPart::Kind::Link && best.kind != RefKind::Contact)) {
-            best = r;
+    // Select the most specific part (a contact, then a link, then a palm, then the object), the
+    // first of that kind: the one the finding's message names first.
+    auto rank = [](LayoutPart::Kind k) {
+        switch (k) {
+        case LayoutPart::Kind::Contact:
+            return 3;
+        case LayoutPart::Kind::Link:
+            return 2;
+        case LayoutPart::Kind::Palm:
+            return 1;
+        case LayoutPart::Kind::Object:
+            return 0;
         }
-        if (p.kind == LayoutPart::Kind::Contact) {
-            break;
+        return 0;
+    };
+    GraspRef best;
+    int bestRank = -1;
+    for (const LayoutPart& p : f.parts) {
+        if (rank(p.kind) > bestRank) {
+            best = refOf(p);
+            bestRank = rank(p.kind);
         }
     }
     document_->setSelection(best);

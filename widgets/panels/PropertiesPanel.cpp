@@ -40,7 +40,13 @@ PropertiesPanel::PropertiesPanel(GraspDocument* document, QWidget* parent)
     }
     connect(document_, &GraspDocument::selectionChanged, this, &PropertiesPanel::showSelection);
     connect(document_, &GraspDocument::structureChanged, this, &PropertiesPanel::showSelection);
-    connect(document_, &GraspDocument::graspChanged, this, [this] { currentPage()->refresh(); });
+    connect(document_, &GraspDocument::graspChanged, this, [this] {
+        // A refused value changes nothing; any change after it (an undo, a drag, another field)
+        // leaves the refusal behind, so its banner and red outline go.
+        currentPage()->clearErrors();
+        showMessage({});
+        currentPage()->refresh();
+    });
     showSelection();
 }
 

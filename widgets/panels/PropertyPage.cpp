@@ -97,6 +97,7 @@ bool PropertyPage::accept(const std::vector<GraspProblem>& problems, ValueField*
 
 void PropertyPage::clearErrors()
 {
+    lastError_.clear();
     for (ValueField* f : fields_) {
         f->setError({});
     }

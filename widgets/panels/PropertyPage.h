@@ -32,6 +32,8 @@ public:
     virtual void refresh() = 0;
     /// Message of the last refused value ("" when the last edit was accepted).
     QString lastError() const { return lastError_; }
+    /// Takes the refusal marks off every field.
+    void clearErrors();
 
 signals:
     void rejected(const QString& message);
@@ -48,7 +50,6 @@ protected:
     int serial() const { return gestureSerial_; }
     /// Shows the core's problems at `field`; returns true when there were none.
     bool accept(const std::vector<GraspProblem>& problems, ValueField* field);
-    void clearErrors();
 
     GraspDocument* document_;
     GraspRef target_;
