@@ -6,6 +6,7 @@ add_library(prehensile-core STATIC
   geometry/ConvexDecomposition.cpp
   geometry/PlacedContacts.cpp
   geometry/OutlineContacts.cpp
+  mechanics/SensitivityRanking.cpp
   geometry/OutlineHandles.cpp
   geometry/LinkSurface.cpp
   geometry/PlaceContact.cpp

@@ -1,10 +1,32 @@
 #include "mechanics/FirstOrderMotion.h"
 
+#include "geometry/PlacedContacts.h"
+
+#include <algorithm>
+#include <cmath>
+
 namespace prehensile {
 
 Eigen::Vector3d modeDisplacement(const Analysis& analysis, int mode, double amplitude)
 {
     return amplitude * analysis.eigenvectors.col(mode);
+}
+
+double objectSize(const Grasp& grasp)
+{
+    const Eigen::Vector2d centre(grasp.objectPose.x, grasp.objectPose.y);
+    double size = 0.0;
+    for (const PlacedContact& pc : placedContacts(grasp)) {
+        size = std::max(size, (pc.point() - centre).norm());
+    }
+    return size > 0.0 ? size : 1e-3;
+}
+
+Eigen::Vector3d modeDisplacementAtSize(const Analysis& analysis, int mode, double amplitude, double length)
+{
+    const Eigen::Vector3d v = analysis.eigenvectors.col(mode);
+    const double reach = std::hypot(std::hypot(v.x(), v.y()), length * v.z());
+    return reach > 0.0 ? Eigen::Vector3d(amplitude / reach * v) : Eigen::Vector3d::Zero();
 }
 
 std::vector<FingerDisplacement> firstOrderDisplacement(const Analysis& analysis, const Eigen::Vector3d& eps)

@@ -6,6 +6,7 @@
 #include "ExampleProjects.h"
 #include "RandomGrasps.h"
 #include "TestGrasps.h"
+#include "geometry/PlacedContacts.h"
 #include "mechanics/Analysis.h"
 #include "mechanics/ContactJacobian.h"
 #include "mechanics/Energy.h"
@@ -258,4 +259,35 @@ TEST(LargeMotionSolver, EveryExampleFingerHasAMinimum)
     for (const auto& [name, g] : test::exampleGrasps()) {
         EXPECT_EQ(LargeMotionSolver(g).problem(), "") << name;
     }
+}
+
+TEST(FirstOrderMotion, ModeDisplacementAtSizeMovesTheObjectsEdgeByTheAmplitude)
+{
+    // |(eps_x, eps_y, L eps_zeta)| = a exactly (to rounding, 1e-15 relative), along v_p: a pure
+    // rotation turns by a / L, a pure translation moves by a.
+    const Grasp g = test::paperExample();
+    Analysis a = analyze(g);
+    ASSERT_TRUE(a.valid());
+    const double L = objectSize(g);
+    EXPECT_GT(L, 0.005);
+    EXPECT_LT(L, 0.05);
+    std::mt19937 random(7);
+    std::normal_distribution<double> normal;
+    for (int trial = 0; trial < 50; ++trial) {
+        a.eigenvectors.col(0) = Eigen::Vector3d(normal(random), normal(random), normal(random)).normalized();
+        const double amplitude = 0.001 * (1 + trial);
+        const Eigen::Vector3d eps = modeDisplacementAtSize(a, 0, amplitude, L);
+        EXPECT_NEAR(std::hypot(std::hypot(eps.x(), eps.y()), L * eps.z()), amplitude, 1e-15 * amplitude * 10);
+        EXPECT_NEAR(std::abs(eps.normalized().dot(a.eigenvectors.col(0))), 1.0, 1e-14);
+    }
+    a.eigenvectors.col(1) = Eigen::Vector3d::UnitZ();
+    EXPECT_NEAR(modeDisplacementAtSize(a, 1, 0.003, L).z(), 0.003 / L, 1e-17);
+    a.eigenvectors.col(2) = Eigen::Vector3d::UnitX();
+    EXPECT_EQ(modeDisplacementAtSize(a, 2, 0.003, L), Eigen::Vector3d(0.003, 0.0, 0.0));
+    // The size is the farthest contact from the object frame.
+    double farthest = 0.0;
+    for (const PlacedContact& pc : placedContacts(g)) {
+        farthest = std::max(farthest, (pc.point() - Eigen::Vector2d(g.objectPose.x, g.objectPose.y)).norm());
+    }
+    EXPECT_EQ(L, farthest);
 }

@@ -13,6 +13,7 @@
 #include "commands/ValueCommands.h"
 #include "document/LayoutChecker.h"
 #include "mechanics/FirstOrderMotion.h"
+#include "mechanics/SensitivityRanking.h"
 #include "panels/ChecksPanel.h"
 #include "panels/SensitivityTable.h"
 #include "panels/plots/EigenvaluePlot.h"
@@ -43,7 +44,7 @@ private slots:
     void animationFirstOrderMotionIsQTimesTheObjectDisplacement();
     void animationFrameDrawsTheMovedGrasp();
     void sensitivityArrowsAreDrawnAndColouredBySign();
-    void sensitivityTableIsSortedByEffectOnTheWeakestEigenvalue();
+    void sensitivityTableIsRankedByRelativeEffectOnTheWeakestEigenvalue();
     void plotsShowTheirDataAndExportPngSvgPdf();
     void sweepRunsOffTheGuiThreadAndShadesTheUnstableRegion();
     void balanceForcesIsOneUndoStepAndUndoRestoresTheFile();
@@ -133,7 +134,17 @@ void AnalysisViewsTest::animationFirstOrderMotionIsQTimesTheObjectDisplacement()
         animator.step(); // active, a quarter of nothing yet: move to the peak
         animator.setPhase(std::numbers::pi / 2.0);
         const Eigen::Vector3d eps = animator.displacement();
-        QVERIFY((eps - 0.004 * a.eigenvectors.col(mode)).norm() < 1e-15);
+        // Along v_p, scaled so that the object's edge (its farthest contact, L from its frame)
+        // moves by the amplitude: |(eps_x, eps_y, L eps_zeta)| = a.
+        const double L = objectSize(doc.grasp());
+        const Eigen::Vector3d v = a.eigenvectors.col(mode);
+        QVERIFY(std::abs(eps.normalized().dot(v.normalized())) > 1.0 - 1e-12);
+        QVERIFY(std::abs(std::hypot(std::hypot(eps.x(), eps.y()), L * eps.z()) - 0.004) < 1e-15);
+        if (mode == 0) {
+            // The paper's weakest mode is a rotation: 4 mm at the edge is a visible turn, not the
+            // 4 mrad (0.2 degrees) that looked static.
+            QVERIFY2(std::abs(eps.z()) > 0.1, qPrintable(QString::number(eps.z())));
+        }
         const std::vector<FingerDisplacement> d = animator.fingerDisplacements(eps);
         QCOMPARE(d.size(), a.fingers.size());
         for (std::size_t i = 0; i < d.size(); ++i) {
@@ -221,9 +232,51 @@ void AnalysisViewsTest::sensitivityArrowsAreDrawnAndColouredBySign()
     const QString tip = overlay->toolTipAt(from, state);
     QVERIFY2(tip.contains(QStringLiteral("fingers[")), qPrintable(tip));
     with.save(QDir::temp().filePath(QStringLiteral("prehensile-arrows-test.png")));
+
+    // Sized relative to the grasp: the longest arrow is 0.3 of the grasp's size on screen (70 px
+    // at most), and zoomed out four times every arrow is four times shorter (fixed pixel lengths
+    // dwarfed the grasp at low zoom).
+    auto lengths = [&](const CanvasState& at) {
+        std::vector<double> out;
+        for (const auto& arr : overlay->arrows()) {
+            const QPointF d = overlay->tipPx(arr, at) - at.view.toPx(arr.anchor);
+            out.push_back(std::hypot(d.x(), d.y()));
+        }
+        return out;
+    };
+    const std::vector<double> near = lengths(state);
+    const double longest = *std::max_element(near.begin(), near.end());
+    const double expected = std::min(SensitivityOverlay::maxArrowFraction * overlay->graspSize() * state.view.scale,
+                                     SensitivityOverlay::maxArrowPx);
+    QVERIFY2(std::abs(longest - expected) < 1e-6 * expected,
+             qPrintable(QStringLiteral("%1 against %2").arg(longest).arg(expected)));
+    CanvasState far = state;
+    far.view.scale = state.view.scale / 4.0;
+    const std::vector<double> farther = lengths(far);
+    const double farLongest = *std::max_element(farther.begin(), farther.end());
+    const double farExpected = std::clamp(SensitivityOverlay::maxArrowFraction * overlay->graspSize() * far.view.scale,
+                                          8.0, SensitivityOverlay::maxArrowPx);
+    QVERIFY2(std::abs(farLongest - farExpected) < 1e-6 * farExpected,
+             qPrintable(QStringLiteral("%1 against %2").arg(farLongest).arg(farExpected)));
+    QVERIFY(farLongest < longest);
+    for (std::size_t i = 0; i < near.size(); ++i) { // the same proportions at both zooms
+        QVERIFY(std::abs(farther[i] * longest - near[i] * farLongest) < 1e-6 * longest * farLongest);
+    }
+    // The letters never overlap, at either zoom, and most of them find a place.
+    for (const CanvasState& at : {state, far}) {
+        const std::vector<QRectF> boxes = overlay->labelBoxes(at);
+        int placed = 0;
+        for (std::size_t i = 0; i < boxes.size(); ++i) {
+            placed += boxes[i].isNull() ? 0 : 1;
+            for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+                QVERIFY(boxes[i].isNull() || boxes[j].isNull() || !boxes[i].intersects(boxes[j]));
+            }
+        }
+        QVERIFY2(placed >= static_cast<int>(boxes.size()) / 2, qPrintable(QString::number(placed)));
+    }
 }
 
-void AnalysisViewsTest::sensitivityTableIsSortedByEffectOnTheWeakestEigenvalue()
+void AnalysisViewsTest::sensitivityTableIsRankedByRelativeEffectOnTheWeakestEigenvalue()
 {
     GraspDocument doc;
     loadPaperExample(doc);
@@ -231,9 +284,22 @@ void AnalysisViewsTest::sensitivityTableIsSortedByEffectOnTheWeakestEigenvalue()
     const Analysis& a = doc.analysis();
     QCOMPARE(table.rowCount(), static_cast<int>(a.sensitivities.size()));
     for (int r = 1; r < table.rowCount(); ++r) {
-        QVERIFY(std::abs(table.weakestDerivativeAt(r - 1)) >= std::abs(table.weakestDerivativeAt(r)));
+        QVERIFY(std::abs(table.relativeAt(r - 1)) >= std::abs(table.relativeAt(r)));
     }
-    QVERIFY(table.pathAt(0).startsWith(QStringLiteral("fingers[")));
+    // Named in words, the path behind it; the relative sensitivity is (p / lambda_1) d lambda_1 / dp.
+    for (int r = 0; r < table.rowCount(); ++r) {
+        QVERIFY(table.pathAt(r).startsWith(QStringLiteral("fingers[")));
+        QVERIFY2(!table.labelAt(r).contains(QStringLiteral("fingers[")), qPrintable(table.labelAt(r)));
+    }
+    const Sensitivity* top = nullptr;
+    for (const Sensitivity& s : a.sensitivities) {
+        if (QString::fromStdString(parameterPath(s)) == table.pathAt(0)) {
+            top = &s;
+        }
+    }
+    QVERIFY(top != nullptr);
+    const double expected = parameterValue(*top, doc.grasp()) / a.eigenvalues(0) * top->eigenvalueDerivatives(0);
+    QCOMPARE(table.relativeAt(0), expected);
 }
 
 void AnalysisViewsTest::plotsShowTheirDataAndExportPngSvgPdf()
@@ -259,6 +325,15 @@ void AnalysisViewsTest::plotsShowTheirDataAndExportPngSvgPdf()
             QVERIFY(QFileInfo(path).size() > 500);
         }
     }
+    // lambda_1 of the paper's grasp is a rotation, 0.0064 Nm/rad beside 620 N/m: on its own axis
+    // its bar fills most of the plot's height instead of lying flat at zero.
+    QCOMPARE(bars.axisOf(0), bars.plot()->yAxis2);
+    QCOMPARE(bars.axisOf(1), bars.plot()->yAxis);
+    QCOMPARE(bars.axisOf(2), bars.plot()->yAxis);
+    grabPlot(bars.plot());
+    const double lambda1 = doc.analysis().eigenvalues(0);
+    const double barPx = bars.plot()->yAxis2->coordToPixel(0.0) - bars.plot()->yAxis2->coordToPixel(lambda1);
+    QVERIFY2(barPx > 0.6 * bars.plot()->axisRect()->height(), qPrintable(QString::number(barPx)));
     bars.setLogScale(true);
     QVERIFY(countPixels(grabPlot(bars.plot()), bars.plot()->axisRect()->rect(),
                         [](QColor c) { return c.saturation() > 80; }) > 800);
@@ -295,12 +370,26 @@ void AnalysisViewsTest::sweepRunsOffTheGuiThreadAndShadesTheUnstableRegion()
     const QImage image = grabPlot(sweep.plot());
     const QRect inner = sweep.plot()->axisRect()->rect().adjusted(2, 2, -2, -2);
     QVERIFY(countPixels(image, inner, [](QColor c) { return c.saturation() > 80; }) > 800);
-    if (!r.zeroCrossings.empty()) {
-        // The shaded region: pale red pixels where lambda_1 < 0.
-        QVERIFY(countPixels(image, inner, [](QColor c) {
-                    return c.red() > 230 && c.green() < 235 && c.green() > 170 && c.blue() > 170 && c.blue() < 235;
-                }) > 1000);
+    // Stability is lost on the way (kappa_o lowers lambda_1): the crossing is found and the
+    // region beyond it shaded, pale red pixels where lambda_1 < 0.
+    QVERIFY(!r.zeroCrossings.empty());
+    QVERIFY(countPixels(image, inner, [](QColor c) {
+                return c.red() > 230 && c.green() < 235 && c.green() > 170 && c.blue() > 170 && c.blue() < 235;
+            }) > 1000);
+    // lambda_1 has its own axis, ranged from its own values with 0 in view.
+    QCOMPARE(sweep.plot()->graph(0)->valueAxis(), sweep.plot()->yAxis2);
+    double lo1 = 0.0;
+    double hi1 = 0.0;
+    for (const SweepPoint& pt : r.points) {
+        if (pt.valid) {
+            lo1 = std::min(lo1, pt.eigenvalues(0));
+            hi1 = std::max(hi1, pt.eigenvalues(0));
+        }
     }
+    const QCPRange range1 = sweep.plot()->yAxis2->range();
+    QVERIFY(range1.lower <= lo1 && range1.upper >= hi1);
+    QVERIFY(range1.size() <= 1.2 * (hi1 - lo1));
+
     image.save(QDir::temp().filePath(QStringLiteral("prehensile-sweep-test.png")));
 }
 

@@ -252,7 +252,11 @@ void CanvasInteractionTest::analysisPanelShowsExactlyWhatAnalyzeGives()
         check(panel.eigenTable()->item(p, 0), expected.eigenvalues(p), scales.stiffness);
         QCOMPARE(panel.eigenTable()->item(p, 1)->text(), AnalysisFormat::eigenvalueUnit(expected.eigenvectors.col(p)));
         for (int k = 0; k < 3; ++k) {
-            check(panel.eigenTable()->item(p, 2 + k), expected.eigenvectors(k, p), 1.0);
+            // A unit vector's components to four decimals; every digit in the tooltip.
+            QTableWidgetItem* item = panel.eigenTable()->item(p, 2 + k);
+            QCOMPARE(item->text(), AnalysisFormat::unitComponent(expected.eigenvectors(k, p)));
+            QVERIFY(std::abs(item->text().toDouble() - expected.eigenvectors(k, p)) <= 5e-5);
+            QCOMPARE(item->toolTip().toDouble(), expected.eigenvectors(k, p));
         }
     }
     QCOMPARE(panel.torqueTable()->rowCount(), static_cast<int>(expected.fingers.size()));

@@ -13,6 +13,12 @@ QString AnalysisFormat::number(double value, double scale)
     return QString::number(value, 'g', 6);
 }
 
+QString AnalysisFormat::unitComponent(double value)
+{
+    const QString shown = QString::number(value, 'f', 4);
+    return shown == QStringLiteral("-0.0000") ? QStringLiteral("0.0000") : shown;
+}
+
 QString AnalysisFormat::stiffnessUnit(int row, int column)
 {
     const int rotations = (row == 2 ? 1 : 0) + (column == 2 ? 1 : 0);

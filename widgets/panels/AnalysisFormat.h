@@ -14,6 +14,8 @@ public:
     /// Six significant digits. Round-off below 1e-12 of `scale` (the size of the quantity it
     /// belongs to, e.g. max |H|) is shown as "0": it is not a digit the analysis resolves.
     static QString number(double value, double scale = 0.0);
+    /// A component of a unit vector: four decimals ("0.0001", "-1.0000"; never "-0.0000").
+    static QString unitComponent(double value);
     /// Unit of H^fs entry (r, c): N/m, N/rad or Nm/rad.
     static QString stiffnessUnit(int row, int column);
     /// Unit of an eigenvalue, from its eigenvector: N/m when translation dominates, else Nm/rad.

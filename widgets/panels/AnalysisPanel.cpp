@@ -43,7 +43,7 @@ QTableWidget* makeTable(const QString& name, int rows, int columns, const QStrin
     return t;
 }
 
-void setCell(QTableWidget* t, int r, int c, const QString& text)
+void setCell(QTableWidget* t, int r, int c, const QString& text, const QString& exact = {})
 {
     auto* item = t->item(r, c);
     if (item == nullptr) {
@@ -54,6 +54,15 @@ void setCell(QTableWidget* t, int r, int c, const QString& text)
     if (item->text() != text) {
         item->setText(text);
     }
+    if (item->toolTip() != exact) {
+        item->setToolTip(exact);
+    }
+}
+
+/// Every digit of a double, for a cell's tooltip.
+QString exactly(double value)
+{
+    return QString::number(value, 'g', 17);
 }
 
 QLabel* heading(const QString& text)
@@ -146,15 +155,17 @@ AnalysisPanel::AnalysisPanel(GraspDocument* document, QWidget* parent)
                        {QStringLiteral("λ"), QStringLiteral("unit"), QStringLiteral("vₓ"), QStringLiteral("v_y"),
                         QStringLiteral("v_ζ")},
                        {QStringLiteral("1"), QStringLiteral("2"), QStringLiteral("3")});
+    eigen_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     eigen_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
     torques_ = makeTable(QStringLiteral("torques"), 0, 0, {}, {});
+    // The eigenvalues first: they decide the verdict, and they are in view without scrolling.
+    numbers->addWidget(heading(tr("Eigenvalues and eigenvectors")));
+    numbers->addWidget(eigen_);
     numbers->addWidget(heading(tr("Wrench G<sup>fs</sup>")));
     numbers->addWidget(wrench_);
     numbers->addWidget(heading(tr("Grasp stiffness H<sup>fs</sup> &nbsp;<span style='font-weight:normal'>"
                                   "(N/m, N/rad, Nm/rad)</span>")));
     numbers->addWidget(stiffness_);
-    numbers->addWidget(heading(tr("Eigenvalues and eigenvectors")));
-    numbers->addWidget(eigen_);
     numbers->addWidget(heading(tr("Joint pre-torques τ<sub>a</sub> &nbsp;<span style='font-weight:normal'>"
                                   "(Nm revolute, N prismatic)</span>")));
     numbers->addWidget(torques_);
@@ -241,17 +252,19 @@ void AnalysisPanel::showAnalysis()
     numbers_->setVisible(true);
     const Scales scales = scalesOf(a, document_->grasp());
     for (int c = 0; c < 3; ++c) {
-        setCell(wrench_, 0, c, AnalysisFormat::number(a.wrench(c), scales.force));
+        setCell(wrench_, 0, c, AnalysisFormat::number(a.wrench(c), scales.force), exactly(a.wrench(c)));
         for (int r = 0; r < 3; ++r) {
-            setCell(stiffness_, r, c, AnalysisFormat::number(a.stiffness(r, c), scales.stiffness));
+            setCell(stiffness_, r, c, AnalysisFormat::number(a.stiffness(r, c), scales.stiffness),
+                    exactly(a.stiffness(r, c)));
         }
     }
     for (int p = 0; p < 3; ++p) {
         const Eigen::Vector3d v = a.eigenvectors.col(p);
-        setCell(eigen_, p, 0, AnalysisFormat::number(a.eigenvalues(p), scales.stiffness));
+        setCell(eigen_, p, 0, AnalysisFormat::number(a.eigenvalues(p), scales.stiffness), exactly(a.eigenvalues(p)));
         setCell(eigen_, p, 1, AnalysisFormat::eigenvalueUnit(v));
         for (int k = 0; k < 3; ++k) {
-            setCell(eigen_, p, 2 + k, AnalysisFormat::number(v(k), 1.0));
+            // Components of a unit vector to four decimals (they fit the column); all digits in the tooltip.
+            setCell(eigen_, p, 2 + k, AnalysisFormat::unitComponent(v(k)), exactly(v(k)));
         }
         // Green positive, red negative, amber for a zero (marginal) mode.
         const QString shown = eigen_->item(p, 0)->text();

@@ -28,8 +28,10 @@ ModeAnimationPanel::ModeAnimationPanel(GraspDocument* document, ModeAnimator* an
     amplitude_->setRange(0.05, 100.0);
     amplitude_->setDecimals(2);
     amplitude_->setValue(animator_->amplitude() * 1000.0);
-    amplitude_->setSuffix(tr(" mm / mrad"));
-    amplitude_->setToolTip(tr("a of eps = a v_p; v_p is a unit vector of (m, m, rad)"));
+    amplitude_->setSuffix(tr(" mm"));
+    amplitude_->setToolTip(tr("How far the object's edge moves: eps = a v_p / |(v_x, v_y, L v_ζ)|, L the distance "
+                              "from the object frame to its farthest contact, so a rotation mode turns the object "
+                              "by a / L"));
     speed_->setRange(5, 300); // cycles per second × 100
     speed_->setValue(static_cast<int>(animator_->speed() * 100.0));
     auto* buttons = new QHBoxLayout;

@@ -12,7 +12,7 @@ namespace prehensile::widgets {
 PropertyPage::PropertyPage(GraspDocument* document, const QString& title, QWidget* parent)
     : QWidget(parent), document_(document), outer_(new QVBoxLayout(this)), form_(new QFormLayout)
 {
-    outer_->setContentsMargins(10, 8, 10, 8);
+    outer_->setContentsMargins(8, 8, 8, 8);
     auto* heading = new QLabel(title, this);
     QFont font = heading->font();
     font.setBold(true);

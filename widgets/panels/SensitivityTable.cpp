@@ -1,7 +1,7 @@
 #include "panels/SensitivityTable.h"
 
 #include "document/GraspDocument.h"
-#include "mechanics/ParameterPath.h"
+#include "mechanics/SensitivityRanking.h"
 #include "panels/AnalysisFormat.h"
 
 #include <QHeaderView>
@@ -11,15 +11,15 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace prehensile::widgets {
 
 namespace {
 
-enum Column { Parameter, Value, Unit, Weakest, Second, Third, ColumnCount };
+enum Column { Parameter, Value, Relative, ColumnCount };
 
 constexpr int sensitivityRole = Qt::UserRole + 1;
+constexpr int pathRole = Qt::UserRole + 2;
 
 } // namespace
 
@@ -33,17 +33,26 @@ SensitivityTable::SensitivityTable(GraspDocument* document, QWidget* parent)
     note_->setTextFormat(Qt::RichText);
     layout->addWidget(note_);
     table_->setColumnCount(ColumnCount);
-    table_->setHorizontalHeaderLabels(
-        {tr("Parameter"), tr("Value"), tr("Unit"), tr("dλ₁/dp (λ_min)"), tr("dλ₂/dp"), tr("dλ₃/dp")});
+    table_->setHorizontalHeaderLabels({tr("Parameter"), tr("Value"), tr("Effect on λ₁")});
+    table_->horizontalHeaderItem(Relative)->setToolTip(
+        tr("Relative sensitivity (p / λ₁) dλ₁/dp: a 1 % increase of p changes λ₁ by about this many per cent. "
+           "Unit-free, so parameters of different units compare; the table is ranked by its size."));
     table_->verticalHeader()->setVisible(false);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
     table_->setAlternatingRowColors(true);
+    table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    table_->setTextElideMode(Qt::ElideMiddle);
+    table_->setWordWrap(false);
+    table_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 8);
+    // The name takes the width the numbers leave; the numbers are sized from the first rows
+    // only (a grasp at the file limits has 7,200 rows).
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    // Columns are sized from the first rows only: a grasp at the file limits has 7,200 rows.
+    table_->horizontalHeader()->setSectionResizeMode(Parameter, QHeaderView::Stretch);
     table_->horizontalHeader()->setResizeContentsPrecision(200);
-    table_->horizontalHeader()->setStretchLastSection(true);
+    table_->horizontalHeader()->setStretchLastSection(false);
     layout->addWidget(table_, 1);
     pending_ = new QTimer(this);
     pending_->setSingleShot(true);
@@ -95,13 +104,19 @@ int SensitivityTable::rowCount() const
 QString SensitivityTable::pathAt(int row) const
 {
     flush();
+    return table_->item(row, Parameter)->data(pathRole).toString();
+}
+
+QString SensitivityTable::labelAt(int row) const
+{
+    flush();
     return table_->item(row, Parameter)->text();
 }
 
-double SensitivityTable::weakestDerivativeAt(int row) const
+double SensitivityTable::relativeAt(int row) const
 {
     flush();
-    return table_->item(row, Weakest)->data(Qt::UserRole).toDouble();
+    return table_->item(row, Relative)->data(Qt::UserRole).toDouble();
 }
 
 void SensitivityTable::rebuild()
@@ -115,53 +130,62 @@ void SensitivityTable::rebuild()
         note_->setText(tr("<span style='color:gray'>No analysis: the grasp is degenerate.</span>"));
         return;
     }
-    std::vector<int> order(a.sensitivities.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
-        return std::abs(a.sensitivities[x].eigenvalueDerivatives(0)) >
-               std::abs(a.sensitivities[y].eigenvalueDerivatives(0));
-    });
-    Grasp copy = document_->grasp();
+    const Grasp& g = document_->grasp();
+    const std::vector<RankedSensitivity> ranked = rankSensitivities(a, g);
     double maxEffect = 0.0;
-    for (const Sensitivity& s : a.sensitivities) {
-        maxEffect = std::max(maxEffect, std::abs(s.eigenvalueDerivatives(0)));
+    for (const RankedSensitivity& r : ranked) {
+        if (std::isfinite(r.relative)) {
+            maxEffect = std::max(maxEffect, std::abs(r.relative));
+        }
     }
+    const QString lambdaUnit = AnalysisFormat::eigenvalueUnit(a.eigenvectors.col(0));
     // Filled with the columns fixed and sized once at the end: with ResizeToContents every
     // setItem re-measured its column, quadratic in the rows (minutes at the file limits).
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Fixed);
     table_->setUpdatesEnabled(false);
-    table_->setRowCount(static_cast<int>(order.size()));
-    for (int row = 0; row < static_cast<int>(order.size()); ++row) {
-        const Sensitivity& s = a.sensitivities[order[row]];
-        const std::string path = parameterPath(s);
-        auto* name = new QTableWidgetItem(QString::fromStdString(path));
-        name->setData(sensitivityRole, order[row]);
+    table_->setRowCount(static_cast<int>(ranked.size()));
+    for (int row = 0; row < static_cast<int>(ranked.size()); ++row) {
+        const RankedSensitivity& r = ranked[static_cast<std::size_t>(row)];
+        const Sensitivity& s = a.sensitivities[static_cast<std::size_t>(r.index)];
+        const QString path = QString::fromStdString(parameterPath(s));
+        const QString unit = QString::fromUtf8(parameterUnit(s, g));
+        auto* name = new QTableWidgetItem(QString::fromStdString(parameterLabel(s, g)));
+        name->setData(sensitivityRole, r.index);
+        name->setData(pathRole, path);
+        name->setToolTip(tr("%1\np = %2 %3\ndλ₁/dp = %4, dλ₂/dp = %5, dλ₃/dp = %6 (%7 per %3)")
+                             .arg(path)
+                             .arg(r.value, 0, 'g', 6)
+                             .arg(unit)
+                             .arg(s.eigenvalueDerivatives(0), 0, 'g', 4)
+                             .arg(s.eigenvalueDerivatives(1), 0, 'g', 4)
+                             .arg(s.eigenvalueDerivatives(2), 0, 'g', 4)
+                             .arg(lambdaUnit));
         table_->setItem(row, Parameter, name);
-        const ParameterResolution r = resolveParameter(copy, path);
-        table_->setItem(row, Value,
-                        new QTableWidgetItem(r.ok() ? QString::number(r.ref.value(), 'g', 5) : QStringLiteral("—")));
-        table_->setItem(row, Unit, new QTableWidgetItem(QString::fromUtf8(parameterUnit(s, document_->grasp()))));
-        for (int p = 0; p < 3; ++p) {
-            const double d = s.eigenvalueDerivatives(p);
-            auto* item = new QTableWidgetItem(AnalysisFormat::number(d, maxEffect));
-            item->setData(Qt::UserRole, d);
-            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-            if (p == 0 && maxEffect > 0.0) {
-                // Blue: raising p raises lambda_min (helps); red: it lowers it.
-                const double rel = std::abs(d) / maxEffect;
-                QColor c = d >= 0 ? QColor(0x1c, 0x64, 0xd8) : QColor(0xd6, 0x2b, 0x2b);
-                c.setAlphaF(static_cast<float>(0.08 + 0.35 * rel));
-                item->setBackground(c);
-            }
-            table_->setItem(row, Weakest + p, item);
+        auto* value = new QTableWidgetItem(QStringLiteral("%1 %2").arg(r.value, 0, 'g', 4).arg(unit));
+        value->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        table_->setItem(row, Value, value);
+        auto* relative =
+            new QTableWidgetItem(std::isfinite(r.relative) ? QString::number(r.relative, 'f', 3) : QStringLiteral("—"));
+        relative->setData(Qt::UserRole, r.relative);
+        relative->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        if (std::isfinite(r.relative) && maxEffect > 0.0) {
+            // Blue: raising p raises lambda_1 (helps); red: it lowers it.
+            const double rel = std::abs(r.relative) / maxEffect;
+            QColor c = r.relative >= 0 ? QColor(0x1c, 0x64, 0xd8) : QColor(0xd6, 0x2b, 0x2b);
+            c.setAlphaF(static_cast<float>(0.08 + 0.35 * rel));
+            relative->setBackground(c);
         }
+        relative->setToolTip(name->toolTip());
+        table_->setItem(row, Relative, relative);
     }
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table_->horizontalHeader()->setSectionResizeMode(Parameter, QHeaderView::Stretch);
     table_->setUpdatesEnabled(true);
-    note_->setText(tr("d λ<sub>p</sub> / dp for every parameter, largest effect on λ<sub>min</sub> first. "
-                      "<span style='color:#1c64d8'>Blue</span>: increasing p stiffens the weakest mode; "
-                      "<span style='color:#d62b2b'>red</span>: it weakens it. λ<sub>1</sub> is in %1.")
-                       .arg(AnalysisFormat::eigenvalueUnit(a.eigenvectors.col(0))));
+    note_->setText(tr("Ranked by effect on λ<sub>1</sub>: (p / λ<sub>1</sub>) dλ<sub>1</sub>/dp, the per cent "
+                      "change of λ<sub>1</sub> for 1 % more p. <span style='color:#1c64d8'>Blue</span> stiffens "
+                      "the weakest mode, <span style='color:#d62b2b'>red</span> weakens it. λ<sub>1</sub> = %1 %2.")
+                       .arg(a.eigenvalues(0), 0, 'g', 4)
+                       .arg(lambdaUnit));
 }
 
 } // namespace prehensile::widgets

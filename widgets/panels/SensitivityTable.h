@@ -10,9 +10,10 @@ namespace prehensile::widgets {
 
 class GraspDocument;
 
-/// Every parameter the analysis differentiates (eq. 34-38) with d lambda_p / dp for the three
-/// eigenvalues, sorted by |d lambda_min / dp| (largest effect first), its current value and unit.
-/// Clicking a row selects the contact or joint the parameter belongs to.
+/// Every parameter the analysis differentiates (eq. 34-38), named in words (the project-file path
+/// and the d lambda_p / dp in the tooltip), with its value and its relative sensitivity
+/// (p / lambda_1) d lambda_1 / dp (the ranking: unit-free, largest effect first;
+/// rankSensitivities). Clicking a row selects the contact or joint the parameter belongs to.
 class SensitivityTable : public QWidget {
     Q_OBJECT
 public:
@@ -21,8 +22,10 @@ public:
     int rowCount() const;
     /// The project-file path of row `row`.
     QString pathAt(int row) const;
-    /// d lambda_min / dp of row `row`.
-    double weakestDerivativeAt(int row) const;
+    /// The parameter of row `row` in words.
+    QString labelAt(int row) const;
+    /// (p / lambda_1) d lambda_1 / dp of row `row` (NaN when lambda_1 = 0).
+    double relativeAt(int row) const;
 
 protected:
     void showEvent(QShowEvent* event) override;

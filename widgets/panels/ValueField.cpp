@@ -39,9 +39,9 @@ ValueField::ValueField(const FieldSpec& spec, QWidget* parent)
     layout->setSpacing(8);
     spin_->setKeyboardTracking(false);
     spin_->setAlignment(Qt::AlignRight);
-    spin_->setMinimumWidth(118);
+    spin_->setMinimumWidth(96);
     slider_->setRange(0, sliderSteps);
-    slider_->setMinimumWidth(80);
+    slider_->setMinimumWidth(48);
     slider_->setToolTip(tr("Drag to change the value; hold Shift for fine control (%1 times finer)").arg(fineFactor));
     slider_->installEventFilter(this);
     layout->addWidget(spin_, 3);

@@ -37,28 +37,19 @@ AnalysisViews::AnalysisViews(QMainWindow* window, GraspDocument* document, Grasp
     animationOverlay_ = static_cast<ModeAnimationOverlay*>(
         canvas_->addOverlay(std::make_unique<ModeAnimationOverlay>(document_, animator_.get())));
 
-    auto* checksPage = new QWidget;
-    auto* checksLayout = new QVBoxLayout(checksPage);
-    checksLayout->setContentsMargins(0, 0, 0, 0);
+    // The docks' arrangement is MainWindow::arrangeDocks (one place for the default layout).
     checks_ = new ChecksPanel(document_, checker_.get());
+    checksDock_ = addDock(checks_, tr("Checks"), QStringLiteral("checksDock"), Qt::RightDockWidgetArea);
     equilibrium_ = new EquilibriumPanel(document_);
-    checksLayout->addWidget(checks_, 1);
-    checksLayout->addWidget(equilibrium_);
-    checksDock_ = addDock(checksPage, tr("Checks"), QStringLiteral("checksDock"), Qt::RightDockWidgetArea);
-    if (auto* analysisDock = window_->findChild<QDockWidget*>(QStringLiteral("analysisDock"))) {
-        window_->splitDockWidget(analysisDock, checksDock_, Qt::Vertical);
-        window_->resizeDocks({analysisDock, checksDock_}, {560, 320}, Qt::Vertical);
-    }
+    equilibriumDock_ =
+        addDock(equilibrium_, tr("Equilibrium"), QStringLiteral("equilibriumDock"), Qt::RightDockWidgetArea);
     connect(equilibrium_, &EquilibriumPanel::status, this, &AnalysisViews::status);
-
     sensitivityDock_ = addDock(buildSensitivityPage(), tr("Sensitivities"), QStringLiteral("sensitivityDock"),
                                Qt::RightDockWidgetArea);
-    window_->tabifyDockWidget(checksDock_, sensitivityDock_);
-    checksDock_->raise();
     modeDock_ = addDock(new ModeAnimationPanel(document_, animator_.get()), tr("Mode Animation"),
                         QStringLiteral("modeDock"), Qt::LeftDockWidgetArea);
     plots_ = new PlotsPanel(document_);
-    plotsDock_ = addDock(plots_, tr("Plots"), QStringLiteral("plotsDock"), Qt::BottomDockWidgetArea);
+    plotsDock_ = addDock(plots_, tr("Plots"), QStringLiteral("plotsDock"), Qt::RightDockWidgetArea);
     connect(plots_, &PlotsPanel::status, this, &AnalysisViews::status);
 }
 
@@ -100,7 +91,7 @@ AnalysisViews::~AnalysisViews() = default;
 void AnalysisViews::deleteDocks()
 {
     animator_->stop();
-    for (QDockWidget** d : {&checksDock_, &sensitivityDock_, &plotsDock_, &modeDock_}) {
+    for (QDockWidget** d : {&checksDock_, &equilibriumDock_, &sensitivityDock_, &plotsDock_, &modeDock_}) {
         delete *d;
         *d = nullptr;
     }

@@ -68,6 +68,7 @@ private:
     ModeAnimationOverlay* animationOverlay_ = nullptr;
     SensitivityTable* sensitivityTable_ = nullptr;
     PlotsPanel* plots_ = nullptr;
+    QDockWidget* equilibriumDock_ = nullptr;
     QDockWidget* sensitivityDock_ = nullptr;
     QDockWidget* plotsDock_ = nullptr;
     QDockWidget* modeDock_ = nullptr;

@@ -22,6 +22,7 @@
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLayout>
 #include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -32,6 +33,7 @@
 #include <QToolBar>
 #include <QUndoStack>
 #include <QUndoView>
+#include <algorithm>
 
 namespace prehensile::widgets {
 
@@ -96,6 +98,7 @@ MainWindow::MainWindow()
     connect(document_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateActions);
 
     resize(1400, 880);
+    arrangeDocks();
     readSettings();
     rebuildRecentMenu();
     rebuildExampleMenu();
@@ -162,6 +165,9 @@ void MainWindow::createActions()
     zoomOutAction_ = make(tr("Zoom &Out"), QKeySequence::ZoomOut);
     darkAction_ = make(tr("&Dark Theme"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_D));
     darkAction_->setCheckable(true);
+    resetLayoutAction_ = make(tr("&Reset Layout"), {});
+    resetLayoutAction_->setObjectName(QStringLiteral("resetLayoutAction"));
+    connect(resetLayoutAction_, &QAction::triggered, this, &MainWindow::arrangeDocks);
     aboutAction_ = make(tr("&About Prehensile"), {});
     for (QAction* a : {addFingerAction_, addJointAction_, addContactAction_, removeAction_, fitAction_, zoomInAction_,
                        zoomOutAction_}) {
@@ -233,6 +239,7 @@ void MainWindow::createMenus()
     view->addAction(zoomOutAction_);
     view->addSeparator();
     view->addAction(darkAction_);
+    view->addAction(resetLayoutAction_);
     view->addSeparator();
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -279,9 +286,56 @@ void MainWindow::createDocks()
     propertiesDock_ = dock(properties_, tr("Properties"), QStringLiteral("propertiesDock"), Qt::LeftDockWidgetArea);
     historyDock_ = dock(history, tr("History"), QStringLiteral("historyDock"), Qt::LeftDockWidgetArea);
     analysisDock_ = dock(analysis_, tr("Analysis"), QStringLiteral("analysisDock"), Qt::RightDockWidgetArea);
+}
+
+void MainWindow::arrangeDocks()
+{
+    // Two columns round the canvas, which keeps the largest area: the selection's properties over
+    // History | Mode Animation on the left; the verdict and eigenvalues over Checks | Equilibrium |
+    // Sensitivities | Plots on the right. Column widths follow the window (1280 to 1680 px wide).
+    auto named = [this](const char* name) { return findChild<QDockWidget*>(QString::fromLatin1(name)); };
+    QDockWidget* mode = named("modeDock");
+    QDockWidget* checks = named("checksDock");
+    QDockWidget* equilibrium = named("equilibriumDock");
+    QDockWidget* sensitivity = named("sensitivityDock");
+    QDockWidget* plots = named("plotsDock");
+    for (QDockWidget* d :
+         {propertiesDock_, historyDock_, mode, analysisDock_, checks, equilibrium, sensitivity, plots}) {
+        if (d == nullptr) {
+            return; // the analysis views are not built yet
+        }
+        d->setFloating(false);
+        d->show();
+    }
+    addDockWidget(Qt::LeftDockWidgetArea, propertiesDock_);
     splitDockWidget(propertiesDock_, historyDock_, Qt::Vertical);
-    resizeDocks({propertiesDock_, analysisDock_}, {360, 480}, Qt::Horizontal);
-    resizeDocks({propertiesDock_, historyDock_}, {680, 140}, Qt::Vertical);
+    tabifyDockWidget(historyDock_, mode);
+    addDockWidget(Qt::RightDockWidgetArea, analysisDock_);
+    splitDockWidget(analysisDock_, checks, Qt::Vertical);
+    tabifyDockWidget(checks, equilibrium);
+    tabifyDockWidget(equilibrium, sensitivity);
+    tabifyDockWidget(sensitivity, plots);
+    historyDock_->raise();
+    checks->raise();
+    if (layout() != nullptr) {
+        layout()->activate();
+    }
+    const int w = width();
+    const int h = std::max(canvas_->height(), 300); // the height of the dock columns
+    const int left = std::clamp(static_cast<int>(0.25 * w), 320, 380);
+    const int right = std::clamp(static_cast<int>(0.29 * w), 370, 500);
+    resizeDocks({propertiesDock_, analysisDock_}, {left, right}, Qt::Horizontal);
+    resizeDocks({propertiesDock_, historyDock_}, {h * 3 / 5, h * 2 / 5}, Qt::Vertical);
+    resizeDocks({analysisDock_, checks}, {h / 2, h / 2}, Qt::Vertical);
+}
+
+void MainWindow::showEvent(QShowEvent* event)
+{
+    QMainWindow::showEvent(event);
+    if (!docksPlaced_) {
+        docksPlaced_ = true;
+        arrangeDocks(); // for the size the window is shown at
+    }
 }
 
 void MainWindow::openPaperExample()
@@ -398,7 +452,8 @@ void MainWindow::readSettings()
 {
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    // A saved arrangement of this layout's version; else the default, placed at the first show.
+    docksPlaced_ = restoreState(settings.value(QStringLiteral("window/state")).toByteArray(), dockStateVersion);
     setDarkTheme(settings.value(QStringLiteral("window/dark"), false).toBool());
     document_->setKeepFingersClosed(settings.value(QStringLiteral("edit/keepFingersClosed"), false).toBool());
 }
@@ -407,7 +462,7 @@ void MainWindow::writeSettings()
 {
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
-    settings.setValue(QStringLiteral("window/state"), saveState());
+    settings.setValue(QStringLiteral("window/state"), saveState(dockStateVersion));
     settings.setValue(QStringLiteral("window/dark"), darkAction_->isChecked());
     settings.setValue(QStringLiteral("edit/keepFingersClosed"), document_->keepsFingersClosed());
 }

@@ -61,8 +61,12 @@ public:
     /// Null before startRecovery().
     AutosaveController* autosave() const { return autosave_.get(); }
 
+    /// The default arrangement of the docks for the window's size (View > Reset Layout).
+    void arrangeDocks();
+
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
 
 private:
     void createActions();
@@ -91,6 +95,9 @@ private:
     QDockWidget* propertiesDock_ = nullptr;
     QDockWidget* analysisDock_ = nullptr;
     QDockWidget* historyDock_ = nullptr;
+    /// Version of the saved dock arrangement: a state saved by an older layout is not restored.
+    static constexpr int dockStateVersion = 2;
+    bool docksPlaced_ = false; ///< restored from the settings, or arranged at the first show
     QMenu* recentMenu_ = nullptr;
     QMenu* exampleMenu_ = nullptr;
     QLabel* cursorLabel_ = nullptr;
@@ -98,6 +105,7 @@ private:
     QLabel* verdictLabel_ = nullptr;
 
     QAction* newAction_ = nullptr;
+    QAction* resetLayoutAction_ = nullptr;
     QAction* openAction_ = nullptr;
     QAction* saveAction_ = nullptr;
     QAction* saveAsAction_ = nullptr;

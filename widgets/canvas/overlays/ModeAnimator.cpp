@@ -131,7 +131,7 @@ Eigen::Vector3d ModeAnimator::displacement() const
     if (!a.valid()) {
         return Eigen::Vector3d::Zero();
     }
-    return modeDisplacement(a, mode_, amplitude_ * std::sin(phase_));
+    return modeDisplacementAtSize(a, mode_, amplitude_ * std::sin(phase_), objectSize(document_->grasp()));
 }
 
 std::vector<FingerDisplacement> ModeAnimator::fingerDisplacements(const Eigen::Vector3d& eps) const

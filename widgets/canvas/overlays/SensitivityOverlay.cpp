@@ -5,6 +5,7 @@
 #include "canvas/overlays/OverlayPainting.h"
 #include "document/GraspDocument.h"
 #include "geometry/Kinematics.h"
+#include "mechanics/SensitivityRanking.h"
 
 #include <Eigen/Geometry>
 #include <QPainter>
@@ -118,6 +119,10 @@ void SensitivityOverlay::rebuild()
         arrow.translation = toBase * s.direction.head<2>();
         arrow.rotation = s.direction.z();
         arrow.relativeEffect = s.eigenvalueDerivatives(0);
+        // Ranked across families by the unit-free (p / lambda_1) d lambda_1 / dp, as the table.
+        const double e = a.eigenvalues(0) != 0.0 ? parameterValue(s, g) / a.eigenvalues(0) * s.eigenvalueDerivatives(0)
+                                                 : s.eigenvalueDerivatives(0);
+        arrow.rank = std::abs(e);
         maxT[fam] = std::max(maxT[fam], arrow.translation.norm());
         maxR[fam] = std::max(maxR[fam], std::abs(arrow.rotation));
         maxE[fam] = std::max(maxE[fam], std::abs(arrow.relativeEffect));
@@ -128,17 +133,30 @@ void SensitivityOverlay::rebuild()
     // most of a second). The table lists them all.
     constexpr std::size_t maxArrows = 48;
     if (arrows_.size() > maxArrows) {
-        std::partial_sort(
-            arrows_.begin(), arrows_.begin() + maxArrows, arrows_.end(),
-            [](const Arrow& x, const Arrow& y) { return std::abs(x.relativeEffect) > std::abs(y.relativeEffect); });
+        std::partial_sort(arrows_.begin(), arrows_.begin() + maxArrows, arrows_.end(),
+                          [](const Arrow& x, const Arrow& y) { return x.rank > y.rank; });
         arrows_.resize(maxArrows);
     }
+    // The size of the grasp: arrows are drawn in proportion to it, so they shrink with it when the
+    // view zooms out instead of dwarfing it (fixed pixel lengths did).
+    Eigen::Vector2d lo = g.objectPose.x * Eigen::Vector2d::UnitX() + g.objectPose.y * Eigen::Vector2d::UnitY();
+    Eigen::Vector2d hi = lo;
+    for (const Arrow& arrow : arrows_) {
+        lo = lo.cwiseMin(arrow.anchor);
+        hi = hi.cwiseMax(arrow.anchor);
+    }
+    graspSize_ = std::max((hi - lo).norm(), 1e-3);
     for (Arrow& arrow : arrows_) {
         const int fam = static_cast<int>(familyOf(a.sensitivities[arrow.sensitivity].kind));
         arrow.translation = maxT[fam] > 0.0 ? Eigen::Vector2d(arrow.translation / maxT[fam]) : Eigen::Vector2d::Zero();
         arrow.rotation = maxR[fam] > 0.0 ? arrow.rotation / maxR[fam] : 0.0;
         arrow.relativeEffect = maxE[fam] > 0.0 ? std::abs(arrow.relativeEffect) / maxE[fam] : 0.0;
     }
+}
+
+double SensitivityOverlay::longestArrowPx(const CanvasState& state) const
+{
+    return std::clamp(state.view.toPxLength(maxArrowFraction * graspSize_), 8.0, maxArrowPx);
 }
 
 QPointF SensitivityOverlay::tipPx(const Arrow& a, const CanvasState& state) const
@@ -148,9 +166,46 @@ QPointF SensitivityOverlay::tipPx(const Arrow& a, const CanvasState& state) cons
     if (n < 1e-3) {
         return from;
     }
-    const double len = minArrowPx + (maxArrowPx - minArrowPx) * n;
+    const double longest = longestArrowPx(state);
+    const double len = longest * (minArrowFraction + (1.0 - minArrowFraction) * n);
     const Eigen::Vector2d u = a.translation / n;
     return from + QPointF(u.x() * len, -u.y() * len);
+}
+
+std::vector<QRectF> SensitivityOverlay::labelBoxes(const CanvasState& state) const
+{
+    // Each letter beyond its arrow's tip, or turned round the tip (up to half a turn either way)
+    // until it clears the letters placed before it; one that finds no free place is left out
+    // (its arrow still shows its tooltip). Larger effects are placed first.
+    constexpr double half = 7.0;
+    std::vector<QRectF> placed;
+    std::vector<QRectF> boxes(arrows_.size());
+    std::vector<std::size_t> order(arrows_.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        order[i] = i;
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [this](std::size_t x, std::size_t y) { return arrows_[x].rank > arrows_[y].rank; });
+    for (const std::size_t i : order) {
+        const QPointF from = state.view.toPx(arrows_[i].anchor);
+        const QPointF tip = tipPx(arrows_[i], state);
+        const QPointF d = tip - from;
+        const double len = std::hypot(d.x(), d.y());
+        const double base = len > 0.5 ? std::atan2(d.y(), d.x()) : -0.6;
+        const QPointF centre = len > 0.5 ? tip : from;
+        for (int k = 0; k < 9; ++k) {
+            const double turn = (k % 2 == 1 ? 1.0 : -1.0) * ((k + 1) / 2) * std::numbers::pi / 8.0;
+            const double angle = base + turn;
+            const QPointF at = centre + QPointF(std::cos(angle), std::sin(angle)) * (half + 3.0);
+            const QRectF box(at - QPointF(half, half), QSizeF(2 * half, 2 * half));
+            if (std::none_of(placed.begin(), placed.end(), [&](const QRectF& r) { return r.intersects(box); })) {
+                placed.push_back(box);
+                boxes[i] = box;
+                break;
+            }
+        }
+    }
+    return boxes;
 }
 
 void SensitivityOverlay::paint(QPainter& painter, const CanvasState& state) const
@@ -164,6 +219,9 @@ void SensitivityOverlay::paint(QPainter& painter, const CanvasState& state) cons
     font.setPointSizeF(font.pointSizeF() * 0.85);
     font.setBold(true);
     painter.setFont(font);
+    const double longest = longestArrowPx(state);
+    const std::vector<QRectF> boxes = labelBoxes(state);
+    std::size_t index = 0;
     for (const Arrow& arrow : arrows_) {
         const Sensitivity& s = a.sensitivities[arrow.sensitivity];
         const double effect = s.eigenvalueDerivatives(0);
@@ -175,17 +233,15 @@ void SensitivityOverlay::paint(QPainter& painter, const CanvasState& state) cons
         }
         if (std::abs(arrow.rotation) > 1e-3) {
             const double sweep = (0.4 + 1.6 * std::abs(arrow.rotation)) * (arrow.rotation > 0 ? 1.0 : -1.0);
-            const double radius = familyOf(s.kind) == SensitivityFamily::JointStiffness ? 20.0 : 13.0;
+            const double radius = (familyOf(s.kind) == SensitivityFamily::JointStiffness ? 0.3 : 0.2) * longest;
             OverlayPainting::momentArc(painter, from, radius, -sweep / 2.0, sweep, colour,
                                        1.2 + 1.5 * arrow.relativeEffect);
         }
         painter.setPen(colour.darker(130));
-        const QPointF label =
-            tip == from ? from + QPointF(16, -10)
-                        : tip + (tip - from) * (8.0 / std::max(1.0, std::hypot((tip - from).x(), (tip - from).y())));
-        if (const QRectF box(label - QPointF(8, 8), QSizeF(16, 16)); isDrawable(box)) {
+        if (const QRectF& box = boxes[index]; !box.isNull() && isDrawable(box)) {
             painter.drawText(box, Qt::AlignCenter, QString::fromUtf8(familyLetter(s.kind)));
         }
+        ++index;
     }
     painter.restore();
 }

@@ -4,6 +4,7 @@
 #include "mechanics/Analysis.h"
 
 #include <Eigen/Core>
+#include <QRectF>
 #include <array>
 #include <vector>
 
@@ -38,6 +39,7 @@ public:
         Eigen::Vector2d translation = Eigen::Vector2d::Zero(); ///< b_x, b_y in the base frame, normalised to its family
         double rotation = 0.0;                                 ///< b_zeta normalised to its family
         double relativeEffect = 0.0;                           ///< |d lambda_min / dp| / family max
+        double rank = 0.0; ///< |(p / lambda_1) d lambda_1 / dp|: which arrows are drawn, and labelled first
     };
     /// The arrows of the families shown (rebuilt when the analysis changes).
     const std::vector<Arrow>& arrows() const { return arrows_; }
@@ -45,16 +47,28 @@ public:
     void paint(QPainter& painter, const CanvasState& state) const override;
     QString toolTipAt(const QPointF& px, const CanvasState& state) const override;
 
+    /// The longest arrow is this fraction of the grasp's size (the extent of the contacts, the
+    /// joints and the object frame), and at most maxArrowPx; the shortest is minArrowFraction of it.
+    static constexpr double maxArrowFraction = 0.3;
+    static constexpr double minArrowFraction = 0.25;
     static constexpr double maxArrowPx = 70.0;
-    static constexpr double minArrowPx = 16.0;
+
+    /// The grasp's size the arrows are drawn in proportion to, m.
+    double graspSize() const { return graspSize_; }
+    /// Where arrow i's tip is drawn at `state`, in pixels.
+    QPointF tipPx(const Arrow& a, const CanvasState& state) const;
+    /// The box of each arrow's letter at `state`, in arrow order; a null box when the letter could
+    /// not be placed clear of the others. No two boxes intersect.
+    std::vector<QRectF> labelBoxes(const CanvasState& state) const;
 
 private:
     void rebuild();
-    QPointF tipPx(const Arrow& a, const CanvasState& state) const;
+    double longestArrowPx(const CanvasState& state) const;
 
     GraspDocument* document_;
     std::array<bool, 4> shownFamilies_{true, true, true, true};
     std::vector<Arrow> arrows_;
+    double graspSize_ = 0.01;
 };
 
 } // namespace prehensile::widgets

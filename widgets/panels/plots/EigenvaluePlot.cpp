@@ -23,18 +23,26 @@ EigenvaluePlot::EigenvaluePlot(GraspDocument* document, QWidget* parent)
     layout->addWidget(plot_, 1);
     layout->addWidget(log_);
     PlotExport::style(plot_);
-    positive_ = new QCPBars(plot_->xAxis, plot_->yAxis);
-    negative_ = new QCPBars(plot_->xAxis, plot_->yAxis);
-    positive_->setName(tr("λ > 0"));
-    negative_->setName(tr("λ < 0"));
-    positive_->setBrush(QColor(0x3b, 0x82, 0xd6));
-    positive_->setPen(QPen(QColor(0x1f, 0x4e, 0x8c)));
-    negative_->setBrush(QColor(0xe0, 0x4a, 0x4a));
-    negative_->setPen(QPen(QColor(0x9c, 0x1f, 0x1f)));
-    positive_->setWidth(0.55);
-    negative_->setWidth(0.55);
+    // Translational eigenvalues (N/m) on the left axis, rotational ones (Nm/rad) on the right:
+    // on one axis lambda_1 of the paper's grasp (0.0064 Nm/rad beside 620 N/m) was a flat line.
+    for (int axis = 0; axis < 2; ++axis) {
+        QCPAxis* value = axis == 0 ? plot_->yAxis : plot_->yAxis2;
+        for (int sign = 0; sign < 2; ++sign) {
+            auto* b = new QCPBars(plot_->xAxis, value);
+            b->setName(sign == 0 ? tr("λ > 0") : tr("λ < 0"));
+            b->setBrush(sign == 0 ? (axis == 0 ? QColor(0x3b, 0x82, 0xd6) : QColor(0x2b, 0xa0, 0x8c))
+                                  : QColor(0xe0, 0x4a, 0x4a));
+            b->setPen(QPen(sign == 0 ? (axis == 0 ? QColor(0x1f, 0x4e, 0x8c) : QColor(0x1a, 0x6b, 0x5e))
+                                     : QColor(0x9c, 0x1f, 0x1f)));
+            b->setWidth(0.55);
+            bars_[axis][sign] = b;
+        }
+    }
+    plot_->yAxis->setLabel(tr("translation λ (N/m)"));
+    plot_->yAxis2->setLabel(tr("rotation λ (Nm/rad)"));
+    plot_->yAxis2->setVisible(true);
+    plot_->yAxis2->setTickLabels(true);
     plot_->xAxis->setRange(0.4, 3.6);
-    plot_->yAxis->setLabel(tr("eigenvalue of H^fs"));
     plot_->plotLayout()->insertRow(0);
     plot_->plotLayout()->addElement(
         0, 0, new QCPTextElement(plot_, tr("Eigenvalues λ₁ ≤ λ₂ ≤ λ₃"), QFont(font().family(), 10, QFont::Bold)));
@@ -49,59 +57,80 @@ void EigenvaluePlot::setLogScale(bool log)
         log_->setChecked(log);
         return;
     }
-    plot_->yAxis->setScaleType(log ? QCPAxis::stLogarithmic : QCPAxis::stLinear);
-    if (log) {
-        plot_->yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
-        plot_->yAxis->setNumberFormat(QStringLiteral("eb"));
-        plot_->yAxis->setNumberPrecision(0);
-    } else {
-        plot_->yAxis->setTicker(QSharedPointer<QCPAxisTicker>(new QCPAxisTicker));
-        plot_->yAxis->setNumberFormat(QStringLiteral("g"));
-        plot_->yAxis->setNumberPrecision(4);
+    for (QCPAxis* axis : {plot_->yAxis, plot_->yAxis2}) {
+        axis->setScaleType(log ? QCPAxis::stLogarithmic : QCPAxis::stLinear);
+        if (log) {
+            axis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
+            axis->setNumberFormat(QStringLiteral("eb"));
+            axis->setNumberPrecision(0);
+        } else {
+            axis->setTicker(QSharedPointer<QCPAxisTicker>(new QCPAxisTicker));
+            axis->setNumberFormat(QStringLiteral("g"));
+            axis->setNumberPrecision(4);
+        }
     }
     refresh();
+}
+
+QCPAxis* EigenvaluePlot::axisOf(int p) const
+{
+    return rotational_[static_cast<std::size_t>(p)] ? plot_->yAxis2 : plot_->yAxis;
 }
 
 void EigenvaluePlot::refresh()
 {
     const Analysis& a = document_->analysis();
     const bool log = log_->isChecked();
-    QVector<double> px, py, nx, ny;
+    QVector<double> x[2][2];
+    QVector<double> y[2][2];
     QSharedPointer<QCPAxisTickerText> ticks(new QCPAxisTickerText);
-    double lo = 0.0;
-    double hi = 0.0;
-    double minPositive = INFINITY;
+    double lo[2] = {0.0, 0.0};
+    double hi[2] = {0.0, 0.0};
+    double minMagnitude[2] = {INFINITY, INFINITY};
+    bool used[2] = {false, false};
     if (a.valid()) {
         for (int p = 0; p < 3; ++p) {
             const double l = a.eigenvalues(p);
+            const QString unit = AnalysisFormat::eigenvalueUnit(a.eigenvectors.col(p));
+            const int axis = unit == QStringLiteral("Nm/rad") ? 1 : 0;
+            rotational_[static_cast<std::size_t>(p)] = axis == 1;
             const double v = log ? std::abs(l) : l;
-            (l < 0 ? nx : px).push_back(p + 1);
-            (l < 0 ? ny : py).push_back(v);
-            lo = std::min(lo, v);
-            hi = std::max(hi, v);
+            x[axis][l < 0 ? 1 : 0].push_back(p + 1);
+            y[axis][l < 0 ? 1 : 0].push_back(v);
+            lo[axis] = std::min(lo[axis], v);
+            hi[axis] = std::max(hi[axis], v);
+            used[axis] = true;
             if (std::abs(l) > 0) {
-                minPositive = std::min(minPositive, std::abs(l));
+                minMagnitude[axis] = std::min(minMagnitude[axis], std::abs(l));
             }
-            ticks->addTick(p + 1, QStringLiteral("λ%1\n%2 %3")
+            ticks->addTick(p + 1, QStringLiteral("λ%1%2\n%3 %4")
                                       .arg(p + 1)
+                                      .arg(axis == 1 ? QStringLiteral(" ▸") : QString())
                                       .arg(l, 0, 'g', 4)
-                                      .arg(AnalysisFormat::eigenvalueUnit(a.eigenvectors.col(p))));
+                                      .arg(unit));
         }
     }
-    positive_->setData(px, py);
-    negative_->setData(nx, ny);
-    plot_->xAxis->setTicker(ticks);
-    if (log) {
-        const double bottom = std::isfinite(minPositive) ? minPositive / 10.0 : 1e-3;
-        positive_->setBaseValue(bottom);
-        negative_->setBaseValue(bottom);
-        plot_->yAxis->setRange(bottom, std::max(hi, bottom * 10.0) * 3.0);
-    } else {
-        positive_->setBaseValue(0.0);
-        negative_->setBaseValue(0.0);
-        const double span = std::max(hi - lo, 1e-12);
-        plot_->yAxis->setRange(lo - 0.08 * span, hi + 0.12 * span);
+    for (int axis = 0; axis < 2; ++axis) {
+        QCPAxis* value = axis == 0 ? plot_->yAxis : plot_->yAxis2;
+        for (int sign = 0; sign < 2; ++sign) {
+            bars_[axis][sign]->setData(x[axis][sign], y[axis][sign]);
+        }
+        value->setVisible(used[axis]);
+        double bottom = 0.0;
+        if (log) {
+            bottom = std::isfinite(minMagnitude[axis]) ? minMagnitude[axis] / 10.0 : 1e-3;
+            value->setRange(bottom, std::max(hi[axis], bottom * 10.0) * 3.0);
+        } else {
+            // Each axis from its own bars, with 0 always in view: the sign of every eigenvalue
+            // reads from its bar, whatever the other axis spans.
+            const double span = std::max(hi[axis] - lo[axis], 1e-300);
+            value->setRange(lo[axis] - 0.08 * span, hi[axis] + 0.12 * span);
+        }
+        for (int sign = 0; sign < 2; ++sign) {
+            bars_[axis][sign]->setBaseValue(bottom);
+        }
     }
+    plot_->xAxis->setTicker(ticks);
     plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 

@@ -40,9 +40,9 @@ ModeEnergyPlot::ModeEnergyPlot(GraspDocument* document, QWidget* parent)
     row->addWidget(mode_);
     row->addWidget(new QLabel(tr("±a")));
     row->addWidget(amplitude_);
-    row->addWidget(firstOrder_);
     row->addStretch(1);
     layout->addLayout(row);
+    layout->addWidget(firstOrder_);
     layout->addWidget(plot_, 1);
     layout->addWidget(status_);
     amplitude_->setSuffix(tr(" ×10⁻³"));

@@ -45,36 +45,45 @@ SweepPlot::SweepPlot(GraspDocument* document, QWidget* parent)
     for (QDoubleSpinBox* s : {from_, to_}) {
         s->setRange(-1e9, 1e9);
         s->setDecimals(6);
+        s->setMinimumWidth(90); // not the width of -1e9 with six decimals: the field scrolls
     }
     from_->setValue(0.0);
     to_->setValue(300.0);
     steps_->setRange(2, 100000);
     steps_->setValue(201);
+    // Three short rows, so the panel fits the right-hand column (370 px at 1280 x 800).
     grid->addWidget(new QLabel(tr("Parameter")), 0, 0);
-    grid->addWidget(path_, 0, 1, 1, 5);
+    grid->addWidget(path_, 0, 1, 1, 3);
     grid->addWidget(new QLabel(tr("from")), 1, 0);
     grid->addWidget(from_, 1, 1);
     grid->addWidget(new QLabel(tr("to")), 1, 2);
     grid->addWidget(to_, 1, 3);
-    grid->addWidget(new QLabel(tr("steps")), 1, 4);
-    grid->addWidget(steps_, 1, 5);
+    grid->addWidget(new QLabel(tr("steps")), 2, 0);
+    grid->addWidget(steps_, 2, 1);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(run_);
     buttons->addWidget(cancel_);
-    buttons->addWidget(status_, 1);
+    grid->addLayout(buttons, 2, 2, 1, 2);
+    grid->setColumnStretch(1, 1);
+    grid->setColumnStretch(3, 1);
     layout->addLayout(grid);
-    layout->addLayout(buttons);
+    layout->addWidget(status_);
     layout->addWidget(plot_, 1);
     cancel_->setEnabled(false);
     status_->setWordWrap(true);
 
     PlotExport::style(plot_);
+    // lambda_1 on the right axis with its own range (0 in view), lambda_2 and lambda_3 on the left:
+    // on one axis the paper's lambda_1 (0.0064 Nm/rad beside 620 N/m) was a flat line at zero.
     for (int p = 0; p < 3; ++p) {
-        QCPGraph* g = plot_->addGraph();
-        g->setName(tr("λ%1").arg(p + 1));
+        QCPGraph* g = plot_->addGraph(plot_->xAxis, p == 0 ? plot_->yAxis2 : plot_->yAxis);
+        g->setName(p == 0 ? tr("λ₁ (right axis)") : tr("λ%1").arg(p + 1));
         g->setPen(QPen(eigenColours[p], p == 0 ? 2.4 : 1.6));
     }
-    plot_->yAxis->setLabel(tr("eigenvalues of H^fs"));
+    plot_->yAxis->setLabel(tr("λ₂, λ₃"));
+    plot_->yAxis2->setLabel(tr("λ₁ (weakest)"));
+    plot_->yAxis2->setVisible(true);
+    plot_->yAxis2->setTickLabels(true);
     plot_->legend->setVisible(true);
     plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
 
@@ -157,8 +166,10 @@ void SweepPlot::show(const SweepResult& result)
     }
     QVector<double> x;
     QVector<double> y[3];
-    double lo = 0.0;
+    double lo = 0.0; // lambda_2 and lambda_3, left axis
     double hi = 0.0;
+    double lo1 = 0.0; // lambda_1, right axis
+    double hi1 = 0.0;
     for (const SweepPoint& pt : result.points) {
         if (!pt.valid) {
             continue;
@@ -166,9 +177,11 @@ void SweepPlot::show(const SweepResult& result)
         x.push_back(pt.value);
         for (int p = 0; p < 3; ++p) {
             y[p].push_back(pt.eigenvalues(p));
-            lo = std::min(lo, pt.eigenvalues(p));
-            hi = std::max(hi, pt.eigenvalues(p));
         }
+        lo1 = std::min(lo1, pt.eigenvalues(0));
+        hi1 = std::max(hi1, pt.eigenvalues(0));
+        lo = std::min({lo, pt.eigenvalues(1), pt.eigenvalues(2)});
+        hi = std::max({hi, pt.eigenvalues(1), pt.eigenvalues(2)});
     }
     for (int p = 0; p < 3; ++p) {
         plot_->graph(p)->setData(x, y[p], true);
@@ -176,8 +189,17 @@ void SweepPlot::show(const SweepResult& result)
     const double x0 = std::min(from_->value(), to_->value());
     const double x1 = std::max(from_->value(), to_->value());
     plot_->xAxis->setRange(x0, x1 > x0 ? x1 : x0 + 1.0);
-    const double span = std::max(hi - lo, 1e-12);
+    const double span = std::max(hi - lo, 1e-300);
     plot_->yAxis->setRange(lo - 0.06 * span, hi + 0.08 * span);
+    const double span1 = std::max(hi1 - lo1, 1e-300);
+    plot_->yAxis2->setRange(lo1 - 0.06 * span1, hi1 + 0.08 * span1);
+    // Where lambda_1 is zero, on its own axis.
+    auto* zero = new QCPItemStraightLine(plot_);
+    zero->point1->setAxes(plot_->xAxis, plot_->yAxis2);
+    zero->point2->setAxes(plot_->xAxis, plot_->yAxis2);
+    zero->point1->setCoords(x0, 0.0);
+    zero->point2->setCoords(x1 > x0 ? x1 : x0 + 1.0, 0.0);
+    zero->setPen(QPen(eigenColours[0], 1.0, Qt::DashLine));
     plot_->xAxis->setLabel(
         QStringLiteral("%1 (%2)").arg(QString::fromStdString(result.path), QString::fromStdString(result.unit)));
     // Shade where lambda_min < 0: from each run of negative points' neighbouring crossings.
