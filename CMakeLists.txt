@@ -19,8 +19,20 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-Wall -Wextra -Wpedantic)
 endif()
 
+include(GNUInstallDirs)
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
+
+# The examples where an installed editor finds them (share/prehensile/projects beside bin/), and
+# the same place in the build tree, so neither binary carries a path of the source tree.
+set(PREHENSILE_DATA_SUBDIR "${CMAKE_INSTALL_DATADIR}/prehensile")
+file(MAKE_DIRECTORY "${PROJECT_BINARY_DIR}/${PREHENSILE_DATA_SUBDIR}")
+file(CREATE_LINK "${PROJECT_SOURCE_DIR}/projects" "${PROJECT_BINARY_DIR}/${PREHENSILE_DATA_SUBDIR}/projects" SYMBOLIC)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/projects/ DESTINATION ${PREHENSILE_DATA_SUBDIR}/projects
+        FILES_MATCHING PATTERN "*.json")
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/prehensile)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/prehensile FILES_MATCHING PATTERN "*.md")
 
 add_subdirectory(core)
 add_subdirectory(app)
@@ -35,6 +47,23 @@ if(PREHENSILE_BUILD_GUI)
     set(PREHENSILE_BUILD_GUI OFF)
   endif()
 endif()
+
+# A .deb of the editor, the CLI, the examples, the icon, the .desktop file and the MIME type:
+# cpack --config build/release/CPackConfig.cmake (tests/package/check-package.sh installs and runs it).
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME prehensile)
+set(CPACK_PACKAGE_VENDOR "Prehensile")
+set(CPACK_PACKAGE_CONTACT "Prehensile developers <prehensile@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGE_DESCRIPTION "A design tool for the quasi-static stability of planar enveloping grasps: \
+an editor and a command-line analyser of the grasp stiffness, its eigenvalues and sensitivities.")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_PACKAGE_DIRECTORY "${PROJECT_BINARY_DIR}/package")
+include(CPack)
 
 if(PREHENSILE_BUILD_TESTS)
   enable_testing()

@@ -11,4 +11,4 @@ add_executable(prehensile-cli
   cli/ModeEnergyCommand.cpp
 )
 target_link_libraries(prehensile-cli PRIVATE prehensile-core CLI11::CLI11)
-install(TARGETS prehensile-cli)
+install(TARGETS prehensile-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -12,3 +12,10 @@ if(PREHENSILE_BUILD_GUI)
     add_subdirectory(bench/gui)
   endif()
 endif()
+
+# The .deb: built with CPack, unpacked into a scratch root and used (tests/package/check-package.sh).
+if(PREHENSILE_BUILD_GUI)
+  add_test(NAME package.deb
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/package/check-package.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(package.deb PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+endif()

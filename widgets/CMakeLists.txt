@@ -113,4 +113,6 @@ target_include_directories(prehensile-widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(prehensile-widgets PUBLIC prehensile-core Qt6::Widgets)
 # Plots (QCustomPlot, Qt6 build) and their SVG and PDF export.
 target_link_libraries(prehensile-widgets PUBLIC QCustomPlotQt6::QCustomPlotQt6 Qt6::PrintSupport Qt6::Svg)
-target_compile_definitions(prehensile-widgets PRIVATE PREHENSILE_PROJECTS_DIR="${PROJECT_SOURCE_DIR}/projects")
+# Where the examples are, relative to the executable: bin/ -> share/prehensile/projects installed,
+# app/gui/ -> the build tree's share/prehensile/projects (a link to the sources' projects/).
+target_compile_definitions(prehensile-widgets PRIVATE PREHENSILE_DATA_SUBDIR="${PREHENSILE_DATA_SUBDIR}")

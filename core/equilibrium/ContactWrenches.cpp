@@ -14,7 +14,7 @@ ContactWrenches contactWrenches(const Grasp& grasp)
     for (std::size_t i = 0; i < grasp.fingers.size(); ++i) {
         const FingerJacobians jac = fingerJacobians(grasp.fingers[i], objectPose);
         for (const ContactJacobian& cj : jac.contacts) {
-            // G_i += f_x * (first row of the eps columns), f_x = -normalForce (eq. 29).
+            // G_i += f_x * (first row of the eps columns), f_x = -normalForce, eq. (29).
             const int joints = cj.ref.joint + 1;
             Eigen::Vector3d g;
             for (int e = 0; e < 3; ++e) {

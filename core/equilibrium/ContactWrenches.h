@@ -8,7 +8,7 @@
 
 namespace prehensile {
 
-/// The contact wrench matrix: G^fs = sum_c normalForce_c g_c (eq. 29, 33) is linear in the normal
+/// The contact wrench matrix: G^fs = sum_c normalForce_c g_c (eq. (29) summed by eq. (33)) is linear in the normal
 /// forces, and column c of `unit` is g_c, the wrench (F_x, F_y, M) in the object frame per newton
 /// of normal force at contact c. Contacts in the order of the analysis (finger by finger, base
 /// contacts first, then link by link).

@@ -15,7 +15,7 @@ struct BalanceOptions {
 };
 
 /// The result of balanceForces. Pre-torques are not part of it: the analysis derives them from
-/// the forces (eq. 27).
+/// the forces by eq. (27).
 struct ForceBalance {
     bool balanced = false;
     std::vector<ContactRef> contacts;                   ///< in the order of the analysis

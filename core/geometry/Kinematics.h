@@ -25,7 +25,7 @@ Transform2 jointFrame(const Transform2& parentFrameEnd, const Joint& joint, doub
 /// Forward kinematics of a finger with joint values q0 + delta (delta may be empty: all zero).
 FingerFrames fingerFrames(const Finger& finger, const double* delta = nullptr);
 
-/// Object contact frame Lo of a finger contact frame Lf: Lf rotated by pi (eq. 16).
+/// Object contact frame Lo of a finger contact frame Lf: Lf rotated by pi, eq. (16).
 Transform2 objectContactFrame(const Transform2& fingerContactFrame);
 
 } // namespace prehensile

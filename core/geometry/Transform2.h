@@ -7,7 +7,7 @@
 
 namespace prehensile {
 
-/// Planar homogeneous transforms (Appendix A, eq. 42-43).
+/// Planar homogeneous transforms (Appendix A, eqs. (42)-(43)).
 using Transform2 = Eigen::Matrix3d;
 /// A planar twist (v_x, v_y, omega): the first-order motion of a frame, in some frame.
 using Twist2 = Eigen::Vector3d;
@@ -86,7 +86,7 @@ inline Twist2 adjoint(const Transform2& g, const Twist2& xi)
 }
 
 /// Sliding by arc length alpha along a surface of curvature kappa whose contact frame has its x
-/// axis on the outward normal (eq. 14-15): A_kappa A_r(kappa alpha) A_kappa^-1 with
+/// axis on the outward normal, eqs. (14)-(15): A_kappa A_r(kappa alpha) A_kappa^-1 with
 /// A_kappa = A_t(-u1 / kappa); for kappa = 0 the limit, a translation A_t(alpha u2).
 inline Transform2 surfaceSlide(double kappa, double alpha)
 {

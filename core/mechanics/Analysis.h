@@ -47,10 +47,10 @@ struct ContactRef {
 /// (alpha_o, alpha_f) per contact, base contacts first then link by link, then beta (one per
 /// joint, proximal first).
 struct FingerAnalysis {
-    Eigen::Vector3d wrench = Eigen::Vector3d::Zero();    ///< G_i^fs (eq. 29)
-    Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero(); ///< H_i^fs (eq. 31)
-    Eigen::MatrixXd q;                ///< Q_i^fs = [d alpha / d eps, d beta / d eps] (eq. 30), 3 x dim w
-    Eigen::VectorXd jointTorques;     ///< tau_a (eq. 27), Nm or N
+    Eigen::Vector3d wrench = Eigen::Vector3d::Zero();    ///< G_i^fs, eq. (29)
+    Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero(); ///< H_i^fs, eq. (31)
+    Eigen::MatrixXd q;                ///< Q_i^fs = [d alpha / d eps, d beta / d eps], eq. (30), 3 x dim w
+    Eigen::VectorXd jointTorques;     ///< tau_a, eq. (27), Nm or N
     std::vector<ContactRef> contacts; ///< contacts in the order of w
     int internalNegativeModes = 0;    ///< negative eigenvalues of U_ww (finger unstable by itself)
 };
@@ -64,7 +64,7 @@ enum class ParameterKind {
     SurfaceStiffnessZeta
 };
 
-/// dH^fs / dp = coefficient * b b^T for one parameter p (eq. 34-38); coefficient is the contact's
+/// dH^fs / dp = coefficient * b b^T for one parameter p, eqs. (34)-(38); coefficient is the contact's
 /// f_x (< 0) for curvatures and 1 for stiffnesses.
 struct Sensitivity {
     ParameterKind kind = ParameterKind::KappaObject;
@@ -105,8 +105,8 @@ struct Analysis {
     std::vector<GraspProblem> problems; ///< why the grasp is degenerate or invalid; empty otherwise
     std::string reason;                 ///< one line saying why the verdict is what it is
 
-    Eigen::Vector3d wrench = Eigen::Vector3d::Zero();       ///< G^fs = (f_x, f_y, m), N and Nm (eq. 33)
-    Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero();    ///< H^fs (eq. 33)
+    Eigen::Vector3d wrench = Eigen::Vector3d::Zero();       ///< G^fs = (f_x, f_y, m), N and Nm, eq. (33)
+    Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero();    ///< H^fs, eq. (33)
     Eigen::Vector3d eigenvalues = Eigen::Vector3d::Zero();  ///< ascending
     Eigen::Matrix3d eigenvectors = Eigen::Matrix3d::Zero(); ///< column p is the unit vector of eigenvalue p
     bool inEquilibrium = false;

@@ -101,7 +101,7 @@ struct FingerResult {
 /// Fingers up to this many variables (3 + 2 contacts + joints) are solved without the heap.
 constexpr int smallFinger = 32;
 
-/// Q_i and H_i from U_zz (eq. 30-31). False when U_ww is singular (a free motion).
+/// Q_i and H_i from U_zz, eqs. (30)-(31). False when U_ww is singular (a free motion).
 template <int MaxSize>
 bool schurComplement(const Finger& finger, const FingerJacobians& jac, int m, FingerAnalysis& out, double& rcond,
                      FingerResult& result)
@@ -178,7 +178,7 @@ bool schurComplement(const Finger& finger, const FingerJacobians& jac, int m, Fi
 }
 
 /// Assembles U_zz of one finger (z = eps, w) from its contacts and joints, then the Schur
-/// complement (eq. 30-31).
+/// complement, eqs. (30)-(31).
 FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2& objectPose, bool withSensitivities,
                            FingerAnalysis& out, std::vector<Sensitivity>& sens)
 {
@@ -232,7 +232,7 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
         s.finger = fingerIndex;
         s.joint = cj.ref.joint;
         s.contact = cj.ref.contact;
-        // eq. (34)-(36): dH/dkappa_o = f_x b_o b_o^T, dH/dkappa_f = f_x b_f b_f^T
+        // eqs. (34)-(36): dH/dkappa_o = f_x b_o b_o^T, dH/dkappa_f = f_x b_f b_f^T
         s.kind = ParameterKind::KappaObject;
         s.coefficient = fx;
         s.direction = out.q.col(2 * c);
@@ -241,7 +241,7 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
         s.direction = out.q.col(2 * c + 1);
         sens.push_back(s);
         // dH/ds_p,rr = b b^T with b = (J_c [I; Q^T])^T e_r: the first-order surface deformation
-        // per object displacement, with alpha and beta following (eq. 38, corrected).
+        // per object displacement, with alpha and beta following (eq. (38), corrected).
         const Eigen::Matrix3d jm = contactDeformationJacobian(cj, out.q, nc);
         static constexpr ParameterKind kinds[3] = {ParameterKind::SurfaceStiffnessX, ParameterKind::SurfaceStiffnessY,
                                                    ParameterKind::SurfaceStiffnessZeta};

@@ -42,7 +42,7 @@ void fillContact(ContactJacobian& cj, const Contact& contact, const Transform2& 
         cj.index[static_cast<std::size_t>(col)] = betaBase + k;
         ++col;
     }
-    // eps: A_tr(eps) acts in the object frame (eq. 13), which sits at Lf^-1 A_bo.
+    // eps: A_tr(eps) acts in the object frame, eq. (13), which sits at Lf^-1 A_bo.
     const Transform2 g = lfInverse * objectPose;
     for (int e = 0; e < 3; ++e) {
         cj.twists.col(col) = adjoint(g, Twist2::Unit(e));

@@ -10,9 +10,9 @@
 
 namespace prehensile {
 
-/// The first-order motion of one contact's surface deformation q_dp (eq. 17) in the finger's
+/// The first-order motion of one contact's surface deformation q_dp of eq. (17) in the finger's
 /// coordinates z = (eps, alpha, beta): column k is the twist, in the finger contact frame Lf,
-/// that variable k produces. The constraint (17) is a product of one-parameter exponentials in
+/// that variable k produces. The constraint, eq. (17), is a product of one-parameter exponentials in
 /// the order beta_j, ..., beta_1, eps_x, eps_y, eps_zeta, alpha_o, alpha_f, which fixes the
 /// second-order terms (see assembleEnergyHessian).
 struct ContactJacobian {
@@ -30,14 +30,14 @@ struct ContactJacobian {
 
 struct FingerJacobians {
     std::vector<ContactJacobian> contacts;
-    Eigen::Vector3d wrench = Eigen::Vector3d::Zero(); ///< G_i^fs (eq. 29)
-    Eigen::VectorXd jointTorques;                     ///< tau_a (eq. 27)
+    Eigen::Vector3d wrench = Eigen::Vector3d::Zero(); ///< G_i^fs, eq. (29)
+    Eigen::VectorXd jointTorques;                     ///< tau_a, eq. (27)
 };
 
 /// Contact Jacobians of a finger in its drawn configuration, with G_i and the joint torques.
 FingerJacobians fingerJacobians(const Finger& finger, const Transform2& objectPose);
 
-/// Adds U_zz (eq. 24, Appendix B in general form) of the finger to u ((3 + w) square):
+/// Adds U_zz (eq. (24), Appendix B in general form) of the finger to u ((3 + w) square):
 /// for each contact, J^T S_p J plus the pre-force term -f_x omega_a v_y,b over every pair of
 /// variables with a before b in the product (a = b included), plus diag(s_a).
 void assembleEnergyHessian(const Finger& finger, const FingerJacobians& jac, Eigen::MatrixXd& u);

@@ -33,7 +33,7 @@ double surfaceEnergy(const Contact& contact, const Transform2& lfNow, const Tran
                      const Transform2& objectPose, const Eigen::Vector3d& eps, double alphaO, double alphaF)
 {
     const Transform2 flip = rotation(std::numbers::pi);
-    // ^oA_Lo: the object contact frame in the object frame (eq. 16), from the drawn configuration.
+    // ^oA_Lo: the object contact frame in the object frame, eq. (16), from the drawn configuration.
     const Transform2 objectContact = rigidInverse(objectPose) * lfDrawn * flip;
     // eq. (17): A_tr(q_dp) = Lf(beta)^-1 A_bo A_tr(eps) ^oA_Lo A_Co(alpha_o) A_r(pi)^-1 A_Cf(alpha_f)^-1
     const Transform2 t = rigidInverse(lfNow) * objectPose * translationRotation(eps.x(), eps.y(), eps.z()) *
@@ -69,7 +69,7 @@ double fingerEnergy(const Grasp& grasp, int fingerIndex, const Eigen::Vector3d& 
             energy += surfaceEnergy(joint.link.contacts[k], now.linkContacts[j][k], drawn.linkContacts[j][k],
                                     objectPose, eps, alpha(2 * c), alpha(2 * c + 1));
         }
-        // eq. (6)-(7): U_a = 1/2 s_a (q_ca + q_da)^2 with q_ca = tau_a / s_a
+        // eqs. (6)-(7): U_a = 1/2 s_a (q_ca + q_da)^2 with q_ca = tau_a / s_a
         const double qca = jac.jointTorques(static_cast<Eigen::Index>(j)) / joint.stiffness;
         const double qa = qca + beta(static_cast<Eigen::Index>(j));
         energy += 0.5 * joint.stiffness * qa * qa;

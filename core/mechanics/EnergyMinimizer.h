@@ -29,7 +29,7 @@ struct MinimizeResult {
     std::string message; ///< why it did not converge; empty when it did
 };
 
-/// min over w of U_iq(eps, w) (eq. 20; the fingers are independent once eps is fixed), by Newton's
+/// min over w of U_iq(eps, w) (eq. (20); the fingers are independent once eps is fixed), by Newton's
 /// method on the exact Hessian U_ww, started from `start` (a warm start along a curve). A step
 /// is damped by halving until the energy falls (Armijo); where U_ww is not positive definite a
 /// multiple of the (Jacobi-scaled) identity is added, so every step goes downhill. Near the

@@ -13,7 +13,7 @@ namespace {
 
 constexpr int maxJoints = GraspLimits::maxJoints;
 
-/// exp(beta xi) of a joint: A_r(beta) or A_t(beta u1) (eq. 1-2).
+/// exp(beta xi) of a joint: A_r(beta) or A_t(beta u1), eqs. (1)-(2).
 Transform2 jointMotion(bool revolute, double beta)
 {
     return revolute ? rotation(beta) : translation(Eigen::Vector2d(beta, 0.0));
@@ -53,7 +53,7 @@ FingerEnergyFunction::FingerEnergyFunction(const Grasp& grasp, int fingerIndex)
         JointTerm t;
         t.revolute = joint.type == JointType::Revolute;
         t.twist = t.revolute ? Twist2(0.0, 0.0, 1.0) : Twist2(1.0, 0.0, 0.0);
-        // The joint frame at q0 in the previous one: A_t(L u1) A_r(offset) A(q0) (eq. 1-2).
+        // The joint frame at q0 in the previous one: A_t(L u1) A_r(offset) A(q0), eqs. (1)-(2).
         t.fromParent = translation(Eigen::Vector2d(previousLength, 0.0)) * rotation(joint.offsetAngle) *
                        jointMotion(t.revolute, joint.initialValue);
         t.stiffness = joint.stiffness;
@@ -92,7 +92,7 @@ double FingerEnergyFunction::evaluate(const Eigen::Vector3d& eps, const Eigen::V
         const double beta = w(na + k);
         const Transform2& parent = k == 0 ? base_ : frames[static_cast<std::size_t>(k - 1)];
         frames[static_cast<std::size_t>(k)] = parent * jt.fromParent * jointMotion(jt.revolute, beta);
-        // eq. (6)-(7) relative to beta = 0
+        // eqs. (6)-(7) relative to beta = 0
         energy += jt.preTorque * beta + 0.5 * jt.stiffness * beta * beta;
         if (gradient != nullptr) {
             (*gradient)(3 + na + k) += jt.preTorque + jt.stiffness * beta;
@@ -141,7 +141,7 @@ double FingerEnergyFunction::evaluate(const Eigen::Vector3d& eps, const Eigen::V
         index[static_cast<std::size_t>(count++)] = 1;
         eta.col(count) = adjoint(rigidInverse(y), Twist2(0.0, 0.0, 1.0));
         index[static_cast<std::size_t>(count++)] = 2;
-        // Sliding along a surface of curvature kappa: the twist (0, 1, kappa) (eq. 14-15).
+        // Sliding along a surface of curvature kappa: the twist (0, 1, kappa), eqs. (14)-(15).
         eta.col(count) = adjoint(rigidInverse(afterObject), Twist2(0.0, 1.0, ct.kappaObject));
         index[static_cast<std::size_t>(count++)] = alphaO;
         eta.col(count) = Twist2(0.0, -1.0, -ct.kappaFinger);

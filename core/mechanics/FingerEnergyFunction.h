@@ -8,19 +8,19 @@
 
 namespace prehensile {
 
-/// The explicit energy U_iq of one finger (eq. 20) at any displacement z = (eps_o, w),
+/// The explicit energy U_iq of one finger, eq. (20), at any displacement z = (eps_o, w),
 /// w = (alpha_o, alpha_f per contact in the order of FingerAnalysis::contacts, then beta per
 /// joint), relative to its value at z = 0, with its exact gradient and Hessian.
 ///
-/// The contact constraint (17) is a product of one-parameter exponentials in the order
+/// The contact constraint, eq. (17), is a product of one-parameter exponentials in the order
 /// beta_j, ..., beta_1, eps_x, eps_y, eps_zeta, alpha_o, alpha_f (docs/analysis.md). About any
 /// z the same holds with the twists eta_m = Ad(tail_m^-1) xi_m of the factors after m, so
 ///   A_tr(q_dp)(z + dz) = A_tr(q_dp)(z) exp(dz_1 eta_1) ... exp(dz_N eta_N),
 /// which gives d q_dp / dz_m = (R v_m, omega_m) and, for a before b in the product (and a = b),
 /// d2 q_dp / dz_a dz_b = (omega_a R (-v_y,b, v_x,b), 0), R the rotation of A_tr(q_dp). With the
 /// surface force f = tau_p + S_p q_dp and the joint torques tau_a + s_a beta:
-///   U_p - U_p(0) = tau_p^T q_dp + 1/2 q_dp^T S_p q_dp            (eq. 8, q_cp = S_p^-1 tau_p)
-///   U_a - U_a(0) = tau_a beta + 1/2 s_a beta^2                     (eq. 6-7, q_ca = tau_a / s_a)
+///   U_p - U_p(0) = tau_p^T q_dp + 1/2 q_dp^T S_p q_dp            (eq. (8), q_cp = S_p^-1 tau_p)
+///   U_a - U_a(0) = tau_a beta + 1/2 s_a beta^2                     (eqs. (6)-(7), q_ca = tau_a / s_a)
 /// Writing the energy relative to z = 0 keeps the small changes of a large motion free of the
 /// cancellation a difference of two absolute energies would suffer. At z = 0 the Hessian is U_zz
 /// of eq. (24); fingerEnergy (Energy.h) is the independent reference the tests compare with.
@@ -50,16 +50,16 @@ private:
         double kappaObject = 0.0;         ///< kappa_o, 1/m
         double kappaFinger = 0.0;         ///< kappa_f, 1/m
         Eigen::Matrix3d surfaceStiffness; ///< S_p
-        Eigen::Vector3d preForce;         ///< tau_p = (f_x, 0, 0), f_x < 0 (eq. 26)
+        Eigen::Vector3d preForce;         ///< tau_p = (f_x, 0, 0), f_x < 0, eq. (26)
         Transform2 onLink;                ///< Lf in the frame of its link (or of the base)
-        Transform2 objectContact;         ///< ^oA_Lo (eq. 16), from the drawn configuration
+        Transform2 objectContact;         ///< ^oA_Lo, eq. (16), from the drawn configuration
     };
     struct JointTerm {
         Transform2 fromParent; ///< joint frame (at q0) in the previous joint frame (or the base)
-        Twist2 twist;          ///< (0, 0, 1) revolute, (1, 0, 0) prismatic (eq. 2)
+        Twist2 twist;          ///< (0, 0, 1) revolute, (1, 0, 0) prismatic, eq. (2)
         bool revolute = true;
         double stiffness = 1.0; ///< s_a
-        double preTorque = 0.0; ///< tau_a (eq. 27)
+        double preTorque = 0.0; ///< tau_a, eq. (27)
     };
 
     Transform2 base_;

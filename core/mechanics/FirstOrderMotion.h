@@ -25,7 +25,7 @@ double objectSize(const Grasp& grasp);
 /// about a (the editor's animation takes length = objectSize).
 Eigen::Vector3d modeDisplacementAtSize(const Analysis& analysis, int mode, double amplitude, double length);
 
-/// The finger displacements that follow an object displacement at first order (eq. 30):
+/// The finger displacements that follow an object displacement at first order, eq. (30):
 /// (alpha_i, beta_i) = Q_i^T eps_o for every finger. The analysis must be valid.
 std::vector<FingerDisplacement> firstOrderDisplacement(const Analysis& analysis, const Eigen::Vector3d& eps);
 

@@ -31,7 +31,7 @@ GraspPlacement placeGrasp(const Grasp& grasp, const Eigen::Vector3d& eps, const 
             cp.alphaObject = fd.alpha(2 * c);
             cp.alphaFinger = fd.alpha(2 * c + 1);
             cp.fingerFrame = lfNow * surfaceSlide(contact.kappaFinger, cp.alphaFinger);
-            // ^oA_Lo from the drawn configuration (eq. 16), carried by the object.
+            // ^oA_Lo from the drawn configuration, eq. (16), carried by the object.
             cp.objectFrame =
                 out.object * (objectInverse * lfDrawn * flip) * surfaceSlide(contact.kappaObject, cp.alphaObject);
             fp.contacts.push_back(cp);

@@ -18,7 +18,7 @@ struct ContactPlacement {
     double alphaFinger = 0.0; ///< alpha_f: arc length slid along the link surface, m
     /// Lf(beta) A_Cf(alpha_f): the contact point on the link surface, x axis its outward normal.
     Transform2 fingerFrame = Transform2::Identity();
-    /// A_bo A_tr(eps) ^oA_Lo A_Co(alpha_o): the contact point on the object surface (eq. 16: its
+    /// A_bo A_tr(eps) ^oA_Lo A_Co(alpha_o): the contact point on the object surface (eq. (16): its
     /// x axis is the link normal turned by pi). It differs from fingerFrame turned by pi by the
     /// surface deformation q_dp of eq. (17), the spring compression the motion costs (first order
     /// in eps: J_c [I; Q_i^T] eps).
@@ -35,7 +35,7 @@ struct FingerPlacement {
 /// The whole grasp after an object displacement eps_o and finger displacements (alpha, beta):
 /// what a canvas draws for one frame of a motion.
 struct GraspPlacement {
-    Eigen::Vector3d eps = Eigen::Vector3d::Zero(); ///< eps_o = (x, y, zeta) in the object frame (eq. 13)
+    Eigen::Vector3d eps = Eigen::Vector3d::Zero(); ///< eps_o = (x, y, zeta) in the object frame, eq. (13)
     Transform2 object = Transform2::Identity();    ///< ^bA_bo A_tr(eps_o)
     std::vector<FingerPlacement> fingers;
 };

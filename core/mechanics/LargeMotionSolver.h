@@ -25,7 +25,7 @@ struct LargeMotionResult {
 };
 
 /// Large motion of a grasp: for an object displacement eps_o, the (alpha_i, beta_i) of every
-/// finger that minimise the explicit energy (eq. 20). Given eps the fingers are independent, so
+/// finger that minimise the explicit energy, eq. (20). Given eps the fingers are independent, so
 /// each is minimised on its own (minimizeFingerEnergy). The constant parts of the energy are
 /// prepared once; solve() may be called for every frame of an animation, warm-started from the
 /// previous frame.
@@ -38,7 +38,7 @@ public:
     const std::string& problem() const { return problem_; }
 
     /// Minimises from `warmStart` (one entry per finger) or, without one, from the first-order
-    /// motion (alpha, beta) = Q_i^T eps_o (eq. 30).
+    /// motion (alpha, beta) = Q_i^T eps_o, eq. (30).
     LargeMotionResult solve(const Eigen::Vector3d& eps,
                             const std::vector<FingerDisplacement>* warmStart = nullptr) const;
 

@@ -60,7 +60,7 @@ ModeEnergyCurve modeEnergyCurve(const Grasp& grasp, const Analysis& analysis, in
     }
 
     // Walk outwards from the amplitude nearest 0, warm-starting each point from its neighbour
-    // moved on by the first-order change (eq. 30).
+    // moved on by the first-order change of eq. (30).
     const int middle = steps / 2; // the zero amplitude of an odd count, the first positive of an even one
     auto walk = [&](int from, int to, int direction) {
         std::vector<FingerDisplacement> previous;

@@ -12,7 +12,7 @@ namespace prehensile {
 
 struct ModeEnergyOptions {
     /// false: minimise the energy over (alpha, beta) at every amplitude (the large motion);
-    /// true: let the fingers follow at first order, (alpha, beta) = Q_i^T eps (eq. 30).
+    /// true: let the fingers follow at first order, (alpha, beta) = Q_i^T eps, eq. (30).
     bool firstOrder = false;
     MinimizeOptions minimize;
 };
@@ -36,7 +36,7 @@ struct ModeEnergyCurve {
 };
 
 /// U^fs(a v_p) - U^fs(0) for `steps` amplitudes evenly spaced over [-amplitude, amplitude]
-/// (both ends included), against 1/2 lambda_p a^2 (eq. 33: H^fs is the Hessian of U^fs once
+/// (both ends included), against 1/2 lambda_p a^2 (eq. (33): H^fs is the Hessian of U^fs once
 /// alpha and beta are minimised out). The minimisation starts at the amplitude nearest 0 from the
 /// first-order motion and walks outwards, each point warm-started from its neighbour. `mode` is
 /// the index into analysis.eigenvalues; the analysis must be that of `grasp` and valid.

@@ -12,7 +12,7 @@ enum class Side { Left, Right };
 /// The finger contact frame Lf sits on the link surface: its x axis is the outward normal of
 /// the link surface (pointing at the object). In the link (joint) frame its origin is at
 /// (position, +-surfaceOffset) and its x axis points at angle +-pi/2 + normalTilt. The object
-/// contact frame is Lf rotated by pi (eq. 16), so it is not stored.
+/// contact frame is Lf rotated by pi, eq. (16), so it is not stored.
 struct Contact {
     double position = 0.0;      ///< distance along the link axis from the joint, m
     Side side = Side::Left;     ///< side of the link axis the surface is on

@@ -11,7 +11,7 @@
 namespace prehensile {
 
 /// A planar enveloping grasp: the object reference frame (the frame eps_o and H^fs are
-/// expressed in, eq. 13) and the fingers, all in the base frame of the hand. SI units.
+/// expressed in, eq. (13)) and the fingers, all in the base frame of the hand. SI units.
 struct Grasp {
     std::string name;
     std::string description;

@@ -21,7 +21,7 @@ struct Link {
 ///
 /// The joint frame is placed at the end of the previous link (or at the finger base), turned by
 /// offsetAngle. A revolute joint then turns by q (rad); a prismatic joint slides by q (m) along
-/// the x axis of its frame (eq. 2). initialValue is q in the drawn (loaded) configuration.
+/// the x axis of its frame, eq. (2). initialValue is q in the drawn (loaded) configuration.
 struct Joint {
     JointType type = JointType::Revolute;
     double offsetAngle = 0.0;  ///< rad

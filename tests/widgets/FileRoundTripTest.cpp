@@ -9,6 +9,7 @@
 #include "window/MainWindow.h"
 
 #include <QAction>
+#include <QDir>
 #include <QFile>
 #include <QImage>
 #include <QTemporaryDir>
@@ -31,6 +32,7 @@ private slots:
     void examplesOpenAsUntitledCopies();
     void saveAsHasItsShortcut();
     void aStoredKappaThatDiffersFromTheOutlineIsTakenFromItAtOpen();
+    void theExamplesAreFoundBesideTheExecutable();
 };
 
 void FileRoundTripTest::openEditSaveReopenGivesEqualGrasps()
@@ -236,6 +238,22 @@ void FileRoundTripTest::aStoredKappaThatDiffersFromTheOutlineIsTakenFromItAtOpen
     const LoadResult saved = loadProjectFile(path.toStdString());
     QVERIFY(saved.ok() && saved.notes.empty());
     QVERIFY(*saved.grasp == doc.grasp());
+}
+
+void FileRoundTripTest::theExamplesAreFoundBesideTheExecutable()
+{
+    // No path of the source tree is built in: the build tree has share/prehensile/projects (a
+    // link to projects/), found from the executable as an installed editor finds its own.
+    const QString found = ExampleGrasps::projectsDirectory();
+    QCOMPARE(found, QDir(QStringLiteral(PREHENSILE_SOURCE_DIR "/projects")).canonicalPath());
+    QVERIFY(QFileInfo::exists(found + QStringLiteral("/paper-example.grasp.json")));
+    QTemporaryDir elsewhere;
+    QFile copy(elsewhere.filePath(QStringLiteral("paper-example.grasp.json")));
+    QVERIFY(copy.open(QIODevice::WriteOnly));
+    copy.close();
+    qputenv("PREHENSILE_PROJECTS", elsewhere.path().toUtf8());
+    QCOMPARE(ExampleGrasps::projectsDirectory(), QDir(elsewhere.path()).canonicalPath());
+    qunsetenv("PREHENSILE_PROJECTS");
 }
 
 QTEST_MAIN(FileRoundTripTest)

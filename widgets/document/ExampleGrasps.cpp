@@ -94,22 +94,28 @@ Grasp ExampleGrasps::paperExample()
 
 QString ExampleGrasps::projectsDirectory()
 {
+    // Relative to the executable only (no path of the source tree is built in): an installed
+    // bin/prehensile finds ../share/prehensile/projects, the build tree's app/gui/prehensile (and a
+    // test two or three folders down) ../../share/prehensile/projects; PREHENSILE_PROJECTS overrides.
     const QString exe = QCoreApplication::applicationDirPath();
-    const QStringList candidates{exe + QStringLiteral("/projects"), exe + QStringLiteral("/../projects"),
-                                 exe + QStringLiteral("/../../projects"),
-                                 exe + QStringLiteral("/../share/prehensile/projects"),
-                                 QStringLiteral(PREHENSILE_PROJECTS_DIR)};
+    const QString data = QStringLiteral(PREHENSILE_DATA_SUBDIR "/projects");
+    QStringList candidates;
+    if (const QString asked = qEnvironmentVariable("PREHENSILE_PROJECTS"); !asked.isEmpty()) {
+        candidates << asked;
+    }
+    candidates << exe + QStringLiteral("/../") + data << exe + QStringLiteral("/../../") + data
+               << exe + QStringLiteral("/../../../") + data << exe + QStringLiteral("/projects");
     for (const QString& dir : candidates) {
-        if (!dir.isEmpty() && QFileInfo(dir + QStringLiteral("/paper-example.grasp.json")).exists()) {
+        if (QFileInfo(dir + QStringLiteral("/paper-example.grasp.json")).exists()) {
             return QDir(dir).canonicalPath();
         }
     }
     for (const QString& dir : candidates) {
-        if (!dir.isEmpty() && QFileInfo(dir).isDir()) {
+        if (QFileInfo(dir).isDir()) {
             return QDir(dir).canonicalPath();
         }
     }
-    return QStringLiteral(PREHENSILE_PROJECTS_DIR);
+    return QDir(candidates.front()).absolutePath();
 }
 
 } // namespace prehensile::widgets

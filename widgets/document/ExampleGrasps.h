@@ -22,7 +22,8 @@ public:
     static Joint defaultJoint(double length);
     /// A finger of two revolute links with one contact each.
     static Finger defaultFinger(const std::string& name, const Pose2& base);
-    /// The directory of the example projects: next to the executable, installed, or the source tree.
+    /// The directory of the example projects, found relative to the executable (installed or in
+    /// the build tree) or given by PREHENSILE_PROJECTS.
     static QString projectsDirectory();
 };
 

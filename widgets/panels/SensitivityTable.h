@@ -10,7 +10,7 @@ namespace prehensile::widgets {
 
 class GraspDocument;
 
-/// Every parameter the analysis differentiates (eq. 34-38), named in words (the project-file path
+/// Every parameter the analysis differentiates, eqs. (34)-(38), named in words (the project-file path
 /// and the d lambda_p / dp in the tooltip), with its value and its relative sensitivity
 /// (p / lambda_1) d lambda_1 / dp (the ranking: unit-free, largest effect first;
 /// rankSensitivities). Clicking a row selects the contact or joint the parameter belongs to.

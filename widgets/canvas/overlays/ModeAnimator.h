@@ -17,7 +17,7 @@ class GraspDocument;
 /// Drives the eigenmode animation: the object moves along eigenvector p of H^fs,
 /// eps_o = a sin(phase) v_p / |(v_x, v_y, L v_zeta)| with L the object's size (objectSize), so a
 /// moves the object's edge by a whether the mode is a translation or a rotation; the fingers follow, at first order
-/// (alpha_i, beta_i) = Q_i^T eps_o (eq. 30) or, with largeMotion, at the true energy minimum over (alpha, beta). A
+/// (alpha_i, beta_i) = Q_i^T eps_o, eq. (30), or with largeMotion, at the true energy minimum over (alpha, beta). A
 /// QTimer steps the phase at 60 frames per second on the GUI thread between edits; each frame is a few core calls, so
 /// editing goes on while it plays.
 class ModeAnimator : public QObject {

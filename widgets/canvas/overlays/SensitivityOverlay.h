@@ -17,7 +17,7 @@ enum class SensitivityFamily { ObjectCurvature, FingerCurvature, SurfaceStiffnes
 
 SensitivityFamily familyOf(ParameterKind kind);
 
-/// Sensitivity arrows (eq. 34-38): dH^fs/dp = c b b^T for each parameter p. At each contact the
+/// Sensitivity arrows, eqs. (34)-(38): dH^fs/dp = c b b^T for each parameter p. At each contact the
 /// curvature effects b_o, b_f and the surface-stiffness effects b_sp(x, y, zeta), at each joint
 /// b_sa: the translation part of b as an arrow, its rotation part as an arc, each scaled to the
 /// largest of its family. The colour says how p moves the weakest eigenvalue: blue raises it, red
