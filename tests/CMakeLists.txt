@@ -19,3 +19,7 @@ if(PREHENSILE_BUILD_GUI)
     COMMAND bash ${PROJECT_SOURCE_DIR}/tests/package/check-package.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(package.deb PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
+
+# The tree is clang-formatted (.clang-format): CI fails on any file clang-format would change.
+find_program(CLANG_FORMAT NAMES clang-format clang-format-14 REQUIRED)
+add_test(NAME format.clang-format COMMAND bash ${PROJECT_SOURCE_DIR}/tests/format/check-format.sh ${PROJECT_SOURCE_DIR} ${CLANG_FORMAT})

@@ -426,8 +426,8 @@ TEST(CliAnalyze, AKappaThatFollowsTheOutlineIsTheOutlinesWithANote)
     ASSERT_EQ(run.status, 0) << run.err;
     EXPECT_NE(run.err.find("note: fingers[0].joints[0].contacts[0].kappa_o: 90 1/m in the file"), std::string::npos)
         << run.err;
-    const CliRun example = runCli("analyze \"" + source("projects/paper-example.grasp.json") +
-                                  "\" --format json --no-sensitivities");
+    const CliRun example =
+        runCli("analyze \"" + source("projects/paper-example.grasp.json") + "\" --format json --no-sensitivities");
     ASSERT_EQ(example.status, 0) << example.err;
     EXPECT_TRUE(example.err.empty()) << example.err;
     const Json expected = Json::parse(example.out)["eigenvalues"];

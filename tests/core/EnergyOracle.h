@@ -23,7 +23,10 @@ inline std::function<double(const Eigen::VectorXd&)> fingerEnergyOfZ(const Grasp
     };
 }
 
-inline int fingerVariableCount(const Finger& f) { return 3 + alphaCount(f) + static_cast<int>(f.joints.size()); }
+inline int fingerVariableCount(const Finger& f)
+{
+    return 3 + alphaCount(f) + static_cast<int>(f.joints.size());
+}
 
 /// Central-difference gradient at z = 0, Richardson-extrapolated (error O(h^4)).
 inline Eigen::VectorXd gradientFD(const std::function<double(const Eigen::VectorXd&)>& u, int n, double h = 3e-5)
@@ -91,7 +94,7 @@ inline OracleFinger oracleFinger(const Grasp& g, int finger, double step = 3e-5)
     }
     const Eigen::MatrixXd bw = o.uzz.topRightCorner(3, m);
     const Eigen::MatrixXd cww = o.uzz.bottomRightCorner(m, m);
-    o.q = -bw * cww.inverse();                         // eq. (30)
+    o.q = -bw * cww.inverse();                                // eq. (30)
     o.h = o.uzz.topLeftCorner<3, 3>() + o.q * bw.transpose(); // eq. (31)
     return o;
 }

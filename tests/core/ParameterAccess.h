@@ -12,8 +12,9 @@ inline double& parameterRef(Grasp& g, const Sensitivity& s)
     if (s.kind == ParameterKind::JointStiffness) {
         return f.joints[static_cast<std::size_t>(s.joint)].stiffness;
     }
-    Contact& c = s.joint < 0 ? f.baseContacts[static_cast<std::size_t>(s.contact)]
-                             : f.joints[static_cast<std::size_t>(s.joint)].link.contacts[static_cast<std::size_t>(s.contact)];
+    Contact& c = s.joint < 0
+                     ? f.baseContacts[static_cast<std::size_t>(s.contact)]
+                     : f.joints[static_cast<std::size_t>(s.joint)].link.contacts[static_cast<std::size_t>(s.contact)];
     switch (s.kind) {
     case ParameterKind::KappaObject:
         return c.kappaObject;

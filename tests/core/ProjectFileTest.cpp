@@ -920,4 +920,3 @@ TEST(ProjectFileOutlineCurvature, TheAnalysisSeesTheOutlinesValueNotTheStoredOne
 }
 
 } // namespace prehensile
-

@@ -105,7 +105,8 @@ inline Grasp randomGrasp(std::uint32_t seed, const RandomGraspSpec& spec = {})
             g.fingers.front().baseContacts.push_back(randomContact(0.03));
         }
     } else if (g.fingers.front().joints.back().link.contacts.empty()) {
-        g.fingers.front().joints.back().link.contacts.push_back(randomContact(g.fingers.front().joints.back().link.length));
+        g.fingers.front().joints.back().link.contacts.push_back(
+            randomContact(g.fingers.front().joints.back().link.length));
     }
     return g;
 }

@@ -2,8 +2,8 @@
 // current document; saving goes through QSaveFile and reports failures.
 #include "WidgetTestSupport.h"
 
-#include "document/ExampleGrasps.h"
 #include "commands/ValueCommands.h"
+#include "document/ExampleGrasps.h"
 #include "io/ProjectFile.h"
 #include "window/FileController.h"
 #include "window/MainWindow.h"

@@ -175,14 +175,16 @@ void RobustnessTest::aFullDiskKeepsTheFilesAndTheUnsavedWork()
     Grasp edited = doc.grasp();
     edited.fingers[0].joints[0].initialValue += 0.05;
     doc.undoStack()->push(moveJointCommand(&doc, 0, 0, doc.grasp().fingers[0].joints[0].initialValue,
-                                               edited.fingers[0].joints[0].initialValue).release());
+                                           edited.fingers[0].joints[0].initialValue)
+                              .release());
     QVERIFY(autosave.autosaveNow());
     const QString recovery = autosave.store().recoveryPath();
     const QByteArray firstRecovery = readAll(recovery);
     QVERIFY(!firstRecovery.isEmpty());
     // A second edit, then the disk is full.
     doc.undoStack()->push(moveJointCommand(&doc, 1, 0, doc.grasp().fingers[1].joints[0].initialValue,
-                                               doc.grasp().fingers[1].joints[0].initialValue - 0.05).release());
+                                           doc.grasp().fingers[1].joints[0].initialValue - 0.05)
+                              .release());
     const Grasp unsaved = doc.grasp();
     const QString plot = dir.filePath(QStringLiteral("eigenvalues.png"));
     const QString shot = dir.filePath(QStringLiteral("window.png"));

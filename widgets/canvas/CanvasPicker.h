@@ -11,8 +11,8 @@
 namespace prehensile::widgets {
 
 /// Finds what a press at a pixel would grab, in the order a user expects: contacts (the
-/// smallest targets) first, then link ends (with Shift), outline handles, the object frame, finger bases, link bodies (distal
-/// links on top).
+/// smallest targets) first, then link ends (with Shift), outline handles, the object frame, finger bases, link bodies
+/// (distal links on top).
 class CanvasPicker {
 public:
     CanvasPicker(const std::vector<FingerItem>& fingers, const std::vector<ContactItem>& contacts,

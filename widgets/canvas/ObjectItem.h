@@ -26,9 +26,9 @@ public:
     const QPainterPath& outline() const { return outline_; }
     /// The outline's handles (base frame), in the order of outlineHandles().
     const std::vector<OutlineHandle>& handles() const { return handles_; }
-    static constexpr double handleRadius = 6.0; ///< px
+    static constexpr double handleRadius = 6.0;        ///< px
     static constexpr double outlineHandleRadius = 4.0; ///< px
-    static constexpr double axisLength = 34.0;  ///< px
+    static constexpr double axisLength = 34.0;         ///< px
 
 private:
     Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();

@@ -10,7 +10,8 @@ GraspRef parseRefPath(const std::string& path)
         return GraspRef::object();
     }
     static const std::regex handle(R"(^outline\.handles\[(\d{1,4})\]$)");
-    static const std::regex part(R"(^fingers\[(\d{1,4})\](?:\.joints\[(\d{1,4})\](\.end)?)?(?:\.contacts\[(\d{1,4})\])?$)");
+    static const std::regex part(
+        R"(^fingers\[(\d{1,4})\](?:\.joints\[(\d{1,4})\](\.end)?)?(?:\.contacts\[(\d{1,4})\])?$)");
     std::smatch m;
     if (std::regex_match(path, m, handle)) {
         return GraspRef::outlineHandle(std::stoi(m[1].str()));

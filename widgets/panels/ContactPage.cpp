@@ -48,7 +48,8 @@ ContactPage::ContactPage(GraspDocument* document, QWidget* parent) : PropertyPag
         Contact c = document_->contact(target_);
         c.side = index == 0 ? Side::Left : Side::Right;
         if (accept(validateContact(c, contactPath(target_.finger, target_.joint, target_.contact)), nullptr)) {
-            document_->undoStack()->push(editContactCommand(document_, target_, document_->contact(target_), c, 0).release());
+            document_->undoStack()->push(
+                editContactCommand(document_, target_, document_->contact(target_), c, 0).release());
         }
     });
     surfaceOffset_ = contactField(tr("Surface offset"), lengthSpec(0.0, 20.0), QStringLiteral("surfaceOffset"),

@@ -1,7 +1,7 @@
 #include "panels/ObjectPage.h"
 
-#include "commands/ValueCommands.h"
 #include "commands/ReplaceGraspCommand.h"
+#include "commands/ValueCommands.h"
 #include "document/GraspDocument.h"
 #include "document/Units.h"
 #include "geometry/OutlineHandles.h"

@@ -18,8 +18,8 @@ namespace prehensile::widgets {
 
 /// The object reference frame (the frame eps_o and H^fs are expressed in), the object outline
 /// (kind, sizes, placement in the object frame, the vertices of a rounded polygon), the
-/// project's name and description, and the grasp summary. Every outline edit is one undoable command; a value the core refuses is refused at
-/// its field with the core's message.
+/// project's name and description, and the grasp summary. Every outline edit is one undoable command; a value the core
+/// refuses is refused at its field with the core's message.
 class ObjectPage : public PropertyPage {
     Q_OBJECT
 public:

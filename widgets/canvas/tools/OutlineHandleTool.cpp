@@ -19,8 +19,7 @@ std::unique_ptr<DocumentCommand> OutlineHandleTool::commandFor(const CanvasMouse
 {
     // The handle keeps its offset from the mouse, so a press beside it does not make it jump.
     const Eigen::Vector2d target = startPoint_ + (mouse.model - press_.model);
-    const std::optional<ObjectShape> moved =
-        moveOutlineHandle(start_, document_->grasp().objectPose, handle_, target);
+    const std::optional<ObjectShape> moved = moveOutlineHandle(start_, document_->grasp().objectPose, handle_, target);
     if (!moved) {
         return nullptr;
     }

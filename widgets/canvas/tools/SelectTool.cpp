@@ -101,7 +101,8 @@ bool SelectTool::nudge(const GraspRef& selection, int dx, int dy, bool coarse, b
         const std::vector<OutlineHandle> handles = outlineHandles(g.objectShape, g.objectPose);
         const Eigen::Vector2d target =
             handles.at(static_cast<std::size_t>(selection.handle)).point + lengthStep * Eigen::Vector2d(dx, dy);
-        const std::optional<ObjectShape> moved = moveOutlineHandle(g.objectShape, g.objectPose, selection.handle, target);
+        const std::optional<ObjectShape> moved =
+            moveOutlineHandle(g.objectShape, g.objectPose, selection.handle, target);
         if (!moved) {
             return false;
         }
@@ -118,18 +119,21 @@ bool SelectTool::nudge(const GraspRef& selection, int dx, int dy, bool coarse, b
         const Joint& j = g.fingers.at(selection.finger).joints.at(selection.joint);
         const double step = j.type == JointType::Revolute ? angleStep : lengthStep;
         stack->push(moveJointCommand(document_, selection.finger, selection.joint, j.initialValue,
-                                         j.initialValue + along * step, nudgeSerial_).release());
+                                     j.initialValue + along * step, nudgeSerial_)
+                        .release());
         return true;
     }
     case RefKind::LinkEnd: {
         const double before = g.fingers.at(selection.finger).joints.at(selection.joint).link.length;
         const double after = std::max(fromMm(0.5), before + along * lengthStep);
-        stack->push(resizeLinkCommand(document_, selection.finger, selection.joint, before, after, nudgeSerial_).release());
+        stack->push(
+            resizeLinkCommand(document_, selection.finger, selection.joint, before, after, nudgeSerial_).release());
         return true;
     }
     case RefKind::Contact: {
         const double before = document_->contact(selection).position;
-        stack->push(slideContactCommand(document_, selection, before, before + along * lengthStep, nudgeSerial_).release());
+        stack->push(
+            slideContactCommand(document_, selection, before, before + along * lengthStep, nudgeSerial_).release());
         return true;
     }
     }
