@@ -62,6 +62,7 @@ add_library(prehensile-widgets STATIC
   canvas/tools/OutlineHandleTool.cpp
   panels/ValueField.cpp
   panels/WheelGuard.cpp
+  panels/ShownRefresh.cpp
   panels/PropertyPage.cpp
   panels/ContactPage.cpp
   panels/JointPage.cpp

@@ -610,11 +610,13 @@ void AnalysisViewsTest::theChecksListFollowsEveryChangeAndEachRowSelectsThePartI
     loadPaperExample(doc);
     LayoutChecker checker(&doc);
     ChecksPanel panel(&doc, &checker);
+    panel.show(); // a hidden list rebuilds when shown
     auto* summary = panel.findChild<QLabel*>(QStringLiteral("checksSummary"));
     auto* list = panel.findChild<QTreeWidget*>(QStringLiteral("checksList"));
     QVERIFY(summary != nullptr && list != nullptr);
     auto verify = [&](const char* state) {
-        QTest::qWait(1); // the check runs on the next event-loop pass, as in the editor
+        // The check runs on the next event-loop pass, and the list follows within its interval.
+        QTest::qWait(ChecksPanel::coalesceMs + 30);
         const std::vector<LayoutFinding> findings = checker.findings();
         QVERIFY2(panel.rowCount() == static_cast<int>(findings.size()), state);
         int errors = 0;

@@ -24,6 +24,7 @@
 
 #include <QApplication>
 #include <QDir>
+#include <QDockWidget>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -57,6 +58,11 @@ void settle()
 /// The text of the Equilibrium panel's internal-force line.
 QString internalForcesText(MainWindow& window)
 {
+    // The panel refreshes while shown: look at its tab, as a user would.
+    if (auto* dock = window.findChild<QDockWidget*>(QStringLiteral("equilibriumDock"))) {
+        dock->raise();
+        settle();
+    }
     const auto* label =
         window.analysisViews()->equilibriumPanel()->findChild<QLabel*>(QStringLiteral("internalForces"));
     return label != nullptr ? label->text() : QString();

@@ -2,11 +2,13 @@
 
 #include "document/GraspDocument.h"
 #include "document/LayoutChecker.h"
+#include "panels/ShownRefresh.h"
 
 #include <QApplication>
 #include <QHeaderView>
 #include <QLabel>
 #include <QStyle>
+#include <QTimer>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
@@ -70,7 +72,17 @@ ChecksPanel::ChecksPanel(GraspDocument* document, LayoutChecker* checker, QWidge
     list_->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     list_->header()->setStretchLastSection(true);
     layout->addWidget(list_, 1);
-    connect(checker_, &LayoutChecker::findingsChanged, this, &ChecksPanel::rebuild);
+    coalesce_ = new QTimer(this);
+    coalesce_->setSingleShot(true);
+    coalesce_->setInterval(coalesceMs);
+    connect(coalesce_, &QTimer::timeout, this, [this] {
+        if (pending_) {
+            rebuild();
+            coalesce_->start(); // still in the burst: the next change waits its turn
+        }
+    });
+    auto* shown = new ShownRefresh(this, [this] { requestRebuild(); });
+    connect(checker_, &LayoutChecker::findingsChanged, shown, &ShownRefresh::request);
     connect(list_, &QTreeWidget::itemClicked, this,
             [this](QTreeWidgetItem* item, int) { activateFinding(list_->indexOfTopLevelItem(item)); });
     connect(list_, &QTreeWidget::itemActivated, this,
@@ -83,14 +95,32 @@ int ChecksPanel::rowCount() const
     return list_->topLevelItemCount();
 }
 
-void ChecksPanel::activateFinding(int index)
+void ChecksPanel::requestRebuild()
 {
-    const auto& findings = checker_->findings();
-    if (index < 0 || index >= static_cast<int>(findings.size())) {
+    if (coalesce_->isActive()) {
+        pending_ = true; // in a burst: rebuilt when the interval ends
         return;
     }
-    checker_->setFocusedFinding(index);
-    const LayoutFinding& f = findings[static_cast<std::size_t>(index)];
+    rebuild();
+    coalesce_->start();
+}
+
+void ChecksPanel::activateFinding(int index)
+{
+    // The finding the row shows (the list may be up to coalesceMs behind the checker), and the
+    // same finding among the checker's for the canvas's emphasis.
+    if (index < 0 || index >= static_cast<int>(shown_.size())) {
+        return;
+    }
+    const LayoutFinding& f = shown_[static_cast<std::size_t>(index)];
+    const auto& current = checker_->findings();
+    int focus = -1;
+    for (std::size_t i = 0; i < current.size() && focus < 0; ++i) {
+        if (current[i].kind == f.kind && current[i].message == f.message) {
+            focus = static_cast<int>(i);
+        }
+    }
+    checker_->setFocusedFinding(focus);
     // Select the most specific part (a contact, then a link, then a palm, then the object), the
     // first of that kind: the one the finding's message names first.
     auto rank = [](LayoutPart::Kind k) {
@@ -122,7 +152,9 @@ void ChecksPanel::activateFinding(int index)
 
 void ChecksPanel::rebuild()
 {
-    const auto& findings = checker_->findings();
+    pending_ = false;
+    shown_ = checker_->findings();
+    const auto& findings = shown_;
     list_->clear();
     QStyle* s = style();
     int errors = 0;

@@ -1,8 +1,12 @@
 #pragma once
 
+#include "collision/LayoutFinding.h"
+
 #include <QWidget>
+#include <vector>
 
 class QLabel;
+class QTimer;
 class QTreeWidget;
 
 namespace prehensile::widgets {
@@ -22,13 +26,21 @@ public:
     void activateFinding(int index);
     int rowCount() const;
 
+    /// A burst of changes (a drag) rebuilds the list at once and then at most once per this many
+    /// milliseconds, the last change included; hidden, it rebuilds when shown.
+    static constexpr int coalesceMs = 100;
+
 private:
+    void requestRebuild();
     void rebuild();
 
     GraspDocument* document_;
     LayoutChecker* checker_;
     QLabel* summary_;
     QTreeWidget* list_;
+    QTimer* coalesce_;
+    bool pending_ = false;
+    std::vector<LayoutFinding> shown_; ///< the findings the rows show, in row order
 };
 
 } // namespace prehensile::widgets

@@ -6,6 +6,7 @@
 #include "document/GraspDocument.h"
 #include "document/Units.h"
 #include "equilibrium/ForceBalance.h"
+#include "panels/ShownRefresh.h"
 
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -70,7 +71,9 @@ EquilibriumPanel::EquilibriumPanel(GraspDocument* document, QWidget* parent)
     connect(balance_, &QPushButton::clicked, this, &EquilibriumPanel::balance);
     connect(scale_, &QPushButton::clicked, this, &EquilibriumPanel::scaleInternal);
     connect(snap_, &QPushButton::clicked, this, &EquilibriumPanel::snapSelected);
-    connect(document_, &GraspDocument::analysisChanged, this, &EquilibriumPanel::refresh);
+    // Refreshed while shown only: behind a dock tab it does no work per drag move.
+    auto* shown = new ShownRefresh(this, [this] { refresh(); });
+    connect(document_, &GraspDocument::analysisChanged, shown, &ShownRefresh::request);
     connect(document_, &GraspDocument::selectionChanged, this,
             [this] { snap_->setEnabled(document_->selection().kind == RefKind::Contact); });
     snap_->setEnabled(false);

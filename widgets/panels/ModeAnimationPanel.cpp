@@ -3,6 +3,7 @@
 #include "canvas/overlays/ModeAnimator.h"
 #include "document/GraspDocument.h"
 #include "panels/AnalysisFormat.h"
+#include "panels/ShownRefresh.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -60,7 +61,9 @@ ModeAnimationPanel::ModeAnimationPanel(GraspDocument* document, ModeAnimator* an
     connect(large_, &QCheckBox::toggled, animator_, &ModeAnimator::setLargeMotion);
     connect(animator_, &ModeAnimator::playingChanged, this,
             [this](bool playing) { play_->setText(playing ? tr("❚❚ Pause") : tr("▶ Play")); });
-    connect(document_, &GraspDocument::analysisChanged, this, &ModeAnimationPanel::refresh);
+    // Refreshed while shown only: behind a dock tab it does no work per drag move.
+    auto* shown = new ShownRefresh(this, [this] { refresh(); });
+    connect(document_, &GraspDocument::analysisChanged, shown, &ShownRefresh::request);
     refresh();
 }
 

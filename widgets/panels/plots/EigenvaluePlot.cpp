@@ -2,6 +2,7 @@
 
 #include "document/GraspDocument.h"
 #include "panels/AnalysisFormat.h"
+#include "panels/ShownRefresh.h"
 #include "panels/plots/PlotExport.h"
 
 #include <QCheckBox>
@@ -47,7 +48,9 @@ EigenvaluePlot::EigenvaluePlot(GraspDocument* document, QWidget* parent)
     plot_->plotLayout()->addElement(
         0, 0, new QCPTextElement(plot_, tr("Eigenvalues λ₁ ≤ λ₂ ≤ λ₃"), QFont(font().family(), 10, QFont::Bold)));
     connect(log_, &QCheckBox::toggled, this, &EigenvaluePlot::setLogScale);
-    connect(document_, &GraspDocument::analysisChanged, this, &EigenvaluePlot::refresh);
+    // Refreshed while shown only: behind a dock tab it does no work per drag move.
+    auto* shown = new ShownRefresh(this, [this] { refresh(); });
+    connect(document_, &GraspDocument::analysisChanged, shown, &ShownRefresh::request);
     refresh();
 }
 
