@@ -1,6 +1,7 @@
 # libprehensile-core: C++20 + Eigen + a JSON library. No Qt.
 add_library(prehensile-core STATIC
   geometry/Kinematics.cpp
+  model/PaperExample.cpp
   geometry/ObjectOutline.cpp
   geometry/EllipseClosestPoint.cpp
   geometry/ConvexDecomposition.cpp
@@ -18,7 +19,8 @@ add_library(prehensile-core STATIC
   equilibrium/ContactWrenches.cpp
   equilibrium/LeastDistance.cpp
   equilibrium/ForceBalance.cpp
-  mechanics/Validation.cpp
+  model/Validation.cpp
+  model/Polygon.cpp
   mechanics/ContactJacobian.cpp
   mechanics/Analyze.cpp
   mechanics/Energy.cpp

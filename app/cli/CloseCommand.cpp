@@ -2,7 +2,7 @@
 
 #include "collision/CloseHand.h"
 #include "io/ProjectFile.h"
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 
 #include <CLI/CLI.hpp>
 #include <cmath>

@@ -2,7 +2,7 @@
 
 #include "mechanics/Analysis.h"
 #include "mechanics/ModeEnergyCurve.h"
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 
 #include <CLI/CLI.hpp>
 #include <cmath>

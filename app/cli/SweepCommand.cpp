@@ -1,7 +1,7 @@
 #include "Commands.h"
 
 #include "mechanics/ParameterSweep.h"
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 
 #include <CLI/CLI.hpp>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include "geometry/OutlineContacts.h"
 #include "geometry/PlaceContact.h"
 #include "geometry/PlacedContacts.h"
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 
 #include <box2d/b2_distance.h>
 

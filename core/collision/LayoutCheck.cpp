@@ -1,7 +1,7 @@
 #include "collision/CollisionBodies.h"
 #include "collision/LayoutFinding.h"
 #include "geometry/PlacedContacts.h"
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 
 #include <algorithm>
 #include <cmath>

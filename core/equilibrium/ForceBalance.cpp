@@ -9,7 +9,7 @@
 #include "equilibrium/ContactWrenches.h"
 #include "equilibrium/LeastDistance.h"
 #include "geometry/PlacedContacts.h"
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 
 #include <Eigen/QR>
 #include <algorithm>

@@ -1,7 +1,7 @@
 #include "geometry/OutlineContacts.h"
 
 #include "geometry/PlacedContacts.h"
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 
 #include <algorithm>
 #include <cmath>

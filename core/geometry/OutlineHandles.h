@@ -2,6 +2,7 @@
 
 #include "model/Grasp.h"
 #include "model/ObjectShape.h"
+#include "model/Polygon.h"
 #include "model/Pose2.h"
 
 #include <Eigen/Core>
@@ -54,18 +55,5 @@ ObjectShape outlineOfKind(const ObjectShape& shape, OutlineKind kind, const std:
 
 /// outlineOfKind with the grasp's contact points: what the editor and scripts use.
 ObjectShape outlineOfKindFor(const Grasp& grasp, OutlineKind kind);
-
-/// True when the closed polygon has at least 3 vertices, no two non-adjacent edges meet and
-/// adjacent edges overlap nowhere but at their shared vertex.
-bool isSimplePolygon(const std::vector<Eigen::Vector2d>& vertices);
-
-/// Why a closed polygon is not simple: edge k runs from vertex k to vertex k + 1 (mod n).
-/// first == second: edge `first` has zero length; otherwise the two edges meet (cross, touch, or
-/// fold back onto each other). {0, 0} for fewer than 3 vertices.
-struct PolygonFault {
-    std::size_t first = 0;
-    std::size_t second = 0;
-};
-std::optional<PolygonFault> polygonFault(const std::vector<Eigen::Vector2d>& vertices);
 
 } // namespace prehensile

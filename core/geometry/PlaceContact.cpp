@@ -1,7 +1,7 @@
 #include "geometry/PlaceContact.h"
 
 #include "geometry/Kinematics.h"
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 
 #include <algorithm>
 #include <cmath>

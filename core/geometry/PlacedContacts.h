@@ -1,7 +1,7 @@
 #pragma once
 
 #include "geometry/Transform2.h"
-#include "mechanics/Analysis.h"
+#include "model/ContactRef.h"
 #include "model/Grasp.h"
 
 #include <vector>

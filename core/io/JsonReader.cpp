@@ -1,6 +1,6 @@
 #include "io/JsonReader.h"
 
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 
 #include <algorithm>
 #include <cctype>

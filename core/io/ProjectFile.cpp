@@ -8,7 +8,7 @@
 #include "io/JsonReader.h"
 #include "io/ProjectMigration.h"
 #include "io/ProjectVocabulary.h"
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -63,26 +63,14 @@ Eigen::Vector2d readVertex(const Json& value, const std::string& path)
 
 std::vector<Eigen::Vector2d> readPolygon(const Json& value, const std::string& path)
 {
+    // The count is bounded before anything is read (a hostile file); the rules of a polygon (3 to
+    // maxOutlineVertices vertices enclosing an area, no crossing edges) are validateObjectShape's,
+    // which the loader runs on the whole grasp: one home for them.
     const Json& array = readArray(value, path, maxOutlineVertices, "vertices");
-    if (array.size() < 3) {
-        throw FieldError(path, "a rounded polygon needs at least 3 vertices, got " + std::to_string(array.size()));
-    }
     std::vector<Eigen::Vector2d> vertices;
     vertices.reserve(array.size());
     for (std::size_t i = 0; i < array.size(); ++i) {
         vertices.push_back(readVertex(array[i], elementPath(path, i)));
-    }
-    // Shoelace formula. The file lists vertices counter-clockwise, but a clockwise list is the
-    // same outline (the geometry reverses it) and an editor may hold one: refusing it here would
-    // make a saved grasp fail to load. Only vertices that enclose nothing are refused.
-    double twiceArea = 0.0;
-    for (std::size_t i = 0; i < vertices.size(); ++i) {
-        const Eigen::Vector2d& a = vertices[i];
-        const Eigen::Vector2d& b = vertices[(i + 1) % vertices.size()];
-        twiceArea += a.x() * b.y() - b.x() * a.y();
-    }
-    if (twiceArea == 0.0) {
-        throw FieldError(path, "the vertices enclose no area (they lie on one line)");
     }
     return vertices;
 }

@@ -14,7 +14,7 @@ namespace prehensile {
 inline constexpr int projectFormatVersion = 2;
 inline constexpr std::size_t maxProjectFileBytes = std::size_t{4} * 1024 * 1024;
 /// Most vertices a rounded-polygon outline may have.
-inline constexpr std::size_t maxOutlineVertices = 256;
+inline constexpr std::size_t maxOutlineVertices = GraspLimits::maxOutlineVertices;
 /// Longest name (of the grasp or of a finger) and description, in bytes of UTF-8. With the
 /// counts of GraspLimits they keep the canonical text of any grasp that loads far below
 /// maxProjectFileBytes, so whatever loads also saves to a file that loads.

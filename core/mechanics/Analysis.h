@@ -1,7 +1,8 @@
 #pragma once
 
-#include "mechanics/Validation.h"
+#include "model/ContactRef.h"
 #include "model/Grasp.h"
+#include "model/Validation.h"
 
 #include <Eigen/Core>
 #include <string>
@@ -34,13 +35,6 @@ struct VerdictTolerances {
 struct AnalysisOptions {
     bool sensitivities = true;
     VerdictTolerances tolerances;
-};
-
-/// Where a contact is: finger, joint (-1 for the finger base / palm) and index on that link.
-struct ContactRef {
-    int finger = 0;
-    int joint = -1;
-    int contact = 0;
 };
 
 /// One finger's part of the analysis. The finger's internal coordinates w are ordered

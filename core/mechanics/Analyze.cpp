@@ -74,6 +74,10 @@ const char* parameterUnit(const Sensitivity& s, const Grasp& grasp)
 
 namespace {
 
+/// A finger's U_ww whose smallest to largest pivot ratio (squared for the Cholesky factor) is at
+/// or below this is singular: the finger has a free motion and no stiffness (docs/analysis.md).
+constexpr double singularRcond = 1e-11;
+
 /// Makes the largest-magnitude component of each column positive, for reproducible output.
 void normaliseSigns(Eigen::Matrix3d& vectors)
 {
@@ -135,7 +139,7 @@ bool schurComplement(const Finger& finger, const FingerJacobians& jac, int m, Fi
         const Vector d = llt.matrixLLT().diagonal();
         const double ratio = d.minCoeff() / d.maxCoeff();
         rcond = ratio * ratio;
-        if (rcond > 1e-11) {
+        if (rcond > singularRcond) {
             out.internalNegativeModes = 0;
             // X = C^-1 U_w eps; for small fingers a column at a time: vector solves avoid the
             // blocked matrix kernels, which cost more than the work at these sizes.
@@ -158,7 +162,7 @@ bool schurComplement(const Finger& finger, const FingerJacobians& jac, int m, Fi
             const Vector d = ldlt.vectorD().cwiseAbs();
             rcond = d.maxCoeff() > 0.0 ? d.minCoeff() / d.maxCoeff() : 0.0;
         }
-        if (!(rcond > 1e-11)) {
+        if (!(rcond > singularRcond)) {
             return false;
         }
         out.internalNegativeModes = static_cast<int>((ldlt.vectorD().array() < 0.0).count());

@@ -1,6 +1,6 @@
 #include "mechanics/EnergyMinimizer.h"
 
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 
 #include <Eigen/Cholesky>
 #include <cmath>

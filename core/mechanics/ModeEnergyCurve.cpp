@@ -2,7 +2,7 @@
 
 #include "mechanics/FirstOrderMotion.h"
 #include "mechanics/LargeMotionSolver.h"
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 
 #include <cmath>
 

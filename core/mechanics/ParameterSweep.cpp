@@ -2,7 +2,7 @@
 
 #include "geometry/OutlineContacts.h"
 #include "mechanics/ParameterPath.h"
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 
 #include <cmath>
 

@@ -30,6 +30,8 @@ struct GraspLimits {
     /// Longest name (of the grasp or of a finger) and description, in bytes of UTF-8.
     static constexpr std::size_t maxNameBytes = 256;
     static constexpr std::size_t maxDescriptionBytes = 64 * 1024;
+    /// Most vertices a rounded-polygon outline may have.
+    static constexpr std::size_t maxOutlineVertices = 256;
 };
 
 } // namespace prehensile

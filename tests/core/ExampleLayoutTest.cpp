@@ -36,9 +36,7 @@ std::vector<std::filesystem::path> exampleProjects()
 TEST(ExampleLayouts, EveryExampleProjectPassesTheLayoutChecks)
 {
     const std::vector<std::filesystem::path> files = exampleProjects();
-    if (files.empty()) {
-        GTEST_SKIP() << "no projects/*.grasp.json yet";
-    }
+    ASSERT_GE(files.size(), 8u) << "the shipped examples are missing: nothing would be checked";
     for (const std::filesystem::path& file : files) {
         SCOPED_TRACE(file.filename().string());
         const LoadResult loaded = loadProjectFile(file.string());

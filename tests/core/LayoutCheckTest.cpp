@@ -192,7 +192,8 @@ TEST(LayoutCheck, AdjacentLinksMayTouchFoldedLinksMayNot)
 
 TEST(LayoutCheck, WithoutOutlineOutlineChecksAreSkipped)
 {
-    Grasp g = test::paperExample(); // no outline
+    Grasp g = test::paperExample();
+    g.objectShape = {}; // no outline
     const std::vector<LayoutFinding> f = checkLayout(g);
     ASSERT_EQ(f.size(), 1u) << describe(f);
     EXPECT_EQ(f[0].severity, FindingSeverity::Info);

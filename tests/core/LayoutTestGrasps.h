@@ -10,14 +10,11 @@
 namespace prehensile::test {
 
 /// The paper example with its stadium outline (NOTES.md): two end semicircles of radius 10 mm
-/// centred at c_1, c_2 = (+-10 mm, 15 sqrt2 mm), i.e. at (+-10 mm, 0) in the object frame.
+/// centred at c_1, c_2 = (+-10 mm, 15 sqrt2 mm), i.e. at (+-10 mm, 0) in the object frame. The
+/// outline is part of the example's one definition (model/PaperExample).
 inline Grasp paperExampleWithOutline()
 {
-    Grasp g = paperExample();
-    g.objectShape.kind = OutlineKind::Stadium;
-    g.objectShape.radius = 0.010;
-    g.objectShape.length = 0.020;
-    return g;
+    return paperExample();
 }
 
 /// A contact with the paper's stiffnesses.

@@ -41,7 +41,9 @@ TEST(OutlineCurvatureAtContacts, PaperExampleIsOnItsStadiumEnds)
         EXPECT_NEAR(p.nearest.curvature, 100.0, 1e-12);
         EXPECT_NEAR(p.nearest.signedDistance, 0.0, 1e-15);
     }
-    EXPECT_TRUE(outlineCurvatureAtContacts(test::paperExample()).empty());
+    Grasp bare = test::paperExample();
+    bare.objectShape = {}; // no outline: nothing to take a curvature from
+    EXPECT_TRUE(outlineCurvatureAtContacts(bare).empty());
 }
 
 TEST(OutlineCurvatureAtContacts, AppliesOnlyToContactsThatFollowTheOutline)
@@ -132,7 +134,9 @@ TEST(SnapContact, FlatSurfaceTangentAndCutting)
 
 TEST(SnapContact, NoOutlineOrNoContactIsAMessage)
 {
-    EXPECT_NE(snapContactToOutline(test::paperExample(), {0, 0, 0}).message.find("no outline"), std::string::npos);
+    Grasp bare = test::paperExample();
+    bare.objectShape = {};
+    EXPECT_NE(snapContactToOutline(bare, {0, 0, 0}).message.find("no outline"), std::string::npos);
     EXPECT_NE(snapContactToOutline(test::paperExampleWithOutline(), {0, 5, 0}).message.find("no such contact"),
               std::string::npos);
 }

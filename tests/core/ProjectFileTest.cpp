@@ -153,6 +153,16 @@ Grasp parsed(const std::string& text)
 // ---------------------------------------------------------------------------------------------
 // Round trips and the canonical text
 
+TEST(ProjectFile, TheShippedPaperExampleIsTheOneDefinition)
+{
+    // projects/paper-example.grasp.json is model/PaperExample's grasp, value for value and byte for
+    // byte: the editor, the tests and the file cannot drift apart.
+    std::ifstream in(sourcePath("projects/paper-example.grasp.json"), std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(parsed(text), paperExample());
+    EXPECT_EQ(serializeProject(paperExample()), text);
+}
+
 TEST(ProjectFile, PaperExampleRoundTripsExactly)
 {
     const Grasp g = test::paperExample();
@@ -570,7 +580,7 @@ const std::vector<BadFile> badFiles = {
      "\"radius\")"},
     {"outline-zero-radius.json", "object.outline.radius", "object.outline.radius: expected a positive number, got 0"},
     {"polygon-two-vertices.json", "object.outline.vertices",
-     "object.outline.vertices: a rounded polygon needs at least 3 vertices, got 2"},
+     "object.outline.vertices: a rounded polygon needs 3 to 256 vertices, got 2"},
     {"polygon-bad-vertex.json", "object.outline.vertices[1]",
      "object.outline.vertices[1]: expected a point [x, y], got an array of 3 values"},
     {"polygon-no-area.json", "object.outline.vertices",

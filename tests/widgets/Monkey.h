@@ -18,7 +18,7 @@
 #include "document/ExampleGrasps.h"
 #include "geometry/OutlineHandles.h"
 #include "io/ProjectFile.h"
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 #include "window/FileController.h"
 #include "window/MainWindow.h"
 

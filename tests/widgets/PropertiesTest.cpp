@@ -3,7 +3,7 @@
 #include "WidgetTestSupport.h"
 
 #include "document/ExampleGrasps.h"
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 #include "panels/PropertiesPanel.h"
 #include "panels/PropertyPage.h"
 
@@ -175,7 +175,7 @@ void PropertiesTest::namesAndDescriptionAreUndoableAndLimitedToWhatAFileHolds()
     auto* description = panel_->findChild<QPlainTextEdit*>(QStringLiteral("projectDescription"));
     QVERIFY(name != nullptr && name->isVisibleTo(panel_.get()));
     QVERIFY(description != nullptr && description->isVisibleTo(panel_.get()));
-    QCOMPARE(name->text(), QStringLiteral("paper example"));
+    QCOMPARE(name->text(), QStringLiteral("Paper example (Section 6)"));
     name->setText(QStringLiteral("two-finger stadium"));
     emit name->editingFinished();
     QCOMPARE(doc_->grasp().name, std::string("two-finger stadium"));
@@ -200,7 +200,7 @@ void PropertiesTest::namesAndDescriptionAreUndoableAndLimitedToWhatAFileHolds()
         qPrintable(message->text()));
     doc_->undoStack()->undo();
     doc_->undoStack()->undo();
-    QCOMPARE(doc_->grasp().name, std::string("paper example"));
+    QCOMPARE(doc_->grasp().name, std::string("Paper example (Section 6)"));
 
     // A finger's name, on the Finger page.
     doc_->setSelection(GraspRef::fingerRef(1));

@@ -1,15 +1,12 @@
 #include "document/ExampleGrasps.h"
 
 #include "collision/CloseHand.h"
+#include "model/PaperExample.h"
 
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
 #include <numbers>
-
-#ifndef PREHENSILE_PROJECTS_DIR
-#define PREHENSILE_PROJECTS_DIR ""
-#endif
 
 namespace prehensile::widgets {
 
@@ -68,28 +65,7 @@ Grasp ExampleGrasps::newGrasp()
 
 Grasp ExampleGrasps::paperExample()
 {
-    const double deg = std::numbers::pi / 180.0;
-    Grasp g;
-    g.name = "paper example";
-    g.description = "Section 6 of Yamada and Yamamoto: two fingers of two revolute joints around a stadium.";
-    g.objectPose = {0.0, 0.015 * std::numbers::sqrt2, 0.0};
-    g.objectShape.kind = OutlineKind::Stadium;
-    g.objectShape.radius = 0.010;
-    g.objectShape.length = 0.020;
-    for (int i = 0; i < 2; ++i) {
-        const double mirror = i == 0 ? 1.0 : -1.0;
-        Finger f;
-        f.name = i == 0 ? "right" : "left";
-        f.base = {0.010 * mirror, 0.0, 0.0};
-        for (int j = 0; j < 2; ++j) {
-            Joint joint = defaultJoint(0.030);
-            joint.initialValue = j == 0 ? (i == 0 ? 45.0 : 135.0) * deg : 90.0 * mirror * deg;
-            joint.link.contacts.push_back(defaultContact(0.015, 0.005, i == 0 ? Side::Left : Side::Right));
-            f.joints.push_back(joint);
-        }
-        g.fingers.push_back(f);
-    }
-    return g;
+    return prehensile::paperExample(); // one definition, in the core
 }
 
 QString ExampleGrasps::projectsDirectory()

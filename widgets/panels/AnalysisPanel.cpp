@@ -268,9 +268,10 @@ void AnalysisPanel::showAnalysis()
         }
         // Green positive, red negative, amber for a zero (marginal) mode.
         const QString shown = eigen_->item(p, 0)->text();
-        const QColor tint = shown == QStringLiteral("0") ? QColor(0xc8, 0x8a, 0x04)
-                            : a.eigenvalues(p) > 0.0     ? QColor(0x2e, 0x9e, 0x5b)
-                                                         : QColor(0xd6, 0x3a, 0x3a);
+        // The verdicts' colours: a positive eigenvalue is stable's, a negative unstable's.
+        const QColor tint = AnalysisFormat::verdictColour(shown == QStringLiteral("0") ? Verdict::Marginal
+                                                          : a.eigenvalues(p) > 0.0     ? Verdict::Stable
+                                                                                       : Verdict::Unstable);
         eigen_->item(p, 0)->setForeground(tint);
     }
     const Grasp& g = document_->grasp();

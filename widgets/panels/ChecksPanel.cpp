@@ -1,5 +1,7 @@
 #include "panels/ChecksPanel.h"
 
+#include "panels/AnalysisFormat.h"
+
 #include "document/GraspDocument.h"
 #include "document/LayoutChecker.h"
 #include "panels/ShownRefresh.h"
@@ -186,8 +188,9 @@ void ChecksPanel::rebuild()
         item->setToolTip(0, parts.join(QStringLiteral(", ")));
     }
     if (findings.empty()) {
-        summary_->setText(tr("<span style='color:#2e9e5b'><b>✓ Layout clean</b></span> — no penetration, overlap, "
-                             "gap or normal mismatch."));
+        summary_->setText(tr("<span style='color:%1'><b>✓ Layout clean</b></span> — no penetration, overlap, "
+                             "gap or normal mismatch.")
+                              .arg(AnalysisFormat::verdictColour(Verdict::Stable).name()));
     } else {
         summary_->setText(tr("<b>%1</b> error(s), <b>%2</b> warning(s), %3 note(s). Click a finding to select "
                              "its parts.")

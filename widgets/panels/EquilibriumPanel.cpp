@@ -1,5 +1,7 @@
 #include "panels/EquilibriumPanel.h"
 
+#include "panels/AnalysisFormat.h"
+
 #include "commands/BalanceForcesCommand.h"
 #include "commands/ScaleInternalForceCommand.h"
 #include "commands/SnapContactCommand.h"
@@ -147,7 +149,8 @@ void EquilibriumPanel::refresh()
     if (!a.valid()) {
         wrench_->setText(tr("<span style='color:gray'>no analysis</span>"));
     } else {
-        const QString colour = a.inEquilibrium ? QStringLiteral("#2e9e5b") : QStringLiteral("#c2185b");
+        const QString colour =
+            AnalysisFormat::verdictColour(a.inEquilibrium ? Verdict::Stable : Verdict::NotInEquilibrium).name();
         wrench_->setText(QStringLiteral("<span style='color:%1'>%2, %3 N; %4 N·mm%5</span>")
                              .arg(colour)
                              .arg(a.wrench.x(), 0, 'g', 3)

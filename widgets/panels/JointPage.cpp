@@ -3,7 +3,7 @@
 #include "commands/ValueCommands.h"
 #include "document/GraspDocument.h"
 #include "document/Units.h"
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 #include "panels/WheelGuard.h"
 
 #include <QComboBox>

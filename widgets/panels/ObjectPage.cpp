@@ -6,7 +6,7 @@
 #include "document/Units.h"
 #include "geometry/OutlineHandles.h"
 #include "geometry/PlacedContacts.h"
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 #include "panels/WheelGuard.h"
 
 #include <QComboBox>

@@ -1,5 +1,7 @@
 #include "panels/PropertiesPanel.h"
 
+#include "panels/AnalysisFormat.h"
+
 #include "document/GraspDocument.h"
 #include "panels/ContactPage.h"
 #include "panels/FingerPage.h"
@@ -28,7 +30,8 @@ PropertiesPanel::PropertiesPanel(GraspDocument* document, QWidget* parent)
     message_->setObjectName(QStringLiteral("propertyMessage"));
     message_->setWordWrap(true);
     message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    message_->setStyleSheet(QStringLiteral("QLabel { color: white; background: #c62f2f; padding: 6px 8px; }"));
+    message_->setStyleSheet(QStringLiteral("QLabel { color: white; background: %1; padding: 6px 8px; }")
+                                .arg(AnalysisFormat::verdictColour(Verdict::Unstable).darker(110).name()));
     message_->setVisible(false);
     layout->addWidget(message_);
 

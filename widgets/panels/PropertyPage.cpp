@@ -1,7 +1,7 @@
 #include "panels/PropertyPage.h"
 
 #include "document/GraspDocument.h"
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 
 #include <QFormLayout>
 #include <QLabel>

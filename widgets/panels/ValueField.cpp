@@ -1,5 +1,7 @@
 #include "panels/ValueField.h"
 
+#include "panels/AnalysisFormat.h"
+
 #include "panels/WheelGuard.h"
 
 #include <QDoubleSpinBox>
@@ -148,7 +150,8 @@ void ValueField::setError(const QString& message)
 {
     spin_->setToolTip(message);
     spin_->setStyleSheet(message.isEmpty() ? QString()
-                                           : QStringLiteral("QDoubleSpinBox { border: 2px solid #d63a3a; }"));
+                                           : QStringLiteral("QDoubleSpinBox { border: 2px solid %1; }")
+                                                 .arg(AnalysisFormat::verdictColour(Verdict::Unstable).name()));
     setProperty("error", message);
 }
 

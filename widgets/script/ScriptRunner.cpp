@@ -19,7 +19,7 @@
 #include "io/ProjectFile.h"
 #include "io/ProjectVocabulary.h"
 #include "mechanics/ParameterPath.h"
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 #include "window/AnalysisViews.h"
 #include "window/EditController.h"
 #include "window/FileController.h"

@@ -34,27 +34,6 @@ using namespace prehensile::widgets;
 
 namespace {
 
-/// Five fingers of four revolute joints around a disc, when the project file is not there.
-Grasp fiveFingerHand()
-{
-    Grasp g;
-    g.name = "five-finger hand (built in)";
-    g.objectPose = {0.0, 0.06, 0.0};
-    for (int i = 0; i < 5; ++i) {
-        Finger f = ExampleGrasps::defaultFinger("f" + std::to_string(i), {-0.04 + 0.02 * i, 0.0, 0.0});
-        f.joints.clear();
-        for (int j = 0; j < 4; ++j) {
-            Joint joint = ExampleGrasps::defaultJoint(0.022);
-            joint.initialValue = j == 0 ? std::numbers::pi / 2.0 : (i < 2 ? -0.25 : 0.25);
-            joint.link.contacts.push_back(
-                ExampleGrasps::defaultContact(0.011, 0.005, i < 2 ? Side::Right : Side::Left));
-            f.joints.push_back(joint);
-        }
-        g.fingers.push_back(f);
-    }
-    return g;
-}
-
 class PaintCounter : public QObject {
 public:
     int paints = 0;
@@ -116,8 +95,10 @@ void BM_DragMoveFiveFingerHand(benchmark::State& state)
     MainWindow window;
     window.files()->setInteractive(false);
     const QString path = QStringLiteral(PREHENSILE_SOURCE_DIR "/projects/five-finger-hand.grasp.json");
-    if (!QFileInfo::exists(path) || !window.files()->openFile(path)) {
-        window.document()->reset(fiveFingerHand());
+    if (!window.files()->openFile(path)) {
+        // Never time another grasp in its place: the numbers would be about something else.
+        state.SkipWithError("projects/five-finger-hand.grasp.json does not load");
+        return;
     }
     GraspCanvas* canvas = showFitted(window);
     PaintCounter counter;
@@ -233,7 +214,10 @@ void BM_DragMoveGraspAtEveryLimit(benchmark::State& state)
 {
     MainWindow window;
     window.files()->setInteractive(false);
-    window.files()->openFile(limitGraspFile());
+    if (!window.files()->openFile(limitGraspFile())) {
+        state.SkipWithError("the grasp at every file limit does not load");
+        return;
+    }
     window.resize(1400, 880);
     window.show();
     QApplication::processEvents();

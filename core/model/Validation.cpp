@@ -1,6 +1,6 @@
-#include "mechanics/Validation.h"
+#include "model/Validation.h"
 
-#include "geometry/OutlineHandles.h"
+#include "model/Polygon.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -35,6 +35,10 @@ std::string contactPath(int finger, int joint, int contact)
 }
 
 namespace {
+
+/// Relative tolerance of the S_p checks: symmetric to this fraction of its largest entry, and its
+/// smallest eigenvalue above this fraction of it (rounding of a matrix typed or computed in double).
+constexpr double spdTolerance = 1e-12;
 
 /// A computed value for a message: 6 significant digits.
 std::string formatRounded(double value)
@@ -89,13 +93,13 @@ std::vector<GraspProblem> validateContact(const Contact& c, const std::string& p
             "the normal force must press (> 0 N), got " + formatNumber(c.normalForce) + " N");
     }
     const Eigen::Matrix3d& s = c.surfaceStiffness;
-    if ((s - s.transpose()).cwiseAbs().maxCoeff() > 1e-12 * s.cwiseAbs().maxCoeff()) {
+    if ((s - s.transpose()).cwiseAbs().maxCoeff() > spdTolerance * s.cwiseAbs().maxCoeff()) {
         add(out, ProblemKind::InvalidValue, path + ".surface_stiffness", "S_p must be symmetric");
     } else {
         const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(s, Eigen::EigenvaluesOnly);
         // Positive definite with a margin against round-off, relative to the largest entry.
         const double lowest = eig.eigenvalues()(0);
-        if (!(lowest > 1e-12 * s.cwiseAbs().maxCoeff()) || !(lowest > 0.0)) {
+        if (!(lowest > spdTolerance * s.cwiseAbs().maxCoeff()) || !(lowest > 0.0)) {
             add(out, ProblemKind::InvalidValue, path + ".surface_stiffness",
                 "S_p must be positive definite, its smallest eigenvalue is " + formatRounded(lowest) + " N/m");
         }
@@ -162,13 +166,13 @@ bool contactLooksValid(const Contact& c)
     const double big = s.cwiseAbs().maxCoeff();
     if (s(0, 1) == 0.0 && s(0, 2) == 0.0 && s(1, 2) == 0.0 && s(1, 0) == 0.0 && s(2, 0) == 0.0 && s(2, 1) == 0.0) {
         // Diagonal S_p, the usual case: positive definite when the diagonal is (same margin).
-        return s.diagonal().minCoeff() > 1e-12 * big;
+        return s.diagonal().minCoeff() > spdTolerance * big;
     }
-    if ((s - s.transpose()).cwiseAbs().maxCoeff() > 1e-12 * big) {
+    if ((s - s.transpose()).cwiseAbs().maxCoeff() > spdTolerance * big) {
         return false;
     }
     // Positive definite with the same margin as validateContact: S - margin I has a Cholesky factor.
-    const Eigen::LLT<Eigen::Matrix3d> llt(s - 1e-12 * big * Eigen::Matrix3d::Identity());
+    const Eigen::LLT<Eigen::Matrix3d> llt(s - spdTolerance * big * Eigen::Matrix3d::Identity());
     return big > 0.0 && llt.info() == Eigen::Success;
 }
 
@@ -216,9 +220,10 @@ std::vector<GraspProblem> validateObjectShape(const ObjectShape& shape)
                 "expected a number >= 0 m, got " + formatNumber(shape.radius));
         }
         const std::size_t n = shape.vertices.size();
-        if (n < 3 || n > 256) {
+        if (n < 3 || n > GraspLimits::maxOutlineVertices) {
             add(out, ProblemKind::InvalidValue, p + ".vertices",
-                "a rounded polygon needs 3 to 256 vertices, got " + std::to_string(n));
+                "a rounded polygon needs 3 to " + std::to_string(GraspLimits::maxOutlineVertices) + " vertices, got " +
+                    std::to_string(n));
             break;
         }
         double twiceArea = 0.0;
