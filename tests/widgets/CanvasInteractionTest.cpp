@@ -3,6 +3,8 @@
 // step, Esc cancels, and the analysis panel shows exactly what analyze() gives afterwards.
 #include "WidgetTestSupport.h"
 
+#include "canvas/GridItem.h"
+#include "commands/ValueCommands.h"
 #include "document/ExampleGrasps.h"
 #include "io/ProjectFile.h"
 #include "mechanics/Analysis.h"
@@ -35,6 +37,8 @@ private slots:
     void arrowKeysNudgeTheSelection();
     void analysisPanelShowsExactlyWhatAnalyzeGives();
     void degenerateGraspShowsTheCoreErrorAndNoNumbers();
+    void fingersKeptInALayerShowWhatAFreshCanvasShows();
+    void forceArrowsAreDrawnOnARoundScale();
 
 private:
     /// Presses at `from`, moves in `steps` to `to`, releases.
@@ -310,6 +314,105 @@ void CanvasInteractionTest::theViewStaysFittedThroughResizesUntilTheUserZooms()
     canvas->fitToView();
     canvas->resize(1800, 1400);
     QCOMPARE(canvas->view().scale, fitted);
+}
+
+namespace {
+
+/// Pixels that differ between two images of one size.
+int differingPixels(const QImage& a, const QImage& b)
+{
+    int n = 0;
+    for (int y = 0; y < a.height(); ++y) {
+        for (int x = 0; x < a.width(); ++x) {
+            n += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
+        }
+    }
+    return n;
+}
+
+} // namespace
+
+// A change that moves one finger repaints that finger over a layer holding the others: after each
+// kind of change (one finger turned again and again, then another, a selection, an undo) the
+// canvas shows exactly what a canvas that never kept a layer shows for the same grasp and view.
+void CanvasInteractionTest::fingersKeptInALayerShowWhatAFreshCanvasShows()
+{
+    const LoadResult hand = loadProjectFile(PREHENSILE_SOURCE_DIR "/projects/five-finger-hand.grasp.json");
+    QVERIFY2(hand.ok(), hand.error.message.c_str());
+    doc_->reset(*hand.grasp);
+    canvas_->fitToView();
+    QTest::mouseMove(canvas_.get(), QPoint(2, 2)); // nothing hovered
+    doc_->recomputeNow();
+    const auto matchesAFreshCanvas = [&](const char* after) {
+        QCoreApplication::processEvents();
+        GraspDocument fresh;
+        fresh.reset(doc_->grasp());
+        fresh.setSelection(doc_->selection());
+        fresh.recomputeNow();
+        std::unique_ptr<GraspCanvas> other = shownCanvas(&fresh);
+        QVERIFY(other != nullptr);
+        other->setView(canvas_->view());
+        QCoreApplication::processEvents();
+        const QImage kept = canvas_->grab().toImage();
+        const QImage drawn = other->grab().toImage();
+        QCOMPARE(kept.size(), drawn.size());
+        const int differ = differingPixels(kept, drawn);
+        QVERIFY2(differ == 0, qPrintable(QStringLiteral("after %1: %2 pixels differ").arg(after).arg(differ)));
+    };
+    matchesAFreshCanvas("opening");
+    // The middle finger's first joint, turned in ten steps: the layer is kept through them.
+    const int middle = 2;
+    const double q0 = doc_->grasp().fingers[middle].joints[0].initialValue;
+    for (int k = 1; k <= 10; ++k) {
+        const double before = doc_->grasp().fingers[middle].joints[0].initialValue;
+        doc_->undoStack()->push(moveJointCommand(doc_.get(), middle, 0, before, q0 + 0.01 * k).release());
+        QCoreApplication::processEvents();
+    }
+    matchesAFreshCanvas("turning the middle finger");
+    const double q1 = doc_->grasp().fingers[0].joints[1].initialValue;
+    doc_->undoStack()->push(moveJointCommand(doc_.get(), 0, 1, q1, q1 - 0.05).release());
+    matchesAFreshCanvas("turning the first finger");
+    doc_->setSelection(GraspRef::jointRef(3, 1));
+    matchesAFreshCanvas("selecting a link of a finger in the layer");
+    while (doc_->undoStack()->canUndo()) {
+        doc_->undoStack()->undo();
+    }
+    matchesAFreshCanvas("undoing everything");
+}
+
+// The force-arrow scale is the largest 1, 2 or 5 x 10^k m/N that keeps the largest force within
+// 25 % of the hand's size: a drag that changes the hand's size a little leaves it, and so every
+// arrow and every finger not dragged, as it was.
+void CanvasInteractionTest::forceArrowsAreDrawnOnARoundScale()
+{
+    const auto near = [](double a, double b) { return std::abs(a - b) <= 1e-15 * std::abs(b); };
+    QVERIFY(near(GridItem::niceAtMost(0.0195), 0.01));
+    QVERIFY(near(GridItem::niceAtMost(0.02), 0.02));
+    QVERIFY(near(GridItem::niceAtMost(0.049), 0.02));
+    QVERIFY(near(GridItem::niceAtMost(0.051), 0.05));
+    QVERIFY(near(GridItem::niceAtMost(7.0), 5.0));
+    QVERIFY(near(GridItem::niceAtMost(1e300), 1e300));
+    QVERIFY(GridItem::niceAtMost(1e-310) > 0.0 && GridItem::niceAtMost(1e-310) <= 1e-310);
+    QVERIFY(near(GridItem::niceAtLeast(0.0195), 0.02));
+    QVERIFY(near(GridItem::niceAtLeast(3.0), 5.0));
+    QVERIFY(near(GridItem::niceAtLeast(6.0), 10.0));
+    QVERIFY(near(GridItem::niceAtLeast(10.0), 10.0));
+
+    // Turning a joint a little leaves the scale, and so the arrows of the other finger, unchanged.
+    QImage before = canvas_->grab().toImage();
+    const double q = doc_->grasp().fingers[0].joints[1].initialValue;
+    doc_->undoStack()->push(moveJointCommand(doc_.get(), 0, 1, q, q + 0.02).release());
+    QCoreApplication::processEvents();
+    QImage after = canvas_->grab().toImage();
+    // The other finger (finger 1) and its contacts are drawn where they were: compare the half of
+    // the canvas it is on (the paper example's fingers are left and right of the object).
+    const double fingerX = canvas_->toPx(canvas_->fingerItems()[1].basePoint()).x();
+    const double otherX = canvas_->toPx(canvas_->fingerItems()[0].basePoint()).x();
+    QVERIFY(std::abs(fingerX - otherX) > 100.0);
+    const QRect half = fingerX < otherX
+                           ? QRect(0, 0, static_cast<int>((fingerX + otherX) / 2) - 40, before.height())
+                           : QRect(static_cast<int>((fingerX + otherX) / 2) + 40, 0, before.width(), before.height());
+    QCOMPARE(after.copy(half), before.copy(half));
 }
 
 QTEST_MAIN(CanvasInteractionTest)

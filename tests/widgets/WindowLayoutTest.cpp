@@ -6,6 +6,9 @@
 #include "WidgetTestSupport.h"
 
 #include "canvas/GraspCanvas.h"
+#include "commands/ValueCommands.h"
+#include "document/GraspDocument.h"
+#include "panels/plots/EigenvaluePlot.h"
 #include "window/FileController.h"
 #include "window/MainWindow.h"
 
@@ -25,6 +28,8 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QUndoStack>
+#include <qcustomplot.h>
 
 using namespace prehensile;
 using namespace prehensile::widgets;
@@ -163,6 +168,7 @@ class WindowLayoutTest : public QObject {
 private slots:
     void theWindowFitsAtBothSizesInBothThemes_data();
     void theWindowFitsAtBothSizesInBothThemes();
+    void panelsBehindADockTabRefreshWhenTheirTabIsSelected();
 };
 
 void WindowLayoutTest::theWindowFitsAtBothSizesInBothThemes_data()
@@ -252,6 +258,89 @@ void WindowLayoutTest::theWindowFitsAtBothSizesInBothThemes()
             QVERIFY2(!area->horizontalScrollBar()->isVisible(), "the Properties panel scrolls sideways");
         }
     }
+}
+
+namespace {
+
+/// The tick labels of the eigenvalue plot: each names its eigenvalue's value.
+QStringList eigenvalueTicks(EigenvaluePlot* plot)
+{
+    auto ticker = plot->plot()->xAxis->ticker().dynamicCast<QCPAxisTickerText>();
+    return ticker ? QStringList(ticker->ticks().values()) : QStringList();
+}
+
+/// The text of the Value column of the sensitivity table's rows, as drawn (not through the
+/// table's accessors, which bring it up to date).
+QStringList sensitivityValues(QWidget* sensitivityTable)
+{
+    QStringList values;
+    auto* table = sensitivityTable->findChild<QTableWidget*>();
+    for (int r = 0; table != nullptr && r < table->rowCount(); ++r) {
+        values << (table->item(r, 1) != nullptr ? table->item(r, 1)->text() : QString());
+    }
+    return values;
+}
+
+} // namespace
+
+// The docks of one tab group are all "visible" to Qt, the current one raised over the others: the
+// plots and the sensitivities behind the Checks tab must not be redrawn per edit (a drag), and must
+// show the current grasp as soon as their tab is selected.
+void WindowLayoutTest::panelsBehindADockTabRefreshWhenTheirTabIsSelected()
+{
+    MainWindow window;
+    window.files()->setInteractive(false);
+    window.openPaperExample();
+    window.resize(1680, 1050);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.arrangeDocks(); // Checks raised over Equilibrium, Sensitivities and Plots
+    QTest::qWait(50);
+    auto* plot = window.findChild<EigenvaluePlot*>(QStringLiteral("eigenvaluePlot"));
+    auto* sensitivities = window.findChild<QWidget*>(QStringLiteral("sensitivityTable"));
+    QVERIFY(plot != nullptr && sensitivities != nullptr);
+    QVERIFY(plot->isVisible()); // what isVisible() says behind a tab: the reason for visibleRegion()
+    QVERIFY(plot->visibleRegion().isEmpty());
+
+    // The first raise fills both views; back behind the tab, they keep what they show.
+    for (const char* name : {"plotsDock", "sensitivityDock"}) {
+        window.findChild<QDockWidget*>(QString::fromLatin1(name))->raise();
+        QTest::qWait(20);
+    }
+    window.findChild<QDockWidget*>(QStringLiteral("checksDock"))->raise();
+    QTest::qWait(20);
+    const QStringList ticksBefore = eigenvalueTicks(plot);
+    const QStringList valuesBefore = sensitivityValues(sensitivities);
+    QCOMPARE(ticksBefore.size(), 3);
+    QVERIFY(!valuesBefore.isEmpty());
+
+    // An edit that changes every eigenvalue and sensitivity: a flatter first link pad.
+    GraspDocument* doc = window.document();
+    int finger = 0;
+    int joint = 0;
+    while (doc->grasp().fingers[finger].joints[joint].link.contacts.empty()) {
+        ++joint;
+    }
+    const Contact before = doc->grasp().fingers[finger].joints[joint].link.contacts[0];
+    Contact after = before;
+    after.kappaFinger = before.kappaFinger + 40.0;
+    doc->undoStack()->push(editContactCommand(doc, GraspRef::contactRef(finger, joint, 0), before, after).release());
+    doc->recomputeNow();
+    QTest::qWait(200); // longer than the sensitivity table's pause
+    QCOMPARE(eigenvalueTicks(plot), ticksBefore);
+    QCOMPARE(sensitivityValues(sensitivities), valuesBefore);
+
+    // Selecting each tab brings its view up to date at once (no pause to wait for).
+    window.findChild<QDockWidget*>(QStringLiteral("plotsDock"))->raise();
+    QCoreApplication::processEvents();
+    const QStringList ticksAfter = eigenvalueTicks(plot);
+    QCOMPARE(ticksAfter.size(), 3);
+    QVERIFY2(ticksAfter != ticksBefore, qPrintable(ticksAfter.join(QStringLiteral(" | "))));
+    const QString lambda1 = QString::number(doc->analysis().eigenvalues(0), 'g', 4);
+    QVERIFY2(ticksAfter.first().contains(lambda1), qPrintable(ticksAfter.first() + QStringLiteral(" / ") + lambda1));
+    window.findChild<QDockWidget*>(QStringLiteral("sensitivityDock"))->raise();
+    QCoreApplication::processEvents();
+    QVERIFY(sensitivityValues(sensitivities) != valuesBefore);
 }
 
 QTEST_MAIN(WindowLayoutTest)

@@ -24,6 +24,8 @@ public:
     Eigen::Vector2d normal() const { return normal_; }
     double normalForce() const { return force_; }
     static constexpr double handleRadius = 4.5; ///< px
+    /// Equal items paint alike (the canvas keeps unchanged contacts in a layer).
+    friend bool operator==(const ContactItem&, const ContactItem&) = default;
 
 private:
     GraspRef ref_;

@@ -24,10 +24,17 @@ public:
         double thickness = 0.0;
         /// The pads of its contacts (PadSurface::bodyOutline), base frame: drawn on the box.
         std::vector<std::vector<Eigen::Vector2d>> pads;
+
+        friend bool operator==(const LinkShape&, const LinkShape&) = default;
     };
 
     void syncWithModel(const Finger& finger, int index);
     void paint(QPainter& painter, const CanvasState& state) const;
+    /// Whether `other` paints exactly as this does (the canvas keeps unchanged fingers in a layer).
+    bool drawnAlike(const FingerItem& other) const
+    {
+        return index_ == other.index_ && base_ == other.base_ && baseAxis_ == other.baseAxis_ && links_ == other.links_;
+    }
 
     int index() const { return index_; }
     const FingerFrames& frames() const { return frames_; }

@@ -76,8 +76,14 @@ void GraspCanvas::syncWithModel()
         object_.syncWithModel(g);
         staticLayerValid_ = false;
     }
+    // Kept to tell which fingers this change moved.
+    const std::vector<FingerItem> fingersBefore = fingers_;
+    const std::vector<ContactItem> contactsBefore = std::move(contacts_);
+    const std::vector<std::size_t> startsBefore = std::move(contactStart_);
+    const double metresPerNewtonBefore = metresPerNewton_;
     fingers_.resize(g.fingers.size());
     contacts_.clear();
+    contactStart_.assign(1, 0);
     double maxForce = 0.0;
     Eigen::AlignedBox2d box(Eigen::Vector2d::Zero());
     for (std::size_t i = 0; i < g.fingers.size(); ++i) {
@@ -105,12 +111,33 @@ void GraspCanvas::syncWithModel()
                 maxForce = std::max(maxForce, list[k].normalForce);
             }
         }
+        contactStart_.push_back(contacts_.size());
     }
-    // Force arrows: the largest force is drawn at 15 % of the hand's size.
+    // Force arrows: the largest force is drawn at 10 to 25 % of the hand's size, on a scale of
+    // 1, 2 or 5 x 10^k m/N. A round scale reads well ("1 N = 20 mm"), and a drag that changes the
+    // hand's size a little leaves the arrows, and the fingers not dragged, as they were.
     const double extent = std::max(box.diagonal().norm(), 0.01);
     // A hand 1e300 m across has an infinite diagonal: no scale then, rather than infinite arrows.
-    const double scale = 0.15 * extent / maxForce;
-    metresPerNewton_ = maxForce > 0.0 && std::isfinite(scale) ? scale : 0.0;
+    const double scale = 0.25 * extent / maxForce;
+    metresPerNewton_ = maxForce > 0.0 && std::isfinite(scale) && scale > 0.0 ? GridItem::niceAtMost(scale) : 0.0;
+
+    // Which fingers moved: all when the count or the force scale changed. A change that moved
+    // none (a selection, the outline) keeps the last set, so the layer is not rebuilt for it.
+    std::vector<char> moved(fingers_.size(), 1);
+    if (fingersBefore.size() == fingers_.size() && metresPerNewtonBefore == metresPerNewton_) {
+        for (std::size_t i = 0; i < fingers_.size(); ++i) {
+            const auto was = contactsBefore.begin();
+            const auto now = contacts_.begin();
+            moved[i] = !(fingers_[i].drawnAlike(fingersBefore[i]) &&
+                         std::equal(now + static_cast<std::ptrdiff_t>(contactStart_[i]),
+                                    now + static_cast<std::ptrdiff_t>(contactStart_[i + 1]),
+                                    was + static_cast<std::ptrdiff_t>(startsBefore[i]),
+                                    was + static_cast<std::ptrdiff_t>(startsBefore[i + 1])));
+        }
+    }
+    if (moving_.size() != moved.size() || std::find(moved.begin(), moved.end(), 1) != moved.end()) {
+        moving_ = std::move(moved);
+    }
     state_.selection = document_->selection();
     if (!document_->isValidRef(state_.hover)) {
         state_.hover = {};
@@ -164,6 +191,14 @@ void GraspCanvas::zoomAt(const QPointF& px, double factor)
     update();
 }
 
+void GraspCanvas::setView(const ViewTransform& view)
+{
+    autoFit_ = false;
+    state_.view = view;
+    emit zoomChanged(state_.view.scale / mmPerMetre);
+    update();
+}
+
 void GraspCanvas::zoomIn()
 {
     zoomAt(QPointF(width() / 2.0, height() / 2.0), 1.25);
@@ -212,10 +247,6 @@ void GraspCanvas::paintEvent(QPaintEvent*)
         gridCacheOrigin_ = state_.view.origin;
         gridCacheBackground_ = state_.palette.background;
     }
-    painter.drawPixmap(0, 0, gridCache_);
-    for (const FingerItem& f : fingers_) {
-        f.paint(painter, state_);
-    }
     // Level of detail: with more than 256 contacts on the screen their surface arcs and normals
     // are an unreadable thicket that costs most of a repaint (a grasp at the file limits has
     // 1,408); the dots and force arrows stay, and zooming in brings the arcs back.
@@ -225,9 +256,40 @@ void GraspCanvas::paintEvent(QPaintEvent*)
         return screen.contains(state_.view.toPx(c.point()));
     }));
     const bool detailed = onScreen <= maxDetailedContacts;
-    for (const ContactItem& c : contacts_) {
-        c.paint(painter, state_, metresPerNewton_, detailed);
+    // The fingers the last change did not move, with their contacts, are kept in a second layer
+    // over the grid: a drag of one finger of five repaints one. The moved fingers are drawn over
+    // the others' contacts, which puts what is being dragged on top.
+    const auto paintFingers = [&](QPainter& p, char which) {
+        for (std::size_t i = 0; i < fingers_.size(); ++i) {
+            if (moving_[i] == which) {
+                fingers_[i].paint(p, state_);
+            }
+        }
+        for (std::size_t i = 0; i < fingers_.size(); ++i) {
+            if (moving_[i] == which) {
+                for (std::size_t k = contactStart_[i]; k < contactStart_[i + 1]; ++k) {
+                    contacts_[k].paint(p, state_, metresPerNewton_, detailed);
+                }
+            }
+        }
+    };
+    if (std::find(moving_.begin(), moving_.end(), 0) == moving_.end()) {
+        painter.drawPixmap(0, 0, gridCache_); // every finger moved: no layer to keep
+    } else {
+        const FingerLayerKey key{moving_, state_.hover, state_.selection, state_.shiftHeld, detailed};
+        if (!gridValid || !fingerLayerValid_ || !(key == fingerLayerKey_)) {
+            fingerLayer_ = gridCache_.copy();
+            QPainter lp(&fingerLayer_);
+            lp.setRenderHint(QPainter::Antialiasing);
+            lp.setRenderHint(QPainter::TextAntialiasing);
+            lp.setFont(font());
+            paintFingers(lp, 0);
+            fingerLayerKey_ = key;
+            fingerLayerValid_ = true;
+        }
+        painter.drawPixmap(0, 0, fingerLayer_);
     }
+    paintFingers(painter, 1);
     for (const auto& overlay : overlays_) {
         if (overlay->isShown()) {
             overlay->paint(painter, state_);

@@ -32,6 +32,8 @@ public:
 
     void setDark(bool dark);
     const ViewTransform& view() const { return state_.view; }
+    /// Shows the model at `view` (scale and origin), as a zoom or pan by the user does.
+    void setView(const ViewTransform& view);
     /// Pixel position of a model point (tests use it to aim the mouse).
     QPointF toPx(const Eigen::Vector2d& model) const { return state_.view.toPx(model); }
     GraspRef hovered() const { return state_.hover; }
@@ -102,6 +104,21 @@ private:
     QPointF gridCacheOrigin_;
     QColor gridCacheBackground_;
     bool staticLayerValid_ = false;
+    /// The fingers the last change moved (1) and those it left (0): a drag repaints the fingers
+    /// it moves over a layer holding the grid, the outline, the palm and every other finger.
+    std::vector<char> moving_;
+    std::vector<std::size_t> contactStart_; ///< contacts_ of finger i: [contactStart_[i], contactStart_[i + 1])
+    struct FingerLayerKey {
+        std::vector<char> moving;
+        GraspRef hover;
+        GraspRef selection;
+        bool shiftHeld = false;
+        bool detailed = true;
+        friend bool operator==(const FingerLayerKey&, const FingerLayerKey&) = default;
+    };
+    QPixmap fingerLayer_;
+    FingerLayerKey fingerLayerKey_;
+    bool fingerLayerValid_ = false;
     std::vector<double> staticKey_;
     ObjectShape shownShape_;
     std::vector<std::unique_ptr<CanvasOverlay>> overlays_;

@@ -11,17 +11,32 @@
 
 namespace prehensile::widgets {
 
-double GridItem::niceStepMm(const ViewTransform& view, double minPx)
+double GridItem::niceAtLeast(double x)
 {
-    const double pxPerMm = view.scale / mmPerMetre;
-    const double raw = minPx / pxPerMm;
-    const double decade = std::pow(10.0, std::floor(std::log10(raw)));
-    for (const double m : {1.0, 2.0, 5.0, 10.0}) {
-        if (m * decade >= raw) {
+    const double decade = std::pow(10.0, std::floor(std::log10(x)));
+    for (const double m : {1.0, 2.0, 5.0}) {
+        if (m * decade >= x) {
             return m * decade;
         }
     }
     return 10.0 * decade;
+}
+
+double GridItem::niceAtMost(double x)
+{
+    const double decade = std::pow(10.0, std::floor(std::log10(x)));
+    for (const double m : {10.0, 5.0, 2.0}) {
+        if (m * decade <= x) {
+            return m * decade;
+        }
+    }
+    return decade;
+}
+
+double GridItem::niceStepMm(const ViewTransform& view, double minPx)
+{
+    const double pxPerMm = view.scale / mmPerMetre;
+    return niceAtLeast(minPx / pxPerMm);
 }
 
 namespace {

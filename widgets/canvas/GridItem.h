@@ -17,6 +17,9 @@ public:
 
     /// The smallest of 1, 2, 5 x 10^k (mm) that spans at least `minPx` pixels.
     static double niceStepMm(const ViewTransform& view, double minPx);
+    /// The smallest of 1, 2, 5 x 10^k not below x, and the largest not above x (x > 0, finite).
+    static double niceAtLeast(double x);
+    static double niceAtMost(double x);
 };
 
 } // namespace prehensile::widgets

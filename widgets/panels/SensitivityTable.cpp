@@ -3,6 +3,7 @@
 #include "document/GraspDocument.h"
 #include "mechanics/SensitivityRanking.h"
 #include "panels/AnalysisFormat.h"
+#include "panels/ShownRefresh.h"
 
 #include <QHeaderView>
 #include <QLabel>
@@ -58,6 +59,14 @@ SensitivityTable::SensitivityTable(GraspDocument* document, QWidget* parent)
     pending_->setSingleShot(true);
     pending_->setInterval(120);
     connect(pending_, &QTimer::timeout, this, &SensitivityTable::rebuild);
+    // While shown, rebuilt once the edits pause; behind its dock tab, when the tab is selected.
+    shown_ = new ShownRefresh(
+        this, [this] { pending_->start(); },
+        [this] {
+            if (dirty_) {
+                rebuild();
+            }
+        });
     connect(document_, &GraspDocument::analysisChanged, this, &SensitivityTable::scheduleRebuild);
     connect(table_, &QTableWidget::cellClicked, this, [this](int row, int) {
         const Analysis& a = document_->analysis();
@@ -75,17 +84,7 @@ SensitivityTable::SensitivityTable(GraspDocument* document, QWidget* parent)
 void SensitivityTable::scheduleRebuild()
 {
     dirty_ = true;
-    if (isVisible()) {
-        pending_->start();
-    }
-}
-
-void SensitivityTable::showEvent(QShowEvent* event)
-{
-    QWidget::showEvent(event);
-    if (dirty_) {
-        rebuild();
-    }
+    shown_->request();
 }
 
 void SensitivityTable::flush() const

@@ -9,6 +9,7 @@ class QTimer;
 namespace prehensile::widgets {
 
 class GraspDocument;
+class ShownRefresh;
 
 /// Every parameter the analysis differentiates, eqs. (34)-(38), named in words (the project-file path
 /// and the d lambda_p / dp in the tooltip), with its value and its relative sensitivity
@@ -27,9 +28,6 @@ public:
     /// (p / lambda_1) d lambda_1 / dp of row `row` (NaN when lambda_1 = 0).
     double relativeAt(int row) const;
 
-protected:
-    void showEvent(QShowEvent* event) override;
-
 private:
     void rebuild();
     /// Rebuilds now if an analysis arrived since the last rebuild (for the accessors).
@@ -40,6 +38,7 @@ private:
 
     bool dirty_ = false;
     QTimer* pending_ = nullptr;
+    ShownRefresh* shown_ = nullptr;
 
     GraspDocument* document_;
     QLabel* note_;

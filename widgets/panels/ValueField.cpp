@@ -148,6 +148,9 @@ double ValueField::value() const
 
 void ValueField::setError(const QString& message)
 {
+    if (property("error").toString() == message) {
+        return; // a style sheet, even an unchanged one, re-polishes the field and re-lays out the page
+    }
     spin_->setToolTip(message);
     spin_->setStyleSheet(message.isEmpty() ? QString()
                                            : QStringLiteral("QDoubleSpinBox { border: 2px solid %1; }")

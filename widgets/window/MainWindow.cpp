@@ -37,6 +37,22 @@
 
 namespace prehensile::widgets {
 
+namespace {
+
+/// Gives a status bar label a fixed size that fits its text, grown when a longer text needs it.
+/// The status bar is part of the window's layout: a label that asks for a new size re-lays out the
+/// whole window, and the cursor position and lambda_min change on every drag move. Of fixed size,
+/// the label is only repainted.
+void growToFit(QLabel* label)
+{
+    const QSize fits = label->sizeHint().expandedTo(label->minimumSize());
+    if (label->minimumSize() != fits || label->maximumSize() != fits) {
+        label->setFixedSize(fits);
+    }
+}
+
+} // namespace
+
 MainWindow::MainWindow()
     : document_(std::make_unique<GraspDocument>()), files_(std::make_unique<FileController>(document_.get(), this)),
       edits_(std::make_unique<EditController>(document_.get()))
@@ -56,12 +72,14 @@ MainWindow::MainWindow()
     zoomLabel_ = new QLabel;
     verdictLabel_ = new QLabel;
     verdictLabel_->setObjectName(QStringLiteral("statusVerdict"));
+    verdictLabel_->setAlignment(Qt::AlignCenter);
     cursorLabel_->setMinimumWidth(170);
     statusBar()->addPermanentWidget(cursorLabel_);
     statusBar()->addPermanentWidget(zoomLabel_);
     statusBar()->addPermanentWidget(verdictLabel_);
     connect(canvas_, &GraspCanvas::cursorMoved, this, [this](double x, double y) {
         cursorLabel_->setText(tr("x %1 mm   y %2 mm").arg(x, 0, 'f', 2).arg(y, 0, 'f', 2));
+        growToFit(cursorLabel_);
     });
     connect(canvas_, &GraspCanvas::zoomChanged, this,
             [this](double pxPerMm) { zoomLabel_->setText(tr("%1 px/mm").arg(pxPerMm, 0, 'g', 3)); });
@@ -372,13 +390,13 @@ void MainWindow::updateVerdict()
     }
     verdictLabel_->setText(text);
     const int key = (static_cast<int>(a.verdict) + 1) * (shown.layoutInvalid ? -1 : 1);
-    if (verdictLabel_->property("verdict").toInt() == key) {
-        return;
+    if (verdictLabel_->property("verdict").toInt() != key) {
+        verdictLabel_->setProperty("verdict", key);
+        verdictLabel_->setStyleSheet(QStringLiteral("QLabel { color: white; background: %1; padding: 2px 10px; "
+                                                    "border-radius: 3px; font-weight: bold; }")
+                                         .arg(shown.colour.name()));
     }
-    verdictLabel_->setProperty("verdict", key);
-    verdictLabel_->setStyleSheet(QStringLiteral("QLabel { color: white; background: %1; padding: 2px 10px; "
-                                                "border-radius: 3px; font-weight: bold; }")
-                                     .arg(shown.colour.name()));
+    growToFit(verdictLabel_);
 }
 
 bool MainWindow::closeHand()

@@ -1,5 +1,6 @@
 #include "canvas/overlays/LayoutOverlay.h"
 
+#include "canvas/SpriteCache.h"
 #include "document/GraspDocument.h"
 #include "document/LayoutChecker.h"
 #include "geometry/Kinematics.h"
@@ -41,8 +42,22 @@ void paintLinkBody(QPainter& painter, const ViewTransform& view, const Grasp& gr
     const double width = std::max(view.toPxLength(j.link.thickness), 6.0) + (emphasised ? 6.0 : 2.0);
     QColor fill = colour;
     fill.setAlpha(emphasised ? 170 : 120);
-    painter.setPen(QPen(fill, width, Qt::SolidLine, Qt::RoundCap));
-    painter.drawLine(view.toPx(a), view.toPx(b));
+    // A filled rounded box along the link: the shape of a wide round-capped line, without the
+    // cost of stroking one on every drag move.
+    const QPointF pa = view.toPx(a);
+    const QPointF d = view.toPx(b) - pa;
+    const double length = std::hypot(d.x(), d.y());
+    if (!std::isfinite(length)) {
+        return;
+    }
+    const double r = 0.5 * width;
+    painter.save();
+    painter.translate(pa);
+    painter.rotate(std::atan2(d.y(), d.x()) * 180.0 / M_PI);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(fill);
+    painter.drawRoundedRect(QRectF(-r, -r, length + width, width), r, r);
+    painter.restore();
 }
 
 } // namespace
@@ -115,15 +130,7 @@ void LayoutOverlay::paint(QPainter& painter, const CanvasState& state) const
             }
         }
         // The marker at the place of the finding: a ring with an exclamation mark.
-        const QPointF p = view.toPx(finding.place);
-        const double r = emphasised ? 9.0 : 7.0;
-        painter.setPen(QPen(Qt::white, 1.5));
-        painter.setBrush(colour);
-        painter.drawEllipse(p, r, r);
-        painter.setPen(QPen(Qt::white, 2.0, Qt::SolidLine, Qt::RoundCap));
-        painter.drawLine(p + QPointF(0, -r * 0.5), p + QPointF(0, r * 0.12));
-        painter.drawPoint(p + QPointF(0, r * 0.5));
-        painter.setBrush(Qt::NoBrush);
+        SpriteCache::drawWarningMarker(painter, view.toPx(finding.place), emphasised ? 9.0 : 7.0, colour);
     }
     painter.restore();
 }
