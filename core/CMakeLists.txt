@@ -19,6 +19,7 @@ add_library(prehensile-core STATIC
   equilibrium/ContactWrenches.cpp
   equilibrium/LeastDistance.cpp
   equilibrium/ForceBalance.cpp
+  model/PartPath.cpp
   model/Validation.cpp
   model/Polygon.cpp
   mechanics/ContactJacobian.cpp

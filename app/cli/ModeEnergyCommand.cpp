@@ -75,7 +75,7 @@ void addModeEnergyCommand(CLI::App& app, RunState& state)
         ->check(CLI::Range(2, 1000000));
     cmd->add_option("--format", options->format, "output format")->check(CLI::IsMember({"csv", "json"}));
     cmd->add_flag("--first-order", options->firstOrder,
-                  "let the fingers follow at first order, (alpha, beta) = Q_i^T eps (eq. 30), instead of minimising");
+                  "let the fingers follow at first order, (alpha, beta) = Q_i^T eps, eq. (30), instead of minimising");
     cmd->callback([options, &state]() {
         if (!(options->amplitude > 0.0) || !std::isfinite(options->amplitude)) {
             std::cerr << "prehensile-cli: --amplitude: expected a finite number > 0, got "

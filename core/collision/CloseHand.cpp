@@ -212,12 +212,12 @@ float objectDistance(const WorldShape& a, const collision::ObjectBody& object, f
 std::string fingerLabel(const Grasp& grasp, int finger)
 {
     const std::string& name = grasp.fingers[static_cast<std::size_t>(finger)].name;
-    return "fingers[" + std::to_string(finger) + "]" + (name.empty() ? "" : " (" + name + ")");
+    return fingerPath(finger) + (name.empty() ? "" : " (" + name + ")");
 }
 
 std::string shapeName(const LinkShape& s)
 {
-    return s.joint < 0 ? "the palm at fingers[" + std::to_string(s.finger) + "].base" : jointPath(s.finger, s.joint);
+    return s.joint < 0 ? "the palm at " + fingerPath(s.finger) + ".base" : jointPath(s.finger, s.joint);
 }
 
 std::string jointValue(const Joint& joint, double q)

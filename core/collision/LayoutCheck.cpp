@@ -340,7 +340,7 @@ std::string partPath(const LayoutPart& part)
     case LayoutPart::Kind::Object:
         return "object";
     case LayoutPart::Kind::Palm:
-        return "fingers[" + std::to_string(part.finger) + "]";
+        return fingerPath(part.finger);
     case LayoutPart::Kind::Link:
         return jointPath(part.finger, part.joint);
     case LayoutPart::Kind::Contact:

@@ -151,7 +151,7 @@ std::string analysisToText(const Analysis& a, const Grasp& g)
             << fmt(a.eigenvectors(0, p), "%.6f") << ", " << fmt(a.eigenvectors(1, p), "%.6f") << ", "
             << fmt(a.eigenvectors(2, p), "%.6f") << ")\n";
     }
-    out << "\njoint pre-torques tau_a (eq. 27):\n";
+    out << "\njoint pre-torques tau_a, eq. (27):\n";
     for (std::size_t i = 0; i < a.fingers.size(); ++i) {
         out << "  fingers[" << i << "]" << (g.fingers[i].name.empty() ? "" : " " + g.fingers[i].name) << ":";
         for (Eigen::Index k = 0; k < a.fingers[i].jointTorques.size(); ++k) {

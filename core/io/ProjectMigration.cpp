@@ -2,6 +2,7 @@
 
 #include "io/JsonReader.h"
 #include "io/ProjectVocabulary.h"
+#include "model/PartPath.h"
 
 #include <array>
 #include <cmath>
@@ -31,8 +32,7 @@ Json migrate1To2(Json document)
         for (std::size_t j = 0; j < finger["joints"].size(); ++j) {
             const Json& joint = finger["joints"][j];
             if (joint.is_object() && joint.contains("closing_direction")) {
-                throw FieldError("fingers[" + std::to_string(f) + "].joints[" + std::to_string(j) +
-                                     "].closing_direction",
+                throw FieldError(jointPath(static_cast<int>(f), static_cast<int>(j)) + ".closing_direction",
                                  "format version 1 has no closing_direction (it came with version 2)");
             }
         }

@@ -2,6 +2,7 @@
 
 #include "geometry/Kinematics.h"
 #include "mechanics/ContactJacobian.h"
+#include "model/PartPath.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -220,8 +221,8 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
                                              : schurComplement<Eigen::Dynamic>(finger, jac, m, out, rcond, result);
     if (!solved) {
         result.singular = true;
-        result.singularWhy = "fingers[" + std::to_string(fingerIndex) +
-                             "]: the finger has a free motion (U_ww is singular, smallest relative pivot " +
+        result.singularWhy = fingerPath(fingerIndex) +
+                             ": the finger has a free motion (U_ww is singular, smallest relative pivot " +
                              formatNumber(rcond) + "); check kappa_o + kappa_f and the contacts";
         return result;
     }
@@ -345,7 +346,7 @@ std::optional<GraspProblem> firstNonFinite(const Analysis& a)
     for (std::size_t i = 0; i < a.fingers.size(); ++i) {
         const FingerAnalysis& f = a.fingers[i];
         if (!f.q.allFinite() || !f.jointTorques.allFinite()) {
-            const std::string path = "fingers[" + std::to_string(i) + "]";
+            const std::string path = fingerPath(static_cast<int>(i));
             return GraspProblem{ProblemKind::Degenerate, path, path + ": Q_i or a joint torque" + why};
         }
     }
@@ -384,7 +385,7 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
             analyzeFinger(grasp, static_cast<int>(i), objectPose, options.sensitivities, a.fingers[i], a.sensitivities);
         if (r.singular) {
             a.verdict = Verdict::Degenerate;
-            a.problems.push_back({ProblemKind::Degenerate, "fingers[" + std::to_string(i) + "]", r.singularWhy});
+            a.problems.push_back({ProblemKind::Degenerate, fingerPath(static_cast<int>(i)), r.singularWhy});
             a.reason = r.singularWhy;
             a.sensitivities.clear();
             return a;
@@ -445,8 +446,7 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
                    formatNumber(a.wrench.z()) + " Nm) is not zero: the contact forces do not balance";
     } else if (internalUnstableFinger >= 0) {
         a.verdict = Verdict::Unstable;
-        a.reason = "fingers[" + std::to_string(internalUnstableFinger) +
-                   "]: the finger is unstable by itself (U_ww has " +
+        a.reason = fingerPath(internalUnstableFinger) + ": the finger is unstable by itself (U_ww has " +
                    std::to_string(a.fingers[static_cast<std::size_t>(internalUnstableFinger)].internalNegativeModes) +
                    " negative eigenvalue(s)): its contacts slide away or its joints give way";
     } else if (!resolved) {

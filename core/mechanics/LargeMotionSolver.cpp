@@ -1,6 +1,7 @@
 #include "mechanics/LargeMotionSolver.h"
 
 #include "geometry/Kinematics.h"
+#include "model/PartPath.h"
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -25,8 +26,8 @@ LargeMotionSolver::LargeMotionSolver(const Grasp& grasp, const MinimizeOptions& 
             const Eigen::LDLT<Eigen::MatrixXd> ldlt(h.bottomRightCorner(m, m));
             const bool positive = ldlt.info() == Eigen::Success && (ldlt.vectorD().array() > 0.0).all();
             if (!positive && problem_.empty()) {
-                problem_ = "fingers[" + std::to_string(i) +
-                           "]: U_ww is not positive definite, so the finger's (alpha, beta) have no energy minimum "
+                problem_ = fingerPath(static_cast<int>(i)) +
+                           ": U_ww is not positive definite, so the finger's (alpha, beta) have no energy minimum "
                            "(the finger is unstable by itself or has a free motion)";
             }
             if (positive) {
@@ -92,7 +93,7 @@ LargeMotionResult LargeMotionSolver::solve(const Eigen::Vector3d& eps,
         if (warmStart != nullptr) {
             const FingerDisplacement& s = (*warmStart)[i];
             if (s.alpha.size() != na || s.beta.size() != f.jointCount()) {
-                r.message = "fingers[" + std::to_string(i) + "]: the warm start has the wrong size";
+                r.message = fingerPath(static_cast<int>(i)) + ": the warm start has the wrong size";
                 return r;
             }
             start << s.alpha, s.beta;
@@ -102,7 +103,7 @@ LargeMotionResult LargeMotionSolver::solve(const Eigen::Vector3d& eps,
         const MinimizeResult m = minimizeFingerEnergy(f, eps, start, options_);
         r.iterations += m.iterations;
         if (!m.converged) {
-            r.message = "fingers[" + std::to_string(i) + "]: " + m.message;
+            r.message = fingerPath(static_cast<int>(i)) + ": " + m.message;
             return r;
         }
         r.energy += m.energy;

@@ -1,6 +1,7 @@
 #include "mechanics/ParameterPath.h"
 
-#include <charconv>
+#include "model/PartPath.h"
+
 #include <initializer_list>
 #include <optional>
 #include <vector>
@@ -8,51 +9,6 @@
 namespace prehensile {
 
 namespace {
-
-/// One part of a path: a key with an optional [index].
-struct PathPart {
-    std::string key;
-    std::optional<std::size_t> index;
-    std::string text; ///< the part as written, for messages
-};
-
-/// Splits "a[1].b.c[2]" into parts; an error names the part that does not parse.
-bool splitPath(std::string_view path, std::vector<PathPart>& parts, std::string& error)
-{
-    std::string prefix;
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t dot = path.find('.', start);
-        const std::string_view text =
-            path.substr(start, dot == std::string_view::npos ? path.size() - start : dot - start);
-        const std::string where = prefix + std::string(text);
-        PathPart part;
-        part.text = std::string(text);
-        const std::size_t open = text.find('[');
-        part.key = std::string(text.substr(0, open));
-        if (part.key.empty()) {
-            error = path.empty() ? std::string("parameter path: the path is empty") : where + ": expected a key";
-            return false;
-        }
-        if (open != std::string_view::npos) {
-            const std::string_view inside = text.substr(open + 1);
-            std::size_t value = 0;
-            const auto [end, ec] = std::from_chars(inside.data(), inside.data() + inside.size(), value);
-            if (ec != std::errc() || end == inside.data() || end != inside.data() + inside.size() - 1 ||
-                inside.back() != ']') {
-                error = where + ": expected a non-negative index in brackets, as in " + part.key + "[0]";
-                return false;
-            }
-            part.index = value;
-        }
-        parts.push_back(part);
-        if (dot == std::string_view::npos) {
-            return true;
-        }
-        prefix = where + ".";
-        start = dot + 1;
-    }
-}
 
 std::string allowedList(std::initializer_list<const char*> keys)
 {
@@ -226,6 +182,36 @@ bool resolveJoint(PathWalker& walk, Joint& joint, ParameterResolution& out)
     return walk.expectEnd();
 }
 
+/// object.outline.{radius, semi_axis_x, semi_axis_y, length, placement.{x, y, theta}}: the sizes
+/// of the outline and where it lies in the object frame (its kind and polygon vertices are not
+/// scalars). The analysis sees them through the kappa_o of the contacts that follow the outline.
+bool resolveOutline(PathWalker& walk, ObjectShape& shape, ParameterResolution& out)
+{
+    const auto keys = {"radius", "semi_axis_x", "semi_axis_y", "length", "placement"};
+    const PathPart* p = walk.next();
+    if (p == nullptr) {
+        return walk.fail("expected an outline parameter " + allowedList(keys));
+    }
+    if (!walk.notIndexed(*p)) {
+        return false;
+    }
+    out.outline = true;
+    if (p->key == "placement") {
+        return resolvePose(walk, shape.placement, out);
+    }
+    double* entry = p->key == "radius"        ? &shape.radius
+                    : p->key == "semi_axis_x" ? &shape.semiAxisX
+                    : p->key == "semi_axis_y" ? &shape.semiAxisY
+                    : p->key == "length"      ? &shape.length
+                                              : nullptr;
+    if (entry == nullptr) {
+        return walk.fail("unknown parameter " + allowedList(keys));
+    }
+    out.ref = ParameterRef(entry, nullptr, nullptr);
+    out.unit = "m";
+    return walk.expectEnd();
+}
+
 bool resolveFinger(PathWalker& walk, Finger& finger, ParameterResolution& out)
 {
     const auto keys = {"base", "contacts", "joints"};
@@ -260,14 +246,16 @@ ParameterResolution resolveParameter(Grasp& grasp, std::string_view path)
     const PathPart* p = walk.next();
     bool ok = false;
     if (p->key == "object") {
-        const PathPart* pose = walk.notIndexed(*p) ? walk.next() : nullptr;
+        const PathPart* next = walk.notIndexed(*p) ? walk.next() : nullptr;
         if (out.error.empty()) {
-            if (pose == nullptr) {
-                ok = walk.fail("expected \"pose\"");
-            } else if (pose->key != "pose" || pose->index) {
-                ok = walk.fail("unknown key (allowed: \"pose\"; the outline does not enter the analysis)");
-            } else {
+            if (next == nullptr) {
+                ok = walk.fail("expected \"pose\" or \"outline\"");
+            } else if (next->key == "pose" && !next->index) {
                 ok = resolvePose(walk, grasp.objectPose, out);
+            } else if (next->key == "outline" && !next->index) {
+                ok = resolveOutline(walk, grasp.objectShape, out);
+            } else {
+                ok = walk.fail("unknown key (allowed: \"pose\", \"outline\")");
             }
         }
     } else if (p->key == "fingers") {
@@ -281,6 +269,7 @@ ParameterResolution resolveParameter(Grasp& grasp, std::string_view path)
     if (!ok) {
         out.ref = ParameterRef();
         out.unit.clear();
+        out.outline = false;
     }
     return out;
 }

@@ -27,6 +27,10 @@ SweepResult sweepParameter(const Grasp& grasp, const std::string& path, double f
         result.error = "steps: expected at least 2 points, got " + std::to_string(steps);
         return result;
     }
+    if (resolved.outline && work.objectShape.kind == OutlineKind::None) {
+        result.error = path + ": the object has no outline";
+        return result;
+    }
     result.unit = resolved.unit;
     result.currentValue = resolved.ref.value();
     if (bool* follows = resolved.ref.followsOutline(); follows != nullptr) {
@@ -44,7 +48,12 @@ SweepResult sweepParameter(const Grasp& grasp, const std::string& path, double f
         const double t = static_cast<double>(k) / (steps - 1);
         p.value = k == steps - 1 ? to : from + (to - from) * t;
         resolved.ref.set(p.value);
-        if (options.followOutline) {
+        if (resolved.outline && !validateObjectShape(work.objectShape).empty()) {
+            result.points.push_back(p); // no outline of that size (a radius <= 0): no analysis
+            continue;
+        }
+        // An outline value reaches the analysis only through the contacts that follow it.
+        if (options.followOutline || resolved.outline) {
             applyOutlineCurvatures(work);
         }
         const Analysis a = analyze(work, options.analysis);

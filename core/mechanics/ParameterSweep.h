@@ -49,8 +49,10 @@ struct SweepResult {
 /// Analyses the grasp with the parameter at `path` (resolveParameter) set to `steps` values
 /// evenly spaced over [from, to], both ends included (steps >= 2; from may exceed to). Every point
 /// is analyze() of a copy of the grasp with that value (and, with followOutline, the outline's
-/// curvatures applied), so it equals what the editor would show for it. Safe to run on a worker
-/// thread: it reads only its arguments.
+/// curvatures applied), so it equals what the editor would show for it. A value of the outline
+/// (object.outline.radius, ...) always applies the outline's curvatures, through which alone it
+/// enters the analysis; a step at which the outline is not valid (a radius <= 0) has no analysis.
+/// Safe to run on a worker thread: it reads only its arguments.
 SweepResult sweepParameter(const Grasp& grasp, const std::string& path, double from, double to, int steps,
                            const SweepOptions& options = {});
 

@@ -23,17 +23,6 @@ std::string formatNumber(double value)
     return std::string(buffer, result.ptr);
 }
 
-std::string jointPath(int finger, int joint)
-{
-    return "fingers[" + std::to_string(finger) + "].joints[" + std::to_string(joint) + "]";
-}
-
-std::string contactPath(int finger, int joint, int contact)
-{
-    const std::string owner = joint < 0 ? "fingers[" + std::to_string(finger) + "]" : jointPath(finger, joint);
-    return owner + ".contacts[" + std::to_string(contact) + "]";
-}
-
 namespace {
 
 /// Relative tolerance of the S_p checks: symmetric to this fraction of its largest entry, and its
@@ -269,7 +258,7 @@ std::vector<GraspProblem> validateTexts(const Grasp& g)
     check(g.name, "name", GraspLimits::maxNameBytes);
     check(g.description, "description", GraspLimits::maxDescriptionBytes);
     for (std::size_t i = 0; i < g.fingers.size(); ++i) {
-        check(g.fingers[i].name, "fingers[" + std::to_string(i) + "].name", GraspLimits::maxNameBytes);
+        check(g.fingers[i].name, fingerPath(static_cast<int>(i)) + ".name", GraspLimits::maxNameBytes);
     }
     return out;
 }
@@ -304,7 +293,7 @@ std::vector<GraspProblem> validateGrasp(const Grasp& g)
         const bool fingerOk = finite(f.base.x) && finite(f.base.y) && finite(f.base.theta) &&
                               static_cast<int>(f.joints.size()) <= GraspLimits::maxJoints &&
                               static_cast<int>(f.baseContacts.size()) <= GraspLimits::maxContactsPerLink;
-        const std::string fp = fingerOk ? std::string() : "fingers[" + std::to_string(i) + "]";
+        const std::string fp = fingerOk ? std::string() : fingerPath(static_cast<int>(i));
         if (!fingerOk) {
             requireFinite(out, fp + ".base.x", f.base.x);
             requireFinite(out, fp + ".base.y", f.base.y);

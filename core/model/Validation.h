@@ -1,6 +1,7 @@
 #pragma once
 
 #include "model/Grasp.h"
+#include "model/PartPath.h"
 
 #include <string>
 #include <vector>
@@ -20,10 +21,6 @@ struct GraspProblem {
     std::string path;
     std::string message;
 };
-
-/// Path of a finger, joint (-1: the base) and contact, e.g. "fingers[0].joints[1].contacts[0]".
-std::string contactPath(int finger, int joint, int contact);
-std::string jointPath(int finger, int joint);
 
 /// Every problem of the grasp that can be seen without solving anything: non-finite numbers,
 /// s_a <= 0, S_p not symmetric positive definite, a normal force that does not press,

@@ -12,6 +12,7 @@ add_executable(prehensile-core-tests
   FingerMotionTest.cpp
   ModeEnergyCurveTest.cpp
   ParameterSweepTest.cpp
+  PartPathTest.cpp
   OutlineHandlesTest.cpp
   SafeWriteTest.cpp
   AccuracyTest.cpp

@@ -75,8 +75,8 @@ inline Eigen::MatrixXd hessianFD(const std::function<double(const Eigen::VectorX
 struct OracleFinger {
     Eigen::MatrixXd uzz;      ///< full Hessian of U_iq in z = (eps, alpha, beta)
     Eigen::VectorXd gradient; ///< dU_iq/dz at 0
-    Eigen::MatrixXd q;        ///< Q_i (eq. 30) from the blocks of uzz
-    Eigen::Matrix3d h;        ///< H_i (eq. 31) from the blocks of uzz
+    Eigen::MatrixXd q;        ///< Q_i (eq. (30)) from the blocks of uzz
+    Eigen::Matrix3d h;        ///< H_i (eq. (31)) from the blocks of uzz
 };
 
 inline OracleFinger oracleFinger(const Grasp& g, int finger, double step = 3e-5)
@@ -99,7 +99,7 @@ inline OracleFinger oracleFinger(const Grasp& g, int finger, double step = 3e-5)
     return o;
 }
 
-/// H^fs of the whole grasp from the oracle (eq. 33).
+/// H^fs of the whole grasp from the oracle (eq. (33)).
 inline Eigen::Matrix3d oracleStiffness(const Grasp& g, double step = 3e-5)
 {
     Eigen::Matrix3d h = Eigen::Matrix3d::Zero();

@@ -69,7 +69,7 @@ TEST(FingerEnergyFunction, EqualsTheExplicitEnergyAwayFromZero)
     }
 }
 
-// The exact gradient at z != 0 against central differences of the explicit energy (eq. 20),
+// The exact gradient at z != 0 against central differences of the explicit energy (eq. (20)),
 // and the exact Hessian against central differences of the exact gradient.
 TEST(FingerEnergyFunction, GradientAndHessianMatchFiniteDifferencesAwayFromZero)
 {
@@ -156,7 +156,7 @@ TEST(FirstOrderMotion, FingerDisplacementIsQTransposeTimesEps)
     }
 }
 
-// The placed finger and object contact frames differ by the surface deformation q_dp (eq. 17),
+// The placed finger and object contact frames differ by the surface deformation q_dp (eq. (17)),
 // which at first order is J_c [I; Q_i^T] eps (the b_sp rows of the sensitivities): the remainder
 // is O(|eps|^2), so halving eps quarters it.
 TEST(FirstOrderMotion, ContactFramesDifferByTheFirstOrderSurfaceDeformation)

@@ -93,7 +93,7 @@ TEST(BalanceForces, PaperExampleWithPerturbedForcesGivesEqualForces)
     EXPECT_LE(a.wrench.cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_TRUE(a.inEquilibrium);
     EXPECT_TRUE(a.stable()) << a.reason;
-    // Pre-torques follow from the forces (eq. 27): (-0.06, -0.03) Nm at 2 N, linear in f.
+    // Pre-torques follow from the forces (eq. (27)): (-0.06, -0.03) Nm at 2 N, linear in f.
     EXPECT_NEAR(a.fingers[0].jointTorques(0), -0.06 * b.forces(0) / 2.0, 1e-12);
     EXPECT_LE(b.residual.cwiseAbs().maxCoeff(), 1e-12);
 }

@@ -1,5 +1,5 @@
 // The energy along an eigenmode, minimised over (alpha, beta), against the linear analysis:
-// its second derivative at a = 0 is lambda_p (eq. 33) for every mode of every example.
+// its second derivative at a = 0 is lambda_p (eq. (33)) for every mode of every example.
 
 #include "mechanics/ModeEnergyCurve.h"
 #include "ExampleProjects.h"

@@ -116,7 +116,7 @@ TEST(Sensitivity, MatchesPaperTable2)
     expectPrinted(find(a, c1 + "surface_stiffness.x").direction, {-0.697, 0.711, 0.007}, 3, "b_sp11x");
     expectPrinted(find(a, c2 + "surface_stiffness.x").direction, {-0.689, -0.696, -0.007}, 3, "b_sp12x");
     expectPrinted(find(a, c2 + "surface_stiffness.y").direction, {-0.257, 0.256, 0.003}, 3, "b_sp12y");
-    // The curvature effects carry f_x = -2 N (eq. 34-35).
+    // The curvature effects carry f_x = -2 N (eqs. (34)-(35)).
     EXPECT_DOUBLE_EQ(find(a, c1 + "kappa_o").coefficient, -2.0);
     EXPECT_DOUBLE_EQ(find(a, c1 + "surface_stiffness.x").coefficient, 1.0);
 }

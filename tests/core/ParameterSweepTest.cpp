@@ -3,6 +3,7 @@
 #include "mechanics/ParameterSweep.h"
 #include "ExampleProjects.h"
 #include "TestGrasps.h"
+#include "geometry/OutlineContacts.h"
 #include "mechanics/Analysis.h"
 #include "mechanics/ParameterPath.h"
 
@@ -39,11 +40,19 @@ TEST(ParameterPath, ResolvesEveryKindOfParameter)
         {"fingers[0].joints[1].contacts[0].surface_stiffness.zeta", &c.surfaceStiffness(2, 2), "Nm/rad"},
         {"fingers[0].joints[1].contacts[0].surface_stiffness.x_zeta", &c.surfaceStiffness(0, 2), "N/rad"},
         {"fingers[1].contacts[0].kappa_o", &g.fingers[1].baseContacts[0].kappaObject, "1/m"},
+        {"object.outline.radius", &g.objectShape.radius, "m"},
+        {"object.outline.semi_axis_x", &g.objectShape.semiAxisX, "m"},
+        {"object.outline.semi_axis_y", &g.objectShape.semiAxisY, "m"},
+        {"object.outline.length", &g.objectShape.length, "m"},
+        {"object.outline.placement.x", &g.objectShape.placement.x, "m"},
+        {"object.outline.placement.theta", &g.objectShape.placement.theta, "rad"},
     };
     for (const Case& k : cases) {
         const ParameterResolution r = resolveParameter(g, k.path);
         ASSERT_TRUE(r.ok()) << k.path << ": " << r.error;
         EXPECT_EQ(r.unit, k.unit) << k.path;
+        // Only the outline's values are marked as reaching the analysis through kappa_o.
+        EXPECT_EQ(r.outline, std::string_view(k.path).starts_with("object.outline.")) << k.path;
         const double old = *k.expected;
         r.ref.set(old + 0.25);
         EXPECT_EQ(*k.expected, old + 0.25) << k.path;
@@ -77,7 +86,10 @@ TEST(ParameterPath, ErrorsNameTheBadPart)
         {"fingers[0].jonts[0].q0", "fingers[0].jonts[0]: unknown key"},
         {"fingers[0].joints[0].q0.x", "fingers[0].joints[0].q0.x: unexpected part \"x\" after a scalar parameter"},
         {"fingers[0].joints[0]..q0", "fingers[0].joints[0].: expected a key"},
-        {"object.outline.radius", "object.outline: unknown key"},
+        {"object.outline.radios", "object.outline.radios: unknown parameter (allowed: \"radius\""},
+        {"object.outline", "object.outline: expected an outline parameter"},
+        {"object.outline.placement.z", "object.outline.placement.z: unknown parameter"},
+        {"object.shape.radius", "object.shape: unknown key (allowed: \"pose\", \"outline\")"},
         {"hand.x", "hand: unknown key"},
         {"object.pose.z", "object.pose.z: unknown parameter (allowed: \"x\", \"y\", \"theta\")"},
     };
@@ -189,4 +201,49 @@ TEST(ParameterSweep, DegeneratePointsAreMarkedAndSkippedForCrossings)
     EXPECT_EQ(r.points[0].verdict, Verdict::Degenerate);
     EXPECT_FALSE(r.points[1].valid); // s_a = 0
     EXPECT_TRUE(r.points[2].valid);
+}
+
+// The outline's sizes enter an analysis only through the kappa_o of the contacts that follow the
+// outline: a sweep of one re-applies the outline's curvatures at every step (as the editor does on
+// an edit), a step with no outline of that size (radius <= 0) has no analysis, and a grasp without
+// an outline refuses the sweep.
+TEST(ParameterSweep, AnOutlineSizeReachesTheAnalysisThroughTheContactsThatFollowIt)
+{
+    Grasp g = test::paperExample();
+    ASSERT_EQ(g.objectShape.kind, OutlineKind::Stadium);
+    for (Finger& f : g.fingers) {
+        for (Joint& j : f.joints) {
+            for (Contact& c : j.link.contacts) {
+                c.kappaObjectFromOutline = true;
+            }
+        }
+    }
+    applyOutlineCurvatures(g);
+    const SweepResult r = sweepParameter(g, "object.outline.radius", -0.002, 0.014, 9);
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_EQ(r.unit, "m");
+    EXPECT_EQ(r.currentValue, g.objectShape.radius);
+    ASSERT_EQ(r.points.size(), 9u);
+    int analysed = 0;
+    for (const SweepPoint& p : r.points) {
+        if (p.value <= 0.0) {
+            EXPECT_FALSE(p.valid) << "radius " << p.value;
+            continue;
+        }
+        Grasp copy = g;
+        copy.objectShape.radius = p.value;
+        applyOutlineCurvatures(copy);
+        const Analysis a = analyze(copy, AnalysisOptions{.sensitivities = false, .tolerances = {}});
+        EXPECT_EQ(p.verdict, a.verdict) << "radius " << p.value;
+        EXPECT_EQ(p.eigenvalues, a.eigenvalues) << "radius " << p.value; // bit for bit
+        analysed += p.valid ? 1 : 0;
+    }
+    EXPECT_GE(analysed, 6);
+    EXPECT_NE(r.points[3].eigenvalues, r.points.back().eigenvalues); // the radius reached the analysis
+
+    Grasp bare = g;
+    bare.objectShape = ObjectShape{};
+    const SweepResult none = sweepParameter(bare, "object.outline.radius", 0.005, 0.01, 3);
+    EXPECT_FALSE(none.ok);
+    EXPECT_EQ(none.error, "object.outline.radius: the object has no outline");
 }

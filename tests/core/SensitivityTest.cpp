@@ -1,4 +1,4 @@
-// Every sensitivity dH^fs/dp (eq. 34-38) against central finite differences: of the analytic
+// Every sensitivity dH^fs/dp (eqs. (34)-(38)) against central finite differences: of the analytic
 // H^fs in p on many grasps, and of the explicit-energy oracle's H^fs in p on a few.
 
 #include "EnergyOracle.h"
@@ -74,7 +74,7 @@ void checkAgainstAnalyticH(const Grasp& g, const std::string& label)
         // against that floor, not against round-off.
         const double scale = std::max(an.cwiseAbs().maxCoeff(), 1e-4 * hScale / std::max(std::abs(p), 1.0));
         EXPECT_LE(bestError(g, s, an), 1e-4 * scale) << label << " " << parameterPath(s) << "\nanalytic\n" << an;
-        // Sign: curvatures soften the grasp (eq. 34-35), stiffnesses stiffen it (eq. 37-38).
+        // Sign: curvatures soften the grasp (eqs. (34)-(35)), stiffnesses stiffen it (eqs. (37)-(38)).
         const bool curvature = s.kind == ParameterKind::KappaObject || s.kind == ParameterKind::KappaFinger;
         EXPECT_EQ(s.coefficient < 0.0, curvature);
     }

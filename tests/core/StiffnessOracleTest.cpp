@@ -1,4 +1,4 @@
-// The analytic H^fs, G^fs, Q_i and joint torques against the explicit energy (eq. 20)
+// The analytic H^fs, G^fs, Q_i and joint torques against the explicit energy (eq. (20))
 // differentiated by finite differences, on seeded random grasps well beyond the paper's example.
 
 #include "EnergyOracle.h"
@@ -82,12 +82,12 @@ TEST(StiffnessMatrix, MatchesEnergyOracleOnRandomGrasps)
             const FingerAnalysis& fa = a.fingers[i];
             h += o.h;
             wrench += o.gradient.head<3>();
-            // dU/dalpha = 0 (frictionless, eq. 26) and dU/dbeta = 0 (pre-torques, eq. 27)
+            // dU/dalpha = 0 (frictionless, eq. (26)) and dU/dbeta = 0 (pre-torques, eq. (27))
             const double forceScale = o.gradient.head<3>().cwiseAbs().maxCoeff() + 1.0;
             const double internal = o.gradient.tail(o.gradient.size() - 3).cwiseAbs().maxCoeff();
             worstGradient = std::max(worstGradient, internal / forceScale);
             EXPECT_LE(internal, 1e-7 * forceScale) << "seed " << seed << " finger " << i;
-            // Q_i (eq. 30)
+            // Q_i (eq. (30))
             if (fa.q.size() > 0) {
                 const double qScale = std::max(1.0, o.q.cwiseAbs().maxCoeff());
                 const double eq = relativeError(fa.q, o.q, qScale);
@@ -127,7 +127,7 @@ TEST(StiffnessMatrix, MatchesEnergyOracleOnRandomGrasps)
 
 TEST(StiffnessMatrix, DependsOnObjectFrameOrigin)
 {
-    // eps_o acts in the object frame (eq. 13): moving the frame origin changes H but keeps the
+    // eps_o acts in the object frame (eq. (13)): moving the frame origin changes H but keeps the
     // translational block.
     Grasp g = test::paperExample();
     const Analysis a = analyze(g);

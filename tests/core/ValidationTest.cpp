@@ -169,7 +169,7 @@ TEST(Verdict, UnbalancedForcesAreNotInEquilibrium)
 
 TEST(Verdict, StrongCurvatureMakesTheGraspUnstable)
 {
-    // dH/dkappa_o = f_x b b^T < 0 (eq. 34): a sharper object loses the rotational stiffness.
+    // dH/dkappa_o = f_x b b^T < 0 (eq. (34)): a sharper object loses the rotational stiffness.
     Grasp g = test::paperExample();
     for (Finger& f : g.fingers) {
         for (Joint& j : f.joints) {

@@ -36,8 +36,8 @@ using namespace prehensile::widgets;
 
 namespace {
 
-/// Visible on screen: the widget and all its ancestors are shown (a widget in a dock tab that is
-/// not raised is hidden, and is checked when its tab is raised).
+/// Shown, with a size. The docks of one tab group are all shown, the current one raised over the
+/// others, so the widgets of every tab are checked whichever is raised.
 bool onScreen(const QWidget* w)
 {
     return w->isVisible() && w->width() > 0 && w->height() > 0;

@@ -1,57 +1,60 @@
 #include "document/GraspRefPath.h"
 
-#include <regex>
+#include "model/PartPath.h"
 
 namespace prehensile::widgets {
 
 GraspRef parseRefPath(const std::string& path)
 {
-    if (path == "object") {
-        return GraspRef::object();
-    }
-    static const std::regex handle(R"(^outline\.handles\[(\d{1,4})\]$)");
-    static const std::regex part(
-        R"(^fingers\[(\d{1,4})\](?:\.joints\[(\d{1,4})\](\.end)?)?(?:\.contacts\[(\d{1,4})\])?$)");
-    std::smatch m;
-    if (std::regex_match(path, m, handle)) {
-        return GraspRef::outlineHandle(std::stoi(m[1].str()));
-    }
-    if (!std::regex_match(path, m, part)) {
+    const std::optional<PartAddress> part = parsePartPath(path);
+    if (!part) {
         return {};
     }
-    const int f = std::stoi(m[1].str());
-    const int j = m[2].matched ? std::stoi(m[2].str()) : -1;
-    const bool end = m[3].matched;
-    if (m[4].matched) {
-        return end ? GraspRef{} : GraspRef::contactRef(f, j, std::stoi(m[4].str()));
+    using Kind = PartAddress::Kind;
+    switch (part->kind) {
+    case Kind::Object:
+        return GraspRef::object();
+    case Kind::OutlineHandle:
+        return GraspRef::outlineHandle(part->handle);
+    case Kind::Finger:
+        return GraspRef::fingerRef(part->finger);
+    case Kind::Joint:
+        return GraspRef::jointRef(part->finger, part->joint);
+    case Kind::LinkEnd:
+        return GraspRef::linkEnd(part->finger, part->joint);
+    case Kind::Contact:
+        return GraspRef::contactRef(part->finger, part->joint, part->contact);
     }
-    if (end) {
-        return GraspRef::linkEnd(f, j);
-    }
-    return j >= 0 ? GraspRef::jointRef(f, j) : GraspRef::fingerRef(f);
+    return {};
 }
 
 std::string refPath(const GraspRef& ref)
 {
-    const std::string finger = "fingers[" + std::to_string(ref.finger) + "]";
-    const std::string joint = finger + ".joints[" + std::to_string(ref.joint) + "]";
+    using Kind = PartAddress::Kind;
+    PartAddress part{.finger = ref.finger, .joint = ref.joint, .contact = ref.contact, .handle = ref.handle};
     switch (ref.kind) {
     case RefKind::None:
         return {};
     case RefKind::Object:
-        return "object";
+        part.kind = Kind::Object;
+        break;
     case RefKind::OutlineHandle:
-        return "outline.handles[" + std::to_string(ref.handle) + "]";
+        part.kind = Kind::OutlineHandle;
+        break;
     case RefKind::Finger:
-        return finger;
+        part.kind = Kind::Finger;
+        break;
     case RefKind::Joint:
-        return joint;
+        part.kind = Kind::Joint;
+        break;
     case RefKind::LinkEnd:
-        return joint + ".end";
+        part.kind = Kind::LinkEnd;
+        break;
     case RefKind::Contact:
-        return (ref.joint < 0 ? finger : joint) + ".contacts[" + std::to_string(ref.contact) + "]";
+        part.kind = Kind::Contact;
+        break;
     }
-    return {};
+    return partPath(part);
 }
 
 } // namespace prehensile::widgets

@@ -45,7 +45,7 @@ void PropertyPage::setTarget(const GraspRef& ref)
         } else if (ref.joint >= 0) {
             where = QString::fromStdString(jointPath(ref.finger, ref.joint));
         } else {
-            where = QStringLiteral("fingers[%1]").arg(ref.finger);
+            where = QString::fromStdString(fingerPath(ref.finger));
         }
         if (!name.empty()) {
             where += QStringLiteral("  ·  ") + QString::fromStdString(name);

@@ -24,52 +24,10 @@ std::string formatScriptNumber(double v)
 
 /// object.outline.{radius, semi_axis_x, semi_axis_y, length, placement.x, placement.y,
 /// placement.theta}: the entry of the shape, or null.
-double* outlineEntry(ObjectShape& s, const std::string& path)
-{
-    const std::string p = "object.outline.";
-    if (path.rfind(p, 0) != 0) {
-        return nullptr;
-    }
-    const std::string key = path.substr(p.size());
-    if (key == "radius") {
-        return &s.radius;
-    }
-    if (key == "semi_axis_x") {
-        return &s.semiAxisX;
-    }
-    if (key == "semi_axis_y") {
-        return &s.semiAxisY;
-    }
-    if (key == "length") {
-        return &s.length;
-    }
-    if (key == "placement.x") {
-        return &s.placement.x;
-    }
-    if (key == "placement.y") {
-        return &s.placement.y;
-    }
-    if (key == "placement.theta") {
-        return &s.placement.theta;
-    }
-    return nullptr;
-}
-
-const char* const outlineKeys = "object.outline.kind, object.outline.{radius, semi_axis_x, semi_axis_y, length, "
-                                "placement.x, placement.y, placement.theta}";
-
 /// The value of a parameter of the grasp, or an error naming the path.
 bool readParameter(const Grasp& g, const std::string& path, double* value, std::string* why)
 {
     Grasp copy = g;
-    if (path.rfind("object.outline.", 0) == 0) {
-        if (double* e = outlineEntry(copy.objectShape, path)) {
-            *value = *e;
-            return true;
-        }
-        *why = path + ": unknown outline parameter (allowed: " + outlineKeys + ")";
-        return false;
-    }
     const ParameterResolution r = resolveParameter(copy, path);
     if (!r.ok()) {
         *why = r.error;

@@ -25,14 +25,8 @@ ExpectationResult evaluateExpectations(const ScriptStep& s, MainWindow& window);
 /// A number as the script report shows it: 9 significant digits.
 std::string formatScriptNumber(double v);
 
-/// object.outline.{radius, semi_axis_x, semi_axis_y, length, placement.x, placement.y,
-/// placement.theta}: the entry of the shape, or null.
-double* outlineEntry(ObjectShape& s, const std::string& path);
-/// The outline parameters, for messages.
-extern const char* const outlineKeys;
-
-/// The value of a parameter of the grasp (ParameterPath.h, or object.outline.*); false with
-/// `why` naming the path when there is none.
+/// The value of a parameter of the grasp (resolveParameter, ParameterPath.h); false with `why`
+/// naming the path when there is none.
 bool readParameter(const Grasp& g, const std::string& path, double* value, std::string* why);
 
 } // namespace prehensile::widgets

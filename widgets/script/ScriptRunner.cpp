@@ -397,6 +397,7 @@ bool ScriptRunner::set(const ScriptStep& s)
     const Grasp before = doc->grasp();
     Grasp after = before;
     std::string why;
+    bool outline = s.parameter == "object.outline.kind"; // an edit of the outline, not of the grasp's other values
     if (s.parameter == "object.outline.kind") {
         OutlineKind kind{};
         bool known = false;
@@ -413,20 +414,15 @@ bool ScriptRunner::set(const ScriptStep& s)
         after.objectShape = outlineOfKindFor(before, kind);
     } else if (!s.value) {
         return error(s, s.parameter + ": expected a number (SI units), got \"" + s.text + "\"");
-    } else if (s.parameter.rfind("object.outline.", 0) == 0) {
-        double* e = outlineEntry(after.objectShape, s.parameter);
-        if (e == nullptr) {
-            return error(s, s.parameter + ": unknown outline parameter (allowed: " + outlineKeys + ")");
-        }
-        if (after.objectShape.kind == OutlineKind::None) {
-            return error(s, s.parameter + ": the object has no outline (set object.outline.kind first)");
-        }
-        *e = *s.value;
     } else {
         const ParameterResolution r = resolveParameter(after, s.parameter);
         if (!r.ok()) {
             return error(s, r.error);
         }
+        if (r.outline && after.objectShape.kind == OutlineKind::None) {
+            return error(s, s.parameter + ": the object has no outline (set object.outline.kind first)");
+        }
+        outline = r.outline;
         r.ref.set(*s.value);
         if (r.ref.followsOutline() != nullptr) {
             *r.ref.followsOutline() = false; // a kappa_o set by hand stops following the outline
@@ -447,7 +443,7 @@ bool ScriptRunner::set(const ScriptStep& s)
         return error(s, "refused: " + problems.front().message);
     }
     const QString text = QObject::tr("Set %1").arg(QString::fromStdString(s.parameter));
-    if (s.parameter.rfind("object.outline.", 0) == 0) {
+    if (outline) {
         doc->undoStack()->push(editObjectShapeCommand(doc, before.objectShape, after.objectShape, 0, text).release());
     } else {
         doc->undoStack()->push(new ReplaceGraspCommand(doc, text, before, after));

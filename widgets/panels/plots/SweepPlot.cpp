@@ -120,6 +120,21 @@ void SweepPlot::fillPaths()
         paths << QString::fromStdString(parameterPath(s));
     }
     paths << QStringLiteral("object.pose.x") << QStringLiteral("object.pose.y") << QStringLiteral("object.pose.theta");
+    // The outline's sizes, for the kind it has: they act through the contacts that follow it.
+    switch (document_->grasp().objectShape.kind) {
+    case OutlineKind::None:
+        break;
+    case OutlineKind::Circle:
+    case OutlineKind::RoundedPolygon:
+        paths << QStringLiteral("object.outline.radius");
+        break;
+    case OutlineKind::Ellipse:
+        paths << QStringLiteral("object.outline.semi_axis_x") << QStringLiteral("object.outline.semi_axis_y");
+        break;
+    case OutlineKind::Stadium:
+        paths << QStringLiteral("object.outline.radius") << QStringLiteral("object.outline.length");
+        break;
+    }
     std::stable_sort(paths.begin(), paths.end(), [](const QString& x, const QString& y) {
         return x.endsWith(QLatin1String("kappa_o")) && !y.endsWith(QLatin1String("kappa_o"));
     });
