@@ -65,6 +65,24 @@ double timedMove(benchmark::State& state, GraspCanvas* canvas, const QPointF& p)
     return seconds;
 }
 
+QString fiveFingerHand()
+{
+    return QStringLiteral(PREHENSILE_SOURCE_DIR "/projects/five-finger-hand.grasp.json");
+}
+
+/// Opens `path` in the window as a user does; when it does not load, the benchmark is skipped
+/// with the loader's message. Never time another grasp in its place: the numbers would be about
+/// something else.
+bool openOrSkip(benchmark::State& state, MainWindow& window, const QString& path)
+{
+    window.files()->setInteractive(false);
+    if (window.files()->openFile(path)) {
+        return true;
+    }
+    state.SkipWithError((path + QStringLiteral(": ") + window.files()->lastError()).toStdString().c_str());
+    return false;
+}
+
 /// The window at 1400 x 880, shown, its canvas fitted to the grasp.
 GraspCanvas* showFitted(MainWindow& window)
 {
@@ -93,11 +111,7 @@ void reportMoves(benchmark::State& state, std::vector<double> times, int paints)
 void BM_DragMoveFiveFingerHand(benchmark::State& state)
 {
     MainWindow window;
-    window.files()->setInteractive(false);
-    const QString path = QStringLiteral(PREHENSILE_SOURCE_DIR "/projects/five-finger-hand.grasp.json");
-    if (!window.files()->openFile(path)) {
-        // Never time another grasp in its place: the numbers would be about something else.
-        state.SkipWithError("projects/five-finger-hand.grasp.json does not load");
+    if (!openOrSkip(state, window, fiveFingerHand())) {
         return;
     }
     GraspCanvas* canvas = showFitted(window);
@@ -135,10 +149,7 @@ void BM_DragMoveFiveFingerHand(benchmark::State& state)
 void BM_DragObjectKeepClosedFiveFingerHand(benchmark::State& state)
 {
     MainWindow window;
-    window.files()->setInteractive(false);
-    const QString path = QStringLiteral(PREHENSILE_SOURCE_DIR "/projects/five-finger-hand.grasp.json");
-    if (!window.files()->openFile(path)) {
-        state.SkipWithError("projects/five-finger-hand.grasp.json does not load");
+    if (!openOrSkip(state, window, fiveFingerHand())) {
         return;
     }
     window.document()->setKeepFingersClosed(true);
@@ -213,9 +224,7 @@ void BM_OpenGraspAtEveryLimit(benchmark::State& state)
 void BM_DragMoveGraspAtEveryLimit(benchmark::State& state)
 {
     MainWindow window;
-    window.files()->setInteractive(false);
-    if (!window.files()->openFile(limitGraspFile())) {
-        state.SkipWithError("the grasp at every file limit does not load");
+    if (!openOrSkip(state, window, limitGraspFile())) {
         return;
     }
     window.resize(1400, 880);
