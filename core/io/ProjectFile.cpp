@@ -135,7 +135,7 @@ Contact readContact(const Json& value, const std::string& path)
 {
     const ObjectReader contact(value, path,
                                {"position", "side", "surface_offset", "normal_tilt", "kappa_f", "kappa_o",
-                                "kappa_o_from_outline", "surface_stiffness", "normal_force"});
+                                "kappa_o_from_outline", "surface_stiffness", "normal_force", "friction"});
     Contact c;
     c.position = contact.number("position");
     c.side = readChoice(contact.required("side"), contact.pathOf("side"), sideNames);
@@ -147,6 +147,7 @@ Contact readContact(const Json& value, const std::string& path)
     c.surfaceStiffness =
         readSurfaceStiffness(contact.required("surface_stiffness"), contact.pathOf("surface_stiffness"));
     c.normalForce = contact.number("normal_force");
+    c.friction = contact.number("friction", 0.0);
     return c;
 }
 

@@ -77,6 +77,9 @@ Json contactsJson(const std::vector<Contact>& contacts)
         j["kappa_o_from_outline"] = c.kappaObjectFromOutline;
         j["surface_stiffness"] = surfaceStiffnessJson(c.surfaceStiffness);
         j["normal_force"] = c.normalForce;
+        if (c.friction != 0.0) {
+            j["friction"] = c.friction; // absent: frictionless, as every file before version 3
+        }
         array.push_back(std::move(j));
     }
     return array;

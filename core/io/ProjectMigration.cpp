@@ -40,8 +40,40 @@ Json migrate1To2(Json document)
     return document;
 }
 
+/// Version 3 adds the optional per-contact key `friction`; a version 2 document has none, so every
+/// contact is frictionless as before. A version 2 document that has the key is refused.
+Json migrate2To3(Json document)
+{
+    const Json* fingers = document.is_object() && document.contains("fingers") ? &document["fingers"] : nullptr;
+    if (fingers == nullptr || !fingers->is_array()) {
+        return document;
+    }
+    const auto refuse = [](const Json& owner, const std::string& path) {
+        if (!owner.is_object() || !owner.contains("contacts") || !owner["contacts"].is_array()) {
+            return;
+        }
+        for (std::size_t k = 0; k < owner["contacts"].size(); ++k) {
+            const Json& contact = owner["contacts"][k];
+            if (contact.is_object() && contact.contains("friction")) {
+                throw FieldError(path + ".contacts[" + std::to_string(k) + "].friction",
+                                 "format version 2 has no friction (it came with version 3)");
+            }
+        }
+    };
+    for (std::size_t f = 0; f < fingers->size(); ++f) {
+        const Json& finger = (*fingers)[f];
+        refuse(finger, fingerPath(static_cast<int>(f)));
+        if (finger.is_object() && finger.contains("joints") && finger["joints"].is_array()) {
+            for (std::size_t j = 0; j < finger["joints"].size(); ++j) {
+                refuse(finger["joints"][j], jointPath(static_cast<int>(f), static_cast<int>(j)));
+            }
+        }
+    }
+    return document;
+}
+
 /// migrations[k] lifts version oldestProjectFormatVersion + k to the next one.
-constexpr std::array<Migration, projectFormatVersion - oldestProjectFormatVersion> migrations{migrate1To2};
+constexpr std::array<Migration, projectFormatVersion - oldestProjectFormatVersion> migrations{migrate1To2, migrate2To3};
 
 std::string unsupportedVersion(const std::string& version)
 {

@@ -13,7 +13,7 @@ namespace prehensile {
 ///   fingers[i].base.{x, y, theta}
 ///   fingers[i].joints[j].{q0, offset_angle, stiffness, length}
 ///   fingers[i].contacts[k].FIELD, fingers[i].joints[j].contacts[k].FIELD with FIELD one of
-///     position, surface_offset, normal_tilt, kappa_f, kappa_o, normal_force,
+///     position, surface_offset, normal_tilt, kappa_f, kappa_o, normal_force, friction (unit "1"),
 ///     surface_stiffness.{x, y, zeta, xy, x_zeta, y_zeta}
 /// It points into the grasp it was resolved in and stays valid while that grasp's fingers,
 /// joints and contacts are neither added nor removed.

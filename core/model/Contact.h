@@ -7,7 +7,7 @@ namespace prehensile {
 /// Which side of the link axis a contact's surface lies on, seen looking along the link.
 enum class Side { Left, Right };
 
-/// One frictionless contact between a link surface and the object (SI units).
+/// One contact between a link surface and the object (SI units).
 ///
 /// The finger contact frame Lf sits on the link surface: its x axis is the outward normal of
 /// the link surface (pointing at the object). In the link (joint) frame its origin is at
@@ -27,13 +27,17 @@ struct Contact {
     /// kappa_o follows the object outline: editors set kappaObject to the outline's curvature at
     /// the outline point nearest the contact (outlineCurvatureAtContacts) whenever things move.
     bool kappaObjectFromOutline = false;
+    /// mu: the Coulomb friction coefficient of the pair of surfaces (>= 0; 0: frictionless). The
+    /// stiffness analysis is the paper's sliding model whatever it is; the grasp's force closure
+    /// and quality (GraspQuality.h) use it: the contact can push anywhere in its friction cone.
+    double friction = 0.0;
 
     friend bool operator==(const Contact& a, const Contact& b)
     {
         return a.position == b.position && a.side == b.side && a.surfaceOffset == b.surfaceOffset &&
                a.normalTilt == b.normalTilt && a.kappaFinger == b.kappaFinger && a.kappaObject == b.kappaObject &&
                a.surfaceStiffness == b.surfaceStiffness && a.normalForce == b.normalForce &&
-               a.kappaObjectFromOutline == b.kappaObjectFromOutline;
+               a.kappaObjectFromOutline == b.kappaObjectFromOutline && a.friction == b.friction;
     }
 };
 

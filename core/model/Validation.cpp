@@ -61,6 +61,7 @@ std::vector<GraspProblem> validateContact(const Contact& c, const std::string& p
     requireFinite(out, path + ".kappa_f", c.kappaFinger);
     requireFinite(out, path + ".kappa_o", c.kappaObject);
     requireFinite(out, path + ".normal_force", c.normalForce);
+    requireFinite(out, path + ".friction", c.friction);
     bool stiffnessFinite = true;
     for (int r = 0; r < 3; ++r) {
         for (int k = 0; k < 3; ++k) {
@@ -80,6 +81,10 @@ std::vector<GraspProblem> validateContact(const Contact& c, const std::string& p
     if (!(c.normalForce > 0.0)) {
         add(out, ProblemKind::InvalidValue, path + ".normal_force",
             "the normal force must press (> 0 N), got " + formatNumber(c.normalForce) + " N");
+    }
+    if (c.friction < 0.0) {
+        add(out, ProblemKind::InvalidValue, path + ".friction",
+            "expected a friction coefficient >= 0 (0: frictionless), got " + formatNumber(c.friction));
     }
     const Eigen::Matrix3d& s = c.surfaceStiffness;
     if ((s - s.transpose()).cwiseAbs().maxCoeff() > spdTolerance * s.cwiseAbs().maxCoeff()) {
@@ -145,10 +150,10 @@ bool finite(double v)
 bool contactLooksValid(const Contact& c)
 {
     if (!(finite(c.position) && finite(c.surfaceOffset) && finite(c.normalTilt) && finite(c.kappaFinger) &&
-          finite(c.kappaObject) && finite(c.normalForce) && c.surfaceStiffness.allFinite())) {
+          finite(c.kappaObject) && finite(c.normalForce) && finite(c.friction) && c.surfaceStiffness.allFinite())) {
         return false;
     }
-    if (c.surfaceOffset < 0.0 || !(c.normalForce > 0.0) || !(c.kappaObject + c.kappaFinger > 0.0)) {
+    if (c.surfaceOffset < 0.0 || !(c.normalForce > 0.0) || c.friction < 0.0 || !(c.kappaObject + c.kappaFinger > 0.0)) {
         return false;
     }
     const Eigen::Matrix3d& s = c.surfaceStiffness;

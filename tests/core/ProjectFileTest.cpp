@@ -236,7 +236,7 @@ TEST(ProjectFile, ArbitraryDoublesReadBackBitExactly)
 /// S_p off-diagonals only when non-zero, two-space indent, final newline.
 const char* const canonicalText = R"({
   "format": "prehensile-grasp",
-  "version": 2,
+  "version": 3,
   "name": "canonical",
   "description": "",
   "object": {
@@ -529,8 +529,8 @@ const std::vector<BadFile> badFiles = {
     {"duplicate-key.json", "fingers[0].joints[0].q0", "fingers[0].joints[0].q0: duplicate key"},
     {"missing-format.json", "", "missing required key \"format\""},
     {"wrong-format.json", "format", "format: expected \"prehensile-grasp\", got string \"some-other-tool\""},
-    {"version-too-new.json", "version", "version: unsupported format version 7 (this build reads versions 1 to 2)"},
-    {"version-zero.json", "version", "version: unsupported format version 0 (this build reads versions 1 to 2)"},
+    {"version-too-new.json", "version", "version: unsupported format version 7 (this build reads versions 1 to 3)"},
+    {"version-zero.json", "version", "version: unsupported format version 0 (this build reads versions 1 to 3)"},
     {"version-not-integer.json", "version", "version: expected a whole number, got 1.5"},
     {"unknown-key-typo.json", "fingers[0].joints[0].stifness",
      "fingers[0].joints[0].stifness: unknown key (did you mean \"stiffness\"?)"},
@@ -630,9 +630,9 @@ TEST(ProjectFileBadFiles, HugeVersionNumbersAreUnsupportedNotWrapped)
 {
     const std::string text = R"({"format": "prehensile-grasp", "version": 18446744073709551615})";
     EXPECT_EQ(parseProject(text).error.message,
-              "version: unsupported format version 18446744073709551615 (this build reads versions 1 to 2)");
+              "version: unsupported format version 18446744073709551615 (this build reads versions 1 to 3)");
     EXPECT_EQ(parseProject(R"({"format": "prehensile-grasp", "version": -4294967295})").error.message,
-              "version: unsupported format version -4294967295 (this build reads versions 1 to 2)");
+              "version: unsupported format version -4294967295 (this build reads versions 1 to 3)");
 }
 
 TEST(ProjectFileBadFiles, SyntaxErrorColumnsCountCharactersNotBytes)
@@ -814,6 +814,12 @@ TEST(JsonDocument, TextPositionIsOneBasedInCharacters)
     EXPECT_EQ(textPosition(text, 100).line, 3u);
 }
 
+/// The version line a file is written with, as a pattern.
+std::regex currentVersion()
+{
+    return std::regex("\"version\": " + std::to_string(projectFormatVersion));
+}
+
 TEST(ProjectFileVersion2, ClosingDirectionIsReadWrittenAndOptional)
 {
     // Version 2 adds joints[].closing_direction (+1 or -1); absent means the default (0).
@@ -835,8 +841,8 @@ TEST(ProjectFileVersion2, AVersion1FileReadsAsTheSameGrasp)
 {
     // The migration from version 1 changes nothing: the same text as version 1 and as version 2
     // gives the same grasp, every joint with the default closing direction.
-    const std::string v2 = serializeProject(canonicalGrasp());
-    const std::string v1 = std::regex_replace(v2, std::regex("\"version\": 2"), "\"version\": 1");
+    const std::string v2 = serializeProject(canonicalGrasp()); // written as the current version
+    const std::string v1 = std::regex_replace(v2, currentVersion(), "\"version\": 1");
     ASSERT_NE(v1, v2);
     const Grasp a = parsed(v1);
     EXPECT_EQ(a, parsed(v2));
@@ -846,9 +852,46 @@ TEST(ProjectFileVersion2, AVersion1FileReadsAsTheSameGrasp)
     // A version 1 file with the new key is refused: version 1 did not have it.
     Grasp g = canonicalGrasp();
     g.fingers[0].joints[0].closingDirection = 1;
-    const std::string newKeyInOld =
-        std::regex_replace(serializeProject(g), std::regex("\"version\": 2"), "\"version\": 1");
+    const std::string newKeyInOld = std::regex_replace(serializeProject(g), currentVersion(), "\"version\": 1");
     EXPECT_FALSE(parseProject(newKeyInOld).ok());
+}
+
+TEST(ProjectFileVersion3, FrictionIsReadWrittenOnlyWhenSetAndValidated)
+{
+    // Version 3 adds contacts[].friction (>= 0); absent means frictionless and is not written.
+    std::string text = serializeProject(canonicalGrasp());
+    EXPECT_EQ(text.find("friction"), std::string::npos);
+    Grasp g = canonicalGrasp();
+    g.fingers[0].joints[0].link.contacts[0].friction = 0.35;
+    g.fingers[1].baseContacts[0].friction = 1.25;
+    text = serializeProject(g);
+    EXPECT_NE(text.find("\"friction\": 0.35"), std::string::npos);
+    EXPECT_NE(text.find("\"friction\": 1.25"), std::string::npos);
+    EXPECT_EQ(parsed(text), g);
+    const std::string negative = std::regex_replace(text, std::regex("\"friction\": 0.35"), "\"friction\": -0.2");
+    EXPECT_EQ(parseProject(negative).error.message,
+              "fingers[0].joints[0].contacts[0].friction: expected a friction coefficient >= 0 (0: frictionless), got "
+              "-0.2");
+    const std::string word = std::regex_replace(text, std::regex("\"friction\": 0.35"), "\"friction\": \"high\"");
+    EXPECT_EQ(parseProject(word).error.path, "fingers[0].joints[0].contacts[0].friction");
+}
+
+TEST(ProjectFileVersion3, AVersion2FileReadsAsTheSameGraspAndRefusesFriction)
+{
+    const std::string v3 = serializeProject(canonicalGrasp());
+    const std::string v2 = std::regex_replace(v3, currentVersion(), "\"version\": 2");
+    ASSERT_NE(v2, v3);
+    EXPECT_EQ(parsed(v2), canonicalGrasp());
+    EXPECT_EQ(serializeProject(parsed(v2)), v3);
+    for (const bool palm : {false, true}) {
+        Grasp g = canonicalGrasp();
+        (palm ? g.fingers[1].baseContacts[0] : g.fingers[0].joints[0].link.contacts[0]).friction = 0.5;
+        const std::string newKeyInOld = std::regex_replace(serializeProject(g), currentVersion(), "\"version\": 2");
+        const LoadResult r = parseProject(newKeyInOld);
+        EXPECT_FALSE(r.ok());
+        EXPECT_EQ(r.error.path, palm ? "fingers[1].contacts[0].friction" : "fingers[0].joints[0].contacts[0].friction");
+        EXPECT_NE(r.error.message.find("format version 2 has no friction"), std::string::npos) << r.error.message;
+    }
 }
 
 } // namespace

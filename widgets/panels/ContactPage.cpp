@@ -79,6 +79,11 @@ ContactPage::ContactPage(GraspDocument* document, QWidget* parent) : PropertyPag
     normalForce_ = contactField(tr("Normal force"), logSpec(QStringLiteral("N"), 0.01, 100.0, 0.1, 3),
                                 QStringLiteral("normalForce"), tr("Edit normal force"),
                                 [](Contact& c, double v) { c.normalForce = v; });
+    friction_ =
+        contactField(tr("Friction μ"), FieldSpec{QString(), 1.0, 3, 0.0, 100.0, SliderScale::Linear, 0.0, 2.0, 0.05},
+                     QStringLiteral("friction"), tr("Edit friction"), [](Contact& c, double v) { c.friction = v; });
+    friction_->setToolTip(tr("The Coulomb friction coefficient of the pair of surfaces (0: frictionless). It decides "
+                             "force closure and the grasp quality; the stiffness analysis is the sliding model."));
 
     // The off-diagonal entries of S_p, kept symmetric.
     advanced_ = new QGroupBox(tr("Full S_p matrix (off-diagonal)"), this);
@@ -157,6 +162,7 @@ void ContactPage::refresh()
     stiffnessY_->setValue(c.surfaceStiffness(1, 1));
     stiffnessZeta_->setValue(c.surfaceStiffness(2, 2));
     normalForce_->setValue(c.normalForce);
+    friction_->setValue(c.friction);
     stiffnessXY_->setValue(c.surfaceStiffness(0, 1));
     stiffnessXZeta_->setValue(c.surfaceStiffness(0, 2));
     stiffnessYZeta_->setValue(c.surfaceStiffness(1, 2));

@@ -36,6 +36,7 @@ private:
     ValueField* stiffnessX_;
     ValueField* stiffnessY_;
     ValueField* stiffnessZeta_;
+    ValueField* friction_ = nullptr;
     ValueField* normalForce_;
     QGroupBox* advanced_;
     ValueField* stiffnessXY_;
