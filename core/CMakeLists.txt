@@ -40,6 +40,7 @@ add_library(prehensile-core STATIC
   io/JsonReader.cpp
   io/AnalysisJson.cpp
   io/SafeWrite.cpp
+  quality/GraspQuality.cpp
 )
 add_library(Prehensile::core ALIAS prehensile-core)
 target_include_directories(prehensile-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -47,4 +48,7 @@ target_link_libraries(prehensile-core PUBLIC Eigen3::Eigen nlohmann_json::nlohma
 # Box2D's stateless collision functions, used only inside core/collision.
 find_package(box2d 2.4 REQUIRED)
 target_link_libraries(prehensile-core PRIVATE box2d::box2d)
+# Qhull's reentrant C library: the convex hull of the contact wrenches (quality/GraspQuality).
+find_package(Qhull REQUIRED)
+target_link_libraries(prehensile-core PRIVATE Qhull::qhull_r)
 set_target_properties(prehensile-core PROPERTIES POSITION_INDEPENDENT_CODE ON)

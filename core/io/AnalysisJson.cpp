@@ -1,5 +1,7 @@
 #include "io/AnalysisJson.h"
 
+#include "quality/GraspQuality.h"
+
 #include "collision/LayoutFinding.h"
 
 #include <nlohmann/json.hpp>
@@ -58,6 +60,20 @@ std::string layoutSummaryText(const LayoutSummary& layout)
            (layout.hasOutline ? "" : " (no outline: contacts not checked against the object)");
 }
 
+std::string qualityText(const GraspQuality& q)
+{
+    if (!q.forceClosure) {
+        return "force closure: no (" + q.why + ")";
+    }
+    return "force closure: yes; epsilon L1 " + fmt(q.epsilonL1) + ", L-infinity " +
+           (q.epsilonLInfinity
+                ? fmt(*q.epsilonLInfinity)
+                : std::string("not computed (over ") + std::to_string(maxLInfinityContacts) + " contacts)") +
+           " (N per N of normal force; moments about (" + fmt(q.torqueOrigin.x() * 1e3) + ", " +
+           fmt(q.torqueOrigin.y() * 1e3) + ") mm of the object frame over rho = " + fmt(q.characteristicLength * 1e3) +
+           " mm)";
+}
+
 std::string analysisToJson(const Analysis& a, const Grasp& g, int indent)
 {
     Json j;
@@ -70,6 +86,12 @@ std::string analysisToJson(const Analysis& a, const Grasp& g, int indent)
                    {"checked", !layout.incomplete},
                    {"has_outline", layout.hasOutline}};
     j["grasp_valid"] = graspValid(a.stable(), layout);
+    const GraspQuality quality = graspQuality(g);
+    j["force_closure"] = {{"closed", quality.forceClosure}, {"why", quality.why}};
+    j["epsilon"] = {{"l1", quality.epsilonL1},
+                    {"l_infinity", quality.epsilonLInfinity ? Json(*quality.epsilonLInfinity) : Json(nullptr)},
+                    {"torque_origin", vec(quality.torqueOrigin)},
+                    {"characteristic_length", quality.characteristicLength}};
     if (!a.valid()) {
         Json problems = Json::array();
         for (const GraspProblem& p : a.problems) {
@@ -126,6 +148,7 @@ std::string analysisToText(const Analysis& a, const Grasp& g)
     out << "verdict: " << verdictName(a.verdict) << " (" << a.reason << ")\n";
     out << "layout: " << layoutSummaryText(layout)
         << "; grasp valid: " << (graspValid(a.stable(), layout) ? "yes" : "no") << "\n";
+    out << qualityText(graspQuality(g)) << "\n";
     if (!a.valid()) {
         for (const GraspProblem& p : a.problems) {
             out << "  " << p.message << "\n";

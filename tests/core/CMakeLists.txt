@@ -13,6 +13,7 @@ add_executable(prehensile-core-tests
   ModeEnergyCurveTest.cpp
   ParameterSweepTest.cpp
   PartPathTest.cpp
+  GraspQualityTest.cpp
   OutlineHandlesTest.cpp
   SafeWriteTest.cpp
   AccuracyTest.cpp
