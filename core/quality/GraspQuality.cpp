@@ -108,7 +108,12 @@ std::string unresisted(const Eigen::Vector3d& u, double rho)
 {
     const Eigen::Vector3d load(-u.x(), -u.y(), -u.z() * rho);
     const double force = std::max(std::abs(load.x()), std::abs(load.y()));
-    const auto number = [](double v) { return formatNumber(v == 0.0 ? 0.0 : v); }; // no "-0"
+    // A direction, to three digits (no "-0").
+    const auto number = [](double v) {
+        char buffer[32];
+        std::snprintf(buffer, sizeof buffer, "%.3g", std::abs(v) < 5e-4 ? 0.0 : v);
+        return std::string(buffer);
+    };
     if (!(force > 1e-9 * std::abs(u.z()))) {
         return std::string("no combination of contact forces resists a pure moment ") +
                (load.z() > 0.0 ? "counter-clockwise" : "clockwise");

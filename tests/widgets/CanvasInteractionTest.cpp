@@ -10,6 +10,7 @@
 #include "mechanics/Analysis.h"
 #include "panels/AnalysisFormat.h"
 #include "panels/AnalysisPanel.h"
+#include "quality/GraspQuality.h"
 
 #include <QTableWidget>
 #include <QTest>
@@ -271,6 +272,19 @@ void CanvasInteractionTest::analysisPanelShowsExactlyWhatAnalyzeGives()
     }
     // The edit changed the numbers: they are not the paper example's any more.
     QVERIFY(std::abs(expected.stiffness(0, 0) - 620.704239) > 1e-3);
+
+    // Force closure and epsilon, to three digits, as graspQuality gives them for the edited grasp;
+    // then a grasp that is not closed says why.
+    const GraspQuality quality = graspQuality(doc_->grasp());
+    QVERIFY(quality.forceClosure);
+    QVERIFY2(panel.qualityText().contains(QString::number(quality.epsilonL1, 'g', 3)), qPrintable(panel.qualityText()));
+    QVERIFY(panel.qualityText().startsWith(QStringLiteral("Force closure: yes")));
+    Grasp one = doc_->grasp();
+    one.fingers.pop_back(); // one finger: its two contacts cannot hold the object
+    doc_->reset(one);
+    doc_->recomputeNow();
+    QVERIFY2(panel.qualityText().startsWith(QStringLiteral("Force closure: no: ")), qPrintable(panel.qualityText()));
+    QVERIFY(panel.qualityText().contains(QString::fromStdString(graspQuality(one).why)));
 }
 
 void CanvasInteractionTest::degenerateGraspShowsTheCoreErrorAndNoNumbers()

@@ -3,6 +3,7 @@
 #include "document/GraspDocument.h"
 #include "document/LayoutChecker.h"
 #include "panels/AnalysisFormat.h"
+#include "quality/GraspQuality.h"
 
 #include <QHeaderView>
 #include <QLabel>
@@ -111,7 +112,7 @@ AnalysisPanel::Scales AnalysisPanel::scalesOf(const Analysis& a, const Grasp& g)
 
 AnalysisPanel::AnalysisPanel(GraspDocument* document, QWidget* parent)
     : QWidget(parent), document_(document), banner_(new QLabel), bannerDetail_(new QLabel), reason_(new QLabel),
-      problems_(new QLabel), numbers_(new QWidget)
+      problems_(new QLabel), quality_(new QLabel), numbers_(new QWidget)
 {
     auto* outer = new QVBoxLayout(this);
     outer->setContentsMargins(0, 0, 0, 0);
@@ -139,6 +140,15 @@ AnalysisPanel::AnalysisPanel(GraspDocument* document, QWidget* parent)
     reason_->setWordWrap(true);
     reason_->setObjectName(QStringLiteral("verdictReason"));
     layout->addWidget(reason_);
+    quality_->setObjectName(QStringLiteral("graspQuality"));
+    quality_->setWordWrap(true);
+    quality_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    quality_->setToolTip(tr("Force closure: the contacts, each pushing anywhere in its friction cone (the contact's "
+                            "friction coefficient), can resist a load in every direction. Epsilon (Ferrari and "
+                            "Canny): the largest load of every direction resisted with normal forces summing to "
+                            "at most 1 N (L1) or each at most 1 N (L∞); moments over the object's radius of "
+                            "gyration. docs/analysis.md, Grasp quality."));
+    layout->addWidget(quality_);
     problems_->setObjectName(QStringLiteral("problems"));
     problems_->setWordWrap(true);
     problems_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -200,6 +210,11 @@ void AnalysisPanel::setLayoutChecker(LayoutChecker* checker)
     showAnalysis();
 }
 
+QString AnalysisPanel::qualityText() const
+{
+    return quality_->text();
+}
+
 QString AnalysisPanel::problemsText() const
 {
     return problems_->isHidden() ? QString() : problems_->text();
@@ -226,6 +241,20 @@ void AnalysisPanel::showAnalysis()
     const QString reason = QString::fromStdString(a.reason);
     if (reason_->text() != reason) {
         reason_->setText(reason);
+    }
+
+    // Force closure and epsilon: geometry and friction only, shown whatever the stiffness says.
+    const GraspQuality q = graspQuality(document_->grasp());
+    QString quality;
+    if (q.forceClosure) {
+        quality = tr("Force closure: yes · ε L1 %1 · ε L∞ %2 (N per N of normal force)")
+                      .arg(q.epsilonL1, 0, 'g', 3)
+                      .arg(q.epsilonLInfinity ? QString::number(*q.epsilonLInfinity, 'g', 3) : tr("not computed"));
+    } else {
+        quality = tr("Force closure: no: %1").arg(QString::fromStdString(q.why));
+    }
+    if (quality_->text() != quality) {
+        quality_->setText(quality);
     }
 
     if (!a.valid()) {

@@ -32,6 +32,8 @@ public:
     /// The banner counts the layout: with a checker, a layout error is shown first.
     void setLayoutChecker(LayoutChecker* checker);
     QString problemsText() const;
+    /// The force-closure line ("Force closure: yes · ε L1 ..." or "Force closure: no: why").
+    QString qualityText() const;
 
     /// Sizes the numbers are shown relative to (see AnalysisFormat::number).
     struct Scales {
@@ -51,6 +53,7 @@ private:
     int shownLayoutErrors_ = -1;
     QLabel* reason_;
     QLabel* problems_;
+    QLabel* quality_;
     QWidget* numbers_;
     QTableWidget* wrench_;
     QTableWidget* stiffness_;

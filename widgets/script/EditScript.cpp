@@ -42,7 +42,7 @@ const std::array<ActionSpec, 19>& actions()
         {"expect",
          ScriptAction::Expect,
          {"verdict", "eigenvalue", "min", "max", "parameter", "value", "tolerance", "no_check_errors", "max_residual",
-          "modified", "grasp_valid", "banner"}},
+          "modified", "grasp_valid", "banner", "force_closure", "epsilon"}},
         {"wait", ScriptAction::Wait, {"seconds"}},
         {"autosave", ScriptAction::Autosave, {}},
     }};
@@ -280,8 +280,14 @@ ScriptStep parseStep(const json& j, const std::string& where)
         if (has("parameter")) {
             s.parameter = text(at("parameter"), field("parameter"));
         }
-        if (s.eigenvalue && !s.parameter.empty()) {
-            fail(where, "one expect checks an eigenvalue or a parameter, not both");
+        if (has("epsilon")) {
+            s.epsilon = text(at("epsilon"), field("epsilon"));
+            if (*s.epsilon != "l1" && *s.epsilon != "l_infinity") {
+                fail(field("epsilon"), "expected \"l1\" or \"l_infinity\", got \"" + *s.epsilon + "\"");
+            }
+        }
+        if ((s.eigenvalue ? 1 : 0) + (s.parameter.empty() ? 0 : 1) + (s.epsilon ? 1 : 0) > 1) {
+            fail(where, "one expect bounds one of an eigenvalue, a parameter or epsilon");
         }
         if (has("min")) {
             s.minimum = number(at("min"), field("min"));
@@ -296,14 +302,20 @@ ScriptStep parseStep(const json& j, const std::string& where)
             s.tolerance = number(at("tolerance"), field("tolerance"));
         }
         const bool bounded = s.minimum || s.maximum || s.value;
-        if (bounded && !s.eigenvalue && s.parameter.empty()) {
-            fail(where, "min, max and value bound an eigenvalue or a parameter: name one");
+        if (bounded && !s.eigenvalue && s.parameter.empty() && !s.epsilon) {
+            fail(where, "min, max and value bound an eigenvalue, a parameter or epsilon: name one");
         }
-        if ((s.eigenvalue || !s.parameter.empty()) && !bounded) {
-            fail(where, "give min, max or value for the " + std::string(s.eigenvalue ? "eigenvalue" : "parameter"));
+        if ((s.eigenvalue || !s.parameter.empty() || s.epsilon) && !bounded) {
+            fail(where, "give min, max or value for the " + std::string(s.eigenvalue ? "eigenvalue"
+                                                                        : s.epsilon  ? "epsilon"
+                                                                                     : "parameter"));
         }
-        if (s.eigenvalue && s.value) {
-            fail(field("value"), "an eigenvalue is bounded with min and max");
+        if ((s.eigenvalue || s.epsilon) && s.value) {
+            fail(field("value"),
+                 std::string(s.eigenvalue ? "an eigenvalue" : "epsilon") + " is bounded with min and max");
+        }
+        if (has("force_closure")) {
+            s.forceClosure = flag(at("force_closure"), field("force_closure"));
         }
         if (has("no_check_errors")) {
             s.noCheckErrors = flag(at("no_check_errors"), field("no_check_errors"));
@@ -321,9 +333,9 @@ ScriptStep parseStep(const json& j, const std::string& where)
             s.banner = text(at("banner"), field("banner"));
         }
         if (s.verdicts.empty() && !s.eigenvalue && s.parameter.empty() && !s.noCheckErrors && !s.maxResidual &&
-            !s.modified && !s.graspValid && !s.banner) {
+            !s.modified && !s.graspValid && !s.banner && !s.forceClosure && !s.epsilon) {
             fail(where, "an expect needs something to check: verdict, eigenvalue, parameter, no_check_errors, "
-                        "max_residual, modified, grasp_valid or banner");
+                        "max_residual, modified, grasp_valid, banner, force_closure or epsilon");
         }
         break;
     }

@@ -60,12 +60,14 @@ struct ScriptStep {
     std::optional<int> eigenvalue;     ///< index into the ascending eigenvalues of H^fs
     std::optional<double> minimum;     ///< of the eigenvalue or the parameter
     std::optional<double> maximum;
-    double tolerance = 1e-9;           ///< for value
-    std::optional<bool> noCheckErrors; ///< no layout-check error
-    std::optional<double> maxResidual; ///< |G^fs| (force in N and moment in Nm, each) at most this
-    std::optional<bool> modified;      ///< the document's modified mark
-    std::optional<bool> graspValid;    ///< stable and no layout error (as analyze's grasp_valid)
-    std::optional<std::string> banner; ///< the analysis banner's text, exactly (e.g. "LAYOUT INVALID: 8 ERRORS")
+    double tolerance = 1e-9;            ///< for value
+    std::optional<bool> noCheckErrors;  ///< no layout-check error
+    std::optional<double> maxResidual;  ///< |G^fs| (force in N and moment in Nm, each) at most this
+    std::optional<bool> modified;       ///< the document's modified mark
+    std::optional<bool> graspValid;     ///< stable and no layout error (as analyze's grasp_valid)
+    std::optional<std::string> banner;  ///< the analysis banner's text, exactly (e.g. "LAYOUT INVALID: 8 ERRORS")
+    std::optional<bool> forceClosure;   ///< the grasp is force-closed (graspQuality)
+    std::optional<std::string> epsilon; ///< "l1" or "l_infinity": Ferrari and Canny's epsilon, bounded by min/max
 };
 
 struct EditScript {

@@ -6,6 +6,7 @@
 #include "io/AnalysisJson.h"
 #include "mechanics/ParameterPath.h"
 #include "panels/AnalysisPanel.h"
+#include "quality/GraspQuality.h"
 #include "window/AnalysisViews.h"
 #include "window/MainWindow.h"
 
@@ -89,6 +90,27 @@ ExpectationResult evaluateExpectations(const ScriptStep& s, MainWindow& window)
         }
         const auto [ok, line] = bounds(v, s.parameter);
         (ok ? held : failed).push_back(line);
+    }
+    if (s.forceClosure || s.epsilon) {
+        const GraspQuality q = graspQuality(doc->grasp());
+        if (s.forceClosure) {
+            const bool ok = q.forceClosure == *s.forceClosure;
+            std::string line = *s.forceClosure ? "force closure" : "no force closure";
+            if (!ok) {
+                line += q.forceClosure ? ", got force closure" : ", got none: " + q.why;
+            }
+            (ok ? held : failed).push_back(line);
+        }
+        if (s.epsilon) {
+            const bool l1 = *s.epsilon == "l1";
+            const std::string what = "epsilon " + *s.epsilon;
+            if (!l1 && !q.epsilonLInfinity) {
+                failed.push_back(what + ": not computed (over " + std::to_string(maxLInfinityContacts) + " contacts)");
+            } else {
+                const auto [ok, line] = bounds(l1 ? q.epsilonL1 : *q.epsilonLInfinity, what);
+                (ok ? held : failed).push_back(line);
+            }
+        }
     }
     if (s.noCheckErrors) {
         LayoutChecker* checker = window.analysisViews()->checker();
