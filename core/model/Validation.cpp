@@ -29,6 +29,11 @@ namespace {
 /// smallest eigenvalue above this fraction of it (rounding of a matrix typed or computed in double).
 constexpr double spdTolerance = 1e-12;
 
+/// Largest friction coefficient accepted. Real pairs of surfaces stay below about 5 (rubber on
+/// rough ground); past 1e3 the normal would vanish from the cone's edges n +- mu t in rounding,
+/// and force closure and epsilon would be about a half-plane, not the cone.
+constexpr double maxFriction = 1e3;
+
 /// A computed value for a message: 6 significant digits.
 std::string formatRounded(double value)
 {
@@ -82,9 +87,9 @@ std::vector<GraspProblem> validateContact(const Contact& c, const std::string& p
         add(out, ProblemKind::InvalidValue, path + ".normal_force",
             "the normal force must press (> 0 N), got " + formatNumber(c.normalForce) + " N");
     }
-    if (c.friction < 0.0) {
+    if (c.friction < 0.0 || c.friction > maxFriction) {
         add(out, ProblemKind::InvalidValue, path + ".friction",
-            "expected a friction coefficient >= 0 (0: frictionless), got " + formatNumber(c.friction));
+            "expected a friction coefficient from 0 (frictionless) to 1000, got " + formatNumber(c.friction));
     }
     const Eigen::Matrix3d& s = c.surfaceStiffness;
     if ((s - s.transpose()).cwiseAbs().maxCoeff() > spdTolerance * s.cwiseAbs().maxCoeff()) {
@@ -153,7 +158,8 @@ bool contactLooksValid(const Contact& c)
           finite(c.kappaObject) && finite(c.normalForce) && finite(c.friction) && c.surfaceStiffness.allFinite())) {
         return false;
     }
-    if (c.surfaceOffset < 0.0 || !(c.normalForce > 0.0) || c.friction < 0.0 || !(c.kappaObject + c.kappaFinger > 0.0)) {
+    if (c.surfaceOffset < 0.0 || !(c.normalForce > 0.0) || c.friction < 0.0 || c.friction > maxFriction ||
+        !(c.kappaObject + c.kappaFinger > 0.0)) {
         return false;
     }
     const Eigen::Matrix3d& s = c.surfaceStiffness;

@@ -869,9 +869,18 @@ TEST(ProjectFileVersion3, FrictionIsReadWrittenOnlyWhenSetAndValidated)
     EXPECT_NE(text.find("\"friction\": 1.25"), std::string::npos);
     EXPECT_EQ(parsed(text), g);
     const std::string negative = std::regex_replace(text, std::regex("\"friction\": 0.35"), "\"friction\": -0.2");
-    EXPECT_EQ(parseProject(negative).error.message,
-              "fingers[0].joints[0].contacts[0].friction: expected a friction coefficient >= 0 (0: frictionless), got "
-              "-0.2");
+    EXPECT_EQ(
+        parseProject(negative).error.message,
+        "fingers[0].joints[0].contacts[0].friction: expected a friction coefficient from 0 (frictionless) to 1000, "
+        "got -0.2");
+    // Past 1000 the normal vanishes from the cone's edges in rounding: refused, as a value near overflow.
+    const std::string huge = std::regex_replace(text, std::regex("\"friction\": 0.35"), "\"friction\": 1e300");
+    EXPECT_EQ(
+        parseProject(huge).error.message,
+        "fingers[0].joints[0].contacts[0].friction: expected a friction coefficient from 0 (frictionless) to 1000, "
+        "got 1e+300");
+    const std::string top = std::regex_replace(text, std::regex("\"friction\": 0.35"), "\"friction\": 1000");
+    EXPECT_TRUE(parseProject(top).ok());
     const std::string word = std::regex_replace(text, std::regex("\"friction\": 0.35"), "\"friction\": \"high\"");
     EXPECT_EQ(parseProject(word).error.path, "fingers[0].joints[0].contacts[0].friction");
 }
