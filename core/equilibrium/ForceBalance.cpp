@@ -9,9 +9,11 @@
 #include "equilibrium/ContactWrenches.h"
 #include "equilibrium/LeastDistance.h"
 #include "geometry/PlacedContacts.h"
+#include "mechanics/Load.h"
 #include "model/Validation.h"
 
 #include <Eigen/QR>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -79,6 +81,14 @@ std::string pointText(const Eigen::Vector2d& p)
 {
     char buffer[64];
     std::snprintf(buffer, sizeof buffer, "(%.3f, %.3f) mm", p.x() * 1000.0, p.y() * 1000.0);
+    return buffer;
+}
+
+/// "(F_x, F_y) N and M Nm in the object frame" for a load wrench.
+std::string loadText(const Eigen::Vector3d& load)
+{
+    char buffer[160];
+    std::snprintf(buffer, sizeof buffer, "(%.4g N, %.4g N, %.4g Nm; object frame)", load.x(), load.y(), load.z());
     return buffer;
 }
 
@@ -212,31 +222,76 @@ ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
         out.reason = "the grasp has no contacts, so there are no forces to balance";
         return out;
     }
+    // With loads the forces must carry them: W f = the loads' wrench (G^fs = W f - it = 0). A
+    // particular solution f_p (least norm) and f = f_p + N z keep that exact for every z.
+    const Eigen::Vector3d load = grasp.load.any() ? loadTerms(grasp).wrench : Eigen::Vector3d::Zero();
+    Eigen::VectorXd particular = Eigen::VectorXd::Zero(n);
+    if (load != Eigen::Vector3d::Zero()) {
+        Eigen::Vector3d rhs = load;
+        rhs.z() /= s.length;
+        Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(s.scaled);
+        cod.setThreshold(wrenchRankTolerance);
+        particular = cod.solve(rhs);
+        if (!((s.scaled * particular - rhs).norm() <= 1e-9 * rhs.norm())) {
+            out.reason = "no normal forces carry the load " + loadText(load) +
+                         ": the contact normals cannot push the object in that direction at all (the contact "
+                         "wrenches span " +
+                         std::to_string(s.rank) + " of the 3 directions)";
+            return out;
+        }
+    }
     const int k = n - s.rank;
     if (k == 0) {
+        if (load != Eigen::Vector3d::Zero()) {
+            // One set of forces carries the load: it balances if every one presses enough.
+            Eigen::Index weakest = 0;
+            if (particular.minCoeff(&weakest) >= options.minimumForce) {
+                out.forces = particular;
+                out.residual = s.w.unit * out.forces - load;
+                out.balanced = true;
+                out.grasp = withNormalForces(grasp, s.w.contacts, out.forces);
+                return out;
+            }
+            const ContactRef& ref = s.w.contacts[static_cast<std::size_t>(weakest)];
+            out.reason = "the only normal forces that carry the load " + loadText(load) + " leave " +
+                         contactPath(ref.finger, ref.joint, ref.contact) + " at " + formatNumber(particular(weakest)) +
+                         " N, below the minimum of " + formatNumber(options.minimumForce) +
+                         " N (the contacts have no internal force to add)";
+            return out;
+        }
         explainInfeasible(grasp, s, out);
         return out;
     }
-    // LSI: min ||E z - e|| s.t. N z >= f_min, E = D N, e = D f0, D = diag(1 / f0) (relative).
+    // LSI: min ||E z - e|| s.t. f_p + N z >= f_min, E = D N, e = D (f0 - f_p), D = diag(1 / f0) (relative).
     const Eigen::VectorXd& f0 = s.w.normalForces;
     const Eigen::VectorXd weight = f0.cwiseMax(options.minimumForce).cwiseInverse();
     const Eigen::MatrixXd e = weight.asDiagonal() * s.basis;
-    const Eigen::VectorXd target = weight.cwiseProduct(f0);
+    const Eigen::VectorXd target = weight.cwiseProduct(f0 - particular);
     Eigen::HouseholderQR<Eigen::MatrixXd> qr(e);
     const Eigen::MatrixXd q1 = qr.householderQ() * Eigen::MatrixXd::Identity(n, k);
     const Eigen::MatrixXd r = qr.matrixQR().topRows(k).triangularView<Eigen::Upper>();
     const Eigen::VectorXd projected = q1.transpose() * target;
-    // z = R^-1 (y + Q1^T e): LDP in y with A = N R^-1, b = f_min - A Q1^T e.
+    // z = R^-1 (y + Q1^T e): LDP in y with A = N R^-1, b = f_min - f_p - A Q1^T e.
     const Eigen::MatrixXd a = r.transpose().triangularView<Eigen::Lower>().solve(s.basis.transpose()).transpose();
-    const Eigen::VectorXd b = Eigen::VectorXd::Constant(n, options.minimumForce) - a * projected;
+    const Eigen::VectorXd b = Eigen::VectorXd::Constant(n, options.minimumForce) - particular - a * projected;
     const std::optional<Eigen::VectorXd> y = leastDistance(a, b);
     if (!y) {
+        if (load != Eigen::Vector3d::Zero()) {
+            // An internal force pressing at every contact, scaled up, would carry any load in the
+            // range of W: so here some contact cannot press, and none of the ways to carry the
+            // load keeps every contact pressing.
+            out.reason = "no normal forces of at least " + formatNumber(options.minimumForce) + " N carry the load " +
+                         loadText(load) +
+                         ": every way of carrying it needs some contact to pull; add a contact that pushes against "
+                         "the load";
+            return out;
+        }
         explainInfeasible(grasp, s, out);
         return out;
     }
     const Eigen::VectorXd z = r.triangularView<Eigen::Upper>().solve(*y + projected);
-    out.forces = s.basis * z;
-    out.residual = s.w.unit * out.forces;
+    out.forces = particular + s.basis * z;
+    out.residual = s.w.unit * out.forces - load;
     out.balanced = true;
     out.grasp = withNormalForces(grasp, s.w.contacts, out.forces);
     return out;

@@ -34,7 +34,9 @@ struct ForceBalance {
 /// exact; the rest is a least squares problem with inequalities, solved as Lawson and Hanson's
 /// LSI -> LDP -> NNLS (see LeastDistance.h). When no solution exists the reason says why: all
 /// contact normals in one half-plane, or the moment cannot be balanced (with the point the
-/// contacts turn the object about).
+/// contacts turn the object about). With loads (Grasp::load) the forces carry them: W f equals
+/// the loads' wrench, with f = f_p + N z over a least-norm particular solution f_p; when no
+/// pressing forces can carry the load the reason says so.
 ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options = {});
 
 /// The internal-force (squeezing) space of the contacts: forces with W f = 0.

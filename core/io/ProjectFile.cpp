@@ -214,14 +214,28 @@ Finger readFinger(const Json& value, const std::string& path)
 /// Reads a document of the current version.
 Grasp readGrasp(const Json& document)
 {
-    const ObjectReader root(document, "", {"format", "version", "name", "description", "object", "fingers"});
+    const ObjectReader root(document, "", {"format", "version", "name", "description", "object", "gravity", "fingers"});
     Grasp g;
     g.name = readText(root, "name", maxNameBytes);
     g.description = readText(root, "description", maxDescriptionBytes);
-    const ObjectReader object(root.required("object"), "object", {"pose", "outline"});
+    const ObjectReader object(root.required("object"), "object",
+                              {"pose", "outline", "mass", "centre_of_mass", "external_wrench"});
     g.objectPose = readPose(object.required("pose"), object.pathOf("pose"));
     if (const Json* outline = object.optional("outline")) {
         g.objectShape = readOutline(*outline, object.pathOf("outline"));
+    }
+    g.load.mass = object.number("mass", 0.0);
+    if (const Json* com = object.optional("centre_of_mass")) {
+        const ObjectReader point(*com, object.pathOf("centre_of_mass"), {"x", "y"});
+        g.load.centreOfMass = {point.number("x"), point.number("y")};
+    }
+    if (const Json* wrench = object.optional("external_wrench")) {
+        const ObjectReader w(*wrench, object.pathOf("external_wrench"), {"x", "y", "moment"});
+        g.load.externalWrench = {w.number("x", 0.0), w.number("y", 0.0), w.number("moment", 0.0)};
+    }
+    if (const Json* gravity = root.optional("gravity")) {
+        const ObjectReader v(*gravity, "gravity", {"x", "y"});
+        g.load.gravity = {v.number("x"), v.number("y")};
     }
     const Json& fingers = readArray(root.required("fingers"), "fingers", GraspLimits::maxFingers, "fingers");
     g.fingers.reserve(fingers.size());

@@ -127,6 +127,21 @@ std::string serializeProject(const Grasp& grasp)
     if (grasp.objectShape.kind != OutlineKind::None) {
         root["object"]["outline"] = outlineJson(grasp.objectShape);
     }
+    // The loads (version 4) are written only when set: a file without them reads as before.
+    const ObjectLoad& load = grasp.load;
+    if (load.mass != 0.0) {
+        root["object"]["mass"] = load.mass;
+    }
+    if (load.centreOfMass != Eigen::Vector2d::Zero()) {
+        root["object"]["centre_of_mass"] = {{"x", load.centreOfMass.x()}, {"y", load.centreOfMass.y()}};
+    }
+    if (load.externalWrench != Eigen::Vector3d::Zero()) {
+        root["object"]["external_wrench"] = {
+            {"x", load.externalWrench.x()}, {"y", load.externalWrench.y()}, {"moment", load.externalWrench.z()}};
+    }
+    if (load.mass != 0.0 || load.gravity != ObjectLoad{}.gravity) {
+        root["gravity"] = {{"x", load.gravity.x()}, {"y", load.gravity.y()}};
+    }
     root["fingers"] = Json::array();
     for (const Finger& finger : grasp.fingers) {
         root["fingers"].push_back(fingerJson(finger));

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 
 namespace prehensile {
 
@@ -72,8 +73,31 @@ Json migrate2To3(Json document)
     return document;
 }
 
+/// Version 4 adds the loads: the object's optional `mass`, `centre_of_mass` and `external_wrench`
+/// and the top-level `gravity`. A version 3 document has none, so it carries no load as before; one
+/// that has any of the keys is refused.
+Json migrate3To4(Json document)
+{
+    if (!document.is_object()) {
+        return document;
+    }
+    if (document.contains("gravity")) {
+        throw FieldError("gravity", "format version 3 has no gravity (it came with version 4)");
+    }
+    if (document.contains("object") && document["object"].is_object()) {
+        static const std::array<std::string, 3> keys{"mass", "centre_of_mass", "external_wrench"};
+        for (const std::string& key : keys) {
+            if (document["object"].contains(key)) {
+                throw FieldError("object." + key, "format version 3 has no " + key + " (it came with version 4)");
+            }
+        }
+    }
+    return document;
+}
+
 /// migrations[k] lifts version oldestProjectFormatVersion + k to the next one.
-constexpr std::array<Migration, projectFormatVersion - oldestProjectFormatVersion> migrations{migrate1To2, migrate2To3};
+constexpr std::array<Migration, projectFormatVersion - oldestProjectFormatVersion> migrations{migrate1To2, migrate2To3,
+                                                                                              migrate3To4};
 
 std::string unsupportedVersion(const std::string& version)
 {

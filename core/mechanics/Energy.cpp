@@ -2,6 +2,7 @@
 
 #include "geometry/Kinematics.h"
 #include "mechanics/ContactJacobian.h"
+#include "mechanics/Load.h"
 
 #include <Eigen/Cholesky>
 #include <numbers>
@@ -83,7 +84,7 @@ double graspEnergy(const Grasp& grasp, const Eigen::Vector3d& eps, const std::ve
     for (std::size_t i = 0; i < grasp.fingers.size(); ++i) {
         energy += fingerEnergy(grasp, static_cast<int>(i), eps, d[i].alpha, d[i].beta);
     }
-    return energy;
+    return energy + loadEnergy(grasp, eps);
 }
 
 } // namespace prehensile

@@ -24,7 +24,8 @@ std::vector<FingerDisplacement> zeroDisplacement(const Grasp& grasp);
 double fingerEnergy(const Grasp& grasp, int finger, const Eigen::Vector3d& eps, const Eigen::VectorXd& alpha,
                     const Eigen::VectorXd& beta);
 
-/// U = sum_i U_iq, eq. (12), with U_iq of eq. (20).
+/// U = sum_i U_iq + V, eq. (12) with U_iq of eq. (20) and the loads' potential V - V(0) of
+/// loadEnergy (Load.h; zero without loads).
 double graspEnergy(const Grasp& grasp, const Eigen::Vector3d& eps, const std::vector<FingerDisplacement>& d);
 
 /// Number of alpha and beta entries of a finger.

@@ -1,6 +1,7 @@
 #include "mechanics/LargeMotionSolver.h"
 
 #include "geometry/Kinematics.h"
+#include "mechanics/Load.h"
 #include "model/PartPath.h"
 
 #include <Eigen/Cholesky>
@@ -11,6 +12,8 @@ namespace prehensile {
 
 LargeMotionSolver::LargeMotionSolver(const Grasp& grasp, const MinimizeOptions& options) : options_(options)
 {
+    loadOnly_.objectPose = grasp.objectPose;
+    loadOnly_.load = grasp.load;
     fingers_.reserve(grasp.fingers.size());
     for (std::size_t i = 0; i < grasp.fingers.size(); ++i) {
         const Finger& finger = grasp.fingers[i];
@@ -117,6 +120,9 @@ LargeMotionResult LargeMotionSolver::solve(const Eigen::Vector3d& eps,
         const int na = fingers_[i].alphaCount();
         r.displacement[i].alpha = solutions[i].head(na);
         r.displacement[i].beta = solutions[i].tail(fingers_[i].jointCount());
+    }
+    if (loadOnly_.load.any()) {
+        r.energy += loadEnergy(loadOnly_, eps);
     }
     r.ok = true;
     return r;

@@ -16,7 +16,7 @@ namespace prehensile {
 struct LargeMotionResult {
     bool ok = false;
     std::vector<FingerDisplacement> displacement; ///< per finger (alpha, beta); zero when not ok
-    double energy = 0.0;                          ///< U(eps, alpha, beta) - U(0, 0, 0), J
+    double energy = 0.0;                          ///< U(eps, alpha, beta) - U(0, 0, 0), J, loads included
     int iterations = 0;                           ///< Newton iterations, summed over the fingers
     /// Largest |dU/dw| left at the minimum, relative to the finger's force scale
     /// (N for alpha and prismatic beta; N times the finger's reach for revolute beta).
@@ -55,6 +55,7 @@ private:
     std::vector<Eigen::VectorXd> gradientUnit_;
     MinimizeOptions options_;
     std::string problem_;
+    Grasp loadOnly_; ///< the object pose and loads, for their potential (Load.h)
 };
 
 } // namespace prehensile

@@ -2,6 +2,7 @@
 
 #include "mechanics/FirstOrderMotion.h"
 #include "mechanics/LargeMotionSolver.h"
+#include "mechanics/Load.h"
 #include "model/Validation.h"
 
 #include <cmath>
@@ -50,6 +51,7 @@ ModeEnergyCurve modeEnergyCurve(const Grasp& grasp, const Analysis& analysis, in
                 w << d[static_cast<std::size_t>(i)].alpha, d[static_cast<std::size_t>(i)].beta;
                 p.energy += solver.energy(i).evaluate(eps, w);
             }
+            p.energy += loadEnergy(grasp, eps);
         }
         curve.ok = true;
         return curve;

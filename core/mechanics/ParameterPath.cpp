@@ -2,6 +2,7 @@
 
 #include "model/PartPath.h"
 
+#include <algorithm>
 #include <initializer_list>
 #include <optional>
 #include <vector>
@@ -90,6 +91,29 @@ bool resolvePose(PathWalker& walk, Pose2& pose, ParameterResolution& out)
     out.ref = ParameterRef(entry, nullptr, nullptr);
     out.unit = p->key == "theta" ? "rad" : "m";
     return walk.expectEnd();
+}
+
+/// The components of a vector of the loads: keys[k] is component k.
+bool resolveComponents(PathWalker& walk, double* values, std::initializer_list<const char*> keys,
+                       std::initializer_list<const char*> units, ParameterResolution& out)
+{
+    const PathPart* p = walk.next();
+    if (p == nullptr) {
+        return walk.fail("expected a component " + allowedList(keys));
+    }
+    if (!walk.notIndexed(*p)) {
+        return false;
+    }
+    std::size_t k = 0;
+    for (const char* key : keys) {
+        if (p->key == key) {
+            out.ref = ParameterRef(values + k, nullptr, nullptr);
+            out.unit = *(units.begin() + static_cast<std::ptrdiff_t>(std::min(k, units.size() - 1)));
+            return walk.expectEnd();
+        }
+        ++k;
+    }
+    return walk.fail("unknown component " + allowedList(keys));
 }
 
 bool resolveContact(PathWalker& walk, Contact& c, ParameterResolution& out)
@@ -249,20 +273,33 @@ ParameterResolution resolveParameter(Grasp& grasp, std::string_view path)
     if (p->key == "object") {
         const PathPart* next = walk.notIndexed(*p) ? walk.next() : nullptr;
         if (out.error.empty()) {
+            static constexpr const char* objectKeys =
+                "(allowed: \"pose\", \"outline\", \"mass\", \"centre_of_mass\", \"external_wrench\")";
             if (next == nullptr) {
-                ok = walk.fail("expected \"pose\" or \"outline\"");
+                ok = walk.fail(std::string("expected a key ") + objectKeys);
             } else if (next->key == "pose" && !next->index) {
                 ok = resolvePose(walk, grasp.objectPose, out);
             } else if (next->key == "outline" && !next->index) {
                 ok = resolveOutline(walk, grasp.objectShape, out);
+            } else if (next->key == "mass" && !next->index) {
+                out.ref = ParameterRef(&grasp.load.mass, nullptr, nullptr);
+                out.unit = "kg";
+                ok = walk.expectEnd();
+            } else if (next->key == "centre_of_mass" && !next->index) {
+                ok = resolveComponents(walk, grasp.load.centreOfMass.data(), {"x", "y"}, {"m"}, out);
+            } else if (next->key == "external_wrench" && !next->index) {
+                ok = resolveComponents(walk, grasp.load.externalWrench.data(), {"x", "y", "moment"}, {"N", "N", "Nm"},
+                                       out);
             } else {
-                ok = walk.fail("unknown key (allowed: \"pose\", \"outline\")");
+                ok = walk.fail(std::string("unknown key ") + objectKeys);
             }
         }
     } else if (p->key == "fingers") {
         ok = walk.indexed(*p, grasp.fingers.size(), "fingers") && resolveFinger(walk, grasp.fingers[*p->index], out);
+    } else if (p->key == "gravity") {
+        ok = walk.notIndexed(*p) && resolveComponents(walk, grasp.load.gravity.data(), {"x", "y"}, {"m/s^2"}, out);
     } else {
-        ok = walk.fail("unknown key (allowed: \"object\", \"fingers\")");
+        ok = walk.fail("unknown key (allowed: \"object\", \"gravity\", \"fingers\")");
     }
     if (!ok && out.error.empty()) {
         out.error = std::string(path) + ": not a parameter";

@@ -10,6 +10,7 @@ namespace prehensile {
 /// A scalar parameter of a grasp, addressed by its path in the project file (docs/cli.md):
 ///   object.pose.{x, y, theta}
 ///   object.outline.{radius, semi_axis_x, semi_axis_y, length, placement.{x, y, theta}}
+///   object.mass, object.centre_of_mass.{x, y}, object.external_wrench.{x, y, moment}, gravity.{x, y}
 ///   fingers[i].base.{x, y, theta}
 ///   fingers[i].joints[j].{q0, offset_angle, stiffness, length}
 ///   fingers[i].contacts[k].FIELD, fingers[i].joints[j].contacts[k].FIELD with FIELD one of
@@ -47,7 +48,7 @@ private:
 /// The parameter at a path, or why there is none.
 struct ParameterResolution {
     ParameterRef ref;
-    std::string unit;  ///< SI unit of the value: "m", "rad", "1/m", "N", "N/m", "Nm/rad", "N/rad"
+    std::string unit;  ///< SI unit of the value: "m", "rad", "1/m", "N", "N/m", "Nm/rad", "N/rad", "kg", "Nm", "m/s^2"
     std::string error; ///< starts with the path up to the bad part, then what is wrong; empty when ok
     /// A value of the object outline: it changes an analysis only through the kappa_o of the
     /// contacts that follow the outline (applyOutlineCurvatures after setting it).

@@ -4,11 +4,40 @@
 #include "model/ObjectShape.h"
 #include "model/Pose2.h"
 
+#include <Eigen/Core>
+
 #include <cstddef>
 #include <string>
 #include <vector>
 
 namespace prehensile {
+
+/// Standard gravity, m/s^2: the default gravity is (0, -standardGravity) in the base frame.
+inline constexpr double standardGravity = 9.81;
+
+/// The loads on the object besides the contacts (docs/analysis.md, "Loads"): its weight and a
+/// constant external wrench. Both are dead loads (fixed in space as the object moves), so they
+/// have a potential: V = -mass gravity . p_com(eps) - external . (x, y, zeta).
+struct ObjectLoad {
+    double mass = 0.0;                                      ///< kg (>= 0; 0: no weight)
+    Eigen::Vector2d centreOfMass = Eigen::Vector2d::Zero(); ///< object frame, m
+    Eigen::Vector2d gravity{0.0, -standardGravity};         ///< base frame, m/s^2
+    /// (F_x, F_y, M) in N, N, Nm, applied at the object frame's origin; the force's direction is
+    /// that of the object frame's axes in the drawn pose, and stays fixed in space.
+    Eigen::Vector3d externalWrench = Eigen::Vector3d::Zero();
+
+    /// Whether any load acts (a mass with gravity, or an external wrench).
+    bool any() const
+    {
+        return (mass != 0.0 && gravity != Eigen::Vector2d::Zero()) || externalWrench != Eigen::Vector3d::Zero();
+    }
+
+    friend bool operator==(const ObjectLoad& a, const ObjectLoad& b)
+    {
+        return a.mass == b.mass && a.centreOfMass == b.centreOfMass && a.gravity == b.gravity &&
+               a.externalWrench == b.externalWrench;
+    }
+};
 
 /// A planar enveloping grasp: the object reference frame (the frame eps_o and H^fs are
 /// expressed in, eq. (13)) and the fingers, all in the base frame of the hand. SI units.
@@ -17,6 +46,7 @@ struct Grasp {
     std::string description;
     Pose2 objectPose;
     ObjectShape objectShape;
+    ObjectLoad load;
     std::vector<Finger> fingers;
 
     friend bool operator==(const Grasp&, const Grasp&) = default;

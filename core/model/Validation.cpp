@@ -274,6 +274,32 @@ std::vector<GraspProblem> validateTexts(const Grasp& g)
     return out;
 }
 
+std::vector<GraspProblem> validateLoad(const ObjectLoad& load)
+{
+    std::vector<GraspProblem> out;
+    const auto within = [&out](const std::string& path, double value, double lower, double upper, const char* what) {
+        if (!std::isfinite(value) || value < lower || value > upper) {
+            add(out, ProblemKind::InvalidValue, path, std::string("expected ") + what + ", got " + formatNumber(value));
+        }
+    };
+    within("object.mass", load.mass, 0.0, LoadLimits::maxMass, "a mass from 0 to 1e6 kg");
+    within("object.centre_of_mass.x", load.centreOfMass.x(), -LoadLimits::maxDistance, LoadLimits::maxDistance,
+           "a coordinate from -1000 to 1000 m");
+    within("object.centre_of_mass.y", load.centreOfMass.y(), -LoadLimits::maxDistance, LoadLimits::maxDistance,
+           "a coordinate from -1000 to 1000 m");
+    within("gravity.x", load.gravity.x(), -LoadLimits::maxGravity, LoadLimits::maxGravity,
+           "an acceleration from -1e4 to 1e4 m/s^2");
+    within("gravity.y", load.gravity.y(), -LoadLimits::maxGravity, LoadLimits::maxGravity,
+           "an acceleration from -1e4 to 1e4 m/s^2");
+    within("object.external_wrench.x", load.externalWrench.x(), -LoadLimits::maxWrench, LoadLimits::maxWrench,
+           "a force from -1e9 to 1e9 N");
+    within("object.external_wrench.y", load.externalWrench.y(), -LoadLimits::maxWrench, LoadLimits::maxWrench,
+           "a force from -1e9 to 1e9 N");
+    within("object.external_wrench.moment", load.externalWrench.z(), -LoadLimits::maxWrench, LoadLimits::maxWrench,
+           "a moment from -1e9 to 1e9 Nm");
+    return out;
+}
+
 std::vector<GraspProblem> validateGrasp(const Grasp& g)
 {
     std::vector<GraspProblem> out;
@@ -289,6 +315,9 @@ std::vector<GraspProblem> validateGrasp(const Grasp& g)
         for (GraspProblem& p : validateObjectShape(g.objectShape)) {
             out.push_back(std::move(p));
         }
+    }
+    if (!(g.load == ObjectLoad{})) {
+        append(validateLoad(g.load));
     }
     if (g.fingers.empty()) {
         add(out, ProblemKind::InvalidValue, "fingers", "a grasp needs at least one finger");

@@ -36,6 +36,18 @@ std::vector<GraspProblem> validateJoint(const Joint& joint, const std::string& p
 /// rules, so what an editor accepts always saves to a file that loads.
 std::vector<GraspProblem> validateObjectShape(const ObjectShape& shape);
 
+/// The ranges the loads are accepted in: far beyond any hand, short of where squares overflow.
+struct LoadLimits {
+    static constexpr double maxMass = 1e6;     ///< kg
+    static constexpr double maxDistance = 1e3; ///< |centre of mass coordinate|, m
+    static constexpr double maxGravity = 1e4;  ///< |gravity component|, m/s^2
+    static constexpr double maxWrench = 1e9;   ///< |external force component|, N, and |moment|, Nm
+};
+
+/// Problems of the loads (object.mass, object.centre_of_mass.{x,y}, gravity.{x,y},
+/// object.external_wrench.{x,y,moment}): finite and within LoadLimits.
+std::vector<GraspProblem> validateLoad(const ObjectLoad& load);
+
 /// Problems of the texts: the grasp's name and every finger's name at most
 /// GraspLimits::maxNameBytes, the description at most maxDescriptionBytes (bytes of UTF-8), as
 /// the file loader requires. Not part of validateGrasp(): a long name does not change the

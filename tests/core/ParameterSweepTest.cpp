@@ -89,7 +89,8 @@ TEST(ParameterPath, ErrorsNameTheBadPart)
         {"object.outline.radios", "object.outline.radios: unknown parameter (allowed: \"radius\""},
         {"object.outline", "object.outline: expected an outline parameter"},
         {"object.outline.placement.z", "object.outline.placement.z: unknown parameter"},
-        {"object.shape.radius", "object.shape: unknown key (allowed: \"pose\", \"outline\")"},
+        {"object.shape.radius", "object.shape: unknown key (allowed: \"pose\", \"outline\", \"mass\", "
+                                "\"centre_of_mass\", \"external_wrench\")"},
         {"hand.x", "hand: unknown key"},
         {"object.pose.z", "object.pose.z: unknown parameter (allowed: \"x\", \"y\", \"theta\")"},
     };

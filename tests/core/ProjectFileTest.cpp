@@ -236,7 +236,7 @@ TEST(ProjectFile, ArbitraryDoublesReadBackBitExactly)
 /// S_p off-diagonals only when non-zero, two-space indent, final newline.
 const char* const canonicalText = R"({
   "format": "prehensile-grasp",
-  "version": 3,
+  "version": 4,
   "name": "canonical",
   "description": "",
   "object": {
@@ -529,14 +529,14 @@ const std::vector<BadFile> badFiles = {
     {"duplicate-key.json", "fingers[0].joints[0].q0", "fingers[0].joints[0].q0: duplicate key"},
     {"missing-format.json", "", "missing required key \"format\""},
     {"wrong-format.json", "format", "format: expected \"prehensile-grasp\", got string \"some-other-tool\""},
-    {"version-too-new.json", "version", "version: unsupported format version 7 (this build reads versions 1 to 3)"},
-    {"version-zero.json", "version", "version: unsupported format version 0 (this build reads versions 1 to 3)"},
+    {"version-too-new.json", "version", "version: unsupported format version 7 (this build reads versions 1 to 4)"},
+    {"version-zero.json", "version", "version: unsupported format version 0 (this build reads versions 1 to 4)"},
     {"version-not-integer.json", "version", "version: expected a whole number, got 1.5"},
     {"unknown-key-typo.json", "fingers[0].joints[0].stifness",
      "fingers[0].joints[0].stifness: unknown key (did you mean \"stiffness\"?)"},
     {"unknown-key.json", "author",
      "author: unknown key (allowed keys: \"format\", \"version\", \"name\", \"description\", \"object\", "
-     "\"fingers\")"},
+     "\"gravity\", \"fingers\")"},
     {"pose-typo.json", "object.pose.z", "object.pose.z: unknown key (allowed keys: \"x\", \"y\", \"theta\")"},
     {"missing-key.json", "fingers[0].joints[0]", "fingers[0].joints[0]: missing required key \"stiffness\""},
     {"missing-object.json", "", "missing required key \"object\""},
@@ -630,9 +630,9 @@ TEST(ProjectFileBadFiles, HugeVersionNumbersAreUnsupportedNotWrapped)
 {
     const std::string text = R"({"format": "prehensile-grasp", "version": 18446744073709551615})";
     EXPECT_EQ(parseProject(text).error.message,
-              "version: unsupported format version 18446744073709551615 (this build reads versions 1 to 3)");
+              "version: unsupported format version 18446744073709551615 (this build reads versions 1 to 4)");
     EXPECT_EQ(parseProject(R"({"format": "prehensile-grasp", "version": -4294967295})").error.message,
-              "version: unsupported format version -4294967295 (this build reads versions 1 to 3)");
+              "version: unsupported format version -4294967295 (this build reads versions 1 to 4)");
 }
 
 TEST(ProjectFileBadFiles, SyntaxErrorColumnsCountCharactersNotBytes)
@@ -666,12 +666,15 @@ TEST(ProjectFileBadFiles, UnusualKeysAreQuotedInPaths)
     const std::string head =
         R"({"format": "prehensile-grasp", "version": 1, "object": {"pose": {"x": 0, "y": 0, "theta": 0}, )";
     // An escaped NUL must not cut the message short.
-    EXPECT_EQ(parseProject(head + R"("\u0000": 1}})").error.message,
-              R"(object["\u0000"]: unknown key (allowed keys: "pose", "outline"))");
+    EXPECT_EQ(
+        parseProject(head + R"("\u0000": 1}})").error.message,
+        R"(object["\u0000"]: unknown key (allowed keys: "pose", "outline", "mass", "centre_of_mass", "external_wrench"))");
     EXPECT_EQ(parseProject(head + R"("out line": 1}})").error.message,
               R"(object["out line"]: unknown key (did you mean "outline"?))");
     EXPECT_EQ(parseProject(head + "\"" + std::string(100, 'k') + "\": 1}}").error.message,
-              "object[\"" + std::string(40, 'k') + "...\"]: unknown key (allowed keys: \"pose\", \"outline\")");
+              "object[\"" + std::string(40, 'k') +
+                  "...\"]: unknown key (allowed keys: \"pose\", \"outline\", \"mass\", \"centre_of_mass\", "
+                  "\"external_wrench\")");
 }
 
 // ---------------------------------------------------------------------------------------------
