@@ -25,6 +25,8 @@ add_library(prehensile-core STATIC
   mechanics/ContactJacobian.cpp
   mechanics/Analyze.cpp
   mechanics/Energy.cpp
+  mechanics/Load.cpp
+  mechanics/LoadedEquilibrium.cpp
   mechanics/FingerEnergyFunction.cpp
   mechanics/EnergyMinimizer.cpp
   mechanics/LargeMotionSolver.cpp
@@ -41,6 +43,7 @@ add_library(prehensile-core STATIC
   io/AnalysisJson.cpp
   io/SafeWrite.cpp
   quality/GraspQuality.cpp
+  quality/LoadMargin.cpp
 )
 add_library(Prehensile::core ALIAS prehensile-core)
 target_include_directories(prehensile-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -46,7 +46,10 @@ struct FingerAnalysis {
     Eigen::MatrixXd q;                ///< Q_i^fs = [d alpha / d eps, d beta / d eps], eq. (30), 3 x dim w
     Eigen::VectorXd jointTorques;     ///< tau_a, eq. (27), Nm or N
     std::vector<ContactRef> contacts; ///< contacts in the order of w
-    int internalNegativeModes = 0;    ///< negative eigenvalues of U_ww (finger unstable by itself)
+    /// Column c: d(normal force of contact c) / d eps_o, N per (m, m, rad), with the finger's
+    /// alpha and beta following at first order (eq. (30)): the linear model of the load margin.
+    Eigen::Matrix<double, 3, Eigen::Dynamic> normalForceRates;
+    int internalNegativeModes = 0; ///< negative eigenvalues of U_ww (finger unstable by itself)
 };
 
 enum class ParameterKind {
@@ -99,10 +102,16 @@ struct Analysis {
     std::vector<GraspProblem> problems; ///< why the grasp is degenerate or invalid; empty otherwise
     std::string reason;                 ///< one line saying why the verdict is what it is
 
-    Eigen::Vector3d wrench = Eigen::Vector3d::Zero();       ///< G^fs = (f_x, f_y, m), N and Nm, eq. (33)
-    Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero();    ///< H^fs, eq. (33)
-    Eigen::Vector3d eigenvalues = Eigen::Vector3d::Zero();  ///< ascending
-    Eigen::Matrix3d eigenvectors = Eigen::Matrix3d::Zero(); ///< column p is the unit vector of eigenvalue p
+    /// G^fs = (f_x, f_y, m), N and Nm, eq. (33), plus the loads' dV/deps (Load.h).
+    Eigen::Vector3d wrench = Eigen::Vector3d::Zero();
+    /// H^fs, eq. (33), plus the loads' d2V/deps2 (Load.h).
+    Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero();
+    /// The loads' wrench on the object (weight and external wrench, object frame, about its
+    /// origin); zero without loads. G^fs = sum of the fingers' G_i - loadWrench.
+    Eigen::Vector3d loadWrench = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d loadStiffness = Eigen::Matrix3d::Zero(); ///< the loads' part of H^fs
+    Eigen::Vector3d eigenvalues = Eigen::Vector3d::Zero();   ///< ascending
+    Eigen::Matrix3d eigenvectors = Eigen::Matrix3d::Zero();  ///< column p is the unit vector of eigenvalue p
     bool inEquilibrium = false;
     AnalysisAccuracy accuracy;
     std::vector<FingerAnalysis> fingers;

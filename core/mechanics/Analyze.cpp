@@ -2,6 +2,7 @@
 
 #include "geometry/Kinematics.h"
 #include "mechanics/ContactJacobian.h"
+#include "mechanics/Load.h"
 #include "model/PartPath.h"
 
 #include <Eigen/Cholesky>
@@ -211,6 +212,7 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
         Eigen::Matrix3d u = Eigen::Matrix3d::Zero();
         assembleEnergyHessianInto(finger, jac, u);
         out.q.resize(3, 0);
+        out.normalForceRates.resize(3, 0);
         out.stiffness = u;
         result.termSize = u.norm();
         result.solveRoundoff = 3.0 * result.termSize;
@@ -227,6 +229,13 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
         return result;
     }
 
+    out.normalForceRates.resize(3, nc);
+    for (int c = 0; c < nc; ++c) {
+        const ContactJacobian& cj = jac.contacts[static_cast<std::size_t>(c)];
+        // f = tau_p + S_p q_dp and the normal force is -f_x: its rate is -(S_p J_c [I; Q^T]) row 0.
+        const Eigen::Matrix3d jm = contactDeformationJacobian(cj, out.q, nc);
+        out.normalForceRates.col(c) = -(cj.surfaceStiffness.row(0) * jm).transpose();
+    }
     if (!withSensitivities) {
         return result;
     }
@@ -400,6 +409,16 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
         a.wrench += a.fingers[i].wrench;       // eq. (33)
         a.stiffness += a.fingers[i].stiffness; // eq. (33)
     }
+    if (grasp.load.any()) {
+        const LoadTerms load = loadTerms(grasp);
+        a.loadWrench = load.wrench;
+        a.loadStiffness = load.stiffness;
+        a.wrench += load.gradient;
+        a.stiffness += load.stiffness;
+        // The equilibrium tolerance scales with every force that must balance.
+        forceScale += load.wrench.head<2>().norm() + std::abs(load.wrench.z()) / std::max(lengthScale, 1e-9);
+        termSize += load.stiffness.norm();
+    }
     if (!a.stiffness.allFinite() || !a.wrench.allFinite()) {
         a.verdict = Verdict::Degenerate;
         a.reason = "the stiffness matrix is not finite";
@@ -443,7 +462,8 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
     if (!a.inEquilibrium) {
         a.verdict = Verdict::NotInEquilibrium;
         a.reason = "G^fs = (" + formatNumber(a.wrench.x()) + " N, " + formatNumber(a.wrench.y()) + " N, " +
-                   formatNumber(a.wrench.z()) + " Nm) is not zero: the contact forces do not balance";
+                   formatNumber(a.wrench.z()) + " Nm) is not zero: the contact forces do not balance" +
+                   (grasp.load.any() ? " the load" : "");
     } else if (internalUnstableFinger >= 0) {
         a.verdict = Verdict::Unstable;
         a.reason = fingerPath(internalUnstableFinger) + ": the finger is unstable by itself (U_ww has " +

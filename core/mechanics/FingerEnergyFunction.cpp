@@ -71,8 +71,11 @@ FingerEnergyFunction::FingerEnergyFunction(const Grasp& grasp, int fingerIndex)
 }
 
 double FingerEnergyFunction::evaluate(const Eigen::Vector3d& eps, const Eigen::VectorXd& w, Eigen::VectorXd* gradient,
-                                      Eigen::MatrixXd* hessian) const
+                                      Eigen::MatrixXd* hessian, Eigen::Matrix3Xd* forces) const
 {
+    if (forces != nullptr) {
+        forces->resize(3, static_cast<Eigen::Index>(contacts_.size()));
+    }
     const int na = alphaCount();
     const int n = jointCount();
     const int nz = size();
@@ -121,6 +124,9 @@ double FingerEnergyFunction::evaluate(const Eigen::Vector3d& eps, const Eigen::V
         const Eigen::Vector3d qdp = poseCoordinates(t);
         const Eigen::Vector3d force = ct.preForce + ct.surfaceStiffness * qdp; // f = tau_p + S_p q_dp
         energy += ct.preForce.dot(qdp) + 0.5 * qdp.dot(ct.surfaceStiffness * qdp);
+        if (forces != nullptr) {
+            forces->col(static_cast<Eigen::Index>(c)) = force;
+        }
         if (!derivatives) {
             continue;
         }

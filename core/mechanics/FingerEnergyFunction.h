@@ -37,8 +37,10 @@ public:
 
     /// U_iq(eps, w) - U_iq(0, 0), J. With gradient and/or hessian given, they are resized to
     /// dim z (and dim z square) and filled with the derivatives over z = (eps, w).
+    /// With forces given, it is resized to 3 x contacts and column c filled with the surface force
+    /// f = tau_p + S_p q_dp of contact c in its frame Lf (f_x < 0 presses; -f_x is the normal force).
     double evaluate(const Eigen::Vector3d& eps, const Eigen::VectorXd& w, Eigen::VectorXd* gradient = nullptr,
-                    Eigen::MatrixXd* hessian = nullptr) const;
+                    Eigen::MatrixXd* hessian = nullptr, Eigen::Matrix3Xd* forces = nullptr) const;
 
     /// A typical size of the finger's spring energies, sum of f^2 / S_p,xx and tau_a^2 / s_a (J),
     /// for relative tolerances; never zero.

@@ -3,6 +3,8 @@
 #include "geometry/OutlineContacts.h"
 #include "mechanics/ParameterPath.h"
 #include "model/Validation.h"
+#include "quality/GraspQuality.h"
+#include "quality/LoadMargin.h"
 
 #include <cmath>
 
@@ -62,6 +64,17 @@ SweepResult sweepParameter(const Grasp& grasp, const std::string& path, double f
         if (p.valid) {
             p.eigenvalues = a.eigenvalues;
             p.wrench = a.wrench;
+        }
+        if (options.measures) {
+            const GraspQuality q = graspQuality(work);
+            p.forceClosed = q.forceClosure;
+            p.epsilonL1 = q.epsilonL1;
+            const LoadMargin m = loadMargin(work, a, 360);
+            if (m.ok) {
+                p.marginWeakest = m.weakest.margin;
+                p.marginCounterClockwise = m.counterClockwise.margin;
+                p.marginClockwise = m.clockwise.margin;
+            }
         }
         result.points.push_back(p);
     }

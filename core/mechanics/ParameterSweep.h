@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <atomic>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,9 @@ struct SweepOptions {
     /// whose kappa_o follows the outline keep following it while a position or pose is swept.
     /// A swept kappa_o itself stops following the outline.
     bool followOutline = false;
+    /// Also the grasp measures at every step (force closure, epsilon L1, load margins): about
+    /// 0.1 ms a point on a five-finger hand, so only on request.
+    bool measures = false;
     /// Checked before every step; when it reads true the sweep stops and returns the points done.
     const std::atomic<bool>* cancel = nullptr;
 };
@@ -27,6 +31,13 @@ struct SweepPoint {
     bool valid = false;                                    ///< analysis exists (not degenerate)
     Eigen::Vector3d eigenvalues = Eigen::Vector3d::Zero(); ///< ascending; zero when not valid
     Eigen::Vector3d wrench = Eigen::Vector3d::Zero();      ///< G^fs; zero when not valid
+    /// With SweepOptions::measures: graspQuality and loadMargin at this value. A margin is NaN
+    /// when the grasp is not stable there (loadMargin's why), +inf when unbounded.
+    bool forceClosed = false;
+    double epsilonL1 = 0.0;
+    double marginWeakest = std::numeric_limits<double>::quiet_NaN();          ///< N
+    double marginCounterClockwise = std::numeric_limits<double>::quiet_NaN(); ///< Nm
+    double marginClockwise = std::numeric_limits<double>::quiet_NaN();        ///< Nm
 };
 
 /// Where lambda_1 changes sign between two valid neighbouring steps, by linear interpolation.

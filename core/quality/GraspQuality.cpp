@@ -196,7 +196,8 @@ void defaultQualityScale(const Grasp& grasp, const QualityOptions& options, Eige
     const double size = std::sqrt(std::max(region.area, 0.0));
     const Eigen::Vector2d snapped =
         centroid.unaryExpr([size](double c) { return std::abs(c) <= 1e-12 * size ? 0.0 : c; });
-    torqueOrigin = options.torqueOrigin.value_or(snapped);
+    // With a mass the moments are taken about its centre of mass, where the weight acts.
+    torqueOrigin = options.torqueOrigin.value_or(grasp.load.mass > 0.0 ? grasp.load.centreOfMass : snapped);
     if (options.characteristicLength) {
         characteristicLength = *options.characteristicLength;
     } else if (solid) {

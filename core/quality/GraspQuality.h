@@ -27,8 +27,9 @@ RegionMoments regionMoments(const ObjectShape& shape);
 /// Where torques are taken and how they are scaled against forces (Ferrari and Canny): a contact
 /// wrench is (f_x, f_y, m / rho) with m the moment about `torqueOrigin`.
 struct QualityOptions {
-    /// Object frame. Default: the centroid of the outline's region (a uniform object's centre of
-    /// mass), or the object-frame origin without an outline.
+    /// Object frame. Default: the centre of mass when the object has a mass (Grasp::load), else
+    /// the centroid of the outline's region (a uniform object's centre of mass), or the
+    /// object-frame origin without an outline.
     std::optional<Eigen::Vector2d> torqueOrigin;
     /// rho, m. Default: the radius of gyration of the outline's region about its centroid, or
     /// without an outline the root mean square distance of the contacts from the torque origin.

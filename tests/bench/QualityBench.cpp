@@ -1,8 +1,10 @@
 // Force closure and epsilon (L1 by Qhull, L-infinity by candidate facet normals) on the
-// five-finger hand with friction 0.5 at every contact, and without friction.
+// five-finger hand with friction 0.5 at every contact, and without friction; its load margin over
+// 360 directions, from an analysis (the margin alone) and from the grasp (analysis included).
 
 #include "io/ProjectFile.h"
 #include "quality/GraspQuality.h"
+#include "quality/LoadMargin.h"
 
 #include <benchmark/benchmark.h>
 #include <stdexcept>
@@ -48,7 +50,30 @@ void BM_QualityFiveFingerHandFrictionless(benchmark::State& state)
     state.counters["force_closure"] = graspQuality(g).forceClosure ? 1 : 0;
 }
 
+void BM_LoadMarginFiveFingerHand360(benchmark::State& state)
+{
+    const Grasp g = fiveFingerHand(0.0);
+    const Analysis a = analyze(g, AnalysisOptions{.sensitivities = false, .tolerances = {}});
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(loadMargin(g, a, 360));
+    }
+    const LoadMargin m = loadMargin(g, a, 360);
+    state.counters["ok"] = m.ok ? 1 : 0;
+    state.counters["weakest_N"] = m.weakest.margin;
+}
+
+void BM_LoadMarginWithAnalysisFiveFingerHand360(benchmark::State& state)
+{
+    const Grasp g = fiveFingerHand(0.0);
+    for (auto _ : state) {
+        const Analysis a = analyze(g, AnalysisOptions{.sensitivities = false, .tolerances = {}});
+        benchmark::DoNotOptimize(loadMargin(g, a, 360));
+    }
+}
+
 } // namespace
 
+BENCHMARK(BM_LoadMarginFiveFingerHand360)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LoadMarginWithAnalysisFiveFingerHand360)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_QualityFiveFingerHandFriction)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_QualityFiveFingerHandFrictionless)->Unit(benchmark::kMicrosecond);

@@ -18,6 +18,8 @@ add_executable(prehensile-core-tests
   SafeWriteTest.cpp
   AccuracyTest.cpp
   CloseHandTest.cpp
+  LoadTest.cpp
+  LoadMarginTest.cpp
 )
 target_link_libraries(prehensile-core-tests PRIVATE prehensile-core GTest::gtest_main)
 target_compile_definitions(prehensile-core-tests PRIVATE PREHENSILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -294,7 +294,17 @@ TEST(GraspQuality, FrictionlessEdgesAreTheAnalysisContactWrenches)
 {
     const auto examples = test::exampleGrasps();
     ASSERT_GE(examples.size(), 5u);
-    for (const auto& [name, g] : examples) {
+    for (auto [name, g] : examples) {
+        for (Finger& f : g.fingers) { // without friction: an edge per contact (the pinch has friction)
+            for (Contact& c : f.baseContacts) {
+                c.friction = 0.0;
+            }
+            for (Joint& j : f.joints) {
+                for (Contact& c : j.link.contacts) {
+                    c.friction = 0.0;
+                }
+            }
+        }
         const GraspQuality q = graspQuality(g, {.torqueOrigin = Eigen::Vector2d::Zero(), .characteristicLength = 1.0});
         const ContactWrenches w = contactWrenches(g);
         ASSERT_EQ(static_cast<int>(q.edges.size()), w.count());

@@ -1,0 +1,214 @@
+#include "quality/LoadMargin.h"
+
+#include "geometry/Transform2.h"
+#include "mechanics/LoadedEquilibrium.h"
+#include "model/PartPath.h"
+#include "model/Validation.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace prehensile {
+
+namespace {
+
+/// Margins this close, relative, are one: which of them is "first" must not depend on rounding.
+constexpr double tieTolerance = 1e-12;
+
+} // namespace
+
+MarginDirection LoadMargin::along(const Eigen::Vector3d& wrench) const
+{
+    MarginDirection d;
+    d.wrench = wrench;
+    if (!ok || forceRates.rows() == 0) {
+        return d;
+    }
+    const Eigen::VectorXd rates = forceRates * wrench;
+    // A rate that is rounding noise of the largest one lets no contact go.
+    const double noise = 1e-12 * rates.cwiseAbs().maxCoeff();
+    for (Eigen::Index c = 0; c < rates.size(); ++c) {
+        if (rates(c) < -noise) {
+            const double lambda = normalForces(c) / -rates(c);
+            // Ties within rounding (mirror-image contacts) go to the first contact, on every build.
+            if (lambda < d.margin * (1.0 - tieTolerance)) {
+                d.margin = lambda;
+                d.firstContact = static_cast<int>(c);
+            }
+        }
+    }
+    return d;
+}
+
+LoadMargin loadMargin(const Grasp& grasp, const Analysis& analysis, int directions)
+{
+    LoadMargin out;
+    if (analysis.verdict != Verdict::Stable) {
+        out.why = std::string("the grasp is ") + verdictName(analysis.verdict) +
+                  ": a load margin needs a stable equilibrium (G^fs = 0, H^fs positive definite)";
+        return out;
+    }
+    directions = std::max(directions, 4);
+    int count = 0;
+    for (const FingerAnalysis& f : analysis.fingers) {
+        count += static_cast<int>(f.contacts.size());
+    }
+    out.contacts.reserve(static_cast<std::size_t>(count));
+    out.normalForces.resize(count);
+    Eigen::Matrix<double, 3, Eigen::Dynamic> rates(3, count);
+    int c = 0;
+    for (std::size_t i = 0; i < analysis.fingers.size(); ++i) {
+        const FingerAnalysis& f = analysis.fingers[i];
+        const Finger& finger = grasp.fingers[i];
+        for (std::size_t k = 0; k < f.contacts.size(); ++k, ++c) {
+            ContactRef ref = f.contacts[k];
+            ref.finger = static_cast<int>(i);
+            out.contacts.push_back(ref);
+            const Contact& contact = ref.joint < 0 ? finger.baseContacts[static_cast<std::size_t>(ref.contact)]
+                                                   : finger.joints[static_cast<std::size_t>(ref.joint)]
+                                                         .link.contacts[static_cast<std::size_t>(ref.contact)];
+            out.normalForces(c) = contact.normalForce;
+            rates.col(c) = f.normalForceRates.col(static_cast<Eigen::Index>(k));
+        }
+    }
+    // d eps / d applied = H^-1 (H symmetric): row c of the force rates is (H^-1 r_c)^T.
+    const Eigen::LDLT<Eigen::Matrix3d> ldlt(analysis.stiffness);
+    out.forceRates = ldlt.solve(rates).transpose();
+    out.ok = true;
+    const Eigen::Matrix2d toObject = fromPose(grasp.objectPose).topLeftCorner<2, 2>().transpose();
+    out.forces.reserve(static_cast<std::size_t>(directions));
+    for (int k = 0; k < directions; ++k) {
+        const double angle = 2.0 * std::numbers::pi * k / directions;
+        Eigen::Vector3d w = Eigen::Vector3d::Zero();
+        w.head<2>() = toObject * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+        MarginDirection d = out.along(w);
+        d.angle = angle;
+        // Ties within rounding (a mirror-symmetric grasp) go to the first direction, on every build.
+        if (out.forces.empty() || d.margin < out.weakest.margin * (1.0 - tieTolerance)) {
+            out.weakest = d;
+        }
+        out.forces.push_back(d);
+    }
+    out.counterClockwise = out.along(Eigen::Vector3d(0.0, 0.0, 1.0));
+    out.clockwise = out.along(Eigen::Vector3d(0.0, 0.0, -1.0));
+    return out;
+}
+
+namespace {
+
+/// What the energy minimum does under one load: holds (every contact pressing), lets a contact go,
+/// or has no stable equilibrium near.
+enum class Outcome { Holds, LetsGo, Lost };
+
+Outcome outcomeAt(const Grasp& grasp, const Analysis& analysis, const Eigen::Vector3d& wrench, double load,
+                  const MinimizeOptions& options, Eigen::Vector3d& eps)
+{
+    const LoadedEquilibrium e = loadedEquilibrium(grasp, analysis, load * wrench, options, &eps);
+    if (!e.ok) {
+        return Outcome::Lost;
+    }
+    eps = e.eps;
+    return e.normalForces.size() > 0 && e.normalForces.minCoeff() <= 0.0 ? Outcome::LetsGo : Outcome::Holds;
+}
+
+} // namespace
+
+MarginCheck checkMargin(const Grasp& grasp, const Analysis& analysis, const LoadMargin& margin,
+                        const MarginDirection& direction, const std::vector<double>& fractions,
+                        const MinimizeOptions& options)
+{
+    MarginCheck out;
+    out.direction = direction;
+    if (!margin.ok) {
+        out.note = margin.why;
+        return out;
+    }
+    if (!std::isfinite(direction.margin) || direction.firstContact < 0) {
+        out.note = "the linear model lets no contact go in this direction: there is no margin to check";
+        return out;
+    }
+    const auto c = static_cast<Eigen::Index>(direction.firstContact);
+    const double f0 = margin.normalForces(c);
+    const double rate = margin.forceRates.row(c).dot(direction.wrench);
+    bool agreeing = true;
+    for (double fraction : fractions) {
+        MarginCheckPoint p;
+        p.fraction = fraction;
+        p.load = fraction * direction.margin;
+        p.linearForce = f0 + p.load * rate;
+        const LoadedEquilibrium e = loadedEquilibrium(grasp, analysis, p.load * direction.wrench, options);
+        if (!e.ok) {
+            p.message = e.message;
+            agreeing = false;
+            out.points.push_back(p);
+            continue;
+        }
+        p.ok = true;
+        p.force = e.normalForces(c);
+        const double implied = f0 > p.force ? p.load * f0 / (f0 - p.force) : std::numeric_limits<double>::infinity();
+        p.relativeDifference = std::abs(implied - direction.margin) / direction.margin;
+        if (agreeing && p.relativeDifference <= 1e-3) {
+            out.agreesUpTo = std::max(out.agreesUpTo, fraction);
+        } else {
+            agreeing = false;
+        }
+        out.points.push_back(p);
+    }
+    // The nonlinear margin: follow the equilibrium as the load grows (each minimum starts from the
+    // last), bracket the first load that fails, then bisect.
+    double low = 0.0;
+    double high = std::numeric_limits<double>::quiet_NaN();
+    Outcome failure = Outcome::Holds;
+    Eigen::Vector3d lowEps = Eigen::Vector3d::Zero();
+    for (int k = 1; k <= 80; ++k) {
+        const double load = 0.05 * k * direction.margin;
+        Eigen::Vector3d eps = lowEps;
+        const Outcome o = outcomeAt(grasp, analysis, direction.wrench, load, options, eps);
+        if (o != Outcome::Holds) {
+            high = load;
+            failure = o;
+            break;
+        }
+        low = load;
+        lowEps = eps;
+    }
+    if (!std::isnan(high)) {
+        for (int k = 0; k < 40 && high - low > 1e-10 * high; ++k) {
+            const double mid = 0.5 * (low + high);
+            Eigen::Vector3d eps = lowEps;
+            const Outcome o = outcomeAt(grasp, analysis, direction.wrench, mid, options, eps);
+            if (o == Outcome::Holds) {
+                low = mid;
+                lowEps = eps;
+            } else {
+                high = mid;
+                failure = o;
+            }
+        }
+        out.nonlinearMargin = 0.5 * (low + high);
+        out.nonlinearLetsGo = failure == Outcome::LetsGo;
+    }
+    char buffer[320];
+    if (std::isnan(out.nonlinearMargin)) {
+        std::snprintf(buffer, sizeof buffer,
+                      "the linear margin agrees with the energy minimum to 1e-3 up to %.3g of it; the minimiser "
+                      "found no load up to %.3g times the margin where a contact lets go",
+                      out.agreesUpTo, low / direction.margin);
+    } else {
+        std::snprintf(buffer, sizeof buffer,
+                      "the linear margin agrees with the energy minimum to 1e-3 up to %.3g of it; in the full "
+                      "energy %s at %.6g, %+.3g %% from the linear %.6g",
+                      out.agreesUpTo,
+                      out.nonlinearLetsGo ? "the first contact lets go"
+                                          : "the object loses its stable equilibrium (it turns or slides away)",
+                      out.nonlinearMargin, 100.0 * (out.nonlinearMargin - direction.margin) / direction.margin,
+                      direction.margin);
+    }
+    out.note = buffer;
+    return out;
+}
+
+} // namespace prehensile
