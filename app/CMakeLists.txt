@@ -9,6 +9,7 @@ add_executable(prehensile-cli
   cli/CloseCommand.cpp
   cli/SweepCommand.cpp
   cli/ModeEnergyCommand.cpp
+  cli/MarginCommand.cpp
 )
 target_link_libraries(prehensile-cli PRIVATE prehensile-core CLI11::CLI11)
 install(TARGETS prehensile-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

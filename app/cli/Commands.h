@@ -34,5 +34,6 @@ void addBalanceCommand(CLI::App& app, RunState& state);
 void addCloseCommand(CLI::App& app, RunState& state);
 void addSweepCommand(CLI::App& app, RunState& state);
 void addModeEnergyCommand(CLI::App& app, RunState& state);
+void addMarginCommand(CLI::App& app, RunState& state);
 
 } // namespace prehensile::cli

@@ -13,9 +13,22 @@ namespace prehensile::cli {
 
 namespace {
 
-void writeSweepCsv(const SweepResult& r, std::ostream& out)
+/// A margin cell: empty when there is none (not stable), inf when unbounded.
+std::string marginCell(double margin)
 {
-    out << "value,verdict,lambda_1,lambda_2,lambda_3,G_x,G_y,G_zeta\n";
+    return std::isnan(margin) ? std::string() : std::isinf(margin) ? std::string("inf") : formatNumber(margin);
+}
+
+nlohmann::ordered_json marginJson(double margin)
+{
+    return std::isfinite(margin) ? nlohmann::ordered_json(margin) : nlohmann::ordered_json(nullptr);
+}
+
+void writeSweepCsv(const SweepResult& r, bool measures, std::ostream& out)
+{
+    out << "value,verdict,lambda_1,lambda_2,lambda_3,G_x,G_y,G_zeta"
+        << (measures ? ",force_closed,epsilon_l1,margin_weakest,margin_counter_clockwise,margin_clockwise" : "")
+        << "\n";
     for (const SweepPoint& p : r.points) {
         std::string line = formatNumber(p.value) + "," + verdictName(p.verdict);
         for (int k = 0; k < 3; ++k) {
@@ -24,13 +37,18 @@ void writeSweepCsv(const SweepResult& r, std::ostream& out)
         for (int k = 0; k < 3; ++k) {
             line += "," + (p.valid ? formatNumber(p.wrench(k)) : std::string());
         }
+        if (measures) {
+            line += std::string(",") + (p.forceClosed ? "1" : "0") + "," + formatNumber(p.epsilonL1) + "," +
+                    marginCell(p.marginWeakest) + "," + marginCell(p.marginCounterClockwise) + "," +
+                    marginCell(p.marginClockwise);
+        }
         line += "\n";
         out << line;
     }
 }
 
 /// Streamed point by point: a million-point sweep costs its points, not a JSON tree of them.
-void writeSweepJson(const SweepResult& r, std::ostream& out)
+void writeSweepJson(const SweepResult& r, bool measures, std::ostream& out)
 {
     using Json = nlohmann::ordered_json;
     out << "{\n  \"parameter\": " << Json(r.path).dump() << ",\n  \"unit\": " << Json(r.unit).dump()
@@ -42,6 +60,15 @@ void writeSweepJson(const SweepResult& r, std::ostream& out)
         e["verdict"] = verdictName(p.verdict);
         e["eigenvalues"] = p.valid ? Json{p.eigenvalues(0), p.eigenvalues(1), p.eigenvalues(2)} : Json(nullptr);
         e["wrench"] = p.valid ? Json{p.wrench(0), p.wrench(1), p.wrench(2)} : Json(nullptr);
+        if (measures) {
+            // A margin of null: none (not stable there) or unbounded; margin_available tells which.
+            e["force_closed"] = p.forceClosed;
+            e["epsilon_l1"] = p.epsilonL1;
+            e["margin_available"] = !std::isnan(p.marginWeakest);
+            e["margin_weakest"] = marginJson(p.marginWeakest);
+            e["margin_counter_clockwise"] = marginJson(p.marginCounterClockwise);
+            e["margin_clockwise"] = marginJson(p.marginClockwise);
+        }
         out << (k == 0 ? "\n    " : ",\n    ") << e.dump();
     }
     out << (r.points.empty() ? "]" : "\n  ]") << ",\n  \"zero_crossings\": [";
@@ -64,6 +91,7 @@ void addSweepCommand(CLI::App& app, RunState& state)
         double to = 0.0;
         int steps = 0;
         std::string format = "csv";
+        bool measures = false;
     };
     auto options = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("sweep", "Eigenvalues of H^fs, verdict and wrench G^fs while one parameter "
@@ -77,6 +105,8 @@ void addSweepCommand(CLI::App& app, RunState& state)
         ->required()
         ->check(CLI::Range(2, 1000000));
     cmd->add_option("--format", options->format, "output format")->check(CLI::IsMember({"csv", "json"}));
+    cmd->add_flag("--measures", options->measures,
+                  "also force closure, epsilon L1 and the load margins (weakest force, moments) at every value");
     cmd->callback([options, &state]() {
         const std::optional<Grasp> grasp = loadForCommand(options->file, state);
         if (!grasp) {
@@ -91,16 +121,19 @@ void addSweepCommand(CLI::App& app, RunState& state)
             state.exitCode = BadInput;
             return;
         }
-        const SweepResult r = sweepParameter(*grasp, options->param, options->from, options->to, options->steps);
+        SweepOptions sweepOptions;
+        sweepOptions.measures = options->measures;
+        const SweepResult r =
+            sweepParameter(*grasp, options->param, options->from, options->to, options->steps, sweepOptions);
         if (!r.ok) {
             std::cerr << "prehensile-cli: " << options->file << ": --param " << r.error << "\n";
             state.exitCode = BadInput;
             return;
         }
         if (options->format == "json") {
-            writeSweepJson(r, std::cout);
+            writeSweepJson(r, options->measures, std::cout);
         } else {
-            writeSweepCsv(r, std::cout);
+            writeSweepCsv(r, options->measures, std::cout);
         }
         bool any = false;
         for (const SweepPoint& p : r.points) {

@@ -51,6 +51,7 @@ int main(int argc, char** argv)
     addCloseCommand(app, state);
     addSweepCommand(app, state);
     addModeEnergyCommand(app, state);
+    addMarginCommand(app, state);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -1,12 +1,15 @@
 #include "io/AnalysisJson.h"
 
 #include "quality/GraspQuality.h"
+#include "quality/LoadMargin.h"
 
 #include "collision/LayoutFinding.h"
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <sstream>
 
 namespace prehensile {
@@ -48,7 +51,110 @@ std::string jointName(const Grasp& g, int finger, int joint)
                : "N";
 }
 
+/// A margin for JSON: null when infinite (the linear model lets no contact go).
+Json marginValue(double margin)
+{
+    return std::isfinite(margin) ? Json(margin) : Json(nullptr);
+}
+
+std::string contactOf(const LoadMargin& m, int c)
+{
+    if (c < 0) {
+        return {};
+    }
+    const ContactRef& r = m.contacts[static_cast<std::size_t>(c)];
+    return contactPath(r.finger, r.joint, r.contact);
+}
+
+Json directionJson(const LoadMargin& m, const MarginDirection& d)
+{
+    Json j;
+    if (!std::isnan(d.angle)) {
+        j["angle"] = d.angle;
+    }
+    j["margin"] = marginValue(d.margin);
+    j["first_contact"] = d.firstContact < 0 ? Json(nullptr) : Json(contactOf(m, d.firstContact));
+    return j;
+}
+
+std::string marginAmount(double margin, const char* unit)
+{
+    return std::isfinite(margin) ? fmt(margin) + " " + unit : std::string("unbounded");
+}
+
+Json loadJson(const Grasp& g, const Analysis& a)
+{
+    const ObjectLoad& l = g.load;
+    return {{"mass", l.mass},
+            {"centre_of_mass", {l.centreOfMass.x(), l.centreOfMass.y()}},
+            {"gravity", {l.gravity.x(), l.gravity.y()}},
+            {"external_wrench", {l.externalWrench.x(), l.externalWrench.y(), l.externalWrench.z()}},
+            {"wrench", vec(a.loadWrench)}};
+}
+
+Json marginJson(const LoadMargin& m, bool withCurve = false)
+{
+    Json j;
+    j["available"] = m.ok;
+    if (!m.ok) {
+        j["why"] = m.why;
+        return j;
+    }
+    j["model"] = "linear";
+    j["weakest_force"] = directionJson(m, m.weakest);
+    j["moment_counter_clockwise"] = directionJson(m, m.counterClockwise);
+    j["moment_clockwise"] = directionJson(m, m.clockwise);
+    j["directions"] = m.forces.size();
+    if (withCurve) {
+        Json curve = Json::array();
+        for (const MarginDirection& d : m.forces) {
+            curve.push_back(directionJson(m, d));
+        }
+        j["curve"] = curve;
+    }
+    return j;
+}
+
 } // namespace
+
+std::string marginToJson(const LoadMargin& m, int indent, bool withCurve)
+{
+    return marginJson(m, withCurve).dump(indent) + "\n";
+}
+
+std::string marginText(const LoadMargin& m)
+{
+    if (!m.ok) {
+        return "load margin: none (" + m.why + ")";
+    }
+    std::string text = "load margin (linear model): weakest force " + marginAmount(m.weakest.margin, "N");
+    if (std::isfinite(m.weakest.margin)) {
+        text += " towards " + fmt(m.weakest.angle * 180.0 / std::numbers::pi, "%.0f") + " deg (base frame), " +
+                contactOf(m, m.weakest.firstContact) + " lets go first";
+    }
+    text += "; moments " + marginAmount(m.counterClockwise.margin, "Nm") + " counter-clockwise, " +
+            marginAmount(m.clockwise.margin, "Nm") + " clockwise";
+    return text;
+}
+
+std::string loadText(const Grasp& g, const Analysis& a)
+{
+    if (!g.load.any()) {
+        return "load: none";
+    }
+    std::string text = "load: ";
+    if (g.load.mass != 0.0) {
+        text += fmt(g.load.mass * 1e3) + " g at (" + fmt(g.load.centreOfMass.x() * 1e3) + ", " +
+                fmt(g.load.centreOfMass.y() * 1e3) + ") mm under gravity (" + fmt(g.load.gravity.x()) + ", " +
+                fmt(g.load.gravity.y()) + ") m/s^2";
+    }
+    if (g.load.externalWrench != Eigen::Vector3d::Zero()) {
+        text += std::string(g.load.mass != 0.0 ? "; " : "") + "external wrench (" + fmt(g.load.externalWrench.x()) +
+                " N, " + fmt(g.load.externalWrench.y()) + " N, " + fmt(g.load.externalWrench.z()) + " Nm)";
+    }
+    return text + "; total (" + fmt(a.loadWrench.x()) + " N, " + fmt(a.loadWrench.y()) + " N, " +
+           fmt(a.loadWrench.z()) + " Nm) in the object frame";
+}
 
 std::string layoutSummaryText(const LayoutSummary& layout)
 {
@@ -86,6 +192,8 @@ std::string analysisToJson(const Analysis& a, const Grasp& g, int indent)
                    {"checked", !layout.incomplete},
                    {"has_outline", layout.hasOutline}};
     j["grasp_valid"] = graspValid(a.stable(), layout);
+    j["load"] = loadJson(g, a);
+    j["margin"] = marginJson(loadMargin(g, a));
     const GraspQuality quality = graspQuality(g);
     j["force_closure"] = {{"closed", quality.forceClosure}, {"why", quality.why}};
     j["epsilon"] = {{"l1", quality.epsilonL1},
@@ -149,6 +257,8 @@ std::string analysisToText(const Analysis& a, const Grasp& g)
     out << "layout: " << layoutSummaryText(layout)
         << "; grasp valid: " << (graspValid(a.stable(), layout) ? "yes" : "no") << "\n";
     out << qualityText(graspQuality(g)) << "\n";
+    out << loadText(g, a) << "\n";
+    out << marginText(loadMargin(g, a)) << "\n";
     if (!a.valid()) {
         for (const GraspProblem& p : a.problems) {
             out << "  " << p.message << "\n";

@@ -10,6 +10,18 @@ namespace prehensile {
 struct LayoutSummary;
 
 struct GraspQuality;
+struct LoadMargin;
+
+/// The loads in one line: "load: none", "load: 50 g at (0, 0) mm under gravity (0, -9.81) m/s^2; ...".
+std::string loadText(const Grasp& grasp, const Analysis& analysis);
+
+/// The load margin in one line: "load margin (linear model): weakest force 2.37 N towards 319 deg ...".
+std::string marginText(const LoadMargin& margin);
+
+/// The load margin as JSON (docs/cli.md): available, why, model, weakest_force,
+/// moment_counter_clockwise, moment_clockwise, directions and, with withCurve, curve (every
+/// direction's angle, margin and first_contact; a margin of null is unbounded).
+std::string marginToJson(const LoadMargin& margin, int indent = 2, bool withCurve = true);
 
 /// Force closure and epsilon in one line: "force closure: yes; epsilon L1 0.88, ..." or
 /// "force closure: no (why)".
@@ -20,7 +32,8 @@ std::string layoutSummaryText(const LayoutSummary& layout);
 
 /// The analysis as JSON text (docs/cli.md lists the keys): verdict, stable, reason, layout
 /// (error and warning counts of checkLayout), grasp_valid (stable and no layout error), force_closure
-/// and epsilon (graspQuality), wrench, stiffness, eigenvalues,
+/// and epsilon (graspQuality), load (the loads and their wrench), margin (loadMargin, without the
+/// curve), wrench, stiffness, eigenvalues,
 /// eigenvectors (row p belongs to eigenvalue p), stable, verdict, reason, in_equilibrium,
 /// joint_torques, fingers (per-finger wrench, stiffness, Q), sensitivities, problems.
 std::string analysisToJson(const Analysis& analysis, const Grasp& grasp, int indent = 2);

@@ -5,12 +5,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <limits>
 #include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -246,4 +248,80 @@ TEST(CliSweep, JsonIsStreamedAndParses)
     EXPECT_EQ(j["points"].size(), 41u);
     EXPECT_DOUBLE_EQ(j["points"][40]["value"].get<double>(), 400.0);
     EXPECT_TRUE(j["zero_crossings"].is_array());
+}
+
+// prehensile-cli margin: the polar curve matches analyze's summary; --check reports the full
+// energy's verdict; a grasp that is not stable has no margin.
+TEST(CliMargin, CurveAgreesWithAnalyzeAndTheCheckReportsWhereTheModelsPart)
+{
+    const std::string file = std::string(PREHENSILE_SOURCE_DIR) + "/projects/paper-example-under-gravity.grasp.json";
+    const CliResult analysis = cli("analyze " + file + " --format json --no-sensitivities");
+    ASSERT_EQ(analysis.status, 0) << analysis.err;
+    const Json a = Json::parse(analysis.out);
+    EXPECT_NEAR(a["load"]["wrench"][1].get<double>(), -0.05 * 9.81, 1e-15);
+    ASSERT_TRUE(a["margin"]["available"].get<bool>());
+    const double weakest = a["margin"]["weakest_force"]["margin"].get<double>();
+
+    const CliResult csv = cli("margin " + file);
+    ASSERT_EQ(csv.status, 0) << csv.err;
+    const auto rows = csvRows(csv.out);
+    ASSERT_EQ(rows.size(), 1u + 360u + 2u);
+    EXPECT_EQ(rows[0], (std::vector<std::string>{"direction", "angle_deg", "margin", "unit", "first_contact"}));
+    double smallest = std::numeric_limits<double>::infinity();
+    for (std::size_t r = 1; r <= 360; ++r) {
+        EXPECT_EQ(rows[r][0], "force");
+        EXPECT_NEAR(std::stod(rows[r][1]), static_cast<double>(r - 1), 1e-9);
+        smallest = std::min(smallest, std::stod(rows[r][2]));
+    }
+    EXPECT_DOUBLE_EQ(smallest, weakest);
+    EXPECT_EQ(rows[361][0], "moment_counter_clockwise");
+    EXPECT_EQ(rows[361][3], "Nm");
+
+    const CliResult checked = cli("margin " + file + " --format json --directions 36 --check");
+    ASSERT_EQ(checked.status, 0) << checked.err;
+    const Json m = Json::parse(checked.out);
+    ASSERT_EQ(m["curve"].size(), 36u);
+    ASSERT_EQ(m["check"].size(), 3u);
+    const Json& first = m["check"][0];
+    EXPECT_GT(first["points"][0]["relative_difference"].get<double>(), 0.0);
+    EXPECT_LE(first["points"][0]["relative_difference"].get<double>(), 1e-3);
+    EXPECT_FALSE(first["note"].get<std::string>().empty());
+
+    const CliResult refused = cli("margin " + file + " --check");
+    EXPECT_EQ(refused.status, 2);
+    EXPECT_NE(refused.err.find("--check: needs --format json"), std::string::npos) << refused.err;
+
+    const CliResult unstable =
+        cli("margin " + std::string(PREHENSILE_SOURCE_DIR) + "/projects/unstable-squeeze.grasp.json");
+    EXPECT_EQ(unstable.status, 1);
+    EXPECT_NE(unstable.err.find("no load margin: the grasp is unstable"), std::string::npos) << unstable.err;
+}
+
+TEST(CliSweep, MeasuresAddForceClosureEpsilonAndTheMargins)
+{
+    const std::string file = std::string(PREHENSILE_SOURCE_DIR) + "/projects/paper-example.grasp.json";
+    const CliResult r = cli("sweep " + file +
+                            " --param fingers[0].joints[1].contacts[0].kappa_o --from 0 --to 300 "
+                            "--steps 4 --measures");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto rows = csvRows(r.out);
+    ASSERT_EQ(rows.size(), 5u);
+    ASSERT_EQ(rows[0].size(), 13u);
+    EXPECT_EQ(rows[0][8], "force_closed");
+    EXPECT_EQ(rows[0][12], "margin_clockwise");
+    // kappa_o = 100 1/m (the paper's, step 1) is stable: a margin; 300 1/m is not: none.
+    EXPECT_EQ(rows[2][1], "stable");
+    EXPECT_GT(std::stod(rows[2][10]), 0.0);
+    EXPECT_EQ(rows[4][1], "unstable");
+    EXPECT_EQ(rows[4].size() < 11 ? std::string() : rows[4][10], "");
+    const CliResult json = cli("sweep " + file +
+                               " --param object.mass --from 0 --to 0.1 --steps 3 --measures "
+                               "--format json");
+    ASSERT_EQ(json.status, 0) << json.err;
+    const Json j = Json::parse(json.out);
+    EXPECT_EQ(j["unit"], "kg");
+    EXPECT_TRUE(j["points"][0]["margin_available"].get<bool>());
+    // The shipped forces do not carry a weight: out of equilibrium, no margin.
+    EXPECT_FALSE(j["points"][2]["margin_available"].get<bool>());
+    EXPECT_TRUE(j["points"][2]["margin_weakest"].is_null());
 }
