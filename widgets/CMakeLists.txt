@@ -36,6 +36,7 @@ add_library(prehensile-widgets STATIC
   panels/KappaFromOutlineBox.cpp
   panels/plots/PlotExport.cpp
   panels/plots/EigenvaluePlot.cpp
+  panels/plots/MarginPlot.cpp
   panels/plots/SweepRunner.cpp
   panels/plots/SweepPlot.cpp
   panels/plots/ModeEnergyPlot.cpp
@@ -55,6 +56,7 @@ add_library(prehensile-widgets STATIC
   canvas/tools/DragTool.cpp
   canvas/tools/MoveFingerTool.cpp
   canvas/tools/MoveObjectTool.cpp
+  canvas/tools/MoveCentreOfMassTool.cpp
   canvas/tools/TurnJointTool.cpp
   canvas/tools/ResizeLinkTool.cpp
   canvas/tools/SlideContactTool.cpp
@@ -101,6 +103,7 @@ add_library(prehensile-widgets STATIC
   panels/ModeAnimationPanel.h
   panels/KappaFromOutlineBox.h
   panels/plots/EigenvaluePlot.h
+  panels/plots/MarginPlot.h
   panels/plots/SweepRunner.h
   panels/plots/SweepPlot.h
   panels/plots/ModeEnergyPlot.h

@@ -87,6 +87,11 @@ std::optional<PartAddress> parsePartPath(std::string_view path)
     if (parts.size() == 1 && parts[0].key == "object" && !parts[0].index) {
         return a;
     }
+    if (parts.size() == 2 && parts[0].key == "object" && !parts[0].index && parts[1].key == "centre_of_mass" &&
+        !parts[1].index) {
+        a.kind = Kind::CentreOfMass;
+        return a;
+    }
     if (parts.size() == 2 && parts[0].key == "outline" && !parts[0].index) {
         if (const auto h = indexOf(parts[1], "handles")) {
             a.kind = Kind::OutlineHandle;
@@ -144,6 +149,8 @@ std::string partPath(const PartAddress& part)
         return contactPath(part.finger, part.joint, part.contact);
     case Kind::OutlineHandle:
         return outlineHandlePath(part.handle);
+    case Kind::CentreOfMass:
+        return "object.centre_of_mass";
     }
     return {};
 }

@@ -33,7 +33,7 @@ bool splitPath(std::string_view path, std::vector<PathPart>& parts, std::string&
 
 /// A part of the grasp (not a value): what a script grabs, selects or snaps.
 struct PartAddress {
-    enum class Kind { Object, Finger, Joint, LinkEnd, Contact, OutlineHandle };
+    enum class Kind { Object, Finger, Joint, LinkEnd, Contact, OutlineHandle, CentreOfMass };
     Kind kind = Kind::Object;
     int finger = -1;
     int joint = -1; ///< -1 for a palm contact
@@ -45,7 +45,8 @@ struct PartAddress {
 
 /// "object", "fingers[1]" (the finger's base), "fingers[1].joints[0]" (the link),
 /// "fingers[1].joints[0].end" (the link's end), "fingers[1].joints[0].contacts[0]",
-/// "fingers[1].contacts[0]" (a palm contact) or "outline.handles[2]"; none for any other text.
+/// "fingers[1].contacts[0]" (a palm contact), "outline.handles[2]" or "object.centre_of_mass";
+/// none for any other text.
 /// Whether the grasp has that part is the caller's to check.
 std::optional<PartAddress> parsePartPath(std::string_view path);
 /// The path of a part: the inverse of parsePartPath.

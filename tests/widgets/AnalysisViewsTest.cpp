@@ -17,15 +17,21 @@
 #include "panels/ChecksPanel.h"
 #include "panels/SensitivityTable.h"
 #include "panels/plots/EigenvaluePlot.h"
+#include "panels/plots/MarginPlot.h"
 #include "panels/plots/ModeEnergyPlot.h"
 #include "panels/plots/PlotExport.h"
 #include "panels/plots/PlotsPanel.h"
 #include "panels/plots/SweepPlot.h"
 #include "panels/plots/SweepRunner.h"
+#include "quality/LoadMargin.h"
 
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QLabel>
 #include <QSet>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTreeWidget>
@@ -55,6 +61,7 @@ private slots:
     void aGestureBackWhereItBeganLeavesNoUndoStep();
     void theChecksListFollowsEveryChangeAndEachRowSelectsThePartItNames();
     void plotsTakeTheDarkTheme();
+    void theLoadMarginTabDrawsThePolarCurveOfLoadMargin();
     void impossibleEditsSayWhy();
     void penetrationIsDrawnRedAndClickingTheFindingSelectsItsParts();
 };
@@ -721,7 +728,8 @@ void AnalysisViewsTest::plotsTakeTheDarkTheme()
     dark.setColor(QPalette::Base, QColor(0x22, 0x25, 0x2b));
     dark.setColor(QPalette::Window, QColor(0x2b, 0x2f, 0x36));
     panel.setPalette(dark);
-    for (QCustomPlot* plot : {panel.eigenvalues()->plot(), panel.sweep()->plot(), panel.modeEnergy()->plot()}) {
+    for (QCustomPlot* plot :
+         {panel.eigenvalues()->plot(), panel.sweep()->plot(), panel.modeEnergy()->plot(), panel.margin()->plot()}) {
         QCOMPARE(QColor(grabPlot(plot).pixel(3, 3)), QColor(0x22, 0x25, 0x2b)); // the background
         QVERIFY(plot->xAxis->tickLabelColor().lightness() > 160);
     }
@@ -730,6 +738,45 @@ void AnalysisViewsTest::plotsTakeTheDarkTheme()
     panel.setPalette(light);
     QCOMPARE(QColor(grabPlot(panel.eigenvalues()->plot()).pixel(3, 3)), QColor(Qt::white));
     QVERIFY(panel.eigenvalues()->plot()->xAxis->tickLabelColor().lightness() < 100);
+}
+
+void AnalysisViewsTest::theLoadMarginTabDrawsThePolarCurveOfLoadMargin()
+{
+    GraspDocument doc;
+    loadPaperExample(doc);
+    PlotsPanel panel(&doc);
+    panel.resize(600, 500);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    panel.tabs()->setCurrentWidget(panel.margin());
+    QCOMPARE(panel.currentPlot(), panel.margin()->plot());
+    QTRY_COMPARE(panel.margin()->pointCount(), 361); // 360 directions, closed
+    const LoadMargin m = loadMargin(doc.grasp(), doc.analysis(), 360);
+    QVERIFY(m.ok);
+    // The curve's points are the margins along their directions.
+    auto* curve = qobject_cast<QCPCurve*>(panel.margin()->plot()->plottable(0));
+    QVERIFY(curve != nullptr);
+    for (int k : {0, 90, 200, 359}) {
+        const QCPCurveData& p = *(curve->data()->at(k));
+        const MarginDirection& d = m.forces[static_cast<std::size_t>(k)];
+        QVERIFY(std::abs(p.key - d.margin * std::cos(d.angle)) < 1e-12);
+        QVERIFY(std::abs(p.value - d.margin * std::sin(d.angle)) < 1e-12);
+    }
+    QVERIFY2(panel.margin()->titleText().contains(QStringLiteral("weakest %1 N").arg(m.weakest.margin, 0, 'g', 3)),
+             qPrintable(panel.margin()->titleText()));
+    // Out of equilibrium there is no margin, and the title says why.
+    Grasp g = doc.grasp();
+    g.fingers[0].joints[0].link.contacts[0].normalForce = 3.0;
+    doc.reset(g);
+    doc.recomputeNow();
+    QTRY_COMPARE(panel.margin()->pointCount(), 0);
+    QVERIFY(panel.margin()->titleText().contains(QStringLiteral("not in equilibrium")));
+    QString file =
+        QDir::temp().filePath(QStringLiteral("prehensile-margin-%1.png").arg(QCoreApplication::applicationPid()));
+    QString error;
+    QVERIFY2(panel.exportCurrent(file, &error), qPrintable(error));
+    QVERIFY(QFileInfo(file).size() > 1000);
+    QFile::remove(file);
 }
 
 QTEST_MAIN(AnalysisViewsTest)

@@ -40,6 +40,8 @@ private slots:
     void degenerateGraspShowsTheCoreErrorAndNoNumbers();
     void fingersKeptInALayerShowWhatAFreshCanvasShows();
     void forceArrowsAreDrawnOnARoundScale();
+    void centreOfMassDragsInTheObjectFrameAsOneUndoStep();
+    void theWeightIsDrawnAtTheCentreOfMass();
 
 private:
     /// Presses at `from`, moves in `steps` to `to`, releases.
@@ -149,6 +151,71 @@ void CanvasInteractionTest::shiftDragOfLinkEndChangesItsLength()
     QVERIFY(std::abs(doc_->grasp().fingers[1].joints[1].link.length - expected) < 1e-12);
     QCOMPARE(doc_->grasp().fingers[1].joints[1].initialValue,
              ExampleGrasps::paperExample().fingers[1].joints[1].initialValue);
+}
+
+void CanvasInteractionTest::centreOfMassDragsInTheObjectFrameAsOneUndoStep()
+{
+    // Without a mass there is no centre of mass to grab.
+    QVERIFY(!canvas_->grabPoint(GraspRef::centreOfMass()).has_value());
+    Grasp g = ExampleGrasps::paperExample();
+    g.objectPose.theta = 0.5; // the drag is in the base frame, the centre of mass in the object frame
+    g.load.mass = 0.05;
+    doc_->reset(g);
+    doc_->recomputeNow();
+    const std::optional<QPointF> grab = canvas_->grabPoint(GraspRef::centreOfMass());
+    QVERIFY(grab.has_value());
+    // On the object frame's origin the frame wins; Shift grabs the centre of mass.
+    QCOMPARE(canvas_->pickAt(*grab, false), GraspRef::object());
+    QCOMPARE(canvas_->pickAt(*grab, true), GraspRef::centreOfMass());
+    const QPoint press = grab->toPoint();
+    const QPoint release = press + QPoint(25, 30);
+    drag(press, release, 10, Qt::ShiftModifier);
+    const Eigen::Vector2d moved = modelAt(*canvas_, release) - modelAt(*canvas_, press);
+    const Eigen::Vector2d expected = Eigen::Rotation2Dd(-0.5) * moved;
+    QVERIFY2((doc_->grasp().load.centreOfMass - expected).norm() < 1e-12,
+             qPrintable(QString::number((doc_->grasp().load.centreOfMass - expected).norm())));
+    QCOMPARE(doc_->grasp().objectPose, g.objectPose);
+    QCOMPARE(doc_->undoStack()->count(), 1);
+    QCOMPARE(doc_->undoStack()->text(0), QStringLiteral("Move centre of mass"));
+    // Off the frame's origin, a plain press grabs it; the analysis has the moved weight's moment.
+    doc_->recomputeNow();
+    const Eigen::Vector2d c = doc_->grasp().load.centreOfMass;
+    const Eigen::Vector2d gravity = Eigen::Rotation2Dd(-0.5) * g.load.gravity;
+    QVERIFY(std::abs(doc_->analysis().loadWrench.z() - 0.05 * (c.x() * gravity.y() - c.y() * gravity.x())) < 1e-15);
+    QCOMPARE(canvas_->pickAt(*canvas_->grabPoint(GraspRef::centreOfMass()), false), GraspRef::centreOfMass());
+    doc_->undoStack()->undo();
+    QCOMPARE(doc_->grasp().load, g.load);
+}
+
+void CanvasInteractionTest::theWeightIsDrawnAtTheCentreOfMass()
+{
+    Grasp g = ExampleGrasps::paperExample();
+    g.load.centreOfMass = {0.0, -0.004};
+    doc_->reset(g);
+    doc_->recomputeNow();
+    canvas_->repaint();
+    const QImage before = canvas_->grab().toImage();
+    g.load.mass = 0.2; // 1.96 N, drawn on the force arrows' scale below the centre of mass
+    doc_->reset(g);
+    doc_->recomputeNow();
+    canvas_->repaint();
+    const QImage after = canvas_->grab().toImage();
+    const QPointF com = *canvas_->grabPoint(GraspRef::centreOfMass());
+    // Pixels change along the arrow under the centre of mass, none far above it.
+    const auto changedIn = [&](const QRect& box) {
+        int changed = 0;
+        for (int y = box.top(); y <= box.bottom(); ++y) {
+            for (int x = box.left(); x <= box.right(); ++x) {
+                if (QRect(QPoint(), after.size()).contains(x, y) && before.pixel(x, y) != after.pixel(x, y)) {
+                    ++changed;
+                }
+            }
+        }
+        return changed;
+    };
+    const QPoint c = com.toPoint();
+    QVERIFY(changedIn(QRect(c.x() - 3, c.y() + 12, 7, 10)) > 10);
+    QCOMPARE(changedIn(QRect(c.x() - 3, c.y() - 60, 7, 10)), 0);
 }
 
 void CanvasInteractionTest::dragFingerBaseMovesTheFinger()

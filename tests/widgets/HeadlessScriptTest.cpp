@@ -335,13 +335,16 @@ void HeadlessScriptTest::parserMessagesNameTheStepAndField_data()
                                   << "steps[0]: an expect needs something to check";
     QTest::newRow("bound without subject")
         << R"({"steps": [{"do": "expect", "min": 0}]})"
-        << "steps[0]: min, max and value bound an eigenvalue, a parameter or epsilon";
+        << "steps[0]: min, max and value bound an eigenvalue, a parameter, epsilon or a margin";
     QTest::newRow("epsilon norm") << R"({"steps": [{"do": "expect", "epsilon": "l2", "min": 0}]})"
                                   << "steps[0].epsilon: expected \"l1\" or \"l_infinity\", got \"l2\"";
     QTest::newRow("epsilon without bound") << R"({"steps": [{"do": "expect", "epsilon": "l1"}]})"
                                            << "steps[0]: give min, max or value for the epsilon";
-    QTest::newRow("two subjects") << R"({"steps": [{"do": "expect", "epsilon": "l1", "eigenvalue": 0, "min": 0}]})"
-                                  << "steps[0]: one expect bounds one of an eigenvalue, a parameter or epsilon";
+    QTest::newRow("two subjects")
+        << R"({"steps": [{"do": "expect", "epsilon": "l1", "eigenvalue": 0, "min": 0}]})"
+        << "steps[0]: one expect bounds one of an eigenvalue, a parameter, epsilon or a margin";
+    QTest::newRow("margin kind") << R"({"steps": [{"do": "expect", "margin": "sideways", "min": 0}]})"
+                                 << "steps[0].margin: expected \"weakest\", \"counter_clockwise\" or \"clockwise\"";
     QTest::newRow("eigenvalue index") << R"({"steps": [{"do": "expect", "eigenvalue": 3, "min": 0}]})"
                                       << "steps[0].eigenvalue: expected a whole number from 0 to 2, got 3";
     QTest::newRow("file outside") << R"({"steps": [{"do": "screenshot", "file": "../x.png"}]})"

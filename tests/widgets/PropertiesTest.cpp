@@ -38,6 +38,7 @@ private slots:
     void aSliderDraggedBackToItsStartLeavesNoUndoStep();
     void shiftMakesASliderDragTenTimesFiner();
     void aRefusalsMarksGoWithTheNextChangeToTheGrasp();
+    void theObjectPageEditsTheLoadsInDisplayUnits();
 
 private:
     std::unique_ptr<GraspDocument> doc_;
@@ -84,6 +85,38 @@ void PropertiesTest::rejectedKappaLeavesDocumentUnchangedAndShowsTheCoreMessage(
     QCOMPARE(panel_->message(), QString());
     QCOMPARE(doc_->contact(ref).kappaObject, 120.0);
     QCOMPARE(doc_->undoStack()->count(), 1);
+}
+
+void PropertiesTest::theObjectPageEditsTheLoadsInDisplayUnits()
+{
+    doc_->setSelection({});
+    auto* mass = panel_->findChild<ValueField*>(QStringLiteral("loadMass"));
+    auto* comY = panel_->findChild<ValueField*>(QStringLiteral("loadComY"));
+    auto* gravityY = panel_->findChild<ValueField*>(QStringLiteral("loadGravityY"));
+    auto* moment = panel_->findChild<ValueField*>(QStringLiteral("loadMoment"));
+    QVERIFY(mass != nullptr && comY != nullptr && gravityY != nullptr && moment != nullptr);
+    QVERIFY(mass->isVisibleTo(panel_.get()));
+    QCOMPARE(gravityY->value(), -9.81); // the default gravity, shown before any mass is set
+    mass->spinBox()->setValue(50.0);    // g
+    comY->spinBox()->setValue(-3.0);    // mm
+    moment->spinBox()->setValue(2.0);   // N·mm
+    QCOMPARE(doc_->grasp().load.mass, 0.05);
+    QCOMPARE(doc_->grasp().load.centreOfMass.y(), -0.003);
+    QVERIFY(std::abs(doc_->grasp().load.externalWrench.z() - 0.002) < 1e-15);
+    QCOMPARE(doc_->undoStack()->count(), 3);
+    doc_->recomputeNow();
+    // The analysis has the weight: m g below the object origin, and the moment.
+    QVERIFY(std::abs(doc_->analysis().loadWrench.y() + 0.05 * 9.81) < 1e-15);
+    QVERIFY(std::abs(doc_->analysis().loadStiffness(2, 2) - 0.05 * 9.81 * 0.003) < 1e-15);
+    // A negative mass is refused with the core's message, and nothing changes.
+    const Grasp before = doc_->grasp();
+    mass->spinBox()->setValue(-1.0);
+    QVERIFY(doc_->grasp() == before);
+    QVERIFY2(panel_->message().contains(QStringLiteral("object.mass")), qPrintable(panel_->message()));
+    doc_->undoStack()->undo();
+    doc_->undoStack()->undo();
+    doc_->undoStack()->undo();
+    QCOMPARE(doc_->grasp().load, ObjectLoad{});
 }
 
 void PropertiesTest::rejectedJointStiffnessShowsTheCoreMessage()

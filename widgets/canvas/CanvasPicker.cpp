@@ -58,6 +58,15 @@ GraspRef CanvasPicker::pick(const QPointF& px, bool shift) const
             return GraspRef::outlineHandle(static_cast<int>(k));
         }
     }
+    // The centre of mass before the object frame when it lies apart from it; on the frame's own
+    // handle (the default centre of mass) the frame wins and Shift grabs the centre of mass.
+    if (object_.hasWeight()) {
+        const double toMass = distance(px, view_.toPx(object_.centreOfMass()));
+        const double toFrame = distance(px, view_.toPx(object_.origin()));
+        if (toMass <= ObjectItem::massHandleRadius + tolerance && (shift || toMass < toFrame)) {
+            return GraspRef::centreOfMass();
+        }
+    }
     if (distance(px, view_.toPx(object_.origin())) <= ObjectItem::handleRadius + tolerance) {
         return GraspRef::object();
     }

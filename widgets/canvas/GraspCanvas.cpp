@@ -76,6 +76,7 @@ void GraspCanvas::syncWithModel()
         object_.syncWithModel(g);
         staticLayerValid_ = false;
     }
+    object_.syncLoads(g);
     // Kept to tell which fingers this change moved.
     const std::vector<FingerItem> fingersBefore = fingers_;
     const std::vector<ContactItem> contactsBefore = std::move(contacts_);
@@ -113,6 +114,8 @@ void GraspCanvas::syncWithModel()
         }
         contactStart_.push_back(contacts_.size());
     }
+    // The weight and the external force share the contact forces' scale.
+    maxForce = std::max({maxForce, object_.weight().norm(), object_.externalForce().norm()});
     // Force arrows: the largest force is drawn at 10 to 25 % of the hand's size, on a scale of
     // 1, 2 or 5 x 10^k m/N. A round scale reads well ("1 N = 20 mm"), and a drag that changes the
     // hand's size a little leaves the arrows, and the fingers not dragged, as they were.
@@ -296,6 +299,7 @@ void GraspCanvas::paintEvent(QPaintEvent*)
         }
     }
     palm_.paintBaseFrame(painter, state_);
+    object_.paintLoads(painter, state_, metresPerNewton_);
     object_.paintHandles(painter, state_);
     object_.paintFrame(painter, state_);
     grid_.paintScaleBar(painter, state_, area, metresPerNewton_);
@@ -378,6 +382,11 @@ std::optional<QPointF> GraspCanvas::grabPoint(const GraspRef& ref, double along)
         return std::nullopt;
     case RefKind::Object:
         return state_.view.toPx(object_.origin());
+    case RefKind::CentreOfMass:
+        if (object_.hasWeight()) {
+            return state_.view.toPx(object_.centreOfMass());
+        }
+        return std::nullopt;
     case RefKind::OutlineHandle:
         if (ref.handle >= 0 && ref.handle < static_cast<int>(object_.handles().size())) {
             return state_.view.toPx(object_.handles()[static_cast<std::size_t>(ref.handle)].point);

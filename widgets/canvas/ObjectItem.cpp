@@ -2,11 +2,15 @@
 
 #include "canvas/PixelLimits.h"
 
+#include "canvas/overlays/OverlayPainting.h"
 #include "geometry/ObjectOutline.h"
+#include "geometry/Transform2.h"
 
 #include <QPainter>
 #include <QTransform>
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace prehensile::widgets {
 
@@ -123,6 +127,72 @@ void ObjectItem::paintHandles(QPainter& painter, const CanvasState& state) const
         }
     }
     painter.setBrush(Qt::NoBrush);
+}
+
+void ObjectItem::syncLoads(const Grasp& grasp)
+{
+    const Transform2 pose = fromPose(grasp.objectPose);
+    const ObjectLoad& load = grasp.load;
+    mass_ = load.mass;
+    centreOfMass_ = pose.topLeftCorner<2, 2>() * load.centreOfMass + pose.topRightCorner<2, 1>();
+    weight_ = load.mass * load.gravity;
+    externalForce_ = pose.topLeftCorner<2, 2>() * load.externalWrench.head<2>();
+    externalMoment_ = load.externalWrench.z();
+}
+
+void ObjectItem::paintLoads(QPainter& painter, const CanvasState& state, double metresPerNewton) const
+{
+    const CanvasPalette& p = state.palette;
+    const auto arrowPx = [&](const Eigen::Vector2d& force) {
+        // On the contact forces' scale, never shorter than its head nor longer than the view.
+        const double length = metresPerNewton > 0.0 ? state.view.toPxLength(force.norm() * metresPerNewton) : 40.0;
+        return std::clamp(length, 16.0, 4000.0);
+    };
+    painter.save();
+    if (externalForce_.norm() > 0.0) {
+        const QPointF o = state.view.toPx(origin_);
+        const Eigen::Vector2d u = externalForce_.normalized();
+        const QPointF tip = o + QPointF(u.x(), -u.y()) * arrowPx(externalForce_);
+        OverlayPainting::arrow(painter, o, tip, p.load, 2.0, 10.0);
+        if (const QRectF box(tip + QPointF(6.0, -16.0), QSizeF(90.0, 16.0)); isDrawable(box)) {
+            painter.setPen(p.load);
+            painter.drawText(box, Qt::AlignLeft | Qt::AlignVCenter,
+                             QStringLiteral("%1 N").arg(externalForce_.norm(), 0, 'g', 3));
+        }
+    }
+    if (externalMoment_ != 0.0) {
+        const double sweep = externalMoment_ > 0.0 ? 1.6 : -1.6;
+        OverlayPainting::momentArc(painter, state.view.toPx(origin_), 22.0, -std::numbers::pi / 2.0 - sweep / 2.0,
+                                   sweep, p.load, 2.0);
+    }
+    if (hasWeight()) {
+        const QPointF c = state.view.toPx(centreOfMass_);
+        const Eigen::Vector2d u = weight_.normalized();
+        const QPointF tip = c + QPointF(u.x(), -u.y()) * (arrowPx(weight_) + massHandleRadius);
+        OverlayPainting::arrow(painter, c + QPointF(u.x(), -u.y()) * massHandleRadius, tip, p.load, 2.5, 11.0);
+        const bool selected = state.selection.kind == RefKind::CentreOfMass;
+        const bool hovered = state.hover.kind == RefKind::CentreOfMass;
+        if (selected || hovered) {
+            paintGlow(painter, c, massHandleRadius + 5.0, p, selected);
+        }
+        // The centre-of-mass symbol: a disc with two opposite quarters filled.
+        const double r = massHandleRadius;
+        const QRectF disc(c.x() - r, c.y() - r, 2.0 * r, 2.0 * r);
+        painter.setPen(QPen(p.load, 1.5));
+        painter.setBrush(selected ? p.selection : p.background);
+        painter.drawEllipse(disc);
+        painter.setPen(Qt::NoPen);
+        painter.setBrush(p.load);
+        painter.drawPie(disc, 0, 90 * 16);
+        painter.drawPie(disc, 180 * 16, 90 * 16);
+        painter.setBrush(Qt::NoBrush);
+        if (const QRectF box(tip + QPointF(8.0, -8.0), QSizeF(120.0, 16.0)); isDrawable(box)) {
+            painter.setPen(p.load);
+            painter.drawText(box, Qt::AlignLeft | Qt::AlignVCenter,
+                             QStringLiteral("%1 g, %2 N").arg(mass_ * 1e3, 0, 'g', 3).arg(weight_.norm(), 0, 'g', 3));
+        }
+    }
+    painter.restore();
 }
 
 } // namespace prehensile::widgets

@@ -23,6 +23,7 @@ enum class CommandId {
     EditJoint,
     RenameFinger,
     EditObjectShape,
+    EditLoad,
 };
 
 /// Base of the editor's undo commands: the document they act on, the gesture serial they merge

@@ -99,4 +99,12 @@ CommandPtr editObjectShapeCommand(GraspDocument* document, const ObjectShape& be
         [](GraspDocument& d, const ObjectShape& v) { d.setObjectShape(v); }, &always<ObjectShape>, serial);
 }
 
+CommandPtr editLoadCommand(GraspDocument* document, const ObjectLoad& before, const ObjectLoad& after, int serial,
+                           const QString& text)
+{
+    return make<ObjectLoad>(
+        document, CommandId::EditLoad, GraspRef::object(), text.isEmpty() ? QObject::tr("Edit load") : text, before,
+        after, [](GraspDocument& d, const ObjectLoad& v) { d.setLoad(v); }, nullptr, serial);
+}
+
 } // namespace prehensile::widgets

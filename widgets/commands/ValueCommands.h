@@ -43,4 +43,9 @@ CommandPtr renameFingerCommand(GraspDocument* document, int finger, const std::s
 CommandPtr editObjectShapeCommand(GraspDocument* document, const ObjectShape& before, const ObjectShape& after,
                                   int serial = 0, const QString& text = {});
 
+/// The object's loads (mass, centre of mass, gravity, external wrench): the Object page, or a drag
+/// of the centre of mass on the canvas. The fingers stay where they are.
+CommandPtr editLoadCommand(GraspDocument* document, const ObjectLoad& before, const ObjectLoad& after, int serial = 0,
+                           const QString& text = {});
+
 } // namespace prehensile::widgets

@@ -171,6 +171,8 @@ bool GraspDocument::isValidRef(const GraspRef& ref) const
     case RefKind::None:
     case RefKind::Object:
         return true;
+    case RefKind::CentreOfMass:
+        return grasp_.load.mass > 0.0; // drawn, and grabbed, only when the object has a weight
     case RefKind::OutlineHandle:
         return ref.handle >= 0 &&
                ref.handle < static_cast<int>(outlineHandles(grasp_.objectShape, grasp_.objectPose).size());
@@ -303,6 +305,16 @@ bool GraspDocument::setContactPosition(const GraspRef& ref, double position)
     Contact c = contact(ref);
     c.position = position;
     return setContact(ref, c);
+}
+
+bool GraspDocument::setLoad(const ObjectLoad& load)
+{
+    if (grasp_.load == load) {
+        return false;
+    }
+    grasp_.load = load;
+    changed(false);
+    return true;
 }
 
 bool GraspDocument::setObjectShape(const ObjectShape& shape)

@@ -67,6 +67,8 @@ public:
     bool setContact(const GraspRef& ref, const Contact& value);
     bool setContactPosition(const GraspRef& ref, double position);
     bool setObjectShape(const ObjectShape& shape);
+    /// The object's mass, centre of mass, gravity and external wrench.
+    bool setLoad(const ObjectLoad& load);
     /// Replaces the whole grasp (balance forces, snap, scale the internal force); structural
     /// when the fingers, joints or contacts differ in number.
     bool replaceGrasp(const Grasp& grasp);

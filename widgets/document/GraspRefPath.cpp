@@ -16,6 +16,8 @@ GraspRef parseRefPath(const std::string& path)
         return GraspRef::object();
     case Kind::OutlineHandle:
         return GraspRef::outlineHandle(part->handle);
+    case Kind::CentreOfMass:
+        return GraspRef::centreOfMass();
     case Kind::Finger:
         return GraspRef::fingerRef(part->finger);
     case Kind::Joint:
@@ -40,6 +42,9 @@ std::string refPath(const GraspRef& ref)
         break;
     case RefKind::OutlineHandle:
         part.kind = Kind::OutlineHandle;
+        break;
+    case RefKind::CentreOfMass:
+        part.kind = Kind::CentreOfMass;
         break;
     case RefKind::Finger:
         part.kind = Kind::Finger;

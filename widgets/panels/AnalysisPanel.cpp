@@ -2,8 +2,10 @@
 
 #include "document/GraspDocument.h"
 #include "document/LayoutChecker.h"
+#include "model/PartPath.h"
 #include "panels/AnalysisFormat.h"
 #include "quality/GraspQuality.h"
+#include "quality/LoadMargin.h"
 
 #include <QHeaderView>
 #include <QLabel>
@@ -12,6 +14,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace prehensile::widgets {
 
@@ -112,7 +115,7 @@ AnalysisPanel::Scales AnalysisPanel::scalesOf(const Analysis& a, const Grasp& g)
 
 AnalysisPanel::AnalysisPanel(GraspDocument* document, QWidget* parent)
     : QWidget(parent), document_(document), banner_(new QLabel), bannerDetail_(new QLabel), reason_(new QLabel),
-      problems_(new QLabel), quality_(new QLabel), numbers_(new QWidget)
+      problems_(new QLabel), quality_(new QLabel), margin_(new QLabel), numbers_(new QWidget)
 {
     auto* outer = new QVBoxLayout(this);
     outer->setContentsMargins(0, 0, 0, 0);
@@ -147,8 +150,22 @@ AnalysisPanel::AnalysisPanel(GraspDocument* document, QWidget* parent)
                             "friction coefficient), can resist a load in every direction. Epsilon (Ferrari and "
                             "Canny): the largest load of every direction resisted with normal forces summing to "
                             "at most 1 N (L1) or each at most 1 N (L∞); moments over the object's radius of "
-                            "gyration. docs/analysis.md, Grasp quality."));
-    layout->addWidget(quality_);
+                            "gyration; both in N per N of normal force. docs/analysis.md, Grasp quality."));
+    // The measures (force closure, load margin) as one block, without spacing between its lines.
+    auto* measures = new QVBoxLayout;
+    measures->setSpacing(0);
+    measures->addWidget(quality_);
+    layout->addLayout(measures);
+    margin_->setObjectName(QStringLiteral("loadMargin"));
+    margin_->setWordWrap(true);
+    margin_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    marginHelp_ = (tr("Load margin: the largest extra force on the object, in each direction, before the first "
+                      "contact's normal force reaches zero, from the linear stiffness model (the polar curve is "
+                      "the Plots dock's Load margin tab). Where the object turns far the full energy can fail "
+                      "sooner: prehensile-cli margin --check says how far the linear model holds. "
+                      "docs/analysis.md, Load margin."));
+    margin_->setToolTip(marginHelp_);
+    measures->addWidget(margin_);
     problems_->setObjectName(QStringLiteral("problems"));
     problems_->setWordWrap(true);
     problems_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -215,6 +232,11 @@ QString AnalysisPanel::qualityText() const
     return quality_->text();
 }
 
+QString AnalysisPanel::marginText() const
+{
+    return margin_->text();
+}
+
 QString AnalysisPanel::problemsText() const
 {
     return problems_->isHidden() ? QString() : problems_->text();
@@ -247,7 +269,8 @@ void AnalysisPanel::showAnalysis()
     const GraspQuality q = graspQuality(document_->grasp());
     QString quality;
     if (q.forceClosure) {
-        quality = tr("Force closure: yes · ε L1 %1 · ε L∞ %2 (N per N of normal force)")
+        // One line: the unit (N per N of normal force) is in the tooltip.
+        quality = tr("Force closure: yes · ε L1 %1 · ε L∞ %2")
                       .arg(q.epsilonL1, 0, 'g', 3)
                       .arg(q.epsilonLInfinity ? QString::number(*q.epsilonLInfinity, 'g', 3) : tr("not computed"));
     } else {
@@ -255,6 +278,39 @@ void AnalysisPanel::showAnalysis()
     }
     if (quality_->text() != quality) {
         quality_->setText(quality);
+    }
+
+    const Grasp& g = document_->grasp();
+    // The loads themselves are on the canvas and the Object page; here what they leave.
+    QString margin;
+    const LoadMargin m = loadMargin(g, a, 360);
+    QString marginTip;
+    if (!m.ok) {
+        margin += tr("Load margin: none (the grasp is %1)").arg(QString::fromUtf8(verdictName(a.verdict)));
+    } else {
+        const auto amount = [](double value, double scale, const QString& unit) {
+            return std::isfinite(value) ? QString::number(value * scale, 'g', 3) + QStringLiteral(" ") + unit
+                                        : tr("unbounded");
+        };
+        const auto contact = [&m](int c) {
+            if (c < 0) {
+                return QString();
+            }
+            const ContactRef& r = m.contacts[static_cast<std::size_t>(c)];
+            return QString::fromStdString(contactPath(r.finger, r.joint, r.contact));
+        };
+        // One line (the panel's height is the dock column's); the contact that lets go first and
+        // the model are in the tooltip.
+        margin += tr("Load margin %1 towards %2° · moments %3 ⟲ %4 ⟳")
+                      .arg(amount(m.weakest.margin, 1.0, QStringLiteral("N")))
+                      .arg(m.weakest.angle * 180.0 / std::numbers::pi, 0, 'f', 0)
+                      .arg(amount(m.counterClockwise.margin, 1e3, QStringLiteral("N·mm")))
+                      .arg(amount(m.clockwise.margin, 1e3, QStringLiteral("N·mm")));
+        marginTip = tr("%1 lets go first under the weakest force. ").arg(contact(m.weakest.firstContact));
+    }
+    if (margin_->text() != margin) {
+        margin_->setText(margin);
+        margin_->setToolTip(marginTip + marginHelp_);
     }
 
     if (!a.valid()) {
@@ -303,7 +359,6 @@ void AnalysisPanel::showAnalysis()
                                                                                        : Verdict::Unstable);
         eigen_->item(p, 0)->setForeground(tint);
     }
-    const Grasp& g = document_->grasp();
     int joints = 0;
     for (const FingerAnalysis& f : a.fingers) {
         joints = std::max(joints, static_cast<int>(f.jointTorques.size()));

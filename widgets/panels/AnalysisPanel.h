@@ -34,6 +34,9 @@ public:
     QString problemsText() const;
     /// The force-closure line ("Force closure: yes · ε L1 ..." or "Force closure: no: why").
     QString qualityText() const;
+    /// The load margin's summary, one line: "Load margin 2.37 N towards 319° · moments ..." or
+    /// "Load margin: none (the grasp is ...)".
+    QString marginText() const;
 
     /// Sizes the numbers are shown relative to (see AnalysisFormat::number).
     struct Scales {
@@ -54,6 +57,8 @@ private:
     QLabel* reason_;
     QLabel* problems_;
     QLabel* quality_;
+    QLabel* margin_;
+    QString marginHelp_;
     QWidget* numbers_;
     QTableWidget* wrench_;
     QTableWidget* stiffness_;

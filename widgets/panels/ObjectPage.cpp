@@ -125,6 +125,59 @@ ObjectPage::ObjectPage(GraspDocument* document, QWidget* parent) : PropertyPage(
     outlineColumn->addWidget(following_);
     outerLayout()->addWidget(outlineBox_);
 
+    loadBox_ = new QGroupBox(tr("Loads"), this);
+    loadBox_->setObjectName(QStringLiteral("loadBox"));
+    auto* loadForm = new QFormLayout(loadBox_);
+    loadForm->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    loadForm->setLabelAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    // The spin boxes span what a hand carries (the file holds more; the fields keep the panel's width).
+    const FieldSpec grams{QStringLiteral("g"), 1e3, 1, -1e4, 1e6, SliderScale::Linear, 0.0, 1000.0, 1.0};
+    const FieldSpec accel{QStringLiteral("m/s²"), 1.0, 3, -1e4, 1e4, SliderScale::Linear, -20.0, 20.0, 0.1};
+    const FieldSpec newtons{QStringLiteral("N"), 1.0, 3, -1e4, 1e4, SliderScale::Linear, -10.0, 10.0, 0.05};
+    const FieldSpec newtonMm{QStringLiteral("N·mm"), 1e3, 1, -1e6, 1e6, SliderScale::Linear, -200.0, 200.0, 1.0};
+    mass_ = addField(tr("Mass"), grams, QStringLiteral("loadMass"), loadForm);
+    mass_->setToolTip(tr("The object's mass: its weight acts at the centre of mass along gravity. 0: no weight."));
+    comX_ = addField(tr("CoM x"), length, QStringLiteral("loadComX"), loadForm);
+    comY_ = addField(tr("CoM y"), length, QStringLiteral("loadComY"), loadForm);
+    comX_->setToolTip(
+        tr("The centre of mass, in the object frame; drag the quartered disc on the canvas too (Shift where it sits "
+           "on the object frame)."));
+    comY_->setToolTip(comX_->toolTip());
+    gravityX_ = addField(tr("Gravity x"), accel, QStringLiteral("loadGravityX"), loadForm);
+    gravityY_ = addField(tr("Gravity y"), accel, QStringLiteral("loadGravityY"), loadForm);
+    gravityX_->setToolTip(tr("In the base frame; (0, -9.81) m/s² by default."));
+    gravityY_->setToolTip(gravityX_->toolTip());
+    forceX_ = addField(tr("Force x"), newtons, QStringLiteral("loadForceX"), loadForm);
+    forceY_ = addField(tr("Force y"), newtons, QStringLiteral("loadForceY"), loadForm);
+    moment_ = addField(tr("Moment"), newtonMm, QStringLiteral("loadMoment"), loadForm);
+    forceX_->setToolTip(
+        tr("An external force: constant, at the object frame's origin, along the object frame's axes as "
+           "drawn, fixed in space while the object moves."));
+    forceY_->setToolTip(forceX_->toolTip());
+    moment_->setToolTip(tr("An external moment: constant, on the object, counter-clockwise positive."));
+    connect(mass_, &ValueField::edited, this,
+            [this](double v) { editLoad([v](ObjectLoad& l) { l.mass = v; }, mass_, tr("Edit mass")); });
+    connect(comX_, &ValueField::edited, this, [this](double v) {
+        editLoad([v](ObjectLoad& l) { l.centreOfMass.x() = v; }, comX_, tr("Move centre of mass"));
+    });
+    connect(comY_, &ValueField::edited, this, [this](double v) {
+        editLoad([v](ObjectLoad& l) { l.centreOfMass.y() = v; }, comY_, tr("Move centre of mass"));
+    });
+    connect(gravityX_, &ValueField::edited, this,
+            [this](double v) { editLoad([v](ObjectLoad& l) { l.gravity.x() = v; }, gravityX_, tr("Edit gravity")); });
+    connect(gravityY_, &ValueField::edited, this,
+            [this](double v) { editLoad([v](ObjectLoad& l) { l.gravity.y() = v; }, gravityY_, tr("Edit gravity")); });
+    connect(forceX_, &ValueField::edited, this, [this](double v) {
+        editLoad([v](ObjectLoad& l) { l.externalWrench.x() = v; }, forceX_, tr("Edit external force"));
+    });
+    connect(forceY_, &ValueField::edited, this, [this](double v) {
+        editLoad([v](ObjectLoad& l) { l.externalWrench.y() = v; }, forceY_, tr("Edit external force"));
+    });
+    connect(moment_, &ValueField::edited, this, [this](double v) {
+        editLoad([v](ObjectLoad& l) { l.externalWrench.z() = v; }, moment_, tr("Edit external moment"));
+    });
+    outerLayout()->addWidget(loadBox_);
+
     auto* project = new QGroupBox(tr("Project"), this);
     auto* projectForm = new QFormLayout(project);
     projectForm->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
@@ -202,6 +255,19 @@ void ObjectPage::editShape(const std::function<void(ObjectShape&)>& change, Valu
     }
 }
 
+void ObjectPage::editLoad(const std::function<void(ObjectLoad&)>& change, ValueField* field, const QString& text)
+{
+    const ObjectLoad before = document_->grasp().load;
+    ObjectLoad after = before;
+    change(after);
+    if (!accept(validateLoad(after), field)) {
+        return;
+    }
+    if (!(after == before)) {
+        document_->undoStack()->push(editLoadCommand(document_, before, after, serial(), text).release());
+    }
+}
+
 void ObjectPage::changeKind(int index)
 {
     const Grasp& g = document_->grasp();
@@ -274,6 +340,16 @@ void ObjectPage::refresh()
     if (!description_->hasFocus() && description_->toPlainText().toStdString() != g.description) {
         description_->setPlainText(QString::fromStdString(g.description));
     }
+
+    const ObjectLoad& load = g.load;
+    mass_->setValue(load.mass);
+    comX_->setValue(load.centreOfMass.x());
+    comY_->setValue(load.centreOfMass.y());
+    gravityX_->setValue(load.gravity.x());
+    gravityY_->setValue(load.gravity.y());
+    forceX_->setValue(load.externalWrench.x());
+    forceY_->setValue(load.externalWrench.y());
+    moment_->setValue(load.externalWrench.z());
 
     const ObjectShape& s = g.objectShape;
     kind_->setCurrentIndex(indexOf(s.kind));

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "model/Grasp.h"
 #include "model/ObjectShape.h"
 #include "panels/PropertyPage.h"
 
@@ -18,7 +19,8 @@ namespace prehensile::widgets {
 
 /// The object reference frame (the frame eps_o and H^fs are expressed in), the object outline
 /// (kind, sizes, placement in the object frame, the vertices of a rounded polygon), the
-/// project's name and description, and the grasp summary. Every outline edit is one undoable command; a value the core
+/// loads (mass, centre of mass, gravity, external wrench), the project's name and description, and
+/// the grasp summary. Every outline edit is one undoable command; a value the core
 /// refuses is refused at its field with the core's message.
 class ObjectPage : public PropertyPage {
     Q_OBJECT
@@ -37,6 +39,7 @@ private:
     void editVertex(int row, int column);
     void addVertex();
     void removeVertex();
+    void editLoad(const std::function<void(ObjectLoad&)>& change, ValueField* field, const QString& text);
 
     ValueField* x_;
     ValueField* y_;
@@ -55,6 +58,15 @@ private:
     QPushButton* addVertex_;
     QPushButton* removeVertex_;
     QLabel* following_;
+    QGroupBox* loadBox_;
+    ValueField* mass_;
+    ValueField* comX_;
+    ValueField* comY_;
+    ValueField* gravityX_;
+    ValueField* gravityY_;
+    ValueField* forceX_;
+    ValueField* forceY_;
+    ValueField* moment_;
     QLineEdit* projectName_;
     QPlainTextEdit* description_;
     QLabel* summary_;

@@ -80,6 +80,7 @@ void PropertiesPanel::showSelection()
     case RefKind::None:
     case RefKind::Object:
     case RefKind::OutlineHandle:
+    case RefKind::CentreOfMass:
         break;
     case RefKind::Finger:
         page = fingerPage_;

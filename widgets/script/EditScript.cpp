@@ -42,7 +42,7 @@ const std::array<ActionSpec, 19>& actions()
         {"expect",
          ScriptAction::Expect,
          {"verdict", "eigenvalue", "min", "max", "parameter", "value", "tolerance", "no_check_errors", "max_residual",
-          "modified", "grasp_valid", "banner", "force_closure", "epsilon"}},
+          "modified", "grasp_valid", "banner", "force_closure", "epsilon", "margin"}},
         {"wait", ScriptAction::Wait, {"seconds"}},
         {"autosave", ScriptAction::Autosave, {}},
     }};
@@ -286,8 +286,15 @@ ScriptStep parseStep(const json& j, const std::string& where)
                 fail(field("epsilon"), "expected \"l1\" or \"l_infinity\", got \"" + *s.epsilon + "\"");
             }
         }
-        if ((s.eigenvalue ? 1 : 0) + (s.parameter.empty() ? 0 : 1) + (s.epsilon ? 1 : 0) > 1) {
-            fail(where, "one expect bounds one of an eigenvalue, a parameter or epsilon");
+        if (has("margin")) {
+            s.margin = text(at("margin"), field("margin"));
+            if (*s.margin != "weakest" && *s.margin != "counter_clockwise" && *s.margin != "clockwise") {
+                fail(field("margin"),
+                     "expected \"weakest\", \"counter_clockwise\" or \"clockwise\", got \"" + *s.margin + "\"");
+            }
+        }
+        if ((s.eigenvalue ? 1 : 0) + (s.parameter.empty() ? 0 : 1) + (s.epsilon ? 1 : 0) + (s.margin ? 1 : 0) > 1) {
+            fail(where, "one expect bounds one of an eigenvalue, a parameter, epsilon or a margin");
         }
         if (has("min")) {
             s.minimum = number(at("min"), field("min"));
@@ -302,17 +309,20 @@ ScriptStep parseStep(const json& j, const std::string& where)
             s.tolerance = number(at("tolerance"), field("tolerance"));
         }
         const bool bounded = s.minimum || s.maximum || s.value;
-        if (bounded && !s.eigenvalue && s.parameter.empty() && !s.epsilon) {
-            fail(where, "min, max and value bound an eigenvalue, a parameter or epsilon: name one");
+        if (bounded && !s.eigenvalue && s.parameter.empty() && !s.epsilon && !s.margin) {
+            fail(where, "min, max and value bound an eigenvalue, a parameter, epsilon or a margin: name one");
         }
-        if ((s.eigenvalue || !s.parameter.empty() || s.epsilon) && !bounded) {
+        if ((s.eigenvalue || !s.parameter.empty() || s.epsilon || s.margin) && !bounded) {
             fail(where, "give min, max or value for the " + std::string(s.eigenvalue ? "eigenvalue"
                                                                         : s.epsilon  ? "epsilon"
+                                                                        : s.margin   ? "margin"
                                                                                      : "parameter"));
         }
-        if ((s.eigenvalue || s.epsilon) && s.value) {
-            fail(field("value"),
-                 std::string(s.eigenvalue ? "an eigenvalue" : "epsilon") + " is bounded with min and max");
+        if ((s.eigenvalue || s.epsilon || s.margin) && s.value) {
+            fail(field("value"), std::string(s.eigenvalue ? "an eigenvalue"
+                                             : s.epsilon  ? "epsilon"
+                                                          : "a margin") +
+                                     " is bounded with min and max");
         }
         if (has("force_closure")) {
             s.forceClosure = flag(at("force_closure"), field("force_closure"));
@@ -333,9 +343,9 @@ ScriptStep parseStep(const json& j, const std::string& where)
             s.banner = text(at("banner"), field("banner"));
         }
         if (s.verdicts.empty() && !s.eigenvalue && s.parameter.empty() && !s.noCheckErrors && !s.maxResidual &&
-            !s.modified && !s.graspValid && !s.banner && !s.forceClosure && !s.epsilon) {
+            !s.modified && !s.graspValid && !s.banner && !s.forceClosure && !s.epsilon && !s.margin) {
             fail(where, "an expect needs something to check: verdict, eigenvalue, parameter, no_check_errors, "
-                        "max_residual, modified, grasp_valid, banner, force_closure or epsilon");
+                        "max_residual, modified, grasp_valid, banner, force_closure, epsilon or margin");
         }
         break;
     }

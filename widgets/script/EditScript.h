@@ -68,6 +68,9 @@ struct ScriptStep {
     std::optional<std::string> banner;  ///< the analysis banner's text, exactly (e.g. "LAYOUT INVALID: 8 ERRORS")
     std::optional<bool> forceClosure;   ///< the grasp is force-closed (graspQuality)
     std::optional<std::string> epsilon; ///< "l1" or "l_infinity": Ferrari and Canny's epsilon, bounded by min/max
+    /// "weakest", "counter_clockwise" or "clockwise": the load margin (N, or Nm for the moments;
+    /// loadMargin, linear model), bounded by min/max; unbounded counts as infinite.
+    std::optional<std::string> margin;
 };
 
 struct EditScript {

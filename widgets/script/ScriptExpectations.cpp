@@ -7,6 +7,7 @@
 #include "mechanics/ParameterPath.h"
 #include "panels/AnalysisPanel.h"
 #include "quality/GraspQuality.h"
+#include "quality/LoadMargin.h"
 #include "window/AnalysisViews.h"
 #include "window/MainWindow.h"
 
@@ -110,6 +111,19 @@ ExpectationResult evaluateExpectations(const ScriptStep& s, MainWindow& window)
                 const auto [ok, line] = bounds(l1 ? q.epsilonL1 : *q.epsilonLInfinity, what);
                 (ok ? held : failed).push_back(line);
             }
+        }
+    }
+    if (s.margin) {
+        const std::string what = "margin " + *s.margin;
+        const LoadMargin m = loadMargin(doc->grasp(), a, 360);
+        if (!m.ok) {
+            failed.push_back(what + ": none: " + m.why);
+        } else {
+            const MarginDirection& d = *s.margin == "weakest"             ? m.weakest
+                                       : *s.margin == "counter_clockwise" ? m.counterClockwise
+                                                                          : m.clockwise;
+            const auto [ok, line] = bounds(d.margin, what);
+            (ok ? held : failed).push_back(line);
         }
     }
     if (s.noCheckErrors) {

@@ -327,12 +327,13 @@ bool ScriptRunner::drag(const ScriptStep& s)
     if (ref.isNone()) {
         return error(s, "target \"" + s.target +
                             "\" is not a part (object, fingers[i], fingers[i].joints[j], fingers[i].joints[j].end, "
-                            "fingers[i].joints[j].contacts[k], fingers[i].contacts[k], outline.handles[k])");
+                            "fingers[i].joints[j].contacts[k], fingers[i].contacts[k], outline.handles[k], "
+                            "object.centre_of_mass)");
     }
     if (!doc->isValidRef(ref)) {
         return error(s, "target \"" + s.target + "\" names no part of this grasp");
     }
-    const bool shift = s.shift || ref.kind == RefKind::LinkEnd;
+    const bool shift = s.shift || ref.kind == RefKind::LinkEnd || ref.kind == RefKind::CentreOfMass;
     // Press where the target, and nothing drawn over it, is under the mouse.
     std::optional<QPointF> press;
     GraspRef instead;

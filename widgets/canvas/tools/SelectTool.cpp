@@ -1,6 +1,7 @@
 #include "canvas/tools/SelectTool.h"
 
 #include "canvas/tools/CanvasCursors.h"
+#include "canvas/tools/MoveCentreOfMassTool.h"
 #include "canvas/tools/MoveFingerTool.h"
 #include "canvas/tools/MoveObjectTool.h"
 #include "canvas/tools/OutlineHandleTool.h"
@@ -11,6 +12,9 @@
 #include "document/GraspDocument.h"
 #include "document/Units.h"
 #include "geometry/OutlineHandles.h"
+#include "model/Validation.h"
+
+#include <Eigen/Geometry>
 
 #include <QUndoStack>
 #include <algorithm>
@@ -36,6 +40,7 @@ QCursor SelectTool::cursorFor(const GraspRef& target, const std::vector<FingerIt
     case RefKind::Object:
     case RefKind::Finger:
     case RefKind::OutlineHandle:
+    case RefKind::CentreOfMass:
         return Qt::SizeAllCursor;
     case RefKind::Joint: {
         const FingerItem::LinkShape& link = fingers.at(target.finger).links().at(target.joint);
@@ -59,6 +64,8 @@ std::unique_ptr<DragTool> SelectTool::press(const GraspRef& target, const Canvas
         return std::make_unique<MoveObjectTool>(document_, mouse);
     case RefKind::OutlineHandle:
         return std::make_unique<OutlineHandleTool>(document_, mouse, target.handle);
+    case RefKind::CentreOfMass:
+        return std::make_unique<MoveCentreOfMassTool>(document_, mouse);
     case RefKind::Finger:
         return std::make_unique<MoveFingerTool>(document_, mouse, target.finger);
     case RefKind::Joint: {
@@ -95,6 +102,18 @@ bool SelectTool::nudge(const GraspRef& selection, int dx, int dy, bool coarse, b
         const Pose2 before = g.objectPose;
         const Pose2 after{before.x + dx * lengthStep, before.y + dy * lengthStep, before.theta};
         stack->push(moveObjectCommand(document_, before, after, nudgeSerial_).release());
+        return true;
+    }
+    case RefKind::CentreOfMass: {
+        // Arrow keys move it in the base frame, as a drag does.
+        const ObjectLoad before = g.load;
+        ObjectLoad after = before;
+        after.centreOfMass += Eigen::Rotation2Dd(-g.objectPose.theta) * (lengthStep * Eigen::Vector2d(dx, dy));
+        if (!validateLoad(after).empty()) {
+            return false;
+        }
+        stack->push(
+            editLoadCommand(document_, before, after, nudgeSerial_, QObject::tr("Move centre of mass")).release());
         return true;
     }
     case RefKind::OutlineHandle: {

@@ -1,6 +1,7 @@
 #include "panels/plots/PlotsPanel.h"
 
 #include "panels/plots/EigenvaluePlot.h"
+#include "panels/plots/MarginPlot.h"
 #include "panels/plots/ModeEnergyPlot.h"
 #include "panels/plots/PlotExport.h"
 #include "panels/plots/SweepPlot.h"
@@ -17,7 +18,7 @@ namespace prehensile::widgets {
 
 PlotsPanel::PlotsPanel(GraspDocument* document, QWidget* parent)
     : QWidget(parent), tabs_(new QTabWidget(this)), eigenvalues_(new EigenvaluePlot(document)),
-      sweep_(new SweepPlot(document)), energy_(new ModeEnergyPlot(document))
+      sweep_(new SweepPlot(document)), energy_(new ModeEnergyPlot(document)), margin_(new MarginPlot(document))
 {
     setObjectName(QStringLiteral("plotsPanel"));
     auto* layout = new QVBoxLayout(this);
@@ -25,6 +26,7 @@ PlotsPanel::PlotsPanel(GraspDocument* document, QWidget* parent)
     tabs_->addTab(eigenvalues_, tr("Eigenvalues"));
     tabs_->addTab(sweep_, tr("Sweep"));
     tabs_->addTab(energy_, tr("Mode energy"));
+    tabs_->addTab(margin_, tr("Load margin"));
     layout->addWidget(tabs_, 1);
     auto* row = new QHBoxLayout;
     auto* exportButton = new QPushButton(tr("Export…"), this);
@@ -47,7 +49,7 @@ void PlotsPanel::changeEvent(QEvent* event)
 
 void PlotsPanel::restyle()
 {
-    for (QCustomPlot* plot : {eigenvalues_->plot(), sweep_->plot(), energy_->plot()}) {
+    for (QCustomPlot* plot : {eigenvalues_->plot(), sweep_->plot(), energy_->plot(), margin_->plot()}) {
         PlotExport::style(plot, palette()); // the panel's: its children may not have it yet
         plot->replot(QCustomPlot::rpQueuedReplot);
     }
@@ -61,6 +63,9 @@ QCustomPlot* PlotsPanel::currentPlot() const
     }
     if (w == sweep_) {
         return sweep_->plot();
+    }
+    if (w == margin_) {
+        return margin_->plot();
     }
     return energy_->plot();
 }

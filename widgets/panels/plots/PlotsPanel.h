@@ -8,11 +8,13 @@ class QTabWidget;
 namespace prehensile::widgets {
 
 class EigenvaluePlot;
+class MarginPlot;
 class GraspDocument;
 class ModeEnergyPlot;
 class SweepPlot;
 
-/// The Plots dock: eigenvalue bars, a parameter sweep and the energy along a mode, in tabs, each
+/// The Plots dock: eigenvalue bars, a parameter sweep, the energy along a mode and the load
+/// margin's polar curve, in tabs, each
 /// exported to PNG, SVG or PDF with the Export button.
 class PlotsPanel : public QWidget {
     Q_OBJECT
@@ -22,6 +24,7 @@ public:
     EigenvaluePlot* eigenvalues() const { return eigenvalues_; }
     SweepPlot* sweep() const { return sweep_; }
     ModeEnergyPlot* modeEnergy() const { return energy_; }
+    MarginPlot* margin() const { return margin_; }
     QTabWidget* tabs() const { return tabs_; }
     /// The plot of the tab shown.
     QCustomPlot* currentPlot() const;
@@ -43,6 +46,7 @@ private:
     EigenvaluePlot* eigenvalues_;
     SweepPlot* sweep_;
     ModeEnergyPlot* energy_;
+    MarginPlot* margin_;
 };
 
 } // namespace prehensile::widgets
