@@ -266,7 +266,9 @@ GraspQuality contactQuality(const std::vector<PlanarContact>& placed, const Eige
         matrix.col(static_cast<Eigen::Index>(k)) = q.edges[k];
     }
     const Eigen::JacobiSVD<Eigen::Matrix<double, 3, Eigen::Dynamic>> svd(matrix, Eigen::ComputeFullU);
-    if (!(svd.singularValues()(2) > tolerance)) {
+    // Fewer than three edge wrenches (one or two frictionless contacts) span a plane at most.
+    const double third = svd.singularValues().size() >= 3 ? svd.singularValues()(2) : 0.0;
+    if (!(third > tolerance)) {
         const std::string load = unresisted(svd.matrixU().col(2), rho);
         q.why = "the contact wrenches span only a plane: " + load +
                 ", nor the opposite (every contact force passes through one point, or all are parallel)";

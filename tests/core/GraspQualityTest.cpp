@@ -326,3 +326,24 @@ TEST(GraspQuality, FrictionlessEdgesAreTheAnalysisContactWrenches)
     const Grasp g = test::paperExample();
     EXPECT_NEAR(paper.characteristicLength, regionMoments(g.objectShape).radiusOfGyration(), 1e-15);
 }
+
+// One or two frictionless contacts give one or two edge wrenches: never force-closed, with the
+// load they cannot resist named (the check of a flat set read a third singular value that two
+// wrenches do not have).
+TEST(ForceClosure, OneOrTwoFrictionlessContactsAreNeverClosed)
+{
+    const PlanarContact left{{-0.01, 0.0}, {1.0, 0.0}, 0.0, {}};
+    const PlanarContact right{{0.01, 0.0}, {-1.0, 0.0}, 0.0, {}};
+    for (const std::vector<PlanarContact>& contacts :
+         {std::vector<PlanarContact>{left}, std::vector<PlanarContact>{left, right}}) {
+        const GraspQuality q = contactQuality(contacts, Eigen::Vector2d::Zero(), 0.01);
+        EXPECT_FALSE(q.forceClosure) << contacts.size();
+        EXPECT_EQ(q.epsilonL1, 0.0);
+        EXPECT_NE(q.why.find("span only a plane"), std::string::npos) << q.why;
+        EXPECT_EQ(q.edges.size(), contacts.size());
+    }
+    // With friction the antipodal pair is closed: the line between them lies in both cones.
+    const GraspQuality pinch = contactQuality(
+        {{{-0.01, 0.0}, {1.0, 0.0}, 0.5, {}}, {{0.01, 0.0}, {-1.0, 0.0}, 0.5, {}}}, Eigen::Vector2d::Zero(), 0.01);
+    EXPECT_TRUE(pinch.forceClosure) << pinch.why;
+}
