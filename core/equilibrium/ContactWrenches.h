@@ -16,6 +16,9 @@ struct ContactWrenches {
     std::vector<ContactRef> contacts;
     Eigen::Matrix<double, 3, Eigen::Dynamic> unit;
     Eigen::VectorXd normalForces; ///< the grasp's current normal forces, N
+    /// The wrench of the rolling and sticking contacts' tangential forces (f_y, fixed: balance
+    /// adjusts the normal forces only), object frame: G^fs = unit * normalForces + this - loads.
+    Eigen::Vector3d tangentialWrench = Eigen::Vector3d::Zero();
 
     int count() const { return static_cast<int>(contacts.size()); }
 };

@@ -224,7 +224,13 @@ ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
     }
     // With loads the forces must carry them: W f = the loads' wrench (G^fs = W f - it = 0). A
     // particular solution f_p (least norm) and f = f_p + N z keep that exact for every z.
-    const Eigen::Vector3d load = grasp.load.any() ? loadTerms(grasp).wrench : Eigen::Vector3d::Zero();
+    // The tangential forces of rolling and sticking contacts stay as they are: the normal forces
+    // carry what they leave.
+    const Eigen::Vector3d load =
+        (grasp.load.any() ? loadTerms(grasp).wrench : Eigen::Vector3d::Zero()) - s.w.tangentialWrench;
+    const std::string carried = s.w.tangentialWrench.isZero()
+                                    ? "the load " + loadText(load)
+                                    : "the load less the tangential forces, " + loadText(load) + ",";
     Eigen::VectorXd particular = Eigen::VectorXd::Zero(n);
     if (load != Eigen::Vector3d::Zero()) {
         Eigen::Vector3d rhs = load;
@@ -233,7 +239,7 @@ ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
         cod.setThreshold(wrenchRankTolerance);
         particular = cod.solve(rhs);
         if (!((s.scaled * particular - rhs).norm() <= 1e-9 * rhs.norm())) {
-            out.reason = "no normal forces carry the load " + loadText(load) +
+            out.reason = "no normal forces carry " + carried +
                          ": the contact normals cannot push the object in that direction at all (the contact "
                          "wrenches span " +
                          std::to_string(s.rank) + " of the 3 directions)";
@@ -253,7 +259,7 @@ ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
                 return out;
             }
             const ContactRef& ref = s.w.contacts[static_cast<std::size_t>(weakest)];
-            out.reason = "the only normal forces that carry the load " + loadText(load) + " leave " +
+            out.reason = "the only normal forces that carry " + carried + " leave " +
                          contactPath(ref.finger, ref.joint, ref.contact) + " at " + formatNumber(particular(weakest)) +
                          " N, below the minimum of " + formatNumber(options.minimumForce) +
                          " N (the contacts have no internal force to add)";
@@ -280,8 +286,7 @@ ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
             // An internal force pressing at every contact, scaled up, would carry any load in the
             // range of W: so here some contact cannot press, and none of the ways to carry the
             // load keeps every contact pressing.
-            out.reason = "no normal forces of at least " + formatNumber(options.minimumForce) + " N carry the load " +
-                         loadText(load) +
+            out.reason = "no normal forces of at least " + formatNumber(options.minimumForce) + " N carry " + carried +
                          ": every way of carrying it needs some contact to pull; add a contact that pushes against "
                          "the load";
             return out;

@@ -1,5 +1,7 @@
 #include "io/AnalysisJson.h"
 
+#include "geometry/PlacedContacts.h"
+
 #include "quality/GraspQuality.h"
 #include "quality/LoadMargin.h"
 
@@ -74,6 +76,9 @@ Json directionJson(const LoadMargin& m, const MarginDirection& d)
     }
     j["margin"] = marginValue(d.margin);
     j["first_contact"] = d.firstContact < 0 ? Json(nullptr) : Json(contactOf(m, d.firstContact));
+    if (d.slips) {
+        j["slips"] = true; // a rolling or sticking contact reaches its friction cone's edge
+    }
     return j;
 }
 
@@ -130,7 +135,7 @@ std::string marginText(const LoadMargin& m)
     std::string text = "load margin (linear model): weakest force " + marginAmount(m.weakest.margin, "N");
     if (std::isfinite(m.weakest.margin)) {
         text += " towards " + fmt(m.weakest.angle * 180.0 / std::numbers::pi, "%.0f") + " deg (base frame), " +
-                contactOf(m, m.weakest.firstContact) + " lets go first";
+                contactOf(m, m.weakest.firstContact) + (m.weakest.slips ? " slips first" : " lets go first");
     }
     text += "; moments " + marginAmount(m.counterClockwise.margin, "Nm") + " counter-clockwise, " +
             marginAmount(m.clockwise.margin, "Nm") + " clockwise";
@@ -231,6 +236,21 @@ std::string analysisToJson(const Analysis& a, const Grasp& g, int indent)
     }
     j["joint_torques"] = torques;
     j["fingers"] = fingers;
+    // The contact models, written when some contact rolls or sticks (a sliding grasp's JSON is the
+    // paper's model's, as before).
+    const std::vector<ContactModelLine> models = contactModelLines(a, g);
+    if (!models.empty()) {
+        Json contacts = Json::array();
+        for (const ContactModelLine& m : models) {
+            contacts.push_back({{"path", m.path},
+                                {"contact_model", contactModelName(m.contact->model)},
+                                {"friction", m.contact->friction},
+                                {"tangential_force", m.contact->tangentialForce},
+                                {"friction_needed", m.needed},
+                                {"slips", m.slips}});
+        }
+        j["contact_models"] = contacts;
+    }
     Json sens = Json::array();
     for (const Sensitivity& s : a.sensitivities) {
         sens.push_back({{"parameter", parameterPath(s)},
@@ -242,6 +262,29 @@ std::string analysisToJson(const Analysis& a, const Grasp& g, int indent)
     }
     j["sensitivities"] = sens;
     return j.dump(indent) + "\n";
+}
+
+std::vector<ContactModelLine> contactModelLines(const Analysis& a, const Grasp& g)
+{
+    std::vector<ContactModelLine> out;
+    for (std::size_t i = 0; i < a.fingers.size() && i < g.fingers.size(); ++i) {
+        const FingerAnalysis& f = a.fingers[i];
+        for (std::size_t c = 0; c < f.contacts.size(); ++c) {
+            ContactRef ref = f.contacts[c];
+            ref.finger = static_cast<int>(i);
+            const Contact* contact = contactAt(g, ref);
+            if (contact == nullptr || contact->model == ContactModel::Sliding) {
+                continue;
+            }
+            ContactModelLine line;
+            line.path = contactPath(ref.finger, ref.joint, ref.contact);
+            line.contact = contact;
+            line.needed = f.frictionNeeded(static_cast<Eigen::Index>(c));
+            line.slips = line.needed > contact->friction * (1.0 + 1e-12);
+            out.push_back(std::move(line));
+        }
+    }
+    return out;
 }
 
 std::string analysisToText(const Analysis& a, const Grasp& g)
@@ -277,6 +320,15 @@ std::string analysisToText(const Analysis& a, const Grasp& g)
     }
     if (!a.accuracy.warning.empty()) {
         out << "\nwarning: " << a.accuracy.warning << "\n";
+    }
+    const std::vector<ContactModelLine> models = contactModelLines(a, g);
+    if (!models.empty()) {
+        out << "\ncontacts that roll or stick (friction needed |f_t| / f_n of the coefficient):\n";
+        for (const ContactModelLine& m : models) {
+            out << "  " << m.path << ": " << contactModelName(m.contact->model)
+                << ", f_t = " << fmt(m.contact->tangentialForce) << " N, needs " << fmt(m.needed) << " of "
+                << fmt(m.contact->friction) << (m.slips ? "  SLIPS" : "") << "\n";
+        }
     }
     out << "\neigenvalues (ascending) and unit eigenvectors (x, y, zeta):\n";
     for (int p = 0; p < 3; ++p) {

@@ -4,6 +4,7 @@
 #include "model/Grasp.h"
 
 #include <string>
+#include <vector>
 
 namespace prehensile {
 
@@ -36,6 +37,18 @@ std::string layoutSummaryText(const LayoutSummary& layout);
 /// curve), wrench, stiffness, eigenvalues,
 /// eigenvectors (row p belongs to eigenvalue p), stable, verdict, reason, in_equilibrium,
 /// joint_torques, fingers (per-finger wrench, stiffness, Q), sensitivities, problems.
+/// One rolling or sticking contact of an analysis: the friction its forces need (|f_t| / f_n) and
+/// whether that is more than its coefficient (it slips).
+struct ContactModelLine {
+    std::string path;
+    const Contact* contact = nullptr; ///< into the grasp
+    double needed = 0.0;
+    bool slips = false;
+};
+
+/// The rolling and sticking contacts of the analysis, in its order; empty for a sliding grasp.
+std::vector<ContactModelLine> contactModelLines(const Analysis& analysis, const Grasp& grasp);
+
 std::string analysisToJson(const Analysis& analysis, const Grasp& grasp, int indent = 2);
 
 /// The analysis as text for people.

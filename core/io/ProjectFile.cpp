@@ -135,7 +135,8 @@ Contact readContact(const Json& value, const std::string& path)
 {
     const ObjectReader contact(value, path,
                                {"position", "side", "surface_offset", "normal_tilt", "kappa_f", "kappa_o",
-                                "kappa_o_from_outline", "surface_stiffness", "normal_force", "friction"});
+                                "kappa_o_from_outline", "surface_stiffness", "normal_force", "friction",
+                                "contact_model", "tangential_force"});
     Contact c;
     c.position = contact.number("position");
     c.side = readChoice(contact.required("side"), contact.pathOf("side"), sideNames);
@@ -148,6 +149,10 @@ Contact readContact(const Json& value, const std::string& path)
         readSurfaceStiffness(contact.required("surface_stiffness"), contact.pathOf("surface_stiffness"));
     c.normalForce = contact.number("normal_force");
     c.friction = contact.number("friction", 0.0);
+    if (const Json* model = contact.optional("contact_model")) {
+        c.model = readChoice(*model, contact.pathOf("contact_model"), contactModelNames);
+    }
+    c.tangentialForce = contact.number("tangential_force", 0.0);
     return c;
 }
 

@@ -80,6 +80,12 @@ Json contactsJson(const std::vector<Contact>& contacts)
         if (c.friction != 0.0) {
             j["friction"] = c.friction; // absent: frictionless, as every file before version 3
         }
+        if (c.model != ContactModel::Sliding) {
+            j["contact_model"] = nameOf(contactModelNames, c.model); // absent: sliding, as before version 5
+        }
+        if (c.tangentialForce != 0.0) {
+            j["tangential_force"] = c.tangentialForce;
+        }
         array.push_back(std::move(j));
     }
     return array;

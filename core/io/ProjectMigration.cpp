@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 
@@ -41,23 +42,26 @@ Json migrate1To2(Json document)
     return document;
 }
 
-/// Version 3 adds the optional per-contact key `friction`; a version 2 document has none, so every
-/// contact is frictionless as before. A version 2 document that has the key is refused.
-Json migrate2To3(Json document)
+/// Throws for the first contact (of a base or a link) that has one of `keys`: a document of
+/// version `version` cannot have them, they came with version + 1.
+void refuseContactKeys(const Json& document, std::initializer_list<const char*> keys, int version)
 {
     const Json* fingers = document.is_object() && document.contains("fingers") ? &document["fingers"] : nullptr;
     if (fingers == nullptr || !fingers->is_array()) {
-        return document;
+        return;
     }
-    const auto refuse = [](const Json& owner, const std::string& path) {
+    const auto refuse = [&](const Json& owner, const std::string& path) {
         if (!owner.is_object() || !owner.contains("contacts") || !owner["contacts"].is_array()) {
             return;
         }
         for (std::size_t k = 0; k < owner["contacts"].size(); ++k) {
             const Json& contact = owner["contacts"][k];
-            if (contact.is_object() && contact.contains("friction")) {
-                throw FieldError(path + ".contacts[" + std::to_string(k) + "].friction",
-                                 "format version 2 has no friction (it came with version 3)");
+            for (const char* key : keys) {
+                if (contact.is_object() && contact.contains(key)) {
+                    throw FieldError(path + ".contacts[" + std::to_string(k) + "]." + key,
+                                     "format version " + std::to_string(version) + " has no " + key +
+                                         " (it came with version " + std::to_string(version + 1) + ")");
+                }
             }
         }
     };
@@ -70,6 +74,13 @@ Json migrate2To3(Json document)
             }
         }
     }
+}
+
+/// Version 3 adds the optional per-contact key `friction`; a version 2 document has none, so every
+/// contact is frictionless as before. A version 2 document that has the key is refused.
+Json migrate2To3(Json document)
+{
+    refuseContactKeys(document, {"friction"}, 2);
     return document;
 }
 
@@ -95,9 +106,18 @@ Json migrate3To4(Json document)
     return document;
 }
 
+/// Version 5 adds the optional per-contact keys `contact_model` (sliding, the paper's model and the
+/// default, rolling or sticking) and `tangential_force`; a version 4 document has neither, so every
+/// contact slides as before. One that has either is refused.
+Json migrate4To5(Json document)
+{
+    refuseContactKeys(document, {"contact_model", "tangential_force"}, 4);
+    return document;
+}
+
 /// migrations[k] lifts version oldestProjectFormatVersion + k to the next one.
 constexpr std::array<Migration, projectFormatVersion - oldestProjectFormatVersion> migrations{migrate1To2, migrate2To3,
-                                                                                              migrate3To4};
+                                                                                              migrate3To4, migrate4To5};
 
 std::string unsupportedVersion(const std::string& version)
 {

@@ -14,6 +14,9 @@ inline constexpr std::string_view projectFormatName = "prehensile-grasp";
 
 inline constexpr std::array<EnumName<Side>, 2> sideNames{{{Side::Left, "left"}, {Side::Right, "right"}}};
 
+inline constexpr std::array<EnumName<ContactModel>, 3> contactModelNames{
+    {{ContactModel::Sliding, "sliding"}, {ContactModel::Rolling, "rolling"}, {ContactModel::Sticking, "sticking"}}};
+
 inline constexpr std::array<EnumName<JointType>, 2> jointTypeNames{
     {{JointType::Revolute, "revolute"}, {JointType::Prismatic, "prismatic"}}};
 

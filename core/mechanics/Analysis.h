@@ -39,7 +39,8 @@ struct AnalysisOptions {
 
 /// One finger's part of the analysis. The finger's internal coordinates w are ordered
 /// (alpha_o, alpha_f) per contact, base contacts first then link by link, then beta (one per
-/// joint, proximal first).
+/// joint, proximal first). A rolling contact's alpha_o = -alpha_f and a sticking contact's
+/// alphas are zero: their rows of Q_i follow those constraints.
 struct FingerAnalysis {
     Eigen::Vector3d wrench = Eigen::Vector3d::Zero();    ///< G_i^fs, eq. (29)
     Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero(); ///< H_i^fs, eq. (31)
@@ -49,6 +50,12 @@ struct FingerAnalysis {
     /// Column c: d(normal force of contact c) / d eps_o, N per (m, m, rad), with the finger's
     /// alpha and beta following at first order (eq. (30)): the linear model of the load margin.
     Eigen::Matrix<double, 3, Eigen::Dynamic> normalForceRates;
+    /// Column c: d(tangential force f_y of contact c) / d eps_o, likewise. Empty (3 x 0) when every
+    /// contact of the finger slides: only rolling and sticking contacts carry friction.
+    Eigen::Matrix<double, 3, Eigen::Dynamic> tangentialForceRates;
+    /// Per contact: |f_t| / f_n, the friction coefficient its forces need (0 at a sliding contact).
+    /// Empty when every contact of the finger slides.
+    Eigen::VectorXd frictionNeeded;
     int internalNegativeModes = 0; ///< negative eigenvalues of U_ww (finger unstable by itself)
 };
 
@@ -62,7 +69,8 @@ enum class ParameterKind {
 };
 
 /// dH^fs / dp = coefficient * b b^T for one parameter p, eqs. (34)-(38); coefficient is the contact's
-/// f_x (< 0) for curvatures and 1 for stiffnesses.
+/// f_x (< 0) for curvatures and 1 for stiffnesses. The same holds for every contact model
+/// (docs/analysis.md, "Contact models").
 struct Sensitivity {
     ParameterKind kind = ParameterKind::KappaObject;
     int finger = 0;

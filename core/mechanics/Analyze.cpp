@@ -107,16 +107,39 @@ struct FingerResult {
 /// Fingers up to this many variables (3 + 2 contacts + joints) are solved without the heap.
 constexpr int smallFinger = 32;
 
-/// Q_i and H_i from U_zz, eqs. (30)-(31). False when U_ww is singular (a free motion).
+/// Q_i and H_i from U_zz, eqs. (30)-(31). False when U_ww is singular (a free motion). With a
+/// basis T of the free coordinates (rolling and sticking contacts, freeCoordinateBasis) the
+/// minimisation runs over w = T w_free: U_ww becomes T^T U_ww T, U_we T^T U_we, and Q_i = -(T X)^T
+/// keeps one column per coordinate of w, the constrained ones following theirs.
 template <int MaxSize>
-bool schurComplement(const Finger& finger, const FingerJacobians& jac, int m, FingerAnalysis& out, double& rcond,
-                     FingerResult& result)
+bool schurComplement(const Finger& finger, const FingerJacobians& jac, int fullSize, const Eigen::MatrixXd* basis,
+                     FingerAnalysis& out, double& rcond, FingerResult& result)
 {
     using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MaxSize, MaxSize>;
     using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MaxSize, 1>;
     using Block = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, MaxSize, 3>;
-    Matrix u = Matrix::Zero(3 + m, 3 + m);
+    Matrix u = Matrix::Zero(3 + fullSize, 3 + fullSize);
     assembleEnergyHessianInto(finger, jac, u);
+    int m = fullSize;
+    if (basis != nullptr) {
+        const Eigen::MatrixXd& t = *basis;
+        m = static_cast<int>(t.cols());
+        Matrix reduced(3 + m, 3 + m);
+        reduced.template topLeftCorner<3, 3>() = u.template topLeftCorner<3, 3>();
+        reduced.bottomLeftCorner(m, 3) = t.transpose() * u.bottomLeftCorner(fullSize, 3);
+        reduced.topRightCorner(3, m) = reduced.bottomLeftCorner(m, 3).transpose();
+        reduced.bottomRightCorner(m, m) = t.transpose() * u.bottomRightCorner(fullSize, fullSize) * t;
+        u = reduced;
+        if (m == 0) { // every contact sticks and there is no joint: nothing follows eps
+            out.q = Eigen::MatrixXd::Zero(3, fullSize);
+            out.stiffness = u.template topLeftCorner<3, 3>();
+            out.internalNegativeModes = 0;
+            result.termSize = out.stiffness.norm();
+            result.solveRoundoff = 3.0 * result.termSize;
+            rcond = 1.0;
+            return true;
+        }
+    }
     // Jacobi scaling so that the conditioning test sees the geometry, not the units.
     Vector scale(m);
     for (int k = 0; k < m; ++k) {
@@ -170,7 +193,11 @@ bool schurComplement(const Finger& finger, const FingerJacobians& jac, int m, Fi
         out.internalNegativeModes = static_cast<int>((ldlt.vectorD().array() < 0.0).count());
         x = scale.asDiagonal() * ldlt.solve(scale.asDiagonal() * bt);
     }
-    out.q = -x.transpose(); // eq. (30): Q = -X^T
+    if (basis != nullptr) {
+        out.q = -(*basis * x).transpose(); // eq. (30) over the free coordinates
+    } else {
+        out.q = -x.transpose(); // eq. (30): Q = -X^T
+    }
     // eq. (31): H_i = U_ee + Q_i U_w e
     const Eigen::Matrix3d h = u.template topLeftCorner<3, 3>() - x.transpose().lazyProduct(bt);
     out.stiffness = 0.5 * (h + h.transpose());
@@ -202,7 +229,7 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     out.wrench = jac.wrench;
     FingerResult result;
     for (const ContactJacobian& cj : jac.contacts) {
-        result.forceSum += cj.normalForce;
+        result.forceSum += cj.normalForce + std::abs(cj.tangentialForce);
         // The eps_zeta column is (-Omega p, 1) with p the object origin seen from Lf.
         const int zetaColumn = cj.ref.joint + 1 + 2;
         result.leverArm = std::max(result.leverArm, cj.twists.col(zetaColumn).head<2>().norm());
@@ -213,14 +240,20 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
         assembleEnergyHessianInto(finger, jac, u);
         out.q.resize(3, 0);
         out.normalForceRates.resize(3, 0);
+        out.tangentialForceRates.resize(3, 0);
+        out.frictionNeeded.resize(0);
         out.stiffness = u;
         result.termSize = u.norm();
         result.solveRoundoff = 3.0 * result.termSize;
         return result;
     }
     double rcond = 0.0;
-    const bool solved = 3 + m <= smallFinger ? schurComplement<smallFinger>(finger, jac, m, out, rcond, result)
-                                             : schurComplement<Eigen::Dynamic>(finger, jac, m, out, rcond, result);
+    const bool constrained = hasConstrainedContacts(jac);
+    const Eigen::MatrixXd basis = constrained ? freeCoordinateBasis(jac, m) : Eigen::MatrixXd();
+    const Eigen::MatrixXd* free = constrained ? &basis : nullptr;
+    const bool solved = 3 + m <= smallFinger
+                            ? schurComplement<smallFinger>(finger, jac, m, free, out, rcond, result)
+                            : schurComplement<Eigen::Dynamic>(finger, jac, m, free, out, rcond, result);
     if (!solved) {
         result.singular = true;
         result.singularWhy = fingerPath(fingerIndex) +
@@ -230,11 +263,19 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     }
 
     out.normalForceRates.resize(3, nc);
+    // Friction matters only where a contact rolls or sticks: a finger whose contacts all slide
+    // leaves these empty (and costs nothing on every drag event).
+    out.tangentialForceRates.resize(3, constrained ? nc : 0);
+    out.frictionNeeded.resize(constrained ? nc : 0);
     for (int c = 0; c < nc; ++c) {
         const ContactJacobian& cj = jac.contacts[static_cast<std::size_t>(c)];
         // f = tau_p + S_p q_dp and the normal force is -f_x: its rate is -(S_p J_c [I; Q^T]) row 0.
         const Eigen::Matrix3d jm = contactDeformationJacobian(cj, out.q, nc);
         out.normalForceRates.col(c) = -(cj.surfaceStiffness.row(0) * jm).transpose();
+        if (constrained) {
+            out.tangentialForceRates.col(c) = (cj.surfaceStiffness.row(1) * jm).transpose();
+            out.frictionNeeded(c) = std::abs(cj.tangentialForce) / cj.normalForce;
+        }
     }
     if (!withSensitivities) {
         return result;
@@ -247,6 +288,9 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
         s.joint = cj.ref.joint;
         s.contact = cj.ref.contact;
         // eqs. (34)-(36): dH/dkappa_o = f_x b_o b_o^T, dH/dkappa_f = f_x b_f b_f^T
+        // Rolling and sticking contacts too: the cross term b u^T + u b^T of the general
+        // dH/dkappa vanishes by the stationarity in the free alphas (rolling) or with b (sticking),
+        // docs/analysis.md, "Contact models".
         s.kind = ParameterKind::KappaObject;
         s.coefficient = fx;
         s.direction = out.q.col(2 * c);
@@ -254,9 +298,9 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
         s.kind = ParameterKind::KappaFinger;
         s.direction = out.q.col(2 * c + 1);
         sens.push_back(s);
+        const Eigen::Matrix3d jm = contactDeformationJacobian(cj, out.q, nc);
         // dH/ds_p,rr = b b^T with b = (J_c [I; Q^T])^T e_r: the first-order surface deformation
         // per object displacement, with alpha and beta following (eq. (38), corrected).
-        const Eigen::Matrix3d jm = contactDeformationJacobian(cj, out.q, nc);
         static constexpr ParameterKind kinds[3] = {ParameterKind::SurfaceStiffnessX, ParameterKind::SurfaceStiffnessY,
                                                    ParameterKind::SurfaceStiffnessZeta};
         s.coefficient = 1.0;
@@ -346,6 +390,34 @@ void estimateAccuracy(const Grasp& grasp, double solveRoundoff, double termSize,
               "very stiff surface on a soft joint), and the Schur complement U_ee - U_ew U_ww^-1 U_we cancels";
     }
     acc.warning = std::string(head) + ": " + why;
+}
+
+/// The first rolling or sticking contact whose forces need more friction than it has, in words;
+/// nullopt if none. Such a contact slips: its model, and the equilibrium, do not hold.
+std::optional<std::string> firstSlippingContact(const Grasp& grasp, const Analysis& a)
+{
+    for (std::size_t i = 0; i < a.fingers.size(); ++i) {
+        const FingerAnalysis& f = a.fingers[i];
+        for (std::size_t c = 0; c < f.contacts.size(); ++c) {
+            const ContactRef& ref = f.contacts[c];
+            const Finger& finger = grasp.fingers[i];
+            const Contact& contact = ref.joint < 0 ? finger.baseContacts[static_cast<std::size_t>(ref.contact)]
+                                                   : finger.joints[static_cast<std::size_t>(ref.joint)]
+                                                         .link.contacts[static_cast<std::size_t>(ref.contact)];
+            if (contact.model == ContactModel::Sliding) {
+                continue;
+            }
+            const double need = f.frictionNeeded(static_cast<Eigen::Index>(c));
+            // The ratio of two stored numbers: a need equal to the coefficient holds.
+            if (need > contact.friction * (1.0 + 1e-12)) {
+                return contactPath(static_cast<int>(i), ref.joint, ref.contact) + ": its tangential force " +
+                       formatNumber(contact.tangentialForce) + " N needs friction " + formatNumber(need) +
+                       " (|f_t| / f_n), more than its coefficient " + formatNumber(contact.friction) +
+                       ": the contact slips and the " + contactModelName(contact.model) + " equilibrium does not hold";
+            }
+        }
+    }
+    return std::nullopt;
 }
 
 /// The first finger result or sensitivity that is not finite, as a problem; nullopt if none.
@@ -459,7 +531,13 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
     // The sign of lambda_1 is known when the rounding bound is below |lambda_1|; a zero within
     // tolerance is known when the bound is below the tolerance.
     const bool resolved = a.accuracy.stiffnessError < std::max(std::abs(lambdaMin), tolLambda);
-    if (!a.inEquilibrium) {
+    const std::optional<std::string> slip = firstSlippingContact(grasp, a);
+    // A contact outside its friction cone is told first: with its forces as they are its rolling or
+    // sticking cannot hold, balanced or not (a larger normal force may make it hold).
+    if (slip) {
+        a.verdict = Verdict::NotInEquilibrium;
+        a.reason = *slip;
+    } else if (!a.inEquilibrium) {
         a.verdict = Verdict::NotInEquilibrium;
         a.reason = "G^fs = (" + formatNumber(a.wrench.x()) + " N, " + formatNumber(a.wrench.y()) + " N, " +
                    formatNumber(a.wrench.z()) + " Nm) is not zero: the contact forces do not balance" +

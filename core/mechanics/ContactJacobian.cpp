@@ -26,6 +26,8 @@ void fillContact(ContactJacobian& cj, const Contact& contact, const Transform2& 
                  const JointFrames& frames, const Finger& finger, int linkJoint, int contactCount)
 {
     cj.normalForce = contact.normalForce;
+    cj.tangentialForce = contact.tangentialForce;
+    cj.model = contact.model;
     cj.surfaceStiffness = contact.surfaceStiffness;
     const int joints = linkJoint + 1; // joints 0..linkJoint move this contact
     cj.count = joints + 5;
@@ -80,15 +82,16 @@ FingerJacobians fingerJacobians(const Finger& finger, const Transform2& objectPo
         cj.alphaIndex = 2 * c;
         fillContact(cj, contact, lf, objectPose, frames, finger, joint, contactCount);
         const double fx = -contact.normalForce;
-        // eq. (29): G_i = sum W f, i.e. U_eps = J_eps^T tau_p with tau_p = (f_x, 0, 0)
+        const double fy = contact.tangentialForce;
+        // eq. (29): G_i = sum W f, i.e. U_eps = J_eps^T tau_p with tau_p = (f_x, f_y, 0)
         const int joints = joint + 1;
         for (int e = 0; e < 3; ++e) {
-            out.wrench(e) += fx * cj.twists(0, joints + e);
+            out.wrench(e) += fx * cj.twists(0, joints + e) + fy * cj.twists(1, joints + e);
         }
         // eq. (27): tau_a,k = -tau_p^T J_beta_k, so that dU/dbeta_k = 0
         for (int col = 0; col < joints; ++col) {
             const int k = cj.index[static_cast<std::size_t>(col)] - (3 + 2 * contactCount);
-            out.jointTorques(k) -= fx * cj.twists(0, col);
+            out.jointTorques(k) -= fx * cj.twists(0, col) + fy * cj.twists(1, col);
         }
         ++c;
     };
@@ -122,6 +125,46 @@ Eigen::Matrix3d contactDeformationJacobian(const ContactJacobian& cj, const Eige
         }
     }
     return jm;
+}
+
+bool hasConstrainedContacts(const FingerJacobians& jac)
+{
+    for (const ContactJacobian& cj : jac.contacts) {
+        if (cj.model != ContactModel::Sliding) {
+            return true;
+        }
+    }
+    return false;
+}
+
+Eigen::MatrixXd freeCoordinateBasis(const FingerJacobians& jac, int m)
+{
+    const int nc = static_cast<int>(jac.contacts.size());
+    int free = m - 2 * nc;
+    for (const ContactJacobian& cj : jac.contacts) {
+        free += cj.model == ContactModel::Sliding ? 2 : cj.model == ContactModel::Rolling ? 1 : 0;
+    }
+    Eigen::MatrixXd t = Eigen::MatrixXd::Zero(m, free);
+    int col = 0;
+    for (const ContactJacobian& cj : jac.contacts) {
+        switch (cj.model) {
+        case ContactModel::Sliding:
+            t(cj.alphaIndex, col++) = 1.0;
+            t(cj.alphaIndex + 1, col++) = 1.0;
+            break;
+        case ContactModel::Rolling:
+            // Equal arc lengths along both surfaces; the frames' y axes are opposite.
+            t(cj.alphaIndex, col) = -1.0;
+            t(cj.alphaIndex + 1, col++) = 1.0;
+            break;
+        case ContactModel::Sticking:
+            break;
+        }
+    }
+    for (int k = 2 * nc; k < m; ++k) {
+        t(k, col++) = 1.0;
+    }
+    return t;
 }
 
 } // namespace prehensile

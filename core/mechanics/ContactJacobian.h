@@ -20,8 +20,10 @@ struct ContactJacobian {
     using Columns = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, maxColumns>;
 
     ContactRef ref;
-    int alphaIndex = 0;       ///< index of alpha_o in w (alpha_f is the next one)
-    double normalForce = 0.0; ///< -f_x > 0
+    int alphaIndex = 0;           ///< index of alpha_o in w (alpha_f is the next one)
+    double normalForce = 0.0;     ///< -f_x > 0
+    double tangentialForce = 0.0; ///< f_y, rolling and sticking contacts only
+    ContactModel model = ContactModel::Sliding;
     Eigen::Matrix3d surfaceStiffness = Eigen::Matrix3d::Identity();
     Columns twists;                      ///< 3 x count, in product order
     std::array<int, maxColumns> index{}; ///< z index of each column
@@ -34,7 +36,8 @@ struct FingerJacobians {
     Eigen::VectorXd jointTorques;                     ///< tau_a, eq. (27)
 };
 
-/// Contact Jacobians of a finger in its drawn configuration, with G_i and the joint torques.
+/// Contact Jacobians of a finger in its drawn configuration, with G_i and the joint torques
+/// (eqs. (27), (29) with tau_p = (f_x, f_y, 0): f_y is a rolling or sticking contact's friction).
 FingerJacobians fingerJacobians(const Finger& finger, const Transform2& objectPose);
 
 /// Adds U_zz (eq. (24), Appendix B in general form) of the finger to u ((3 + w) square):
@@ -48,16 +51,19 @@ template <class Matrix> void assembleEnergyHessianInto(const Finger& finger, con
     for (const ContactJacobian& cj : jac.contacts) {
         const int count = cj.count;
         const ContactJacobian::Columns sj = cj.surfaceStiffness.lazyProduct(cj.twists);
-        // Pre-force term: tau_p^T d2 q_dp / dz_a dz_b = -f_x omega_a v_y,b for a before b, from
-        // the second-order expansion of the product of exponentials (q_dp ~ (A_02, A_12, A_10)).
+        // Pre-force term: tau_p^T d2 q_dp / dz_a dz_b = omega_a (-f_x v_y,b + f_y v_x,b) for a
+        // before b, from the second-order expansion of the product of exponentials
+        // (q_dp ~ (A_02, A_12, A_10)); f_y = 0 but at rolling and sticking contacts.
         const double force = cj.normalForce; // -f_x
+        const double shear = cj.tangentialForce;
         for (int a = 0; a < count; ++a) {
             const int ia = cj.index[static_cast<std::size_t>(a)];
-            const double omegaA = force * cj.twists(2, a);
+            const double omegaA = cj.twists(2, a);
             for (int b = a; b < count; ++b) {
                 const int ib = cj.index[static_cast<std::size_t>(b)];
                 // J^T S_p J + pre-force term
-                const double value = cj.twists.col(a).dot(sj.col(b)) + omegaA * cj.twists(1, b);
+                const double value =
+                    cj.twists.col(a).dot(sj.col(b)) + omegaA * (force * cj.twists(1, b) + shear * cj.twists(0, b));
                 u(ia, ib) += value;
                 if (b != a) {
                     u(ib, ia) += value;
@@ -74,5 +80,14 @@ template <class Matrix> void assembleEnergyHessianInto(const Finger& finger, con
 /// J_c [I; Q^T]: the first-order surface deformation of the contact per object displacement,
 /// with the finger's alpha and beta following it (row r gives b_sp for S_p(r, r)).
 Eigen::Matrix3d contactDeformationJacobian(const ContactJacobian& cj, const Eigen::MatrixXd& q, int contactCount);
+
+/// Whether any contact of the finger rolls or sticks: its w then has constrained coordinates.
+bool hasConstrainedContacts(const FingerJacobians& jac);
+
+/// The free coordinates of a finger's w (docs/analysis.md, "Contact models"): w = T w_free, with one
+/// column of T per free coordinate. A sliding contact keeps alpha_o and alpha_f, a rolling one
+/// keeps one coordinate r with alpha_o = -r and alpha_f = r, a sticking one none; every beta is
+/// free. m = dim w.
+Eigen::MatrixXd freeCoordinateBasis(const FingerJacobians& jac, int m);
 
 } // namespace prehensile

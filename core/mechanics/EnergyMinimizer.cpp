@@ -23,6 +23,12 @@ MinimizeResult minimizeFingerEnergy(const FingerEnergyFunction& f, const Eigen::
     Eigen::VectorXd g;
     Eigen::MatrixXd h;
     Eigen::VectorXd w = start;
+    if (f.constrained()) {
+        // Onto the constraints (the columns of T have disjoint supports, so T^T T is diagonal).
+        const Eigen::MatrixXd& t = f.freeBasis();
+        const Eigen::VectorXd norms = t.colwise().squaredNorm().transpose();
+        w = t * (t.transpose() * start).cwiseQuotient(norms);
+    }
     Eigen::VectorXd scale(m);
     Eigen::VectorXd trial(m);
     double previousDecrement = -1.0;
@@ -36,29 +42,38 @@ MinimizeResult minimizeFingerEnergy(const FingerEnergyFunction& f, const Eigen::
         }
         r.w = w;
         r.energy = e;
-        r.gradient = g.tail(m);
         r.iterations = it;
-        if (m == 0) {
+        // Newton over the free coordinates w = T w_free (rolling and sticking contacts).
+        const Eigen::MatrixXd& basis = f.freeBasis();
+        const Eigen::Index mf = basis.cols();
+        const Eigen::VectorXd gf = f.constrained() ? Eigen::VectorXd(basis.transpose() * g.tail(m)) : g.tail(m);
+        r.gradient = f.constrained() ? Eigen::VectorXd(basis * gf) : gf;
+        if (mf == 0) {
             r.converged = true;
             return r;
         }
+        const Eigen::MatrixXd hf = f.constrained()
+                                       ? Eigen::MatrixXd(basis.transpose() * h.bottomRightCorner(m, m) * basis)
+                                       : Eigen::MatrixXd(h.bottomRightCorner(m, m));
         // Jacobi scaling: alpha (m) and beta (rad or m) on one footing.
-        for (int k = 0; k < m; ++k) {
-            const double d = std::abs(h(3 + k, 3 + k));
+        scale.resize(mf);
+        for (Eigen::Index k = 0; k < mf; ++k) {
+            const double d = std::abs(hf(k, k));
             scale(k) = d > 0.0 ? 1.0 / std::sqrt(d) : 1.0;
         }
-        Eigen::MatrixXd hs = scale.asDiagonal() * h.bottomRightCorner(m, m) * scale.asDiagonal();
-        const Eigen::VectorXd gs = scale.cwiseProduct(r.gradient);
+        Eigen::MatrixXd hs = scale.asDiagonal() * hf * scale.asDiagonal();
+        const Eigen::VectorXd gs = scale.cwiseProduct(gf);
         Eigen::LLT<Eigen::MatrixXd> llt(hs);
         for (double shift = 1e-10; llt.info() != Eigen::Success && shift < 1e10; shift *= 10.0) {
-            llt.compute(hs + shift * Eigen::MatrixXd::Identity(m, m)); // Levenberg-Marquardt shift
+            llt.compute(hs + shift * Eigen::MatrixXd::Identity(mf, mf)); // Levenberg-Marquardt shift
         }
         if (llt.info() != Eigen::Success) {
             r.message = "the finger Hessian U_ww cannot be made positive definite";
             return r;
         }
-        const Eigen::VectorXd step = -scale.cwiseProduct(llt.solve(gs));
-        const double decrement = -r.gradient.dot(step);
+        const Eigen::VectorXd stepFree = -scale.cwiseProduct(llt.solve(gs));
+        const Eigen::VectorXd step = f.constrained() ? Eigen::VectorXd(basis * stepFree) : stepFree;
+        const double decrement = -gf.dot(stepFree);
         r.decrement = decrement;
         if (decrement <= tolerance) {
             r.converged = true;

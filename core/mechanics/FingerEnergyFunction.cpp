@@ -38,11 +38,12 @@ FingerEnergyFunction::FingerEnergyFunction(const Grasp& grasp, int fingerIndex)
         t.kappaObject = c.kappaObject;
         t.kappaFinger = c.kappaFinger;
         t.surfaceStiffness = c.surfaceStiffness;
-        t.preForce = Eigen::Vector3d(-c.normalForce, 0.0, 0.0);
+        t.preForce = Eigen::Vector3d(-c.normalForce, c.tangentialForce, 0.0);
         t.onLink = contactFrameOnLink(c);
         t.objectContact = objectInverse * lfDrawn * flip; // eq. (16)
         contacts_.push_back(t);
-        energyScale_ += c.normalForce * c.normalForce / std::max(c.surfaceStiffness(0, 0), 1e-300);
+        energyScale_ += c.normalForce * c.normalForce / std::max(c.surfaceStiffness(0, 0), 1e-300) +
+                        c.tangentialForce * c.tangentialForce / std::max(c.surfaceStiffness(1, 1), 1e-300);
     };
     for (std::size_t k = 0; k < finger.baseContacts.size(); ++k) {
         addContact(finger.baseContacts[k], -1, drawn.baseContacts[k]);
@@ -68,6 +69,33 @@ FingerEnergyFunction::FingerEnergyFunction(const Grasp& grasp, int fingerIndex)
     if (!(energyScale_ > 0.0)) {
         energyScale_ = 1.0;
     }
+    constrained_ = hasConstrainedContacts(jac);
+    const int m = internalSize();
+    freeBasis_ = constrained_ ? freeCoordinateBasis(jac, m) : Eigen::MatrixXd::Identity(m, m);
+}
+
+bool FingerEnergyFunction::condense(const Eigen::MatrixXd& h, Eigen::Matrix3d& reduced, Eigen::MatrixXd* q) const
+{
+    const int m = internalSize();
+    reduced = h.topLeftCorner<3, 3>();
+    if (q != nullptr) {
+        q->setZero(3, m);
+    }
+    const Eigen::MatrixXd& t = freeBasis_;
+    if (t.cols() == 0) {
+        return true;
+    }
+    const Eigen::MatrixXd hww = constrained_ ? Eigen::MatrixXd(t.transpose() * h.bottomRightCorner(m, m) * t)
+                                             : Eigen::MatrixXd(h.bottomRightCorner(m, m));
+    const Eigen::MatrixXd hwe = constrained_ ? Eigen::MatrixXd(t.transpose() * h.bottomLeftCorner(m, 3))
+                                             : Eigen::MatrixXd(h.bottomLeftCorner(m, 3));
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(hww);
+    const Eigen::MatrixXd x = ldlt.solve(hwe);
+    reduced -= hwe.transpose() * x;
+    if (q != nullptr) {
+        *q = constrained_ ? Eigen::MatrixXd(-(t * x).transpose()) : Eigen::MatrixXd(-x.transpose());
+    }
+    return ldlt.info() == Eigen::Success && (ldlt.vectorD().array() > 0.0).all();
 }
 
 double FingerEnergyFunction::evaluate(const Eigen::Vector3d& eps, const Eigen::VectorXd& w, Eigen::VectorXd* gradient,

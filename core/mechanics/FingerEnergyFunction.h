@@ -42,6 +42,19 @@ public:
     double evaluate(const Eigen::Vector3d& eps, const Eigen::VectorXd& w, Eigen::VectorXd* gradient = nullptr,
                     Eigen::MatrixXd* hessian = nullptr, Eigen::Matrix3Xd* forces = nullptr) const;
 
+    /// Whether a contact rolls or sticks, so that only some w are free (ContactModel).
+    bool constrained() const { return constrained_; }
+    /// w = T w_free (freeCoordinateBasis in ContactJacobian.h): dim w x dim w_free; the identity
+    /// when nothing is constrained. Rolling and sticking are holonomic in the plane (equal arc
+    /// lengths, fixed material points), so the same T holds for large motions.
+    const Eigen::MatrixXd& freeBasis() const { return freeBasis_; }
+
+    /// The finger's part of the reduced Hessian at an energy minimum, from a Hessian h of evaluate:
+    /// U_ee - U_ew T (T^T U_ww T)^-1 T^T U_we, and, with q given, Q = -(T (T^T U_ww T)^-1 T^T U_we)^T
+    /// (3 x dim w, eq. (30)). False when T^T U_ww T is not positive definite (then reduced is
+    /// the Schur complement still, but no minimum exists).
+    bool condense(const Eigen::MatrixXd& h, Eigen::Matrix3d& reduced, Eigen::MatrixXd* q = nullptr) const;
+
     /// A typical size of the finger's spring energies, sum of f^2 / S_p,xx and tau_a^2 / s_a (J),
     /// for relative tolerances; never zero.
     double energyScale() const { return energyScale_; }
@@ -52,7 +65,7 @@ private:
         double kappaObject = 0.0;         ///< kappa_o, 1/m
         double kappaFinger = 0.0;         ///< kappa_f, 1/m
         Eigen::Matrix3d surfaceStiffness; ///< S_p
-        Eigen::Vector3d preForce;         ///< tau_p = (f_x, 0, 0), f_x < 0, eq. (26)
+        Eigen::Vector3d preForce;         ///< tau_p = (f_x, f_y, 0), f_x < 0, eq. (26)
         Transform2 onLink;                ///< Lf in the frame of its link (or of the base)
         Transform2 objectContact;         ///< ^oA_Lo, eq. (16), from the drawn configuration
     };
@@ -69,6 +82,8 @@ private:
     std::vector<ContactTerm> contacts_;
     std::vector<JointTerm> joints_;
     double energyScale_ = 1.0;
+    bool constrained_ = false;
+    Eigen::MatrixXd freeBasis_;
 };
 
 } // namespace prehensile

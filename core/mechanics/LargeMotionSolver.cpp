@@ -25,16 +25,18 @@ LargeMotionSolver::LargeMotionSolver(const Grasp& grasp, const MinimizeOptions& 
         f.evaluate(Eigen::Vector3d::Zero(), Eigen::VectorXd::Zero(m), &g, &h);
         Eigen::MatrixXd q = Eigen::MatrixXd::Zero(3, m);
         if (m > 0) {
-            // eq. (30): Q_i = -U_eps,w U_ww^-1, defined when U_ww is positive definite.
-            const Eigen::LDLT<Eigen::MatrixXd> ldlt(h.bottomRightCorner(m, m));
-            const bool positive = ldlt.info() == Eigen::Success && (ldlt.vectorD().array() > 0.0).all();
+            // eq. (30): Q_i = -U_eps,w U_ww^-1 over the free coordinates, defined when U_ww is
+            // positive definite there.
+            Eigen::Matrix3d reduced;
+            Eigen::MatrixXd rates;
+            const bool positive = f.condense(h, reduced, &rates);
             if (!positive && problem_.empty()) {
                 problem_ = fingerPath(static_cast<int>(i)) +
                            ": U_ww is not positive definite, so the finger's (alpha, beta) have no energy minimum "
                            "(the finger is unstable by itself or has a free motion)";
             }
             if (positive) {
-                q = -ldlt.solve(h.bottomLeftCorner(m, 3)).transpose();
+                q = rates;
             }
         }
         q_.push_back(q);

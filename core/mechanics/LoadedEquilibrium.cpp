@@ -67,8 +67,9 @@ Evaluation evaluate(const Grasp& grasp, const LargeMotionSolver& solver, const E
             continue;
         }
         // The reduced Hessian: U_ee - U_ew U_ww^-1 U_we (the fingers follow eps at their minimum).
-        const Eigen::LDLT<Eigen::MatrixXd> ldlt(h.bottomRightCorner(m, m));
-        e.hessian += h.topLeftCorner<3, 3>() - h.topRightCorner(3, m) * ldlt.solve(h.bottomLeftCorner(m, 3));
+        Eigen::Matrix3d reduced;
+        solver.energy(i).condense(h, reduced);
+        e.hessian += reduced;
     }
     e.displacement = r.displacement;
     e.ok = true;
@@ -170,6 +171,7 @@ LoadedEquilibrium loadedEquilibrium(const Grasp& grasp, const Analysis& analysis
     out.eps = eps;
     out.displacement = e.displacement;
     std::vector<double> forces;
+    std::vector<double> shear;
     for (int i = 0; i < solver.fingerCount(); ++i) {
         const FingerDisplacement& d = e.displacement[static_cast<std::size_t>(i)];
         Eigen::VectorXd w(d.alpha.size() + d.beta.size());
@@ -178,9 +180,11 @@ LoadedEquilibrium loadedEquilibrium(const Grasp& grasp, const Analysis& analysis
         solver.energy(i).evaluate(eps, w, nullptr, nullptr, &f);
         for (Eigen::Index c = 0; c < f.cols(); ++c) {
             forces.push_back(-f(0, c));
+            shear.push_back(f(1, c));
         }
     }
     out.normalForces = Eigen::Map<const Eigen::VectorXd>(forces.data(), static_cast<Eigen::Index>(forces.size()));
+    out.tangentialForces = Eigen::Map<const Eigen::VectorXd>(shear.data(), static_cast<Eigen::Index>(shear.size()));
     out.ok = true;
     return out;
 }

@@ -16,9 +16,10 @@ struct LoadedEquilibrium {
     std::string message;                           ///< why there is none; empty when ok
     Eigen::Vector3d eps = Eigen::Vector3d::Zero(); ///< object displacement at the minimum (m, m, rad)
     std::vector<FingerDisplacement> displacement;  ///< per finger (alpha, beta) at the minimum
-    Eigen::VectorXd normalForces;  ///< -f_x of every contact at the minimum, N, in the order of the analysis
-    double relativeGradient = 0.0; ///< |dE/deps| left, relative to the forces (N, and N per lever arm)
-    int iterations = 0;            ///< Newton steps on eps
+    Eigen::VectorXd normalForces;     ///< -f_x of every contact at the minimum, N, in the order of the analysis
+    Eigen::VectorXd tangentialForces; ///< f_y of every contact at the minimum, N, likewise
+    double relativeGradient = 0.0;    ///< |dE/deps| left, relative to the forces (N, and N per lever arm)
+    int iterations = 0;               ///< Newton steps on eps
 };
 
 /// The minimum of E(eps) = sum_i min_w U_iq(eps, w) + V(eps) - applied . eps near eps = 0: the

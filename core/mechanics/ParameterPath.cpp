@@ -121,7 +121,7 @@ bool resolveContact(PathWalker& walk, Contact& c, ParameterResolution& out)
     const PathPart* p = walk.next();
     static constexpr const char* fieldsHelp =
         "(allowed: \"position\", \"surface_offset\", \"normal_tilt\", \"kappa_f\", \"kappa_o\", \"normal_force\", "
-        "\"friction\", \"surface_stiffness\")";
+        "\"friction\", \"tangential_force\", \"surface_stiffness\")";
     if (p == nullptr) {
         return walk.fail(std::string("expected a contact parameter ") + fieldsHelp);
     }
@@ -136,7 +136,7 @@ bool resolveContact(PathWalker& walk, Contact& c, ParameterResolution& out)
     const Field fields[] = {{"position", &c.position, "m"},        {"surface_offset", &c.surfaceOffset, "m"},
                             {"normal_tilt", &c.normalTilt, "rad"}, {"kappa_f", &c.kappaFinger, "1/m"},
                             {"kappa_o", &c.kappaObject, "1/m"},    {"normal_force", &c.normalForce, "N"},
-                            {"friction", &c.friction, "1"}};
+                            {"friction", &c.friction, "1"},        {"tangential_force", &c.tangentialForce, "N"}};
     for (const Field& f : fields) {
         if (p->key == f.key) {
             out.ref = ParameterRef(f.entry, nullptr, p->key == "kappa_o" ? &c.kappaObjectFromOutline : nullptr);

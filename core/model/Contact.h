@@ -7,6 +7,29 @@ namespace prehensile {
 /// Which side of the link axis a contact's surface lies on, seen looking along the link.
 enum class Side { Left, Right };
 
+/// How the two surfaces may move against each other at a contact (docs/analysis.md, "Contact
+/// models"). alpha_o and alpha_f are the arc lengths the contact point moves along the object and
+/// the link surface (eqs. (14)-(15)), each in its own contact frame, whose y axes are opposite.
+enum class ContactModel {
+    Sliding, ///< the paper's: alpha_o and alpha_f are free (frictionless sliding)
+    Rolling, ///< no slip: the contact point moves equally along both surfaces, alpha_o = -alpha_f
+    Sticking ///< no relative motion along the surfaces: alpha_o = alpha_f = 0
+};
+
+/// "sliding", "rolling", "sticking": the words of the project file.
+inline const char* contactModelName(ContactModel m)
+{
+    switch (m) {
+    case ContactModel::Rolling:
+        return "rolling";
+    case ContactModel::Sticking:
+        return "sticking";
+    case ContactModel::Sliding:
+        break;
+    }
+    return "sliding";
+}
+
 /// One contact between a link surface and the object (SI units).
 ///
 /// The finger contact frame Lf sits on the link surface: its x axis is the outward normal of
@@ -31,13 +54,18 @@ struct Contact {
     /// stiffness analysis is the paper's sliding model whatever it is; the grasp's force closure
     /// and quality (GraspQuality.h) use it: the contact can push anywhere in its friction cone.
     double friction = 0.0;
+    ContactModel model = ContactModel::Sliding;
+    /// f_t: the tangential (friction) force the link applies, N, along the y axis of Lf. A sliding
+    /// contact carries none; a rolling or sticking one may, up to friction * normalForce.
+    double tangentialForce = 0.0;
 
     friend bool operator==(const Contact& a, const Contact& b)
     {
         return a.position == b.position && a.side == b.side && a.surfaceOffset == b.surfaceOffset &&
                a.normalTilt == b.normalTilt && a.kappaFinger == b.kappaFinger && a.kappaObject == b.kappaObject &&
                a.surfaceStiffness == b.surfaceStiffness && a.normalForce == b.normalForce &&
-               a.kappaObjectFromOutline == b.kappaObjectFromOutline && a.friction == b.friction;
+               a.kappaObjectFromOutline == b.kappaObjectFromOutline && a.friction == b.friction && a.model == b.model &&
+               a.tangentialForce == b.tangentialForce;
     }
 };
 

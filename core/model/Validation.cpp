@@ -67,6 +67,7 @@ std::vector<GraspProblem> validateContact(const Contact& c, const std::string& p
     requireFinite(out, path + ".kappa_o", c.kappaObject);
     requireFinite(out, path + ".normal_force", c.normalForce);
     requireFinite(out, path + ".friction", c.friction);
+    requireFinite(out, path + ".tangential_force", c.tangentialForce);
     bool stiffnessFinite = true;
     for (int r = 0; r < 3; ++r) {
         for (int k = 0; k < 3; ++k) {
@@ -90,6 +91,16 @@ std::vector<GraspProblem> validateContact(const Contact& c, const std::string& p
     if (c.friction < 0.0 || c.friction > maxFriction) {
         add(out, ProblemKind::InvalidValue, path + ".friction",
             "expected a friction coefficient from 0 (frictionless) to 1000, got " + formatNumber(c.friction));
+    } else if (c.model != ContactModel::Sliding && !(c.friction > 0.0)) {
+        add(out, ProblemKind::InvalidValue, path + ".friction",
+            std::string("a ") + contactModelName(c.model) +
+                " contact holds only by friction: expected a friction coefficient > 0, got " +
+                formatNumber(c.friction) + " (or make it a sliding contact)");
+    }
+    if (c.model == ContactModel::Sliding && c.tangentialForce != 0.0) {
+        add(out, ProblemKind::InvalidValue, path + ".tangential_force",
+            "a sliding contact is frictionless and carries no tangential force, got " +
+                formatNumber(c.tangentialForce) + " N (make it a rolling or sticking contact)");
     }
     const Eigen::Matrix3d& s = c.surfaceStiffness;
     if ((s - s.transpose()).cwiseAbs().maxCoeff() > spdTolerance * s.cwiseAbs().maxCoeff()) {
@@ -155,7 +166,11 @@ bool finite(double v)
 bool contactLooksValid(const Contact& c)
 {
     if (!(finite(c.position) && finite(c.surfaceOffset) && finite(c.normalTilt) && finite(c.kappaFinger) &&
-          finite(c.kappaObject) && finite(c.normalForce) && finite(c.friction) && c.surfaceStiffness.allFinite())) {
+          finite(c.kappaObject) && finite(c.normalForce) && finite(c.friction) && finite(c.tangentialForce) &&
+          c.surfaceStiffness.allFinite())) {
+        return false;
+    }
+    if (c.model == ContactModel::Sliding ? c.tangentialForce != 0.0 : !(c.friction > 0.0)) {
         return false;
     }
     if (c.surfaceOffset < 0.0 || !(c.normalForce > 0.0) || c.friction < 0.0 || c.friction > maxFriction ||

@@ -37,6 +37,34 @@ MarginDirection LoadMargin::along(const Eigen::Vector3d& wrench) const
             if (lambda < d.margin * (1.0 - tieTolerance)) {
                 d.margin = lambda;
                 d.firstContact = static_cast<int>(c);
+                d.slips = false;
+            }
+        }
+    }
+    if (tangentialRates.rows() != rates.size()) {
+        return d;
+    }
+    // Rolling and sticking contacts slip where |f_t + lambda b| = mu (f_n + lambda a): on the
+    // cone's edge f_t = mu f_n or f_t = -mu f_n, whichever the load drives f_t towards first.
+    const Eigen::VectorXd shear = tangentialRates * wrench;
+    const double shearNoise = 1e-12 * (shear.cwiseAbs().maxCoeff() + rates.cwiseAbs().maxCoeff());
+    for (Eigen::Index c = 0; c < rates.size(); ++c) {
+        const double mu = friction(c);
+        if (!(mu >= 0.0)) {
+            continue;
+        }
+        const double fn = normalForces(c);
+        const double ft = tangentialForces(c);
+        for (const double sign : {1.0, -1.0}) {
+            // sign (f_t + lambda b) = mu (f_n + lambda a)
+            const double closing = sign * shear(c) - mu * rates(c);
+            if (closing > shearNoise) {
+                const double lambda = std::max(0.0, mu * fn - sign * ft) / closing;
+                if (lambda < d.margin * (1.0 - tieTolerance)) {
+                    d.margin = lambda;
+                    d.firstContact = static_cast<int>(c);
+                    d.slips = true;
+                }
             }
         }
     }
@@ -58,7 +86,10 @@ LoadMargin loadMargin(const Grasp& grasp, const Analysis& analysis, int directio
     }
     out.contacts.reserve(static_cast<std::size_t>(count));
     out.normalForces.resize(count);
+    out.tangentialForces.resize(count);
+    out.friction.resize(count);
     Eigen::Matrix<double, 3, Eigen::Dynamic> rates(3, count);
+    Eigen::Matrix<double, 3, Eigen::Dynamic> shearRates(3, count);
     int c = 0;
     for (std::size_t i = 0; i < analysis.fingers.size(); ++i) {
         const FingerAnalysis& f = analysis.fingers[i];
@@ -71,12 +102,22 @@ LoadMargin loadMargin(const Grasp& grasp, const Analysis& analysis, int directio
                                                    : finger.joints[static_cast<std::size_t>(ref.joint)]
                                                          .link.contacts[static_cast<std::size_t>(ref.contact)];
             out.normalForces(c) = contact.normalForce;
+            out.tangentialForces(c) = contact.tangentialForce;
+            out.friction(c) = contact.model == ContactModel::Sliding ? -1.0 : contact.friction;
             rates.col(c) = f.normalForceRates.col(static_cast<Eigen::Index>(k));
+            shearRates.col(c) = f.tangentialForceRates.cols() > 0
+                                    ? Eigen::Vector3d(f.tangentialForceRates.col(static_cast<Eigen::Index>(k)))
+                                    : Eigen::Vector3d::Zero();
         }
     }
     // d eps / d applied = H^-1 (H symmetric): row c of the force rates is (H^-1 r_c)^T.
     const Eigen::LDLT<Eigen::Matrix3d> ldlt(analysis.stiffness);
     out.forceRates = ldlt.solve(rates).transpose();
+    if ((out.friction.array() >= 0.0).any()) {
+        out.tangentialRates = ldlt.solve(shearRates).transpose();
+    } else {
+        out.tangentialRates.resize(0, 3); // every contact slides: no cone bounds the margin
+    }
     out.ok = true;
     const Eigen::Matrix2d toObject = fromPose(grasp.objectPose).topLeftCorner<2, 2>().transpose();
     out.forces.reserve(static_cast<std::size_t>(directions));
@@ -103,15 +144,35 @@ namespace {
 /// or has no stable equilibrium near.
 enum class Outcome { Holds, LetsGo, Lost };
 
-Outcome outcomeAt(const Grasp& grasp, const Analysis& analysis, const Eigen::Vector3d& wrench, double load,
-                  const MinimizeOptions& options, Eigen::Vector3d& eps)
+Outcome outcomeAt(const Grasp& grasp, const Analysis& analysis, const LoadMargin& margin, const Eigen::Vector3d& wrench,
+                  double load, const MinimizeOptions& options, Eigen::Vector3d& eps)
 {
     const LoadedEquilibrium e = loadedEquilibrium(grasp, analysis, load * wrench, options, &eps);
     if (!e.ok) {
         return Outcome::Lost;
     }
     eps = e.eps;
-    return e.normalForces.size() > 0 && e.normalForces.minCoeff() <= 0.0 ? Outcome::LetsGo : Outcome::Holds;
+    for (Eigen::Index c = 0; c < e.normalForces.size(); ++c) {
+        const double mu = margin.friction(c);
+        if (e.normalForces(c) <= 0.0 || (mu >= 0.0 && std::abs(e.tangentialForces(c)) > mu * e.normalForces(c))) {
+            return Outcome::LetsGo;
+        }
+    }
+    return Outcome::Holds;
+}
+
+/// How far the first contact of a direction is from failing, from its forces: the normal force
+/// when it lets go, mu f_n - sign f_t (sign: the edge of the cone it reaches) when it slips. Zero
+/// at the margin and linear in the load in the linear model.
+double slack(const LoadMargin& margin, const MarginDirection& d, double normal, double tangential)
+{
+    if (!d.slips) {
+        return normal;
+    }
+    const auto c = static_cast<Eigen::Index>(d.firstContact);
+    const double atMargin = margin.tangentialForces(c) + d.margin * margin.tangentialRates.row(c).dot(d.wrench);
+    const double sign = atMargin >= 0.0 ? 1.0 : -1.0;
+    return margin.friction(c) * normal - sign * tangential;
 }
 
 } // namespace
@@ -131,8 +192,10 @@ MarginCheck checkMargin(const Grasp& grasp, const Analysis& analysis, const Load
         return out;
     }
     const auto c = static_cast<Eigen::Index>(direction.firstContact);
-    const double f0 = margin.normalForces(c);
-    const double rate = margin.forceRates.row(c).dot(direction.wrench);
+    const double f0 = slack(margin, direction, margin.normalForces(c), margin.tangentialForces(c));
+    const double shearRate =
+        margin.tangentialRates.rows() > c ? margin.tangentialRates.row(c).dot(direction.wrench) : 0.0;
+    const double rate = slack(margin, direction, margin.forceRates.row(c).dot(direction.wrench), shearRate);
     bool agreeing = true;
     for (double fraction : fractions) {
         MarginCheckPoint p;
@@ -147,7 +210,7 @@ MarginCheck checkMargin(const Grasp& grasp, const Analysis& analysis, const Load
             continue;
         }
         p.ok = true;
-        p.force = e.normalForces(c);
+        p.force = slack(margin, direction, e.normalForces(c), e.tangentialForces(c));
         const double implied = f0 > p.force ? p.load * f0 / (f0 - p.force) : std::numeric_limits<double>::infinity();
         p.relativeDifference = std::abs(implied - direction.margin) / direction.margin;
         if (agreeing && p.relativeDifference <= 1e-3) {
@@ -166,7 +229,7 @@ MarginCheck checkMargin(const Grasp& grasp, const Analysis& analysis, const Load
     for (int k = 1; k <= 80; ++k) {
         const double load = 0.05 * k * direction.margin;
         Eigen::Vector3d eps = lowEps;
-        const Outcome o = outcomeAt(grasp, analysis, direction.wrench, load, options, eps);
+        const Outcome o = outcomeAt(grasp, analysis, margin, direction.wrench, load, options, eps);
         if (o != Outcome::Holds) {
             high = load;
             failure = o;
@@ -179,7 +242,7 @@ MarginCheck checkMargin(const Grasp& grasp, const Analysis& analysis, const Load
         for (int k = 0; k < 40 && high - low > 1e-10 * high; ++k) {
             const double mid = 0.5 * (low + high);
             Eigen::Vector3d eps = lowEps;
-            const Outcome o = outcomeAt(grasp, analysis, direction.wrench, mid, options, eps);
+            const Outcome o = outcomeAt(grasp, analysis, margin, direction.wrench, mid, options, eps);
             if (o == Outcome::Holds) {
                 low = mid;
                 lowEps = eps;
@@ -195,14 +258,14 @@ MarginCheck checkMargin(const Grasp& grasp, const Analysis& analysis, const Load
     if (std::isnan(out.nonlinearMargin)) {
         std::snprintf(buffer, sizeof buffer,
                       "the linear margin agrees with the energy minimum to 1e-3 up to %.3g of it; the minimiser "
-                      "found no load up to %.3g times the margin where a contact lets go",
+                      "found no load up to %.3g times the margin where a contact lets go or slips",
                       out.agreesUpTo, low / direction.margin);
     } else {
         std::snprintf(buffer, sizeof buffer,
                       "the linear margin agrees with the energy minimum to 1e-3 up to %.3g of it; in the full "
                       "energy %s at %.6g, %+.3g %% from the linear %.6g",
                       out.agreesUpTo,
-                      out.nonlinearLetsGo ? "the first contact lets go"
+                      out.nonlinearLetsGo ? "a contact lets go or slips"
                                           : "the object loses its stable equilibrium (it turns or slides away)",
                       out.nonlinearMargin, 100.0 * (out.nonlinearMargin - direction.margin) / direction.margin,
                       direction.margin);

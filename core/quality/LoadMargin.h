@@ -25,14 +25,18 @@ struct MarginDirection {
     /// stays or grows (the linear model lets no contact go in that direction).
     double margin = std::numeric_limits<double>::infinity();
     int firstContact = -1; ///< index into LoadMargin::contacts of the contact that lets go; -1 with an infinite margin
+    /// true: the first contact (rolling or sticking) slips there, its |f_t| reaching friction * f_n;
+    /// false: its normal force reaches zero.
+    bool slips = false;
 };
 
 /// The load margin of a stable grasp (docs/analysis.md, "Load margin"): an extra wrench lambda d
 /// on the object moves it by eps = lambda H^fs^-1 d (the fingers following at first order), and
 /// changes every contact's normal force by lambda r_c . H^fs^-1 d, with r_c the rate
 /// FingerAnalysis::normalForceRates. The margin along d is the smallest lambda that brings a
-/// normal force to zero. Contacts keep the paper's sliding model: a friction cone does not bound
-/// the margin here.
+/// normal force to zero, or a rolling or sticking contact's tangential force (rate
+/// FingerAnalysis::tangentialForceRates) to the edge of its friction cone, |f_t| = mu f_n. A sliding
+/// contact carries no friction, so only its normal force bounds the margin.
 struct LoadMargin {
     bool ok = false;
     std::string why; ///< why there is no margin (the grasp is not in a stable equilibrium); empty when ok
@@ -40,6 +44,13 @@ struct LoadMargin {
     Eigen::VectorXd normalForces;     ///< the contacts' normal forces with the grasp's own loads, N
     /// Row c: d(normal force c) / d(applied wrench), N per (N, N, Nm): r_c^T H^fs^-1.
     Eigen::Matrix<double, Eigen::Dynamic, 3> forceRates;
+    Eigen::VectorXd tangentialForces; ///< f_t per contact, N (0 at sliding contacts)
+    /// Row c: d(tangential force c) / d(applied wrench), like forceRates; no rows when every
+    /// contact slides.
+    Eigen::Matrix<double, Eigen::Dynamic, 3> tangentialRates;
+    /// Per contact: its friction coefficient if it rolls or sticks (the cone bounds the margin),
+    /// -1 if it slides (no cone).
+    Eigen::VectorXd friction;
     std::vector<MarginDirection> forces; ///< one per force direction, angles ascending from 0
     MarginDirection counterClockwise;    ///< the pure moment +1 Nm
     MarginDirection clockwise;           ///< the pure moment -1 Nm
@@ -55,10 +66,12 @@ LoadMargin loadMargin(const Grasp& grasp, const Analysis& analysis, int directio
 
 /// One load of a check of the linear margin against the explicit energy.
 struct MarginCheckPoint {
-    double fraction = 0.0;    ///< of the margin
-    double load = 0.0;        ///< N or Nm
-    double linearForce = 0.0; ///< normal force of the first contact, linear model, N
-    double force = 0.0;       ///< the same from the energy minimum (loadedEquilibrium), N
+    double fraction = 0.0; ///< of the margin
+    double load = 0.0;     ///< N or Nm
+    /// The first contact's normal force, linear model, N; for a contact that slips its friction
+    /// slack mu f_n - |f_t| instead (zero at the margin).
+    double linearForce = 0.0;
+    double force = 0.0; ///< the same from the energy minimum (loadedEquilibrium), N
     /// The margin the minimum implies, load f0 / (f0 - force), against the linear margin: relative
     /// difference |implied - margin| / margin.
     double relativeDifference = 0.0;

@@ -244,7 +244,7 @@ TEST(Load, FileRoundTripAndMigration)
     g.load.gravity = {0.5, -9.0};
     g.load.externalWrench = {0.25, 0.0, -0.01};
     const std::string text = serializeProject(g);
-    EXPECT_NE(text.find("\"version\": 4"), std::string::npos);
+    EXPECT_NE(text.find("\"version\": " + std::to_string(projectFormatVersion)), std::string::npos);
     EXPECT_NE(text.find("\"centre_of_mass\""), std::string::npos);
     const LoadResult r = parseProject(text);
     ASSERT_TRUE(r.ok()) << r.error.message;
@@ -256,7 +256,7 @@ TEST(Load, FileRoundTripAndMigration)
     }
     // A version 3 file with a load key was not written by a version 3 writer.
     std::string v3 = text;
-    v3.replace(v3.find("\"version\": 4"), 12, "\"version\": 3");
+    v3.replace(v3.find("\"version\": " + std::to_string(projectFormatVersion)), 12, "\"version\": 3");
     const LoadResult old = parseProject(v3);
     ASSERT_FALSE(old.ok());
     EXPECT_NE(old.error.message.find("came with version 4"), std::string::npos) << old.error.message;

@@ -39,6 +39,7 @@ private slots:
     void shiftMakesASliderDragTenTimesFiner();
     void aRefusalsMarksGoWithTheNextChangeToTheGrasp();
     void theObjectPageEditsTheLoadsInDisplayUnits();
+    void theContactModelIsOneUndoStepThatStaysValid();
 
 private:
     std::unique_ptr<GraspDocument> doc_;
@@ -378,6 +379,44 @@ void PropertiesTest::aRefusalsMarksGoWithTheNextChangeToTheGrasp()
     QCOMPARE(kappa->spinBox()->styleSheet(), QString());
     QCOMPARE(kappa->spinBox()->toolTip(), QString());
     QCOMPARE(kappa->value(), 100.0);
+}
+
+void PropertiesTest::theContactModelIsOneUndoStepThatStaysValid()
+{
+    // Sticking a frictionless contact gives it friction in the same step (rolling and sticking
+    // hold by friction); the tangential force is editable only then, and a force past the cone
+    // shows as a slip in the analysis; sliding again drops it. Each change is one undo step.
+    const GraspRef ref = GraspRef::contactRef(0, 1, 0);
+    doc_->setSelection(ref);
+    auto* model = panel_->findChild<QComboBox*>(QStringLiteral("contactModel"));
+    auto* shear = panel_->findChild<ValueField*>(QStringLiteral("tangentialForce"));
+    QVERIFY(model != nullptr && shear != nullptr);
+    QCOMPARE(model->currentIndex(), 0);
+    QVERIFY(!shear->isEnabled());
+    model->setCurrentIndex(2);
+    emit model->activated(2);
+    QCOMPARE(doc_->contact(ref).model, ContactModel::Sticking);
+    QCOMPARE(doc_->contact(ref).friction, 0.5);
+    QCOMPARE(doc_->undoStack()->count(), 1);
+    QVERIFY(shear->isEnabled());
+    shear->spinBox()->setValue(1.5); // |f_t| / f_n = 0.75 > 0.5
+    QCOMPARE(doc_->contact(ref).tangentialForce, 1.5);
+    doc_->recomputeNow();
+    QCOMPARE(doc_->analysis().verdict, Verdict::NotInEquilibrium);
+    QVERIFY2(QString::fromStdString(doc_->analysis().reason).contains(QStringLiteral("slips")),
+             doc_->analysis().reason.c_str());
+    model->setCurrentIndex(0);
+    emit model->activated(0);
+    QCOMPARE(doc_->contact(ref).model, ContactModel::Sliding);
+    QCOMPARE(doc_->contact(ref).tangentialForce, 0.0);
+    QVERIFY(!shear->isEnabled());
+    QCOMPARE(doc_->undoStack()->count(), 3);
+    doc_->undoStack()->undo();
+    QCOMPARE(doc_->contact(ref).model, ContactModel::Sticking);
+    QCOMPARE(doc_->contact(ref).tangentialForce, 1.5);
+    doc_->undoStack()->undo();
+    doc_->undoStack()->undo();
+    QVERIFY(doc_->grasp() == ExampleGrasps::paperExample());
 }
 
 QTEST_MAIN(PropertiesTest)

@@ -77,6 +77,8 @@ void ContactItem::syncWithModel(const Contact& contact, const Transform2& frame,
     kappaFinger_ = contact.kappaFinger;
     kappaObject_ = contact.kappaObject;
     force_ = contact.normalForce;
+    tangentialForce_ = contact.tangentialForce;
+    model_ = contact.model;
 }
 
 void ContactItem::paint(QPainter& painter, const CanvasState& state, double metresPerNewton, bool detailed) const
@@ -107,6 +109,39 @@ void ContactItem::paint(QPainter& painter, const CanvasState& state, double metr
         painter.drawLine(p - n * 10.0, p + n * (arrow + 10.0));
     }
     drawArrow(painter, p, p + n * arrow, pal.force, 2.2);
+    if (tangentialForce_ != 0.0) {
+        // The friction force along the link surface's tangent, on the normal force's scale.
+        const QPointF t(tangent_.x(), -tangent_.y());
+        const double length = v.toPxLength(std::abs(tangentialForce_) * metresPerNewton);
+        drawArrow(painter, p, p + t * (tangentialForce_ > 0.0 ? length : -length), pal.force.lighter(135), 1.8);
+    }
+    if (model_ != ContactModel::Sliding) {
+        // On the link side of the contact, clear of the handle: a wheel rolls, a hatched pad sticks.
+        const QPointF centre = p - n * (handleRadius + 8.0);
+        QColor mark = pal.fingerSurface.darker(115);
+        painter.save();
+        painter.setRenderHint(QPainter::Antialiasing, true);
+        if (model_ == ContactModel::Rolling) {
+            constexpr double r = 6.0;
+            painter.setPen(QPen(mark, 1.4));
+            painter.setBrush(Qt::NoBrush);
+            painter.drawEllipse(centre, r, r);
+            for (int k = 0; k < 3; ++k) {
+                const double a = k * std::numbers::pi / 3.0;
+                const QPointF d(r * std::cos(a), r * std::sin(a));
+                painter.drawLine(centre - d, centre + d);
+            }
+        } else {
+            const QPointF t(tangent_.x(), -tangent_.y());
+            QPolygonF pad;
+            pad << centre - t * 9.0 - n * 3.0 << centre + t * 9.0 - n * 3.0 << centre + t * 9.0 + n * 3.0
+                << centre - t * 9.0 + n * 3.0;
+            painter.setPen(QPen(mark, 1.2));
+            painter.setBrush(QBrush(mark, Qt::BDiagPattern));
+            painter.drawPolygon(pad);
+        }
+        painter.restore();
+    }
 
     if (selected || hovered) {
         QColor glow = selected ? pal.selection : pal.hover;

@@ -13,6 +13,7 @@
 #include <QSignalBlocker>
 #include <QUndoStack>
 #include <QVBoxLayout>
+#include <algorithm>
 
 namespace prehensile::widgets {
 
@@ -83,7 +84,46 @@ ContactPage::ContactPage(GraspDocument* document, QWidget* parent) : PropertyPag
         contactField(tr("Friction μ"), FieldSpec{QString(), 1.0, 3, 0.0, 100.0, SliderScale::Linear, 0.0, 2.0, 0.05},
                      QStringLiteral("friction"), tr("Edit friction"), [](Contact& c, double v) { c.friction = v; });
     friction_->setToolTip(tr("The Coulomb friction coefficient of the pair of surfaces (0: frictionless). It decides "
-                             "force closure and the grasp quality; the stiffness analysis is the sliding model."));
+                             "force closure and the grasp quality, and how much tangential force a rolling or "
+                             "sticking contact holds before it slips."));
+    model_ = new QComboBox(this);
+    wheelOnlyWhenFocused(model_);
+    model_->setObjectName(QStringLiteral("contactModel"));
+    model_->addItems({tr("Sliding (frictionless)"), tr("Rolling (no slip)"), tr("Sticking")});
+    model_->setToolTip(tr("How the surfaces move against each other: sliding is the paper's frictionless model; a "
+                          "rolling contact rolls without slipping; a sticking one keeps its contact points together "
+                          "and its tangential spring carries the shear. Rolling and sticking hold by friction."));
+    addRow(tr("Contact model"), model_);
+    connect(model_, &QComboBox::activated, this, [this](int index) {
+        if (!document_->isValidRef(target_) || target_.kind != RefKind::Contact) {
+            return;
+        }
+        const Contact before = document_->contact(target_);
+        Contact c = before;
+        static constexpr ContactModel models[3] = {ContactModel::Sliding, ContactModel::Rolling,
+                                                   ContactModel::Sticking};
+        c.model = models[std::clamp(index, 0, 2)];
+        // One step that stays valid: a sliding contact carries no tangential force, and rolling or
+        // sticking needs some friction to hold by.
+        if (c.model == ContactModel::Sliding) {
+            c.tangentialForce = 0.0;
+        } else if (!(c.friction > 0.0)) {
+            c.friction = 0.5;
+        }
+        if (c == before) {
+            return;
+        }
+        if (accept(validateContact(c, contactPath(target_.finger, target_.joint, target_.contact)), nullptr)) {
+            document_->undoStack()->push(
+                editContactCommand(document_, target_, before, c, 0, tr("Change contact model")).release());
+        }
+    });
+    tangentialForce_ = contactField(
+        tr("Tangential force"), FieldSpec{QStringLiteral("N"), 1.0, 3, -1e6, 1e6, SliderScale::Linear, -5.0, 5.0, 0.05},
+        QStringLiteral("tangentialForce"), tr("Edit tangential force"),
+        [](Contact& c, double v) { c.tangentialForce = v; });
+    tangentialForce_->setToolTip(tr("f_t: the friction force the link applies along its surface (rolling and sticking "
+                                    "contacts only). The contact slips when |f_t| exceeds μ times the normal force."));
 
     // The off-diagonal entries of S_p, kept symmetric.
     advanced_ = new QGroupBox(tr("Full S_p matrix (off-diagonal)"), this);
@@ -163,6 +203,12 @@ void ContactPage::refresh()
     stiffnessZeta_->setValue(c.surfaceStiffness(2, 2));
     normalForce_->setValue(c.normalForce);
     friction_->setValue(c.friction);
+    {
+        const QSignalBlocker block(model_);
+        model_->setCurrentIndex(c.model == ContactModel::Sliding ? 0 : c.model == ContactModel::Rolling ? 1 : 2);
+    }
+    tangentialForce_->setValue(c.tangentialForce);
+    tangentialForce_->setEnabled(c.model != ContactModel::Sliding);
     stiffnessXY_->setValue(c.surfaceStiffness(0, 1));
     stiffnessXZeta_->setValue(c.surfaceStiffness(0, 2));
     stiffnessYZeta_->setValue(c.surfaceStiffness(1, 2));

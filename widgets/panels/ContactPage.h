@@ -14,7 +14,8 @@ class KappaFromOutlineBox;
 
 /// Properties of one contact: where it sits on the link, the curvatures kappa_o and kappa_f,
 /// the surface stiffness S_p (diagonal with sliders; the full matrix in an advanced section)
-/// and the normal force.
+/// and the normal force; the contact model (sliding, rolling, sticking), the friction and the
+/// tangential force a rolling or sticking contact carries.
 class ContactPage : public PropertyPage {
     Q_OBJECT
 public:
@@ -37,6 +38,8 @@ private:
     ValueField* stiffnessY_;
     ValueField* stiffnessZeta_;
     ValueField* friction_ = nullptr;
+    QComboBox* model_ = nullptr;
+    ValueField* tangentialForce_ = nullptr;
     ValueField* normalForce_;
     QGroupBox* advanced_;
     ValueField* stiffnessXY_;
