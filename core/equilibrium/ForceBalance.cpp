@@ -226,8 +226,13 @@ ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
     // particular solution f_p (least norm) and f = f_p + N z keep that exact for every z.
     // The tangential forces of rolling and sticking contacts stay as they are: the normal forces
     // carry what they leave.
-    const Eigen::Vector3d load =
-        (grasp.load.any() ? loadTerms(grasp).wrench : Eigen::Vector3d::Zero()) - s.w.tangentialWrench;
+    const Eigen::Vector3d loads = grasp.load.any() ? loadTerms(grasp).wrench : Eigen::Vector3d::Zero();
+    Eigen::Vector3d load = loads - s.w.tangentialWrench;
+    // Tangential forces that carry the loads exactly leave rounding, not a load: nothing to carry.
+    const auto size = [&s](const Eigen::Vector3d& w) { return w.head<2>().norm() + std::abs(w.z()) / s.length; };
+    if (size(load) <= 1e-12 * (size(loads) + size(s.w.tangentialWrench))) {
+        load.setZero();
+    }
     const std::string carried = s.w.tangentialWrench.isZero()
                                     ? "the load " + loadText(load)
                                     : "the load less the tangential forces, " + loadText(load) + ",";

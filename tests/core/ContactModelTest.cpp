@@ -587,3 +587,42 @@ TEST(ContactModels, LoadMarginStopsWhereAStickingContactSlips)
     EXPECT_TRUE(check.points[0].ok) << check.points[0].message;
     EXPECT_GE(check.agreesUpTo, 0.001) << check.note;
 }
+
+TEST(ContactModels, StickingPinchHasItsClosedForm)
+{
+    // Two prismatic jaws (stiffness s) pinch a disc of radius R with sticking pads (S_p = diag(k_n,
+    // k_t, k_zeta), normal force f), the object origin at the centre. The disc turned by zeta moves
+    // each glued point by R zeta along the pad and inward by R zeta^2 / 2 against f, so
+    //   H_xx = 2 s k_n / (s + k_n)   (each jaw in series with its pad),
+    //   H_yy = 2 k_t,   H_zeta = 2 k_t R^2 + 2 k_zeta - 2 f R,   off-diagonals 0.
+    // The pads' tangential forces carry the weight and leave H unchanged (their lever arm about the
+    // centre lies along the normal); the centre of mass is the origin, so the weight adds nothing.
+    const LoadResult r =
+        loadProjectFile(std::string(PREHENSILE_SOURCE_DIR) + "/projects/sticking-pinch-under-gravity.grasp.json");
+    ASSERT_TRUE(r.ok()) << r.error.message;
+    const Grasp& g = *r.grasp;
+    const Contact& c = g.fingers[0].joints[0].link.contacts[0];
+    const double s = g.fingers[0].joints[0].stiffness;
+    const double kn = c.surfaceStiffness(0, 0);
+    const double kt = c.surfaceStiffness(1, 1);
+    const double kz = c.surfaceStiffness(2, 2);
+    const double radius = 1.0 / c.kappaObject;
+    const double f = c.normalForce;
+    const Analysis a = analyze(g);
+    ASSERT_EQ(a.verdict, Verdict::Stable) << a.reason;
+    // Rounding of H is about 1e-16 of its largest entry (6000 N/m).
+    const double tol = 1e-12 * 6000.0;
+    EXPECT_NEAR(a.stiffness(0, 0), 2.0 * s * kn / (s + kn), tol);
+    EXPECT_NEAR(a.stiffness(1, 1), 2.0 * kt, tol);
+    EXPECT_NEAR(a.stiffness(2, 2), 2.0 * kt * radius * radius + 2.0 * kz - 2.0 * f * radius, tol);
+    EXPECT_NEAR(a.stiffness(0, 1), 0.0, tol);
+    EXPECT_NEAR(a.stiffness(0, 2), 0.0, tol);
+    EXPECT_NEAR(a.stiffness(1, 2), 0.0, tol);
+    // Each pad needs half the weight over its normal force.
+    const double need = 0.5 * g.load.mass * std::abs(g.load.gravity.y()) / f;
+    EXPECT_NEAR(a.fingers[0].frictionNeeded(0), need, 1e-15);
+    // The sliding model lets the disc out sideways between the convex pads.
+    Grasp sliding = withEveryContact(g, ContactModel::Sliding);
+    sliding.load = {};
+    EXPECT_EQ(analyze(sliding).verdict, Verdict::Unstable);
+}

@@ -235,8 +235,10 @@ TEST(LargeMotionSolver, AgreesWithTheFirstOrderMotionToFirstOrder)
                                            maxAbs(r.displacement[i].beta - first[i].beta)});
                     size = std::max({size, maxAbs(first[i].alpha), maxAbs(first[i].beta)});
                 }
-                // Second order: small against the first-order motion itself.
-                EXPECT_LT(difference, 0.3 * size) << name << " mode " << p << " a " << amplitude;
+                // Second order: small against the first-order motion itself, or against the
+                // amplitude where the fingers do not move at first order (the sticking pinch's
+                // spin: its jaws follow only at second order, R zeta^2 / 2).
+                EXPECT_LT(difference, 0.3 * std::max(size, amplitude)) << name << " mode " << p << " a " << amplitude;
                 if (halving > 0 && difference > 1e-12 * size) {
                     ratios.push_back(previous / difference);
                 }
