@@ -19,7 +19,7 @@ ContactWrenches contactWrenches(const Grasp& grasp)
             Eigen::Vector3d g;
             for (int e = 0; e < 3; ++e) {
                 g(e) = -cj.twists(0, joints + e);
-                out.tangentialWrench(e) += cj.tangentialForce * cj.twists(1, joints + e);
+                out.tangentialWrench(e) -= cj.tangentialForce * cj.twists(1, joints + e); // f_y = -f_t
             }
             ContactRef ref = cj.ref;
             ref.finger = static_cast<int>(i);

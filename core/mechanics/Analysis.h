@@ -50,7 +50,7 @@ struct FingerAnalysis {
     /// Column c: d(normal force of contact c) / d eps_o, N per (m, m, rad), with the finger's
     /// alpha and beta following at first order (eq. (30)): the linear model of the load margin.
     Eigen::Matrix<double, 3, Eigen::Dynamic> normalForceRates;
-    /// Column c: d(tangential force f_y of contact c) / d eps_o, likewise. Empty (3 x 0) when every
+    /// Column c: d(tangential force f_t = -f_y of contact c) / d eps_o, likewise. Empty (3 x 0) when every
     /// contact of the finger slides: only rolling and sticking contacts carry friction.
     Eigen::Matrix<double, 3, Eigen::Dynamic> tangentialForceRates;
     /// Per contact: |f_t| / f_n, the friction coefficient its forces need (0 at a sliding contact).

@@ -273,7 +273,8 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
         const Eigen::Matrix3d jm = contactDeformationJacobian(cj, out.q, nc);
         out.normalForceRates.col(c) = -(cj.surfaceStiffness.row(0) * jm).transpose();
         if (constrained) {
-            out.tangentialForceRates.col(c) = (cj.surfaceStiffness.row(1) * jm).transpose();
+            // f_t = -f_y, the force the link applies to the object along y (as the normal force along x)
+            out.tangentialForceRates.col(c) = -(cj.surfaceStiffness.row(1) * jm).transpose();
             out.frictionNeeded(c) = std::abs(cj.tangentialForce) / cj.normalForce;
         }
     }

@@ -82,7 +82,7 @@ FingerJacobians fingerJacobians(const Finger& finger, const Transform2& objectPo
         cj.alphaIndex = 2 * c;
         fillContact(cj, contact, lf, objectPose, frames, finger, joint, contactCount);
         const double fx = -contact.normalForce;
-        const double fy = contact.tangentialForce;
+        const double fy = -contact.tangentialForce; // the link surface's own force, as f_x = -normalForce
         // eq. (29): G_i = sum W f, i.e. U_eps = J_eps^T tau_p with tau_p = (f_x, f_y, 0)
         const int joints = joint + 1;
         for (int e = 0; e < 3; ++e) {

@@ -22,7 +22,7 @@ struct ContactJacobian {
     ContactRef ref;
     int alphaIndex = 0;           ///< index of alpha_o in w (alpha_f is the next one)
     double normalForce = 0.0;     ///< -f_x > 0
-    double tangentialForce = 0.0; ///< f_y, rolling and sticking contacts only
+    double tangentialForce = 0.0; ///< f_t = -f_y, rolling and sticking contacts only
     ContactModel model = ContactModel::Sliding;
     Eigen::Matrix3d surfaceStiffness = Eigen::Matrix3d::Identity();
     Columns twists;                      ///< 3 x count, in product order
@@ -53,9 +53,9 @@ template <class Matrix> void assembleEnergyHessianInto(const Finger& finger, con
         const ContactJacobian::Columns sj = cj.surfaceStiffness.lazyProduct(cj.twists);
         // Pre-force term: tau_p^T d2 q_dp / dz_a dz_b = omega_a (-f_x v_y,b + f_y v_x,b) for a
         // before b, from the second-order expansion of the product of exponentials
-        // (q_dp ~ (A_02, A_12, A_10)); f_y = 0 but at rolling and sticking contacts.
-        const double force = cj.normalForce; // -f_x
-        const double shear = cj.tangentialForce;
+        // (q_dp ~ (A_02, A_12, A_10)); f_y = -f_t = 0 but at rolling and sticking contacts.
+        const double force = cj.normalForce;      // -f_x
+        const double shear = -cj.tangentialForce; // f_y
         for (int a = 0; a < count; ++a) {
             const int ia = cj.index[static_cast<std::size_t>(a)];
             const double omegaA = cj.twists(2, a);

@@ -41,8 +41,8 @@ double surfaceEnergy(const Contact& contact, const Transform2& lfNow, const Tran
                          objectContact * surfaceSlide(contact.kappaObject, alphaO) * rigidInverse(flip) *
                          rigidInverse(surfaceSlide(contact.kappaFinger, alphaF));
     const Eigen::Vector3d qdp = poseCoordinates(t);
-    const Eigen::Vector3d tau(-contact.normalForce, contact.tangentialForce, 0.0); // eq. (26)
-    const Eigen::Vector3d qcp = contact.surfaceStiffness.ldlt().solve(tau);        // eq. (9)
+    const Eigen::Vector3d tau(-contact.normalForce, -contact.tangentialForce, 0.0); // eq. (26)
+    const Eigen::Vector3d qcp = contact.surfaceStiffness.ldlt().solve(tau);         // eq. (9)
     const Eigen::Vector3d q = qcp + qdp;
     return 0.5 * q.dot(contact.surfaceStiffness * q); // eq. (8)
 }

@@ -38,7 +38,7 @@ FingerEnergyFunction::FingerEnergyFunction(const Grasp& grasp, int fingerIndex)
         t.kappaObject = c.kappaObject;
         t.kappaFinger = c.kappaFinger;
         t.surfaceStiffness = c.surfaceStiffness;
-        t.preForce = Eigen::Vector3d(-c.normalForce, c.tangentialForce, 0.0);
+        t.preForce = Eigen::Vector3d(-c.normalForce, -c.tangentialForce, 0.0);
         t.onLink = contactFrameOnLink(c);
         t.objectContact = objectInverse * lfDrawn * flip; // eq. (16)
         contacts_.push_back(t);

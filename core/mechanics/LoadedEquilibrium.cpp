@@ -180,7 +180,7 @@ LoadedEquilibrium loadedEquilibrium(const Grasp& grasp, const Analysis& analysis
         solver.energy(i).evaluate(eps, w, nullptr, nullptr, &f);
         for (Eigen::Index c = 0; c < f.cols(); ++c) {
             forces.push_back(-f(0, c));
-            shear.push_back(f(1, c));
+            shear.push_back(-f(1, c));
         }
     }
     out.normalForces = Eigen::Map<const Eigen::VectorXd>(forces.data(), static_cast<Eigen::Index>(forces.size()));

@@ -17,7 +17,7 @@ struct LoadedEquilibrium {
     Eigen::Vector3d eps = Eigen::Vector3d::Zero(); ///< object displacement at the minimum (m, m, rad)
     std::vector<FingerDisplacement> displacement;  ///< per finger (alpha, beta) at the minimum
     Eigen::VectorXd normalForces;     ///< -f_x of every contact at the minimum, N, in the order of the analysis
-    Eigen::VectorXd tangentialForces; ///< f_y of every contact at the minimum, N, likewise
+    Eigen::VectorXd tangentialForces; ///< f_t = -f_y of every contact at the minimum, N, likewise
     double relativeGradient = 0.0;    ///< |dE/deps| left, relative to the forces (N, and N per lever arm)
     int iterations = 0;               ///< Newton steps on eps
 };

@@ -55,8 +55,10 @@ struct Contact {
     /// and quality (GraspQuality.h) use it: the contact can push anywhere in its friction cone.
     double friction = 0.0;
     ContactModel model = ContactModel::Sliding;
-    /// f_t: the tangential (friction) force the link applies, N, along the y axis of Lf. A sliding
-    /// contact carries none; a rolling or sticking one may, up to friction * normalForce.
+    /// f_t: the tangential (friction) force the link applies to the object, N, along the y axis of
+    /// Lf (as normalForce is the one it applies along the normal; the surface force is
+    /// tau_p = (-normalForce, -f_t, 0)). A sliding contact carries none; a rolling or sticking one
+    /// may, up to friction * normalForce.
     double tangentialForce = 0.0;
 
     friend bool operator==(const Contact& a, const Contact& b)
