@@ -32,8 +32,16 @@ struct VerdictTolerances {
     double relativeEigenvalue = 1e-9;
 };
 
+/// How each finger's Schur complement is solved (docs/analysis.md, "Stiff surfaces").
+enum class SolveForm {
+    Automatic, ///< the stiffness form, or the compliance form where the stiffness form loses digits
+    Stiffness, ///< U_ee - U_ew U_ww^-1 U_we always (the paper's)
+    Compliance ///< the saddle-point form in C = S_p^-1 always
+};
+
 struct AnalysisOptions {
     bool sensitivities = true;
+    SolveForm form = SolveForm::Automatic;
     VerdictTolerances tolerances;
 };
 
@@ -57,6 +65,9 @@ struct FingerAnalysis {
     /// Empty when every contact of the finger slides.
     Eigen::VectorXd frictionNeeded;
     int internalNegativeModes = 0; ///< negative eigenvalues of U_ww (finger unstable by itself)
+    /// H_i came from the compliance form (a stiff S_p on which the stiffness form would lose
+    /// digits: docs/analysis.md, "Stiff surfaces").
+    bool complianceForm = false;
 };
 
 enum class ParameterKind {

@@ -7,11 +7,13 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <optional>
+#include <vector>
 
 namespace prehensile {
 
@@ -102,6 +104,12 @@ struct FingerResult {
     double solveRoundoff = 0.0;
     /// ||U_ee|| + ||X|| ||U_we||: the size of the terms whose difference is H_i.
     double termSize = 0.0;
+    /// Computed in the compliance form (mixedSchurComplement): the rates below replace the ones
+    /// the stiffness form would compute from Q_i through S_p.
+    bool mixed = false;
+    /// Rows 3c..3c+2: d f_c / d eps and d q_c / d eps of contact c (f = tau_p + S_p q_dp), mixed only.
+    Eigen::MatrixXd forceRates;
+    Eigen::MatrixXd deformationRates;
 };
 
 /// Fingers up to this many variables (3 + 2 contacts + joints) are solved without the heap.
@@ -210,10 +218,102 @@ bool schurComplement(const Finger& finger, const FingerJacobians& jac, int fullS
     return true;
 }
 
+/// The relative pivot below which the compliance form's scaled saddle-point matrix is singular.
+constexpr double mixedSingularRcond = 1e-13;
+
+/// H_i, Q_i and the contact force rates in the compliance (mixed) form (docs/analysis.md,
+/// "Stiff surfaces"): with the surface forces f = S_p q as unknowns beside w, the energy's
+/// quadratic part is the saddle function 1/2 z^T K_0 z + f^T J z - 1/2 f^T C f, C = S_p^-1, K_0 the
+/// pre-force terms and joint springs. Eliminating (w, f):
+///   M_rr = [K_0,ww  J_w^T; J_w  -C],  M_re = [K_0,we; J_eps],  H_i = K_0,ee - M_re^T M_rr^-1 M_re,
+/// which is the stiffness form's U_ee - U_ew U_ww^-1 U_we exactly, but stays well conditioned as C
+/// goes to 0: a stiff S_p is no longer a huge U_ww whose Schur complement cancels. Solved by LU
+/// with full pivoting after Ruiz equilibration. False when M_rr is singular.
+bool mixedSchurComplement(const Finger& finger, const FingerJacobians& jac, int fullSize, const Eigen::MatrixXd* basis,
+                          FingerAnalysis& out, double& rcond, FingerResult& result)
+{
+    const int nc = static_cast<int>(jac.contacts.size());
+    const int nz = 3 + fullSize;
+    Eigen::MatrixXd k0 = Eigen::MatrixXd::Zero(nz, nz);
+    assembleEnergyHessianInto(finger, jac, k0, false);
+    Eigen::MatrixXd j = Eigen::MatrixXd::Zero(3 * nc, nz);
+    for (int c = 0; c < nc; ++c) {
+        const ContactJacobian& cj = jac.contacts[static_cast<std::size_t>(c)];
+        for (int col = 0; col < cj.count; ++col) {
+            j.block<3, 1>(3 * c, cj.index[static_cast<std::size_t>(col)]) += cj.twists.col(col);
+        }
+    }
+    int m = fullSize;
+    if (basis != nullptr) {
+        m = static_cast<int>(basis->cols());
+        Eigen::MatrixXd tz = Eigen::MatrixXd::Zero(nz, 3 + m);
+        tz.topLeftCorner<3, 3>().setIdentity();
+        tz.bottomRightCorner(fullSize, m) = *basis;
+        k0 = (tz.transpose() * k0 * tz).eval();
+        j = (j * tz).eval();
+    }
+    const int r = m + 3 * nc;
+    Eigen::MatrixXd mrr = Eigen::MatrixXd::Zero(r, r);
+    mrr.topLeftCorner(m, m) = k0.bottomRightCorner(m, m);
+    mrr.topRightCorner(m, 3 * nc) = j.rightCols(m).transpose();
+    mrr.bottomLeftCorner(3 * nc, m) = j.rightCols(m);
+    std::vector<Eigen::Matrix3d> compliance(static_cast<std::size_t>(nc));
+    for (int c = 0; c < nc; ++c) {
+        const Eigen::Matrix3d& s = jac.contacts[static_cast<std::size_t>(c)].surfaceStiffness;
+        compliance[static_cast<std::size_t>(c)] = s.ldlt().solve(Eigen::Matrix3d::Identity());
+        mrr.block<3, 3>(m + 3 * c, m + 3 * c) = -compliance[static_cast<std::size_t>(c)];
+    }
+    Eigen::MatrixXd mre(r, 3);
+    mre.topRows(m) = k0.bottomLeftCorner(m, 3);
+    mre.bottomRows(3 * nc) = j.leftCols(3);
+    // Ruiz equilibration: symmetric scaling to unit row maxima (N/m beside m/N, rad beside m).
+    Eigen::VectorXd d = Eigen::VectorXd::Ones(r);
+    Eigen::MatrixXd scaled = mrr;
+    for (int it = 0; it < 10; ++it) {
+        for (int k = 0; k < r; ++k) {
+            const double big = scaled.row(k).cwiseAbs().maxCoeff();
+            if (big > 0.0) {
+                const double f = 1.0 / std::sqrt(big);
+                d(k) *= f;
+                scaled.row(k) *= f;
+                scaled.col(k) *= f;
+            }
+        }
+    }
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(scaled);
+    rcond = lu.rcond();
+    if (!lu.isInvertible() || !(rcond > mixedSingularRcond)) {
+        return false;
+    }
+    const Eigen::MatrixXd x = d.asDiagonal() * lu.solve(d.asDiagonal() * mre); // M_rr^-1 M_re
+    const Eigen::Matrix3d h = k0.topLeftCorner<3, 3>() - mre.transpose() * x;
+    out.stiffness = 0.5 * (h + h.transpose());
+    const Eigen::MatrixXd xw = x.topRows(m);
+    out.q = basis != nullptr ? Eigen::MatrixXd(-(*basis * xw).transpose()) : Eigen::MatrixXd(-xw.transpose());
+    // [w; f] = -M_rr^-1 M_re eps: d f / d eps = -X_f, and q = C f.
+    result.forceRates = -x.bottomRows(3 * nc);
+    result.deformationRates.resize(3 * nc, 3);
+    for (int c = 0; c < nc; ++c) {
+        result.deformationRates.middleRows<3>(3 * c) =
+            compliance[static_cast<std::size_t>(c)] * result.forceRates.middleRows<3>(3 * c);
+    }
+    // Inertia: M_rr's Schur complement on the -C block is U_ww, so by Haynsworth U_ww has the
+    // negative eigenvalues of M_rr (those of its congruent scaled form) less the 3 nc of -C.
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(scaled, Eigen::EigenvaluesOnly);
+    out.internalNegativeModes = std::max(0, static_cast<int>((eig.eigenvalues().array() < 0.0).count()) - 3 * nc);
+    const double kee = k0.topLeftCorner<3, 3>().norm();
+    const double xb = x.norm() * mre.norm();
+    result.termSize = kee + xb;
+    result.solveRoundoff = static_cast<double>(3 + r) * (kee + xb / rcond);
+    result.mixed = true;
+    out.complianceForm = true;
+    return true;
+}
+
 /// Assembles U_zz of one finger (z = eps, w) from its contacts and joints, then the Schur
-/// complement, eqs. (30)-(31).
+/// complement, eqs. (30)-(31); in the compliance form where the stiffness form would lose digits.
 FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2& objectPose, bool withSensitivities,
-                           FingerAnalysis& out, std::vector<Sensitivity>& sens)
+                           SolveForm form, FingerAnalysis& out, std::vector<Sensitivity>& sens)
 {
     const Finger& finger = grasp.fingers[static_cast<std::size_t>(fingerIndex)];
     FingerJacobians jac = fingerJacobians(finger, objectPose);
@@ -251,9 +351,28 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     const bool constrained = hasConstrainedContacts(jac);
     const Eigen::MatrixXd basis = constrained ? freeCoordinateBasis(jac, m) : Eigen::MatrixXd();
     const Eigen::MatrixXd* free = constrained ? &basis : nullptr;
-    const bool solved = 3 + m <= smallFinger
-                            ? schurComplement<smallFinger>(finger, jac, m, free, out, rcond, result)
-                            : schurComplement<Eigen::Dynamic>(finger, jac, m, free, out, rcond, result);
+    bool solved = false;
+    if (form != SolveForm::Compliance) {
+        solved = 3 + m <= smallFinger ? schurComplement<smallFinger>(finger, jac, m, free, out, rcond, result)
+                                      : schurComplement<Eigen::Dynamic>(finger, jac, m, free, out, rcond, result);
+    }
+    // The stiffness form loses the digits of U_ww's spread (a stiff S_p on soft joints): where it
+    // keeps fewer than 10 of H_i's, or calls U_ww singular, the compliance form decides.
+    constexpr double unitRoundoff = std::numeric_limits<double>::epsilon();
+    if (form == SolveForm::Compliance ||
+        (form == SolveForm::Automatic &&
+         (!solved || unitRoundoff * result.solveRoundoff > 1e-10 * out.stiffness.norm()))) {
+        FingerAnalysis mixedOut = out;
+        FingerResult mixedResult = result;
+        double mixedRcond = 0.0;
+        if (mixedSchurComplement(finger, jac, m, free, mixedOut, mixedRcond, mixedResult) &&
+            (!solved || form == SolveForm::Compliance || mixedResult.solveRoundoff < result.solveRoundoff)) {
+            out = std::move(mixedOut);
+            result = std::move(mixedResult);
+            rcond = mixedRcond;
+            solved = true;
+        }
+    }
     if (!solved) {
         result.singular = true;
         result.singularWhy = fingerPath(fingerIndex) +
@@ -267,14 +386,23 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     // leaves these empty (and costs nothing on every drag event).
     out.tangentialForceRates.resize(3, constrained ? nc : 0);
     out.frictionNeeded.resize(constrained ? nc : 0);
+    // J_c [I; Q^T], the deformation per eps; the compliance form has it (and the force rates) from
+    // its own unknowns, without multiplying a tiny deformation by a huge S_p.
+    const auto deformation = [&](int c) -> Eigen::Matrix3d {
+        if (result.mixed) {
+            return result.deformationRates.middleRows<3>(3 * c);
+        }
+        return contactDeformationJacobian(jac.contacts[static_cast<std::size_t>(c)], out.q, nc);
+    };
     for (int c = 0; c < nc; ++c) {
         const ContactJacobian& cj = jac.contacts[static_cast<std::size_t>(c)];
         // f = tau_p + S_p q_dp and the normal force is -f_x: its rate is -(S_p J_c [I; Q^T]) row 0.
-        const Eigen::Matrix3d jm = contactDeformationJacobian(cj, out.q, nc);
-        out.normalForceRates.col(c) = -(cj.surfaceStiffness.row(0) * jm).transpose();
+        const Eigen::Matrix3d rates = result.mixed ? Eigen::Matrix3d(result.forceRates.middleRows<3>(3 * c))
+                                                   : Eigen::Matrix3d(cj.surfaceStiffness * deformation(c));
+        out.normalForceRates.col(c) = -rates.row(0).transpose();
         if (constrained) {
             // f_t = -f_y, the force the link applies to the object along y (as the normal force along x)
-            out.tangentialForceRates.col(c) = -(cj.surfaceStiffness.row(1) * jm).transpose();
+            out.tangentialForceRates.col(c) = -rates.row(1).transpose();
             out.frictionNeeded(c) = std::abs(cj.tangentialForce) / cj.normalForce;
         }
     }
@@ -299,7 +427,7 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
         s.kind = ParameterKind::KappaFinger;
         s.direction = out.q.col(2 * c + 1);
         sens.push_back(s);
-        const Eigen::Matrix3d jm = contactDeformationJacobian(cj, out.q, nc);
+        const Eigen::Matrix3d jm = deformation(c);
         // dH/ds_p,rr = b b^T with b = (J_c [I; Q^T])^T e_r: the first-order surface deformation
         // per object displacement, with alpha and beta following (eq. (38), corrected).
         static constexpr ParameterKind kinds[3] = {ParameterKind::SurfaceStiffnessX, ParameterKind::SurfaceStiffnessY,
@@ -463,8 +591,8 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
     double solveRoundoff = 0.0;
     double termSize = 0.0;
     for (std::size_t i = 0; i < grasp.fingers.size(); ++i) {
-        FingerResult r =
-            analyzeFinger(grasp, static_cast<int>(i), objectPose, options.sensitivities, a.fingers[i], a.sensitivities);
+        FingerResult r = analyzeFinger(grasp, static_cast<int>(i), objectPose, options.sensitivities, options.form,
+                                       a.fingers[i], a.sensitivities);
         if (r.singular) {
             a.verdict = Verdict::Degenerate;
             a.problems.push_back({ProblemKind::Degenerate, fingerPath(static_cast<int>(i)), r.singularWhy});

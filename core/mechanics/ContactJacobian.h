@@ -45,12 +45,16 @@ FingerJacobians fingerJacobians(const Finger& finger, const Transform2& objectPo
 /// variables with a before b in the product (a = b included), plus diag(s_a).
 void assembleEnergyHessian(const Finger& finger, const FingerJacobians& jac, Eigen::MatrixXd& u);
 
-/// assembleEnergyHessian for any dense matrix type (fixed maximum sizes avoid the heap).
-template <class Matrix> void assembleEnergyHessianInto(const Finger& finger, const FingerJacobians& jac, Matrix& u)
+/// assembleEnergyHessian for any dense matrix type (fixed maximum sizes avoid the heap). Without
+/// surfaceSprings the J^T S_p J terms are left out: K_0 of the compliance form (Analyze.cpp).
+template <class Matrix>
+void assembleEnergyHessianInto(const Finger& finger, const FingerJacobians& jac, Matrix& u, bool surfaceSprings = true)
 {
     for (const ContactJacobian& cj : jac.contacts) {
         const int count = cj.count;
-        const ContactJacobian::Columns sj = cj.surfaceStiffness.lazyProduct(cj.twists);
+        const ContactJacobian::Columns sj = surfaceSprings
+                                                ? ContactJacobian::Columns(cj.surfaceStiffness.lazyProduct(cj.twists))
+                                                : ContactJacobian::Columns::Zero(3, count);
         // Pre-force term: tau_p^T d2 q_dp / dz_a dz_b = omega_a (-f_x v_y,b + f_y v_x,b) for a
         // before b, from the second-order expansion of the product of exponentials
         // (q_dp ~ (A_02, A_12, A_10)); f_y = -f_t = 0 but at rolling and sticking contacts.

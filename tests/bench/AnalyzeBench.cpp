@@ -95,6 +95,59 @@ void BM_AnalyzeTenByTenWithSensitivities(benchmark::State& s)
     run(s, tenByTen(), true);
 }
 
+/// The paper example with every contact rolling or sticking (the free-coordinate basis T), and
+/// with pads of 1e12 N/m (the compliance form decides): the contact-model variants of issue 13.
+Grasp paperExampleWith(ContactModel model)
+{
+    Grasp g = test::paperExample();
+    for (Finger& f : g.fingers) {
+        for (Joint& j : f.joints) {
+            for (Contact& c : j.link.contacts) {
+                c.model = model;
+                c.friction = 0.5;
+            }
+        }
+    }
+    return g;
+}
+
+Grasp stiffPaperExample()
+{
+    Grasp g = test::paperExample();
+    for (Finger& f : g.fingers) {
+        for (Joint& j : f.joints) {
+            for (Contact& c : j.link.contacts) {
+                c.surfaceStiffness = Eigen::Vector3d(1e12, 1e12, 1e8).asDiagonal();
+            }
+        }
+    }
+    return g;
+}
+
+void BM_AnalyzePaperExampleRolling(benchmark::State& s)
+{
+    run(s, paperExampleWith(ContactModel::Rolling), false);
+}
+void BM_AnalyzePaperExampleSticking(benchmark::State& s)
+{
+    run(s, paperExampleWith(ContactModel::Sticking), false);
+}
+void BM_AnalyzePaperExampleStiffPads(benchmark::State& s)
+{
+    run(s, stiffPaperExample(), false);
+}
+void BM_AnalyzePaperExampleComplianceForm(benchmark::State& s)
+{
+    AnalysisOptions o;
+    o.sensitivities = false;
+    o.form = SolveForm::Compliance;
+    const Grasp g = test::paperExample();
+    for (auto _ : s) {
+        Analysis a = analyze(g, o);
+        benchmark::DoNotOptimize(a.stiffness.data());
+    }
+}
+
 void BM_OraclePaperExample(benchmark::State& state)
 {
     const Grasp g = test::paperExample();
@@ -108,6 +161,10 @@ void BM_OraclePaperExample(benchmark::State& state)
 
 BENCHMARK(BM_AnalyzePaperExample)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AnalyzePaperExampleWithSensitivities)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AnalyzePaperExampleRolling)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AnalyzePaperExampleSticking)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AnalyzePaperExampleStiffPads)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AnalyzePaperExampleComplianceForm)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AnalyzeFiveFingerHand)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AnalyzeFiveFingerHandWithSensitivities)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AnalyzeTenByTen)->Unit(benchmark::kMicrosecond);

@@ -143,27 +143,54 @@ TEST(Accuracy, TheEstimateBoundsTheErrorOfATranslatedGrasp)
 TEST(Accuracy, TheEstimateBoundsTheCancellationOfStiffSurfaces)
 {
     // Surface stiffness scaled from 1e2 to 1e16 times: the rounding exposed by turning the whole
-    // grasp stays within the estimate, and the estimate grows to cover the digits lost.
+    // grasp stays within the estimate in either form, and the stiffness form's estimate grows to
+    // cover the digits it loses. Where the stiff surfaces do not fix the object at first order (H^fs
+    // stays bounded as S_p grows) the automatic choice, the compliance form there, keeps at least 6
+    // digits. Where they do (H^fs grows with S_p: a palm pad or a finger with more contacts than
+    // joints), H^fs's smallest eigenvalues are differences of terms of the size of S_p in any form,
+    // and the estimate says so; those grasps are the second-order classification's to judge.
     int compared = 0;
     int lost = 0;
+    int kept = 0;
+    int immobilised = 0;
     for (std::uint32_t seed = 1; seed <= 40; ++seed) {
         const Grasp g = test::randomGrasp(seed);
+        const Analysis soft = analyze(withSurfaceStiffnessScaled(g, 1.0), quick());
         for (double factor = 1e2; factor <= 1e16; factor *= 100.0) {
             const Grasp stiff = withSurfaceStiffnessScaled(g, factor);
-            const Analysis a = analyze(stiff, quick());
-            const Analysis b = analyze(turned(stiff, 0.1 * seed), quick());
-            if (!a.valid() || !b.valid()) {
-                continue;
+            for (const SolveForm form : {SolveForm::Stiffness, SolveForm::Automatic}) {
+                AnalysisOptions o = quick();
+                o.form = form;
+                const Analysis a = analyze(stiff, o);
+                const Analysis b = analyze(turned(stiff, 0.1 * seed), o);
+                if (!a.valid() || !b.valid() || !soft.valid()) {
+                    continue;
+                }
+                const double observed = spectralNorm(b.stiffness - a.stiffness);
+                EXPECT_LE(observed, a.accuracy.stiffnessError + b.accuracy.stiffnessError)
+                    << "seed " << seed << ", S_p x " << factor << (form == SolveForm::Stiffness ? " stiffness" : "");
+                ++compared;
+                if (form == SolveForm::Stiffness) {
+                    lost += a.accuracy.digits < 6.0 ? 1 : 0;
+                    continue;
+                }
+                const double growth = a.eigenvalues.cwiseAbs().maxCoeff() / soft.eigenvalues.cwiseAbs().maxCoeff();
+                if (growth > 1e3) {
+                    ++immobilised;
+                    continue;
+                }
+                EXPECT_GE(a.accuracy.digits, 6.0)
+                    << "seed " << seed << ", S_p x " << factor << ": " << a.accuracy.warning;
+                ++kept;
             }
-            const double observed = spectralNorm(b.stiffness - a.stiffness);
-            EXPECT_LE(observed, a.accuracy.stiffnessError + b.accuracy.stiffnessError)
-                << "seed " << seed << ", S_p x " << factor;
-            ++compared;
-            lost += a.accuracy.digits < 6.0 ? 1 : 0;
         }
     }
-    EXPECT_GE(compared, 200);
-    EXPECT_GE(lost, 20); // the stiffest cases do lose digits, and the estimate says so
+    std::printf("stiff grasps compared: %d; the stiffness form below 6 digits in %d; the automatic form keeps 6 or "
+                "more in all %d with bounded H^fs (%d fixed at first order by their stiff surfaces)\n",
+                compared, lost, kept, immobilised);
+    EXPECT_GE(compared, 400);
+    EXPECT_GE(lost, 20); // the stiffest cases do lose digits in the stiffness form, and it says so
+    EXPECT_GE(kept, 50); // coverage: 71 bounded stiff grasps in this seeded set
 }
 
 TEST(Accuracy, NoConfidentVerdictOnDigitsThatAreNotThere)
@@ -183,10 +210,18 @@ TEST(Accuracy, NoConfidentVerdictOnDigitsThatAreNotThere)
             }
         }
     }
-    const Analysis s = analyze(stiff);
+    // In the stiffness form S_p = 1e20 leaves no digit, and the verdict says so; the automatic
+    // choice takes the compliance form there and keeps the paper example's stable verdict.
+    AnalysisOptions stiffnessForm;
+    stiffnessForm.form = SolveForm::Stiffness;
+    const Analysis s = analyze(stiff, stiffnessForm);
     EXPECT_EQ(s.verdict, Verdict::Unresolved) << s.reason;
     EXPECT_NE(s.reason.find("U_ww spans too many orders of magnitude"), std::string::npos) << s.reason;
     EXPECT_LT(s.accuracy.digits, 1.0);
+    const Analysis rescued = analyze(stiff);
+    EXPECT_EQ(rescued.verdict, Verdict::Stable) << rescued.reason;
+    EXPECT_GE(rescued.accuracy.digits, 10.0);
+    EXPECT_TRUE(rescued.fingers[0].complianceForm);
     // Stable or unstable verdicts keep lambda_1 above the rounding bound everywhere above.
     for (const Analysis& a : {moved, s}) {
         EXPECT_FALSE(a.stable());

@@ -21,6 +21,7 @@ add_executable(prehensile-core-tests
   LoadTest.cpp
   LoadMarginTest.cpp
   ContactModelTest.cpp
+  StiffSurfaceTest.cpp
 )
 target_link_libraries(prehensile-core-tests PRIVATE prehensile-core GTest::gtest_main)
 target_compile_definitions(prehensile-core-tests PRIVATE PREHENSILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
