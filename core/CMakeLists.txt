@@ -47,6 +47,7 @@ add_library(prehensile-core STATIC
   design/StabilityMap.cpp
   design/DesignPoint.cpp
   design/Optimise.cpp
+  design/Evaluate.cpp
   io/DesignJson.cpp
 )
 add_library(Prehensile::core ALIAS prehensile-core)

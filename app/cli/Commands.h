@@ -40,5 +40,6 @@ void addModeEnergyCommand(CLI::App& app, RunState& state);
 void addMarginCommand(CLI::App& app, RunState& state);
 void addMapCommand(CLI::App& app, RunState& state);
 void addOptimiseCommand(CLI::App& app, RunState& state);
+void addBatchCommand(CLI::App& app, RunState& state);
 
 } // namespace prehensile::cli

@@ -74,6 +74,7 @@ int main(int argc, char** argv)
     addMarginCommand(app, state);
     addMapCommand(app, state);
     addOptimiseCommand(app, state);
+    addBatchCommand(app, state);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -123,15 +123,16 @@ bool readBack(const std::string& name, std::size_t limit, std::string& out, int&
     return true;
 }
 
-} // namespace
-
-SafeWriteResult writeFileSafely(const std::string& path, std::string_view bytes, const SafeWriteOptions& options)
+/// The checks before any write: the folder exists, the target is a writable regular file or
+/// absent. Sets the resolved target, its folder and what is there now.
+SafeWriteResult checkTarget(const std::string& path, std::string& target, std::string& folder, struct stat& existing,
+                            bool& exists)
 {
     if (path.empty()) {
         return {"cannot write: no file name given"};
     }
-    const std::string target = resolvedTarget(path);
-    const std::string folder = folderOf(target);
+    target = resolvedTarget(path);
+    folder = folderOf(target);
     const std::string head = "cannot write " + path + ": ";
 
     struct stat folderStat {};
@@ -142,8 +143,7 @@ SafeWriteResult writeFileSafely(const std::string& path, std::string_view bytes,
     if (!S_ISDIR(folderStat.st_mode)) {
         return {head + folder + " is not a folder"};
     }
-    struct stat existing {};
-    const bool exists = ::stat(target.c_str(), &existing) == 0;
+    exists = ::stat(target.c_str(), &existing) == 0;
     if (exists && S_ISDIR(existing.st_mode)) {
         return {head + "it is a folder"};
     }
@@ -153,6 +153,46 @@ SafeWriteResult writeFileSafely(const std::string& path, std::string_view bytes,
     }
     if (exists && ::access(target.c_str(), W_OK) != 0) {
         return {head + reasonOf(errno) + " (the file is not writable; the existing file is unchanged)"};
+    }
+
+    return {};
+}
+
+/// 64-bit FNV-1a over bytes, continuing from hash.
+unsigned long long fnv1a(unsigned long long hash, std::string_view bytes)
+{
+    for (const char c : bytes) {
+        hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+    }
+    return hash;
+}
+
+/// Syncs a folder after a rename into it; empty when done (or the file system cannot).
+std::string syncFolder(const std::string& folder)
+{
+    const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dir >= 0) {
+        const int synced = ::fsync(dir);
+        const int error = errno;
+        ::close(dir);
+        if (synced != 0 && error != EINVAL && error != EROFS) {
+            return reasonOf(error);
+        }
+    }
+    return {};
+}
+
+} // namespace
+
+SafeWriteResult writeFileSafely(const std::string& path, std::string_view bytes, const SafeWriteOptions& options)
+{
+    const std::string head = "cannot write " + path + ": ";
+    std::string target;
+    std::string folder;
+    struct stat existing {};
+    bool exists = false;
+    if (SafeWriteResult refused = checkTarget(path, target, folder, existing, exists); !refused.ok()) {
+        return refused;
     }
 
     std::string temporary;
@@ -206,16 +246,137 @@ SafeWriteResult writeFileSafely(const std::string& path, std::string_view bytes,
         return failWith(reasonOf(errno), "renaming");
     }
     // The rename is durable only once the folder is: sync it (EINVAL: a file system that cannot).
-    const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (dir >= 0) {
-        const int synced = ::fsync(dir);
-        error = errno;
-        ::close(dir);
-        if (synced != 0 && error != EINVAL && error != EROFS) {
-            return {head + "the file was written, but its folder could not be synced to disk: " + reasonOf(error)};
+    if (const std::string why = syncFolder(folder); !why.empty()) {
+        return {head + "the file was written, but its folder could not be synced to disk: " + why};
+    }
+    return {};
+}
+
+SafeFileStream::~SafeFileStream()
+{
+    abandon();
+}
+
+SafeWriteResult SafeFileStream::open(const std::string& path, unsigned newFileMode)
+{
+    abandon();
+    path_ = path;
+    size_ = 0;
+    hash_ = 14695981039346656037ULL;
+    error_.clear();
+    struct stat existing {};
+    bool exists = false;
+    if (SafeWriteResult refused = checkTarget(path, target_, folder_, existing, exists); !refused.ok()) {
+        error_ = refused.error;
+        return refused;
+    }
+    int error = 0;
+    fd_ = openTemporary(target_, newFileMode, temporary_, error);
+    if (fd_ < 0) {
+        error_ = "cannot write " + path + ": " + reasonOf(error) + " (creating a temporary file in " + folder_ + ")";
+        return {error_};
+    }
+    if (exists) {
+        ::fchmod(fd_, existing.st_mode & 07777);
+        if (::fchown(fd_, existing.st_uid, existing.st_gid) != 0) {
+            // Not the owner: the new file is ours.
         }
     }
     return {};
+}
+
+bool SafeFileStream::write(std::string_view bytes)
+{
+    if (fd_ < 0 || !error_.empty()) {
+        if (error_.empty()) {
+            error_ = "cannot write " + path_ + ": the file is not open";
+        }
+        return false;
+    }
+    int error = 0;
+    if (!writeAll(fd_, bytes, error)) {
+        error_ = "cannot write " + path_ + ": " + reasonOf(error) + " (writing the temporary file " + temporary_ +
+                 "; the existing file is unchanged)";
+        abandon();
+        return false;
+    }
+    size_ += bytes.size();
+    hash_ = fnv1a(hash_, bytes);
+    return true;
+}
+
+SafeWriteResult SafeFileStream::commit()
+{
+    if (fd_ < 0 || !error_.empty()) {
+        return {error_.empty() ? "cannot write " + path_ + ": the file is not open" : error_};
+    }
+    const std::string head = "cannot write " + path_ + ": ";
+    const auto failWith = [&](const std::string& reason, const char* stage) {
+        error_ =
+            head + reason + " (" + stage + " the temporary file " + temporary_ + "; the existing file is unchanged)";
+        abandon();
+        return SafeWriteResult{error_};
+    };
+    if (::fsync(fd_) != 0) {
+        return failWith(reasonOf(errno), "syncing");
+    }
+    const int closed = ::close(fd_);
+    fd_ = -1;
+    if (closed != 0) {
+        return failWith(reasonOf(errno), "closing");
+    }
+    const int in = ::open(temporary_.c_str(), O_RDONLY | O_CLOEXEC);
+    if (in < 0) {
+        return failWith(reasonOf(errno), "reading back");
+    }
+    std::size_t back = 0;
+    unsigned long long hash = 14695981039346656037ULL;
+    char buffer[65536];
+    for (;;) {
+        const ssize_t n = ::read(in, buffer, sizeof buffer);
+        if (n < 0) {
+            if (errno == EINTR) {
+                continue;
+            }
+            const int error = errno;
+            ::close(in);
+            return failWith(reasonOf(error), "reading back");
+        }
+        if (n == 0) {
+            break;
+        }
+        back += static_cast<std::size_t>(n);
+        hash = fnv1a(hash, std::string_view(buffer, static_cast<std::size_t>(n)));
+    }
+    ::close(in);
+    if (back != size_) {
+        return failWith("the disk kept " + std::to_string(back) + " of " + std::to_string(size_) + " bytes",
+                        "checking");
+    }
+    if (hash != hash_) {
+        return failWith("the bytes read back differ from the bytes written", "checking");
+    }
+    if (::rename(temporary_.c_str(), target_.c_str()) != 0) {
+        return failWith(reasonOf(errno), "renaming");
+    }
+    temporary_.clear();
+    if (const std::string why = syncFolder(folder_); !why.empty()) {
+        error_ = head + "the file was written, but its folder could not be synced to disk: " + why;
+        return {error_};
+    }
+    return {};
+}
+
+void SafeFileStream::abandon()
+{
+    if (fd_ >= 0) {
+        ::close(fd_);
+        fd_ = -1;
+    }
+    if (!temporary_.empty()) {
+        ::unlink(temporary_.c_str());
+        temporary_.clear();
+    }
 }
 
 } // namespace prehensile

@@ -34,4 +34,36 @@ struct SafeWriteResult {
 /// POSIX only (Linux); thread-safe.
 SafeWriteResult writeFileSafely(const std::string& path, std::string_view bytes, const SafeWriteOptions& options = {});
 
+/// writeFileSafely for a file too large to hold in memory (a batch's results): the bytes are
+/// appended piece by piece to the temporary file, and commit() syncs it, reads it back and
+/// compares its length and a 64-bit FNV-1a hash of its bytes with those written, then renames it
+/// over the target and syncs the folder. Until commit() succeeds the target is untouched; a
+/// stream destroyed or abandoned before that removes its temporary file.
+class SafeFileStream {
+public:
+    SafeFileStream() = default;
+    ~SafeFileStream();
+    SafeFileStream(const SafeFileStream&) = delete;
+    SafeFileStream& operator=(const SafeFileStream&) = delete;
+    /// Checks the target as writeFileSafely does and creates the temporary file; the error line.
+    SafeWriteResult open(const std::string& path, unsigned newFileMode = 0666);
+    /// Appends bytes; false (and error() says why) once any write has failed.
+    bool write(std::string_view bytes);
+    SafeWriteResult commit();
+    /// Removes the temporary file; the target stays as it was.
+    void abandon();
+    const std::string& error() const { return error_; }
+    std::size_t size() const { return size_; }
+
+private:
+    std::string path_;
+    std::string target_;
+    std::string folder_;
+    std::string temporary_;
+    std::string error_;
+    int fd_ = -1;
+    std::size_t size_ = 0;
+    unsigned long long hash_ = 14695981039346656037ULL;
+};
+
 } // namespace prehensile

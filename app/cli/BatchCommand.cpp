@@ -1,0 +1,229 @@
+// prehensile-cli batch: many projects in one process, one per line of a JSON Lines file.
+#include "Commands.h"
+
+#include "io/AnalysisJson.h"
+#include "io/ProjectFile.h"
+#include "io/SafeWrite.h"
+#include "mechanics/Analysis.h"
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
+#include <vector>
+
+namespace prehensile::cli {
+
+namespace {
+
+/// Lines read, analysed in parallel and written in order at a time: bounded memory whatever the
+/// file's length.
+constexpr std::size_t blockLines = 2048;
+
+struct Shard {
+    long index = 1; ///< 1 to count
+    long count = 1;
+};
+
+/// "I/N" with 1 <= I <= N, or nothing.
+std::optional<Shard> parseShard(const std::string& word)
+{
+    const std::size_t slash = word.find('/');
+    if (slash == std::string::npos) {
+        return std::nullopt;
+    }
+    const std::optional<double> i = parseNumber(word.substr(0, slash));
+    const std::optional<double> n = parseNumber(word.substr(slash + 1));
+    if (!i || !n || *i != std::floor(*i) || *n != std::floor(*n) || !(*n >= 1 && *n <= 1e9) || !(*i >= 1 && *i <= *n)) {
+        return std::nullopt;
+    }
+    return Shard{static_cast<long>(*i), static_cast<long>(*n)};
+}
+
+struct Line {
+    std::size_t number = 0; ///< 1-based, in the whole file
+    std::string text;
+    std::string out;
+    int exitCode = Success;
+};
+
+/// The result line of one project line: its analysis as `analyze --format json` writes it,
+/// compact, with "line" first; or the error, naming the field.
+void analyseLine(Line& line, bool sensitivities)
+{
+    const std::string head = "{\"line\":" + std::to_string(line.number) + ",";
+    const auto error = [&](const std::string& path, const std::string& message) {
+        nlohmann::ordered_json e = {{"path", path}, {"message", message}};
+        line.out = head + "\"error\":" + e.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "}\n";
+    };
+    if (line.text.size() > maxProjectFileBytes) {
+        error("", "the line is " + std::to_string(line.text.size()) + " bytes, more than a project may be (" +
+                      std::to_string(maxProjectFileBytes) + ")");
+        line.exitCode = BadInput;
+        return;
+    }
+    LoadResult r = parseProject(line.text);
+    if (!r.ok()) {
+        error(r.error.path, r.error.message);
+        line.exitCode = BadInput;
+        return;
+    }
+    AnalysisOptions options;
+    options.sensitivities = sensitivities;
+    const Analysis a = analyze(*r.grasp, options);
+    const std::string json = analysisToJson(a, *r.grasp, -1);
+    line.out = head + json.substr(1); // json is "{...}\n"
+    line.exitCode = a.valid() ? Success : Degenerate;
+}
+
+} // namespace
+
+void addBatchCommand(CLI::App& app, RunState& state)
+{
+    struct Options {
+        std::string input;
+        std::string output;
+        std::string shard = "1/1";
+        int threads = 0;
+        bool noSensitivities = false;
+    };
+    auto options = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand(
+        "batch", "Analyse many projects in one run: one project per line of a JSON Lines file (- for standard "
+                 "input), one analysis per line out, in the order of the lines");
+    cmd->add_option("IN", options->input, "JSON Lines file: a whole project on each line")->required();
+    cmd->add_option("-o,--output", options->output, "write the results here (default: standard output)");
+    cmd->add_option("--shard", options->shard,
+                    "I/N: only lines I, I + N, I + 2N, ... (1 <= I <= N), to split a file between runs");
+    cmd->add_option("--threads", options->threads, "worker threads (default: one per hardware thread)")
+        ->check(CLI::Range(0, 256));
+    cmd->add_flag("--no-sensitivities", options->noSensitivities, "skip the sensitivities");
+    cmd->callback([options, &state]() {
+        const std::optional<Shard> shard = parseShard(options->shard);
+        if (!shard) {
+            std::cerr << "prehensile-cli: --shard: expected I/N with whole numbers 1 <= I <= N, got " << options->shard
+                      << "\n";
+            state.exitCode = BadInput;
+            return;
+        }
+        const bool fromStdin = options->input == "-";
+        std::ifstream file;
+        if (!fromStdin) {
+            std::error_code ec;
+            if (std::filesystem::is_directory(options->input, ec)) {
+                std::cerr << "prehensile-cli: cannot open \"" << options->input << "\": it is a folder\n";
+                state.exitCode = BadInput;
+                return;
+            }
+            file.open(options->input, std::ios::binary);
+            if (!file) {
+                std::cerr << "prehensile-cli: cannot open \"" << options->input << "\": " << std::strerror(errno)
+                          << "\n";
+                state.exitCode = BadInput;
+                return;
+            }
+            if (!options->output.empty() && std::filesystem::equivalent(options->input, options->output, ec)) {
+                std::cerr << "prehensile-cli: -o: " << options->output
+                          << " is the input file; the results would overwrite the projects\n";
+                state.exitCode = BadInput;
+                return;
+            }
+        }
+        std::istream& in = fromStdin ? std::cin : file;
+        SafeFileStream out;
+        if (!options->output.empty()) {
+            if (const SafeWriteResult opened = out.open(options->output); !opened.ok()) {
+                std::cerr << "prehensile-cli: " << opened.error << "\n";
+                state.exitCode = WriteFailed;
+                return;
+            }
+        }
+        const int threads = options->threads > 0 ? options->threads
+                                                 : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+        std::size_t number = 0;
+        std::size_t analysed = 0;
+        std::size_t failed = 0;
+        std::size_t degenerate = 0;
+        std::vector<Line> block;
+        const auto flush = [&]() -> bool {
+            std::atomic<std::size_t> next{0};
+            const auto work = [&]() {
+                for (std::size_t k = next.fetch_add(1); k < block.size(); k = next.fetch_add(1)) {
+                    analyseLine(block[k], !options->noSensitivities);
+                }
+            };
+            std::vector<std::thread> pool;
+            const int n = std::min(threads, static_cast<int>(block.size()));
+            for (int t = 1; t < n; ++t) {
+                pool.emplace_back(work);
+            }
+            work();
+            for (std::thread& t : pool) {
+                t.join();
+            }
+            for (const Line& line : block) {
+                ++analysed;
+                failed += line.exitCode == BadInput ? 1 : 0;
+                degenerate += line.exitCode == Degenerate ? 1 : 0;
+                if (options->output.empty()) {
+                    std::cout << line.out;
+                } else if (!out.write(line.out)) {
+                    return false;
+                }
+            }
+            block.clear();
+            return true;
+        };
+        std::string text;
+        while (std::getline(in, text)) {
+            ++number;
+            if (static_cast<long>((number - 1) % static_cast<std::size_t>(shard->count)) != shard->index - 1) {
+                continue;
+            }
+            if (text.find_first_not_of(" \t\r") == std::string::npos) {
+                continue; // a blank line is no project
+            }
+            block.push_back({number, std::move(text), {}, Success});
+            text = std::string();
+            if (block.size() == blockLines && !flush()) {
+                break;
+            }
+        }
+        if (in.bad()) {
+            std::cerr << "prehensile-cli: cannot read \"" << options->input << "\": " << std::strerror(errno) << "\n";
+            state.exitCode = BadInput;
+            return; // the stream's destructor removes the half-written temporary file
+        }
+        if (out.error().empty()) {
+            flush(); // a failed write shows in out.error()
+        }
+        if (!options->output.empty()) {
+            const SafeWriteResult committed = out.error().empty() ? out.commit() : SafeWriteResult{out.error()};
+            if (!committed.ok()) {
+                std::cerr << "prehensile-cli: " << committed.error << "\n";
+                state.exitCode = WriteFailed;
+                return;
+            }
+        } else {
+            std::cout.flush();
+        }
+        std::cerr << "prehensile-cli: " << analysed << " project" << (analysed == 1 ? "" : "s") << " analysed";
+        if (shard->count > 1) {
+            std::cerr << " (shard " << shard->index << "/" << shard->count << " of " << number << " lines)";
+        }
+        if (failed > 0 || degenerate > 0) {
+            std::cerr << ": " << failed << " could not be read, " << degenerate << " degenerate";
+        }
+        std::cerr << "\n";
+        state.exitCode = failed > 0 ? BadInput : degenerate > 0 ? Degenerate : Success;
+    });
+}
+
+} // namespace prehensile::cli
