@@ -18,3 +18,25 @@ install(TARGETS prehensile-python LIBRARY DESTINATION ${PREHENSILE_PYTHON_INSTAL
 foreach(file ${PREHENSILE_PYTHON_FILES})
   install(FILES prehensile/${file} DESTINATION ${PREHENSILE_PYTHON_INSTALL_DIR})
 endforeach()
+
+# The pytest suites, one ctest each (they run in parallel), on the build tree's package. Python's
+# own modules (numpy, pytest, pandas, dask, distributed, h5py) come from .ci/install-deps; a
+# missing one fails the test rather than skipping it.
+if(PREHENSILE_BUILD_TESTS)
+  foreach(suite test_analyze test_grasp test_evaluate test_batch_cli test_study)
+    add_test(NAME python.${suite}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/${suite}.py)
+    set_tests_properties(python.${suite} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PREHENSILE_SOURCE_DIR=${PROJECT_SOURCE_DIR};PREHENSILE_CLI=$<TARGET_FILE:prehensile-cli>;PYTHONDONTWRITEBYTECODE=1"
+      TIMEOUT 900)
+  endforeach()
+  set_tests_properties(python.test_study PROPERTIES PROCESSORS 2)
+  # The worked study of docs/python.md, smaller, without Dask, into the build tree.
+  add_test(NAME python.study_example
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/projects/studies/paper_example_tolerances.py
+                   --designs 4000 --serial --output ${PROJECT_BINARY_DIR}/python/study-example)
+  set_tests_properties(python.study_example PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1"
+    PASS_REGULAR_EXPRESSION "stable: [0-9.]+% of the designs.*figure: "
+    TIMEOUT 600)
+endif()

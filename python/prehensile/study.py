@@ -325,7 +325,8 @@ def _write_part(folder: str, chunk: int, frame, fmt: str) -> str:
     try:
         if fmt == "csv":
             with os.fdopen(fd, "w", encoding="utf-8", newline="") as f:
-                frame.to_csv(f, index=False)
+                # 17 significant digits and a round-trip parser: a double reads back exactly
+                frame.to_csv(f, index=False, float_format="%.17g")
                 f.flush()
                 os.fsync(f.fileno())
         else:
@@ -356,8 +357,10 @@ def _read_part(path: str):
     import pandas as pd
 
     if path.endswith(".csv"):
-        return pd.read_csv(path, keep_default_na=False, na_values=["", "NaN", "nan"],
-                           dtype={"error": str, "verdict": str})
+        frame = pd.read_csv(path, keep_default_na=False, na_values=["", "NaN", "nan"],
+                            dtype={"error": str, "verdict": str}, float_precision="round_trip")
+        frame["error"] = frame["error"].fillna("")  # no error: an empty text, not a missing value
+        return frame
     import h5py
 
     with h5py.File(path, "r") as h:

@@ -7,6 +7,7 @@ add_executable(prehensile-core-bench
   MotionBench.cpp
   QualityBench.cpp
   DesignBench.cpp
+  EvaluateBench.cpp
 )
 target_include_directories(prehensile-core-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_link_libraries(prehensile-core-bench PRIVATE prehensile-core benchmark::benchmark benchmark::benchmark_main)

@@ -25,6 +25,7 @@ add_executable(prehensile-core-tests
   StabilityMapTest.cpp
   RigidSurfaceTest.cpp
   OptimiseTest.cpp
+  EvaluateTest.cpp
 )
 target_link_libraries(prehensile-core-tests PRIVATE prehensile-core GTest::gtest_main)
 target_compile_definitions(prehensile-core-tests PRIVATE PREHENSILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

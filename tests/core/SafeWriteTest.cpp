@@ -242,3 +242,66 @@ TEST_F(SafeWriteTest, AProjectSaveOnAFullDiskKeepsTheProject)
     ASSERT_TRUE(back.ok()) << back.error.message;
     EXPECT_EQ(back.grasp->name, "changed");
 }
+
+// The streaming safe write (SafeFileStream): many pieces, one file; until commit() the target
+// keeps its bytes, and a full disk midway leaves it as it was with no temporary file.
+TEST_F(SafeWriteTest, AStreamWritesPieceByPieceAndReplacesOnlyAtCommit)
+{
+    const std::string file = path("results.jsonl");
+    write(file, "earlier\n");
+    SafeFileStream out;
+    ASSERT_TRUE(out.open(file).ok());
+    std::string all;
+    for (int k = 0; k < 200; ++k) {
+        const std::string piece = bytesOf(1000 + static_cast<std::size_t>(k)) + "\n";
+        ASSERT_TRUE(out.write(piece)) << out.error();
+        all += piece;
+        if (k == 100) {
+            EXPECT_EQ(read(file), "earlier\n"); // not yet replaced
+        }
+    }
+    EXPECT_EQ(out.size(), all.size());
+    const SafeWriteResult r = out.commit();
+    ASSERT_TRUE(r.ok()) << r.error;
+    EXPECT_EQ(read(file), all);
+    EXPECT_EQ(entries(), std::vector<std::string>{"results.jsonl"});
+}
+
+TEST_F(SafeWriteTest, AStreamOnAFullDiskLeavesTheTargetAndNoTemporaryFile)
+{
+    const std::string file = path("results.jsonl");
+    write(file, "earlier\n");
+    SafeFileStream out;
+    ASSERT_TRUE(out.open(file).ok());
+    bool failed = false;
+    {
+        test::FileSizeLimit limit(64 * 1024);
+        ASSERT_TRUE(limit.ok());
+        for (int k = 0; k < 100 && !failed; ++k) {
+            failed = !out.write(bytesOf(4096));
+        }
+    }
+    ASSERT_TRUE(failed);
+    EXPECT_NE(out.error().find("File too large"), std::string::npos) << out.error();
+    EXPECT_NE(out.error().find(file), std::string::npos) << out.error();
+    const SafeWriteResult r = out.commit();
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(read(file), "earlier\n");
+    EXPECT_EQ(entries(), std::vector<std::string>{"results.jsonl"});
+}
+
+TEST_F(SafeWriteTest, AnAbandonedStreamLeavesNothing)
+{
+    const std::string file = path("never.jsonl");
+    {
+        SafeFileStream out;
+        ASSERT_TRUE(out.open(file).ok());
+        ASSERT_TRUE(out.write("half a result"));
+    } // destroyed without commit
+    EXPECT_TRUE(entries().empty());
+    SafeFileStream folder;
+    const SafeWriteResult r = folder.open((dir_ / "missing" / "x.jsonl").string());
+    EXPECT_FALSE(r.ok());
+    EXPECT_NE(r.error.find("does not exist"), std::string::npos) << r.error;
+    EXPECT_FALSE(folder.write("x"));
+}

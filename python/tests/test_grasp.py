@@ -1,0 +1,144 @@
+"""Projects from Python: load, save, parameters by path, and errors that name the field."""
+
+import json
+import os
+import pickle
+
+import numpy as np
+import pytest
+
+import prehensile
+from conftest import PROJECTS, project
+
+
+@pytest.mark.parametrize("path", PROJECTS, ids=os.path.basename)
+def test_save_load_round_trip(path, tmp_path):
+    grasp = prehensile.load(path)
+    out = tmp_path / "copy.grasp.json"
+    grasp.save(str(out))
+    again = prehensile.load(str(out))
+    assert again == grasp
+    assert again.dumps() == grasp.dumps()
+    assert prehensile.loads(grasp.dumps()) == grasp
+    assert pickle.loads(pickle.dumps(grasp)) == grasp
+
+
+def test_get_set_and_units(paper):
+    path = "fingers[0].joints[1].stiffness"
+    assert paper.unit(path) == "Nm/rad"
+    before = paper[path]
+    copy = paper.copy()
+    copy[path] = 2 * before
+    assert copy.get(path) == 2 * before
+    assert paper[path] == before  # the copy is independent
+    assert copy != paper
+    assert paper.unit("fingers[0].joints[1].contacts[0].kappa_f") == "1/m"
+    assert set(paper.parameters()) >= {path, "object.pose.x"}
+    for p in paper.parameters():
+        assert np.isfinite(paper[p]), p
+
+
+def test_set_changes_the_analysis_as_the_file_would(paper, tmp_path):
+    path = "fingers[0].joints[1].contacts[0].kappa_f"
+    paper[path] = 250.0
+    file = tmp_path / "edited.grasp.json"
+    paper.save(str(file))
+    np.testing.assert_array_equal(prehensile.analyze(paper).stiffness,
+                                  prehensile.analyze(prehensile.load(str(file))).stiffness)
+
+
+@pytest.mark.parametrize("path, message", [
+    ("fingers[7].joints[0].stiffness", "fingers[7]: "),
+    ("fingers[0].joints[0].kapa_o", "fingers[0].joints[0].kapa_o: unknown parameter"),
+    ("object.outline.side", "object.outline.side"),
+])
+def test_bad_paths_raise_with_the_path(paper, path, message):
+    with pytest.raises(prehensile.ParameterError) as e:
+        paper.get(path)
+    assert message in str(e.value)
+    assert e.value.path == path or path.startswith(e.value.path)
+    with pytest.raises(prehensile.ParameterError):
+        paper.set(path, 1.0)
+    with pytest.raises(ValueError):  # a ParameterError is a ValueError
+        paper[path]
+
+
+@pytest.mark.parametrize("path, value, words", [
+    ("fingers[0].joints[1].stiffness", -3.0, "expected a positive number, got -3"),
+    ("fingers[0].joints[1].stiffness", float("nan"), "expected a finite number"),
+    ("fingers[0].joints[1].length", -0.01, "fingers[0].joints[1].length"),
+    ("fingers[1].joints[0].contacts[0].normal_force", -1.0, "normal_force"),
+    ("object.outline.radius", -0.01, "object.outline.radius"),
+])
+def test_bad_values_raise_with_the_path_and_leave_the_grasp(paper, path, value, words):
+    before = paper.copy()
+    with pytest.raises(prehensile.ParameterError) as e:
+        paper.set(path, value)
+    assert words in str(e.value)
+    assert e.value.path.startswith(path.rsplit(".", 1)[0])
+    assert paper == before
+
+
+def test_load_errors_name_the_file_and_the_field(tmp_path):
+    missing = str(tmp_path / "nothing.grasp.json")
+    with pytest.raises(prehensile.ProjectError) as e:
+        prehensile.load(missing)
+    assert missing in str(e.value)
+    bad = tmp_path / "bad.grasp.json"
+    data = json.load(open(project("paper-example.grasp.json")))
+    data["fingers"][1]["joints"][0]["stiffness"] = -0.5
+    bad.write_text(json.dumps(data))
+    with pytest.raises(prehensile.ProjectError) as e:
+        prehensile.load(str(bad))
+    assert e.value.path == "fingers[1].joints[0].stiffness" and e.value.path in str(e.value)
+    assert "-0.5" in str(e.value)
+    with pytest.raises(prehensile.ProjectError, match="JSON|json|parse"):
+        prehensile.loads("{ not json")
+
+
+def test_save_failures_raise_and_keep_the_existing_file(paper, tmp_path):
+    target = tmp_path / "kept.grasp.json"
+    paper.save(str(target))
+    before = target.read_bytes()
+    with pytest.raises(prehensile.WriteError) as e:
+        paper.save("/dev/full")
+    assert "/dev/full" in str(e.value)
+    with pytest.raises(prehensile.WriteError) as e:
+        paper.save(str(tmp_path / "no-such-folder" / "x.grasp.json"))
+    assert "does not exist" in str(e.value)
+    with pytest.raises(prehensile.WriteError):
+        paper.save(str(tmp_path))  # a folder
+    assert target.read_bytes() == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["kept.grasp.json"]  # no temporary left
+
+
+def test_balance_close_sweep_map_and_mode_energy(paper):
+    squeezed = paper.copy()
+    squeezed["fingers[0].joints[1].contacts[0].normal_force"] = 3.0
+    assert prehensile.analyze(squeezed).verdict == "not in equilibrium"
+    balanced = prehensile.balance(squeezed)
+    assert prehensile.analyze(balanced).in_equilibrium
+    closed = prehensile.close(paper, keep=True)
+    assert prehensile.analyze(closed).in_equilibrium
+    s = prehensile.sweep(paper, "fingers[0].joints[1].contacts[0].kappa_f", 50.0, 400.0, 8)
+    assert s["eigenvalues"].shape == (8, 3) and s["value"][0] == 50.0 and s["value"][-1] == 400.0
+    # each point is analyze() of the grasp with that value
+    g = paper.copy()
+    g["fingers[0].joints[1].contacts[0].kappa_f"] = s["value"][3]
+    np.testing.assert_array_equal(s["eigenvalues"][3], prehensile.analyze(g).eigenvalues)
+    m = prehensile.stability_map(paper, ("fingers[0].joints[1].contacts[0].kappa_f", 50.0, 400.0, 6),
+                                 ("fingers[0].joints[1].stiffness", 0.1, 1.0, 4))
+    assert m["values"].shape == (4, 6) and m["verdict"].shape == (4, 6)
+    g = paper.copy()
+    g["fingers[0].joints[1].contacts[0].kappa_f"] = m["x"][2]
+    g["fingers[0].joints[1].stiffness"] = m["y"][1]
+    assert m["values"][1, 2] == prehensile.analyze(g).eigenvalues[0]
+    e = prehensile.mode_energy(paper, 0, 1e-3, 11)
+    assert e["energy"].shape == (11,)
+    # at small amplitude the energy is the quadratic 1/2 lambda a^2 to second order
+    assert e["energy"][5] == pytest.approx(0.0, abs=1e-15)
+    assert e["energy"][6] == pytest.approx(e["quadratic"][6], rel=1e-2)
+    with pytest.raises(prehensile.ParameterError, match="mode"):
+        prehensile.mode_energy(paper, 3)
+    with pytest.raises(prehensile.ParameterError, match="minimum_force"):
+        prehensile.balance(paper, 0.0)

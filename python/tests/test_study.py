@@ -1,0 +1,164 @@
+"""prehensile.study: a study on a 2-worker LocalCluster gives the table a serial run gives; a
+worker killed mid-study loses no design and counts none twice; specs are checked field by field."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import prehensile
+from prehensile import study
+from conftest import project
+
+KAPPA = "fingers[0].joints[1].contacts[0].kappa_f"
+STIFFNESS = "fingers[1].joints[0].stiffness"
+FORCE = "fingers[0].joints[1].contacts[0].normal_force"
+
+
+def spec_dict(tmp_path, **changes):
+    data = {
+        "project": project("paper-example.grasp.json"),
+        "parameters": [{"path": KAPPA, "from": 40.0, "to": 400.0}, {"path": STIFFNESS, "from": 0.05, "to": 1.0}],
+        "sample": {"method": "random", "count": 3000, "seed": 5},
+        "outputs": ["eigenvalues", "verdict", "wrench"],
+        "chunk_size": 250,
+        "output": str(tmp_path / "study"),
+    }
+    data.update(changes)
+    return data
+
+
+def cluster(workers=2):
+    from distributed import Client, LocalCluster
+
+    c = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+    return c, Client(c)
+
+
+def test_local_cluster_gives_the_serial_table(tmp_path):
+    spec = study.spec_from_dict(spec_dict(tmp_path))
+    serial = study.run(spec, serial=True, output=str(tmp_path / "serial")).frame()
+    c, client = cluster()
+    try:
+        run = study.run(spec, client=client, output=str(tmp_path / "dask"))
+        assert run.workers == 2
+        distributed = run.frame()
+    finally:
+        client.close()
+        c.close()
+    pd.testing.assert_frame_equal(serial, distributed)
+    assert len(serial) == 3000 and list(serial["design"]) == list(range(3000))
+    # and each row is what evaluate says of its values
+    values = serial[[KAPPA, STIFFNESS]].to_numpy()
+    direct = prehensile.evaluate(prehensile.load(spec.project_path), [KAPPA, STIFFNESS], values)
+    np.testing.assert_array_equal(serial[["lambda_1", "lambda_2", "lambda_3"]].to_numpy(), direct["eigenvalues"])
+    assert list(serial["verdict"]) == list(prehensile.verdict_names(direct["verdict"]))
+
+
+def test_a_killed_worker_loses_no_design_and_counts_none_twice(tmp_path):
+    # margin and epsilon make a chunk take ~0.1 s, so that the victim is busy when it dies
+    spec = study.spec_from_dict(spec_dict(tmp_path, outputs=["eigenvalues", "verdict", "margin", "epsilon"],
+                                          sample={"method": "latin_hypercube", "count": 16000, "seed": 3},
+                                          chunk_size=800))
+    c, client = cluster()
+    killed = []
+    try:
+        pids = client.run(os.getpid)
+
+        def on_chunk(k):
+            if killed:
+                return
+            busy = [address for address, keys in client.processing().items() if keys and address in pids]
+            assert busy, "no worker had a chunk to lose"
+            os.kill(pids[busy[0]], signal.SIGKILL)
+            killed.append((busy[0], k))
+
+        run = study.run(spec, client=client, on_chunk=on_chunk)
+        after = client.run(os.getpid)
+    finally:
+        client.close()
+        c.close()
+    assert killed
+    assert pids[killed[0][0]] not in after.values()  # that process is gone (the nanny started another)
+    frame = run.frame()  # read() refuses partitions without every design exactly once
+    assert len(frame) == 16000
+    assert frame["design"].is_unique and list(frame["design"]) == list(range(16000))
+    serial = study.run(spec, serial=True, output=str(tmp_path / "serial")).frame()
+    pd.testing.assert_frame_equal(serial, frame)
+
+
+def test_resume_keeps_written_partitions(tmp_path):
+    spec = study.spec_from_dict(spec_dict(tmp_path))
+    first = study.run(spec, serial=True)
+    part = os.path.join(first.folder, "part-00003.csv")
+    stamp = os.stat(part).st_mtime_ns
+    os.unlink(os.path.join(first.folder, "part-00005.csv"))
+    again = study.run(spec, serial=True, resume=True)
+    assert os.stat(part).st_mtime_ns == stamp
+    pd.testing.assert_frame_equal(first.frame(), again.frame())
+
+
+def test_samples():
+    base = {"project": project("paper-example.grasp.json"), "output": "x"}
+    grid = study.spec_from_dict({**base, "parameters": [{"path": KAPPA, "from": 50, "to": 100, "steps": 3},
+                                                        {"path": STIFFNESS, "from": 0.1, "to": 0.2, "steps": 2}]})
+    assert grid.count == 6
+    np.testing.assert_array_equal(study.design_values(grid, 0, 6),
+                                  [[50, 0.1], [50, 0.2], [75, 0.1], [75, 0.2], [100, 0.1], [100, 0.2]])
+    lhs = study.spec_from_dict({**base, "parameters": [{"path": KAPPA, "from": 50, "to": 100},
+                                                       {"path": STIFFNESS, "from": 0.1, "to": 0.2}],
+                                "sample": {"method": "latin_hypercube", "count": 500, "seed": 9}})
+    u = study.latin_hypercube(lhs)
+    for k in range(2):
+        assert sorted(np.floor(u[:, k] * 500).astype(int)) == list(range(500))  # one design per stratum
+    values = study.design_values(lhs, 0, 500)
+    assert values[:, 0].min() >= 50 and values[:, 0].max() < 100
+    rnd = study.spec_from_dict({**base, "parameters": [{"path": KAPPA, "from": 50, "to": 100}],
+                                "sample": {"method": "random", "count": 1000, "seed": 1}, "chunk_size": 100})
+    np.testing.assert_array_equal(study.design_values(rnd, 300, 400), study.design_values(rnd, 300, 400))
+    assert not np.array_equal(study.design_values(rnd, 300, 400), study.design_values(rnd, 400, 500))
+
+
+@pytest.mark.parametrize("changes, field", [
+    ({"sample": {"method": "sobol", "count": 10}}, "sample.method"),
+    ({"parameters": [{"path": "fingers[3].joints[0].stiffness", "from": 1, "to": 2}]}, "parameters[0].path"),
+    ({"parameters": [{"path": KAPPA, "from": 1, "to": "x"}]}, "parameters[0].to"),
+    ({"parameters": [{"path": KAPPA, "from": 1, "to": 2, "step": 3}]}, "parameters[0].step"),
+    ({"sample": "grid"}, "parameters[0].steps"),
+    ({"sample": {"method": "random", "count": 0}}, "sample.count"),
+    ({"outputs": ["eigenvalues", "lambda"]}, "outputs[1]"),
+    ({"steps": {"reclose": "yes"}}, "steps.reclose"),
+    ({"chunk_size": 0}, "chunk_size"),
+    ({"format": "parquet"}, "format"),
+    ({"colour": "red"}, "colour"),
+])
+def test_bad_specs_name_the_field(tmp_path, changes, field):
+    with pytest.raises(study.StudyError) as e:
+        study.spec_from_dict(spec_dict(tmp_path, **changes))
+    assert e.value.path == field and str(e.value).startswith(field + ":")
+
+
+def test_hdf5_partitions_read_back_as_the_csv_ones(tmp_path):
+    csv = study.run(study.spec_from_dict(spec_dict(tmp_path)), serial=True, output=str(tmp_path / "csv")).frame()
+    h5 = study.run(study.spec_from_dict(spec_dict(tmp_path, format="hdf5")), serial=True,
+                   output=str(tmp_path / "h5")).frame()
+    pd.testing.assert_frame_equal(csv, h5, check_dtype=False)
+
+
+def test_command_line(tmp_path):
+    spec = tmp_path / "study.json"
+    spec.write_text(json.dumps(spec_dict(tmp_path)))
+    env = dict(os.environ)
+    r = subprocess.run([sys.executable, "-m", "prehensile.study", str(spec), "--serial", "--no-progress"],
+                       capture_output=True, text=True, env=env, timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert "3000 designs in 12 chunks" in r.stdout and "stable:" in r.stdout
+    spec.write_text(json.dumps(spec_dict(tmp_path, outputs=["lambda"])))
+    r = subprocess.run([sys.executable, "-m", "prehensile.study", str(spec), "--serial"], capture_output=True,
+                       text=True, env=env, timeout=600)
+    assert r.returncode == 2 and "outputs[0]: unknown output" in r.stderr
