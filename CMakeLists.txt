@@ -35,6 +35,10 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/projects/ DESTINATION ${PREHENSILE_DATA_
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/prehensile)
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/prehensile FILES_MATCHING PATTERN "*.md")
 
+# Before any add_test: the Python module's folder registers its suites too.
+if(PREHENSILE_BUILD_TESTS)
+  enable_testing()
+endif()
 add_subdirectory(core)
 add_subdirectory(app)
 if(PREHENSILE_BUILD_PYTHON)
@@ -83,6 +87,5 @@ set(CPACK_PACKAGE_DIRECTORY "${PROJECT_BINARY_DIR}/package")
 include(CPack)
 
 if(PREHENSILE_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()

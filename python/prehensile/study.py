@@ -325,8 +325,8 @@ def _write_part(folder: str, chunk: int, frame, fmt: str) -> str:
     try:
         if fmt == "csv":
             with os.fdopen(fd, "w", encoding="utf-8", newline="") as f:
-                # 17 significant digits and a round-trip parser: a double reads back exactly
-                frame.to_csv(f, index=False, float_format="%.17g")
+                # pandas writes each double's shortest repr; read_part parses it back exactly
+                frame.to_csv(f, index=False)
                 f.flush()
                 os.fsync(f.fileno())
         else:

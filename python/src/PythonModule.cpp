@@ -22,9 +22,14 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdint>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace py = pybind11;
@@ -735,11 +740,54 @@ and problems names the fields.)doc");
             options.outputs = outputsFrom(outputNames);
             options.threads = threads;
             options.refuseInvalidValues = invalid == "raise";
+            if (threads < 0 || threads > 256) {
+                raise("ParameterError",
+                      "threads: expected 0 (one per hardware thread) to 256, got " + std::to_string(threads),
+                      "threads");
+            }
             const std::span<const double> data(values.data(), static_cast<std::size_t>(values.size()));
             EvaluateResult r;
             {
+                // A large batch runs on its own thread while this one looks for Ctrl-C every 50 ms
+                // (taking the GIL to ask): a KeyboardInterrupt cancels it, and nothing half-done
+                // is returned. A small one (under ~10 ms) just runs.
+                std::atomic<bool> cancel{false};
+                options.cancel = &cancel;
                 py::gil_scoped_release release;
-                r = evaluateDesigns(grasp, paths, data, options);
+                const std::size_t rows = paths.empty() ? 0 : data.size() / paths.size();
+                if (rows < 4096) {
+                    r = evaluateDesigns(grasp, paths, data, options);
+                } else {
+                    std::mutex mutex;
+                    std::condition_variable changed;
+                    bool finished = false;
+                    std::thread worker([&]() {
+                        EvaluateResult done = evaluateDesigns(grasp, paths, data, options);
+                        const std::lock_guard<std::mutex> lock(mutex);
+                        r = std::move(done);
+                        finished = true;
+                        changed.notify_one();
+                    });
+                    bool interrupted = false;
+                    std::unique_lock<std::mutex> lock(mutex);
+                    while (!changed.wait_for(lock, std::chrono::milliseconds(50), [&]() { return finished; })) {
+                        lock.unlock();
+                        if (!interrupted) {
+                            py::gil_scoped_acquire acquire;
+                            if (PyErr_CheckSignals() != 0) {
+                                interrupted = true;
+                                cancel.store(true);
+                            }
+                        }
+                        lock.lock();
+                    }
+                    lock.unlock();
+                    worker.join();
+                    if (interrupted) {
+                        py::gil_scoped_acquire acquire;
+                        throw py::error_already_set();
+                    }
+                }
             }
             if (!r.ok) {
                 std::string path = leadingPath(r.error);

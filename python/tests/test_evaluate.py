@@ -152,3 +152,22 @@ def test_wrong_shapes_raise(paper):
         prehensile.evaluate(paper, ["fingers[0].joints[1].stiffness", "object.pose.x"], np.ones((4, 3)))
     with pytest.raises(prehensile.ParameterError, match="dimensions"):
         prehensile.evaluate(paper, ["fingers[0].joints[1].stiffness", "object.pose.x"], np.ones(4))
+
+
+def test_ctrl_c_cancels_a_long_batch(paper):
+    import _thread
+    import threading
+    import time
+
+    # Re-closing the hand costs about 15 us a design: 1,000,000 of them on one thread take
+    # far longer (15 s here) than the 4 s allowed below, so only a cancelled batch returns in time.
+    values = np.tile([paper["object.pose.x"]], (1_000_000, 1))
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    start = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        prehensile.evaluate(paper, ["object.pose.x"], values, reclose=True, threads=1)
+    timer.cancel()
+    assert time.monotonic() - start < 4.0
+    # and the next call runs normally
+    assert prehensile.evaluate(paper, ["object.pose.x"], values[:10], reclose=True)["eigenvalues"].shape == (10, 3)

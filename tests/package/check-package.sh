@@ -37,8 +37,19 @@ cat >"$scratch/installed.script.json" <<JSON
 JSON
 QT_QPA_PLATFORM=offscreen XDG_CONFIG_HOME="$scratch/config" XDG_DATA_HOME="$scratch/data" \
   "$root/usr/bin/prehensile" --headless --script "$scratch/installed.script.json" --output-dir "$scratch/out"
+# The installed Python module, when the build made one, on the installed example.
+python_dir="$root/usr/lib/python3/dist-packages/prehensile"
+if [ -d "$build/python/prehensile" ]; then
+  [ -e "$python_dir/__init__.py" ] || { echo "missing from the package: the Python module in $python_dir"; exit 1; }
+  PYTHONPATH="$root/usr/lib/python3/dist-packages" /usr/bin/python3 -c "
+import prehensile
+a = prehensile.analyze(prehensile.load('$root/usr/share/prehensile/projects/paper-example.grasp.json'))
+assert a.verdict == 'stable' and abs(a.eigenvalues[0] - 0.006432548) < 1e-9, a
+assert prehensile.__file__.startswith('$python_dir'), prehensile.__file__
+print('python module ok')"
+fi
 # No path of the source or build tree in the installed binaries.
-for bin in "$root/usr/bin/prehensile" "$root/usr/bin/prehensile-cli"; do
+for bin in "$root/usr/bin/prehensile" "$root/usr/bin/prehensile-cli" $(ls "$python_dir"/_core*.so 2>/dev/null); do
   for tree in "$source" "$build"; do
     if strings "$bin" | grep -F -q "$tree"; then
       echo "$bin carries the path $tree:"
