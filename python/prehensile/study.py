@@ -484,7 +484,7 @@ def run(spec, *, client=None, scheduler: Optional[str] = None, workers: Optional
         own_client = None
         if client is None:
             if scheduler:
-                own_client = Client(scheduler)
+                own_client = Client(scheduler, timeout="10s")
             else:
                 n = workers or os.cpu_count() or 1
                 own_cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
@@ -580,7 +580,8 @@ def main(argv=None) -> int:
         study = run(spec, scheduler=args.scheduler, workers=args.workers, serial=args.serial, output=args.output,
                     resume=args.resume, progress=not args.no_progress)
     except prehensile.Error as e:
-        print(f"prehensile.study: {args.spec}: {e}", file=sys.stderr)
+        message = str(e) if str(e).startswith(args.spec) else f"{args.spec}: {e}"
+        print(f"prehensile.study: {message}", file=sys.stderr)
         return 2
     except OSError as e:
         print(f"prehensile.study: {e}", file=sys.stderr)
