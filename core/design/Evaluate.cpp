@@ -1,5 +1,7 @@
 #include "design/Evaluate.h"
 
+#include "design/WorkerThreads.h"
+
 #include "collision/LayoutFinding.h"
 #include "model/Validation.h"
 #include "quality/GraspQuality.h"
@@ -10,7 +12,6 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
-#include <thread>
 
 namespace prehensile {
 
@@ -225,19 +226,7 @@ EvaluateResult evaluateDesigns(const Grasp& grasp, const std::vector<std::string
         const std::lock_guard<std::mutex> lock(errorsMutex);
         rowErrors.insert(rowErrors.end(), mine.begin(), mine.end());
     };
-    const std::size_t blocks = (rows + blockRows - 1) / blockRows;
-    int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-    threads = static_cast<int>(
-        std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, std::max<std::size_t>(blocks, 1)));
-    std::vector<std::thread> pool;
-    pool.reserve(static_cast<std::size_t>(threads - 1));
-    for (int t = 1; t < threads; ++t) {
-        pool.emplace_back(work);
-    }
-    work();
-    for (std::thread& t : pool) {
-        t.join();
-    }
+    runOnThreads(options.threads, (rows + blockRows - 1) / blockRows, work);
     std::sort(rowErrors.begin(), rowErrors.end(),
               [](const EvaluateRowError& a, const EvaluateRowError& b) { return a.row < b.row; });
     result.rowErrors = std::move(rowErrors);

@@ -2,6 +2,7 @@
 
 #include "collision/LayoutFinding.h"
 #include "design/DesignPoint.h"
+#include "design/WorkerThreads.h"
 #include "model/Validation.h"
 #include "quality/GraspQuality.h"
 #include "quality/LoadMargin.h"
@@ -10,7 +11,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <thread>
 
 namespace prehensile {
 
@@ -181,17 +181,7 @@ StabilityMap stabilityMap(const Grasp& grasp, const MapAxis& x, const MapAxis& y
             }
         }
     };
-    int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-    threads = std::clamp(threads, 1, std::max(1, y.steps));
-    std::vector<std::thread> pool;
-    pool.reserve(static_cast<std::size_t>(threads - 1));
-    for (int t = 1; t < threads; ++t) {
-        pool.emplace_back(work);
-    }
-    work();
-    for (std::thread& t : pool) {
-        t.join();
-    }
+    runOnThreads(options.threads, static_cast<std::size_t>(std::max(1, y.steps)), work);
     map.cancelled = stopped.load();
     return map;
 }

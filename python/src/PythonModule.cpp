@@ -135,6 +135,16 @@ std::string leadingPath(const std::string& message)
     return message.substr(0, colon);
 }
 
+/// The value at a path of the grasp; ParameterError naming the path when there is none.
+double parameterValue(Grasp& g, const std::string& path)
+{
+    const ParameterResolution r = resolveParameter(g, path);
+    if (!r.ok()) {
+        raise("ParameterError", r.error, path);
+    }
+    return r.ref.value();
+}
+
 } // namespace
 
 PYBIND11_MODULE(_core, m)
@@ -176,26 +186,8 @@ grasp["fingers[0].joints[1].stiffness"] = 0.5.)doc")
         .def("__copy__", [](const Grasp& g) { return Grasp(g); })
         .def(
             "__deepcopy__", [](const Grasp& g, py::dict) { return Grasp(g); }, py::arg("memo"))
-        .def(
-            "get",
-            [](Grasp& g, const std::string& path) {
-                const ParameterResolution r = resolveParameter(g, path);
-                if (!r.ok()) {
-                    raise("ParameterError", r.error, path);
-                }
-                return r.ref.value();
-            },
-            py::arg("path"), "The value of the parameter at `path`, in SI units (see unit()).")
-        .def(
-            "__getitem__",
-            [](Grasp& g, const std::string& path) {
-                const ParameterResolution r = resolveParameter(g, path);
-                if (!r.ok()) {
-                    raise("ParameterError", r.error, path);
-                }
-                return r.ref.value();
-            },
-            py::arg("path"))
+        .def("get", &parameterValue, py::arg("path"), "The value of the parameter at `path`, in SI units (see unit()).")
+        .def("__getitem__", &parameterValue, py::arg("path"))
         .def(
             "unit",
             [](Grasp& g, const std::string& path) {
