@@ -190,6 +190,103 @@ struct FingerResult {
 /// Fingers up to this many variables (3 + 2 contacts + joints) are solved without the heap.
 constexpr int smallFinger = 32;
 
+/// The lower Cholesky factor L L^T = A of the leading n x n of a, in place (the lower triangle;
+/// the upper is left as it was), by the same column steps as Eigen's unblocked LLT: false at a
+/// pivot <= 0 (not positive definite).
+template <class Matrix> bool choleskyInPlace(Matrix& a, int n)
+{
+    for (int k = 0; k < n; ++k) {
+        double sum = 0.0;
+        for (int j = 0; j < k; ++j) {
+            sum += a(k, j) * a(k, j);
+        }
+        double x = a(k, k);
+        if (k > 0) {
+            x -= sum;
+        }
+        if (x <= 0.0) {
+            return false;
+        }
+        x = std::sqrt(x);
+        a(k, k) = x;
+        for (int i = k + 1; i < n; ++i) {
+            double dot = 0.0;
+            for (int j = 0; j < k; ++j) {
+                dot += a(i, j) * a(k, j);
+            }
+            a(i, k) = (a(i, k) - dot) / x;
+        }
+    }
+    return true;
+}
+
+/// The sum of term(0) ... term(k - 1), k >= 1, in the order of Eigen's vectorised reduction of a
+/// dynamic-size expression (SSE2: packets of two, two accumulators, the odd one last), so that the
+/// written-out solve below adds in the same order as Eigen's triangular solve did.
+template <class Term> double packetOrderSum(const Term& term, int k)
+{
+    if (k < 2) {
+        return term(0);
+    }
+    const int pairs = k / 2 * 2;
+    const int quads = k / 4 * 4;
+    double a0 = term(0);
+    double a1 = term(1);
+    if (pairs > 2) {
+        double b0 = term(2);
+        double b1 = term(3);
+        for (int i = 4; i < quads; i += 4) {
+            a0 += term(i);
+            a1 += term(i + 1);
+            b0 += term(i + 2);
+            b1 += term(i + 3);
+        }
+        a0 += b0;
+        a1 += b1;
+        if (pairs > quads) {
+            a0 += term(quads);
+            a1 += term(quads + 1);
+        }
+    }
+    double sum = a0 + a1;
+    if (pairs < k) {
+        sum += term(pairs);
+    }
+    return sum;
+}
+
+/// Solves L L^T Y = B in place for the three columns of b (b holds Y on return), L from
+/// choleskyInPlace, by the steps of Eigen's triangular vector solves (the same to the last bit up
+/// to their panel width of 8). The columns go through each step together: their divisions are
+/// independent and overlap, where one column after another would wait on every division in turn.
+template <class Matrix, class Block> void choleskySolveInPlace(const Matrix& l, int n, Block& b)
+{
+    for (int i = 0; i < n; ++i) { // L Z = B, column by column of L
+        const double d = l(i, i);
+        const double b0 = b(i, 0) /= d;
+        const double b1 = b(i, 1) /= d;
+        const double b2 = b(i, 2) /= d;
+        for (int k = i + 1; k < n; ++k) {
+            const double lki = l(k, i);
+            b(k, 0) -= b0 * lki;
+            b(k, 1) -= b1 * lki;
+            b(k, 2) -= b2 * lki;
+        }
+    }
+    for (int i = n - 1; i >= 0; --i) { // L^T Y = Z, row by row of L^T
+        const int k = n - 1 - i;
+        if (k > 0) {
+            b(i, 0) -= packetOrderSum([&](int j) { return l(i + 1 + j, i) * b(i + 1 + j, 0); }, k);
+            b(i, 1) -= packetOrderSum([&](int j) { return l(i + 1 + j, i) * b(i + 1 + j, 1); }, k);
+            b(i, 2) -= packetOrderSum([&](int j) { return l(i + 1 + j, i) * b(i + 1 + j, 2); }, k);
+        }
+        const double d = l(i, i);
+        b(i, 0) /= d;
+        b(i, 1) /= d;
+        b(i, 2) /= d;
+    }
+}
+
 /// Q_i and H_i from U_zz, eqs. (30)-(31). False when U_ww is singular (a free motion). With a
 /// basis T of the free coordinates (rolling and sticking contacts, freeCoordinateBasis) the
 /// minimisation runs over w = T w_free: U_ww becomes T^T U_ww T, U_we T^T U_we, and Q_i = -(T X)^T
@@ -240,26 +337,36 @@ bool schurComplement(const Finger& finger, const FingerJacobians& jac, int fullS
     // Cholesky first: U_ww is positive definite whenever the finger is stable by itself, the
     // common case, and LLT is much cheaper than the pivoted LDLT needed for an indefinite U_ww.
     // The singularity test is the ratio of the smallest to the largest pivot of the scaled
-    // matrix (an exact singularity shows up as a zero pivot).
-    const Eigen::LLT<Matrix> llt(cs);
+    // matrix (an exact singularity shows up as a zero pivot). Below 32 Eigen's LLT runs its
+    // unblocked steps, which choleskyInPlace repeats without the dispatch that costs more than
+    // the work at these sizes; above, Eigen's own.
+    Matrix l;
+    bool positive = false;
+    if (m < 32) {
+        l = cs;
+        positive = choleskyInPlace(l, m);
+    } else {
+        const Eigen::LLT<Matrix> llt(cs);
+        positive = llt.info() == Eigen::Success;
+        l = llt.matrixLLT();
+    }
     bool factored = false;
-    if (llt.info() == Eigen::Success) {
-        const Vector d = llt.matrixLLT().diagonal();
+    if (positive) {
+        const Vector d = l.diagonal();
         const double ratio = d.minCoeff() / d.maxCoeff();
         rcond = ratio * ratio;
         if (rcond > singularRcond) {
             out.internalNegativeModes = 0;
-            // X = C^-1 U_w eps; for small fingers a column at a time: vector solves avoid the
-            // blocked matrix kernels, which cost more than the work at these sizes.
+            // X = C^-1 U_w eps; for small fingers a column at a time, as vector solves (written
+            // out), and for larger ones as a matrix solve, the steps LLT::solve takes.
+            x = scale.asDiagonal() * bt;
             if (m <= 8) {
-                x.resize(m, 3);
-                for (int k = 0; k < 3; ++k) {
-                    const Vector rhs = scale.asDiagonal() * bt.col(k);
-                    x.col(k) = scale.asDiagonal() * llt.solve(rhs);
-                }
+                choleskySolveInPlace(l, m, x);
             } else {
-                x = scale.asDiagonal() * llt.solve(scale.asDiagonal() * bt);
+                l.template triangularView<Eigen::Lower>().solveInPlace(x);
+                l.adjoint().template triangularView<Eigen::Upper>().solveInPlace(x);
             }
+            x = scale.asDiagonal() * x;
             factored = true;
         }
     }
@@ -527,7 +634,9 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
                            SolveForm form, FingerAnalysis& out, std::vector<Sensitivity>& sens)
 {
     const Finger& finger = grasp.fingers[static_cast<std::size_t>(fingerIndex)];
-    FingerJacobians jac = fingerJacobians(finger, objectPose);
+    // One set of Jacobians per thread, its contact list reused: analyze() runs on every drag event.
+    thread_local FingerJacobians jac;
+    fingerJacobiansInto(finger, objectPose, jac);
     const int nc = static_cast<int>(jac.contacts.size());
     const int n = static_cast<int>(finger.joints.size());
     const int m = 2 * nc + n;
@@ -536,7 +645,7 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     for (const ContactJacobian& cj : jac.contacts) {
         out.contacts.push_back(cj.ref);
     }
-    out.jointTorques = std::move(jac.jointTorques);
+    out.jointTorques = jac.jointTorques;
     out.wrench = jac.wrench;
     FingerResult result;
     for (const ContactJacobian& cj : jac.contacts) {
@@ -610,11 +719,18 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
         }
         return contactDeformationJacobian(jac.contacts[static_cast<std::size_t>(c)], out.q, nc);
     };
+    // The sensitivities need each contact's deformation again: kept from the force rates' loop.
+    thread_local std::vector<Eigen::Matrix3d> deformations;
+    deformations.resize(withSensitivities ? static_cast<std::size_t>(nc) : 0);
     for (int c = 0; c < nc; ++c) {
         const ContactJacobian& cj = jac.contacts[static_cast<std::size_t>(c)];
+        const Eigen::Matrix3d jm = deformation(c);
+        if (withSensitivities) {
+            deformations[static_cast<std::size_t>(c)] = jm;
+        }
         // f = tau_p + S_p q_dp and the normal force is -f_x: its rate is -(S_p J_c [I; Q^T]) row 0.
         const Eigen::Matrix3d rates = result.mixed ? Eigen::Matrix3d(result.forceRates.middleRows<3>(3 * c))
-                                                   : Eigen::Matrix3d(cj.surfaceStiffness * deformation(c));
+                                                   : Eigen::Matrix3d(cj.surfaceStiffness * jm);
         out.normalForceRates.col(c) = -rates.row(0).transpose();
         if (constrained) {
             // f_t = -f_y, the force the link applies to the object along y (as the normal force along x)
@@ -643,7 +759,7 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
         s.kind = ParameterKind::KappaFinger;
         s.direction = out.q.col(2 * c + 1);
         sens.push_back(s);
-        const Eigen::Matrix3d jm = deformation(c);
+        const Eigen::Matrix3d& jm = deformations[static_cast<std::size_t>(c)];
         // dH/ds_p,rr = b b^T with b = (J_c [I; Q^T])^T e_r: the first-order surface deformation
         // per object displacement, with alpha and beta following (eq. (38), corrected).
         static constexpr ParameterKind kinds[3] = {ParameterKind::SurfaceStiffnessX, ParameterKind::SurfaceStiffnessY,
@@ -774,18 +890,21 @@ std::optional<std::string> firstSlippingContact(const Grasp& grasp, const Analys
 /// The first finger result or sensitivity that is not finite, as a problem; nullopt if none.
 std::optional<GraspProblem> firstNonFinite(const Analysis& a)
 {
-    const std::string why = " is not finite: the parameters span more orders of magnitude than a double holds";
+    // Built only when something overflows: a finite analysis (every drag event) allocates nothing here.
+    const auto why = [] {
+        return std::string(" is not finite: the parameters span more orders of magnitude than a double holds");
+    };
     for (std::size_t i = 0; i < a.fingers.size(); ++i) {
         const FingerAnalysis& f = a.fingers[i];
         if (!f.q.allFinite() || !f.jointTorques.allFinite()) {
             const std::string path = fingerPath(static_cast<int>(i));
-            return GraspProblem{ProblemKind::Degenerate, path, path + ": Q_i or a joint torque" + why};
+            return GraspProblem{ProblemKind::Degenerate, path, path + ": Q_i or a joint torque" + why()};
         }
     }
     for (const Sensitivity& s : a.sensitivities) {
         if (!std::isfinite(s.coefficient) || !s.direction.allFinite() || !s.eigenvalueDerivatives.allFinite()) {
             const std::string path = parameterPath(s);
-            return GraspProblem{ProblemKind::Degenerate, path, path + ": the sensitivity of H^fs to it" + why};
+            return GraspProblem{ProblemKind::Degenerate, path, path + ": the sensitivity of H^fs to it" + why()};
         }
     }
     return std::nullopt;

@@ -12,9 +12,9 @@ namespace {
 /// every drag event). Same result as fingerFrames(finger).joints.
 using JointFrames = std::array<Transform2, GraspLimits::maxJoints>;
 
-void jointFramesOf(const Finger& finger, JointFrames& frames)
+void jointFramesOf(const Finger& finger, const Transform2& base, JointFrames& frames)
 {
-    Transform2 end = fromPose(finger.base);
+    Transform2 end = base;
     for (std::size_t j = 0; j < finger.joints.size() && j < frames.size(); ++j) {
         const Joint& joint = finger.joints[j];
         frames[j] = jointFrame(end, joint, joint.initialValue);
@@ -66,9 +66,17 @@ void fillContact(ContactJacobian& cj, const Contact& contact, const Transform2& 
 FingerJacobians fingerJacobians(const Finger& finger, const Transform2& objectPose)
 {
     FingerJacobians out;
-    JointFrames frames;
-    jointFramesOf(finger, frames);
+    fingerJacobiansInto(finger, objectPose, out);
+    return out;
+}
+
+void fingerJacobiansInto(const Finger& finger, const Transform2& objectPose, FingerJacobians& out)
+{
+    out.wrench.setZero();
+    // The base's sine and cosine once: the joint frames start from it too.
     const Transform2 base = fromPose(finger.base);
+    JointFrames frames;
+    jointFramesOf(finger, base, frames);
     int contactCount = static_cast<int>(finger.baseContacts.size());
     for (const Joint& j : finger.joints) {
         contactCount += static_cast<int>(j.link.contacts.size());
@@ -105,7 +113,6 @@ FingerJacobians fingerJacobians(const Finger& finger, const Transform2& objectPo
             add(contacts[k], frames[j] * contactFrameOnLink(contacts[k]), static_cast<int>(j), static_cast<int>(k));
         }
     }
-    return out;
 }
 
 void assembleEnergyHessian(const Finger& finger, const FingerJacobians& jac, Eigen::MatrixXd& u)
@@ -121,8 +128,15 @@ Eigen::Matrix3d contactDeformationJacobian(const ContactJacobian& cj, const Eige
         if (idx < 3) {
             jm.col(idx) += cj.twists.col(col);
         } else {
-            // d w / d eps = Q^T: column idx-3 of Q is dw_k / d eps.
-            jm += cj.twists.col(col) * q.col(idx - 3).transpose();
+            // d w / d eps = Q^T: column idx-3 of Q is dw_k / d eps. Element by element (the same
+            // products and sums as the outer product): Eigen's dynamic-size outer product costs
+            // more than these nine multiplications.
+            for (int e = 0; e < 3; ++e) {
+                const double qe = q.coeff(e, idx - 3);
+                for (int r = 0; r < 3; ++r) {
+                    jm(r, e) += cj.twists(r, col) * qe;
+                }
+            }
         }
     }
     return jm;

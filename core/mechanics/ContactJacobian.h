@@ -41,6 +41,10 @@ struct FingerJacobians {
 /// (eqs. (27), (29) with tau_p = (f_x, f_y, 0): f_y is a rolling or sticking contact's friction).
 FingerJacobians fingerJacobians(const Finger& finger, const Transform2& objectPose);
 
+/// fingerJacobians into out, reusing its storage: analyze() keeps one per thread, so that a
+/// drag event allocates no contact list.
+void fingerJacobiansInto(const Finger& finger, const Transform2& objectPose, FingerJacobians& out);
+
 /// Adds U_zz (eq. (24), Appendix B in general form) of the finger to u ((3 + w) square):
 /// for each contact, J^T S_p J plus the pre-force term -f_x omega_a v_y,b over every pair of
 /// variables with a before b in the product (a = b included), plus diag(s_a).
@@ -51,11 +55,16 @@ void assembleEnergyHessian(const Finger& finger, const FingerJacobians& jac, Eig
 template <class Matrix>
 void assembleEnergyHessianInto(const Finger& finger, const FingerJacobians& jac, Matrix& u, bool surfaceSprings = true)
 {
+    // The pairs are summed on the raw column storage (3 x count, column-major), in the order
+    // Eigen's 3-vector dot product uses, so that U_zz is the same to the last bit: the block
+    // expressions over a dynamic column count cost more than the arithmetic here.
     for (const ContactJacobian& cj : jac.contacts) {
         const int count = cj.count;
-        const ContactJacobian::Columns sj = surfaceSprings
-                                                ? ContactJacobian::Columns(cj.surfaceStiffness.lazyProduct(cj.twists))
-                                                : ContactJacobian::Columns::Zero(3, count);
+        const double* t = cj.twists.data();
+        const ContactJacobian::Columns sjColumns =
+            surfaceSprings ? ContactJacobian::Columns(cj.surfaceStiffness.lazyProduct(cj.twists))
+                           : ContactJacobian::Columns::Zero(3, count);
+        const double* sj = sjColumns.data(); // S_p J, column-major
         // Pre-force term: tau_p^T d2 q_dp / dz_a dz_b = omega_a (-f_x v_y,b + f_y v_x,b) for a
         // before b, from the second-order expansion of the product of exponentials
         // (q_dp ~ (A_02, A_12, A_10)); f_y = -f_t = 0 but at rolling and sticking contacts.
@@ -63,12 +72,15 @@ void assembleEnergyHessianInto(const Finger& finger, const FingerJacobians& jac,
         const double shear = -cj.tangentialForce; // f_y
         for (int a = 0; a < count; ++a) {
             const int ia = cj.index[static_cast<std::size_t>(a)];
-            const double omegaA = cj.twists(2, a);
+            const double* ta = t + 3 * a;
+            const double omegaA = ta[2];
             for (int b = a; b < count; ++b) {
                 const int ib = cj.index[static_cast<std::size_t>(b)];
+                const double* tb = t + 3 * b;
+                const double* sb = sj + 3 * b;
                 // J^T S_p J + pre-force term
                 const double value =
-                    cj.twists.col(a).dot(sj.col(b)) + omegaA * (force * cj.twists(1, b) + shear * cj.twists(0, b));
+                    ((ta[0] * sb[0] + ta[1] * sb[1]) + ta[2] * sb[2]) + omegaA * (force * tb[1] + shear * tb[0]);
                 u(ia, ib) += value;
                 if (b != a) {
                     u(ib, ia) += value;
