@@ -287,6 +287,33 @@ template <class Matrix, class Block> void choleskySolveInPlace(const Matrix& l, 
     }
 }
 
+/// dst = a b where every sum has at most two nonzero terms: the products with the free-coordinate
+/// basis T, whose entries are 0 and +-1, at most two in a column and one in a row. Such a sum is the
+/// same in any order, so plain loops give Eigen's product to the last bit, and the sign of a zero
+/// too when they start where Eigen does: its blocked product (sizes summing to 20 or more) from +0,
+/// its lazy one from the first term, but for the rows it takes in packets of two (column-major a:
+/// packedRows) from +0. The loops spare the dispatch of a dynamic-size product per analysis.
+template <class Lhs, class Rhs, class Dst> void basisProduct(const Lhs& a, const Rhs& b, Dst&& dst, bool packedRows)
+{
+    const Eigen::Index rows = a.rows();
+    const Eigen::Index cols = b.cols();
+    const Eigen::Index depth = a.cols();
+    const bool lazy = depth + rows + cols < 20 && depth > 0;
+    Eigen::Index packetStart = 0; // the first row of a packet in column j, as Eigen aligns them
+    for (Eigen::Index j = 0; j < cols; ++j) {
+        const Eigen::Index packetEnd = packetStart + (rows - packetStart) / 2 * 2;
+        for (Eigen::Index i = 0; i < rows; ++i) {
+            const bool fromFirst = lazy && !(packedRows && i >= packetStart && i < packetEnd);
+            double sum = fromFirst ? a(i, 0) * b(0, j) : 0.0;
+            for (Eigen::Index k = fromFirst ? 1 : 0; k < depth; ++k) {
+                sum += a(i, k) * b(k, j);
+            }
+            dst(i, j) = sum;
+        }
+        packetStart = std::min<Eigen::Index>((packetStart + rows % 2) % 2, rows);
+    }
+}
+
 /// Q_i and H_i from U_zz, eqs. (30)-(31). False when U_ww is singular (a free motion). With a
 /// basis T of the free coordinates (rolling and sticking contacts, freeCoordinateBasis) the
 /// minimisation runs over w = T w_free: U_ww becomes T^T U_ww T, U_we T^T U_we, and Q_i = -(T X)^T
@@ -306,9 +333,11 @@ bool schurComplement(const Finger& finger, const FingerJacobians& jac, int fullS
         m = static_cast<int>(t.cols());
         Matrix reduced(3 + m, 3 + m);
         reduced.template topLeftCorner<3, 3>() = u.template topLeftCorner<3, 3>();
-        reduced.bottomLeftCorner(m, 3) = t.transpose() * u.bottomLeftCorner(fullSize, 3);
+        basisProduct(t.transpose(), u.bottomLeftCorner(fullSize, 3), reduced.bottomLeftCorner(m, 3), false);
         reduced.topRightCorner(3, m) = reduced.bottomLeftCorner(m, 3).transpose();
-        reduced.bottomRightCorner(m, m) = t.transpose() * u.bottomRightCorner(fullSize, fullSize) * t;
+        Matrix tu(m, fullSize); // T^T U_ww, then times T (Eigen's order of the two products)
+        basisProduct(t.transpose(), u.bottomRightCorner(fullSize, fullSize), tu, false);
+        basisProduct(tu, t, reduced.bottomRightCorner(m, m), true);
         u = reduced;
         if (m == 0) { // every contact sticks and there is no joint: nothing follows eps
             out.q = Eigen::MatrixXd::Zero(3, fullSize);
@@ -384,7 +413,9 @@ bool schurComplement(const Finger& finger, const FingerJacobians& jac, int fullS
         x = scale.asDiagonal() * ldlt.solve(scale.asDiagonal() * bt);
     }
     if (basis != nullptr) {
-        out.q = -(*basis * x).transpose(); // eq. (30) over the free coordinates
+        Matrix tx(fullSize, 3);
+        basisProduct(*basis, x, tx, true);
+        out.q = -tx.transpose(); // eq. (30) over the free coordinates
     } else {
         out.q = -x.transpose(); // eq. (30): Q = -X^T
     }

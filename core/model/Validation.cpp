@@ -55,6 +55,15 @@ void requireFinite(std::vector<GraspProblem>& out, const std::string& path, doub
     }
 }
 
+/// requireFinite for a path still to be made (prefix + suffix), made only when the value fails:
+/// a valid grasp (every analysis) builds no path string.
+void requireFinite(std::vector<GraspProblem>& out, const std::string& prefix, const char* suffix, double value)
+{
+    if (!std::isfinite(value)) {
+        requireFinite(out, prefix + suffix, value);
+    }
+}
+
 } // namespace
 
 std::vector<GraspProblem> validateContact(const Contact& c, const std::string& path)
@@ -235,9 +244,9 @@ std::vector<GraspProblem> validateObjectShape(const ObjectShape& shape)
         return out;
     }
     const std::string p = "object.outline";
-    requireFinite(out, p + ".placement.x", shape.placement.x);
-    requireFinite(out, p + ".placement.y", shape.placement.y);
-    requireFinite(out, p + ".placement.theta", shape.placement.theta);
+    requireFinite(out, p, ".placement.x", shape.placement.x);
+    requireFinite(out, p, ".placement.y", shape.placement.y);
+    requireFinite(out, p, ".placement.theta", shape.placement.theta);
     auto positive = [&out, &p](const char* key, double v) {
         if (!(v > 0.0) || !std::isfinite(v)) {
             add(out, ProblemKind::InvalidValue, p + "." + key, "expected a positive number, got " + formatNumber(v));
@@ -351,9 +360,9 @@ std::vector<GraspProblem> validateGrasp(const Grasp& g)
             out.push_back(std::move(p));
         }
     };
-    requireFinite(out, "object.pose.x", g.objectPose.x);
-    requireFinite(out, "object.pose.y", g.objectPose.y);
-    requireFinite(out, "object.pose.theta", g.objectPose.theta);
+    requireFinite(out, "object.pose", ".x", g.objectPose.x);
+    requireFinite(out, "object.pose", ".y", g.objectPose.y);
+    requireFinite(out, "object.pose", ".theta", g.objectPose.theta);
     if (g.objectShape.kind != OutlineKind::None) {
         for (GraspProblem& p : validateObjectShape(g.objectShape)) {
             out.push_back(std::move(p));
