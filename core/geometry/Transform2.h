@@ -32,8 +32,10 @@ inline Transform2 translation(const Eigen::Vector2d& p)
 /// A_r(zeta): pure rotation.
 inline Transform2 rotation(double zeta)
 {
-    const double c = std::cos(zeta);
-    const double s = std::sin(zeta);
+    // cos(+-0) = 1 and sin(+-0) = +-0 exactly: an unturned frame (most bases and object poses)
+    // needs no call to the library for them.
+    const double c = zeta == 0.0 ? 1.0 : std::cos(zeta);
+    const double s = zeta == 0.0 ? zeta : std::sin(zeta);
     Transform2 a = Transform2::Identity();
     a(0, 0) = c;
     a(0, 1) = -s;
