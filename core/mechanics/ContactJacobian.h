@@ -70,17 +70,20 @@ void assembleEnergyHessianInto(const Finger& finger, const FingerJacobians& jac,
         // (q_dp ~ (A_02, A_12, A_10)); f_y = -f_t = 0 but at rolling and sticking contacts.
         const double force = cj.normalForce;      // -f_x
         const double shear = -cj.tangentialForce; // f_y
+        // -f_x v_y,b + f_y v_x,b depends on b alone: once per column, not once per pair.
+        double preForce[ContactJacobian::maxColumns];
+        for (int b = 0; b < count; ++b) {
+            preForce[b] = force * t[3 * b + 1] + shear * t[3 * b];
+        }
         for (int a = 0; a < count; ++a) {
             const int ia = cj.index[static_cast<std::size_t>(a)];
             const double* ta = t + 3 * a;
             const double omegaA = ta[2];
             for (int b = a; b < count; ++b) {
                 const int ib = cj.index[static_cast<std::size_t>(b)];
-                const double* tb = t + 3 * b;
                 const double* sb = sj + 3 * b;
                 // J^T S_p J + pre-force term
-                const double value =
-                    ((ta[0] * sb[0] + ta[1] * sb[1]) + ta[2] * sb[2]) + omegaA * (force * tb[1] + shear * tb[0]);
+                const double value = ((ta[0] * sb[0] + ta[1] * sb[1]) + ta[2] * sb[2]) + omegaA * preForce[b];
                 u(ia, ib) += value;
                 if (b != a) {
                     u(ib, ia) += value;
