@@ -28,8 +28,11 @@ bool DesignWorkspace::outlineParameter() const
 }
 
 const Grasp* DesignWorkspace::apply(std::span<const double> values, const DesignSteps& steps,
-                                    std::optional<Grasp>& moved, std::string* why)
+                                    std::optional<Grasp>& moved, std::string* why, bool* invalidValue)
 {
+    if (invalidValue != nullptr) {
+        *invalidValue = false;
+    }
     const auto fail = [why](std::string reason) -> const Grasp* {
         if (why != nullptr) {
             *why = std::move(reason);
@@ -43,8 +46,11 @@ const Grasp* DesignWorkspace::apply(std::span<const double> values, const Design
     const bool outline = outlineParameter();
     if (outline) {
         if (std::vector<GraspProblem> errors = validateObjectShape(grasp_.objectShape); !errors.empty()) {
-            return fail("the object outline is not valid there: " + errors.front().path + ": " +
-                        errors.front().message);
+            if (invalidValue != nullptr) {
+                *invalidValue = true;
+            }
+            // The message starts with the field's path.
+            return fail("the object outline is not valid there: " + errors.front().message);
         }
     }
     if (steps.followOutline || outline) {

@@ -38,8 +38,10 @@ public:
     /// Sets the values (one per path) and applies the steps. Returns the grasp to analyse: this
     /// workspace's own, or `moved` when re-closing or re-balancing made a new one; null when there
     /// is none, with why (an outline of no size, a hand that cannot close, forces that cannot balance).
+    /// invalidValue (when given) is set when the values themselves are refused (an outline of no
+    /// size), rather than a step failing for them.
     const Grasp* apply(std::span<const double> values, const DesignSteps& steps, std::optional<Grasp>& moved,
-                       std::string* why = nullptr);
+                       std::string* why = nullptr, bool* invalidValue = nullptr);
 
 private:
     Grasp grasp_;

@@ -149,6 +149,11 @@ EvaluateResult evaluateDesigns(const Grasp& grasp, const std::vector<std::string
             result.values[static_cast<std::size_t>(o)](static_cast<Eigen::Index>(r), 0) = v;
         }
     };
+    const auto noteInvalid = [&firstInvalid](std::size_t r) {
+        std::size_t seen = firstInvalid.load();
+        while (r < seen && !firstInvalid.compare_exchange_weak(seen, r)) {
+        }
+    };
     const auto work = [&]() {
         std::optional<DesignWorkspace> shared;
         AnalysisOptions analysisOptions;
@@ -176,20 +181,21 @@ EvaluateResult evaluateDesigns(const Grasp& grasp, const std::vector<std::string
                 }
                 std::optional<Grasp> moved;
                 std::string why;
-                const Grasp* g = w->apply(values.subspan(r * p, p), options.steps, moved, &why);
+                bool invalidValue = false;
+                const Grasp* g = w->apply(values.subspan(r * p, p), options.steps, moved, &why, &invalidValue);
                 if (g == nullptr) {
+                    if (invalidValue && options.refuseInvalidValues) {
+                        noteInvalid(r);
+                    }
                     mine.push_back({r, why});
                     continue;
                 }
                 const Analysis a = analyze(*g, analysisOptions);
                 result.verdicts[r] = static_cast<std::int8_t>(a.verdict);
                 if (!a.valid()) {
-                    const bool invalidValue =
-                        !a.problems.empty() && a.problems.front().kind == ProblemKind::InvalidValue;
-                    if (invalidValue && options.refuseInvalidValues) {
-                        std::size_t seen = firstInvalid.load();
-                        while (r < seen && !firstInvalid.compare_exchange_weak(seen, r)) {
-                        }
+                    const bool refused = !a.problems.empty() && a.problems.front().kind == ProblemKind::InvalidValue;
+                    if (refused && options.refuseInvalidValues) {
+                        noteInvalid(r);
                     }
                     mine.push_back({r, a.reason});
                     continue;

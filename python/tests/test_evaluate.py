@@ -171,3 +171,14 @@ def test_ctrl_c_cancels_a_long_batch(paper):
     assert time.monotonic() - start < 4.0
     # and the next call runs normally
     assert prehensile.evaluate(paper, ["object.pose.x"], values[:10], reclose=True)["eigenvalues"].shape == (10, 3)
+
+
+def test_an_outline_of_no_size_is_a_refused_value(paper):
+    values = np.array([[paper["object.outline.radius"]], [-0.01], [0.0]])
+    with pytest.raises(prehensile.ParameterError) as e:
+        prehensile.evaluate(paper, ["object.outline.radius"], values)
+    assert "row 1" in str(e.value) and "object.outline.radius: expected a positive number, got -0.01" in str(e.value)
+    assert e.value.path == "object.outline.radius"
+    marked = prehensile.evaluate(paper, ["object.outline.radius"], values, invalid="mark")
+    assert [row for row, _ in marked["errors"]] == [1, 2]
+    assert np.isfinite(marked["eigenvalues"][0]).all() and np.isnan(marked["eigenvalues"][1:]).all()

@@ -137,6 +137,12 @@ TEST(Evaluate, BadInputIsRefusedNamingTheRowAndThePath)
     EXPECT_NE(r.error.find("fingers[4]"), std::string::npos) << r.error;
     r = evaluateDesigns(grasp, {"fingers[0].joints[0].stiffness", "object.pose.x"}, std::vector<double>{1.0, 2.0, 3.0});
     EXPECT_NE(r.error.find("not a whole number of rows"), std::string::npos) << r.error;
+    // An outline of no size is a refused value too, though no analysis sees it.
+    r = evaluateDesigns(grasp, {"object.outline.radius"}, std::vector<double>{0.01, -0.01});
+    ASSERT_FALSE(r.ok);
+    EXPECT_NE(r.error.find("row 1: the object outline is not valid there: object.outline.radius: expected a positive"),
+              std::string::npos)
+        << r.error;
     EvaluateOptions threads;
     threads.threads = -2;
     r = evaluateDesigns(grasp, paths, std::vector<double>{1.0}, threads);
