@@ -431,6 +431,143 @@ bool schurComplement(const Finger& finger, const FingerJacobians& jac, int fullS
     return true;
 }
 
+/// What schurComplementFixed found: H_i, or a U_ww that is not clearly positive definite, which
+/// the general schurComplement then decides (LDLT: indefinite or singular).
+enum class FixedSolve { Solved, Undecided };
+
+/// schurComplement for a finger without rolling or sticking contacts whose w has M coordinates,
+/// at sizes the compiler knows: the loops unroll, U_zz and the factor stay on the stack, and the
+/// factor is the root-free U_ww = L D L^T, one division per pivot (its reciprocal) and no square
+/// root on the chain of pivots, where the general path takes a root per pivot and a division per
+/// entry below it and per right-hand side. The Jacobi scaling of the singularity test needs no
+/// scaled copy: D of the scaled matrix is D_k / U_kk, the same squared relative pivots the
+/// general path takes from its Cholesky factor. H_i = U_ee - Y^T D^-1 Y with L Y = U_w eps is
+/// symmetric as computed. Against the general path the results differ by rounding only (both are
+/// backward stable; the oracle tests hold both to 1e-13).
+template <int M>
+FixedSolve schurComplementFixed(const Finger& finger, const FingerJacobians& jac, FingerAnalysis& out, double& rcond,
+                                FingerResult& result)
+{
+    constexpr int N = 3 + M;
+    Eigen::Matrix<double, N, N> u = Eigen::Matrix<double, N, N>::Zero();
+    assembleEnergyHessianInto(finger, jac, u);
+    // U_ww = L D L^T, L unit lower (row-major, strictly lower part used), D > 0: no square roots
+    // on the chain of pivots. c holds L D below the diagonal.
+    double l[M][M];
+    double c[M][M];
+    double inv[M]; // 1 / D_k
+    double lowest = 1.0;
+    double highest = 0.0;
+#pragma GCC unroll 16
+    for (int k = 0; k < M; ++k) {
+        double d = u(3 + k, 3 + k);
+#pragma GCC unroll 16
+        for (int j = 0; j < k; ++j) {
+            d -= c[k][j] * l[k][j];
+        }
+        if (!(d > 0.0)) {
+            return FixedSolve::Undecided; // not positive definite (or not finite)
+        }
+        // The squared pivot of the Jacobi-scaled U_ww, D_k / U_kk: in (0, 1] unless U_kk overflowed
+        // (inf / inf), which the general path handles.
+        const double relative = d / u(3 + k, 3 + k);
+        if (!(relative <= 1.0)) {
+            return FixedSolve::Undecided;
+        }
+        lowest = std::min(lowest, relative);
+        highest = std::max(highest, relative);
+        const double r = 1.0 / d;
+        inv[k] = r;
+#pragma GCC unroll 16
+        for (int i = k + 1; i < M; ++i) {
+            double s = u(3 + i, 3 + k);
+#pragma GCC unroll 16
+            for (int j = 0; j < k; ++j) {
+                s -= c[i][j] * l[k][j];
+            }
+            c[i][k] = s;
+            l[i][k] = s * r;
+        }
+    }
+    rcond = lowest / highest;
+    if (!(rcond > singularRcond)) {
+        return FixedSolve::Undecided; // near-singular: the LDLT of the general path decides
+    }
+    double y[M][3]; // L Y = U_w eps
+#pragma GCC unroll 16
+    for (int i = 0; i < M; ++i) {
+        for (int e = 0; e < 3; ++e) {
+            double s = u(3 + i, e);
+#pragma GCC unroll 16
+            for (int j = 0; j < i; ++j) {
+                s -= l[i][j] * y[j][e];
+            }
+            y[i][e] = s;
+        }
+    }
+    double x[M][3]; // D L^T X = Y: X = U_ww^-1 U_w eps
+#pragma GCC unroll 16
+    for (int i = M - 1; i >= 0; --i) {
+        for (int e = 0; e < 3; ++e) {
+            double s = y[i][e] * inv[i];
+#pragma GCC unroll 16
+            for (int j = i + 1; j < M; ++j) {
+                s -= l[j][i] * x[j][e];
+            }
+            x[i][e] = s;
+        }
+    }
+    // eq. (31): H_i = U_ee - U_ew U_ww^-1 U_we = U_ee - Y^T D^-1 Y
+    Eigen::Matrix3d h;
+    for (int a = 0; a < 3; ++a) {
+        for (int b = a; b < 3; ++b) {
+            double s = 0.0;
+#pragma GCC unroll 16
+            for (int i = 0; i < M; ++i) {
+                s += y[i][a] * (y[i][b] * inv[i]);
+            }
+            h(a, b) = u(a, b) - s;
+            h(b, a) = h(a, b);
+        }
+    }
+    out.stiffness = h;
+    out.internalNegativeModes = 0;
+    out.q.resize(3, M); // eq. (30): Q = -X^T
+    double xx = 0.0;
+    double bb = 0.0;
+    for (int i = 0; i < M; ++i) {
+        for (int e = 0; e < 3; ++e) {
+            out.q(e, i) = -x[i][e];
+            xx += x[i][e] * x[i][e];
+            bb += u(3 + i, e) * u(3 + i, e);
+        }
+    }
+    // Accuracy, as in schurComplement (Frobenius norms).
+    const double uee = u.template topLeftCorner<3, 3>().norm();
+    const double xb = std::sqrt(xx) * std::sqrt(bb);
+    result.termSize = uee + xb;
+    result.solveRoundoff = static_cast<double>(N) * (uee + xb / rcond);
+    return FixedSolve::Solved;
+}
+
+/// The largest w (joints plus two per contact) schurComplementFixed is compiled for.
+constexpr int largestFixedFinger = 16;
+
+/// schurComplementFixed for m in 1 .. largestFixedFinger; Undecided for any other m.
+template <int M = 1>
+FixedSolve schurComplementFixedSize(int m, const Finger& finger, const FingerJacobians& jac, FingerAnalysis& out,
+                                    double& rcond, FingerResult& result)
+{
+    if (m == M) {
+        return schurComplementFixed<M>(finger, jac, out, rcond, result);
+    }
+    if constexpr (M < largestFixedFinger) {
+        return schurComplementFixedSize<M + 1>(m, finger, jac, out, rcond, result);
+    } else {
+        return FixedSolve::Undecided;
+    }
+}
+
 /// The relative pivot below which the compliance form's scaled saddle-point matrix is singular.
 constexpr double mixedSingularRcond = 1e-13;
 
@@ -709,8 +846,14 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     bool solved = false;
     out.immobilised.resize(3, 0);
     if (form != SolveForm::Compliance && !rigid) {
-        solved = 3 + m <= smallFinger ? schurComplement<smallFinger>(finger, jac, m, free, out, rcond, result)
-                                      : schurComplement<Eigen::Dynamic>(finger, jac, m, free, out, rcond, result);
+        // The common case, a finger whose contacts all slide and whose U_ww is positive definite:
+        // at fixed sizes. Anything else (rolling or sticking, indefinite, singular, large): the
+        // general path.
+        solved = free == nullptr && schurComplementFixedSize(m, finger, jac, out, rcond, result) == FixedSolve::Solved;
+        if (!solved) {
+            solved = 3 + m <= smallFinger ? schurComplement<smallFinger>(finger, jac, m, free, out, rcond, result)
+                                          : schurComplement<Eigen::Dynamic>(finger, jac, m, free, out, rcond, result);
+        }
     }
     // The stiffness form loses the digits of U_ww's spread (a stiff S_p on soft joints): where it
     // keeps fewer than 10 of H_i's, or calls U_ww singular, the compliance form decides.

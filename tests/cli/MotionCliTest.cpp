@@ -287,7 +287,10 @@ TEST(CliMargin, CurveAgreesWithAnalyzeAndTheCheckReportsWhereTheModelsPart)
         EXPECT_NEAR(std::stod(rows[r][1]), static_cast<double>(r - 1), 1e-9);
         smallest = std::min(smallest, std::stod(rows[r][2]));
     }
-    EXPECT_DOUBLE_EQ(smallest, weakest);
+    // The weakest is the first direction within the margin's tie tolerance (1e-12 relative) of
+    // the smallest: the mirror-symmetric grasp has two whose margins differ by rounding only.
+    EXPECT_GE(weakest, smallest);
+    EXPECT_LE(weakest, smallest * (1.0 + 1e-12));
     EXPECT_EQ(rows[361][0], "moment_counter_clockwise");
     EXPECT_EQ(rows[361][3], "Nm");
 

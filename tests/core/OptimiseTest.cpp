@@ -180,12 +180,17 @@ TEST(ObjectiveGradient, AnalyticMatchesCentralDifferencesOnRandomGrasps)
             Grasp copy = g;
             const ParameterResolution r = resolveParameter(copy, params[k].path);
             const double p = r.ref.value();
-            const double h = 1e-5 * std::max(std::abs(p), 1.0);
-            r.ref.set(p + h);
-            const Analysis hi = analyze(copy);
-            r.ref.set(p - h);
-            const Analysis lo = analyze(copy);
-            const double fd = (unitFreeLambdaMin(hi, rho) - unitFreeLambdaMin(lo, rho)) / (2.0 * h);
+            // Five-point central difference: truncation O(h^4) ~ 1e-16 relative at h = 1e-4 p, and the
+            // rounding of lambda_1 (a few units in the last place of ||H||, as the analysis keeps 10 to
+            // 16 digits) enters divided by h, not by a ten times smaller step.
+            const double h = 1e-4 * std::max(std::abs(p), 1.0);
+            auto lambdaAt = [&](double value) {
+                r.ref.set(value);
+                return unitFreeLambdaMin(analyze(copy), rho);
+            };
+            const double fd =
+                (-lambdaAt(p + 2.0 * h) + 8.0 * lambdaAt(p + h) - 8.0 * lambdaAt(p - h) + lambdaAt(p - 2.0 * h)) /
+                (12.0 * h);
             const double g = grad.gradient(static_cast<Eigen::Index>(k));
             const double scale = ev.cwiseAbs().maxCoeff() / std::max(std::abs(p), 1.0);
             EXPECT_NEAR(g, fd, 1e-6 * std::abs(g) + 1e-9 * scale) << "seed " << seed << " " << params[k].path;
