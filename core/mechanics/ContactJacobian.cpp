@@ -3,26 +3,93 @@
 #include "geometry/Kinematics.h"
 
 #include <array>
+#include <cmath>
+#include <numbers>
 
 namespace prehensile {
 
 namespace {
 
-/// Joint frames of a finger in the drawn configuration, without the heap (analyze() runs on
-/// every drag event). Same result as fingerFrames(finger).joints.
-using JointFrames = std::array<Transform2, GraspLimits::maxJoints>;
+/// A planar rigid transform as (cos, sin, x, y): the analysis composes a few per contact, and a
+/// product of these takes 8 multiplications where one of 3 x 3 homogeneous matrices (Transform2)
+/// takes 27. The same transforms as Kinematics' jointFrame and contactFrameOnLink, to rounding.
+struct Rigid {
+    double c = 1.0;
+    double s = 0.0;
+    double x = 0.0;
+    double y = 0.0;
 
-void jointFramesOf(const Finger& finger, const Transform2& base, JointFrames& frames)
+    Rigid operator*(const Rigid& b) const
+    {
+        return {c * b.c - s * b.s, s * b.c + c * b.s, (c * b.x - s * b.y) + x, (s * b.x + c * b.y) + y};
+    }
+    Rigid inverse() const { return {c, -s, -(c * x + s * y), s * x - c * y}; }
+    /// Ad_g (0, 0, 1): the twist of a unit turn about g's origin, in g's parent frame (adjoint()).
+    Twist2 turnTwist() const { return {y, -x, 1.0}; }
+    /// Ad_g (1, 0, 0) and (0, 1, 0): unit slides along g's axes.
+    Twist2 slideXTwist() const { return {c, s, 0.0}; }
+    Twist2 slideYTwist() const { return {-s, c, 0.0}; }
+};
+
+Rigid turn(double angle)
 {
-    Transform2 end = base;
+    // cos(+-0) = 1 and sin(+-0) = +-0 exactly, as rotation() has them.
+    return angle == 0.0 ? Rigid{1.0, angle, 0.0, 0.0} : Rigid{std::cos(angle), std::sin(angle), 0.0, 0.0};
+}
+
+Rigid rigidOf(const Transform2& a)
+{
+    return {a(0, 0), a(1, 0), a(0, 2), a(1, 2)};
+}
+
+/// contactFrameOnLink's frame of an untilted contact at the link origin.
+Rigid untilted(Side side)
+{
+    Contact c;
+    c.side = side;
+    return rigidOf(contactFrameOnLink(c));
+}
+
+/// contactFrameOnLink as a Rigid.
+Rigid contactOnLink(const Contact& contact)
+{
+    const double sign = contact.side == Side::Left ? 1.0 : -1.0;
+    if (contact.normalTilt == 0.0) {
+        // The quarter turn once per process, contactFrameOnLink's own.
+        static const Rigid left = untilted(Side::Left);
+        static const Rigid right = untilted(Side::Right);
+        Rigid a = contact.side == Side::Left ? left : right;
+        a.x = contact.position;
+        a.y = sign * contact.surfaceOffset;
+        return a;
+    }
+    Rigid a = turn(sign * std::numbers::pi / 2.0 + contact.normalTilt);
+    a.x = contact.position;
+    a.y = sign * contact.surfaceOffset;
+    return a;
+}
+
+/// Joint frames of a finger in the drawn configuration, without the heap (analyze() runs on
+/// every drag event): fingerFrames(finger).joints, to rounding.
+using JointFrames = std::array<Rigid, GraspLimits::maxJoints>;
+
+void jointFramesOf(const Finger& finger, const Rigid& base, JointFrames& frames)
+{
+    Rigid end = base;
     for (std::size_t j = 0; j < finger.joints.size() && j < frames.size(); ++j) {
         const Joint& joint = finger.joints[j];
-        frames[j] = jointFrame(end, joint, joint.initialValue);
-        end = frames[j] * translation(Eigen::Vector2d(joint.link.length, 0.0));
+        // Most joints have no offset: A_r(0) is skipped (no sine and cosine).
+        const Rigid placed = joint.offsetAngle == 0.0 ? end : end * turn(joint.offsetAngle);
+        if (joint.type == JointType::Revolute) {
+            frames[j] = placed * turn(joint.initialValue);
+        } else {
+            frames[j] = placed * Rigid{1.0, 0.0, joint.initialValue, 0.0};
+        }
+        end = frames[j] * Rigid{1.0, 0.0, joint.link.length, 0.0};
     }
 }
 
-void fillContact(ContactJacobian& cj, const Contact& contact, const Transform2& lf, const Transform2& objectPose,
+void fillContact(ContactJacobian& cj, const Contact& contact, const Rigid& lf, const Rigid& objectPose,
                  const JointFrames& frames, const Finger& finger, int linkJoint, int contactCount)
 {
     cj.normalForce = contact.normalForce;
@@ -33,22 +100,23 @@ void fillContact(ContactJacobian& cj, const Contact& contact, const Transform2& 
     const int joints = linkJoint + 1; // joints 0..linkJoint move this contact
     cj.count = joints + 5;
     cj.twists.resize(3, cj.count);
-    const Transform2 lfInverse = rigidInverse(lf);
+    const Rigid lfInverse = lf.inverse();
     const int betaBase = 3 + 2 * contactCount;
     int col = 0;
     // beta_j ... beta_1: Lf0^-1(beta) puts J_k(-beta_k) in the frame of joint k.
     for (int k = linkJoint; k >= 0; --k) {
-        const Transform2 g = lfInverse * frames[static_cast<std::size_t>(k)];
+        const Rigid g = lfInverse * frames[static_cast<std::size_t>(k)];
         const bool revolute = finger.joints[static_cast<std::size_t>(k)].type == JointType::Revolute;
-        const Twist2 xi = revolute ? Twist2(0.0, 0.0, 1.0) : Twist2(1.0, 0.0, 0.0);
-        cj.twists.col(col) = -adjoint(g, xi);
+        cj.twists.col(col) = -(revolute ? g.turnTwist() : g.slideXTwist());
         cj.index[static_cast<std::size_t>(col)] = betaBase + k;
         ++col;
     }
     // eps: A_tr(eps) acts in the object frame, eq. (13), which sits at Lf^-1 A_bo.
-    const Transform2 g = lfInverse * objectPose;
+    const Rigid g = lfInverse * objectPose;
+    cj.twists.col(col) = g.slideXTwist();
+    cj.twists.col(col + 1) = g.slideYTwist();
+    cj.twists.col(col + 2) = g.turnTwist();
     for (int e = 0; e < 3; ++e) {
-        cj.twists.col(col) = adjoint(g, Twist2::Unit(e));
         cj.index[static_cast<std::size_t>(col)] = e;
         ++col;
     }
@@ -74,9 +142,11 @@ void fingerJacobiansInto(const Finger& finger, const Transform2& objectPose, Fin
 {
     out.wrench.setZero();
     // The base's sine and cosine once: the joint frames start from it too.
-    const Transform2 base = fromPose(finger.base);
+    const Rigid baseTurn = turn(finger.base.theta);
+    const Rigid basePose{baseTurn.c, baseTurn.s, finger.base.x, finger.base.y};
+    const Rigid object = rigidOf(objectPose);
     JointFrames frames;
-    jointFramesOf(finger, base, frames);
+    jointFramesOf(finger, basePose, frames);
     int contactCount = static_cast<int>(finger.baseContacts.size());
     for (const Joint& j : finger.joints) {
         contactCount += static_cast<int>(j.link.contacts.size());
@@ -85,11 +155,11 @@ void fingerJacobiansInto(const Finger& finger, const Transform2& objectPose, Fin
     out.contacts.resize(static_cast<std::size_t>(contactCount));
     out.jointTorques = Eigen::VectorXd::Zero(n);
     int c = 0;
-    auto add = [&](const Contact& contact, const Transform2& lf, int joint, int index) {
+    auto add = [&](const Contact& contact, const Rigid& lf, int joint, int index) {
         ContactJacobian& cj = out.contacts[static_cast<std::size_t>(c)];
         cj.ref = {0, joint, index};
         cj.alphaIndex = 2 * c;
-        fillContact(cj, contact, lf, objectPose, frames, finger, joint, contactCount);
+        fillContact(cj, contact, lf, object, frames, finger, joint, contactCount);
         const double fx = -contact.normalForce;
         const double fy = -contact.tangentialForce; // the link surface's own force, as f_x = -normalForce
         // eq. (29): G_i = sum W f, i.e. U_eps = J_eps^T tau_p with tau_p = (f_x, f_y, 0)
@@ -105,12 +175,12 @@ void fingerJacobiansInto(const Finger& finger, const Transform2& objectPose, Fin
         ++c;
     };
     for (std::size_t k = 0; k < finger.baseContacts.size(); ++k) {
-        add(finger.baseContacts[k], base * contactFrameOnLink(finger.baseContacts[k]), -1, static_cast<int>(k));
+        add(finger.baseContacts[k], basePose * contactOnLink(finger.baseContacts[k]), -1, static_cast<int>(k));
     }
     for (std::size_t j = 0; j < finger.joints.size(); ++j) {
         const auto& contacts = finger.joints[j].link.contacts;
         for (std::size_t k = 0; k < contacts.size(); ++k) {
-            add(contacts[k], frames[j] * contactFrameOnLink(contacts[k]), static_cast<int>(j), static_cast<int>(k));
+            add(contacts[k], frames[j] * contactOnLink(contacts[k]), static_cast<int>(j), static_cast<int>(k));
         }
     }
 }
