@@ -449,7 +449,7 @@ FixedSolve schurComplementFixed(const Finger& finger, const FingerJacobians& jac
                                 FingerResult& result)
 {
     constexpr int N = 3 + M;
-    Eigen::Matrix<double, N, N> u = Eigen::Matrix<double, N, N>::Zero();
+    Eigen::Matrix<double, N, N> u; // set by assembleEnergyHessianInto
     assembleEnergyHessianInto(finger, jac, u);
     // U_ww = L D L^T, L unit lower (row-major, strictly lower part used), D > 0: no square roots
     // on the chain of pivots. c holds L D below the diagonal.

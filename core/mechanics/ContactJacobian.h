@@ -45,9 +45,9 @@ FingerJacobians fingerJacobians(const Finger& finger, const Transform2& objectPo
 /// drag event allocates no contact list.
 void fingerJacobiansInto(const Finger& finger, const Transform2& objectPose, FingerJacobians& out);
 
-/// Adds U_zz (eq. (24), Appendix B in general form) of the finger to u ((3 + w) square):
-/// for each contact, J^T S_p J plus the pre-force term -f_x omega_a v_y,b over every pair of
-/// variables with a before b in the product (a = b included), plus diag(s_a).
+/// Sets u ((3 + w) square) to U_zz (eq. (24), Appendix B in general form) of the finger: for each
+/// contact, J^T S_p J plus the pre-force term -f_x omega_a v_y,b over every pair of variables with a
+/// before b in the product (a = b included), plus diag(s_a).
 void assembleEnergyHessian(const Finger& finger, const FingerJacobians& jac, Eigen::MatrixXd& u);
 
 /// assembleEnergyHessian for any dense matrix type (fixed maximum sizes avoid the heap). Without
@@ -55,43 +55,62 @@ void assembleEnergyHessian(const Finger& finger, const FingerJacobians& jac, Eig
 template <class Matrix>
 void assembleEnergyHessianInto(const Finger& finger, const FingerJacobians& jac, Matrix& u, bool surfaceSprings = true)
 {
-    // The pairs are summed on the raw column storage (3 x count, column-major), in the order
-    // Eigen's 3-vector dot product uses, so that U_zz is the same to the last bit: the block
-    // expressions over a dynamic column count cost more than the arithmetic here.
+    // Each pair's term goes to one of its two mirrored entries, from local copies of the columns
+    // (no store into u can alias them, so they stay in registers), and the two triangles are added
+    // at the end: half the scattered updates of writing both.
+    u.setZero();
+    constexpr int maxColumns = ContactJacobian::maxColumns;
     for (const ContactJacobian& cj : jac.contacts) {
         const int count = cj.count;
-        const double* t = cj.twists.data();
-        const ContactJacobian::Columns sjColumns =
-            surfaceSprings ? ContactJacobian::Columns(cj.surfaceStiffness.lazyProduct(cj.twists))
-                           : ContactJacobian::Columns::Zero(3, count);
-        const double* sj = sjColumns.data(); // S_p J, column-major
+        const Eigen::Matrix3d& s = cj.surfaceStiffness;
         // Pre-force term: tau_p^T d2 q_dp / dz_a dz_b = omega_a (-f_x v_y,b + f_y v_x,b) for a
         // before b, from the second-order expansion of the product of exponentials
         // (q_dp ~ (A_02, A_12, A_10)); f_y = -f_t = 0 but at rolling and sticking contacts.
         const double force = cj.normalForce;      // -f_x
         const double shear = -cj.tangentialForce; // f_y
-        // -f_x v_y,b + f_y v_x,b depends on b alone: once per column, not once per pair.
-        double preForce[ContactJacobian::maxColumns];
+        double t0[maxColumns], t1[maxColumns], t2[maxColumns];
+        double s0[maxColumns], s1[maxColumns], s2[maxColumns]; // S_p J + the pre-force term in s2
+        int index[maxColumns];
         for (int b = 0; b < count; ++b) {
-            preForce[b] = force * t[3 * b + 1] + shear * t[3 * b];
+            const double x = cj.twists(0, b);
+            const double y = cj.twists(1, b);
+            const double w = cj.twists(2, b);
+            t0[b] = x;
+            t1[b] = y;
+            t2[b] = w;
+            // -f_x v_y,b + f_y v_x,b depends on b alone, and multiplies omega_a = t2[a] as (S_p J)_2b does.
+            const double pre = force * y + shear * x;
+            if (surfaceSprings) {
+                s0[b] = s(0, 0) * x + s(0, 1) * y + s(0, 2) * w;
+                s1[b] = s(1, 0) * x + s(1, 1) * y + s(1, 2) * w;
+                s2[b] = s(2, 0) * x + s(2, 1) * y + s(2, 2) * w + pre;
+            } else {
+                s0[b] = 0.0;
+                s1[b] = 0.0;
+                s2[b] = pre;
+            }
+            index[b] = cj.index[static_cast<std::size_t>(b)];
         }
         for (int a = 0; a < count; ++a) {
-            const int ia = cj.index[static_cast<std::size_t>(a)];
-            const double* ta = t + 3 * a;
-            const double omegaA = ta[2];
+            const int ia = index[a];
+            const double xa = t0[a];
+            const double ya = t1[a];
+            const double wa = t2[a];
             for (int b = a; b < count; ++b) {
-                const int ib = cj.index[static_cast<std::size_t>(b)];
-                const double* sb = sj + 3 * b;
-                // J^T S_p J + pre-force term
-                const double value = ((ta[0] * sb[0] + ta[1] * sb[1]) + ta[2] * sb[2]) + omegaA * preForce[b];
-                u(ia, ib) += value;
-                if (b != a) {
-                    u(ib, ia) += value;
-                }
+                // J^T S_p J + pre-force term, a before b
+                u(ia, index[b]) += xa * s0[b] + ya * s1[b] + wa * s2[b];
             }
         }
     }
-    const int betaBase = static_cast<int>(u.rows()) - static_cast<int>(finger.joints.size());
+    const int size = static_cast<int>(u.rows());
+    for (int j = 0; j < size; ++j) {
+        for (int i = j + 1; i < size; ++i) {
+            const double sum = u(i, j) + u(j, i);
+            u(i, j) = sum;
+            u(j, i) = sum;
+        }
+    }
+    const int betaBase = size - static_cast<int>(finger.joints.size());
     for (std::size_t k = 0; k < finger.joints.size(); ++k) {
         u(betaBase + static_cast<int>(k), betaBase + static_cast<int>(k)) += finger.joints[k].stiffness;
     }
