@@ -816,12 +816,14 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     out.jointTorques = jac.jointTorques;
     out.wrench = jac.wrench;
     FingerResult result;
+    double leverArmSquared = 0.0; // one square root for the finger, not one per contact
     for (const ContactJacobian& cj : jac.contacts) {
         result.forceSum += cj.normalForce + std::abs(cj.tangentialForce);
         // The eps_zeta column is (-Omega p, 1) with p the object origin seen from Lf.
         const int zetaColumn = cj.ref.joint + 1 + 2;
-        result.leverArm = std::max(result.leverArm, cj.twists.col(zetaColumn).head<2>().norm());
+        leverArmSquared = std::max(leverArmSquared, cj.twists.col(zetaColumn).head<2>().squaredNorm());
     }
+    result.leverArm = std::sqrt(leverArmSquared);
 
     if (m == 0) {
         Eigen::Matrix3d u = Eigen::Matrix3d::Zero();

@@ -214,7 +214,9 @@ bool contactLooksValid(const Contact& c)
             }
         }
     }
-    const Eigen::Matrix3d s = c.anyRigid() ? deformingStiffness(c) : c.surfaceStiffness;
+    // A reference in the usual case: a copy of the matrix costs more than the checks on it.
+    Eigen::Matrix3d deforming;
+    const Eigen::Matrix3d& s = c.anyRigid() ? (deforming = deformingStiffness(c)) : c.surfaceStiffness;
     const double big = s.cwiseAbs().maxCoeff();
     if (s(0, 1) == 0.0 && s(0, 2) == 0.0 && s(1, 2) == 0.0 && s(1, 0) == 0.0 && s(2, 0) == 0.0 && s(2, 1) == 0.0) {
         // Diagonal S_p, the usual case: positive definite when the diagonal is (same margin).
