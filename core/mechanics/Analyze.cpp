@@ -900,17 +900,21 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     deformations.resize(withSensitivities ? static_cast<std::size_t>(nc) : 0);
     for (int c = 0; c < nc; ++c) {
         const ContactJacobian& cj = jac.contacts[static_cast<std::size_t>(c)];
-        const Eigen::Matrix3d jm = deformation(c);
         if (withSensitivities) {
-            deformations[static_cast<std::size_t>(c)] = jm;
+            deformations[static_cast<std::size_t>(c)] = deformation(c);
         }
-        // f = tau_p + S_p q_dp and the normal force is -f_x: its rate is -(S_p J_c [I; Q^T]) row 0.
-        const Eigen::Matrix3d rates = result.mixed ? Eigen::Matrix3d(result.forceRates.middleRows<3>(3 * c))
-                                                   : Eigen::Matrix3d(cj.surfaceStiffness * jm);
-        out.normalForceRates.col(c) = -rates.row(0).transpose();
+        // f = tau_p + S_p q_dp and the normal force is -f_x: its rate is -(S_p J_c [I; Q^T]) row 0,
+        // taken as (row 0 of S_p J_c) [I; Q^T] (the rows needed, not all of S_p times J_c [I; Q^T]).
+        if (result.mixed) {
+            out.normalForceRates.col(c) = -result.forceRates.row(3 * c).transpose();
+        } else {
+            out.normalForceRates.col(c) = -contactForceRate(cj, out.q, 0);
+        }
         if (constrained) {
             // f_t = -f_y, the force the link applies to the object along y (as the normal force along x)
-            out.tangentialForceRates.col(c) = -rates.row(1).transpose();
+            out.tangentialForceRates.col(c) = result.mixed
+                                                  ? Eigen::Vector3d(-result.forceRates.row(3 * c + 1).transpose())
+                                                  : Eigen::Vector3d(-contactForceRate(cj, out.q, 1));
             out.frictionNeeded(c) = std::abs(cj.tangentialForce) / cj.normalForce;
         }
     }

@@ -212,6 +212,31 @@ Eigen::Matrix3d contactDeformationJacobian(const ContactJacobian& cj, const Eige
     return jm;
 }
 
+Eigen::Vector3d contactForceRate(const ContactJacobian& cj, const Eigen::MatrixXd& q, int row)
+{
+    const double s0 = cj.surfaceStiffness(row, 0);
+    const double s1 = cj.surfaceStiffness(row, 1);
+    const double s2 = cj.surfaceStiffness(row, 2);
+    const double* t = cj.twists.data();
+    const double* qd = q.data(); // 3 x dim w, column-major: column k is d w_k / d eps
+    double r0 = 0.0;
+    double r1 = 0.0;
+    double r2 = 0.0;
+    for (int col = 0; col < cj.count; ++col) {
+        const double w = s0 * t[3 * col] + s1 * t[3 * col + 1] + s2 * t[3 * col + 2]; // (S_p J_c)_row,col
+        const int idx = cj.index[static_cast<std::size_t>(col)];
+        if (idx < 3) {
+            (idx == 0 ? r0 : idx == 1 ? r1 : r2) += w;
+        } else {
+            const double* qk = qd + 3 * (idx - 3);
+            r0 += w * qk[0];
+            r1 += w * qk[1];
+            r2 += w * qk[2];
+        }
+    }
+    return {r0, r1, r2};
+}
+
 bool hasConstrainedContacts(const FingerJacobians& jac)
 {
     for (const ContactJacobian& cj : jac.contacts) {

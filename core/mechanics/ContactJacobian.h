@@ -120,6 +120,10 @@ void assembleEnergyHessianInto(const Finger& finger, const FingerJacobians& jac,
 /// with the finger's alpha and beta following it (row r gives b_sp for S_p(r, r)).
 Eigen::Matrix3d contactDeformationJacobian(const ContactJacobian& cj, const Eigen::MatrixXd& q, int contactCount);
 
+/// Row `row` of S_p J_c [I; Q^T] (transposed): d f_row / d eps of the contact's surface force,
+/// with the finger following eps at first order. The same sums for every caller.
+Eigen::Vector3d contactForceRate(const ContactJacobian& cj, const Eigen::MatrixXd& q, int row);
+
 /// Whether any contact of the finger rolls or sticks: its w then has constrained coordinates.
 bool hasConstrainedContacts(const FingerJacobians& jac);
 
