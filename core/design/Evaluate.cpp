@@ -158,6 +158,7 @@ EvaluateResult evaluateDesigns(const Grasp& grasp, const std::vector<std::string
         std::optional<DesignWorkspace> shared;
         AnalysisOptions analysisOptions;
         analysisOptions.sensitivities = false;
+        Analysis a; // one per thread, its storage reused from design to design
         std::vector<EvaluateRowError> mine;
         for (std::size_t b = nextBlock.fetch_add(1); b * blockRows < rows; b = nextBlock.fetch_add(1)) {
             if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
@@ -190,7 +191,7 @@ EvaluateResult evaluateDesigns(const Grasp& grasp, const std::vector<std::string
                     mine.push_back({r, why});
                     continue;
                 }
-                const Analysis a = analyze(*g, analysisOptions);
+                analyzeInto(*g, analysisOptions, a);
                 result.verdicts[r] = static_cast<std::int8_t>(a.verdict);
                 if (!a.valid()) {
                     const bool refused = !a.problems.empty() && a.problems.front().kind == ProblemKind::InvalidValue;

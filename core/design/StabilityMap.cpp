@@ -51,7 +51,8 @@ double valueAt(DesignWorkspace& w, double xValue, double yValue, const MapOption
     }
     AnalysisOptions analysisOptions;
     analysisOptions.sensitivities = false;
-    const Analysis a = analyze(*g, analysisOptions);
+    thread_local Analysis a; // a map's worker analyses cell after cell: the storage is reused
+    analyzeInto(*g, analysisOptions, a);
     verdict = a.verdict;
     switch (options.quantity) {
     case MapQuantity::LambdaMin:

@@ -190,4 +190,9 @@ Immobility immobility(const Analysis& analysis, const Grasp& grasp);
 /// The quasi-static stability analysis of a grasp (Sections 3-5).
 Analysis analyze(const Grasp& grasp, const AnalysisOptions& options = {});
 
+/// analyze() into out, keeping the storage of its vectors, matrices and strings: the same result,
+/// without allocating again, for loops over many designs (batch evaluation, maps). out may hold
+/// any earlier analysis.
+void analyzeInto(const Grasp& grasp, const AnalysisOptions& options, Analysis& out);
+
 } // namespace prehensile

@@ -802,6 +802,10 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
                            SolveForm form, FingerAnalysis& out, std::vector<Sensitivity>& sens)
 {
     const Finger& finger = grasp.fingers[static_cast<std::size_t>(fingerIndex)];
+    // out may hold an earlier design's finger (analyzeInto): what some paths leave unset is reset.
+    out.internalNegativeModes = 0;
+    out.complianceForm = false;
+    out.immobilised.resize(3, 0);
     // One set of Jacobians per thread, its contact list reused: analyze() runs on every drag event.
     thread_local FingerJacobians jac;
     fingerJacobiansInto(finger, objectPose, jac);
@@ -1095,11 +1099,35 @@ std::optional<GraspProblem> firstNonFinite(const Analysis& a)
 Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
 {
     Analysis a;
+    analyzeInto(grasp, options, a);
+    return a;
+}
+
+void analyzeInto(const Grasp& grasp, const AnalysisOptions& options, Analysis& a)
+{
+    // Everything analyze() leaves at its default, with the storage of a's vectors, matrices and
+    // strings kept for the next design.
+    a.verdict = Verdict::Degenerate;
+    a.reason.clear();
+    a.wrench.setZero();
+    a.stiffness.setZero();
+    a.loadWrench.setZero();
+    a.loadStiffness.setZero();
+    a.eigenvalues.setZero();
+    a.eigenvectors.setZero();
+    a.immobilised = 0;
+    a.inEquilibrium = false;
+    a.accuracy.stiffnessError = 0.0;
+    a.accuracy.digits = 16.0;
+    a.accuracy.lambdaMinDigits = 16.0;
+    a.accuracy.warning.clear();
+    a.sensitivities.clear();
     a.problems = validateGrasp(grasp);
     if (!a.problems.empty()) {
         a.verdict = Verdict::Degenerate;
         a.reason = a.problems.front().message;
-        return a;
+        a.fingers.clear();
+        return;
     }
     const Transform2 objectPose = fromPose(grasp.objectPose);
     a.fingers.resize(grasp.fingers.size());
@@ -1119,7 +1147,10 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
             a.problems.push_back({ProblemKind::Degenerate, fingerPath(static_cast<int>(i)), r.singularWhy});
             a.reason = r.singularWhy;
             a.sensitivities.clear();
-            return a;
+            for (std::size_t j = i + 1; j < a.fingers.size(); ++j) {
+                a.fingers[j] = FingerAnalysis{}; // as analyze() leaves the fingers it did not reach
+            }
+            return;
         }
         forceScale += r.forceSum;
         lengthScale = std::max(lengthScale, r.leverArm);
@@ -1146,7 +1177,7 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
         a.reason = "the stiffness matrix is not finite";
         a.problems.push_back({ProblemKind::Degenerate, "fingers", a.reason});
         a.sensitivities.clear();
-        return a;
+        return;
     }
     // Rigid surfaces (docs/analysis.md, "Rigid surfaces"): the object displacements some finger
     // forbids at first order span the sum of the fingers' forbidden spaces; on the rest, the
@@ -1203,7 +1234,7 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
         a.reason = overflow->message;
         a.problems.push_back(std::move(*overflow));
         a.sensitivities.clear();
-        return a;
+        return;
     }
 
     // Verdict (docs/analysis.md).
@@ -1276,7 +1307,6 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
     if (a.verdict != Verdict::Unresolved && !a.accuracy.warning.empty()) {
         a.reason += " (" + a.accuracy.warning + ")";
     }
-    return a;
 }
 
 } // namespace prehensile

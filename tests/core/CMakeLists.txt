@@ -1,5 +1,6 @@
 add_executable(prehensile-core-tests
   PaperExampleTest.cpp
+  AnalyzeIntoTest.cpp
   ProjectFileTest.cpp
   OutlineGeometryTest.cpp
   LayoutCheckTest.cpp
