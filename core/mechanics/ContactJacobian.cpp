@@ -14,22 +14,27 @@ namespace {
 /// product of these takes 8 multiplications where one of 3 x 3 homogeneous matrices (Transform2)
 /// takes 27. The same transforms as Kinematics' jointFrame and contactFrameOnLink, to rounding.
 struct Rigid {
-    double c = 1.0;
-    double s = 0.0;
-    double x = 0.0;
-    double y = 0.0;
+    // No default values: an array of frames to be filled is not first filled with identities.
+    double c;
+    double s;
+    double x;
+    double y;
 
     Rigid operator*(const Rigid& b) const
     {
         return {c * b.c - s * b.s, s * b.c + c * b.s, (c * b.x - s * b.y) + x, (s * b.x + c * b.y) + y};
     }
     Rigid inverse() const { return {c, -s, -(c * x + s * y), s * x - c * y}; }
-    /// Ad_g (0, 0, 1): the twist of a unit turn about g's origin, in g's parent frame (adjoint()).
-    Twist2 turnTwist() const { return {y, -x, 1.0}; }
-    /// Ad_g (1, 0, 0) and (0, 1, 0): unit slides along g's axes.
-    Twist2 slideXTwist() const { return {c, s, 0.0}; }
-    Twist2 slideYTwist() const { return {-s, c, 0.0}; }
 };
+
+/// Column col of twists = (a, b, w), entry by entry: a Twist2 built on the stack and copied
+/// would be stored as scalars and read back as a pair, which the processor cannot forward.
+void setTwist(ContactJacobian::Columns& twists, int col, double a, double b, double w)
+{
+    twists(0, col) = a;
+    twists(1, col) = b;
+    twists(2, col) = w;
+}
 
 Rigid turn(double angle)
 {
@@ -107,25 +112,31 @@ void fillContact(ContactJacobian& cj, const Contact& contact, const Rigid& lf, c
     for (int k = linkJoint; k >= 0; --k) {
         const Rigid g = lfInverse * frames[static_cast<std::size_t>(k)];
         const bool revolute = finger.joints[static_cast<std::size_t>(k)].type == JointType::Revolute;
-        cj.twists.col(col) = -(revolute ? g.turnTwist() : g.slideXTwist());
+        // -Ad_g xi: xi = (0, 0, 1), a unit turn about g's origin, is (y, -x, 1) in g's parent
+        // frame (adjoint()); xi = (1, 0, 0), a unit slide along g's x axis, is (c, s, 0).
+        if (revolute) {
+            setTwist(cj.twists, col, -g.y, g.x, -1.0);
+        } else {
+            setTwist(cj.twists, col, -g.c, -g.s, -0.0);
+        }
         cj.index[static_cast<std::size_t>(col)] = betaBase + k;
         ++col;
     }
     // eps: A_tr(eps) acts in the object frame, eq. (13), which sits at Lf^-1 A_bo.
     const Rigid g = lfInverse * objectPose;
-    cj.twists.col(col) = g.slideXTwist();
-    cj.twists.col(col + 1) = g.slideYTwist();
-    cj.twists.col(col + 2) = g.turnTwist();
+    setTwist(cj.twists, col, g.c, g.s, 0.0);      // Ad_g (1, 0, 0)
+    setTwist(cj.twists, col + 1, -g.s, g.c, 0.0); // Ad_g (0, 1, 0)
+    setTwist(cj.twists, col + 2, g.y, -g.x, 1.0); // Ad_g (0, 0, 1)
     for (int e = 0; e < 3; ++e) {
         cj.index[static_cast<std::size_t>(col)] = e;
         ++col;
     }
     // alpha_o: A_Co(alpha_o) in Lo = Lf A_r(pi): twist (0, 1, kappa_o) rotated by pi.
-    cj.twists.col(col) = Twist2(0.0, -1.0, contact.kappaObject);
+    setTwist(cj.twists, col, 0.0, -1.0, contact.kappaObject);
     cj.index[static_cast<std::size_t>(col)] = 3 + cj.alphaIndex;
     ++col;
     // alpha_f: A_Cf(alpha_f)^-1 in Lf.
-    cj.twists.col(col) = Twist2(0.0, -1.0, -contact.kappaFinger);
+    setTwist(cj.twists, col, 0.0, -1.0, -contact.kappaFinger);
     cj.index[static_cast<std::size_t>(col)] = 3 + cj.alphaIndex + 1;
 }
 

@@ -362,9 +362,11 @@ std::vector<GraspProblem> validateGrasp(const Grasp& g)
             out.push_back(std::move(p));
         }
     };
-    requireFinite(out, "object.pose", ".x", g.objectPose.x);
-    requireFinite(out, "object.pose", ".y", g.objectPose.y);
-    requireFinite(out, "object.pose", ".theta", g.objectPose.theta);
+    if (!(finite(g.objectPose.x) && finite(g.objectPose.y) && finite(g.objectPose.theta))) {
+        requireFinite(out, "object.pose", ".x", g.objectPose.x);
+        requireFinite(out, "object.pose", ".y", g.objectPose.y);
+        requireFinite(out, "object.pose", ".theta", g.objectPose.theta);
+    }
     if (g.objectShape.kind != OutlineKind::None) {
         for (GraspProblem& p : validateObjectShape(g.objectShape)) {
             out.push_back(std::move(p));
