@@ -449,8 +449,11 @@ FixedSolve schurComplementFixed(const Finger& finger, const FingerJacobians& jac
                                 FingerResult& result)
 {
     constexpr int N = 3 + M;
-    Eigen::Matrix<double, N, N> u; // set by assembleEnergyHessianInto
-    assembleEnergyHessianInto(finger, jac, u);
+    // U_zz with each pair's term in one of its two mirrored entries (assembleEnergyHessianInto's
+    // first step): the factorisation reads the lower triangle only, as the sum of the two.
+    Eigen::Matrix<double, N, N> halves;
+    assembleEnergyHessianInto(finger, jac, halves, true, false);
+    const auto u = [&halves](int i, int j) { return i == j ? halves(i, i) : halves(i, j) + halves(j, i); };
     // U_ww = L D L^T, L unit lower (row-major, strictly lower part used), D > 0: no square roots
     // on the chain of pivots. c holds L D below the diagonal.
     double l[M][M];
@@ -543,7 +546,13 @@ FixedSolve schurComplementFixed(const Finger& finger, const FingerJacobians& jac
         }
     }
     // Accuracy, as in schurComplement (Frobenius norms).
-    const double uee = u.template topLeftCorner<3, 3>().norm();
+    double ueeSquared = 0.0;
+    for (int a = 0; a < 3; ++a) {
+        for (int b = 0; b < 3; ++b) {
+            ueeSquared += u(a, b) * u(a, b);
+        }
+    }
+    const double uee = std::sqrt(ueeSquared);
     const double xb = std::sqrt(xx) * std::sqrt(bb);
     result.termSize = uee + xb;
     result.solveRoundoff = static_cast<double>(N) * (uee + xb / rcond);

@@ -52,8 +52,11 @@ void assembleEnergyHessian(const Finger& finger, const FingerJacobians& jac, Eig
 
 /// assembleEnergyHessian for any dense matrix type (fixed maximum sizes avoid the heap). Without
 /// surfaceSprings the J^T S_p J terms are left out: K_0 of the compliance form (Analyze.cpp).
+/// Without mirror, each off-diagonal term of U_zz is left split between u(i, j) and u(j, i), for a
+/// caller that reads u(i, j) + u(j, i) (the joint springs on the diagonal are added either way).
 template <class Matrix>
-void assembleEnergyHessianInto(const Finger& finger, const FingerJacobians& jac, Matrix& u, bool surfaceSprings = true)
+void assembleEnergyHessianInto(const Finger& finger, const FingerJacobians& jac, Matrix& u, bool surfaceSprings = true,
+                               bool mirror = true)
 {
     // Each pair's term goes to one of its two mirrored entries, from local copies of the columns
     // (no store into u can alias them, so they stay in registers), and the two triangles are added
@@ -103,7 +106,7 @@ void assembleEnergyHessianInto(const Finger& finger, const FingerJacobians& jac,
         }
     }
     const int size = static_cast<int>(u.rows());
-    for (int j = 0; j < size; ++j) {
+    for (int j = 0; j < size && mirror; ++j) {
         for (int i = j + 1; i < size; ++i) {
             const double sum = u(i, j) + u(j, i);
             u(i, j) = sum;
