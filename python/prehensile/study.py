@@ -587,12 +587,19 @@ def main(argv=None) -> int:
         print(f"prehensile.study: {e}", file=sys.stderr)
         return 3
     rate = study.designs / study.elapsed if study.elapsed > 0 else float("inf")
-    print(f"{study.designs} designs in {study.chunks} chunks, {study.elapsed:.2f} s ({rate:,.0f} designs/s): "
-          f"{study.folder}")
-    if "verdict" in spec.outputs:
-        frame = study.frame()
-        counts = frame["verdict"].value_counts()
-        print(", ".join(f"{v}: {counts[v]}" for v in counts.index))
+    try:
+        print(f"{study.designs} designs in {study.chunks} chunks, {study.elapsed:.2f} s ({rate:,.0f} designs/s): "
+              f"{study.folder}")
+        if "verdict" in spec.outputs:
+            frame = study.frame()
+            counts = frame["verdict"].value_counts()
+            print(", ".join(f"{v}: {counts[v]}" for v in counts.index))
+        sys.stdout.flush()
+    except BrokenPipeError:
+        # The summary's reader left (`| head`): the study is written all the same. Python would
+        # report the pipe again as it flushes stdout on exit; point stdout at nothing first.
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
     return 0
 
 

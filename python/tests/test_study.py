@@ -162,3 +162,19 @@ def test_command_line(tmp_path):
     r = subprocess.run([sys.executable, "-m", "prehensile.study", str(spec), "--serial"], capture_output=True,
                        text=True, env=env, timeout=600)
     assert r.returncode == 2 and "outputs[0]: unknown output" in r.stderr
+
+
+def test_a_reader_that_leaves_is_no_error(tmp_path):
+    # `python3 -m prehensile.study SPEC | head -0`: the summary meets a closed pipe; the study is
+    # written all the same and nothing is reported.
+    spec = tmp_path / "study.json"
+    spec.write_text(json.dumps(spec_dict(tmp_path, sample={"method": "random", "count": 500, "seed": 5})))
+    reader, writer = os.pipe()
+    os.close(reader)
+    r = subprocess.run([sys.executable, "-m", "prehensile.study", str(spec), "--serial", "--no-progress"],
+                       stdout=writer, stderr=subprocess.PIPE, text=True, timeout=600)
+    os.close(writer)
+    assert r.returncode == 0, r.stderr
+    assert "Traceback" not in r.stderr and "BrokenPipe" not in r.stderr, r.stderr
+    assert len(study.read(tmp_path / "study")) == 500
+
