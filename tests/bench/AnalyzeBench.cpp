@@ -74,6 +74,24 @@ void BM_AnalyzePaperExample(benchmark::State& s)
 {
     run(s, test::paperExample(), false);
 }
+/// analyzeInto() on one Analysis, as batch evaluation and map workers run design after design:
+/// no allocation once the first design has sized its storage.
+void BM_AnalyzeIntoPaperExample(benchmark::State& state)
+{
+    const Grasp g = test::paperExample();
+    AnalysisOptions o;
+    o.sensitivities = false;
+    Analysis a;
+    analyzeInto(g, o, a);
+    if (!a.valid()) {
+        state.SkipWithError("the benchmark grasp does not analyse");
+        return;
+    }
+    for (auto _ : state) {
+        analyzeInto(g, o, a);
+        benchmark::DoNotOptimize(a.stiffness.data());
+    }
+}
 void BM_AnalyzePaperExampleWithSensitivities(benchmark::State& s)
 {
     run(s, test::paperExample(), true);
@@ -188,6 +206,7 @@ void BM_OraclePaperExample(benchmark::State& state)
 } // namespace
 
 BENCHMARK(BM_AnalyzePaperExample)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AnalyzeIntoPaperExample)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AnalyzePaperExampleWithSensitivities)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AnalyzePaperExampleRolling)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AnalyzePaperExampleSticking)->Unit(benchmark::kMicrosecond);
