@@ -49,10 +49,39 @@ std::optional<Shard> parseShard(const std::string& word)
 
 struct Line {
     std::size_t number = 0; ///< 1-based, in the whole file
-    std::string text;
+    std::string text;       ///< the line, or its first maxProjectFileBytes + 1 bytes if it is longer
+    std::size_t bytes = 0;  ///< the line's whole length (without its newline)
     std::string out;
     int exitCode = Success;
 };
+
+/// Reads the next line (without its newline) into text, keeping at most keep bytes of it: a
+/// longer line is read to its end but not held, so that a line of gigabytes without a newline
+/// costs no memory before it is refused. bytes: the line's whole length. False at the end of the
+/// input with nothing read.
+bool readLine(std::istream& in, std::string& text, std::size_t keep, std::size_t& bytes)
+{
+    text.clear();
+    bytes = 0;
+    std::streambuf* buffer = in.rdbuf();
+    bool any = false;
+    for (;;) {
+        const std::streambuf::int_type c = buffer->sbumpc();
+        if (std::streambuf::traits_type::eq_int_type(c, std::streambuf::traits_type::eof())) {
+            in.setstate(std::ios::eofbit);
+            return any;
+        }
+        any = true;
+        const char ch = std::streambuf::traits_type::to_char_type(c);
+        if (ch == '\n') {
+            return true;
+        }
+        if (bytes < keep) {
+            text.push_back(ch);
+        }
+        ++bytes;
+    }
+}
 
 /// The result line of one project line: its analysis as `analyze --format json` writes it,
 /// compact, with "line" first; or the error, naming the field.
@@ -63,8 +92,8 @@ void analyseLine(Line& line, bool sensitivities)
         nlohmann::ordered_json e = {{"path", path}, {"message", message}};
         line.out = head + "\"error\":" + e.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "}\n";
     };
-    if (line.text.size() > maxProjectFileBytes) {
-        error("", "the line is " + std::to_string(line.text.size()) + " bytes, more than a project may be (" +
+    if (line.bytes > maxProjectFileBytes) {
+        error("", "the line is " + std::to_string(line.bytes) + " bytes, more than a project may be (" +
                       std::to_string(maxProjectFileBytes) + ")");
         line.exitCode = BadInput;
         return;
@@ -182,15 +211,16 @@ void addBatchCommand(CLI::App& app, RunState& state)
             return true;
         };
         std::string text;
-        while (std::getline(in, text)) {
+        std::size_t bytes = 0;
+        while (readLine(in, text, maxProjectFileBytes + 1, bytes)) {
             ++number;
             if (static_cast<long>((number - 1) % static_cast<std::size_t>(shard->count)) != shard->index - 1) {
                 continue;
             }
-            if (text.find_first_not_of(" \t\r") == std::string::npos) {
+            if (bytes <= maxProjectFileBytes && text.find_first_not_of(" \t\r") == std::string::npos) {
                 continue; // a blank line is no project
             }
-            block.push_back({number, std::move(text), {}, Success});
+            block.push_back({number, std::move(text), bytes, {}, Success});
             text = std::string();
             if (block.size() == blockLines && !flush()) {
                 break;

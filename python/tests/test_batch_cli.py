@@ -58,6 +58,63 @@ def test_bad_lines_are_reported_and_the_rest_analysed(jsonl, tmp_path):
     assert "4 projects analysed: 2 could not be read" in r.stderr
 
 
+def test_a_line_longer_than_a_project_is_refused_and_the_rest_analysed(jsonl, tmp_path):
+    # One line of 64 MiB without a newline until its end, between two projects: refused by its
+    # length (read to its end, not held), the lines around it analysed, on standard input too.
+    path, lines = jsonl
+    limit = 4 * 1024 * 1024
+    long_line = '{"name": "' + "x" * (16 * limit) + '"}'
+    text = "\n".join([lines[0], long_line, lines[1]]) + "\n"
+    path.write_text(text)
+    for args, stdin in (([str(path)], None), (["-"], text)):
+        r = run_cli("batch", *args, "--no-sensitivities", input=stdin)
+        assert r.returncode == 2, r.stderr
+        results = [json.loads(line) for line in r.stdout.splitlines()]
+        assert [x["line"] for x in results] == [1, 2, 3]
+        assert "verdict" in results[0] and "verdict" in results[2]
+        assert results[1]["error"]["message"] == (f"the line is {len(long_line)} bytes, more than a project may be "
+                                                  f"({limit})")
+    # Held, a line of 320 MiB would need more memory than the 160 MiB of address space the run
+    # has here: it streams through standard input, refused by its length, and the next line is
+    # analysed. (One thread: the limit is then the same on every machine.)
+    import resource
+    import subprocess
+    import threading
+
+    from conftest import CLI
+
+    def cap_memory():
+        resource.setrlimit(resource.RLIMIT_AS, (160 << 20, 160 << 20))
+
+    p = subprocess.Popen([CLI, "batch", "-", "--no-sensitivities", "--threads", "1"], stdin=subprocess.PIPE,
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, preexec_fn=cap_memory)
+
+    def feed():
+        p.stdin.write(b'{"name": "')
+        chunk = b"x" * (1 << 20)
+        for _ in range(320):
+            p.stdin.write(chunk)
+        p.stdin.write(b'"}\n' + lines[0].encode() + b"\n")
+        p.stdin.close()
+
+    feeder = threading.Thread(target=feed)
+    feeder.start()
+    out = p.stdout.read().decode()
+    err = p.stderr.read().decode()
+    p.wait(timeout=600)
+    feeder.join()
+    assert p.returncode == 2, err
+    results = [json.loads(line) for line in out.splitlines()]
+    assert [x["line"] for x in results] == [1, 2]
+    assert results[0]["error"]["message"].startswith(f"the line is {(320 << 20) + 12} bytes")
+    assert "verdict" in results[1]
+    # A line of exactly the limit is read whole (and fails as the JSON it is not).
+    path.write_text(lines[0] + "\n" + "x" * limit + "\n")
+    r = run_cli("batch", str(path), "--no-sensitivities")
+    results = [json.loads(line) for line in r.stdout.splitlines()]
+    assert "more than a project may be" not in results[1]["error"]["message"]
+
+
 def test_standard_input_and_refusals(jsonl, tmp_path):
     path, lines = jsonl
     r = run_cli("batch", "-", "--no-sensitivities", input=lines[0] + "\n")
