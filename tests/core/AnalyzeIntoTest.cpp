@@ -14,19 +14,7 @@ using namespace prehensile;
 
 namespace {
 
-template <class F> void forEachContact(Grasp& g, F f)
-{
-    for (Finger& finger : g.fingers) {
-        for (Contact& c : finger.baseContacts) {
-            f(c);
-        }
-        for (Joint& j : finger.joints) {
-            for (Contact& c : j.link.contacts) {
-                f(c);
-            }
-        }
-    }
-}
+using test::forEachContact;
 
 /// Random grasps of every kind analyze() tells apart: sliding, rolling and sticking contacts,
 /// rigid axes, bad values, a stiff surface (compliance form) and loads.

@@ -4,6 +4,7 @@
 // rest decides at second order (Rimon and Burdick).
 
 #include "RandomGrasps.h"
+#include "TestGrasps.h"
 #include "io/AnalysisJson.h"
 #include "io/ProjectFile.h"
 #include "mechanics/Analysis.h"
@@ -18,7 +19,6 @@
 
 #include <array>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <random>
 #include <string>
@@ -35,19 +35,7 @@ Grasp frictionalPinch()
     return *r.grasp;
 }
 
-void forEachContact(Grasp& g, const std::function<void(Contact&)>& f)
-{
-    for (Finger& finger : g.fingers) {
-        for (Contact& c : finger.baseContacts) {
-            f(c);
-        }
-        for (Joint& j : finger.joints) {
-            for (Contact& c : j.link.contacts) {
-                f(c);
-            }
-        }
-    }
-}
+using test::forEachContact;
 
 /// Makes the marked axes rigid: no stiffness, no coupling.
 void makeRigid(Contact& c, const std::array<bool, 3>& axes)
