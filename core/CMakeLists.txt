@@ -24,6 +24,7 @@ add_library(prehensile-core STATIC
   model/Polygon.cpp
   mechanics/ContactJacobian.cpp
   mechanics/Analyze.cpp
+  mechanics/SymmetricEigen3.cpp
   mechanics/Energy.cpp
   mechanics/Load.cpp
   mechanics/LoadedEquilibrium.cpp

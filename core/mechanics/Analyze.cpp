@@ -4,6 +4,7 @@
 #include "mechanics/ContactJacobian.h"
 #include "mechanics/FirstOrderMotion.h"
 #include "mechanics/Load.h"
+#include "mechanics/SymmetricEigen3.h"
 #include "model/PartPath.h"
 
 #include <Eigen/Cholesky>
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -431,76 +433,272 @@ bool schurComplement(const Finger& finger, const FingerJacobians& jac, int fullS
     return true;
 }
 
-/// What schurComplementFixed found: H_i, or a U_ww that is not clearly positive definite, which
+/// What condensedSlidingSolve found: H_i, or a U_ww that is not clearly positive definite, which
 /// the general schurComplement then decides (LDLT: indefinite or singular).
 enum class FixedSolve { Solved, Undecided };
 
-/// schurComplement for a finger without rolling or sticking contacts whose w has M coordinates,
-/// at sizes the compiler knows: the loops unroll, U_zz and the factor stay on the stack, and the
-/// factor is the root-free U_ww = L D L^T, one division per pivot (its reciprocal) and no square
-/// root on the chain of pivots, where the general path takes a root per pivot and a division per
-/// entry below it and per right-hand side. The Jacobi scaling of the singularity test needs no
-/// scaled copy: D of the scaled matrix is D_k / U_kk, the same squared relative pivots the
-/// general path takes from its Cholesky factor. H_i = U_ee - Y^T D^-1 Y with L Y = U_w eps is
-/// symmetric as computed. Against the general path the results differ by rounding only (both are
-/// backward stable; the oracle tests hold both to 1e-13).
-template <int M>
-FixedSolve schurComplementFixed(const Finger& finger, const FingerJacobians& jac, FingerAnalysis& out, double& rcond,
-                                FingerResult& result)
+/// The rest of a finger's z once its alphas are eliminated: (beta_{n-1}, ..., beta_0, eps_x,
+/// eps_y, eps_zeta). In this order a contact on link j (moved by beta_j .. beta_0) meets a
+/// contiguous run of it, in the order of its own Jacobian's columns: beta_j is at n - 1 - j.
+constexpr int maxRest = GraspLimits::maxJoints + 3;
+
+/// Two doubles in one SSE2 register (GCC's vector extension; element by element IEEE arithmetic,
+/// so each lane rounds as the scalar code would).
+using Pair = double __attribute__((vector_size(16)));
+
+Pair loadPair(const double* p)
 {
-    constexpr int N = 3 + M;
-    // U_zz with each pair's term in one of its two mirrored entries (assembleEnergyHessianInto's
-    // first step): the factorisation reads the lower triangle only, as the sum of the two.
-    Eigen::Matrix<double, N, N> halves;
-    assembleEnergyHessianInto(finger, jac, halves, true, false);
-    const auto u = [&halves](int i, int j) { return i == j ? halves(i, i) : halves(i, j) + halves(j, i); };
-    // U_ww = L D L^T, L unit lower (row-major, strictly lower part used), D > 0: no square roots
-    // on the chain of pivots. c holds L D below the diagonal.
-    double l[M][M];
-    double c[M][M];
-    double inv[M]; // 1 / D_k
-    double lowest = 1.0;
-    double highest = 0.0;
+    Pair v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
+void storePair(double* p, Pair v)
+{
+    std::memcpy(p, &v, sizeof v);
+}
+
+/// One sliding contact with its alpha_o, alpha_f eliminated: the 2 x 2 block A of U_ww in its
+/// alphas, A = L D L^T with L = [1 0; l 1], and Y = L^-1 B with B the block coupling the alphas
+/// to the rest (its local columns beta_j .. beta_0, eps).
+struct CondensedContact {
+    double l = 0.0;
+    double inv0 = 0.0; ///< 1 / D_0
+    double inv1 = 0.0; ///< 1 / D_1
+    double y0[maxRest];
+    double y1[maxRest];
+};
+
+/// The rest block of U_zz (upper triangle, rest order), and the same with every contact's alphas
+/// eliminated.
+struct RestBlocks {
+    double raw[maxRest][maxRest];
+    double condensed[maxRest][maxRest];
+};
+
+/// Eliminates the alphas of one sliding contact moved by joints 0..J (J = -1: a base contact)
+/// and adds what is left to the rest blocks at `offset` (n - 1 - J). The contact's part of U_zz is
+/// J^T S_p J plus the pre-force term, each pair (a before b in its product) once, as
+/// assembleEnergyHessianInto takes them. lowest / highest: the smallest and largest U_kk / D_k so
+/// far (the reciprocals of the relative pivots, a product each instead of a division).
+template <int J>
+bool condenseContact(const ContactJacobian& cj, int offset, RestBlocks& blocks, CondensedContact& out, double& lowest,
+                     double& highest)
+{
+    constexpr int C = J + 6; // columns: beta_J .. beta_0, eps (3), alpha_o, alpha_f
+    constexpr int L = J + 4; // of the rest
+    const Eigen::Matrix3d& s = cj.surfaceStiffness;
+    const double force = cj.normalForce;      // -f_x
+    const double shear = -cj.tangentialForce; // f_y
+    // fillContact's columns: beta_J .. beta_0, then eps_x (c, s, 0), eps_y (-s, c, 0), eps_zeta
+    // (y, -x, 1), alpha_o (0, -1, kappa_o), alpha_f (0, -1, -kappa_f). The products with its zeros
+    // and ones are left out (the same sums, to the sign of a zero), and a diagonal S_p (the usual
+    // surface) takes one product per axis.
+    const bool diagonal =
+        s(0, 1) == 0.0 && s(0, 2) == 0.0 && s(1, 0) == 0.0 && s(1, 2) == 0.0 && s(2, 0) == 0.0 && s(2, 1) == 0.0;
+    // Two columns at a time (SSE2, in every x86-64; elsewhere the compiler's own pairs): the same
+    // products and sums per column as one at a time.
+    constexpr int padded = (C + 1) / 2 * 2;
+    alignas(16) double t0[padded], t1[padded], t2[padded], s0[padded], s1[padded], s2[padded];
+    t0[padded - 1] = t1[padded - 1] = t2[padded - 1] = 0.0;
 #pragma GCC unroll 16
-    for (int k = 0; k < M; ++k) {
-        double d = u(3 + k, 3 + k);
-#pragma GCC unroll 16
-        for (int j = 0; j < k; ++j) {
-            d -= c[k][j] * l[k][j];
+    for (int b = 0; b < C; ++b) {
+        t0[b] = cj.twists(0, b);
+        t1[b] = cj.twists(1, b);
+        t2[b] = cj.twists(2, b);
+    }
+#pragma GCC unroll 8
+    for (int b = 0; b < padded; b += 2) {
+        const Pair x = loadPair(t0 + b);
+        const Pair y = loadPair(t1 + b);
+        const Pair w = loadPair(t2 + b);
+        const Pair pre = force * y + shear * x; // -f_x v_y,b + f_y v_x,b
+        if (diagonal) {
+            storePair(s0 + b, s(0, 0) * x);
+            storePair(s1 + b, s(1, 1) * y);
+            storePair(s2 + b, s(2, 2) * w + pre);
+        } else {
+            storePair(s0 + b, s(0, 0) * x + s(0, 1) * y + s(0, 2) * w);
+            storePair(s1 + b, s(1, 0) * x + s(1, 1) * y + s(1, 2) * w);
+            storePair(s2 + b, s(2, 0) * x + s(2, 1) * y + s(2, 2) * w + pre);
         }
-        if (!(d > 0.0)) {
-            return FixedSolve::Undecided; // not positive definite (or not finite)
+    }
+    // t_a . s_b for b, b + 1, a before b in the product (the pre-force term rides in s2)
+    const auto p = [&](int a, int b) -> Pair {
+        const Pair v0 = loadPair(s0 + b);
+        const Pair v1 = loadPair(s1 + b);
+        const Pair v2 = loadPair(s2 + b);
+        if (a >= L) { // alpha
+            return -v1 + t2[a] * v2;
         }
-        // The squared pivot of the Jacobi-scaled U_ww, D_k / U_kk: in (0, 1] unless U_kk overflowed
-        // (inf / inf), which the general path handles.
-        const double relative = d / u(3 + k, 3 + k);
-        if (!(relative <= 1.0)) {
-            return FixedSolve::Undecided;
+        if (a == J + 1 || a == J + 2) { // eps_x, eps_y
+            return t0[a] * v0 + t1[a] * v1;
         }
-        lowest = std::min(lowest, relative);
-        highest = std::max(highest, relative);
-        const double r = 1.0 / d;
-        inv[k] = r;
+        if (a == J + 3) { // eps_zeta
+            return t0[a] * v0 + t1[a] * v1 + v2;
+        }
+        return t0[a] * v0 + t1[a] * v1 + t2[a] * v2;
+    };
+    const Pair alphaRow = p(L, L); // (A_00, A_01)
+    const double a00 = alphaRow[0];
+    const double a01 = alphaRow[1];
+    const double a11 = -s1[L + 1] + t2[L + 1] * s2[L + 1];
+    // A = L D L^T; the relative pivots of the Jacobi-scaled U_ww are D_k / U_kk (U_kk = A_kk: the
+    // alphas of one contact meet no other contact): 0 < D_k <= U_kk < infinity, or the general path
+    // decides (an entry that overflowed fails these too).
+    constexpr double infinity = std::numeric_limits<double>::infinity();
+    const double d0 = a00;
+    if (!(d0 > 0.0) || !(a00 < infinity)) {
+        return false;
+    }
+    const double inv0 = 1.0 / d0;
+    const double inverse0 = a00 * inv0;
+    const double l = a01 * inv0;
+    const double d1 = a11 - a01 * l;
+    if (!(d1 > 0.0) || !(d1 <= a11) || !(a11 < infinity)) {
+        return false;
+    }
+    const double inv1 = 1.0 / d1;
+    const double inverse1 = a11 * inv1;
+    lowest = std::min(lowest, std::min(inverse0, inverse1));
+    highest = std::max(highest, std::max(inverse0, inverse1));
+    out.l = l;
+    out.inv0 = inv0;
+    out.inv1 = inv1;
 #pragma GCC unroll 16
-        for (int i = k + 1; i < M; ++i) {
-            double s = u(3 + i, 3 + k);
+    for (int r = 0; r < L; ++r) {
+        const Pair b = p(r, L); // (B_0r, B_1r)
+        out.y0[r] = b[0];
+        out.y1[r] = b[1] - l * b[0];
+    }
+    // rest - Y^T D^-1 Y, upper triangle, two entries of a row at a time
 #pragma GCC unroll 16
-            for (int j = 0; j < k; ++j) {
-                s -= c[i][j] * l[k][j];
+    for (int a = 0; a < L; ++a) {
+        double* raw = blocks.raw[offset + a] + offset;
+        double* condensed = blocks.condensed[offset + a] + offset;
+        const double ya0 = out.y0[a] * inv0;
+        const double ya1 = out.y1[a] * inv1;
+#pragma GCC unroll 16
+        for (int b = a; b < L; b += 2) {
+            if (b + 1 < L) {
+                const Pair u = p(a, b);
+                storePair(raw + b, loadPair(raw + b) + u);
+                storePair(condensed + b,
+                          loadPair(condensed + b) + (u - (ya0 * loadPair(out.y0 + b) + ya1 * loadPair(out.y1 + b))));
+            } else {
+                const double u = p(a, b)[0];
+                raw[b] += u;
+                condensed[b] += u - (ya0 * out.y0[b] + ya1 * out.y1[b]);
             }
-            c[i][k] = s;
-            l[i][k] = s * r;
         }
     }
-    rcond = lowest / highest;
-    if (!(rcond > singularRcond)) {
-        return FixedSolve::Undecided; // near-singular: the LDLT of the general path decides
-    }
-    double y[M][3]; // L Y = U_w eps
+    return true;
+}
+
+/// The alphas' rows of X = U_ww^-1 U_w eps for one condensed contact, from the rest's (x: rest
+/// order, 3 columns; only its betas are read): A X_alpha = B_eps - B_beta X_beta, by
+/// L D L^T. The alphas' part of ||U_w eps||^2 is added to bb.
+template <int J>
+void contactAlphaRows(const CondensedContact& cc, int offset, const double (*x)[3], double alpha[2][3], double& bb)
+{
+    constexpr int L = J + 4;
+#pragma GCC unroll 4
+    for (int e = 0; e < 3; ++e) {
+        // Z = L^-1 (B_eps - B_beta X_beta) = Y_eps - Y_beta X_beta
+        double z0 = cc.y0[J + 1 + e];
+        double z1 = cc.y1[J + 1 + e];
+        const double b0 = z0;
+        const double b1 = z1 + cc.l * z0; // B's row of alpha_f, for the norm
+        bb += b0 * b0 + b1 * b1;
 #pragma GCC unroll 16
-    for (int i = 0; i < M; ++i) {
+        for (int r = 0; r < L - 3; ++r) {
+            z0 -= cc.y0[r] * x[offset + r][e];
+            z1 -= cc.y1[r] * x[offset + r][e];
+        }
+        const double x1 = z1 * cc.inv1;
+        alpha[1][e] = x1;
+        alpha[0][e] = z0 * cc.inv0 - cc.l * x1;
+    }
+}
+
+/// condenseContact<J> for the contact's J (-1 .. maxJoints - 1).
+template <int J = -1>
+bool condenseContactAt(int j, const ContactJacobian& cj, int offset, RestBlocks& blocks, CondensedContact& out,
+                       double& lowest, double& highest)
+{
+    if (j == J) {
+        return condenseContact<J>(cj, offset, blocks, out, lowest, highest);
+    }
+    if constexpr (J + 1 < GraspLimits::maxJoints) {
+        return condenseContactAt<J + 1>(j, cj, offset, blocks, out, lowest, highest);
+    } else {
+        return false;
+    }
+}
+
+/// contactAlphaRows<J> for the contact's J.
+template <int J = -1>
+void contactAlphaRowsAt(int j, const CondensedContact& cc, int offset, const double (*x)[3], double alpha[2][3],
+                        double& bb)
+{
+    if (j == J) {
+        contactAlphaRows<J>(cc, offset, x, alpha, bb);
+    } else if constexpr (J + 1 < GraspLimits::maxJoints) {
+        contactAlphaRowsAt<J + 1>(j, cc, offset, x, alpha, bb);
+    }
+}
+
+/// The beta block of the condensed rest: K_bb = L D L^T (root-free, one division per pivot),
+/// Y = L^-1 K_be, X_beta = K_bb^-1 K_be and H_i = K_ee - Y^T D^-1 Y; x gets X_beta in its beta
+/// rows (rest order). The pivots are taken beta_0 first, in the order of w (so that the relative
+/// pivots, and with them the accuracy estimate, are those of the L D L^T of the whole U_ww).
+/// false where a pivot is not clearly positive.
+template <int N>
+bool solveBetaBlock(const RestBlocks& blocks, double (*x)[3], Eigen::Matrix3d& h, double& lowest, double& highest)
+{
+    // beta_i (i < N) sits at N - 1 - i of the rest, eps_e (i = N + e) at N + e; the upper
+    // triangle is stored: (i, j) with i > j is read at (j, i)
+    const auto at = [](int i) { return i < N ? N - 1 - i : i; };
+    const auto k = [&blocks, &at](int i, int j) {
+        const int r = at(i);
+        const int c = at(j);
+        return r <= c ? blocks.condensed[r][c] : blocks.condensed[c][r];
+    };
+    double l[N > 0 ? N : 1][N > 0 ? N : 1];
+    double c[N > 0 ? N : 1][N > 0 ? N : 1];
+    double inv[N > 0 ? N : 1];
+#pragma GCC unroll 16
+    for (int q = 0; q < N; ++q) {
+        double d = k(q, q);
+#pragma GCC unroll 16
+        for (int j = 0; j < q; ++j) {
+            d -= c[q][j] * l[q][j];
+        }
+        const double raw = blocks.raw[at(q)][at(q)];
+        if (!(d > 0.0) || !(d <= raw) || !(raw < std::numeric_limits<double>::infinity())) {
+            return false;
+        }
+        const double r = 1.0 / d;
+        const double inverse = raw * r; // U_kk / D_k
+        lowest = std::min(lowest, inverse);
+        highest = std::max(highest, inverse);
+        inv[q] = r;
+#pragma GCC unroll 16
+        for (int i = q + 1; i < N; ++i) {
+            double s = k(i, q);
+#pragma GCC unroll 16
+            for (int j = 0; j < q; ++j) {
+                s -= c[i][j] * l[q][j];
+            }
+            c[i][q] = s;
+            l[i][q] = s * r;
+        }
+    }
+    double y[N > 0 ? N : 1][3]; // L Y = K_be
+#pragma GCC unroll 16
+    for (int i = 0; i < N; ++i) {
         for (int e = 0; e < 3; ++e) {
-            double s = u(3 + i, e);
+            double s = k(i, N + e);
 #pragma GCC unroll 16
             for (int j = 0; j < i; ++j) {
                 s -= l[i][j] * y[j][e];
@@ -508,70 +706,134 @@ FixedSolve schurComplementFixed(const Finger& finger, const FingerJacobians& jac
             y[i][e] = s;
         }
     }
-    double x[M][3]; // D L^T X = Y: X = U_ww^-1 U_w eps
 #pragma GCC unroll 16
-    for (int i = M - 1; i >= 0; --i) {
+    for (int i = N - 1; i >= 0; --i) { // D L^T X = Y
         for (int e = 0; e < 3; ++e) {
             double s = y[i][e] * inv[i];
 #pragma GCC unroll 16
-            for (int j = i + 1; j < M; ++j) {
-                s -= l[j][i] * x[j][e];
+            for (int j = i + 1; j < N; ++j) {
+                s -= l[j][i] * x[at(j)][e];
             }
-            x[i][e] = s;
+            x[at(i)][e] = s;
         }
     }
-    // eq. (31): H_i = U_ee - U_ew U_ww^-1 U_we = U_ee - Y^T D^-1 Y
-    Eigen::Matrix3d h;
-    for (int a = 0; a < 3; ++a) {
+    for (int a = 0; a < 3; ++a) { // eq. (31)
         for (int b = a; b < 3; ++b) {
             double s = 0.0;
 #pragma GCC unroll 16
-            for (int i = 0; i < M; ++i) {
+            for (int i = 0; i < N; ++i) {
                 s += y[i][a] * (y[i][b] * inv[i]);
             }
-            h(a, b) = u(a, b) - s;
+            h(a, b) = k(N + a, N + b) - s;
             h(b, a) = h(a, b);
         }
     }
+    return true;
+}
+
+/// schurComplement for a finger whose contacts all slide, by static condensation: U_ww's alpha
+/// block is block diagonal (the alphas of a contact meet no other contact), so each contact's
+/// alpha_o, alpha_f are eliminated on their own, from its own Jacobian, at sizes the compiler
+/// knows (the contacts' eliminations are independent and overlap), then the joints' block of what
+/// is left. This is the L D L^T of U_ww in the order (alphas of each contact, betas), without the
+/// products of the structural zeros between contacts; root-free, one division per pivot. The
+/// Jacobi-scaled singularity test needs no scaled copy: D_k / U_kk are the squared relative pivots
+/// the general path compares to 1e-11. Anything else (an indefinite or near-singular U_ww, a
+/// non-finite entry) is Undecided, for the general path. Against it the results differ by
+/// rounding only (both are backward stable; the oracle tests hold both to 1e-13).
+template <int N>
+FixedSolve condensedSlidingSolve(const Finger& finger, const FingerJacobians& jac, FingerAnalysis& out, double& rcond,
+                                 FingerResult& result)
+{
+    constexpr int n = N; // joints
+    const int nc = static_cast<int>(jac.contacts.size());
+    constexpr int rest = n + 3;
+    RestBlocks blocks;
+#pragma GCC unroll 16
+    for (int i = 0; i < rest; ++i) {
+#pragma GCC unroll 16
+        for (int j = i; j < rest; ++j) {
+            blocks.raw[i][j] = 0.0;
+            blocks.condensed[i][j] = 0.0;
+        }
+    }
+    thread_local std::vector<CondensedContact> condensed;
+    condensed.resize(static_cast<std::size_t>(nc));
+    // the smallest and largest U_kk / D_k: rcond, the smallest relative pivot over the largest, is
+    // their ratio
+    double lowest = std::numeric_limits<double>::infinity();
+    double highest = 1.0;
+    for (int c = 0; c < nc; ++c) {
+        const ContactJacobian& cj = jac.contacts[static_cast<std::size_t>(c)];
+        const int j = cj.ref.joint;
+        if (!condenseContactAt(j, cj, n - 1 - j, blocks, condensed[static_cast<std::size_t>(c)], lowest, highest)) {
+            return FixedSolve::Undecided;
+        }
+    }
+    for (int k = 0; k < n; ++k) { // diag(s_a): beta_k sits at n - 1 - k
+        const double stiffness = finger.joints[static_cast<std::size_t>(k)].stiffness;
+        blocks.raw[n - 1 - k][n - 1 - k] += stiffness;
+        blocks.condensed[n - 1 - k][n - 1 - k] += stiffness;
+    }
+    double x[maxRest][3]; // X = U_ww^-1 U_w eps over the betas, rest order
+    Eigen::Matrix3d h;
+    if (!solveBetaBlock<n>(blocks, x, h, lowest, highest)) {
+        return FixedSolve::Undecided;
+    }
+    rcond = lowest / highest;
+    if (!(rcond > singularRcond)) {
+        return FixedSolve::Undecided; // near-singular: the LDLT of the general path decides
+    }
     out.stiffness = h;
     out.internalNegativeModes = 0;
-    out.q.resize(3, M); // eq. (30): Q = -X^T
+    const int m = 2 * nc + n;
+    out.q.resize(3, m); // eq. (30): Q = -X^T
     double xx = 0.0;
     double bb = 0.0;
-    for (int i = 0; i < M; ++i) {
+    for (int k = 0; k < n; ++k) {
         for (int e = 0; e < 3; ++e) {
-            out.q(e, i) = -x[i][e];
-            xx += x[i][e] * x[i][e];
-            bb += u(3 + i, e) * u(3 + i, e);
+            const double v = x[n - 1 - k][e];
+            out.q(e, 2 * nc + k) = -v;
+            xx += v * v;
+            const double b = blocks.raw[n - 1 - k][n + e];
+            bb += b * b;
+        }
+    }
+    for (int c = 0; c < nc; ++c) {
+        const int j = jac.contacts[static_cast<std::size_t>(c)].ref.joint;
+        double alpha[2][3];
+        contactAlphaRowsAt(j, condensed[static_cast<std::size_t>(c)], n - 1 - j, x, alpha, bb);
+        for (int e = 0; e < 3; ++e) {
+            out.q(e, 2 * c) = -alpha[0][e];
+            out.q(e, 2 * c + 1) = -alpha[1][e];
+            xx += alpha[0][e] * alpha[0][e] + alpha[1][e] * alpha[1][e];
         }
     }
     // Accuracy, as in schurComplement (Frobenius norms).
     double ueeSquared = 0.0;
     for (int a = 0; a < 3; ++a) {
         for (int b = 0; b < 3; ++b) {
-            ueeSquared += u(a, b) * u(a, b);
+            const double u = a <= b ? blocks.raw[n + a][n + b] : blocks.raw[n + b][n + a];
+            ueeSquared += u * u;
         }
     }
     const double uee = std::sqrt(ueeSquared);
     const double xb = std::sqrt(xx) * std::sqrt(bb);
     result.termSize = uee + xb;
-    result.solveRoundoff = static_cast<double>(N) * (uee + xb / rcond);
+    result.solveRoundoff = static_cast<double>(3 + m) * (uee + xb / rcond);
     return FixedSolve::Solved;
 }
 
-/// The largest w (joints plus two per contact) schurComplementFixed is compiled for.
-constexpr int largestFixedFinger = 16;
-
-/// schurComplementFixed for m in 1 .. largestFixedFinger; Undecided for any other m.
-template <int M = 1>
-FixedSolve schurComplementFixedSize(int m, const Finger& finger, const FingerJacobians& jac, FingerAnalysis& out,
-                                    double& rcond, FingerResult& result)
+/// condensedSlidingSolve for the finger's joint count (0 .. maxJoints).
+template <int N = 0>
+FixedSolve condensedSlidingSolveOf(const Finger& finger, const FingerJacobians& jac, FingerAnalysis& out, double& rcond,
+                                   FingerResult& result)
 {
-    if (m == M) {
-        return schurComplementFixed<M>(finger, jac, out, rcond, result);
+    if (static_cast<int>(finger.joints.size()) == N) {
+        return condensedSlidingSolve<N>(finger, jac, out, rcond, result);
     }
-    if constexpr (M < largestFixedFinger) {
-        return schurComplementFixedSize<M + 1>(m, finger, jac, out, rcond, result);
+    if constexpr (N < GraspLimits::maxJoints) {
+        return condensedSlidingSolveOf<N + 1>(finger, jac, out, rcond, result);
     } else {
         return FixedSolve::Undecided;
     }
@@ -862,9 +1124,9 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     out.immobilised.resize(3, 0);
     if (form != SolveForm::Compliance && !rigid) {
         // The common case, a finger whose contacts all slide and whose U_ww is positive definite:
-        // at fixed sizes. Anything else (rolling or sticking, indefinite, singular, large): the
-        // general path.
-        solved = free == nullptr && schurComplementFixedSize(m, finger, jac, out, rcond, result) == FixedSolve::Solved;
+        // condensed contact by contact. Anything else (rolling or sticking, indefinite, singular):
+        // the general path.
+        solved = free == nullptr && condensedSlidingSolveOf(finger, jac, out, rcond, result) == FixedSolve::Solved;
         if (!solved) {
             solved = 3 + m <= smallFinger ? schurComplement<smallFinger>(finger, jac, m, free, out, rcond, result)
                                           : schurComplement<Eigen::Dynamic>(finger, jac, m, free, out, rcond, result);
@@ -1214,9 +1476,7 @@ void analyzeInto(const Grasp& grasp, const AnalysisOptions& options, Analysis& a
     }
     const int allowedCount = 3 - a.immobilised;
     if (a.immobilised == 0) {
-        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(a.stiffness);
-        a.eigenvalues = eig.eigenvalues();
-        a.eigenvectors = eig.eigenvectors();
+        symmetricEigen3(a.stiffness, a.eigenvalues, a.eigenvectors);
     } else {
         a.eigenvalues.setConstant(std::numeric_limits<double>::infinity());
         a.eigenvectors = basis;

@@ -1,6 +1,7 @@
 add_executable(prehensile-core-tests
   PaperExampleTest.cpp
   AnalyzeIntoTest.cpp
+  CondensedSolveTest.cpp
   ProjectFileTest.cpp
   OutlineGeometryTest.cpp
   LayoutCheckTest.cpp
