@@ -50,6 +50,11 @@ struct AnalysisOptions {
 /// joint, proximal first). A rolling contact's alpha_o = -alpha_f and a sticking contact's
 /// alphas are zero: their rows of Q_i follow those constraints.
 struct FingerAnalysis {
+    /// User-provided, so that a vector of them grows without first zeroing each (value
+    /// initialisation zeroes an object whose default constructor is implicit): the members'
+    /// initialisers below are all of it.
+    FingerAnalysis() {}
+
     Eigen::Vector3d wrench = Eigen::Vector3d::Zero();    ///< G_i^fs, eq. (29)
     Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero(); ///< H_i^fs, eq. (31)
     Eigen::MatrixXd q;                ///< Q_i^fs = [d alpha / d eps, d beta / d eps], eq. (30), 3 x dim w

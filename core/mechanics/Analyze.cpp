@@ -16,6 +16,7 @@
 #include <cstring>
 #include <limits>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace prehensile {
@@ -158,6 +159,15 @@ namespace {
 /// A finger's U_ww whose smallest to largest pivot ratio (squared for the Cholesky factor) is at
 /// or below this is singular: the finger has a free motion and no stiffness (docs/analysis.md).
 constexpr double singularRcond = 1e-11;
+
+/// m.resize(rows, cols) where the size differs: Eigen's resize of a matrix of dynamic size first
+/// checks rows * cols for overflow with an integer division (tens of cycles), on every call.
+template <class Matrix> void resizeTo(Matrix& m, Eigen::Index rows, Eigen::Index cols)
+{
+    if (m.rows() != rows || m.cols() != cols) {
+        m.resize(rows, cols);
+    }
+}
 
 /// Makes the largest-magnitude component of each column positive, for reproducible output.
 void normaliseSigns(Eigen::Matrix3d& vectors)
@@ -621,31 +631,36 @@ void contactAlphaRows(const CondensedContact& cc, int offset, const double (*x)[
     }
 }
 
-/// condenseContact<J> for the contact's J (-1 .. maxJoints - 1).
-template <int J = -1>
+/// condenseContact<J> for the contact's J (-1 .. maxJoints - 1), by a chain of comparisons the
+/// compiler inlines.
+template <int... I>
+bool condenseContactOf(std::integer_sequence<int, I...>, int j, const ContactJacobian& cj, int offset,
+                       RestBlocks& blocks, CondensedContact& out, double& lowest, double& highest)
+{
+    bool done = false;
+    ((j == I - 1 && (done = condenseContact<I - 1>(cj, offset, blocks, out, lowest, highest), true)) || ...);
+    return done;
+}
+
 bool condenseContactAt(int j, const ContactJacobian& cj, int offset, RestBlocks& blocks, CondensedContact& out,
                        double& lowest, double& highest)
 {
-    if (j == J) {
-        return condenseContact<J>(cj, offset, blocks, out, lowest, highest);
-    }
-    if constexpr (J + 1 < GraspLimits::maxJoints) {
-        return condenseContactAt<J + 1>(j, cj, offset, blocks, out, lowest, highest);
-    } else {
-        return false;
-    }
+    return condenseContactOf(std::make_integer_sequence<int, GraspLimits::maxJoints + 1>(), j, cj, offset, blocks, out,
+                             lowest, highest);
 }
 
-/// contactAlphaRows<J> for the contact's J.
-template <int J = -1>
+/// contactAlphaRows<J> for the contact's J, likewise.
+template <int... I>
+void contactAlphaRowsOf(std::integer_sequence<int, I...>, int j, const CondensedContact& cc, int offset,
+                        const double (*x)[3], double alpha[2][3], double& bb)
+{
+    ((j == I - 1 && (contactAlphaRows<I - 1>(cc, offset, x, alpha, bb), true)) || ...);
+}
+
 void contactAlphaRowsAt(int j, const CondensedContact& cc, int offset, const double (*x)[3], double alpha[2][3],
                         double& bb)
 {
-    if (j == J) {
-        contactAlphaRows<J>(cc, offset, x, alpha, bb);
-    } else if constexpr (J + 1 < GraspLimits::maxJoints) {
-        contactAlphaRowsAt<J + 1>(j, cc, offset, x, alpha, bb);
-    }
+    contactAlphaRowsOf(std::make_integer_sequence<int, GraspLimits::maxJoints + 1>(), j, cc, offset, x, alpha, bb);
 }
 
 /// The beta block of the condensed rest: K_bb = L D L^T (root-free, one division per pivot),
@@ -787,7 +802,7 @@ FixedSolve condensedSlidingSolve(const Finger& finger, const FingerJacobians& ja
     out.stiffness = h;
     out.internalNegativeModes = 0;
     const int m = 2 * nc + n;
-    out.q.resize(3, m); // eq. (30): Q = -X^T
+    resizeTo(out.q, 3, m); // eq. (30): Q = -X^T
     double xx = 0.0;
     double bb = 0.0;
     for (int k = 0; k < n; ++k) {
@@ -934,7 +949,7 @@ bool mixedSchurComplement(const Finger& finger, const FingerJacobians& jac, int 
     Eigen::MatrixXd keep = Eigen::MatrixXd::Identity(nr, nr); // U: the independent combinations kept
     Eigen::Matrix3d allowed = Eigen::Matrix3d::Identity();    // B (3 x d)
     int d = 3;
-    out.immobilised.resize(3, 0);
+    resizeTo(out.immobilised, 3, 0);
     if (nr > 0) {
         Eigen::MatrixXd jrw = jr.rightCols(m);
         Eigen::VectorXd colLength = Eigen::VectorXd::Ones(m);
@@ -1076,7 +1091,7 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     // out may hold an earlier design's finger (analyzeInto): what some paths leave unset is reset.
     out.internalNegativeModes = 0;
     out.complianceForm = false;
-    out.immobilised.resize(3, 0);
+    resizeTo(out.immobilised, 3, 0);
     // One set of Jacobians per thread, its contact list reused: analyze() runs on every drag event.
     thread_local FingerJacobians jac;
     fingerJacobiansInto(finger, objectPose, jac);
@@ -1121,7 +1136,7 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     const Eigen::MatrixXd basis = constrained ? freeCoordinateBasis(jac, m) : Eigen::MatrixXd();
     const Eigen::MatrixXd* free = constrained ? &basis : nullptr;
     bool solved = false;
-    out.immobilised.resize(3, 0);
+    resizeTo(out.immobilised, 3, 0);
     if (form != SolveForm::Compliance && !rigid) {
         // The common case, a finger whose contacts all slide and whose U_ww is positive definite:
         // condensed contact by contact. Anything else (rolling or sticking, indefinite, singular):
@@ -1157,10 +1172,10 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
         return result;
     }
 
-    out.normalForceRates.resize(3, nc);
+    resizeTo(out.normalForceRates, 3, nc);
     // Friction matters only where a contact rolls or sticks: a finger whose contacts all slide
     // leaves these empty (and costs nothing on every drag event).
-    out.tangentialForceRates.resize(3, constrained ? nc : 0);
+    resizeTo(out.tangentialForceRates, 3, constrained ? nc : 0);
     out.frictionNeeded.resize(constrained ? nc : 0);
     // J_c [I; Q^T], the deformation per eps; the compliance form has it (and the force rates) from
     // its own unknowns, without multiplying a tiny deformation by a huge S_p.
@@ -1254,9 +1269,14 @@ double coordinateReach(const Grasp& grasp)
         }
         return along;
     };
-    double reach = std::hypot(grasp.objectPose.x, grasp.objectPose.y);
+    // sqrt(x^2 + y^2), within an ulp of hypot's at a fraction of its cost, but where it overflows
+    const auto distance = [](double x, double y) {
+        const double d = std::sqrt(x * x + y * y);
+        return d < std::numeric_limits<double>::infinity() ? d : std::hypot(x, y);
+    };
+    double reach = distance(grasp.objectPose.x, grasp.objectPose.y);
     for (const Finger& f : grasp.fingers) {
-        double origin = std::hypot(f.base.x, f.base.y); // of the joint being placed
+        double origin = distance(f.base.x, f.base.y); // of the joint being placed
         reach = std::max(reach, origin + contactReach(f.baseContacts));
         for (const Joint& j : f.joints) {
             if (j.type == JointType::Prismatic) {
