@@ -37,6 +37,7 @@ from ._core import (
     quality,
     stability_map,
     sweep,
+    write_file,
 )
 
 analyse = analyze
@@ -47,7 +48,7 @@ __all__ = [
     "Analysis", "FingerAnalysis", "Grasp", "Sensitivity",
     "analyse", "analyze", "balance", "check_layout", "close", "evaluate", "grasp_valid", "load",
     "load_margin", "loads", "mode_energy", "paper_example", "quality", "stability_map", "sweep",
-    "verdict_names",
+    "verdict_names", "write_file",
 ]
 
 

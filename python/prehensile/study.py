@@ -38,7 +38,6 @@ import json
 import math
 import os
 import sys
-import tempfile
 import time
 from dataclasses import dataclass, field
 from typing import Any, Callable, Optional
@@ -319,37 +318,28 @@ def _part_name(chunk: int, fmt: str) -> str:
 
 
 def _write_part(folder: str, chunk: int, frame, fmt: str) -> str:
-    """Writes one partition atomically: a temporary file in the folder, synced, renamed into place."""
+    """Writes one partition as the project writes every file (prehensile.write_file: a temporary
+    file in the folder, synced, read back and compared byte for byte, renamed into place)."""
     final = os.path.join(folder, _part_name(chunk, fmt))
-    fd, temporary = tempfile.mkstemp(prefix=f".part-{chunk:05d}.", dir=folder)
-    try:
-        if fmt == "csv":
-            with os.fdopen(fd, "w", encoding="utf-8", newline="") as f:
-                # pandas writes each double's shortest repr; read_part parses it back exactly
-                frame.to_csv(f, index=False)
-                f.flush()
-                os.fsync(f.fileno())
-        else:
-            os.close(fd)
-            import h5py
+    if fmt == "csv":
+        # pandas writes each double's shortest repr; read_part parses it back exactly
+        data = frame.to_csv(index=False, lineterminator="\n").encode("utf-8")
+    else:
+        import io
 
-            with h5py.File(temporary, "w") as h:
-                for name in frame.columns:
-                    column = frame[name].to_numpy()
-                    if column.dtype == object:
-                        h.create_dataset(name, data=column.astype(str).astype(h5py.string_dtype()))
-                    else:
-                        h.create_dataset(name, data=column)
-                h.attrs["columns"] = json.dumps(list(frame.columns))
-            with open(temporary, "rb") as f:
-                os.fsync(f.fileno())
-        os.replace(temporary, final)
-    except BaseException:
-        try:
-            os.unlink(temporary)
-        except OSError:
-            pass
-        raise
+        import h5py
+
+        buffer = io.BytesIO()
+        with h5py.File(buffer, "w") as h:
+            for name in frame.columns:
+                column = frame[name].to_numpy()
+                if column.dtype == object:
+                    h.create_dataset(name, data=column.astype(str).astype(h5py.string_dtype()))
+                else:
+                    h.create_dataset(name, data=column)
+            h.attrs["columns"] = json.dumps(list(frame.columns))
+        data = buffer.getvalue()
+    prehensile.write_file(final, data)
     return final
 
 
@@ -549,13 +539,7 @@ def run(spec, *, client=None, scheduler: Optional[str] = None, workers: Optional
         "columns": ["design"] + spec.paths + output_columns(spec.outputs) + ["error"],
         "elapsed_seconds": elapsed,
     }
-    fd, temporary = tempfile.mkstemp(prefix=".study.", dir=folder)
-    with os.fdopen(fd, "w", encoding="utf-8") as f:
-        json.dump(manifest, f, indent=2)
-        f.write("\n")
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(temporary, manifest_path)
+    prehensile.write_file(manifest_path, (json.dumps(manifest, indent=2) + "\n").encode("utf-8"))
     return Study(folder, spec.count, spec.chunks, elapsed, worker_count)
 
 
@@ -579,6 +563,10 @@ def main(argv=None) -> int:
         spec = read_spec(args.spec)
         study = run(spec, scheduler=args.scheduler, workers=args.workers, serial=args.serial, output=args.output,
                     resume=args.resume, progress=not args.no_progress)
+    except prehensile.WriteError as e:
+        # names the file and the reason: a full disk, a read-only folder, a file size limit
+        print(f"prehensile.study: {e}", file=sys.stderr)
+        return 3
     except prehensile.Error as e:
         message = str(e) if str(e).startswith(args.spec) else f"{args.spec}: {e}"
         print(f"prehensile.study: {message}", file=sys.stderr)

@@ -7,6 +7,7 @@
 #include "equilibrium/ForceBalance.h"
 #include "geometry/OutlineContacts.h"
 #include "io/ProjectFile.h"
+#include "io/SafeWrite.h"
 #include "mechanics/Analysis.h"
 #include "mechanics/ModeEnergyCurve.h"
 #include "mechanics/ParameterPath.h"
@@ -306,6 +307,30 @@ message names the file and the field, and the error's `path` attribute is the fi
         },
         py::arg("text"), "Parses a project from its JSON text; ProjectError as load().");
     m.def("paper_example", &paperExample, "The paper's two-finger example (docs/analysis.md).");
+    m.def(
+        "write_file",
+        [](const std::string& path, const py::bytes& data) {
+            char* buffer = nullptr;
+            Py_ssize_t length = 0;
+            if (PyBytes_AsStringAndSize(data.ptr(), &buffer, &length) != 0) {
+                throw py::error_already_set();
+            }
+            SafeWriteResult r;
+            {
+                // data holds a reference to the bytes, which cannot change: no need of the GIL
+                py::gil_scoped_release release;
+                r = writeFileSafely(path, std::string_view(buffer, static_cast<std::size_t>(length)));
+            }
+            if (!r.ok()) {
+                raise("WriteError", r.error, path);
+            }
+        },
+        py::arg("path"), py::arg("data"),
+        R"doc(Writes `data` (bytes) to `path` as the project writes every file: to a temporary file in
+the same folder, every write checked, synced, read back and compared byte for byte, then renamed
+over `path`, and the folder synced. A new file gets the usual permissions (0666 less the umask);
+an existing one keeps its own. Raises WriteError naming the file and the reason in words (a full
+disk, a read-only folder, a file size limit) and leaves any existing file as it was.)doc");
 
     // ------------------------------------------------------------------ analysis
     py::class_<FingerAnalysis>(m, "FingerAnalysis", "One finger's part of an analysis.")

@@ -112,6 +112,26 @@ def test_save_failures_raise_and_keep_the_existing_file(paper, tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["kept.grasp.json"]  # no temporary left
 
 
+def test_write_file_writes_safely_or_raises_and_keeps_the_existing_file(tmp_path):
+    target = tmp_path / "data.bin"
+    payload = bytes(range(256)) * 1000
+    prehensile.write_file(str(target), payload)
+    assert target.read_bytes() == payload
+    umask = os.umask(0)
+    os.umask(umask)
+    assert os.stat(target).st_mode & 0o777 == 0o666 & ~umask  # the usual permissions, not mkstemp's 0600
+    with pytest.raises(prehensile.WriteError) as e:
+        prehensile.write_file("/dev/full", b"x")
+    assert "/dev/full" in str(e.value)
+    with pytest.raises(prehensile.WriteError) as e:
+        prehensile.write_file(str(tmp_path / "no-such-folder" / "x.bin"), b"x")
+    assert "does not exist" in str(e.value) and "no-such-folder" in str(e.value)
+    with pytest.raises(TypeError):
+        prehensile.write_file(str(target), "text, not bytes")
+    assert target.read_bytes() == payload
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["data.bin"]  # no temporary left
+
+
 def test_balance_close_sweep_map_and_mode_energy(paper):
     squeezed = paper.copy()
     squeezed["fingers[0].joints[1].contacts[0].normal_force"] = 3.0

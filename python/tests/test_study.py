@@ -3,7 +3,9 @@ worker killed mid-study loses no design and counts none twice; specs are checked
 
 import json
 import os
+import resource
 import signal
+import stat
 import subprocess
 import sys
 
@@ -178,3 +180,37 @@ def test_a_reader_that_leaves_is_no_error(tmp_path):
     assert "Traceback" not in r.stderr and "BrokenPipe" not in r.stderr, r.stderr
     assert len(study.read(tmp_path / "study")) == 500
 
+
+
+def test_partitions_and_manifest_are_written_as_every_project_file(tmp_path):
+    # prehensile.write_file: read back and compared before the rename, the usual permissions
+    # (mkstemp's were 0600), no temporary file left
+    spec = study.spec_from_dict(spec_dict(tmp_path, sample={"method": "random", "count": 500, "seed": 5}))
+    study.run(spec, serial=True, output=str(tmp_path / "s"), progress=False)
+    umask = os.umask(0)
+    os.umask(umask)
+    names = sorted(os.listdir(tmp_path / "s"))
+    assert [n for n in names if n.startswith("part-")] == ["part-00000.csv", "part-00001.csv"]
+    assert not [n for n in names if n.startswith(".")], names
+    for name in names:
+        assert stat.S_IMODE(os.stat(tmp_path / "s" / name).st_mode) == 0o666 & ~umask, name
+    assert len(study.read(tmp_path / "s")) == 500
+
+
+def _file_size_limit():
+    # RLIMIT_FSIZE holds for root too: a write past 4 KiB fails with EFBIG (SIGXFSZ ignored)
+    resource.setrlimit(resource.RLIMIT_FSIZE, (4096, 4096))
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+
+
+def test_a_study_that_cannot_write_names_the_file_and_the_reason(tmp_path):
+    spec = tmp_path / "study.json"
+    spec.write_text(json.dumps(spec_dict(tmp_path, sample={"method": "random", "count": 500, "seed": 5})))
+    r = subprocess.run([sys.executable, "-m", "prehensile.study", str(spec), "--serial", "--no-progress"],
+                       preexec_fn=_file_size_limit, capture_output=True, text=True, timeout=600)
+    assert r.returncode == 3, r.stderr
+    assert "part-00000.csv" in r.stderr and "File too large" in r.stderr, r.stderr
+    assert "Traceback" not in r.stderr, r.stderr
+    left = os.listdir(tmp_path / "study")
+    assert not [n for n in left if n.startswith(".")], left  # no temporary file
+    assert "part-00000.csv" not in left  # nor a partial partition
