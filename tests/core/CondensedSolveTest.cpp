@@ -115,6 +115,14 @@ TEST(CondensedSolve, AgreesWithTheComplianceFormToTheDigitsEitherKeeps)
 
 namespace {
 
+/// ||m||_F without overflow near the largest doubles: scaled by its largest entry first (Eigen's
+/// stableNorm asserts on a fixed-size matrix in a build with assertions).
+double scaledNorm(const Eigen::Matrix3d& m)
+{
+    const double largest = m.cwiseAbs().maxCoeff();
+    return largest > 0.0 ? largest * (m / largest).norm() : 0.0;
+}
+
 /// ||A V - V diag(lambda)||_F, ||V^T V - I||_F, relative to ||A||_F where it is not zero.
 void expectEigenDecomposition(const Eigen::Matrix3d& a, const Eigen::Vector3d& values, const Eigen::Matrix3d& vectors,
                               const char* what)
@@ -122,8 +130,9 @@ void expectEigenDecomposition(const Eigen::Matrix3d& a, const Eigen::Vector3d& v
     // Backward stability: the decomposition is exact for A + E, ||E|| a small multiple of
     // n eps ||A|| (Householder, two to a few QR steps of Givens rotations); 20 eps ||A||_F.
     constexpr double eps = std::numeric_limits<double>::epsilon();
-    const double norm = a.stableNorm(); // no overflow near the largest doubles
-    EXPECT_LE((a * vectors - vectors * values.asDiagonal()).stableNorm(), 20.0 * eps * norm) << what << "\n" << a;
+    const double norm = scaledNorm(a);
+    const Eigen::Matrix3d residual = a * vectors - vectors * values.asDiagonal();
+    EXPECT_LE(scaledNorm(residual), 20.0 * eps * norm) << what << "\n" << a;
     EXPECT_LE((vectors.transpose() * vectors - Eigen::Matrix3d::Identity()).norm(), 20.0 * eps) << what << "\n" << a;
     EXPECT_LE(values(0), values(1)) << what;
     EXPECT_LE(values(1), values(2)) << what;
