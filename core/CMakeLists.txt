@@ -54,6 +54,9 @@ add_library(prehensile-core STATIC
 add_library(Prehensile::core ALIAS prehensile-core)
 target_include_directories(prehensile-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(prehensile-core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+# Boost.Container's small_vector (header only): a finger's contact list in its analysis.
+find_package(Boost 1.74 REQUIRED CONFIG)
+target_link_libraries(prehensile-core PUBLIC Boost::headers)
 # Box2D's stateless collision functions, used only inside core/collision.
 find_package(box2d 2.4 REQUIRED)
 target_link_libraries(prehensile-core PRIVATE box2d::box2d)

@@ -20,7 +20,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json vec(const Eigen::VectorXd& v)
+Json vec(const Eigen::Ref<const Eigen::VectorXd>& v)
 {
     Json a = Json::array();
     for (Eigen::Index i = 0; i < v.size(); ++i) {

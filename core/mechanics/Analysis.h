@@ -5,6 +5,7 @@
 #include "model/Validation.h"
 
 #include <Eigen/Core>
+#include <boost/container/small_vector.hpp>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,10 @@ struct AnalysisOptions {
     VerdictTolerances tolerances;
 };
 
+/// The most contacts one finger can have: GraspLimits::maxContactsPerLink on its base and on each
+/// of its links.
+constexpr int maxFingerContacts = GraspLimits::maxContactsPerLink * (GraspLimits::maxJoints + 1);
+
 /// One finger's part of the analysis. The finger's internal coordinates w are ordered
 /// (alpha_o, alpha_f) per contact, base contacts first then link by link, then beta (one per
 /// joint, proximal first). A rolling contact's alpha_o = -alpha_f and a sticking contact's
@@ -57,12 +62,17 @@ struct FingerAnalysis {
 
     Eigen::Vector3d wrench = Eigen::Vector3d::Zero();    ///< G_i^fs, eq. (29)
     Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero(); ///< H_i^fs, eq. (31)
-    Eigen::MatrixXd q;                ///< Q_i^fs = [d alpha / d eps, d beta / d eps], eq. (30), 3 x dim w
-    Eigen::VectorXd jointTorques;     ///< tau_a, eq. (27), Nm or N
-    std::vector<ContactRef> contacts; ///< contacts in the order of w
+    Eigen::MatrixXd q; ///< Q_i^fs = [d alpha / d eps, d beta / d eps], eq. (30), 3 x dim w
+    // The joint torques, the contact list and the normal force rates are held inside the finger's
+    // result, up to the sizes the file format allows (a few contacts in place, the rest on the heap
+    // for the contact list), rather than each on the heap: a fresh analysis of the paper example
+    // allocates four times instead of ten (docs/python.md, "Speed").
+    /// tau_a, eq. (27), Nm or N
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, GraspLimits::maxJoints, 1> jointTorques;
+    boost::container::small_vector<ContactRef, 8> contacts; ///< contacts in the order of w
     /// Column c: d(normal force of contact c) / d eps_o, N per (m, m, rad), with the finger's
     /// alpha and beta following at first order (eq. (30)): the linear model of the load margin.
-    Eigen::Matrix<double, 3, Eigen::Dynamic> normalForceRates;
+    Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, maxFingerContacts> normalForceRates;
     /// Column c: d(tangential force f_t = -f_y of contact c) / d eps_o, likewise. Empty (3 x 0) when every
     /// contact of the finger slides: only rolling and sticking contacts carry friction.
     Eigen::Matrix<double, 3, Eigen::Dynamic> tangentialForceRates;

@@ -51,7 +51,7 @@ struct PathError {
     throw PathError{type, std::move(message), std::move(path)};
 }
 
-py::array_t<double> vectorArray(const Eigen::VectorXd& v)
+py::array_t<double> vectorArray(const Eigen::Ref<const Eigen::VectorXd>& v)
 {
     py::array_t<double> out(v.size());
     std::copy(v.data(), v.data() + v.size(), out.mutable_data());

@@ -2,9 +2,11 @@
 // to the last bit and in every field: nothing of an earlier design survives (fingers, problems,
 // sensitivities, warnings, rigid directions), whatever the sequence of verdicts.
 
+#include "LimitGrasp.h"
 #include "RandomGrasps.h"
 #include "TestGrasps.h"
 #include "mechanics/Analysis.h"
+#include "model/PaperExample.h"
 
 #include <gtest/gtest.h>
 #include <random>
@@ -139,4 +141,41 @@ TEST(AnalyzeInto, ReusedAnalysisEqualsAFreshOneAcrossEveryKindOfDesign)
               200);
     EXPECT_GT(complianceFingers, 40);
     EXPECT_GT(rigidGrasps, 10);
+}
+
+// A FingerAnalysis holds its joint torques, contact list and normal force rates in place up to the
+// file format's limits (the contact list only its first 8 contacts, the rest on the heap): the
+// grasp at every limit (88 contacts and 10 joints per finger) fills them to the top, and a result
+// reused between it and the paper example, or copied, is the fresh one to the last bit.
+TEST(AnalyzeInto, ResultsAtEveryFileLimitAreHeldWholeAndReusedAcrossSizes)
+{
+    const Grasp limit = test::limitGrasp();
+    const Grasp paper = paperExample();
+    AnalysisOptions o;
+    const Analysis freshLimit = analyze(limit, o);
+    const Analysis freshPaper = analyze(paper, o);
+    ASSERT_TRUE(freshLimit.valid()) << freshLimit.reason;
+    ASSERT_EQ(freshLimit.fingers.size(), std::size_t{GraspLimits::maxFingers});
+    for (const FingerAnalysis& f : freshLimit.fingers) {
+        ASSERT_EQ(static_cast<int>(f.contacts.size()), maxFingerContacts);
+        EXPECT_EQ(f.normalForceRates.cols(), maxFingerContacts);
+        EXPECT_EQ(f.jointTorques.size(), GraspLimits::maxJoints);
+        EXPECT_EQ(f.q.cols(), 2 * maxFingerContacts + GraspLimits::maxJoints);
+        EXPECT_TRUE(f.normalForceRates.allFinite() && f.jointTorques.allFinite());
+        // w's order: the base's contacts, then link by link.
+        EXPECT_EQ(f.contacts.front().joint, -1);
+        EXPECT_EQ(f.contacts.back().joint, GraspLimits::maxJoints - 1);
+        EXPECT_EQ(f.contacts.back().contact, GraspLimits::maxContactsPerLink - 1);
+    }
+    Analysis reused;
+    for (int round = 0; round < 2; ++round) {
+        analyzeInto(paper, o, reused);
+        expectSame(freshPaper, reused, "paper example, round " + std::to_string(round));
+        analyzeInto(limit, o, reused);
+        expectSame(freshLimit, reused, "limit grasp, round " + std::to_string(round));
+    }
+    const Analysis copied = reused; // the contact lists past their 8 in place are copied too
+    expectSame(freshLimit, copied, "a copy of the limit grasp's analysis");
+    Analysis moved = std::move(reused);
+    expectSame(freshLimit, moved, "a moved analysis");
 }
