@@ -69,7 +69,7 @@ target_link_libraries(prehensile-core PUBLIC Threads::Threads)
 set_target_properties(prehensile-core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Position-independent for the Python module, but a static library: nothing ever interposes one
 # of its functions, and saying so lets the compiler inline and specialise calls inside a file as
-# it does without -fPIC (analyze() on the paper example 1.19 -> 1.08 us, docs/analysis.md).
+# it does without -fPIC (analyze() on the paper example 1.18 -> 1.08 us: README, "Speed").
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(prehensile-core PRIVATE -fno-semantic-interposition)
 endif()
