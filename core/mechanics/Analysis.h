@@ -163,7 +163,10 @@ struct Analysis {
     int immobilised = 0;
     bool inEquilibrium = false;
     AnalysisAccuracy accuracy;
-    std::vector<FingerAnalysis> fingers;
+    /// The fingers' results, in the grasp's order. Four are held in place (most hands; the paper
+    /// example has two), the rest on the heap: a fresh analysis of such a hand does not allocate
+    /// the list (docs/python.md, "Speed").
+    boost::container::small_vector<FingerAnalysis, 4> fingers;
     std::vector<Sensitivity> sensitivities;
 
     bool valid() const { return verdict != Verdict::Degenerate; }

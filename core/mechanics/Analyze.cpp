@@ -5,6 +5,7 @@
 #include "mechanics/FirstOrderMotion.h"
 #include "mechanics/Load.h"
 #include "mechanics/SymmetricEigen3.h"
+#include "model/Finite.h"
 #include "model/PartPath.h"
 
 #include <Eigen/Cholesky>
@@ -1371,7 +1372,7 @@ std::optional<GraspProblem> firstNonFinite(const Analysis& a)
     };
     for (std::size_t i = 0; i < a.fingers.size(); ++i) {
         const FingerAnalysis& f = a.fingers[i];
-        if (!f.q.allFinite() || !f.jointTorques.allFinite()) {
+        if (!allFiniteEntries(f.q) || !allFiniteEntries(f.jointTorques)) {
             const std::string path = fingerPath(static_cast<int>(i));
             return GraspProblem{ProblemKind::Degenerate, path, path + ": Q_i or a joint torque" + why()};
         }

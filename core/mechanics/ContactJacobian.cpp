@@ -2,6 +2,7 @@
 
 #include "geometry/Kinematics.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -25,6 +26,8 @@ struct Rigid {
         return {c * b.c - s * b.s, s * b.c + c * b.s, (c * b.x - s * b.y) + x, (s * b.x + c * b.y) + y};
     }
     Rigid inverse() const { return {c, -s, -(c * x + s * y), s * x - c * y}; }
+    /// *this * Rigid{1, 0, d, 0}, a slide by d along the frame's x axis: its 4 products of 12.
+    Rigid slid(double d) const { return {c, s, c * d + x, s * d + y}; }
 };
 
 /// Column col of twists = (a, b, w), entry by entry: a Twist2 built on the stack and copied
@@ -81,16 +84,15 @@ using JointFrames = std::array<Rigid, GraspLimits::maxJoints>;
 void jointFramesOf(const Finger& finger, const Rigid& base, JointFrames& frames)
 {
     Rigid end = base;
-    for (std::size_t j = 0; j < finger.joints.size() && j < frames.size(); ++j) {
+    const std::size_t count = std::min(finger.joints.size(), frames.size());
+    for (std::size_t j = 0; j < count; ++j) {
         const Joint& joint = finger.joints[j];
         // Most joints have no offset: A_r(0) is skipped (no sine and cosine).
         const Rigid placed = joint.offsetAngle == 0.0 ? end : end * turn(joint.offsetAngle);
-        if (joint.type == JointType::Revolute) {
-            frames[j] = placed * turn(joint.initialValue);
-        } else {
-            frames[j] = placed * Rigid{1.0, 0.0, joint.initialValue, 0.0};
-        }
-        end = frames[j] * Rigid{1.0, 0.0, joint.link.length, 0.0};
+        const Rigid frame =
+            joint.type == JointType::Revolute ? placed * turn(joint.initialValue) : placed.slid(joint.initialValue);
+        frames[j] = frame;
+        end = frame.slid(joint.link.length);
     }
 }
 
@@ -151,20 +153,28 @@ FingerJacobians fingerJacobians(const Finger& finger, const Transform2& objectPo
 
 void fingerJacobiansInto(const Finger& finger, const Transform2& objectPose, FingerJacobians& out)
 {
-    out.wrench.setZero();
     // The base's sine and cosine once: the joint frames start from it too.
     const Rigid baseTurn = turn(finger.base.theta);
     const Rigid basePose{baseTurn.c, baseTurn.s, finger.base.x, finger.base.y};
     const Rigid object = rigidOf(objectPose);
     JointFrames frames;
     jointFramesOf(finger, basePose, frames);
-    int contactCount = static_cast<int>(finger.baseContacts.size());
-    for (const Joint& j : finger.joints) {
-        contactCount += static_cast<int>(j.link.contacts.size());
+    // The sizes once, and G_i and the torques summed in locals: the stores into the contact list
+    // (bools among them) could, for all the compiler knows, move the finger's vectors.
+    const std::size_t baseCount = finger.baseContacts.size();
+    const std::size_t jointCount = std::min(finger.joints.size(), frames.size());
+    int contactCount = static_cast<int>(baseCount);
+    for (std::size_t j = 0; j < jointCount; ++j) {
+        contactCount += static_cast<int>(finger.joints[j].link.contacts.size());
     }
-    const int n = static_cast<int>(finger.joints.size());
+    const int n = static_cast<int>(jointCount);
     out.contacts.resize(static_cast<std::size_t>(contactCount));
-    out.jointTorques = Eigen::VectorXd::Zero(n);
+    if (out.jointTorques.size() != n) {
+        out.jointTorques.resize(n);
+    }
+    double wrench[3] = {0.0, 0.0, 0.0};
+    double torques[GraspLimits::maxJoints] = {};
+    const int betaBase = 3 + 2 * contactCount;
     int c = 0;
     auto add = [&](const Contact& contact, const Rigid& lf, int joint, int index) {
         ContactJacobian& cj = out.contacts[static_cast<std::size_t>(c)];
@@ -173,26 +183,32 @@ void fingerJacobiansInto(const Finger& finger, const Transform2& objectPose, Fin
         fillContact(cj, contact, lf, object, frames, finger, joint, contactCount);
         const double fx = -contact.normalForce;
         const double fy = -contact.tangentialForce; // the link surface's own force, as f_x = -normalForce
+        const double* t = cj.twists.data();
         // eq. (29): G_i = sum W f, i.e. U_eps = J_eps^T tau_p with tau_p = (f_x, f_y, 0)
         const int joints = joint + 1;
         for (int e = 0; e < 3; ++e) {
-            out.wrench(e) += fx * cj.twists(0, joints + e) + fy * cj.twists(1, joints + e);
+            wrench[e] += fx * t[3 * (joints + e)] + fy * t[3 * (joints + e) + 1];
         }
         // eq. (27): tau_a,k = -tau_p^T J_beta_k, so that dU/dbeta_k = 0
         for (int col = 0; col < joints; ++col) {
-            const int k = cj.index[static_cast<std::size_t>(col)] - (3 + 2 * contactCount);
-            out.jointTorques(k) -= fx * cj.twists(0, col) + fy * cj.twists(1, col);
+            const int k = cj.index[static_cast<std::size_t>(col)] - betaBase;
+            torques[k] -= fx * t[3 * col] + fy * t[3 * col + 1];
         }
         ++c;
     };
-    for (std::size_t k = 0; k < finger.baseContacts.size(); ++k) {
+    for (std::size_t k = 0; k < baseCount; ++k) {
         add(finger.baseContacts[k], basePose * contactOnLink(finger.baseContacts[k]), -1, static_cast<int>(k));
     }
-    for (std::size_t j = 0; j < finger.joints.size(); ++j) {
+    for (std::size_t j = 0; j < jointCount; ++j) {
         const auto& contacts = finger.joints[j].link.contacts;
-        for (std::size_t k = 0; k < contacts.size(); ++k) {
+        const std::size_t count = contacts.size();
+        for (std::size_t k = 0; k < count; ++k) {
             add(contacts[k], frames[j] * contactOnLink(contacts[k]), static_cast<int>(j), static_cast<int>(k));
         }
+    }
+    out.wrench = Eigen::Vector3d(wrench[0], wrench[1], wrench[2]);
+    for (int k = 0; k < n; ++k) {
+        out.jointTorques(k) = torques[k];
     }
 }
 
@@ -230,21 +246,30 @@ Eigen::Vector3d contactForceRate(const ContactJacobian& cj, const Eigen::MatrixX
     const double s2 = cj.surfaceStiffness(row, 2);
     const double* t = cj.twists.data();
     const double* qd = q.data(); // 3 x dim w, column-major: column k is d w_k / d eps
+    // (S_p J_c)_row,col
+    const auto rate = [&](int col) { return s0 * t[3 * col] + s1 * t[3 * col + 1] + s2 * t[3 * col + 2]; };
     double r0 = 0.0;
     double r1 = 0.0;
     double r2 = 0.0;
-    for (int col = 0; col < cj.count; ++col) {
-        const double w = s0 * t[3 * col] + s1 * t[3 * col + 1] + s2 * t[3 * col + 2]; // (S_p J_c)_row,col
-        const int idx = cj.index[static_cast<std::size_t>(col)];
-        if (idx < 3) {
-            (idx == 0 ? r0 : idx == 1 ? r1 : r2) += w;
-        } else {
-            const double* qk = qd + 3 * (idx - 3);
-            r0 += w * qk[0];
-            r1 += w * qk[1];
-            r2 += w * qk[2];
-        }
+    // A w column (beta or alpha) enters through d w_k / d eps, an eps column directly. fillContact
+    // lays the columns out as beta_j .. beta_0, eps_x, eps_y, eps_zeta, alpha_o, alpha_f: the sums
+    // run in column order, as over the index of each.
+    const auto throughQ = [&](int col) {
+        const double w = rate(col);
+        const double* qk = qd + 3 * (cj.index[static_cast<std::size_t>(col)] - 3);
+        r0 += w * qk[0];
+        r1 += w * qk[1];
+        r2 += w * qk[2];
+    };
+    const int eps = cj.count - 5; // the betas come first
+    for (int col = 0; col < eps; ++col) {
+        throughQ(col);
     }
+    r0 += rate(eps);
+    r1 += rate(eps + 1);
+    r2 += rate(eps + 2);
+    throughQ(eps + 3);
+    throughQ(eps + 4);
     return {r0, r1, r2};
 }
 

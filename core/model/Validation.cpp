@@ -1,11 +1,13 @@
 #include "model/Validation.h"
 
+#include "model/Finite.h"
 #include "model/Polygon.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 namespace prehensile {
@@ -192,9 +194,11 @@ bool finite(double v)
 /// valid grasp (every drag event) costs no allocation.
 bool contactLooksValid(const Contact& c)
 {
-    if (!(finite(c.position) && finite(c.surfaceOffset) && finite(c.normalTilt) && finite(c.kappaFinger) &&
-          finite(c.kappaObject) && finite(c.normalForce) && finite(c.friction) && finite(c.tangentialForce) &&
-          c.surfaceStiffness.allFinite())) {
+    const std::uint64_t carries = nonFiniteCarry(c.position) | nonFiniteCarry(c.surfaceOffset) |
+                                  nonFiniteCarry(c.normalTilt) | nonFiniteCarry(c.kappaFinger) |
+                                  nonFiniteCarry(c.kappaObject) | nonFiniteCarry(c.normalForce) |
+                                  nonFiniteCarry(c.friction) | nonFiniteCarry(c.tangentialForce);
+    if (!noNonFinite(carries) || !allFiniteEntries(c.surfaceStiffness)) {
         return false;
     }
     if (c.model == ContactModel::Sliding ? c.tangentialForce != 0.0 : !(c.friction > 0.0)) {
@@ -230,10 +234,39 @@ bool contactLooksValid(const Contact& c)
     return big > 0.0 && llt.info() == Eigen::Success;
 }
 
+/// The same conditions as validateObjectShape for an outline other than a rounded polygon,
+/// without building any string (every analysis of a grasp with an outline); a rounded polygon is
+/// left to validateObjectShape.
+bool shapeLooksValid(const ObjectShape& shape)
+{
+    const auto positive = [](double v) { return v > 0.0 && finite(v); };
+    if (shape.kind == OutlineKind::None) {
+        return true; // no outline, nothing placed
+    }
+    if (!(finite(shape.placement.x) && finite(shape.placement.y) && finite(shape.placement.theta))) {
+        return false;
+    }
+    switch (shape.kind) {
+    case OutlineKind::None:
+        break;
+    case OutlineKind::Circle:
+        return positive(shape.radius);
+    case OutlineKind::Ellipse:
+        return positive(shape.semiAxisX) && positive(shape.semiAxisY);
+    case OutlineKind::Stadium:
+        return positive(shape.radius) && positive(shape.length);
+    case OutlineKind::RoundedPolygon:
+        return false;
+    }
+    return false;
+}
+
 bool jointLooksValid(const Joint& j)
 {
-    return finite(j.offsetAngle) && finite(j.initialValue) && finite(j.stiffness) && finite(j.link.length) &&
-           finite(j.link.thickness) && j.stiffness > 0.0 && j.link.length >= 0.0 && j.link.thickness >= 0.0 &&
+    const std::uint64_t carries = nonFiniteCarry(j.offsetAngle) | nonFiniteCarry(j.initialValue) |
+                                  nonFiniteCarry(j.stiffness) | nonFiniteCarry(j.link.length) |
+                                  nonFiniteCarry(j.link.thickness);
+    return noNonFinite(carries) && j.stiffness > 0.0 && j.link.length >= 0.0 && j.link.thickness >= 0.0 &&
            static_cast<int>(j.link.contacts.size()) <= GraspLimits::maxContactsPerLink;
 }
 
@@ -367,7 +400,7 @@ std::vector<GraspProblem> validateGrasp(const Grasp& g)
         requireFinite(out, "object.pose", ".y", g.objectPose.y);
         requireFinite(out, "object.pose", ".theta", g.objectPose.theta);
     }
-    if (g.objectShape.kind != OutlineKind::None) {
+    if (g.objectShape.kind != OutlineKind::None && !shapeLooksValid(g.objectShape)) {
         for (GraspProblem& p : validateObjectShape(g.objectShape)) {
             out.push_back(std::move(p));
         }
@@ -382,47 +415,55 @@ std::vector<GraspProblem> validateGrasp(const Grasp& g)
         add(out, ProblemKind::InvalidValue, "fingers",
             "at most " + std::to_string(GraspLimits::maxFingers) + " fingers, got " + std::to_string(g.fingers.size()));
     }
+    // The sizes once each: a vector's size is a subtraction and a multiplication, and a call that
+    // reports a problem could, for all the compiler knows, change them.
     int totalContacts = 0;
-    for (std::size_t i = 0; i < g.fingers.size(); ++i) {
+    const std::size_t fingerCount = g.fingers.size();
+    for (std::size_t i = 0; i < fingerCount; ++i) {
         const Finger& f = g.fingers[i];
         const int fi = static_cast<int>(i);
-        const bool fingerOk = finite(f.base.x) && finite(f.base.y) && finite(f.base.theta) &&
-                              static_cast<int>(f.joints.size()) <= GraspLimits::maxJoints &&
-                              static_cast<int>(f.baseContacts.size()) <= GraspLimits::maxContactsPerLink;
+        const std::size_t jointCount = f.joints.size();
+        const std::size_t baseCount = f.baseContacts.size();
+        const bool fingerOk =
+            noNonFinite(nonFiniteCarry(f.base.x) | nonFiniteCarry(f.base.y) | nonFiniteCarry(f.base.theta)) &&
+            jointCount <= static_cast<std::size_t>(GraspLimits::maxJoints) &&
+            baseCount <= static_cast<std::size_t>(GraspLimits::maxContactsPerLink);
         const std::string fp = fingerOk ? std::string() : fingerPath(static_cast<int>(i));
         if (!fingerOk) {
             requireFinite(out, fp + ".base.x", f.base.x);
             requireFinite(out, fp + ".base.y", f.base.y);
             requireFinite(out, fp + ".base.theta", f.base.theta);
         }
-        if (static_cast<int>(f.joints.size()) > GraspLimits::maxJoints) {
+        if (jointCount > static_cast<std::size_t>(GraspLimits::maxJoints)) {
             add(out, ProblemKind::InvalidValue, fp + ".joints",
                 "at most " + std::to_string(GraspLimits::maxJoints) + " joints per finger, got " +
-                    std::to_string(f.joints.size()));
+                    std::to_string(jointCount));
         }
-        if (static_cast<int>(f.baseContacts.size()) > GraspLimits::maxContactsPerLink) {
+        if (baseCount > static_cast<std::size_t>(GraspLimits::maxContactsPerLink)) {
             add(out, ProblemKind::InvalidValue, fp + ".contacts",
                 "at most " + std::to_string(GraspLimits::maxContactsPerLink) + " contacts on a base, got " +
-                    std::to_string(f.baseContacts.size()));
+                    std::to_string(baseCount));
         }
-        for (std::size_t k = 0; k < f.baseContacts.size(); ++k) {
+        for (std::size_t k = 0; k < baseCount; ++k) {
             if (!contactLooksValid(f.baseContacts[k])) {
                 append(validateContact(f.baseContacts[k], contactPath(fi, -1, static_cast<int>(k))));
             }
         }
-        totalContacts += static_cast<int>(f.baseContacts.size());
-        for (std::size_t j = 0; j < f.joints.size(); ++j) {
+        totalContacts += static_cast<int>(baseCount);
+        for (std::size_t j = 0; j < jointCount; ++j) {
+            const Joint& joint = f.joints[j];
             const int ji = static_cast<int>(j);
-            if (!jointLooksValid(f.joints[j])) {
-                append(validateJoint(f.joints[j], jointPath(fi, ji)));
+            if (!jointLooksValid(joint)) {
+                append(validateJoint(joint, jointPath(fi, ji)));
             }
-            const auto& contacts = f.joints[j].link.contacts;
-            for (std::size_t k = 0; k < contacts.size(); ++k) {
+            const auto& contacts = joint.link.contacts;
+            const std::size_t contactCount = contacts.size();
+            for (std::size_t k = 0; k < contactCount; ++k) {
                 if (!contactLooksValid(contacts[k])) {
                     append(validateContact(contacts[k], contactPath(fi, ji, static_cast<int>(k))));
                 }
             }
-            totalContacts += static_cast<int>(contacts.size());
+            totalContacts += static_cast<int>(contactCount);
         }
     }
     if (!g.fingers.empty() && totalContacts == 0) {

@@ -36,6 +36,13 @@
 namespace py = pybind11;
 using namespace prehensile;
 
+namespace pybind11::detail {
+/// A Boost.Container small_vector (Analysis::fingers) comes out as a Python list, as a std::vector
+/// does (pybind11/stl.h's list caster).
+template <class T, std::size_t N>
+struct type_caster<boost::container::small_vector<T, N>> : list_caster<boost::container::small_vector<T, N>, T> {};
+} // namespace pybind11::detail
+
 namespace {
 
 /// An error the package raises as one of its own exceptions (prehensile/errors.py), with the
