@@ -65,8 +65,9 @@ struct FingerAnalysis {
     Eigen::MatrixXd q; ///< Q_i^fs = [d alpha / d eps, d beta / d eps], eq. (30), 3 x dim w
     // The joint torques, the contact list and the normal force rates are held inside the finger's
     // result, up to the sizes the file format allows (a few contacts in place, the rest on the heap
-    // for the contact list), rather than each on the heap: a fresh analysis of the paper example
-    // allocates four times instead of ten (docs/python.md, "Speed").
+    // for the contact list), rather than each on the heap: with the finger list in place too
+    // (Analysis::fingers), a fresh analysis of the paper example allocates three times (the
+    // verdict's reason, each finger's Q_i) instead of ten (docs/python.md, "Speed").
     /// tau_a, eq. (27), Nm or N
     Eigen::Matrix<double, Eigen::Dynamic, 1, 0, GraspLimits::maxJoints, 1> jointTorques;
     boost::container::small_vector<ContactRef, 8> contacts; ///< contacts in the order of w

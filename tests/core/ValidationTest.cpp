@@ -2,9 +2,14 @@
 
 #include "TestGrasps.h"
 #include "mechanics/Analysis.h"
+#include "model/Finite.h"
 
+#include <bit>
+#include <cmath>
+#include <cstdint>
 #include <gtest/gtest.h>
 #include <limits>
+#include <vector>
 
 using namespace prehensile;
 
@@ -213,4 +218,179 @@ TEST(Validation, TextsAreLimitedAsTheFileLoaderLimitsThem)
     EXPECT_EQ(problems[1].message, "fingers[1].name: expected a string of at most 256 bytes, got one of 258 bytes");
     // The mechanics do not care: the analysis of the same grasp is unchanged.
     EXPECT_TRUE(validateGrasp(g).empty());
+}
+
+namespace {
+
+/// Every kind of double at the edges of the format, both signs: zeros, subnormals, the smallest
+/// and largest normals, infinities, and NaNs quiet, signalling and with payloads.
+std::vector<double> edgeValues()
+{
+    using L = std::numeric_limits<double>;
+    std::vector<double> v = {0.0,
+                             L::denorm_min(),
+                             L::min() / 2.0,
+                             std::nextafter(L::min(), 0.0),
+                             L::min(),
+                             1.0,
+                             std::nextafter(L::max(), 0.0),
+                             L::max(),
+                             L::infinity(),
+                             L::quiet_NaN(),
+                             L::signaling_NaN(),
+                             std::bit_cast<double>(std::uint64_t{0x7ff0000000000001ULL}),
+                             std::bit_cast<double>(std::uint64_t{0x7fffffffffffffffULL}),
+                             std::bit_cast<double>(std::uint64_t{0x7feffffffffffffeULL})};
+    const std::size_t n = v.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        v.push_back(-v[i]);
+    }
+    return v;
+}
+
+} // namespace
+
+TEST(Finite, TheExponentCarryTellsFiniteFromNonFiniteAtEveryEdgeOfTheFormat)
+{
+    for (const double v : edgeValues()) {
+        EXPECT_EQ(noNonFinite(nonFiniteCarry(v)), std::isfinite(v)) << std::bit_cast<std::uint64_t>(v);
+        // OR-ed with a finite value's carry, the verdict is the value's own
+        EXPECT_EQ(noNonFinite(nonFiniteCarry(v) | nonFiniteCarry(1.0)), std::isfinite(v));
+    }
+}
+
+TEST(Finite, OneNonFiniteValueIsFoundAtAnyPositionOfAnyLength)
+{
+    // Lengths around the two-at-a-time loop's pairs and its odd tail; the finite values are the
+    // largest and smallest of the format, so that only the exponent's all-ones pattern can fail.
+    using L = std::numeric_limits<double>;
+    const double bad[] = {L::infinity(), -L::infinity(), L::quiet_NaN(), -L::quiet_NaN()};
+    for (std::size_t n = 0; n <= 41; ++n) {
+        std::vector<double> values(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            values[i] = i % 3 == 0 ? L::max() : i % 3 == 1 ? -L::denorm_min() : -L::min();
+        }
+        EXPECT_TRUE(allFiniteValues(values.data(), static_cast<std::ptrdiff_t>(n))) << n;
+        for (std::size_t at = 0; at < n; ++at) {
+            for (const double b : bad) {
+                std::vector<double> withBad = values;
+                withBad[at] = b;
+                EXPECT_FALSE(allFiniteValues(withBad.data(), static_cast<std::ptrdiff_t>(n))) << n << " " << at;
+            }
+        }
+    }
+    Eigen::MatrixXd m = Eigen::MatrixXd::Constant(3, 7, 2.0);
+    EXPECT_TRUE(allFiniteEntries(m));
+    m(2, 6) = L::quiet_NaN();
+    EXPECT_FALSE(allFiniteEntries(m));
+}
+
+TEST(Validation, EveryNumberOfAContactJointAndBaseIsCheckedForFinitenessWhereverItIs)
+{
+    // The fast check of a valid grasp (no message built) must let no non-finite value through:
+    // each field in turn, on a base contact and on a link contact, as NaN and as +-inf.
+    Grasp paper = test::paperExample();
+    Contact baseContact = paper.fingers[1].joints[0].link.contacts[0];
+    paper.fingers[1].baseContacts.push_back(baseContact);
+    ASSERT_TRUE(validateGrasp(paper).empty());
+    using L = std::numeric_limits<double>;
+    const double bad[] = {L::quiet_NaN(), L::infinity(), -L::infinity()};
+    const auto expectNamed = [](const Grasp& g, const std::string& path) {
+        const std::vector<GraspProblem> problems = validateGrasp(g);
+        ASSERT_FALSE(problems.empty()) << path;
+        EXPECT_EQ(problems.front().path, path);
+    };
+    struct ContactField {
+        const char* key;
+        double Contact::*member;
+    };
+    const ContactField contactFields[] = {
+        {"position", &Contact::position},      {"surface_offset", &Contact::surfaceOffset},
+        {"normal_tilt", &Contact::normalTilt}, {"kappa_f", &Contact::kappaFinger},
+        {"kappa_o", &Contact::kappaObject},    {"normal_force", &Contact::normalForce},
+        {"friction", &Contact::friction},      {"tangential_force", &Contact::tangentialForce}};
+    for (const double b : bad) {
+        for (const ContactField& field : contactFields) {
+            Grasp g = paper;
+            g.fingers[1].joints[1].link.contacts[0].*field.member = b;
+            expectNamed(g, std::string("fingers[1].joints[1].contacts[0].") + field.key);
+            g = paper;
+            g.fingers[1].baseContacts[0].*field.member = b;
+            expectNamed(g, std::string("fingers[1].contacts[0].") + field.key);
+        }
+        for (int entry = 0; entry < 9; ++entry) {
+            Grasp g = paper;
+            g.fingers[0].joints[0].link.contacts[0].surfaceStiffness(entry) = b;
+            expectNamed(g, "fingers[0].joints[0].contacts[0].surface_stiffness");
+        }
+        struct JointField {
+            const char* key;
+            double* (*member)(Joint&);
+        };
+        const JointField jointFields[] = {{"offset_angle", [](Joint& j) { return &j.offsetAngle; }},
+                                          {"q0", [](Joint& j) { return &j.initialValue; }},
+                                          {"stiffness", [](Joint& j) { return &j.stiffness; }},
+                                          {"length", [](Joint& j) { return &j.link.length; }},
+                                          {"thickness", [](Joint& j) { return &j.link.thickness; }}};
+        for (const JointField& field : jointFields) {
+            Grasp g = paper;
+            *field.member(g.fingers[0].joints[1]) = b;
+            expectNamed(g, std::string("fingers[0].joints[1].") + field.key);
+        }
+        for (const char* key : {"x", "y", "theta"}) {
+            Grasp g = paper;
+            double& value = key[0] == 'x'   ? g.fingers[1].base.x
+                            : key[0] == 'y' ? g.fingers[1].base.y
+                                            : g.fingers[1].base.theta;
+            value = b;
+            expectNamed(g, std::string("fingers[1].base.") + key);
+        }
+    }
+}
+
+TEST(Validation, AnOutlineOfEveryKindIsCheckedFieldByField)
+{
+    // The outline's fast check (no path strings for a valid one) against the full one: every
+    // field of every kind, at good and bad values, gives the problems validateObjectShape gives.
+    using L = std::numeric_limits<double>;
+    const double values[] = {0.02,     0.0,           -0.02,          L::denorm_min(),
+                             L::max(), L::infinity(), -L::infinity(), L::quiet_NaN()};
+    struct Kind {
+        OutlineKind kind;
+        std::vector<double ObjectShape::*> fields;
+    };
+    const Kind kinds[] = {{OutlineKind::Circle, {&ObjectShape::radius}},
+                          {OutlineKind::Ellipse, {&ObjectShape::semiAxisX, &ObjectShape::semiAxisY}},
+                          {OutlineKind::Stadium, {&ObjectShape::radius, &ObjectShape::length}}};
+    int invalid = 0;
+    for (const Kind& kind : kinds) {
+        Grasp g = test::paperExample();
+        g.objectShape.kind = kind.kind;
+        g.objectShape.radius = g.objectShape.semiAxisX = g.objectShape.semiAxisY = g.objectShape.length = 0.03;
+        ASSERT_TRUE(validateGrasp(g).empty());
+        std::vector<double*> targets;
+        for (double ObjectShape::*f : kind.fields) {
+            targets.push_back(&(g.objectShape.*f));
+        }
+        targets.push_back(&g.objectShape.placement.x);
+        targets.push_back(&g.objectShape.placement.y);
+        targets.push_back(&g.objectShape.placement.theta);
+        for (double* target : targets) {
+            const double kept = *target;
+            for (const double v : values) {
+                *target = v;
+                const std::vector<GraspProblem> full = validateObjectShape(g.objectShape);
+                const std::vector<GraspProblem> all = validateGrasp(g);
+                ASSERT_EQ(all.size(), full.size()) << v;
+                for (std::size_t i = 0; i < full.size(); ++i) {
+                    EXPECT_EQ(all[i].path, full[i].path);
+                    EXPECT_EQ(all[i].message, full[i].message);
+                }
+                invalid += full.empty() ? 0 : 1;
+            }
+            *target = kept;
+        }
+    }
+    // radii and lengths fail at 0, -0.02, +-inf and NaN; placements at +-inf and NaN
+    EXPECT_EQ(invalid, 5 * 5 + 3 * 3 * 3);
 }
