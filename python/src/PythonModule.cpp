@@ -40,7 +40,8 @@ namespace pybind11::detail {
 /// A Boost.Container small_vector (Analysis::fingers) comes out as a Python list, as a std::vector
 /// does (pybind11/stl.h's list caster).
 template <class T, std::size_t N>
-struct type_caster<boost::container::small_vector<T, N>> : list_caster<boost::container::small_vector<T, N>, T> {};
+struct type_caster<boost::container::small_vector<T, N>> : list_caster<boost::container::small_vector<T, N>, T> {
+};
 } // namespace pybind11::detail
 
 namespace {

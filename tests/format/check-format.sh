@@ -5,7 +5,7 @@ set -euo pipefail
 source="$1"
 format="${2:-clang-format}"
 cd "$source"
-mapfile -t files < <(find core app widgets tests \( -name '*.cpp' -o -name '*.h' \) -not -path 'tests/data/*' | sort)
+mapfile -t files < <(find core app widgets python tests \( -name '*.cpp' -o -name '*.h' \) -not -path 'tests/data/*' | sort)
 [ ${#files[@]} -gt 100 ] || { echo "only ${#files[@]} sources found under $source"; exit 1; }
 bad=0
 for f in "${files[@]}"; do
