@@ -26,7 +26,7 @@ struct Rigid {
         return {c * b.c - s * b.s, s * b.c + c * b.s, (c * b.x - s * b.y) + x, (s * b.x + c * b.y) + y};
     }
     Rigid inverse() const { return {c, -s, -(c * x + s * y), s * x - c * y}; }
-    /// *this * Rigid{1, 0, d, 0}, a slide by d along the frame's x axis: its 4 products of 12.
+    /// *this * Rigid{1, 0, d, 0}, a slide by d along the frame's x axis: 2 of the product's 8 multiplications.
     Rigid slid(double d) const { return {c, s, c * d + x, s * d + y}; }
 };
 
