@@ -128,7 +128,7 @@ TEST(CliSweep, CsvHasOneRowPerValueWithTheEndsExact)
     EXPECT_EQ(std::stod(rows[1][0]), 5.0);
     EXPECT_EQ(std::stod(rows[6][0]), 10.0);
     EXPECT_EQ(std::stod(rows[11][0]), 15.0);
-    // The file's own value (s_a = 10) gives the paper's eigenvalues (NOTES.md).
+    // The file's own value (s_a = 10) gives the paper's eigenvalues (docs/paper-notes.md).
     const Json a = Json::parse(cli("analyze \"" + paperExample() + "\" --format json").out);
     for (int k = 0; k < 3; ++k) {
         EXPECT_EQ(std::stod(rows[6][2 + static_cast<std::size_t>(k)]), a["eigenvalues"][k].get<double>());

@@ -293,7 +293,7 @@ TEST(CloseHand, ClosesTheOpenedPaperExampleBackToItsPosture)
     EXPECT_NEAR(closed.fingers[0].joints[1].initialValue, 90.0 * deg, 1e-6);
     EXPECT_NEAR(closed.fingers[1].joints[0].initialValue, 135.0 * deg, 1e-6);
     EXPECT_NEAR(closed.fingers[1].joints[1].initialValue, -90.0 * deg, 1e-6);
-    // H^fs of eq. (41) to 1e-6 relative (the values of NOTES.md's brute force).
+    // H^fs of eq. (41) to 1e-6 relative (the values of the brute force in docs/paper-notes.md).
     const Analysis a = analyze(closed);
     ASSERT_TRUE(a.valid()) << a.reason;
     EXPECT_EQ(a.verdict, Verdict::Stable);

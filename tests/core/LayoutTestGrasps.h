@@ -9,7 +9,7 @@
 
 namespace prehensile::test {
 
-/// The paper example with its stadium outline (NOTES.md): two end semicircles of radius 10 mm
+/// The paper example with its stadium outline (docs/paper-notes.md): two end semicircles of radius 10 mm
 /// centred at c_1, c_2 = (+-10 mm, 15 sqrt2 mm), i.e. at (+-10 mm, 0) in the object frame. The
 /// outline is part of the example's one definition (model/PaperExample).
 inline Grasp paperExampleWithOutline()

@@ -1,4 +1,4 @@
-// The paper's Section 6 example: eq. (41), Table 1 and Table 2, with the errata of NOTES.md.
+// The paper's Section 6 example: eq. (41), Table 1 and Table 2, with the errata of docs/paper-notes.md.
 
 #include "TestGrasps.h"
 #include "mechanics/Analysis.h"
@@ -112,7 +112,7 @@ TEST(Sensitivity, MatchesPaperTable2)
               0.006);
     expectPrinted(find(a, c1 + "surface_stiffness.zeta").direction, {-0.06, -0.06, -0.00}, 2, "b_sp11z");
     expectPrinted(find(a, c2 + "surface_stiffness.zeta").direction, {0.06, -0.06, 0.00}, 2, "b_sp12z");
-    // ...and where eq. (39) misleads it, to the true derivative of NOTES.md.
+    // ...and where eq. (39) misleads it, to the true derivative of docs/paper-notes.md.
     expectPrinted(find(a, c1 + "surface_stiffness.x").direction, {-0.697, 0.711, 0.007}, 3, "b_sp11x");
     expectPrinted(find(a, c2 + "surface_stiffness.x").direction, {-0.689, -0.696, -0.007}, 3, "b_sp12x");
     expectPrinted(find(a, c2 + "surface_stiffness.y").direction, {-0.257, 0.256, 0.003}, 3, "b_sp12y");
