@@ -34,13 +34,15 @@ foreach(script ${example_scripts})
     TIMEOUT 120)
 endforeach()
 
-# 10,000 random edits, undos and redos per example in the whole window (docs/gui.md).
+# 10,000 random edits, undos and redos per example in the whole window (docs/gui.md). QtTest's own
+# watchdog (5 minutes for a test function, all its rows) is raised below ctest's limit: on a loaded
+# machine the whole run took 8.5 minutes and was aborted by the watchdog, not by a failure.
 add_executable(MonkeyTest MonkeyTest.cpp WidgetTestSupport.h)
 target_link_libraries(MonkeyTest PRIVATE prehensile-widgets Qt6::Test)
 target_compile_definitions(MonkeyTest PRIVATE PREHENSILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME widgets.MonkeyTest COMMAND MonkeyTest)
 set_tests_properties(widgets.MonkeyTest PROPERTIES
-  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data"
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data;QTEST_FUNCTION_TIMEOUT=840000"
   TIMEOUT 900)
 
 # The document fuzzer (tests/fuzz/DocumentFuzzer.cpp) replayed without libFuzzer on every input
