@@ -1,5 +1,7 @@
 #include "mechanics/SensitivityRanking.h"
 
+#include "model/PartPath.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -76,32 +78,119 @@ std::vector<RankedSensitivity> rankSensitivities(const Analysis& analysis, const
 
 std::string parameterLabel(const Sensitivity& s, const Grasp& grasp)
 {
-    const Finger& f = grasp.fingers.at(static_cast<std::size_t>(s.finger));
-    std::string label = f.name.empty() ? "finger " + std::to_string(s.finger + 1) : f.name;
-    if (s.kind == ParameterKind::JointStiffness) {
-        return label + ", joint " + std::to_string(s.joint + 1) + ": stiffness";
+    return parameterPathLabel(parameterPath(s), grasp);
+}
+
+namespace {
+
+/// A contact's or the object's value in words ("kappa_o" -> "κ_o", "surface_stiffness.zeta" ->
+/// "surface stiffness ζ"); empty for a key it does not know.
+std::string valueWords(const std::vector<PathPart>& parts, std::size_t from)
+{
+    static constexpr std::pair<std::string_view, std::string_view> words[] = {
+        {"kappa_o", "κ_o"},
+        {"kappa_f", "κ_f"},
+        {"position", "position"},
+        {"surface_offset", "surface offset"},
+        {"normal_tilt", "normal tilt"},
+        {"normal_force", "normal force"},
+        {"friction", "friction μ"},
+        {"tangential_force", "tangential force"},
+        {"q0", "q0"},
+        {"offset_angle", "offset angle"},
+        {"stiffness", "stiffness"},
+        {"length", "length"},
+        {"radius", "radius"},
+        {"semi_axis_x", "semi-axis x"},
+        {"semi_axis_y", "semi-axis y"},
+        {"mass", "mass"},
+        {"x", "x"},
+        {"y", "y"},
+        {"theta", "θ"},
+        {"zeta", "ζ"},
+        {"moment", "moment"},
+        {"xy", "xy"},
+        {"x_zeta", "xζ"},
+        {"y_zeta", "yζ"},
+        {"surface_stiffness", "surface stiffness"},
+        {"centre_of_mass", "centre of mass"},
+        {"external_wrench", "external"},
+        {"placement", "placement"},
+    };
+    std::string out;
+    for (std::size_t k = from; k < parts.size(); ++k) {
+        if (parts[k].index) {
+            return {};
+        }
+        std::string_view said;
+        for (const auto& [key, word] : words) {
+            if (parts[k].key == key) {
+                said = word;
+            }
+        }
+        if (said.empty()) {
+            return {};
+        }
+        out += (out.empty() ? "" : " ") + std::string(said);
     }
-    const std::size_t contacts =
-        s.joint < 0 ? f.baseContacts.size() : f.joints.at(static_cast<std::size_t>(s.joint)).link.contacts.size();
-    label += s.joint < 0 ? std::string(", base") : ", link " + std::to_string(s.joint + 1);
-    if (contacts > 1) {
-        label += ", contact " + std::to_string(s.contact + 1);
+    return out;
+}
+
+} // namespace
+
+std::string parameterPathLabel(std::string_view path, const Grasp& grasp)
+{
+    std::vector<PathPart> parts;
+    std::string error;
+    const std::string asIs(path);
+    if (!splitPath(path, parts, error) || parts.size() < 2) {
+        return asIs;
     }
-    switch (s.kind) {
-    case ParameterKind::KappaObject:
-        return label + ": κ_o";
-    case ParameterKind::KappaFinger:
-        return label + ": κ_f";
-    case ParameterKind::SurfaceStiffnessX:
-        return label + ": surface stiffness x";
-    case ParameterKind::SurfaceStiffnessY:
-        return label + ": surface stiffness y";
-    case ParameterKind::SurfaceStiffnessZeta:
-        return label + ": surface stiffness ζ";
-    case ParameterKind::JointStiffness:
-        break;
+    const auto said = [&](std::string subject, std::size_t from) {
+        const std::string value = valueWords(parts, from);
+        return value.empty() ? asIs : subject + ": " + value;
+    };
+    if (parts[0].key == "object" && !parts[0].index) {
+        if (parts[1].key == "outline" && !parts[1].index) {
+            return parts.size() > 3 && parts[2].key == "placement" ? said("outline placement", 3) : said("outline", 2);
+        }
+        return said("object", parts[1].key == "pose" && !parts[1].index ? 2 : 1);
     }
-    return label;
+    if (parts[0].key == "gravity" && !parts[0].index) {
+        return said("gravity", 1);
+    }
+    if (parts[0].key != "fingers" || !parts[0].index || *parts[0].index >= grasp.fingers.size()) {
+        return asIs;
+    }
+    const Finger& f = grasp.fingers[*parts[0].index];
+    std::string finger = f.name.empty() ? "finger " + std::to_string(*parts[0].index + 1) : f.name;
+    const PathPart& second = parts[1];
+    const auto contactLabel = [&](const std::vector<Contact>& list, const std::string& where, std::size_t at) {
+        if (at + 1 >= parts.size() || parts[at].key != "contacts" || !parts[at].index ||
+            *parts[at].index >= list.size()) {
+            return asIs;
+        }
+        std::string subject = finger + ", " + where;
+        if (list.size() > 1) {
+            subject += ", contact " + std::to_string(*parts[at].index + 1);
+        }
+        return said(subject, at + 1);
+    };
+    if (second.key == "base" && !second.index) {
+        return said(finger + ", base", 2);
+    }
+    if (second.key == "contacts") {
+        return contactLabel(f.baseContacts, "base", 1);
+    }
+    if (second.key != "joints" || !second.index || *second.index >= f.joints.size() || parts.size() < 3) {
+        return asIs;
+    }
+    const std::size_t j = *second.index;
+    if (parts[2].key == "contacts") {
+        return contactLabel(f.joints[j].link.contacts, "link " + std::to_string(j + 1), 2);
+    }
+    // The link's length belongs to the link; q0, the offset angle and the stiffness to its joint.
+    return said(finger + (parts[2].key == "length" ? ", link " : ", joint ") + std::to_string(j + 1), 2);
 }
 
 } // namespace prehensile

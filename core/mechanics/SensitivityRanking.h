@@ -4,6 +4,7 @@
 #include "model/Grasp.h"
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace prehensile {
@@ -29,5 +30,10 @@ std::vector<RankedSensitivity> rankSensitivities(const Analysis& analysis, const
 /// "palm, base: κ_f", "finger 3, joint 1: stiffness" (fingers by name, else by number; a contact
 /// number only where its link has more than one; numbers from 1). The path is parameterPath.
 std::string parameterLabel(const Sensitivity& s, const Grasp& grasp);
+
+/// Any parameter path (ParameterPath.h) in the same words: "object: x", "outline: radius",
+/// "right, base: y", "right, joint 1: q0", "left, link 2: normal force", "gravity: y". The path
+/// itself when it names nothing of the grasp. parameterLabel(s, g) is that of parameterPath(s).
+std::string parameterPathLabel(std::string_view path, const Grasp& grasp);
 
 } // namespace prehensile
