@@ -78,6 +78,7 @@ add_library(prehensile-widgets STATIC
   panels/ObjectPage.cpp
   panels/PropertiesPanel.cpp
   panels/AnalysisFormat.cpp
+  panels/ParameterPathBox.cpp
   panels/AnalysisPanel.cpp
   window/AppTheme.cpp
   window/FileController.cpp
@@ -95,6 +96,7 @@ add_library(prehensile-widgets STATIC
   panels/ObjectPage.h
   panels/PropertiesPanel.h
   panels/AnalysisPanel.h
+  panels/ParameterPathBox.h
   window/FileController.h
   window/EditController.h
   window/MainWindow.h

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <QString>
 #include <numbers>
+#include <string_view>
 
 namespace prehensile::widgets {
 
@@ -23,6 +25,29 @@ inline double toDeg(double rad)
 inline double fromDeg(double deg)
 {
     return deg / degPerRad;
+}
+
+/// The unit the editor shows a value of SI unit `si` in, and the factor from SI to it: mm for m,
+/// ° for rad, g for kg, N·mm for Nm; any other unit as it is (N/m, 1/m, N, ...).
+struct DisplayUnit {
+    QString unit;
+    double perSi = 1.0;
+};
+inline DisplayUnit displayUnitOf(std::string_view si)
+{
+    if (si == "m") {
+        return {QStringLiteral("mm"), mmPerMetre};
+    }
+    if (si == "rad") {
+        return {QStringLiteral("°"), degPerRad};
+    }
+    if (si == "kg") {
+        return {QStringLiteral("g"), 1e3};
+    }
+    if (si == "Nm") {
+        return {QStringLiteral("N·mm"), 1e3};
+    }
+    return {QString::fromUtf8(si.data(), static_cast<qsizetype>(si.size())), 1.0};
 }
 
 } // namespace prehensile::widgets

@@ -4,7 +4,9 @@
 #include "design/DesignPoint.h"
 #include "document/GraspDocument.h"
 #include "mechanics/ParameterPath.h"
+#include "mechanics/SensitivityRanking.h"
 #include "model/Validation.h"
+#include "panels/ParameterPathBox.h"
 #include "panels/optimise/OptimiseRunner.h"
 #include "panels/plots/PlotExport.h"
 
@@ -39,18 +41,6 @@ QString cellNumber(double v)
     return QString::number(v, 'g', 6);
 }
 
-/// A path in few characters, for the narrow column: "fingers[0].joints[1].contacts[0].kappa_f" reads
-/// "f0 j1 c0 kappa_f" (the whole path is the tooltip).
-QString shortPath(const QString& path)
-{
-    QString s = path;
-    s.replace(QStringLiteral("fingers["), QStringLiteral("f"));
-    s.replace(QStringLiteral("].joints["), QStringLiteral(" j"));
-    s.replace(QStringLiteral("].contacts["), QStringLiteral(" c"));
-    s.replace(QStringLiteral("]."), QStringLiteral(" "));
-    return s;
-}
-
 QDoubleSpinBox* boundBox(double value)
 {
     auto* box = new QDoubleSpinBox;
@@ -65,7 +55,7 @@ QDoubleSpinBox* boundBox(double value)
 } // namespace
 
 OptimisePanel::OptimisePanel(GraspDocument* document, QWidget* parent)
-    : QWidget(parent), document_(document), paths_(new QComboBox(this)), add_(new QPushButton(tr("Add"), this)),
+    : QWidget(parent), document_(document), paths_(new ParameterPathBox(this)), add_(new QPushButton(tr("Add"), this)),
       fromSelection_(new QPushButton(tr("From selection"), this)), remove_(new QPushButton(tr("Remove"), this)),
       table_(new QTableWidget(0, Columns, this)), objective_(new QComboBox(this)), method_(new QComboBox(this)),
       rebalance_(new QCheckBox(tr("Re-balance forces"), this)), reclose_(new QCheckBox(tr("Re-close hand"), this)),
@@ -80,10 +70,8 @@ OptimisePanel::OptimisePanel(GraspDocument* document, QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
 
+    paths_->setObjectName(QStringLiteral("optimisePaths"));
     paths_->setMinimumContentsLength(12);
-    paths_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    paths_->setToolTip(tr("A parameter of the design, by its path in the project file"));
-    connect(paths_, &QComboBox::currentTextChanged, paths_, [this](const QString& t) { paths_->setToolTip(t); });
     connect(paths_, &QComboBox::activated, this, [this] { pathChosen_ = true; });
     fromSelection_->setToolTip(tr("The parameters of the part selected on the canvas: a contact's κ_f and normal "
                                   "force, a link's joint stiffness, a finger's base position"));
@@ -109,7 +97,7 @@ OptimisePanel::OptimisePanel(GraspDocument* document, QWidget* parent)
     table_->setColumnWidth(Upper, 78);
     table_->setWordWrap(false);
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
-    table_->setTextElideMode(Qt::ElideLeft); // the end of a path says what it is
+    table_->setTextElideMode(Qt::ElideMiddle); // a name's start says the part, its end the value
     table_->setMinimumHeight(110);
     layout->addWidget(table_, 1);
 
@@ -168,6 +156,11 @@ OptimisePanel::OptimisePanel(GraspDocument* document, QWidget* parent)
 
     PlotExport::style(plot_);
     plot_->xAxis->setLabel(tr("evaluation"));
+    // Evaluations are counted: whole-number ticks only (never "0.5 evaluations").
+    QSharedPointer<QCPAxisTickerFixed> counted(new QCPAxisTickerFixed);
+    counted->setTickStep(1.0);
+    counted->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
+    plot_->xAxis->setTicker(counted);
     plot_->yAxis->setLabel(tr("objective"));
     feasible_ = plot_->addGraph();
     feasible_->setLineStyle(QCPGraph::lsNone);
@@ -192,7 +185,7 @@ OptimisePanel::OptimisePanel(GraspDocument* document, QWidget* parent)
 
     poll_->setInterval(100);
     connect(poll_, &QTimer::timeout, this, &OptimisePanel::takeEvaluations);
-    connect(add_, &QPushButton::clicked, this, [this] { addParameter(paths_->currentText()); });
+    connect(add_, &QPushButton::clicked, this, [this] { addParameter(paths_->path()); });
     connect(fromSelection_, &QPushButton::clicked, this, &OptimisePanel::addSelection);
     connect(remove_, &QPushButton::clicked, this, [this] {
         const int row = table_->currentRow();
@@ -244,14 +237,12 @@ void OptimisePanel::changeEvent(QEvent* event)
 
 void OptimisePanel::fillPaths()
 {
-    const QString current = paths_->currentText();
-    paths_->clear();
+    QStringList paths;
     for (const std::string& p : designParameterPaths(document_->grasp())) {
-        paths_->addItem(QString::fromStdString(p));
+        paths << QString::fromStdString(p);
     }
-    if (pathChosen_ && !current.isEmpty()) {
-        paths_->setCurrentText(current); // the user's choice stays; until then, the first path
-    }
+    // By their words; the user's choice stays, until then the first path.
+    paths_->setPaths(paths, document_->grasp(), pathChosen_);
 }
 
 bool OptimisePanel::addParameter(const QString& path, std::optional<std::pair<double, double>> bounds)
@@ -275,7 +266,9 @@ bool OptimisePanel::addParameter(const QString& path, std::optional<std::pair<do
     }
     const int row = table_->rowCount();
     table_->insertRow(row);
-    auto* name = new QTableWidgetItem(shortPath(path));
+    // By its words, as the Sensitivities table names it; the path in the tooltip.
+    const QString label = QString::fromStdString(parameterPathLabel(path.toStdString(), document_->grasp()));
+    auto* name = new QTableWidgetItem(label);
     name->setData(Qt::UserRole, path);
     name->setFlags(name->flags() & ~Qt::ItemIsEditable);
     name->setToolTip(path + QStringLiteral(" [") + QString::fromStdString(r.unit) + QStringLiteral("]"));
@@ -296,7 +289,7 @@ bool OptimisePanel::addParameter(const QString& path, std::optional<std::pair<do
     }
     setStatus(
         tr("%1 added: %2 to %3 %4%5")
-            .arg(path, cellNumber(bounds->first), cellNumber(bounds->second), QString::fromStdString(r.unit), note));
+            .arg(label, cellNumber(bounds->first), cellNumber(bounds->second), QString::fromStdString(r.unit), note));
     return true;
 }
 

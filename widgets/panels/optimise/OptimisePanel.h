@@ -18,6 +18,7 @@ class QTableWidget;
 namespace prehensile::widgets {
 
 class GraspDocument;
+class ParameterPathBox;
 class OptimiseRunner;
 
 /// The Optimise dock (docs/design.md, "Optimisation"): the parameters with their bounds (added
@@ -85,7 +86,7 @@ private:
     OptimiseOptions options() const;
 
     GraspDocument* document_;
-    QComboBox* paths_;
+    ParameterPathBox* paths_;
     QPushButton* add_;
     QPushButton* fromSelection_;
     QPushButton* remove_;

@@ -4,7 +4,9 @@
 #include "document/GraspDocument.h"
 #include "geometry/OutlineContacts.h"
 #include "mechanics/ParameterPath.h"
+#include "mechanics/SensitivityRanking.h"
 #include "model/Validation.h"
+#include "panels/ParameterPathBox.h"
 #include "panels/plots/MapRunner.h"
 #include "panels/plots/PlotExport.h"
 
@@ -38,13 +40,10 @@ QDoubleSpinBox* rangeBox(QWidget* parent, double value)
     return s;
 }
 
-QComboBox* pathBox(QWidget* parent, const QString& name)
+ParameterPathBox* pathBox(QWidget* parent, const QString& name)
 {
-    auto* c = new QComboBox(parent);
-    c->setEditable(true);
+    auto* c = new ParameterPathBox(parent);
     c->setObjectName(name);
-    c->setInsertPolicy(QComboBox::NoInsert);
-    c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     c->setMinimumContentsLength(20);
     return c;
 }
@@ -77,7 +76,7 @@ MapPlot::MapPlot(GraspDocument* document, QWidget* parent)
     quantity_->addItem(tr("Valid"), static_cast<int>(MapQuantity::Valid));
     // Three short rows, as the sweep's, so the Plots dock keeps its height in the right-hand
     // column (370 px wide at 1280 x 800): each parameter with its range on one row.
-    for (QComboBox* box : {xPath_, yPath_}) {
+    for (ParameterPathBox* box : {xPath_, yPath_}) {
         box->setMinimumContentsLength(10);
     }
     for (QDoubleSpinBox* box : {xFrom_, xTo_, yFrom_, yTo_}) {
@@ -169,10 +168,8 @@ MapPlot::MapPlot(GraspDocument* document, QWidget* parent)
             fillPaths();
         }
     });
-    for (QComboBox* box : {xPath_, yPath_}) {
+    for (ParameterPathBox* box : {xPath_, yPath_}) {
         connect(box, &QComboBox::activated, this, [this] { pathsChosen_ = true; });
-        // The field shows the end of a long path; the tooltip all of it.
-        connect(box, &QComboBox::currentTextChanged, box, [box](const QString& text) { box->setToolTip(text); });
     }
     connect(document_, &GraspDocument::graspChanged, this, [this] {
         if (result_.ok) {
@@ -196,13 +193,8 @@ void MapPlot::fillPaths()
         return a.endsWith(QLatin1String("kappa_o")) && !b.endsWith(QLatin1String("kappa_o"));
     });
     paths.removeDuplicates();
-    for (QComboBox* box : {xPath_, yPath_}) {
-        const QString current = box->currentText();
-        box->clear();
-        box->addItems(paths);
-        if (pathsChosen_ && !current.isEmpty()) {
-            box->setCurrentText(current);
-        }
+    for (ParameterPathBox* box : {xPath_, yPath_}) {
+        box->setPaths(paths, document_->grasp(), pathsChosen_); // by their words, the path in the tooltip
     }
     if (!pathsChosen_ && paths.size() > 1) { // until chosen: the first two, by default two kappa_o
         xPath_->setCurrentIndex(0);
@@ -214,8 +206,8 @@ void MapPlot::setMap(const QString& xPath, double xFrom, double xTo, const QStri
                      int steps, MapQuantity quantity)
 {
     pathsChosen_ = true;
-    xPath_->setCurrentText(xPath);
-    yPath_->setCurrentText(yPath);
+    xPath_->setPath(xPath, document_->grasp());
+    yPath_->setPath(yPath, document_->grasp());
     xFrom_->setValue(xFrom);
     xTo_->setValue(xTo);
     yFrom_->setValue(yFrom);
@@ -227,8 +219,8 @@ void MapPlot::setMap(const QString& xPath, double xFrom, double xTo, const QStri
 void MapPlot::run()
 {
     rerun_->stop();
-    const MapAxis x{xPath_->currentText().trimmed().toStdString(), xFrom_->value(), xTo_->value(), steps_->value()};
-    const MapAxis y{yPath_->currentText().trimmed().toStdString(), yFrom_->value(), yTo_->value(), steps_->value()};
+    const MapAxis x{xPath_->path().toStdString(), xFrom_->value(), xTo_->value(), steps_->value()};
+    const MapAxis y{yPath_->path().toStdString(), yFrom_->value(), yTo_->value(), steps_->value()};
     MapOptions options;
     options.quantity = static_cast<MapQuantity>(quantity_->currentData().toInt());
     options.followOutline = true; // as the editor keeps kappa_o on the outline
@@ -315,10 +307,12 @@ void MapPlot::show(const StabilityMap& map)
     current_->setData({map.currentX}, {map.currentY});
     plot_->xAxis->setRange(std::min(map.x.from, map.x.to), std::max(map.x.from, map.x.to));
     plot_->yAxis->setRange(std::min(map.y.from, map.y.to), std::max(map.y.from, map.y.to));
-    plot_->xAxis->setLabel(
-        QStringLiteral("%1 (%2)").arg(QString::fromStdString(map.x.path), QString::fromStdString(map.xUnit)));
-    plot_->yAxis->setLabel(
-        QStringLiteral("%1 (%2)").arg(QString::fromStdString(map.y.path), QString::fromStdString(map.yUnit)));
+    // By their words, as the Sensitivities table names them.
+    const Grasp& g = document_->grasp();
+    plot_->xAxis->setLabel(QStringLiteral("%1 (%2)").arg(QString::fromStdString(parameterPathLabel(map.x.path, g)),
+                                                         QString::fromStdString(map.xUnit)));
+    plot_->yAxis->setLabel(QStringLiteral("%1 (%2)").arg(QString::fromStdString(parameterPathLabel(map.y.path, g)),
+                                                         QString::fromStdString(map.yUnit)));
     int stable = 0;
     for (const Verdict v : map.verdicts) {
         stable += v == Verdict::Stable ? 1 : 0;
@@ -347,9 +341,9 @@ QString MapPlot::describe(double x, double y) const
                           : std::isinf(v) ? tr("∞ (immobilised at first order)")
                                           : QString::number(v, 'g', 5);
     return tr("%1 = %2, %3 = %4: %5 %6 (%7)")
-        .arg(QString::fromStdString(m.x.path))
+        .arg(QString::fromStdString(parameterPathLabel(m.x.path, document_->grasp())))
         .arg(m.x.at(i), 0, 'g', 5)
-        .arg(QString::fromStdString(m.y.path))
+        .arg(QString::fromStdString(parameterPathLabel(m.y.path, document_->grasp())))
         .arg(m.y.at(j), 0, 'g', 5)
         .arg(QString::fromLatin1(mapQuantityName(m.quantity)), value,
              QString::fromLatin1(verdictName(m.verdicts[static_cast<std::size_t>(j * m.x.steps + i)])));

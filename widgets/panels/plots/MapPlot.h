@@ -21,6 +21,7 @@ class QTimer;
 namespace prehensile::widgets {
 
 class GraspDocument;
+class ParameterPathBox;
 class MapRunner;
 
 /// A stability map (docs/design.md): a quantity over the grid of two parameters as a colour map,
@@ -53,8 +54,8 @@ private:
     void click(QMouseEvent* event);
 
     GraspDocument* document_;
-    QComboBox* xPath_;
-    QComboBox* yPath_;
+    ParameterPathBox* xPath_;
+    ParameterPathBox* yPath_;
     QDoubleSpinBox* xFrom_;
     QDoubleSpinBox* xTo_;
     QDoubleSpinBox* yFrom_;

@@ -1,6 +1,10 @@
 #include "panels/plots/SweepPlot.h"
 
 #include "document/GraspDocument.h"
+#include "mechanics/FirstOrderMotion.h"
+#include "mechanics/ParameterPath.h"
+#include "mechanics/SensitivityRanking.h"
+#include "panels/ParameterPathBox.h"
 #include "panels/plots/PlotExport.h"
 #include "panels/plots/SweepRunner.h"
 
@@ -16,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <qcustomplot.h>
 
 namespace prehensile::widgets {
@@ -27,7 +32,7 @@ const QColor eigenColours[3] = {QColor(0xd6, 0x2b, 0x2b), QColor(0x1c, 0x64, 0xd
 } // namespace
 
 SweepPlot::SweepPlot(GraspDocument* document, QWidget* parent)
-    : QWidget(parent), document_(document), path_(new QComboBox(this)), from_(new QDoubleSpinBox(this)),
+    : QWidget(parent), document_(document), path_(new ParameterPathBox(this)), from_(new QDoubleSpinBox(this)),
       to_(new QDoubleSpinBox(this)), steps_(new QSpinBox(this)), run_(new QPushButton(tr("Sweep"), this)),
       cancel_(new QPushButton(tr("Cancel"), this)), status_(new QLabel(this)), plot_(new QCustomPlot(this)),
       runner_(new SweepRunner(this)), rerun_(new QTimer(this))
@@ -39,18 +44,13 @@ SweepPlot::SweepPlot(GraspDocument* document, QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     auto* grid = new QGridLayout;
-    path_->setEditable(true);
     path_->setObjectName(QStringLiteral("sweepPath"));
-    path_->setInsertPolicy(QComboBox::NoInsert);
-    path_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     path_->setMinimumContentsLength(24);
     for (QDoubleSpinBox* s : {from_, to_}) {
         s->setRange(-1e9, 1e9);
         s->setDecimals(6);
         s->setMinimumWidth(90); // not the width of -1e9 with six decimals: the field scrolls
     }
-    from_->setValue(0.0);
-    to_->setValue(300.0);
     steps_->setRange(2, 100000);
     steps_->setValue(201);
     // Three short rows, so the panel fits the right-hand column (370 px at 1280 x 800).
@@ -101,6 +101,9 @@ SweepPlot::SweepPlot(GraspDocument* document, QWidget* parent)
             status_->setText(tr("sweeping…"));
         }
     });
+    // A parameter chosen starts from a range round its value, in the unit the editor shows it in.
+    connect(path_, &QComboBox::activated, this, [this] { choosePath(true); });
+    connect(path_->lineEdit(), &QLineEdit::editingFinished, this, [this] { choosePath(true); });
     connect(document_, &GraspDocument::structureChanged, this, &SweepPlot::fillPaths);
     connect(document_, &GraspDocument::graspChanged, this, [this] {
         if (!result_.points.empty()) {
@@ -108,14 +111,68 @@ SweepPlot::SweepPlot(GraspDocument* document, QWidget* parent)
         }
     });
     fillPaths();
+    choosePath(true);
 }
 
 SweepPlot::~SweepPlot() = default;
 
+std::pair<double, double> SweepPlot::defaultRange(const QString& path, const Grasp& grasp)
+{
+    Grasp copy = grasp;
+    const ParameterResolution r = resolveParameter(copy, path.toStdString());
+    if (!r.ok() || !std::isfinite(r.ref.value())) {
+        return {0.0, 1.0};
+    }
+    const double v = r.ref.value();
+    if (r.unit == "m") { // a position or a length: half the object's size either side (at least 1 mm)
+        const double half = std::max({0.5 * std::abs(v), 0.5 * objectSize(grasp), 1e-3});
+        return {v - half, v + half};
+    }
+    if (r.unit == "rad") {
+        return {v - std::numbers::pi / 6.0, v + std::numbers::pi / 6.0};
+    }
+    // Half to twice the value, as the optimiser's bounds; about zero by one unit.
+    return v > 0.0 ? std::pair{0.5 * v, 2.0 * v} : v < 0.0 ? std::pair{2.0 * v, 0.5 * v} : std::pair{-1.0, 1.0};
+}
+
+QString SweepPlot::path() const
+{
+    return path_->path();
+}
+
+double SweepPlot::from() const
+{
+    return from_->value() / unit_.perSi;
+}
+
+double SweepPlot::to() const
+{
+    return to_->value() / unit_.perSi;
+}
+
+void SweepPlot::choosePath(bool reset)
+{
+    if (reset && path_->path() == chosenPath_) {
+        return; // the same parameter: its range as the user left it
+    }
+    chosenPath_ = path_->path();
+    Grasp copy = document_->grasp();
+    const ParameterResolution r = resolveParameter(copy, path_->path().toStdString());
+    const double from = this->from();
+    const double to = this->to();
+    unit_ = displayUnitOf(r.ok() ? r.unit : std::string());
+    const std::pair<double, double> range =
+        reset ? defaultRange(path_->path(), document_->grasp()) : std::pair{from, to};
+    for (QDoubleSpinBox* box : {from_, to_}) {
+        box->setSuffix(unit_.unit.isEmpty() || unit_.unit == QStringLiteral("1") ? QString()
+                                                                                 : QStringLiteral(" ") + unit_.unit);
+    }
+    from_->setValue(range.first * unit_.perSi);
+    to_->setValue(range.second * unit_.perSi);
+}
+
 void SweepPlot::fillPaths()
 {
-    const QString current = path_->currentText();
-    path_->clear();
     const Analysis& a = document_->analysis();
     QStringList paths;
     for (const Sensitivity& s : a.sensitivities) {
@@ -141,25 +198,22 @@ void SweepPlot::fillPaths()
         return x.endsWith(QLatin1String("kappa_o")) && !y.endsWith(QLatin1String("kappa_o"));
     });
     paths.removeDuplicates();
-    path_->addItems(paths);
-    if (!current.isEmpty()) {
-        path_->setCurrentText(current);
-    }
+    path_->setPaths(paths, document_->grasp()); // by their words, the path in the tooltip
 }
 
 void SweepPlot::setSweep(const QString& path, double from, double to, int steps)
 {
-    path_->setCurrentText(path);
-    from_->setValue(from);
-    to_->setValue(to);
+    path_->setPath(path, document_->grasp());
+    choosePath(false);
+    from_->setValue(from * unit_.perSi);
+    to_->setValue(to * unit_.perSi);
     steps_->setValue(steps);
 }
 
 void SweepPlot::run()
 {
     rerun_->stop();
-    runner_->start(document_->grasp(), path_->currentText().trimmed().toStdString(), from_->value(), to_->value(),
-                   steps_->value());
+    runner_->start(document_->grasp(), path_->path().toStdString(), from(), to(), steps_->value());
 }
 
 void SweepPlot::cancel()
@@ -181,6 +235,8 @@ void SweepPlot::show(const SweepResult& result)
         plot_->replot();
         return;
     }
+    // The x axis in the fields' display unit (mm for a length), as the editor shows the value.
+    const double k = unit_.perSi;
     QVector<double> x;
     QVector<double> y[3];
     double lo = 0.0; // lambda_2 and lambda_3, left axis
@@ -191,7 +247,7 @@ void SweepPlot::show(const SweepResult& result)
         if (!pt.valid) {
             continue;
         }
-        x.push_back(pt.value);
+        x.push_back(pt.value * k);
         // A direction rigid surfaces immobilise at first order has lambda = +infinity: a gap (NaN),
         // which the ranges below skip (std::min and std::max keep their first argument against NaN).
         Eigen::Vector3d l = pt.eigenvalues;
@@ -221,8 +277,8 @@ void SweepPlot::show(const SweepResult& result)
     zero->point1->setCoords(x0, 0.0);
     zero->point2->setCoords(x1 > x0 ? x1 : x0 + 1.0, 0.0);
     zero->setPen(QPen(eigenColours[0], 1.0, Qt::DashLine));
-    plot_->xAxis->setLabel(
-        QStringLiteral("%1 (%2)").arg(QString::fromStdString(result.path), QString::fromStdString(result.unit)));
+    plot_->xAxis->setLabel(QStringLiteral("%1 (%2)").arg(
+        QString::fromStdString(parameterPathLabel(result.path, document_->grasp())), unit_.unit));
     // Shade where lambda_min < 0: from each run of negative points' neighbouring crossings.
     auto shade = [this](double a, double b) {
         auto* rect = new QCPItemRect(plot_);
@@ -249,28 +305,30 @@ void SweepPlot::show(const SweepResult& result)
         auto cross = [&](std::size_t a, std::size_t b) { // linear zero of lambda_1 between a and b
             const double la = pts[a].eigenvalues(0);
             const double lb = pts[b].eigenvalues(0);
-            return la == lb ? pts[a].value : pts[a].value + (pts[b].value - pts[a].value) * la / (la - lb);
+            return k * (la == lb ? pts[a].value : pts[a].value + (pts[b].value - pts[a].value) * la / (la - lb));
         };
-        const double start = i > 0 && pts[i - 1].valid ? cross(i - 1, i) : pts[i].value;
-        const double end = j + 1 < pts.size() && pts[j + 1].valid ? cross(j, j + 1) : pts[j].value;
+        const double start = i > 0 && pts[i - 1].valid ? cross(i - 1, i) : k * pts[i].value;
+        const double end = j + 1 < pts.size() && pts[j + 1].valid ? cross(j, j + 1) : k * pts[j].value;
         shade(std::min(start, end), std::max(start, end));
         i = j + 1;
     }
     auto* current = new QCPItemStraightLine(plot_);
-    current->point1->setCoords(result.currentValue, 0.0);
-    current->point2->setCoords(result.currentValue, 1.0);
+    current->point1->setCoords(k * result.currentValue, 0.0);
+    current->point2->setCoords(k * result.currentValue, 1.0);
     current->setPen(QPen(QColor(0x33, 0x33, 0x33), 1.2, Qt::DashLine));
     auto* label = new QCPItemText(plot_);
     label->position->setTypeX(QCPItemPosition::ptPlotCoords);
     label->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
-    label->position->setCoords(result.currentValue, 0.02);
+    label->position->setCoords(k * result.currentValue, 0.02);
     label->setPositionAlignment(Qt::AlignTop | Qt::AlignLeft);
-    label->setText(tr(" current %1").arg(result.currentValue, 0, 'g', 4));
+    label->setText(tr(" current %1 %2").arg(k * result.currentValue, 0, 'g', 4).arg(unit_.unit));
     label->setColor(QColor(0x33, 0x33, 0x33));
     QStringList crossings;
     for (const ZeroCrossing& z : result.zeroCrossings) {
-        crossings
-            << QStringLiteral("%1 %2").arg(z.stabilityLost ? tr("lost at") : tr("regained at")).arg(z.value, 0, 'g', 5);
+        crossings << QStringLiteral("%1 %2 %3")
+                         .arg(z.stabilityLost ? tr("lost at") : tr("regained at"))
+                         .arg(k * z.value, 0, 'g', 5)
+                         .arg(unit_.unit);
     }
     status_->setText(
         crossings.isEmpty()

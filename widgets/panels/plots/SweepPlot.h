@@ -2,7 +2,10 @@
 
 #include "mechanics/ParameterSweep.h"
 
+#include "document/Units.h"
+
 #include <QWidget>
+#include <utility>
 
 class QComboBox;
 class QCustomPlot;
@@ -15,6 +18,7 @@ class QTimer;
 namespace prehensile::widgets {
 
 class GraspDocument;
+class ParameterPathBox;
 class SweepRunner;
 
 /// A parameter sweep: any scalar parameter of the grasp by its project-file path over a range,
@@ -28,7 +32,16 @@ public:
     ~SweepPlot() override;
 
     QCustomPlot* plot() const { return plot_; }
+    /// The sweep of `path` from `from` to `to` (SI, as the project file), shown in display units.
     void setSweep(const QString& path, double from, double to, int steps);
+    /// The range a sweep of `path` starts with, SI: round the current value (half to twice it for
+    /// a positive quantity; half the object's size either side for a position, 30° for an angle).
+    static std::pair<double, double> defaultRange(const QString& path, const Grasp& grasp);
+    /// The parameter swept, its range and the unit its fields and axis show (mm for a length).
+    QString path() const;
+    double from() const; ///< SI
+    double to() const;   ///< SI
+    QString displayUnit() const { return unit_.unit; }
     void run();
     void cancel();
     SweepRunner* runner() const { return runner_; }
@@ -37,9 +50,11 @@ public:
 private:
     void fillPaths();
     void show(const SweepResult& result);
+    /// Shows the fields in the display unit of the chosen path; with `reset`, its default range.
+    void choosePath(bool reset);
 
     GraspDocument* document_;
-    QComboBox* path_;
+    ParameterPathBox* path_;
     QDoubleSpinBox* from_;
     QDoubleSpinBox* to_;
     QSpinBox* steps_;
@@ -50,6 +65,8 @@ private:
     SweepRunner* runner_;
     QTimer* rerun_;
     SweepResult result_;
+    DisplayUnit unit_;   ///< of the fields and the x axis
+    QString chosenPath_; ///< the path the fields' unit and range are for
 };
 
 } // namespace prehensile::widgets
