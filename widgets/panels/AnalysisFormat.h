@@ -34,6 +34,31 @@ public:
     };
     static ShownVerdict shownVerdict(Verdict verdict, const LayoutSummary& layout);
     static QColor layoutInvalidColour() { return {0xa3, 0x1f, 0x5c}; }
+
+    // Numbers in words (banner reasons, status bar, tooltips, panels): every number shown to a
+    // person is rounded to the digits it has, in the field's display units.
+
+    /// A value known to within `resolution` (same unit): "0" when |value| <= resolution (below what
+    /// the analysis resolves), else as many significant digits as value / resolution holds, at
+    /// most six: measured(1.2066299999999996, 1e-14) is "1.20663", measured(-8.9e-16, 1e-14) "0".
+    static QString measured(double value, double resolution);
+    /// What G^fs's force entries are known to, N: the forces' size times the relative rounding
+    /// H^fs keeps (Analysis::accuracy.digits, never finer than 1e-14 of the forces).
+    static double forceResolution(const Analysis& analysis, const Grasp& grasp);
+    /// G^fs in words, forces in N and the moment in N·mm: "(0 N, 1.20663 N, -30 N·mm)".
+    static QString wrench(const Analysis& analysis, const Grasp& grasp);
+    /// The verdict's reason as the editor shows it: the core's sentence with G^fs rounded to its
+    /// resolution in display units and every other number rounded to six significant digits.
+    static QString reason(const Analysis& analysis, const Grasp& grasp);
+    /// The hint that goes with a verdict of not in equilibrium (empty for any other verdict).
+    static QString equilibriumHint(const Analysis& analysis);
+    /// Every number in `text` written with more than six significant digits, rounded to six
+    /// ("-0.030000000000000023 Nm" reads "-0.03 Nm").
+    static QString roundNumbers(const QString& text);
+    /// A core message about a value in SI restated in the display unit of the field it was typed
+    /// in (mm, g, °, N·mm; displayPerSi from SI to it): "expected a number >= 0 m, got -0.005"
+    /// reads "expected a number >= 0 mm, got -5 mm". A message in other units is left as it is.
+    static QString inDisplayUnits(const QString& message, const QString& displayUnit, double displayPerSi);
 };
 
 } // namespace prehensile::widgets

@@ -261,7 +261,11 @@ void AnalysisPanel::showAnalysis()
         shownVerdict_ = a.verdict;
         shownLayoutErrors_ = layout.errors;
     }
-    const QString reason = QString::fromStdString(a.reason);
+    // Rounded to the digits it has, G^fs in display units, and the way out of an unbalanced grasp.
+    QString reason = AnalysisFormat::reason(a, document_->grasp());
+    if (const QString hint = AnalysisFormat::equilibriumHint(a); !hint.isEmpty()) {
+        reason += QLatin1Char('\n') + hint;
+    }
     if (reason_->text() != reason) {
         reason_->setText(reason);
     }

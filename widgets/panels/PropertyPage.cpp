@@ -2,6 +2,7 @@
 
 #include "document/GraspDocument.h"
 #include "model/Validation.h"
+#include "panels/AnalysisFormat.h"
 
 #include <QFormLayout>
 #include <QLabel>
@@ -84,7 +85,11 @@ bool PropertyPage::accept(const std::vector<GraspProblem>& problems, ValueField*
     }
     QStringList lines;
     for (const GraspProblem& p : problems) {
-        lines << QString::fromStdString(p.message);
+        // The core says it in SI; the field was typed in its display unit (-5 mm, not -0.005 m).
+        const QString message = QString::fromStdString(p.message);
+        lines << (field != nullptr
+                      ? AnalysisFormat::inDisplayUnits(message, field->spec().unit, field->spec().displayPerSi)
+                      : message);
     }
     lastError_ = lines.join(QLatin1Char('\n'));
     if (field != nullptr) {

@@ -33,6 +33,7 @@ public:
     explicit ValueField(const FieldSpec& spec, QWidget* parent = nullptr);
 
     void setSpec(const FieldSpec& spec);
+    const FieldSpec& spec() const { return spec_; }
     /// Shows an SI value without emitting edited().
     void setValue(double si);
     double value() const;

@@ -9,6 +9,7 @@
 #include "io/ProjectFile.h"
 #include "panels/AnalysisFormat.h"
 #include "panels/AnalysisPanel.h"
+#include "panels/EquilibriumPanel.h"
 #include "panels/PropertiesPanel.h"
 #include "window/AnalysisViews.h"
 #include "window/AppTheme.h"
@@ -171,6 +172,11 @@ void MainWindow::createActions()
     removeAction_ = make(tr("&Delete"), QKeySequence::Delete, s->standardIcon(QStyle::SP_TrashIcon));
     closeHandAction_ = make(tr("&Close Hand"), QKeySequence(Qt::CTRL | Qt::Key_K));
     closeHandAction_->setObjectName(QStringLiteral("closeHandAction"));
+    // What the verdict points to when the grasp is not in equilibrium (docs/gui.md).
+    balanceAction_ = make(tr("&Balance Forces"), QKeySequence(Qt::CTRL | Qt::Key_B));
+    balanceAction_->setObjectName(QStringLiteral("balanceForcesAction"));
+    balanceAction_->setToolTip(tr("Find contact forces that balance the load, with the Equilibrium dock's minimum "
+                                  "force, as one undo step (Ctrl+B)"));
     keepClosedAction_ = make(tr("&Keep Fingers on the Object"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_K));
     keepClosedAction_->setObjectName(QStringLiteral("keepClosedAction"));
     keepClosedAction_->setCheckable(true);
@@ -205,6 +211,11 @@ void MainWindow::createActions()
     connect(addContactAction_, &QAction::triggered, edits_.get(), &EditController::addContact);
     connect(removeAction_, &QAction::triggered, edits_.get(), &EditController::removeSelected);
     connect(closeHandAction_, &QAction::triggered, this, [this] { closeHand(); });
+    connect(balanceAction_, &QAction::triggered, this, [this] {
+        if (views_ && views_->equilibriumPanel() != nullptr) {
+            views_->equilibriumPanel()->balance(); // its message goes to the status bar
+        }
+    });
     connect(keepClosedAction_, &QAction::toggled, document_.get(), &GraspDocument::setKeepFingersClosed);
     connect(document_.get(), &GraspDocument::keepFingersClosedChanged, keepClosedAction_, &QAction::setChecked);
     connect(document_.get(), &GraspDocument::keepClosedProblem, this, [this](const QString& problem) {
@@ -248,6 +259,7 @@ void MainWindow::createMenus()
     edit->addAction(removeAction_);
     edit->addSeparator();
     edit->addAction(closeHandAction_);
+    edit->addAction(balanceAction_);
     edit->addAction(keepClosedAction_);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
@@ -390,7 +402,12 @@ void MainWindow::updateVerdict()
                     .arg(AnalysisFormat::number(a.eigenvalues(0), a.stiffness.cwiseAbs().maxCoeff()),
                          AnalysisFormat::eigenvalueUnit(a.eigenvectors.col(0)));
     }
+    const QString hint = AnalysisFormat::equilibriumHint(a);
+    if (!hint.isEmpty() && !shown.layoutInvalid) {
+        text += tr("   · Balance Forces: Ctrl+B"); // the way out, in the verdict's own words (the tooltip)
+    }
     verdictLabel_->setText(text);
+    verdictLabel_->setToolTip(hint);
     const int key = (static_cast<int>(a.verdict) + 1) * (shown.layoutInvalid ? -1 : 1);
     if (verdictLabel_->property("verdict").toInt() != key) {
         verdictLabel_->setProperty("verdict", key);

@@ -119,6 +119,7 @@ private:
     QAction* addContactAction_ = nullptr;
     QAction* removeAction_ = nullptr;
     QAction* closeHandAction_ = nullptr;
+    QAction* balanceAction_ = nullptr;
     QAction* keepClosedAction_ = nullptr;
     int shownLayoutErrors_ = 0;
     QAction* fitAction_ = nullptr;

@@ -5,6 +5,8 @@
 #include "canvas/overlays/OverlayPainting.h"
 #include "document/GraspDocument.h"
 #include "document/Units.h"
+#include "mechanics/FirstOrderMotion.h"
+#include "panels/AnalysisFormat.h"
 
 #include <Eigen/Geometry>
 #include <QPainter>
@@ -47,7 +49,8 @@ void WrenchOverlay::paint(QPainter& painter, const CanvasState& state) const
     }
     const Grasp& g = document_->grasp();
     const double total = std::max(forceSum(g), 1e-12);
-    const Eigen::Vector3d w = a.wrench; // object frame
+    // The net unbalanced wrench on the object, -G^fs (object frame): where the object would move.
+    const Eigen::Vector3d w = -a.wrench;
     const Eigen::Vector2d force = Eigen::Rotation2Dd(g.objectPose.theta) * w.head<2>();
     const QPointF o = state.view.toPx(Eigen::Vector2d(g.objectPose.x, g.objectPose.y));
     const QColor colour(0xc2, 0x18, 0x5b);
@@ -73,10 +76,7 @@ void WrenchOverlay::paint(QPainter& painter, const CanvasState& state) const
     QFont font = painter.font();
     font.setBold(true);
     painter.setFont(font);
-    const QString text = QObject::tr("G^fs  %1, %2 N   %3 N·mm")
-                             .arg(w.x(), 0, 'g', 3)
-                             .arg(w.y(), 0, 'g', 3)
-                             .arg(w.z() * mmPerMetre, 0, 'g', 3);
+    const QString text = legend();
     const QFontMetricsF fm(font);
     const QRectF box(labelAt, QSizeF(fm.horizontalAdvance(text) + 10, fm.height() + 4));
     QColor bg = state.palette.background;
@@ -89,6 +89,21 @@ void WrenchOverlay::paint(QPainter& painter, const CanvasState& state) const
         painter.drawText(box, Qt::AlignCenter, text);
     }
     painter.restore();
+}
+
+QString WrenchOverlay::legend() const
+{
+    const Analysis& a = document_->analysis();
+    if (!a.valid() || a.inEquilibrium) {
+        return {};
+    }
+    const Grasp& g = document_->grasp();
+    const double force = AnalysisFormat::forceResolution(a, g);
+    const double moment = force * std::max(objectSize(g), 1e-6) * mmPerMetre;
+    const Eigen::Vector2d f = Eigen::Rotation2Dd(g.objectPose.theta) * Eigen::Vector2d(-a.wrench.head<2>());
+    return QObject::tr("Unbalanced, the object is pushed: %1, %2 N   %3 N·mm  (−G^fs)")
+        .arg(AnalysisFormat::measured(f.x(), force), AnalysisFormat::measured(f.y(), force),
+             AnalysisFormat::measured(-a.wrench.z() * mmPerMetre, moment));
 }
 
 } // namespace prehensile::widgets
