@@ -13,6 +13,8 @@ struct CanvasState {
     GraspRef hover;
     GraspRef selection;
     bool shiftHeld = false;
+    /// The force arrows' scale, m per N (0: a fixed length), that of every contact on the canvas.
+    double metresPerNewton = 0.0;
 };
 
 } // namespace prehensile::widgets

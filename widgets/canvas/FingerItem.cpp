@@ -57,6 +57,7 @@ void FingerItem::syncWithModel(const Finger& finger, int index)
                 q = frame.topLeftCorner<2, 2>() * q + frame.topRightCorner<2, 1>();
             }
             link.pads.push_back(std::move(outline));
+            link.rigidPads.push_back(c.anyRigid());
         }
         links_.push_back(link);
         end = frame * translation(Eigen::Vector2d(joint.link.length, 0.0));
@@ -123,13 +124,15 @@ void FingerItem::paintLink(QPainter& painter, const CanvasState& state, int join
     painter.restore();
     // The pads, exactly as the layout sees them (too small to see below a few px: skipped).
     if (width >= 6.0) {
+        // A springy pad in the link's colour; a rigid one (some axis of S_p rigid) solid in the
+        // outline's colour, so the two read apart at a glance (docs/gui.md).
         painter.setPen(QPen(p.linkStroke, 1.2));
-        painter.setBrush(p.linkFill);
-        for (const auto& pad : link.pads) {
+        for (std::size_t k = 0; k < link.pads.size(); ++k) {
             QPolygonF polygon;
-            for (const Eigen::Vector2d& q : pad) {
+            for (const Eigen::Vector2d& q : link.pads[k]) {
                 polygon << v.toPx(q);
             }
+            painter.setBrush(k < link.rigidPads.size() && link.rigidPads[k] ? p.linkStroke : p.linkFill);
             painter.drawPolygon(polygon);
         }
     }

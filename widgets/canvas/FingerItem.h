@@ -24,6 +24,8 @@ public:
         double thickness = 0.0;
         /// The pads of its contacts (PadSurface::bodyOutline), base frame: drawn on the box.
         std::vector<std::vector<Eigen::Vector2d>> pads;
+        /// Per pad: its surface is rigid along some axis (Contact::rigid), drawn solid, not as a spring.
+        std::vector<bool> rigidPads;
 
         friend bool operator==(const LinkShape&, const LinkShape&) = default;
     };

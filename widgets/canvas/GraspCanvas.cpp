@@ -123,6 +123,7 @@ void GraspCanvas::syncWithModel()
     // A hand 1e300 m across has an infinite diagonal: no scale then, rather than infinite arrows.
     const double scale = 0.25 * extent / maxForce;
     metresPerNewton_ = maxForce > 0.0 && std::isfinite(scale) && scale > 0.0 ? GridItem::niceAtMost(scale) : 0.0;
+    state_.metresPerNewton = metresPerNewton_; // the overlays draw contacts on the same scale
 
     // Which fingers moved: all when the count or the force scale changed. A change that moved
     // none (a selection, the outline) keeps the last set, so the layer is not rebuilt for it.

@@ -1,8 +1,10 @@
 #include "canvas/overlays/ModeAnimationOverlay.h"
 
+#include "canvas/ContactItem.h"
+#include "canvas/FingerItem.h"
+#include "canvas/ObjectItem.h"
 #include "canvas/overlays/ModeAnimator.h"
 #include "document/GraspDocument.h"
-#include "geometry/ObjectOutline.h"
 
 #include <QPainter>
 #include <QPainterPath>
@@ -16,78 +18,87 @@ ModeAnimationOverlay::ModeAnimationOverlay(GraspDocument* document, ModeAnimator
     connect(animator_, &ModeAnimator::frameChanged, this, &CanvasOverlay::changed);
 }
 
-void ModeAnimationOverlay::paint(QPainter& painter, const CanvasState& state) const
+namespace {
+
+/// The grasp as the placement has it: the object at its moved pose, every joint at q0 + beta.
+/// The contacts stay where they are on their links (their pads are part of the link); where they
+/// touch after sliding is the placement's contact frame.
+Grasp movedGrasp(const Grasp& g, const GraspPlacement& placement)
+{
+    Grasp moved = g;
+    const Eigen::Vector3d pose = poseCoordinates(placement.object);
+    moved.objectPose = Pose2{pose.x(), pose.y(), pose.z()};
+    for (std::size_t i = 0; i < placement.fingers.size() && i < moved.fingers.size(); ++i) {
+        const Eigen::VectorXd& q = placement.fingers[i].jointValues;
+        std::vector<Joint>& joints = moved.fingers[i].joints;
+        for (std::size_t j = 0; j < joints.size() && static_cast<Eigen::Index>(j) < q.size(); ++j) {
+            joints[j].initialValue = q(static_cast<Eigen::Index>(j));
+        }
+    }
+    return moved;
+}
+
+const Contact* contactAt(const Grasp& g, const ContactRef& r)
+{
+    if (r.finger < 0 || r.finger >= static_cast<int>(g.fingers.size())) {
+        return nullptr;
+    }
+    const Finger& f = g.fingers[static_cast<std::size_t>(r.finger)];
+    if (r.joint >= static_cast<int>(f.joints.size())) {
+        return nullptr;
+    }
+    const std::vector<Contact>& list =
+        r.joint < 0 ? f.baseContacts : f.joints[static_cast<std::size_t>(r.joint)].link.contacts;
+    return r.contact >= 0 && r.contact < static_cast<int>(list.size()) ? &list[static_cast<std::size_t>(r.contact)]
+                                                                       : nullptr;
+}
+
+} // namespace
+
+void ModeAnimationOverlay::paintGrasp(QPainter& painter, const CanvasState& state) const
 {
     const auto& placement = animator_->placement();
     if (!placement) {
         return;
     }
-    const Grasp& g = document_->grasp();
-    const ViewTransform& view = state.view;
-    const CanvasPalette& pal = state.palette;
+    // Drawn as the static view draws it, without hover or selection marks (nothing moving is picked).
+    CanvasState plain = state;
+    plain.hover = {};
+    plain.selection = {};
+    plain.shiftHeld = false;
+    const Grasp moved = movedGrasp(document_->grasp(), *placement);
+    ObjectItem object;
+    object.syncWithModel(moved);
+    object.paintOutline(painter, plain);
+    for (std::size_t i = 0; i < moved.fingers.size(); ++i) {
+        FingerItem finger;
+        finger.syncWithModel(moved.fingers[i], static_cast<int>(i));
+        finger.paint(painter, plain);
+    }
+    for (std::size_t i = 0; i < placement->fingers.size(); ++i) {
+        for (const ContactPlacement& c : placement->fingers[i].contacts) {
+            if (const Contact* contact = contactAt(moved, c.ref)) {
+                ContactItem item;
+                item.syncWithModel(*contact, c.fingerFrame,
+                                   GraspRef::contactRef(c.ref.finger, c.ref.joint, c.ref.contact));
+                item.paint(painter, plain, plain.metresPerNewton);
+            }
+        }
+    }
+    object.paintFrame(painter, plain);
+}
+
+void ModeAnimationOverlay::paint(QPainter& painter, const CanvasState& state) const
+{
+    if (!animator_->placement()) {
+        return;
+    }
     painter.save();
     // Fade the grasp at rest so the moving one stands out.
-    QColor veil = pal.background;
+    QColor veil = state.palette.background;
     veil.setAlpha(175);
     painter.fillRect(painter.viewport(), veil);
-
-    auto px = [&](const Eigen::Vector2d& p) { return view.toPx(p); };
-    auto origin = [](const Transform2& t) -> Eigen::Vector2d { return t.topRightCorner<2, 1>(); };
-    // The object: its outline moved by A_tr(eps).
-    const Eigen::Vector3d pose = poseCoordinates(placement->object);
-    if (g.objectShape.kind != OutlineKind::None) {
-        const ObjectOutline outline(g.objectShape, Pose2{pose.x(), pose.y(), pose.z()});
-        const auto poly = outline.tessellate(std::max(view.toModelLength(0.3), 1e-7));
-        QPainterPath path;
-        for (std::size_t i = 0; i < poly.size(); ++i) {
-            i == 0 ? path.moveTo(px(poly[i])) : path.lineTo(px(poly[i]));
-        }
-        path.closeSubpath();
-        QColor fill = pal.objectSurface;
-        fill.setAlpha(60);
-        painter.setBrush(fill);
-        painter.setPen(QPen(pal.objectStroke, 2.0));
-        painter.drawPath(path);
-        painter.setBrush(Qt::NoBrush);
-    }
-    // The links, joints and contacts of every finger.
-    for (std::size_t i = 0; i < placement->fingers.size() && i < g.fingers.size(); ++i) {
-        const FingerPlacement& fp = placement->fingers[i];
-        const Finger& f = g.fingers[i];
-        for (std::size_t j = 0; j < f.joints.size() && j < fp.frames.joints.size(); ++j) {
-            const Transform2& t = fp.frames.joints[j];
-            const Eigen::Vector2d a = origin(t);
-            const Eigen::Vector2d b = a + t.topLeftCorner<2, 1>() * f.joints[j].link.length;
-            const double w = std::max(view.toPxLength(f.joints[j].link.thickness), 5.0);
-            painter.setPen(QPen(pal.linkStroke, w + 2.0, Qt::SolidLine, Qt::RoundCap));
-            painter.drawLine(px(a), px(b));
-            painter.setPen(QPen(pal.linkFill, w, Qt::SolidLine, Qt::RoundCap));
-            painter.drawLine(px(a), px(b));
-        }
-        for (std::size_t j = 0; j < f.joints.size() && j < fp.frames.joints.size(); ++j) {
-            painter.setPen(QPen(pal.jointStroke, 1.8));
-            painter.setBrush(pal.jointFill);
-            painter.drawEllipse(px(origin(fp.frames.joints[j])), 5.0, 5.0);
-        }
-        for (const ContactPlacement& c : fp.contacts) {
-            const Eigen::Vector2d p = origin(c.fingerFrame);
-            const Eigen::Vector2d n = c.fingerFrame.topLeftCorner<2, 1>();
-            painter.setPen(QPen(pal.normal, 1.4));
-            painter.drawLine(px(p), px(p) + QPointF(n.x() * 18.0, -n.y() * 18.0));
-            painter.setPen(QPen(Qt::white, 1.2));
-            painter.setBrush(pal.force);
-            painter.drawEllipse(px(p), 4.5, 4.5);
-        }
-    }
-    painter.setBrush(Qt::NoBrush);
-    // The object frame, moved.
-    const QPointF o = px(pose.head<2>());
-    const double c = std::cos(pose.z());
-    const double s = std::sin(pose.z());
-    painter.setPen(QPen(pal.frameX, 2.0));
-    painter.drawLine(o, o + QPointF(28.0 * c, -28.0 * s));
-    painter.setPen(QPen(pal.frameY, 2.0));
-    painter.drawLine(o, o + QPointF(-28.0 * s, -28.0 * c));
+    paintGrasp(painter, state);
 
     // What is shown.
     const Analysis& an = document_->analysis();

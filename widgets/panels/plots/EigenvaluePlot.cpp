@@ -47,7 +47,13 @@ EigenvaluePlot::EigenvaluePlot(GraspDocument* document, QWidget* parent)
     plot_->plotLayout()->insertRow(0);
     plot_->plotLayout()->addElement(
         0, 0, new QCPTextElement(plot_, tr("Eigenvalues λ₁ ≤ λ₂ ≤ λ₃"), QFont(font().family(), 10, QFont::Bold)));
+    // Logarithmic by default, both axes over the same decades: three eigenvalues of very different
+    // sizes draw bars whose heights show their ratio (on linear axes each axis's largest bar filled
+    // the plot, so 0.006 Nm/rad stood as tall as 3000 N/m). A negative one is a red bar of |λ|.
+    log_->setToolTip(tr("Bars of |λ| on a logarithmic scale, both axes over the same decades (red: λ < 0); "
+                        "unticked, each axis is linear from its own bars"));
     connect(log_, &QCheckBox::toggled, this, &EigenvaluePlot::setLogScale);
+    log_->setChecked(true);
     // Refreshed while shown only: behind a dock tab it does no work per drag move.
     auto* shown = new ShownRefresh(this, [this] { refresh(); });
     connect(document_, &GraspDocument::analysisChanged, shown, &ShownRefresh::request);
@@ -72,6 +78,9 @@ void EigenvaluePlot::setLogScale(bool log)
             axis->setNumberPrecision(4);
         }
     }
+    // Labelled with the scale: a log bar's height is |λ|, its colour the sign.
+    plot_->yAxis->setLabel(log ? tr("translation |λ| (N/m), log") : tr("translation λ (N/m)"));
+    plot_->yAxis2->setLabel(log ? tr("rotation |λ| (Nm/rad), log") : tr("rotation λ (Nm/rad)"));
     refresh();
 }
 
@@ -117,6 +126,11 @@ void EigenvaluePlot::refresh()
                                       .arg(unit));
         }
     }
+    // On the log scale both axes span the same decades, from a tenth of the smallest |λ| to three
+    // times the largest: a bar's height is log |λ| (SI units) whichever axis carries it.
+    const double smallest = std::min(minMagnitude[0], minMagnitude[1]);
+    const double bottomLog = std::isfinite(smallest) ? smallest / 10.0 : 1e-3;
+    const double topLog = std::max({hi[0], hi[1], bottomLog * 10.0}) * 3.0;
     for (int axis = 0; axis < 2; ++axis) {
         QCPAxis* value = axis == 0 ? plot_->yAxis : plot_->yAxis2;
         for (int sign = 0; sign < 2; ++sign) {
@@ -125,8 +139,8 @@ void EigenvaluePlot::refresh()
         value->setVisible(used[axis]);
         double bottom = 0.0;
         if (log) {
-            bottom = std::isfinite(minMagnitude[axis]) ? minMagnitude[axis] / 10.0 : 1e-3;
-            value->setRange(bottom, std::max(hi[axis], bottom * 10.0) * 3.0);
+            bottom = bottomLog;
+            value->setRange(bottom, topLog);
         } else {
             // Each axis from its own bars, with 0 always in view: the sign of every eigenvalue
             // reads from its bar, whatever the other axis spans.
