@@ -335,8 +335,9 @@ void AnalysisViewsTest::plotsShowTheirDataAndExportPngSvgPdf()
             QVERIFY(QFileInfo(path).size() > 500);
         }
     }
-    // lambda_1 of the paper's grasp is a rotation, 0.0064 Nm/rad beside 620 N/m: on its own axis
-    // its bar fills most of the plot's height instead of lying flat at zero.
+    // lambda_1 of the paper's grasp is a rotation, 0.0064 Nm/rad beside 620 N/m: on its own linear
+    // axis its bar fills most of the plot's height instead of lying flat at zero.
+    bars.setLogScale(false);
     QCOMPARE(bars.axisOf(0), bars.plot()->yAxis2);
     QCOMPARE(bars.axisOf(1), bars.plot()->yAxis);
     QCOMPARE(bars.axisOf(2), bars.plot()->yAxis);
