@@ -17,6 +17,7 @@
 #include "mechanics/SensitivityRanking.h"
 #include "panels/AnalysisFormat.h"
 #include "panels/AnalysisPanel.h"
+#include "panels/EquilibriumPanel.h"
 #include "panels/ParameterPathBox.h"
 #include "panels/PropertiesPanel.h"
 #include "panels/ValueField.h"
@@ -160,6 +161,11 @@ void PresentationTest::theVerdictsReasonGivesTheWrenchRoundedInDisplayUnits()
     QCOMPARE(reason->text(), QStringLiteral("G^fs = (0 N, 1.20663 N, 0 N·mm) is not zero: the contact forces do not "
                                             "balance the load\nBalance Forces (Ctrl+B) finds contact forces that "
                                             "carry the load."));
+    // The Equilibrium dock's residual likewise (it read "0, 1.21 N; -1.39e-14 N·mm").
+    EquilibriumPanel equilibrium(&doc);
+    auto* residual = equilibrium.findChild<QLabel*>(QStringLiteral("residualWrench"));
+    QVERIFY(residual != nullptr);
+    QVERIFY2(residual->text().contains(QStringLiteral(">0, 1.20663 N; 0 N·mm<")), qPrintable(residual->text()));
     // A moment in N·mm, rounded: the centre of mass 25 mm to the side.
     Grasp g = withMass(0.123);
     g.load.centreOfMass = Eigen::Vector2d(0.025, 0.0);

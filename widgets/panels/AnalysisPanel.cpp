@@ -327,7 +327,7 @@ void AnalysisPanel::showAnalysis()
     if (!a.valid()) {
         QStringList lines;
         for (const GraspProblem& p : a.problems) {
-            lines << QStringLiteral("• ") + QString::fromStdString(p.message);
+            lines << QStringLiteral("• ") + AnalysisFormat::roundNumbers(QString::fromStdString(p.message));
         }
         if (lines.isEmpty()) {
             lines << tr("The grasp has no stiffness analysis.");

@@ -8,6 +8,7 @@
 #include "document/GraspDocument.h"
 #include "document/Units.h"
 #include "equilibrium/ForceBalance.h"
+#include "mechanics/FirstOrderMotion.h"
 #include "panels/ShownRefresh.h"
 
 #include <QDoubleSpinBox>
@@ -109,7 +110,7 @@ bool EquilibriumPanel::balance()
     QString why;
     auto command = BalanceForcesCommand::create(document_, minimumForce_->value(), &why);
     if (!command) {
-        say(why, true);
+        say(AnalysisFormat::roundNumbers(why), true); // the core's reason, its numbers rounded
         return false;
     }
     document_->undoStack()->push(command.release());
@@ -151,12 +152,14 @@ void EquilibriumPanel::refresh()
     } else {
         const QString colour =
             AnalysisFormat::verdictColour(a.inEquilibrium ? Verdict::Stable : Verdict::NotInEquilibrium).name();
+        // Rounded to what the analysis resolves: rounding below it reads 0, not -8.88e-16.
+        const double force = AnalysisFormat::forceResolution(a, document_->grasp());
+        const double moment = force * std::max(objectSize(document_->grasp()), 1e-6) * mmPerMetre;
         wrench_->setText(QStringLiteral("<span style='color:%1'>%2, %3 N; %4 N·mm%5</span>")
-                             .arg(colour)
-                             .arg(a.wrench.x(), 0, 'g', 3)
-                             .arg(a.wrench.y(), 0, 'g', 3)
-                             .arg(a.wrench.z() * mmPerMetre, 0, 'g', 3)
-                             .arg(a.inEquilibrium ? tr(" (balanced)") : QString()));
+                             .arg(colour, AnalysisFormat::measured(a.wrench.x(), force),
+                                  AnalysisFormat::measured(a.wrench.y(), force),
+                                  AnalysisFormat::measured(a.wrench.z() * mmPerMetre, moment),
+                                  a.inEquilibrium ? tr(" (balanced)") : QString()));
     }
     try {
         const InternalForces in = internalForces(document_->grasp());

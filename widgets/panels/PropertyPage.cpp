@@ -87,9 +87,9 @@ bool PropertyPage::accept(const std::vector<GraspProblem>& problems, ValueField*
     for (const GraspProblem& p : problems) {
         // The core says it in SI; the field was typed in its display unit (-5 mm, not -0.005 m).
         const QString message = QString::fromStdString(p.message);
-        lines << (field != nullptr
-                      ? AnalysisFormat::inDisplayUnits(message, field->spec().unit, field->spec().displayPerSi)
-                      : message);
+        lines << AnalysisFormat::roundNumbers(
+            field != nullptr ? AnalysisFormat::inDisplayUnits(message, field->spec().unit, field->spec().displayPerSi)
+                             : message);
     }
     lastError_ = lines.join(QLatin1Char('\n'));
     if (field != nullptr) {
