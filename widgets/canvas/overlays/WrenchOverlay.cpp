@@ -78,7 +78,12 @@ void WrenchOverlay::paint(QPainter& painter, const CanvasState& state) const
     painter.setFont(font);
     const QString text = legend();
     const QFontMetricsF fm(font);
-    const QRectF box(labelAt, QSizeF(fm.horizontalAdvance(text) + 10, fm.height() + 4));
+    QRectF box(labelAt, QSizeF(fm.horizontalAdvance(text) + 10, fm.height() + 4));
+    // The legend whole on the canvas: moved left when it would run past the right edge.
+    const double right = painter.viewport().width() - 4.0;
+    if (box.right() > right) {
+        box.moveRight(std::max(right, box.width() + 4.0));
+    }
     QColor bg = state.palette.background;
     bg.setAlpha(220);
     painter.setPen(Qt::NoPen);
