@@ -23,7 +23,7 @@ endforeach()
 # own modules (numpy, pytest, pandas, dask, distributed, h5py) come from .ci/install-deps; a
 # missing one fails the test rather than skipping it.
 if(PREHENSILE_BUILD_TESTS)
-  foreach(suite test_analyze test_grasp test_evaluate test_batch_cli test_study)
+  foreach(suite test_analyze test_grasp test_evaluate test_batch_cli test_study test_threads)
     add_test(NAME python.${suite}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/${suite}.py)
     set_tests_properties(python.${suite} PROPERTIES

@@ -26,8 +26,9 @@ SweepResult sweepParameter(const Grasp& grasp, const std::string& path, double f
         result.error = "sweep range: expected finite numbers, got " + formatNumber(from) + " to " + formatNumber(to);
         return result;
     }
-    if (steps < 2) {
-        result.error = "steps: expected at least 2 points, got " + std::to_string(steps);
+    if (steps < 2 || steps > maxSweepSteps) {
+        result.error =
+            "steps: expected 2 to " + std::to_string(maxSweepSteps) + " points, got " + std::to_string(steps);
         return result;
     }
     if (resolved.outline && work.objectShape.kind == OutlineKind::None) {

@@ -11,6 +11,10 @@
 
 namespace prehensile {
 
+/// Most points of a sweep: a point takes about 160 bytes from sweepParameter to a Python
+/// caller's arrays, so a million take about 160 MB.
+inline constexpr int maxSweepSteps = 1000000;
+
 struct SweepOptions {
     AnalysisOptions analysis{.sensitivities = false, .tolerances = {}};
     /// Re-apply the outline curvatures (applyOutlineCurvatures) at every step, so that contacts

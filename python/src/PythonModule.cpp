@@ -28,6 +28,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstdint>
+#include <exception>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -144,6 +145,83 @@ std::string leadingPath(const std::string& message)
     return message.substr(0, colon);
 }
 
+/// A file's path as the C++ side takes it: ValueError when it holds a NUL character, as Python's
+/// open() raises (the C library would take the name cut at the NUL, another file).
+const std::string& filePath(const std::string& path, const char* function)
+{
+    const std::size_t nul = path.find('\0');
+    if (nul != std::string::npos) {
+        std::string shown;
+        for (const char c : path) {
+            shown += c == '\0' ? std::string("\\0") : std::string(1, c);
+        }
+        throw py::value_error(std::string(function) + ": the path \"" + shown + "\" holds a NUL character (at " +
+                              std::to_string(nul) + "), which no file name can");
+    }
+    return path;
+}
+
+/// Whether analyze() keeps the GIL: a grasp of up to 8 contacts is analysed in microseconds (the
+/// slowest measured, 8 contacts on one link, in 0.4 ms), in about the time that copying it and
+/// handing the GIL over and back would add. A larger one is copied and analysed without the GIL.
+bool analysedHoldingTheGil(const Grasp& grasp)
+{
+    std::size_t contacts = 0;
+    for (const Finger& f : grasp.fingers) {
+        contacts += f.baseContacts.size();
+        for (const Joint& j : f.joints) {
+            contacts += j.link.contacts.size();
+        }
+    }
+    return contacts <= 8;
+}
+
+/// Runs `work` on a thread of its own while this one, which must not hold the GIL, looks for
+/// Ctrl-C every 50 ms (taking the GIL to ask). A KeyboardInterrupt sets `cancel`, which `work`
+/// reads to stop early, waits for it and is raised: nothing half-done is returned. An exception
+/// of `work` is raised here.
+template <class Work> void runInterruptibly(std::atomic<bool>& cancel, Work&& work)
+{
+    std::mutex mutex;
+    std::condition_variable changed;
+    bool finished = false;
+    std::exception_ptr failure;
+    std::thread worker([&]() {
+        std::exception_ptr thrown;
+        try {
+            work();
+        } catch (...) {
+            thrown = std::current_exception();
+        }
+        const std::lock_guard<std::mutex> lock(mutex);
+        failure = thrown;
+        finished = true;
+        changed.notify_one();
+    });
+    bool interrupted = false;
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!changed.wait_for(lock, std::chrono::milliseconds(50), [&]() { return finished; })) {
+        lock.unlock();
+        if (!interrupted) {
+            const py::gil_scoped_acquire acquire;
+            if (PyErr_CheckSignals() != 0) {
+                interrupted = true;
+                cancel.store(true);
+            }
+        }
+        lock.lock();
+    }
+    lock.unlock();
+    worker.join();
+    if (interrupted) {
+        const py::gil_scoped_acquire acquire;
+        throw py::error_already_set();
+    }
+    if (failure) {
+        std::rethrow_exception(failure);
+    }
+}
+
 /// The value at a path of the grasp; ParameterError naming the path when there is none.
 double parameterValue(Grasp& g, const std::string& path)
 {
@@ -180,6 +258,9 @@ PYBIND11_MODULE(_core, m)
     m.attr("FORMAT_VERSION") = projectFormatVersion;
 
     // ------------------------------------------------------------------ Grasp
+    // A Grasp may be shared between Python threads, and set() (with the GIL) replaces its parts.
+    // So a function that releases the GIL takes the grasp by value: pybind11 copies it while the
+    // GIL is held, and the work reads a grasp no other thread can change.
     py::class_<Grasp>(m, "Grasp", R"doc(A grasp project: the object, its outline and loads, and the fingers.
 
 Load one with prehensile.load(path) or prehensile.loads(text); read and set any scalar
@@ -256,11 +337,12 @@ the contacts that follow it.)doc")
             "The project's canonical text (what save() writes).")
         .def(
             "save",
-            [](const Grasp& g, const std::string& path) {
+            [](Grasp g, const std::string& path) {
+                const std::string& file = filePath(path, "save");
                 SafeWriteResult r;
                 {
                     py::gil_scoped_release release;
-                    r = saveProjectFile(path, g);
+                    r = saveProjectFile(file, g);
                 }
                 if (!r.ok()) {
                     raise("WriteError", r.error, path);
@@ -287,10 +369,11 @@ the contacts that follow it.)doc")
     m.def(
         "load",
         [](const std::string& path) {
+            const std::string& file = filePath(path, "load");
             LoadResult r;
             {
                 py::gil_scoped_release release;
-                r = loadProjectFile(path);
+                r = loadProjectFile(file);
             }
             if (!r.ok()) {
                 const bool namesFile = r.error.message.find(path) != std::string::npos;
@@ -318,6 +401,7 @@ message names the file and the field, and the error's `path` attribute is the fi
     m.def(
         "write_file",
         [](const std::string& path, const py::bytes& data) {
+            const std::string& file = filePath(path, "write_file");
             char* buffer = nullptr;
             Py_ssize_t length = 0;
             if (PyBytes_AsStringAndSize(data.ptr(), &buffer, &length) != 0) {
@@ -327,7 +411,7 @@ message names the file and the field, and the error's `path` attribute is the fi
             {
                 // data holds a reference to the bytes, which cannot change: no need of the GIL
                 py::gil_scoped_release release;
-                r = writeFileSafely(path, std::string_view(buffer, static_cast<std::size_t>(length)));
+                r = writeFileSafely(file, std::string_view(buffer, static_cast<std::size_t>(length)));
             }
             if (!r.ok()) {
                 raise("WriteError", r.error, path);
@@ -455,8 +539,12 @@ Arrays are numpy: wrench (3,), stiffness (3, 3), eigenvalues (3,) ascending, eig
                 raise("ParameterError",
                       "form: expected \"automatic\", \"stiffness\" or \"compliance\", got \"" + form + "\"", "form");
             }
-            py::gil_scoped_release release;
-            return analyze(grasp, options);
+            if (analysedHoldingTheGil(grasp)) {
+                return analyze(grasp, options);
+            }
+            const Grasp copy = grasp;
+            const py::gil_scoped_release release;
+            return analyze(copy, options);
         },
         py::arg("grasp"), py::kw_only(), py::arg("sensitivities") = true, py::arg("form") = "automatic",
         R"doc(The quasi-static stability analysis of a grasp (the paper's Sections 3-5).
@@ -471,7 +559,7 @@ and problems names the fields.)doc");
     // ------------------------------------------------------------------ layout, quality, margin
     m.def(
         "check_layout",
-        [](const Grasp& grasp) {
+        [](Grasp grasp) {
             std::vector<LayoutFinding> findings;
             {
                 py::gil_scoped_release release;
@@ -499,7 +587,7 @@ and problems names the fields.)doc");
         "kind, parts (paths), place (base frame, m), value (SI) and message.");
     m.def(
         "grasp_valid",
-        [](const Grasp& grasp) {
+        [](Grasp grasp) {
             py::gil_scoped_release release;
             AnalysisOptions options;
             options.sensitivities = false;
@@ -508,7 +596,7 @@ and problems names the fields.)doc");
         py::arg("grasp"), "True when the grasp is stable and its layout has no error (docs/analysis.md).");
     m.def(
         "quality",
-        [](const Grasp& grasp) {
+        [](Grasp grasp) {
             GraspQuality q;
             {
                 py::gil_scoped_release release;
@@ -526,7 +614,7 @@ and problems names the fields.)doc");
         py::arg("grasp"), "Force closure and Ferrari and Canny's epsilon (L1, L-infinity) of the contacts.");
     m.def(
         "load_margin",
-        [](const Grasp& grasp, int directions) {
+        [](Grasp grasp, int directions) {
             if (directions < 4 || directions > 100000) {
                 raise("ParameterError",
                       "directions: expected a whole number from 4 to 100000, got " + std::to_string(directions),
@@ -562,7 +650,7 @@ and problems names the fields.)doc");
     // ------------------------------------------------------------------ balance and close
     m.def(
         "balance",
-        [](const Grasp& grasp, double minimumForce) {
+        [](Grasp grasp, double minimumForce) {
             if (!(minimumForce > 0.0) || !std::isfinite(minimumForce)) {
                 raise("ParameterError", "minimum_force: expected a number > 0 N, got " + formatNumber(minimumForce),
                       "minimum_force");
@@ -582,7 +670,7 @@ and problems names the fields.)doc");
         "forces given); AnalysisError says why when no balance exists.");
     m.def(
         "close",
-        [](const Grasp& grasp, double squeeze, bool keep) {
+        [](Grasp grasp, double squeeze, bool keep) {
             if (!(squeeze >= 0.0) || !std::isfinite(squeeze)) {
                 raise("ParameterError", "squeeze: expected a number >= 0 N, got " + formatNumber(squeeze), "squeeze");
             }
@@ -607,13 +695,15 @@ and problems names the fields.)doc");
     // ------------------------------------------------------------------ sweeps, maps, mode energy
     m.def(
         "sweep",
-        [](const Grasp& grasp, const std::string& path, double start, double stop, int steps, bool followOutline) {
+        [](Grasp grasp, const std::string& path, double start, double stop, int steps, bool followOutline) {
             SweepOptions options;
             options.followOutline = followOutline;
+            std::atomic<bool> cancel{false};
+            options.cancel = &cancel;
             SweepResult r;
             {
-                py::gil_scoped_release release;
-                r = sweepParameter(grasp, path, start, stop, steps, options);
+                const py::gil_scoped_release release;
+                runInterruptibly(cancel, [&]() { r = sweepParameter(grasp, path, start, stop, steps, options); });
             }
             if (!r.ok) {
                 raise("ParameterError", r.error, leadingPath(r.error).empty() ? path : leadingPath(r.error));
@@ -623,10 +713,11 @@ and problems names the fields.)doc");
         py::arg("grasp"), py::arg("path"), py::arg("start"), py::arg("stop"), py::arg("steps"), py::kw_only(),
         py::arg("follow_outline") = false,
         "analyze() with the parameter at `path` at `steps` values from start to stop (both included): a dict of "
-        "value (n,), eigenvalues (n, 3), wrench (n, 3), verdict codes (n,) and zero_crossings of lambda_1.");
+        "value (n,), eigenvalues (n, 3), wrench (n, 3), verdict codes (n,) and zero_crossings of lambda_1. At most "
+        "1,000,000 steps; Ctrl-C stops it (KeyboardInterrupt).");
     m.def(
         "stability_map",
-        [](const Grasp& grasp, const std::tuple<std::string, double, double, int>& x,
+        [](Grasp grasp, const std::tuple<std::string, double, double, int>& x,
            const std::tuple<std::string, double, double, int>& y, const std::string& quantity, bool followOutline,
            bool reclose, bool rebalance, int threads) {
             const std::optional<MapQuantity> q = mapQuantityFromName(quantity);
@@ -644,10 +735,12 @@ and problems names the fields.)doc");
             options.threads = threads;
             const MapAxis ax{std::get<0>(x), std::get<1>(x), std::get<2>(x), std::get<3>(x)};
             const MapAxis ay{std::get<0>(y), std::get<1>(y), std::get<2>(y), std::get<3>(y)};
+            std::atomic<bool> cancel{false};
+            options.cancel = &cancel;
             StabilityMap map;
             {
-                py::gil_scoped_release release;
-                map = stabilityMap(grasp, ax, ay, options);
+                const py::gil_scoped_release release;
+                runInterruptibly(cancel, [&]() { map = stabilityMap(grasp, ax, ay, options); });
             }
             if (!map.ok) {
                 raise("ParameterError", map.error, leadingPath(map.error));
@@ -679,10 +772,11 @@ and problems names the fields.)doc");
         py::arg("follow_outline") = false, py::arg("reclose") = false, py::arg("rebalance") = false,
         py::arg("threads") = 0,
         "A stability map: x and y are (path, from, to, steps); values[j, i] is the quantity at (x[i], y[j]) (NaN "
-        "where there is none), verdict the verdict codes.");
+        "where there is none), verdict the verdict codes. At most 1,000 steps an axis; Ctrl-C stops it after the rows "
+        "under way (KeyboardInterrupt).");
     m.def(
         "mode_energy",
-        [](const Grasp& grasp, int mode, double amplitude, int steps, bool firstOrder) {
+        [](Grasp grasp, int mode, double amplitude, int steps, bool firstOrder) {
             if (mode < 0 || mode > 2) {
                 raise("ParameterError", "mode: expected 0, 1 or 2 (lambda_1 to lambda_3), got " + std::to_string(mode),
                       "mode");
@@ -739,7 +833,7 @@ and problems names the fields.)doc");
     // ------------------------------------------------------------------ batch evaluation
     m.def(
         "evaluate",
-        [](const Grasp& grasp, const std::vector<std::string>& paths,
+        [](Grasp grasp, const std::vector<std::string>& paths,
            py::array_t<double, py::array::c_style | py::array::forcecast> values,
            const std::vector<std::string>& outputNames, bool followOutline, bool reclose, bool rebalance, int threads,
            const std::string& invalid) {
@@ -773,45 +867,15 @@ and problems names the fields.)doc");
             const std::span<const double> data(values.data(), static_cast<std::size_t>(values.size()));
             EvaluateResult r;
             {
-                // A large batch runs on its own thread while this one looks for Ctrl-C every 50 ms
-                // (taking the GIL to ask): a KeyboardInterrupt cancels it, and nothing half-done
-                // is returned. A small one (under ~10 ms) just runs.
+                // A large batch can be interrupted (Ctrl-C); a small one (under ~10 ms) just runs.
                 std::atomic<bool> cancel{false};
                 options.cancel = &cancel;
-                py::gil_scoped_release release;
+                const py::gil_scoped_release release;
                 const std::size_t rows = paths.empty() ? 0 : data.size() / paths.size();
                 if (rows < 4096) {
                     r = evaluateDesigns(grasp, paths, data, options);
                 } else {
-                    std::mutex mutex;
-                    std::condition_variable changed;
-                    bool finished = false;
-                    std::thread worker([&]() {
-                        EvaluateResult done = evaluateDesigns(grasp, paths, data, options);
-                        const std::lock_guard<std::mutex> lock(mutex);
-                        r = std::move(done);
-                        finished = true;
-                        changed.notify_one();
-                    });
-                    bool interrupted = false;
-                    std::unique_lock<std::mutex> lock(mutex);
-                    while (!changed.wait_for(lock, std::chrono::milliseconds(50), [&]() { return finished; })) {
-                        lock.unlock();
-                        if (!interrupted) {
-                            py::gil_scoped_acquire acquire;
-                            if (PyErr_CheckSignals() != 0) {
-                                interrupted = true;
-                                cancel.store(true);
-                            }
-                        }
-                        lock.lock();
-                    }
-                    lock.unlock();
-                    worker.join();
-                    if (interrupted) {
-                        py::gil_scoped_acquire acquire;
-                        throw py::error_already_set();
-                    }
+                    runInterruptibly(cancel, [&]() { r = evaluateDesigns(grasp, paths, data, options); });
                 }
             }
             if (!r.ok) {

@@ -162,3 +162,66 @@ def test_balance_close_sweep_map_and_mode_energy(paper):
         prehensile.mode_energy(paper, 3)
     with pytest.raises(prehensile.ParameterError, match="minimum_force"):
         prehensile.balance(paper, 0.0)
+
+
+@pytest.mark.parametrize("call", [
+    lambda d: prehensile.load(str(d / "paper.grasp.json") + "\0junk"),
+    lambda d: prehensile.paper_example().save(str(d / "x") + "\0y"),
+    lambda d: prehensile.write_file(str(d / "x") + "\0y", b"data"),
+], ids=["load", "save", "write_file"])
+def test_a_path_with_a_nul_is_refused_as_open_refuses_it(tmp_path, call):
+    # The C library reads a name only to its NUL: "x\0y" would write the file x.
+    prehensile.paper_example().save(str(tmp_path / "paper.grasp.json"))
+    with pytest.raises(ValueError, match="holds a NUL character"):
+        call(tmp_path)
+    with pytest.raises(ValueError):
+        open(str(tmp_path / "x") + "\0y", "wb")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["paper.grasp.json"]
+
+
+def _heavy_grasp():
+    """The paper example with 10 joints a finger and 4 contacts a link: an analysis of tens of ms."""
+    data = json.loads(prehensile.paper_example().dumps())
+    for finger in data["fingers"]:
+        joints = []
+        for j in range(10):
+            joint = json.loads(json.dumps(finger["joints"][min(j, 1)]))
+            joint["contacts"] = [dict(joint["contacts"][0], position=0.03 * (k + 0.5) / 4) for k in range(4)]
+            joints.append(joint)
+        finger["joints"] = joints
+    return prehensile.loads(json.dumps(data))
+
+
+@pytest.mark.parametrize("run", [
+    lambda g: prehensile.sweep(g, "object.pose.x", 0.0, 1e-3, 1000),
+    lambda g: prehensile.stability_map(g, ("object.pose.x", 0.0, 1e-3, 2), ("object.pose.y", 0.0, 1e-3, 1000)),
+], ids=["sweep", "stability_map"])
+def test_ctrl_c_stops_a_sweep_and_a_map(run):
+    import _thread
+    import threading
+    import time
+
+    grasp = _heavy_grasp()
+    start = time.monotonic()
+    prehensile.analyze(grasp, sensitivities=False)
+    point = time.monotonic() - start  # a point's time: the whole run takes 1000 to 2000 of them
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    start = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        run(grasp)
+    timer.cancel()
+    assert time.monotonic() - start < 0.3 + 2.0 + 20 * point, point  # the points under way, not the rest
+    # and the next call runs normally
+    assert prehensile.sweep(grasp, "object.pose.x", 0.0, 1e-3, 2)["eigenvalues"].shape == (2, 3)
+
+
+def test_a_sweep_has_at_most_a_million_steps(paper):
+    path = "fingers[0].joints[1].stiffness"
+    with pytest.raises(prehensile.ParameterError) as e:
+        prehensile.sweep(paper, path, 1.0, 2.0, 1_000_001)
+    assert str(e.value) == "steps: expected 2 to 1000000 points, got 1000001" and e.value.path == "steps"
+    with pytest.raises(prehensile.ParameterError, match="expected 2 to 1000000 points, got 1"):
+        prehensile.sweep(paper, path, 1.0, 2.0, 1)
+    with pytest.raises(prehensile.ParameterError, match="expected 2 to 1000 steps, got 1001"):
+        prehensile.stability_map(paper, (path, 1.0, 2.0, 1001), ("object.pose.x", 0.0, 1e-3, 2))
