@@ -9,7 +9,8 @@ each chunk is one task, run by prehensile.evaluate on a worker of a dask.distrib
 partition, part-NNNNN.csv (or .h5), atomically (a temporary file renamed into place), as
 results arrive. A task whose worker dies is run again by the scheduler; a chunk is written once
 whatever happens, so the output holds every design exactly once, and study.json records what
-was run. read(folder) gives the table as a pandas DataFrame.
+was run. study-spec.json, written before the first partition, records the spec's hash, so that
+--resume refuses a folder another spec wrote. read(folder) gives the table as a pandas DataFrame.
 
 The spec (JSON; relative paths are relative to the spec's folder):
 
@@ -34,9 +35,11 @@ docs/python.md has a worked study.
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import math
 import os
+import re
 import sys
 import time
 from dataclasses import dataclass, field
@@ -96,15 +99,26 @@ def _fail(path: str, message: str):
     raise StudyError(f"{path}: {message}", path)
 
 
+def _shown(value: Any) -> str:
+    """A spec's value as a message gives it: JSON's spelling, non-finite numbers in words (Python's
+    json reads Infinity, -Infinity and NaN, which are no JSON)."""
+    if isinstance(value, float) and math.isnan(value):
+        return "NaN (not a number)"
+    if isinstance(value, float) and math.isinf(value):
+        return "infinity" if value > 0 else "minus infinity"
+    return json.dumps(value)
+
+
 def _number(value: Any, path: str) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        _fail(path, f"expected a finite number, got {json.dumps(value)}")
+        _fail(path, f"expected a finite number, got {_shown(value)}")
     return float(value)
 
 
 def _whole(value: Any, path: str, lo: int, hi: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or value != int(value) or not lo <= value <= hi:
-        _fail(path, f"expected a whole number from {lo} to {hi}, got {json.dumps(value)}")
+    if (isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value)
+            or value != int(value) or not lo <= value <= hi):
+        _fail(path, f"expected a whole number from {lo} to {hi}, got {_shown(value)}")
     return int(value)
 
 
@@ -118,6 +132,8 @@ def spec_from_dict(data: dict, base: str = ".") -> Spec:
             _fail(key, f"unknown key (allowed: {', '.join(sorted(known))})")
     if "project" not in data or not isinstance(data["project"], str):
         _fail("project", "expected the path of a project file")
+    if "\0" in data["project"]:
+        _fail("project", f"the path {json.dumps(data['project'])} holds a NUL character, which no file name can")
     project_path = os.path.normpath(os.path.join(base, data["project"]))
     try:
         with open(project_path, "r", encoding="utf-8") as f:
@@ -196,6 +212,8 @@ def spec_from_dict(data: dict, base: str = ".") -> Spec:
     output = data.get("output")
     if not isinstance(output, str) or not output:
         _fail("output", "expected the folder to write the results to")
+    if "\0" in output:
+        _fail("output", f"the path {json.dumps(output)} holds a NUL character, which no folder name can")
     fmt = data.get("format", "csv")
     if fmt not in ("csv", "hdf5"):
         _fail("format", f'expected "csv" or "hdf5", got {json.dumps(fmt)}')
@@ -224,10 +242,11 @@ def read_spec(path: str) -> Spec:
 # --------------------------------------------------------------------------- the designs
 
 
-def design_values(spec: Spec, start: int, stop: int, lhs: Optional[np.ndarray] = None) -> np.ndarray:
-    """The (stop - start, P) parameter values of designs start to stop - 1. A grid runs through
-    the last parameter fastest; a random sample draws chunk k from its own generator seeded with
-    (seed, k), so any chunk can be made alone; a Latin hypercube slices `lhs` (latin_hypercube())."""
+def design_values(spec: Spec, start: int, stop: int) -> np.ndarray:
+    """The (stop - start, P) parameter values of designs start to stop - 1, made for those rows
+    alone (memory in proportion to stop - start, whatever the count). A grid runs through the
+    last parameter fastest; a random sample draws chunk k from its own generator seeded with
+    (seed, k); a Latin hypercube takes its rows from latin_hypercube()."""
     lower = np.array([p.lower for p in spec.parameters])
     upper = np.array([p.upper for p in spec.parameters])
     if spec.method == "grid":
@@ -242,19 +261,62 @@ def design_values(spec: Spec, start: int, stop: int, lhs: Optional[np.ndarray] =
         rng = np.random.default_rng([spec.seed, chunk])
         u = rng.random((stop - start, len(spec.parameters)))
         return lower + u * (upper - lower)
-    if lhs is None:
-        lhs = latin_hypercube(spec)
-    return lower + lhs[start:stop] * (upper - lower)
+    return lower + latin_hypercube(spec, start, stop) * (upper - lower)
 
 
-def latin_hypercube(spec: Spec) -> np.ndarray:
-    """The unit Latin hypercube of the whole sample: in every column each of the `count` strata
-    [i / count, (i + 1) / count) holds exactly one design."""
-    rng = np.random.default_rng(spec.seed)
+# A Latin hypercube made row by row. Design i of parameter k lies in stratum pi_k(i) of the count
+# strata [s / count, (s + 1) / count), where pi_k is a permutation of 0 .. count - 1 that is
+# computed for any i alone: a Feistel network (a bijection of the 2h-bit words, whatever its
+# round function) walked along its cycle until it lands below count (cycle walking, a bijection of
+# 0 .. count - 1). The round keys come from (seed, k), the place inside the stratum from a hash of
+# (seed, k, i): the sample depends on the seed and the count alone, not on the chunks.
+
+_FEISTEL_ROUNDS = 6
+_U64 = np.uint64
+
+
+def _mix(x: np.ndarray) -> np.ndarray:
+    """splitmix64's finaliser: a bijective mix of 64-bit words (numpy's uint64 arithmetic wraps)."""
+    x = x ^ (x >> _U64(30))
+    x = x * _U64(0xBF58476D1CE4E5B9)
+    x = x ^ (x >> _U64(27))
+    x = x * _U64(0x94D049BB133111EB)
+    return x ^ (x >> _U64(31))
+
+
+def _stratum_permutation(index: np.ndarray, count: int, keys: np.ndarray) -> np.ndarray:
+    """pi(index) for a permutation pi of 0 .. count - 1 keyed by `keys` (uint64, one per round)."""
+    half = max(1, ((count - 1).bit_length() + 1) // 2)  # the network permutes 0 .. 4^half - 1 >= count
+    mask = _U64((1 << half) - 1)
+    shift = _U64(half)
+    x = index.astype(np.uint64)
+    walking = np.arange(len(x))
+    while len(walking):
+        left, right = x[walking] >> shift, x[walking] & mask
+        for key in keys:
+            left, right = right, left ^ (_mix(right ^ key) & mask)
+        y = (left << shift) | right
+        x[walking] = y
+        walking = walking[y >= _U64(count)]  # beyond the strata: on along the cycle
+    return x
+
+
+def latin_hypercube(spec: Spec, start: int = 0, stop: Optional[int] = None) -> np.ndarray:
+    """Rows start to stop - 1 of the unit Latin hypercube of the sample, (stop - start, P): in every
+    column each of the `count` strata [i / count, (i + 1) / count) holds exactly one design of the
+    whole sample. Any rows can be made alone, in memory in proportion to their number."""
+    stop = spec.count if stop is None else stop
     n = spec.count
-    u = np.empty((n, len(spec.parameters)))
+    index = np.arange(start, stop, dtype=np.uint64)
+    # the place inside the stratum on a grid of 2^-bits: stratum + place is exact in a double, and
+    # (stratum + place) / n stays below the stratum's upper end, and below 1, after the rounding
+    bits = 50 - n.bit_length()
+    u = np.empty((stop - start, len(spec.parameters)))
     for k in range(len(spec.parameters)):
-        u[:, k] = (rng.permutation(n) + rng.random(n)) / n
+        keys = np.random.SeedSequence([spec.seed, k]).generate_state(_FEISTEL_ROUNDS + 1, np.uint64)
+        strata = _stratum_permutation(index, n, keys[:_FEISTEL_ROUNDS])
+        place = ((_mix(index ^ keys[_FEISTEL_ROUNDS]) >> _U64(64 - bits)).astype(np.float64) + 0.5) * 2.0**-bits
+        u[:, k] = (strata.astype(np.float64) + place) / n
     return u
 
 
@@ -384,6 +446,47 @@ def read(folder: str):
 
 # --------------------------------------------------------------------------- running
 
+SPEC_RECORD = "study-spec.json"
+_PART_FILE = re.compile(r"part-[0-9]{5,}\.(csv|h5)")
+
+
+def _spec_identity(spec: Spec) -> dict:
+    """What decides a study's partitions (not where they go): the project's text, the parameters,
+    the sample, the outputs, the steps, the chunks and the format."""
+    return {
+        "project_sha256": hashlib.sha256(spec.project_text.encode("utf-8")).hexdigest(),
+        "parameters": [{"path": p.path, "from": p.lower, "to": p.upper, "steps": p.steps} for p in spec.parameters],
+        "method": spec.method,
+        "count": spec.count,
+        "seed": spec.seed,
+        "outputs": list(spec.outputs),
+        "steps": {k: bool(spec.steps.get(k, False)) for k in ("follow_outline", "reclose", "rebalance")},
+        "chunk_size": spec.chunk_size,
+        "format": spec.format,
+    }
+
+
+def spec_hash(spec: Spec) -> str:
+    """The spec's hash (16 hex digits of the SHA-256 of _spec_identity): two specs with the same
+    hash write the same partitions."""
+    text = json.dumps(_spec_identity(spec), sort_keys=True)
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
+
+
+def _recorded_spec_hash(folder: str) -> Optional[str]:
+    """The hash of the spec that wrote the folder's partitions (study-spec.json, written before
+    them, or study.json), None when neither says."""
+    for name in (SPEC_RECORD, "study.json"):
+        try:
+            with open(os.path.join(folder, name), "r", encoding="utf-8") as f:
+                recorded = json.load(f).get("spec_hash")
+        except (OSError, ValueError, AttributeError):
+            continue
+        if isinstance(recorded, str):
+            return recorded
+    return None
+
+
 
 @dataclass
 class Study:
@@ -428,16 +531,28 @@ def run(spec, *, client=None, scheduler: Optional[str] = None, workers: Optional
     folder = output or spec.output
     os.makedirs(folder, exist_ok=True)
     manifest_path = os.path.join(folder, "study.json")
+    this_hash = spec_hash(spec)
+    parts = [name for name in os.listdir(folder) if _PART_FILE.fullmatch(name)]
+    if resume and parts:
+        recorded = _recorded_spec_hash(folder)
+        if recorded != this_hash:
+            whose = f"another spec (spec hash {recorded})" if recorded else "a spec it does not record"
+            raise StudyError(f"output: {folder} holds partitions written by {whose}, not by this spec (spec hash "
+                             f"{this_hash}); run without --resume to replace them, or give another output folder",
+                             "output")
     if os.path.exists(manifest_path):
         os.unlink(manifest_path)  # the folder's table is unknown until this run ends
+    if not resume:
+        for name in parts:  # this spec's, or another's: the folder is this run's now
+            os.unlink(os.path.join(folder, name))
+    # Which spec the partitions belong to, before the first of them: a resumed run checks it.
+    record = {"prehensile_study_spec": 1, "spec_hash": this_hash, **_spec_identity(spec)}
+    prehensile.write_file(os.path.join(folder, SPEC_RECORD), (json.dumps(record, indent=2) + "\n").encode("utf-8"))
     done = set()
-    for k in range(spec.chunks):
-        part = os.path.join(folder, _part_name(k, spec.format))
-        if resume and os.path.exists(part):
-            done.add(k)
-        elif os.path.exists(part):
-            os.unlink(part)
-    lhs = latin_hypercube(spec) if spec.method == "latin_hypercube" else None
+    if resume:
+        for k in range(spec.chunks):
+            if os.path.exists(os.path.join(folder, _part_name(k, spec.format))):
+                done.add(k)
     bar = _progress(spec.count, progress)
     started = time.monotonic()
     worker_count = 0
@@ -464,7 +579,7 @@ def run(spec, *, client=None, scheduler: Optional[str] = None, workers: Optional
     if serial:
         for k in todo:
             first, last = rows(k)
-            frame = evaluate_chunk(spec.project_text, spec.paths, design_values(spec, first, last, lhs), spec.outputs,
+            frame = evaluate_chunk(spec.project_text, spec.paths, design_values(spec, first, last), spec.outputs,
                                    spec.steps, first, threads=0)
             written(k, frame)
     else:
@@ -491,7 +606,7 @@ def run(spec, *, client=None, scheduler: Optional[str] = None, workers: Optional
             def submit(k):
                 first, last = rows(k)
                 return client.submit(evaluate_chunk, spec.project_text, spec.paths,
-                                     design_values(spec, first, last, lhs), spec.outputs, spec.steps, first, 1,
+                                     design_values(spec, first, last), spec.outputs, spec.steps, first, 1,
                                      key=f"prehensile-study-{token}-{k}", retries=3)
 
             futures = {}
@@ -538,6 +653,7 @@ def run(spec, *, client=None, scheduler: Optional[str] = None, workers: Optional
         "format": spec.format,
         "columns": ["design"] + spec.paths + output_columns(spec.outputs) + ["error"],
         "elapsed_seconds": elapsed,
+        "spec_hash": this_hash,
     }
     prehensile.write_file(manifest_path, (json.dumps(manifest, indent=2) + "\n").encode("utf-8"))
     return Study(folder, spec.count, spec.chunks, elapsed, worker_count)

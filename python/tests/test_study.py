@@ -138,6 +138,8 @@ def test_samples():
     ({"chunk_size": 0}, "chunk_size"),
     ({"format": "parquet"}, "format"),
     ({"colour": "red"}, "colour"),
+    ({"project": "paper\0example.grasp.json"}, "project"),
+    ({"output": "out\0put"}, "output"),
 ])
 def test_bad_specs_name_the_field(tmp_path, changes, field):
     with pytest.raises(study.StudyError) as e:
@@ -214,3 +216,138 @@ def test_a_study_that_cannot_write_names_the_file_and_the_reason(tmp_path):
     left = os.listdir(tmp_path / "study")
     assert not [n for n in left if n.startswith(".")], left  # no temporary file
     assert "part-00000.csv" not in left  # nor a partial partition
+
+
+def test_a_latin_hypercube_is_made_chunk_by_chunk_with_every_stratum_once(tmp_path):
+    spec = study.spec_from_dict(spec_dict(tmp_path, sample={"method": "latin_hypercube", "count": 1001, "seed": 4},
+                                          parameters=[{"path": KAPPA, "from": 40.0, "to": 400.0},
+                                                      {"path": STIFFNESS, "from": 0.05, "to": 1.0},
+                                                      {"path": FORCE, "from": 1.0, "to": 2.0}]))
+    whole = study.latin_hypercube(spec)
+    for k in range(3):
+        assert sorted(np.floor(whole[:, k] * 1001).astype(int)) == list(range(1001)), k  # one design a stratum
+    # any rows alone give the rows of the whole, so chunks of any size give the same sample
+    pieces = np.vstack([study.latin_hypercube(spec, a, min(1001, a + 97)) for a in range(0, 1001, 97)])
+    np.testing.assert_array_equal(pieces, whole)
+    np.testing.assert_array_equal(study.design_values(spec, 500, 600)[:, 1], 0.05 + whole[500:600, 1] * 0.95)
+    # the seed decides the sample, and the columns are not one permutation
+    other = study.spec_from_dict({**spec.source, "sample": {"method": "latin_hypercube", "count": 1001, "seed": 5}},
+                                 os.path.dirname(spec.project_path))
+    assert not np.array_equal(study.latin_hypercube(other), whole)
+    assert abs(np.corrcoef(whole.T)[0, 1]) < 0.1 and not np.array_equal(np.argsort(whole[:, 0]),
+                                                                      np.argsort(whole[:, 1]))
+
+
+LARGEST_HYPERCUBE = """
+import json, sys, tracemalloc
+import numpy as np
+from prehensile import study
+spec = study.spec_from_dict(json.loads(sys.argv[1]))
+tracemalloc.start()
+for first in (0, 5 * 10**8, 10**9 - 20000):
+    values = study.design_values(spec, first, first + 20000)
+    assert values.shape == (20000, 2)
+    assert 40.0 <= values[:, 0].min() and values[:, 0].max() < 400.0
+    strata = np.floor((values[:, 0] - 40.0) / 360.0 * 10**9)
+    assert len(np.unique(strata)) == 20000  # no stratum twice among them
+print(tracemalloc.get_traced_memory()[1])
+"""
+
+
+def _address_space_limit():
+    # 2 GiB of address space: a sample built whole (16 GB) fails at once rather than filling the machine
+    resource.setrlimit(resource.RLIMIT_AS, (2 * 2**30, 2 * 2**30))
+
+
+def test_a_latin_hypercube_of_the_largest_count_holds_only_its_chunks(tmp_path):
+    data = spec_dict(tmp_path, sample={"method": "latin_hypercube", "count": 10**9, "seed": 1}, chunk_size=20000)
+    r = subprocess.run([sys.executable, "-c", LARGEST_HYPERCUBE, json.dumps(data)], capture_output=True, text=True,
+                       preexec_fn=_address_space_limit, timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert int(r.stdout) < 20 * 2**20, r.stdout  # a chunk's few MB, not 16 GB
+
+
+def test_a_study_streams_its_latin_hypercube(tmp_path):
+    import tracemalloc
+
+    # 10^7 designs: built whole, the hypercube alone takes 160 MB before the first chunk
+    spec = study.spec_from_dict(spec_dict(tmp_path, sample={"method": "latin_hypercube", "count": 10**7, "seed": 2},
+                                          chunk_size=2000))
+
+    class Enough(Exception):
+        pass
+
+    def stop_after(k):
+        if k == 1:
+            raise Enough()
+
+    tracemalloc.start()
+    try:
+        with pytest.raises(Enough):
+            study.run(spec, serial=True, on_chunk=stop_after)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert peak < 40 * 2**20, peak
+    assert sorted(n for n in os.listdir(tmp_path / "study") if n.startswith("part-")) == ["part-00000.csv",
+                                                                                         "part-00001.csv"]
+
+
+def test_resume_refuses_a_folder_of_another_spec(tmp_path):
+    first = study.spec_from_dict(spec_dict(tmp_path))
+    study.run(first, serial=True)
+    os.unlink(tmp_path / "study" / "part-00005.csv")  # as a killed run leaves it
+    # another range, written into the same folder: refused, naming both hashes, the folder unchanged
+    other = study.spec_from_dict(spec_dict(tmp_path, parameters=[{"path": KAPPA, "from": 400.0, "to": 800.0},
+                                                                 {"path": STIFFNESS, "from": 0.05, "to": 1.0}]))
+    assert study.spec_hash(other) != study.spec_hash(first)
+    before = sorted(os.listdir(tmp_path / "study"))
+    with pytest.raises(study.StudyError) as e:
+        study.run(other, serial=True, resume=True)
+    assert e.value.path == "output"
+    assert study.spec_hash(first) in str(e.value) and study.spec_hash(other) in str(e.value), str(e.value)
+    assert sorted(os.listdir(tmp_path / "study")) == before
+    # the spec that wrote it resumes; without --resume another spec replaces every partition
+    study.run(first, serial=True, resume=True)
+    assert len(study.read(tmp_path / "study")) == 3000
+    smaller = study.spec_from_dict(spec_dict(tmp_path, sample={"method": "random", "count": 500, "seed": 5}))
+    study.run(smaller, serial=True)
+    assert sorted(n for n in os.listdir(tmp_path / "study") if n.startswith("part-")) == ["part-00000.csv",
+                                                                                         "part-00001.csv"]
+    # from the command line: exit status 2 and both hashes
+    spec_file = tmp_path / "other.json"
+    spec_file.write_text(json.dumps(spec_dict(tmp_path)))
+    r = subprocess.run([sys.executable, "-m", "prehensile.study", str(spec_file), "--serial", "--no-progress",
+                        "--resume"], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 2, r.stderr
+    assert study.spec_hash(first) in r.stderr and study.spec_hash(smaller) in r.stderr, r.stderr
+    assert "Traceback" not in r.stderr
+
+
+@pytest.mark.parametrize("field, text", [
+    ("sample.count", "Infinity"), ("sample.count", "NaN"), ("sample.count", "-Infinity"),
+    ("sample.seed", "Infinity"), ("sample.seed", "NaN"),
+    ("parameters[0].steps", "Infinity"), ("parameters[1].steps", "NaN"),
+    ("chunk_size", "Infinity"), ("chunk_size", "NaN"),
+    ("parameters[0].from", "NaN"), ("parameters[1].to", "-Infinity"),
+])
+def test_a_spec_with_a_non_finite_number_exits_2_naming_the_field(tmp_path, field, text):
+    data = spec_dict(tmp_path, sample={"method": "random", "count": 100, "seed": 1})
+    if field.startswith("parameters"):
+        data["sample"] = "grid"
+        for p in data["parameters"]:
+            p["steps"] = 3
+    token = "@@VALUE@@"
+    where = data
+    parts = field.replace("]", "").replace("[", ".").split(".")
+    for part in parts[:-1]:
+        where = where[int(part)] if part.isdigit() else where[part]
+    where[parts[-1]] = token
+    spec_file = tmp_path / "spec.json"
+    spec_file.write_text(json.dumps(data).replace(f'"{token}"', text))
+    r = subprocess.run([sys.executable, "-m", "prehensile.study", str(spec_file), "--serial", "--no-progress"],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 2, r.stderr
+    assert "Traceback" not in r.stderr, r.stderr
+    words = {"Infinity": "got infinity", "-Infinity": "got minus infinity", "NaN": "got NaN (not a number)"}[text]
+    assert f"{field}: expected a " in r.stderr and words in r.stderr, r.stderr
