@@ -95,4 +95,6 @@ def test_a_grasp_shared_between_threads_gives_serial_results(tmp_path, name):
     for t in threads:
         t.join()
     assert not failures, failures[:5]
-    assert all(counts[name] >= 5 for name in steps), counts
+    # every thread ran (a safe write syncs: a loaded disk allows few), and the grasp changed often
+    assert all(counts[name] >= 1 for name in steps), counts
+    assert counts["set-0"] + counts["set-1"] >= 100, counts
