@@ -28,6 +28,7 @@ add_library(prehensile-core STATIC
   mechanics/Energy.cpp
   mechanics/Load.cpp
   mechanics/LoadedEquilibrium.cpp
+  mechanics/LoadedEquilibriumSolver.cpp
   mechanics/FingerEnergyFunction.cpp
   mechanics/EnergyMinimizer.cpp
   mechanics/LargeMotionSolver.cpp
@@ -42,9 +43,11 @@ add_library(prehensile-core STATIC
   io/JsonDocument.cpp
   io/JsonReader.cpp
   io/AnalysisJson.cpp
+  io/FullMarginJson.cpp
   io/SafeWrite.cpp
   quality/GraspQuality.cpp
   quality/LoadMargin.cpp
+  quality/FullLoadMargin.cpp
   design/StabilityMap.cpp
   design/DesignPoint.cpp
   design/Optimise.cpp

@@ -19,7 +19,10 @@ struct LoadedEquilibrium {
     Eigen::VectorXd normalForces;     ///< -f_x of every contact at the minimum, N, in the order of the analysis
     Eigen::VectorXd tangentialForces; ///< f_t = -f_y of every contact at the minimum, N, likewise
     double relativeGradient = 0.0;    ///< |dE/deps| left, relative to the forces (N, and N per lever arm)
-    int iterations = 0;               ///< Newton steps on eps
+    /// The reduced Hessian d2E/deps2 at the minimum (positive definite when ok): the loaded
+    /// counterpart of H^fs, with the fingers following at their minimum.
+    Eigen::Matrix3d reducedHessian = Eigen::Matrix3d::Zero();
+    int iterations = 0; ///< Newton steps on eps
 };
 
 /// The minimum of E(eps) = sum_i min_w U_iq(eps, w) + V(eps) - applied . eps near eps = 0: the
@@ -33,7 +36,8 @@ struct LoadedEquilibrium {
 /// `analysis` must be that of `grasp`, valid and with H^fs positive definite.
 /// Newton starts from `start` (the equilibrium of a nearby load, for continuation) or, without
 /// one, from the linear model's H^fs^-1 applied. Where the reduced Hessian is not positive
-/// definite on the way there is no stable equilibrium near: ok = false, with the eps in the message.
+/// definite on the way, or at the point the gradient vanishes, there is no stable equilibrium
+/// near: ok = false, with the eps in the message. LoadedEquilibriumSolver solves many loads.
 LoadedEquilibrium loadedEquilibrium(const Grasp& grasp, const Analysis& analysis, const Eigen::Vector3d& applied,
                                     const MinimizeOptions& options = {}, const Eigen::Vector3d* start = nullptr);
 

@@ -2,8 +2,10 @@
 
 #include "geometry/Transform2.h"
 #include "mechanics/LoadedEquilibrium.h"
+#include "mechanics/LoadedEquilibriumSolver.h"
 #include "model/PartPath.h"
 #include "model/Validation.h"
+#include "quality/FullLoadMargin.h"
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -147,27 +149,6 @@ LoadMargin loadMargin(const Grasp& grasp, const Analysis& analysis, int directio
 
 namespace {
 
-/// What the energy minimum does under one load: holds (every contact pressing), lets a contact go,
-/// or has no stable equilibrium near.
-enum class Outcome { Holds, LetsGo, Lost };
-
-Outcome outcomeAt(const Grasp& grasp, const Analysis& analysis, const LoadMargin& margin, const Eigen::Vector3d& wrench,
-                  double load, const MinimizeOptions& options, Eigen::Vector3d& eps)
-{
-    const LoadedEquilibrium e = loadedEquilibrium(grasp, analysis, load * wrench, options, &eps);
-    if (!e.ok) {
-        return Outcome::Lost;
-    }
-    eps = e.eps;
-    for (Eigen::Index c = 0; c < e.normalForces.size(); ++c) {
-        const double mu = margin.friction(c);
-        if (e.normalForces(c) <= 0.0 || (mu >= 0.0 && std::abs(e.tangentialForces(c)) > mu * e.normalForces(c))) {
-            return Outcome::LetsGo;
-        }
-    }
-    return Outcome::Holds;
-}
-
 /// How far the first contact of a direction is from failing, from its forces: the normal force
 /// when it lets go, mu f_n - sign f_t (sign: the edge of the cone it reaches) when it slips. Zero
 /// at the margin and linear in the load in the linear model.
@@ -227,39 +208,14 @@ MarginCheck checkMargin(const Grasp& grasp, const Analysis& analysis, const Load
         }
         out.points.push_back(p);
     }
-    // The nonlinear margin: follow the equilibrium as the load grows (each minimum starts from the
-    // last), bracket the first load that fails, then bisect.
-    double low = 0.0;
-    double high = std::numeric_limits<double>::quiet_NaN();
-    Outcome failure = Outcome::Holds;
-    Eigen::Vector3d lowEps = Eigen::Vector3d::Zero();
-    for (int k = 1; k <= 80; ++k) {
-        const double load = 0.05 * k * direction.margin;
-        Eigen::Vector3d eps = lowEps;
-        const Outcome o = outcomeAt(grasp, analysis, margin, direction.wrench, load, options, eps);
-        if (o != Outcome::Holds) {
-            high = load;
-            failure = o;
-            break;
-        }
-        low = load;
-        lowEps = eps;
-    }
-    if (!std::isnan(high)) {
-        for (int k = 0; k < 40 && high - low > 1e-10 * high; ++k) {
-            const double mid = 0.5 * (low + high);
-            Eigen::Vector3d eps = lowEps;
-            const Outcome o = outcomeAt(grasp, analysis, margin, direction.wrench, mid, options, eps);
-            if (o == Outcome::Holds) {
-                low = mid;
-                lowEps = eps;
-            } else {
-                high = mid;
-                failure = o;
-            }
-        }
-        out.nonlinearMargin = 0.5 * (low + high);
-        out.nonlinearLetsGo = failure == Outcome::LetsGo;
+    // The nonlinear margin: the full model's along this direction (fullMarginAlong), searched up to
+    // four times the linear margin and narrowed to 1e-10 relative.
+    const LoadedEquilibriumSolver solver(grasp, analysis, options);
+    const FullMarginDirection full = fullMarginAlong(solver, margin, direction.wrench, 4.0 * direction.margin, 1e-10);
+    const double low = full.margin;
+    if (full.end != FullMarginEnd::NotReached) {
+        out.nonlinearMargin = 0.5 * (full.margin + full.endsAt);
+        out.nonlinearLetsGo = full.end != FullMarginEnd::LosesStability;
     }
     char buffer[320];
     if (std::isnan(out.nonlinearMargin)) {

@@ -6,6 +6,7 @@ add_executable(prehensile-core-bench
   LayoutBench.cpp
   MotionBench.cpp
   QualityBench.cpp
+  FullMarginBench.cpp
   DesignBench.cpp
   EvaluateBench.cpp
 )

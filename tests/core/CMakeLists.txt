@@ -22,6 +22,7 @@ add_executable(prehensile-core-tests
   CloseHandTest.cpp
   LoadTest.cpp
   LoadMarginTest.cpp
+  FullLoadMarginTest.cpp
   ContactModelTest.cpp
   StiffSurfaceTest.cpp
   StabilityMapTest.cpp
