@@ -1,9 +1,11 @@
 #include "Commands.h"
 
 #include "io/AnalysisJson.h"
+#include "io/FullMarginJson.h"
 #include "mechanics/Analysis.h"
 #include "model/PartPath.h"
 #include "model/Validation.h"
+#include "quality/FullLoadMargin.h"
 #include "quality/LoadMargin.h"
 
 #include <CLI/CLI.hpp>
@@ -31,17 +33,30 @@ std::string marginCell(double margin)
     return std::isfinite(margin) ? formatNumber(margin) : "inf";
 }
 
-std::string marginToCsv(const LoadMargin& m)
+/// The full model's cells of a row (with --nonlinear): margin, ends_at, end, contact.
+std::string fullCells(const LoadMargin& m, const FullMarginDirection& d)
 {
-    std::string out = "direction,angle_deg,margin,unit,first_contact\n";
-    for (const MarginDirection& d : m.forces) {
+    if (d.end == FullMarginEnd::NotReached) {
+        return ",," + std::string(fullMarginEndName(d.end)) + ",";
+    }
+    return "," + formatNumber(d.margin) + "," + marginCell(d.endsAt) + "," + fullMarginEndName(d.end) + "," +
+           contactName(m, d.contact);
+}
+
+std::string marginToCsv(const LoadMargin& m, const FullLoadMargin* full)
+{
+    std::string out = "direction,angle_deg,margin,unit,first_contact";
+    out += full != nullptr ? ",full_margin,full_ends_at,full_end,full_contact\n" : "\n";
+    for (std::size_t k = 0; k < m.forces.size(); ++k) {
+        const MarginDirection& d = m.forces[k];
         out += "force," + formatNumber(d.angle * 180.0 / std::numbers::pi) + "," + marginCell(d.margin) + ",N," +
-               contactName(m, d.firstContact) + "\n";
+               contactName(m, d.firstContact) + (full != nullptr ? fullCells(m, full->forces[k]) : "") + "\n";
     }
     out += "moment_counter_clockwise,," + marginCell(m.counterClockwise.margin) + ",Nm," +
-           contactName(m, m.counterClockwise.firstContact) + "\n";
+           contactName(m, m.counterClockwise.firstContact) +
+           (full != nullptr ? fullCells(m, full->counterClockwise) : "") + "\n";
     out += "moment_clockwise,," + marginCell(m.clockwise.margin) + ",Nm," + contactName(m, m.clockwise.firstContact) +
-           "\n";
+           (full != nullptr ? fullCells(m, full->clockwise) : "") + "\n";
     return out;
 }
 
@@ -86,6 +101,7 @@ void addMarginCommand(CLI::App& app, RunState& state)
         int directions = 360;
         std::string format = "csv";
         bool check = false;
+        bool nonlinear = false;
     };
     auto options = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand(
@@ -99,6 +115,9 @@ void addMarginCommand(CLI::App& app, RunState& state)
     cmd->add_flag("--check", options->check,
                   "check the linear margin against the energy minimum under the load (weakest force direction and "
                   "both moments): how far it holds to 1e-3 and where the full energy fails; needs --format json");
+    cmd->add_flag("--nonlinear", options->nonlinear,
+                  "also the full model's margin at the same directions (continuation in the energy to 1e-3): CSV "
+                  "columns full_margin, full_ends_at, full_end, full_contact; JSON key nonlinear");
     cmd->callback([options, &state]() {
         if (options->check && options->format != "json") {
             std::cerr << "prehensile-cli: --check: needs --format json (the check is a nested report)\n";
@@ -116,11 +135,26 @@ void addMarginCommand(CLI::App& app, RunState& state)
             state.exitCode = Degenerate;
             return;
         }
+        FullLoadMargin full;
+        if (options->nonlinear) {
+            FullMarginOptions fo;
+            fo.directions = options->directions;
+            fo.refine = false; // the ring only: a row per direction beside the linear margin
+            full = fullLoadMargin(*grasp, a, m, fo);
+            if (!full.ok) {
+                std::cerr << "prehensile-cli: " << options->file << ": no full-model margin: " << full.why << "\n";
+                state.exitCode = Degenerate;
+                return;
+            }
+        }
         if (options->format == "csv") {
-            std::cout << marginToCsv(m);
+            std::cout << marginToCsv(m, options->nonlinear ? &full : nullptr);
             return;
         }
         nlohmann::ordered_json j = nlohmann::ordered_json::parse(marginToJson(m, -1, true));
+        if (options->nonlinear) {
+            j["nonlinear"] = nlohmann::ordered_json::parse(fullMarginToJson(full, m, -1, true));
+        }
         if (options->check) {
             const std::vector<double> fractions{1e-4, 1e-3, 1e-2, 0.1, 0.3, 0.5};
             nlohmann::ordered_json checks = nlohmann::ordered_json::array();
