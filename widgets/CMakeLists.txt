@@ -38,6 +38,8 @@ add_library(prehensile-widgets STATIC
   panels/plots/EigenvaluePlot.cpp
   panels/plots/MarginPlot.cpp
   panels/plots/WorkerRun.cpp
+  panels/plots/FullMarginRunner.cpp
+  panels/MarginSummary.cpp
   panels/plots/SweepRunner.cpp
   panels/plots/SweepPlot.cpp
   panels/plots/MapRunner.cpp
@@ -111,6 +113,8 @@ add_library(prehensile-widgets STATIC
   panels/plots/EigenvaluePlot.h
   panels/plots/MarginPlot.h
   panels/plots/WorkerRun.h
+  panels/plots/FullMarginRunner.h
+  panels/MarginSummary.h
   panels/plots/SweepRunner.h
   panels/plots/SweepPlot.h
   panels/plots/MapRunner.h

@@ -823,7 +823,7 @@ void AnalysisViewsTest::theLoadMarginTabDrawsThePolarCurveOfLoadMargin()
         QVERIFY(std::abs(p.key - d.margin * std::cos(d.angle)) < 1e-12);
         QVERIFY(std::abs(p.value - d.margin * std::sin(d.angle)) < 1e-12);
     }
-    QVERIFY2(panel.margin()->titleText().contains(QStringLiteral("weakest %1 N").arg(m.weakest.margin, 0, 'g', 3)),
+    QVERIFY2(panel.margin()->titleText().contains(QStringLiteral("linear %1 N").arg(m.weakest.margin, 0, 'g', 3)),
              qPrintable(panel.margin()->titleText()));
     // Out of equilibrium there is no margin, and the title says why.
     Grasp g = doc.grasp();

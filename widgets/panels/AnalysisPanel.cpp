@@ -5,8 +5,9 @@
 #include "mechanics/FirstOrderMotion.h"
 #include "model/PartPath.h"
 #include "panels/AnalysisFormat.h"
+#include "panels/MarginSummary.h"
+#include "panels/plots/FullMarginRunner.h"
 #include "quality/GraspQuality.h"
-#include "quality/LoadMargin.h"
 
 #include <QHeaderView>
 #include <QLabel>
@@ -15,7 +16,6 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace prehensile::widgets {
 
@@ -160,12 +160,6 @@ AnalysisPanel::AnalysisPanel(GraspDocument* document, QWidget* parent)
     margin_->setObjectName(QStringLiteral("loadMargin"));
     margin_->setWordWrap(true);
     margin_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    marginHelp_ = (tr("Load margin: the largest extra force on the object, in each direction, before the first "
-                      "contact's normal force reaches zero, from the linear stiffness model (the polar curve is "
-                      "the Plots dock's Load margin tab). Where the object turns far the full energy can fail "
-                      "sooner: prehensile-cli margin --check says how far the linear model holds. "
-                      "docs/analysis.md, Load margin."));
-    margin_->setToolTip(marginHelp_);
     measures->addWidget(margin_);
     problems_->setObjectName(QStringLiteral("problems"));
     problems_->setWordWrap(true);
@@ -202,8 +196,21 @@ AnalysisPanel::AnalysisPanel(GraspDocument* document, QWidget* parent)
     scroll->setWidget(body);
     outer->addWidget(scroll, 1);
 
+    // The full model's margin comes later, from a worker thread; made before this panel listens to
+    // the analysis, so it has heard of a change (and called its result stale) by the time we show it.
+    marginRunner_ = FullMarginRunner::of(document_);
+    connect(marginRunner_, &FullMarginRunner::resultChanged, this, &AnalysisPanel::showMargin);
     connect(document_, &GraspDocument::analysisChanged, this, &AnalysisPanel::showAnalysis);
     showAnalysis();
+}
+
+void AnalysisPanel::showMargin()
+{
+    const MarginSummary summary = MarginSummary::of(document_->analysis(), *marginRunner_);
+    if (margin_->text() != summary.text || margin_->toolTip() != summary.toolTip) {
+        margin_->setText(summary.text);
+        margin_->setToolTip(summary.toolTip);
+    }
 }
 
 QString AnalysisPanel::bannerText() const
@@ -283,42 +290,7 @@ void AnalysisPanel::showAnalysis()
 
     const Grasp& g = document_->grasp();
     // The loads themselves are on the canvas and the Object page; here what they leave.
-    QString margin;
-    const LoadMargin m = loadMargin(g, a, 360);
-    QString marginTip;
-    if (!m.ok) {
-        if (a.verdict == Verdict::Stable) { // stable, yet no margin: the core says why in the tooltip
-            margin +=
-                a.immobilised > 0 ? tr("Load margin: none (forces statically indeterminate)") : tr("Load margin: none");
-            marginTip = QString::fromStdString(m.why) + QStringLiteral(" ");
-        } else {
-            margin += tr("Load margin: none (the grasp is %1)").arg(QString::fromUtf8(verdictName(a.verdict)));
-        }
-    } else {
-        const auto amount = [](double value, double scale, const QString& unit) {
-            return std::isfinite(value) ? QString::number(value * scale, 'g', 3) + QStringLiteral(" ") + unit
-                                        : tr("unbounded");
-        };
-        const auto contact = [&m](int c) {
-            if (c < 0) {
-                return QString();
-            }
-            const ContactRef& r = m.contacts[static_cast<std::size_t>(c)];
-            return QString::fromStdString(contactPath(r.finger, r.joint, r.contact));
-        };
-        // One line (the panel's height is the dock column's); the contact that lets go first and
-        // the model are in the tooltip.
-        margin += tr("Load margin %1 towards %2° · moments %3 ⟲ %4 ⟳")
-                      .arg(amount(m.weakest.margin, 1.0, QStringLiteral("N")))
-                      .arg(m.weakest.angle * 180.0 / std::numbers::pi, 0, 'f', 0)
-                      .arg(amount(m.counterClockwise.margin, 1e3, QStringLiteral("N·mm")))
-                      .arg(amount(m.clockwise.margin, 1e3, QStringLiteral("N·mm")));
-        marginTip = tr("%1 lets go first under the weakest force. ").arg(contact(m.weakest.firstContact));
-    }
-    if (margin_->text() != margin) {
-        margin_->setText(margin);
-        margin_->setToolTip(marginTip + marginHelp_);
-    }
+    showMargin();
 
     if (!a.valid()) {
         QStringList lines;

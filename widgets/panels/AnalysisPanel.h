@@ -11,6 +11,7 @@ class QTableWidget;
 
 namespace prehensile::widgets {
 
+class FullMarginRunner;
 class GraspDocument;
 class LayoutChecker;
 
@@ -34,8 +35,9 @@ public:
     QString problemsText() const;
     /// The force-closure line ("Force closure: yes · ε L1 ..." or "Force closure: no: why").
     QString qualityText() const;
-    /// The load margin's summary, one line: "Load margin 2.37 N towards 319° · moments ..." or
-    /// "Load margin: none (the grasp is ...)".
+    /// The load margin's summary (MarginSummary), one line: "Load margin 0.61 N towards 221° (full
+    /// model: loses stable equilibrium) · linear 2.37 N", "Load margin: computing the full model… ·
+    /// linear 2.37 N" or "Load margin: none (the grasp is ...)".
     QString marginText() const;
 
     /// Sizes the numbers are shown relative to (see AnalysisFormat::number).
@@ -48,6 +50,7 @@ public:
 
 private:
     void showAnalysis();
+    void showMargin();
 
     GraspDocument* document_;
     QLabel* banner_;
@@ -58,7 +61,7 @@ private:
     QLabel* problems_;
     QLabel* quality_;
     QLabel* margin_;
-    QString marginHelp_;
+    FullMarginRunner* marginRunner_ = nullptr;
     QWidget* numbers_;
     QTableWidget* wrench_;
     QTableWidget* stiffness_;
