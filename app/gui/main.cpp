@@ -15,6 +15,7 @@
 #include "document/GraspDocument.h"
 #include "document/GraspRefPath.h"
 #include "io/AnalysisJson.h"
+#include "panels/plots/FullMarginRunner.h"
 #include "script/EditScript.h"
 #include "script/ScriptRunner.h"
 #include "window/FileController.h"
@@ -23,9 +24,11 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QIcon>
+#include <QThread>
 #include <QTimer>
 #include <cstdio>
 #include <cstdlib>
@@ -235,6 +238,15 @@ int main(int argc, char* argv[])
         window.resize(1680, 1050);
         window.show();
         window.canvas()->fitToView();
+        QApplication::processEvents();
+        // The full model's load margin comes from a worker thread: picture it, not "computing".
+        const auto* margin = prehensile::widgets::FullMarginRunner::of(window.document());
+        QElapsedTimer waited;
+        waited.start();
+        while (margin->state() == prehensile::widgets::FullMarginRunner::State::Computing && waited.elapsed() < 5000) {
+            QApplication::processEvents(QEventLoop::AllEvents, 20);
+            QThread::msleep(5);
+        }
         QApplication::processEvents();
         if (QString why; !window.saveScreenshot(screenshot, &why)) {
             std::cerr << "prehensile: " << why.toStdString() << "\n";
