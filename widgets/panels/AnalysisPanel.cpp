@@ -160,6 +160,9 @@ AnalysisPanel::AnalysisPanel(GraspDocument* document, QWidget* parent)
     margin_->setObjectName(QStringLiteral("loadMargin"));
     margin_->setWordWrap(true);
     margin_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    // Two lines always: the full model's figure arrives from a worker thread after the edits pause,
+    // and a line that grew then would move everything beneath it.
+    margin_->setMinimumHeight(2 * margin_->fontMetrics().lineSpacing());
     measures->addWidget(margin_);
     problems_->setObjectName(QStringLiteral("problems"));
     problems_->setWordWrap(true);
