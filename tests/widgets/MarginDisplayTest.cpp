@@ -4,11 +4,13 @@
 #include "WidgetTestSupport.h"
 
 #include "panels/AnalysisPanel.h"
+#include "panels/optimise/OptimisePanel.h"
 #include "panels/plots/FullMarginRunner.h"
 #include "panels/plots/MarginPlot.h"
 #include "panels/plots/PlotsPanel.h"
 #include "quality/FullLoadMargin.h"
 
+#include <QComboBox>
 #include <QTabWidget>
 #include <QTest>
 #include <cmath>
@@ -24,6 +26,7 @@ private slots:
     void theLineShowsTheFullModelBesideTheLinearOne();
     void aResultOfAnOlderGraspIsNeverShown();
     void thePolarPlotDrawsBothCurves();
+    void theMapAndTheOptimiserSayTheirMarginIsTheLinearModels();
 };
 
 namespace {
@@ -136,6 +139,26 @@ void MarginDisplayTest::thePolarPlotDrawsBothCurves()
                  QStringLiteral("Load margin 0.524 N towards 300° (full model: loses stable equilibrium)\n"
                                 "moments 0.487 N·mm ⟲, 0.487 N·mm ⟳ · linear 2.37 N towards 221°"),
              qPrintable(panel.margin()->titleText()));
+}
+
+void MarginDisplayTest::theMapAndTheOptimiserSayTheirMarginIsTheLinearModels()
+{
+    // Their margin is loadMargin's (the full model is too slow for a map's every point): the
+    // quantity and the objective say which model it is, never "Load margin" alone.
+    GraspDocument doc;
+    loadPaperExample(doc);
+    PlotsPanel plots(&doc);
+    OptimisePanel optimise(&doc);
+    for (QWidget* w : {static_cast<QWidget*>(&plots), static_cast<QWidget*>(&optimise)}) {
+        int found = 0;
+        for (QComboBox* box : w->findChildren<QComboBox*>()) {
+            for (int i = 0; i < box->count(); ++i) {
+                QVERIFY2(box->itemText(i) != QStringLiteral("Load margin"), qPrintable(box->itemText(i)));
+                found += box->itemText(i) == QStringLiteral("Load margin (linear model)") ? 1 : 0;
+            }
+        }
+        QCOMPARE(found, 1);
+    }
 }
 
 QTEST_MAIN(MarginDisplayTest)

@@ -114,7 +114,7 @@ OptimisePanel::OptimisePanel(GraspDocument* document, QWidget* parent)
     layout->addWidget(table_, 1);
 
     objective_->addItem(tr("λ_min (unit-free)"), static_cast<int>(DesignObjective::LambdaMin));
-    objective_->addItem(tr("Load margin"), static_cast<int>(DesignObjective::LoadMargin));
+    objective_->addItem(tr("Load margin (linear model)"), static_cast<int>(DesignObjective::LoadMargin));
     objective_->addItem(tr("ε L1"), static_cast<int>(DesignObjective::EpsilonL1));
     objective_->setToolTip(tr("What is raised. λ_min of D H^fs D, D = diag(1, 1, 1/ρ): rotations as the arc "
                               "at ρ (epsilon's characteristic length), so every entry is in N/m"));

@@ -72,7 +72,7 @@ MapPlot::MapPlot(GraspDocument* document, QWidget* parent)
     quantity_->addItem(tr("λ_min"), static_cast<int>(MapQuantity::LambdaMin));
     quantity_->addItem(tr("λ₂"), static_cast<int>(MapQuantity::Lambda2));
     quantity_->addItem(tr("λ₃"), static_cast<int>(MapQuantity::Lambda3));
-    quantity_->addItem(tr("Load margin"), static_cast<int>(MapQuantity::LoadMargin));
+    quantity_->addItem(tr("Load margin (linear model)"), static_cast<int>(MapQuantity::LoadMargin));
     quantity_->addItem(tr("ε L1"), static_cast<int>(MapQuantity::EpsilonL1));
     quantity_->addItem(tr("Valid"), static_cast<int>(MapQuantity::Valid));
     // Three short rows, as the sweep's, so the Plots dock keeps its height in the right-hand
