@@ -1,6 +1,7 @@
 #include "panels/MarginSummary.h"
 
 #include "model/PartPath.h"
+#include "panels/AnalysisFormat.h"
 #include "panels/plots/FullMarginRunner.h"
 
 #include <QCoreApplication>
@@ -56,7 +57,7 @@ MarginSummary MarginSummary::of(const Analysis& a, const FullMarginRunner& runne
         if (a.verdict == Verdict::Stable) { // stable, yet no margin: the core says why in the tooltip
             s.text =
                 a.immobilised > 0 ? tr("Load margin: none (forces statically indeterminate)") : tr("Load margin: none");
-            s.toolTip = QString::fromStdString(m.why) + QStringLiteral(" ");
+            s.toolTip = AnalysisFormat::roundNumbers(QString::fromStdString(m.why)) + QStringLiteral(" ");
         } else {
             s.text = tr("Load margin: none (the grasp is %1)").arg(QString::fromUtf8(verdictName(a.verdict)));
         }
@@ -72,7 +73,7 @@ MarginSummary MarginSummary::of(const Analysis& a, const FullMarginRunner& runne
     const FullLoadMargin& full = runner.result();
     if (!full.ok) {
         s.text = tr("Load margin: full model not available · linear %1").arg(linear);
-        s.toolTip = QString::fromStdString(full.why) + QStringLiteral(" ") + help;
+        s.toolTip = AnalysisFormat::roundNumbers(QString::fromStdString(full.why)) + QStringLiteral(" ") + help;
         return s;
     }
     const FullMarginDirection& w = full.weakest;
