@@ -12,6 +12,11 @@ namespace prehensile::widgets {
 
 namespace {
 
+/// The farthest a base of the palm plate may lie from the origin, in mm (1000 km): the stroker
+/// and QPainterPath::simplified work in doubles, and a plate 8 mm wide is still 8 mm there. A
+/// base at 9e307 m is infinite in mm, and simplified() crashed on the path built from it.
+constexpr double maxPlateMm = 1.0e9;
+
 double cross(const QPointF& o, const QPointF& a, const QPointF& b)
 {
     return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
@@ -52,8 +57,14 @@ void PalmItem::syncWithModel(const Grasp& grasp)
     std::vector<QPointF> bases;
     double thickest = 0.0;
     for (const Finger& f : grasp.fingers) {
-        // In mm: the path operations below flatten curves with an absolute tolerance.
-        bases.emplace_back(1000.0 * f.base.x, 1000.0 * f.base.y);
+        // In mm: the path operations below flatten curves with an absolute tolerance. A base
+        // farther than the plate can reach (an infinite mm coordinate, or one whose pad width
+        // is lost in its rounding) is left out of the plate: its finger is drawn off the canvas,
+        // the plate of the others where it is.
+        const QPointF base(1000.0 * f.base.x, 1000.0 * f.base.y);
+        if (std::abs(base.x()) <= maxPlateMm && std::abs(base.y()) <= maxPlateMm) {
+            bases.push_back(base);
+        }
         for (const Joint& j : f.joints) {
             thickest = std::max(thickest, j.link.thickness);
         }
