@@ -83,6 +83,9 @@ add_library(prehensile-widgets STATIC
   window/FileController.cpp
   window/EditController.cpp
   window/MainWindow.cpp
+  window/ScreenFit.cpp
+  window/StatusBar.cpp
+  window/UndoToolActions.cpp
   # headers with Q_OBJECT outside the .cpp's directory are found by AUTOMOC through the sources
   document/GraspDocument.h
   document/AutosaveController.h
@@ -98,6 +101,9 @@ add_library(prehensile-widgets STATIC
   window/FileController.h
   window/EditController.h
   window/MainWindow.h
+  window/ScreenFit.h
+  window/StatusBar.h
+  window/UndoToolActions.h
   document/LayoutChecker.h
   canvas/overlays/CanvasOverlay.h
   canvas/overlays/LayoutOverlay.h

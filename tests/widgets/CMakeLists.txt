@@ -1,7 +1,7 @@
 # Widget tests: QTest on the offscreen platform (no display needed).
 set(CMAKE_AUTOMOC ON)
 
-foreach(name CanvasInteractionTest UndoRestoresFileTest PropertiesTest FileRoundTripTest AnalysisViewsTest OutlineEditingTest RecoveryTest RobustnessTest WindowLayoutTest OptimisePanelTest FarGeometryTest)
+foreach(name CanvasInteractionTest UndoRestoresFileTest PropertiesTest FileRoundTripTest AnalysisViewsTest OutlineEditingTest RecoveryTest RobustnessTest WindowLayoutTest OptimisePanelTest FarGeometryTest ShownStateTest)
   add_executable(${name} ${name}.cpp WidgetTestSupport.h)
   target_link_libraries(${name} PRIVATE prehensile-widgets Qt6::Test)
   target_compile_definitions(${name} PRIVATE PREHENSILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -10,6 +10,16 @@ foreach(name CanvasInteractionTest UndoRestoresFileTest PropertiesTest FileRound
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config"
     TIMEOUT 120)
 endforeach()
+
+# The window on four screens side by side (tests/widgets/screens.json), the offscreen platform's
+# configuration.
+add_executable(ScreenLayoutTest ScreenLayoutTest.cpp WidgetTestSupport.h)
+target_link_libraries(ScreenLayoutTest PRIVATE prehensile-widgets Qt6::Test)
+target_compile_definitions(ScreenLayoutTest PRIVATE PREHENSILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME widgets.ScreenLayoutTest COMMAND ScreenLayoutTest)
+set_tests_properties(widgets.ScreenLayoutTest PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/screens.json;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config-screens"
+  TIMEOUT 120)
 
 # The headless script mode: the application run by its shipped example scripts (each must exit
 # 0), and a test of its exit statuses, outputs and messages.

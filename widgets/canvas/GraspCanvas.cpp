@@ -27,6 +27,14 @@ GraspCanvas::GraspCanvas(GraspDocument* document, QWidget* parent)
     setAttribute(Qt::WA_OpaquePaintEvent);
     setMinimumSize(320, 240);
     connect(document_, &GraspDocument::graspChanged, this, &GraspCanvas::syncWithModel);
+    // A hover tooltip is about the grasp it was shown over (a contact's sensitivities, a
+    // finding): a change (the contact deleted) takes it away; the next mouse move shows the new.
+    connect(document_, &GraspDocument::graspChanged, this, [this] {
+        if (toolTipShown_) {
+            QToolTip::hideText();
+            toolTipShown_ = false;
+        }
+    });
     connect(document_, &GraspDocument::analysisChanged, this, qOverload<>(&QWidget::update));
     connect(document_, &GraspDocument::selectionChanged, this, [this] {
         state_.selection = document_->selection();
@@ -326,7 +334,8 @@ QString GraspCanvas::badgeText() const
     const Analysis& a = document_->analysis();
     const LayoutSummary layout = checker_ != nullptr ? summarizeLayout(checker_->findings()) : LayoutSummary{};
     const AnalysisFormat::ShownVerdict shown = AnalysisFormat::shownVerdict(a.verdict, layout);
-    return shown.layoutInvalid ? shown.title.toUpper() : QString::fromUtf8(verdictName(a.verdict)).toUpper();
+    // The banner's words (AnalysisPanel): "NO ANALYSIS" on both, never DEGENERATE on one.
+    return shown.title.toUpper();
 }
 
 void GraspCanvas::paintStatusBadge(QPainter& painter)
@@ -444,6 +453,7 @@ void GraspCanvas::updateHover(const QPointF& px, Qt::KeyboardModifiers modifiers
     } else {
         QToolTip::showText(mapToGlobal(px.toPoint()), tip, this);
     }
+    toolTipShown_ = !tip.isEmpty();
 }
 
 void GraspCanvas::mousePressEvent(QMouseEvent* event)

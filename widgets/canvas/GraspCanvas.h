@@ -97,7 +97,8 @@ private:
     std::unique_ptr<DragTool> drag_;
     bool panning_ = false;
     bool spaceHeld_ = false;
-    bool autoFit_ = true; ///< fit on every resize until the user zooms or pans
+    bool toolTipShown_ = false; ///< a hover tooltip of this canvas is up
+    bool autoFit_ = true;       ///< fit on every resize until the user zooms or pans
     QPointF lastPanPx_;
     QPixmap gridCache_;
     double gridCacheScale_ = 0.0;

@@ -135,7 +135,8 @@ AnalysisPanel::AnalysisPanel(GraspDocument* document, QWidget* parent)
     bannerDetail_->setVisible(false);
     outer->addWidget(bannerDetail_);
 
-    auto* scroll = new QScrollArea;
+    scroll_ = new QScrollArea;
+    auto* scroll = scroll_;
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
     auto* body = new QWidget;
@@ -186,14 +187,15 @@ AnalysisPanel::AnalysisPanel(GraspDocument* document, QWidget* parent)
     eigen_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     eigen_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
     torques_ = makeTable(QStringLiteral("torques"), 0, 0, {}, {});
-    // The eigenvalues first: they decide the verdict, and they are in view without scrolling.
+    // The eigenvalues first, then the stiffness they come from: they decide the verdict, and
+    // the window's default layout keeps them in view without scrolling (heightThroughStiffness).
     numbers->addWidget(heading(tr("Eigenvalues and eigenvectors")));
     numbers->addWidget(eigen_);
-    numbers->addWidget(heading(tr("Wrench G<sup>fs</sup>")));
-    numbers->addWidget(wrench_);
     numbers->addWidget(heading(tr("Grasp stiffness H<sup>fs</sup> &nbsp;<span style='font-weight:normal'>"
                                   "(N/m, N/rad, Nm/rad)</span>")));
     numbers->addWidget(stiffness_);
+    numbers->addWidget(heading(tr("Wrench G<sup>fs</sup>")));
+    numbers->addWidget(wrench_);
     numbers->addWidget(heading(tr("Joint pre-torques τ<sub>a</sub> &nbsp;<span style='font-weight:normal'>"
                                   "(Nm revolute, N prismatic)</span>")));
     numbers->addWidget(torques_);
@@ -204,6 +206,45 @@ AnalysisPanel::AnalysisPanel(GraspDocument* document, QWidget* parent)
 
     connect(document_, &GraspDocument::analysisChanged, this, &AnalysisPanel::showAnalysis);
     showAnalysis();
+}
+
+int AnalysisPanel::heightThroughStiffness(int width) const
+{
+    // The panel's lines above the numbers wrap: their heights at this width, then the tables,
+    // whose heights are fixed (fitHeight).
+    QWidget* body = scroll_->widget();
+    const QMargins m = body->layout()->contentsMargins();
+    const int inner = std::max(width - m.left() - m.right(), 50);
+    const int spacing = std::max(body->layout()->spacing(), 0);
+    int h = banner_->sizeHint().height() + m.top();
+    if (!bannerDetail_->isHidden()) {
+        h += bannerDetail_->heightForWidth(width);
+    }
+    for (QLabel* l : {reason_, quality_, margin_}) {
+        if (!l->isHidden() && !l->text().isEmpty()) {
+            h += l->heightForWidth(inner) + spacing;
+        }
+    }
+    if (numbers_->isHidden()) {
+        return h + problems_->heightForWidth(inner) + m.bottom();
+    }
+    // Down to the stiffness table's bottom edge, in the numbers' own layout.
+    QLayout* numbers = numbers_->layout();
+    for (int i = 0; i < numbers->count(); ++i) {
+        QWidget* w = numbers->itemAt(i)->widget();
+        if (w == nullptr) {
+            continue;
+        }
+        const bool fixed = w->minimumHeight() > 0 && w->minimumHeight() == w->maximumHeight();
+        h += (fixed                    ? w->minimumHeight()
+              : w->hasHeightForWidth() ? w->heightForWidth(inner)
+                                       : w->sizeHint().height()) +
+             numbers->spacing();
+        if (w == stiffness_) {
+            break;
+        }
+    }
+    return h + m.bottom();
 }
 
 QString AnalysisPanel::bannerText() const

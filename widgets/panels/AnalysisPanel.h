@@ -7,6 +7,7 @@
 #include <optional>
 
 class QLabel;
+class QScrollArea;
 class QTableWidget;
 
 namespace prehensile::widgets {
@@ -26,6 +27,9 @@ public:
     QTableWidget* stiffnessTable() const { return stiffness_; }
     QTableWidget* eigenTable() const { return eigen_; }
     QTableWidget* torqueTable() const { return torques_; }
+    /// The height the panel needs, at this width, to show the verdict, the lines beneath it,
+    /// the three eigenvalues and H^fs without scrolling (the window's default layout gives it).
+    int heightThroughStiffness(int width) const;
     QString bannerText() const;
     /// The small line beneath the banner: the mechanical verdict when the layout is invalid.
     QString bannerDetailText() const;
@@ -60,6 +64,7 @@ private:
     QLabel* margin_;
     QString marginHelp_;
     QWidget* numbers_;
+    QScrollArea* scroll_ = nullptr;
     QTableWidget* wrench_;
     QTableWidget* stiffness_;
     QTableWidget* eigen_;

@@ -74,6 +74,7 @@ ChecksPanel::ChecksPanel(GraspDocument* document, LayoutChecker* checker, QWidge
     list_->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     list_->header()->setStretchLastSection(true);
     layout->addWidget(list_, 1);
+    layout->addStretch(0); // the summary at the top when the list is hidden
     coalesce_ = new QTimer(this);
     coalesce_->setSingleShot(true);
     coalesce_->setInterval(coalesceMs);
@@ -187,6 +188,8 @@ void ChecksPanel::rebuild()
         }
         item->setToolTip(0, parts.join(QStringLiteral(", ")));
     }
+    // An empty list takes no room: the dock's height goes to the views beside it.
+    list_->setVisible(!findings.empty());
     if (findings.empty()) {
         summary_->setText(tr("<span style='color:%1'><b>✓ Layout clean</b></span> — no penetration, overlap, "
                              "gap or normal mismatch.")

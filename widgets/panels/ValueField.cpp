@@ -10,6 +10,8 @@
 #include <QMouseEvent>
 #include <QSignalBlocker>
 #include <QSlider>
+#include <QStyle>
+#include <QStyleOptionSpinBox>
 #include <algorithm>
 #include <cmath>
 
@@ -124,6 +126,19 @@ void ValueField::setSpec(const FieldSpec& spec)
     spin_->setRange(spec.minimum, spec.maximum);
     spin_->setSingleStep(spec.step);
     spin_->setSuffix(spec.unit.isEmpty() ? QString() : QStringLiteral(" ") + spec.unit);
+    // Wide enough for a value of two digits and its unit ("10.0000 Nm/rad"): the 96 px of
+    // every field cut "Nm/rad" to "Nm/ra". A longer value scrolls in its field.
+    const QString longest = spin_->textFromValue(10.0) + spin_->suffix();
+    QStyleOptionSpinBox option;
+    option.initFrom(spin_);
+    option.frame = spin_->hasFrame();
+    option.buttonSymbols = spin_->buttonSymbols();
+    option.subControls = QStyle::SC_All;
+    option.rect = QRect(0, 0, 200, spin_->sizeHint().height());
+    const int edit =
+        spin_->style()->subControlRect(QStyle::CC_SpinBox, &option, QStyle::SC_SpinBoxEditField, spin_).width();
+    const int chrome = option.rect.width() - edit; // the buttons and the frame
+    spin_->setMinimumWidth(std::max(96, spin_->fontMetrics().horizontalAdvance(longest) + chrome + 4));
     slider_->setVisible(spec.scale != SliderScale::None);
     updating_ = false;
     setValue(si);

@@ -22,6 +22,7 @@
 #include <QDockWidget>
 #include <QMainWindow>
 #include <QMenu>
+#include <QScrollArea>
 #include <QSplitter>
 #include <QVBoxLayout>
 
@@ -120,7 +121,16 @@ QDockWidget* AnalysisViews::addDock(QWidget* content, const QString& title, cons
 {
     auto* d = new QDockWidget(title, window_);
     d->setObjectName(name);
-    d->setWidget(content);
+    // In a scroll area: a dock's minimum size is not its content's (the Optimise panel's 480 px
+    // held the whole dock column, and the window, taller than a 800 px screen), and a content
+    // that grows (a longer status line, a row more) scrolls inside the dock instead of growing it
+    // under the mouse.
+    auto* scroll = new QScrollArea;
+    scroll->setObjectName(name + QStringLiteral("Scroll"));
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidget(content);
+    d->setWidget(scroll);
     window_->addDockWidget(static_cast<Qt::DockWidgetArea>(area), d);
     if (viewMenu_ != nullptr) {
         viewMenu_->addAction(d->toggleViewAction());

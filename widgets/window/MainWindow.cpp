@@ -14,6 +14,9 @@
 #include "window/AppTheme.h"
 #include "window/EditController.h"
 #include "window/FileController.h"
+#include "window/ScreenFit.h"
+#include "window/StatusBar.h"
+#include "window/UndoToolActions.h"
 
 #include <QAction>
 #include <QApplication>
@@ -27,9 +30,11 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
 #include <QUndoView>
@@ -58,6 +63,7 @@ MainWindow::MainWindow()
       edits_(std::make_unique<EditController>(document_.get()))
 {
     setObjectName(QStringLiteral("MainWindow"));
+    setStatusBar(new StatusBar(this));
     canvas_ = new GraspCanvas(document_.get(), this);
     setCentralWidget(canvas_);
     createActions();
@@ -115,7 +121,7 @@ MainWindow::MainWindow()
     connect(document_.get(), &GraspDocument::structureChanged, this, &MainWindow::updateActions);
     connect(document_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateActions);
 
-    resize(1400, 880);
+    fitToScreen();
     arrangeDocks();
     readSettings();
     rebuildRecentMenu();
@@ -165,6 +171,7 @@ void MainWindow::createActions()
     redoAction_ = document_->undoStack()->createRedoAction(this, tr("&Redo"));
     redoAction_->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
     redoAction_->setIcon(s->standardIcon(QStyle::SP_ArrowForward));
+    undoTools_ = new UndoToolActions(undoAction_, redoAction_, this);
     addFingerAction_ = make(tr("Add &Finger"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F));
     addJointAction_ = make(tr("Add &Joint"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_J));
     addContactAction_ = make(tr("Add &Contact"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C));
@@ -185,7 +192,10 @@ void MainWindow::createActions()
     darkAction_->setCheckable(true);
     resetLayoutAction_ = make(tr("&Reset Layout"), {});
     resetLayoutAction_->setObjectName(QStringLiteral("resetLayoutAction"));
-    connect(resetLayoutAction_, &QAction::triggered, this, &MainWindow::arrangeDocks);
+    connect(resetLayoutAction_, &QAction::triggered, this, [this] {
+        fitToScreen();
+        arrangeDocks();
+    });
     aboutAction_ = make(tr("&About Prehensile"), {});
     for (QAction* a : {addFingerAction_, addJointAction_, addContactAction_, removeAction_, fitAction_, zoomInAction_,
                        zoomOutAction_}) {
@@ -270,8 +280,8 @@ void MainWindow::createMenus()
     bar->addAction(openAction_);
     bar->addAction(saveAction_);
     bar->addSeparator();
-    bar->addAction(undoAction_);
-    bar->addAction(redoAction_);
+    bar->addAction(undoTools_->undo());
+    bar->addAction(undoTools_->redo());
     bar->addSeparator();
     bar->addAction(addFingerAction_);
     bar->addAction(addJointAction_);
@@ -337,16 +347,47 @@ void MainWindow::arrangeDocks()
     tabifyDockWidget(plots, optimise);
     historyDock_->raise();
     checks->raise();
+    const QSize before = size();
     if (layout() != nullptr) {
         layout()->activate();
     }
     const int w = width();
     const int h = std::max(canvas_->height(), 300); // the height of the dock columns
-    const int left = std::clamp(static_cast<int>(0.25 * w), 320, 380);
-    const int right = std::clamp(static_cast<int>(0.29 * w), 370, 500);
+    const int left = std::clamp(static_cast<int>(0.25 * w), 340, 380);
+    const int right = std::clamp(static_cast<int>(0.29 * w), 426, 500);
     resizeDocks({propertiesDock_, analysisDock_}, {left, right}, Qt::Horizontal);
     resizeDocks({propertiesDock_, historyDock_}, {h * 3 / 5, h * 2 / 5}, Qt::Vertical);
-    resizeDocks({analysisDock_, checks}, {h / 2, h / 2}, Qt::Vertical);
+    // The Analysis dock as high as its verdict, eigenvalues and H^fs need (they are in view
+    // without scrolling), the tabs beneath at least a third of the column; the rest to the tabs.
+    const int title = analysisDock_->height() - analysisDock_->widget()->height();
+    const int analysis = std::min(analysis_->heightThroughStiffness(right) + std::max(title, 0) + 4, h * 2 / 3);
+    resizeDocks({analysisDock_, checks}, {std::max(analysis, h / 2), h - std::max(analysis, h / 2)}, Qt::Vertical);
+    if (size() != before && isVisible()) {
+        resize(before); // arranging the docks never grows the window past its screen
+    }
+}
+
+void MainWindow::fitToScreen(const QRect& available)
+{
+    QRect area = available;
+    if (area.isEmpty()) {
+        const QScreen* on = screen() != nullptr ? screen() : QGuiApplication::primaryScreen();
+        if (on == nullptr) {
+            return;
+        }
+        area = on->availableGeometry();
+    }
+    // The frame is the window manager's; known once the window is shown (none offscreen).
+    const QRect frame = frameGeometry();
+    const QRect inside = geometry();
+    const QMargins margins = isVisible() ? QMargins(inside.left() - frame.left(), inside.top() - frame.top(),
+                                                    frame.right() - inside.right(), frame.bottom() - inside.bottom())
+                                         : QMargins();
+    if (layout() != nullptr) {
+        layout()->activate();
+    }
+    setGeometry(fitWindowToScreen(preferredSize, minimumSizeHint(), area, margins));
+    fittedSize_ = size();
 }
 
 void MainWindow::showEvent(QShowEvent* event)
@@ -355,6 +396,18 @@ void MainWindow::showEvent(QShowEvent* event)
     if (!docksPlaced_) {
         docksPlaced_ = true;
         arrangeDocks(); // for the size the window is shown at
+    }
+    if (!geometryPlaced_) {
+        geometryPlaced_ = true;
+        // The first start: with the window manager's frame known, the window fits the screen
+        // (the size set before showing it had no frame to count), unless it was sized since.
+        QTimer::singleShot(0, this, [this] {
+            const QScreen* on = screen();
+            if (on != nullptr && size() == fittedSize_ && !on->availableGeometry().contains(frameGeometry())) {
+                fitToScreen();
+                arrangeDocks();
+            }
+        });
     }
 }
 
@@ -471,7 +524,8 @@ void MainWindow::setDarkTheme(bool dark)
 void MainWindow::readSettings()
 {
     QSettings settings;
-    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    // A remembered geometry (Qt moves it onto a screen that has room); else the first start's.
+    geometryPlaced_ = restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
     // A saved arrangement of this layout's version; else the default, placed at the first show.
     docksPlaced_ = restoreState(settings.value(QStringLiteral("window/state")).toByteArray(), dockStateVersion);
     setDarkTheme(settings.value(QStringLiteral("window/dark"), false).toBool());

@@ -19,6 +19,7 @@ class FileController;
 class GraspCanvas;
 class GraspDocument;
 class PropertiesPanel;
+class UndoToolActions;
 
 /// The editor window: the canvas in the middle; docks for Properties, Analysis and the undo
 /// History (their layout remembered with QSettings); menus File, Edit, View, Help; a toolbar; a
@@ -61,8 +62,15 @@ public:
     /// Null before startRecovery().
     AutosaveController* autosave() const { return autosave_.get(); }
 
-    /// The default arrangement of the docks for the window's size (View > Reset Layout).
+    /// The default arrangement of the docks for the window's size (View > Reset Layout); it
+    /// never changes the window's size.
     void arrangeDocks();
+    /// Sizes and places the window for the first start and View > Reset Layout: the preferred
+    /// size where the screen has room, else the area `available` (default: the window's screen's
+    /// availableGeometry), frame included (fitWindowToScreen).
+    void fitToScreen(const QRect& available = {});
+    /// The window's size where the screen has room for it.
+    static constexpr QSize preferredSize{1680, 1050};
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -96,8 +104,10 @@ private:
     QDockWidget* analysisDock_ = nullptr;
     QDockWidget* historyDock_ = nullptr;
     /// Version of the saved dock arrangement: a state saved by an older layout is not restored.
-    static constexpr int dockStateVersion = 3;
-    bool docksPlaced_ = false; ///< restored from the settings, or arranged at the first show
+    static constexpr int dockStateVersion = 4;
+    bool docksPlaced_ = false;    ///< restored from the settings, or arranged at the first show
+    bool geometryPlaced_ = false; ///< restored from the settings, or fitted at the first show
+    QSize fittedSize_;            ///< the size fitToScreen() gave
     QMenu* recentMenu_ = nullptr;
     QMenu* exampleMenu_ = nullptr;
     QLabel* cursorLabel_ = nullptr;
@@ -114,6 +124,7 @@ private:
     QAction* quitAction_ = nullptr;
     QAction* undoAction_ = nullptr;
     QAction* redoAction_ = nullptr;
+    UndoToolActions* undoTools_ = nullptr;
     QAction* addFingerAction_ = nullptr;
     QAction* addJointAction_ = nullptr;
     QAction* addContactAction_ = nullptr;
