@@ -15,12 +15,21 @@ namespace prehensile {
 
 namespace {
 
-using Migration = Json (*)(Json);
+/// A migration lifts a document by one version; `original` is the version the file was written
+/// in, which a refusal names (a version 1 file with a version 5 key is not "version 4").
+using Migration = Json (*)(Json, int original);
+
+/// "format version 1 has no contact_model (it came with version 5)".
+std::string notInVersion(int original, const std::string& what, int since, const char* came = "it came")
+{
+    return "format version " + std::to_string(original) + " has no " + what + " (" + came + " with version " +
+           std::to_string(since) + ")";
+}
 
 /// Version 2 adds the optional per-joint key `closing_direction`; a version 1 document has none,
 /// so every joint keeps the default closing direction and nothing else changes. A version 1
 /// document that has the key was not written by a version 1 writer: it is refused.
-Json migrate1To2(Json document)
+Json migrate1To2(Json document, int original)
 {
     const Json* fingers = document.is_object() && document.contains("fingers") ? &document["fingers"] : nullptr;
     if (fingers == nullptr || !fingers->is_array()) {
@@ -35,7 +44,7 @@ Json migrate1To2(Json document)
             const Json& joint = finger["joints"][j];
             if (joint.is_object() && joint.contains("closing_direction")) {
                 throw FieldError(jointPath(static_cast<int>(f), static_cast<int>(j)) + ".closing_direction",
-                                 "format version 1 has no closing_direction (it came with version 2)");
+                                 notInVersion(original, "closing_direction", 2));
             }
         }
     }
@@ -72,14 +81,13 @@ template <class Visit> void forEachContact(const Json& document, const Visit& vi
 }
 
 /// Throws for the first contact (of a base or a link) that has one of `keys`: a document of
-/// version `version` cannot have them, they came with version + 1.
-void refuseContactKeys(const Json& document, std::initializer_list<const char*> keys, int version)
+/// version `original` cannot have them, they came with version `since`.
+void refuseContactKeys(const Json& document, std::initializer_list<const char*> keys, int original, int since)
 {
     forEachContact(document, [&](const Json& contact, const std::string& path) {
         for (const char* key : keys) {
             if (contact.contains(key)) {
-                throw FieldError(path + "." + key, "format version " + std::to_string(version) + " has no " + key +
-                                                       " (it came with version " + std::to_string(version + 1) + ")");
+                throw FieldError(path + "." + key, notInVersion(original, key, since));
             }
         }
     });
@@ -87,28 +95,28 @@ void refuseContactKeys(const Json& document, std::initializer_list<const char*> 
 
 /// Version 3 adds the optional per-contact key `friction`; a version 2 document has none, so every
 /// contact is frictionless as before. A version 2 document that has the key is refused.
-Json migrate2To3(Json document)
+Json migrate2To3(Json document, int original)
 {
-    refuseContactKeys(document, {"friction"}, 2);
+    refuseContactKeys(document, {"friction"}, original, 3);
     return document;
 }
 
 /// Version 4 adds the loads: the object's optional `mass`, `centre_of_mass` and `external_wrench`
 /// and the top-level `gravity`. A version 3 document has none, so it carries no load as before; one
 /// that has any of the keys is refused.
-Json migrate3To4(Json document)
+Json migrate3To4(Json document, int original)
 {
     if (!document.is_object()) {
         return document;
     }
     if (document.contains("gravity")) {
-        throw FieldError("gravity", "format version 3 has no gravity (it came with version 4)");
+        throw FieldError("gravity", notInVersion(original, "gravity", 4));
     }
     if (document.contains("object") && document["object"].is_object()) {
         static const std::array<std::string, 3> keys{"mass", "centre_of_mass", "external_wrench"};
         for (const std::string& key : keys) {
             if (document["object"].contains(key)) {
-                throw FieldError("object." + key, "format version 3 has no " + key + " (it came with version 4)");
+                throw FieldError("object." + key, notInVersion(original, key, 4));
             }
         }
     }
@@ -118,15 +126,15 @@ Json migrate3To4(Json document)
 /// Version 5 adds the optional per-contact keys `contact_model` (sliding, the paper's model and the
 /// default, rolling or sticking) and `tangential_force`; a version 4 document has neither, so every
 /// contact slides as before. One that has either is refused.
-Json migrate4To5(Json document)
+Json migrate4To5(Json document, int original)
 {
-    refuseContactKeys(document, {"contact_model", "tangential_force"}, 4);
+    refuseContactKeys(document, {"contact_model", "tangential_force"}, original, 5);
     return document;
 }
 
 /// Version 6 lets an axis of `surface_stiffness` be "rigid"; a version 5 document has numbers
 /// only, so it reads as before. One with "rigid" is refused.
-Json migrate5To6(Json document)
+Json migrate5To6(Json document, int original)
 {
     forEachContact(document, [&](const Json& contact, const std::string& path) {
         if (!contact.contains("surface_stiffness") || !contact["surface_stiffness"].is_object()) {
@@ -136,7 +144,7 @@ Json migrate5To6(Json document)
             const Json& s = contact["surface_stiffness"];
             if (s.contains(axis) && s[axis].is_string() && s[axis].get_ref<const std::string&>() == "rigid") {
                 throw FieldError(path + ".surface_stiffness." + axis,
-                                 "format version 5 has no rigid surfaces (they came with version 6)");
+                                 notInVersion(original, "rigid surfaces", 6, "they came"));
             }
         }
     });
@@ -193,7 +201,8 @@ Json migrate(Json document, int fromVersion)
         throw std::invalid_argument("migrate: no migration from format version " + std::to_string(fromVersion));
     }
     for (int version = fromVersion; version < projectFormatVersion; ++version) {
-        document = migrations[static_cast<std::size_t>(version - oldestProjectFormatVersion)](std::move(document));
+        document = migrations[static_cast<std::size_t>(version - oldestProjectFormatVersion)](std::move(document),
+                                                                                              fromVersion);
     }
     document["version"] = projectFormatVersion;
     return document;

@@ -3,6 +3,7 @@ add_executable(prehensile-core-tests
   AnalyzeIntoTest.cpp
   CondensedSolveTest.cpp
   ProjectFileTest.cpp
+  ProjectMigrationTest.cpp
   OutlineGeometryTest.cpp
   LayoutCheckTest.cpp
   OutlineContactsTest.cpp
