@@ -27,9 +27,8 @@ std::optional<Grasp> loadForCommand(const std::string& path, RunState& state)
 {
     LoadResult r = loadProjectFile(path);
     if (!r.ok()) {
-        // File-level messages ("cannot open \"x\": ...") already name the file.
-        const bool namesFile = r.error.message.find("\"" + path + "\"") != std::string::npos;
-        std::cerr << "prehensile-cli: " << (namesFile ? "" : path + ": ") << r.error.message << "\n";
+        // The loader's message names the file ("cannot open \"x\": ...", "x: line 4, column 10: ...").
+        std::cerr << "prehensile-cli: " << r.error.message << "\n";
         state.exitCode = BadInput;
         return std::nullopt;
     }

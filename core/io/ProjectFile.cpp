@@ -391,7 +391,13 @@ LoadResult loadProjectFile(const std::string& filePath)
     if (std::ferror(file.get())) {
         return failure("cannot read " + quoted + ": " + std::generic_category().message(errno));
     }
-    return parseProject(text);
+    // The file's name leads every message of its text too ("hand.grasp.json: line 26, column 21:
+    // JSON syntax error: ..."), so whoever shows it (the CLI, the editor, Python) names the file.
+    LoadResult r = parseProject(text);
+    if (!r.ok()) {
+        r.error.message = filePath + ": " + r.error.message;
+    }
+    return r;
 }
 
 SafeWriteResult saveProjectFile(const std::string& filePath, const Grasp& grasp)

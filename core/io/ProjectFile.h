@@ -45,7 +45,10 @@ struct LoadResult {
 /// A contact with kappa_o_from_outline takes kappa_o from the outline (a note when it differs).
 LoadResult parseProject(const std::string& text);
 
-/// Reads and parses a file; file-level errors (missing, unreadable, too large) name the file.
+/// Reads and parses a file. Every message names the file: file-level errors (missing, unreadable,
+/// too large) as `cannot open "x.json": ...`, errors in its text as parseProject's message after
+/// the file's path and a colon (`x.json: line 4, column 10: JSON syntax error: ...`); the error's
+/// `path` is the field's, as parseProject's.
 LoadResult loadProjectFile(const std::string& filePath);
 
 /// The canonical text of a project: stable key order, 2-space indent, numbers that read back

@@ -592,6 +592,12 @@ std::string badFilePath(const std::string& name)
     return sourcePath("tests/data/bad/" + name);
 }
 
+std::string readText(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 TEST(ProjectFileBadFiles, EachIsRejectedWithItsMessage)
 {
     for (const BadFile& bad : badFiles) {
@@ -599,7 +605,9 @@ TEST(ProjectFileBadFiles, EachIsRejectedWithItsMessage)
         ASSERT_TRUE(std::filesystem::is_regular_file(badFilePath(bad.file)));
         const LoadResult r = loadProjectFile(badFilePath(bad.file));
         EXPECT_FALSE(r.grasp.has_value()); // never half-loaded
-        EXPECT_EQ(r.error.message, bad.message);
+        // The file's message, after the file's name (the CLI and the editor show it as it is).
+        EXPECT_EQ(r.error.message, badFilePath(bad.file) + ": " + bad.message);
+        EXPECT_EQ(parseProject(readText(badFilePath(bad.file))).error.message, bad.message);
         EXPECT_EQ(r.error.path, bad.path);
     }
 }
