@@ -13,6 +13,8 @@ add_executable(prehensile-cli
   cli/BatchCommand.cpp
   cli/ModeEnergyCommand.cpp
   cli/MarginCommand.cpp
+  cli/LineReader.cpp
+  cli/StandardOutput.cpp
 )
 target_link_libraries(prehensile-cli PRIVATE prehensile-core CLI11::CLI11)
 install(TARGETS prehensile-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -6,7 +6,6 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -51,10 +50,11 @@ void addBalanceCommand(CLI::App& app, RunState& state)
         }
         for (std::size_t c = 0; c < b.contacts.size(); ++c) {
             const ContactRef& r = b.contacts[c];
-            std::printf("%s.normal_force = %.9g N\n", contactPath(r.finger, r.joint, r.contact).c_str(),
-                        b.forces(static_cast<Eigen::Index>(c)));
+            std::cout << formatted("%s.normal_force = %.9g N\n", contactPath(r.finger, r.joint, r.contact).c_str(),
+                                   b.forces(static_cast<Eigen::Index>(c)));
         }
-        std::printf("residual G^fs = (%.3g N, %.3g N, %.3g Nm)\n", b.residual.x(), b.residual.y(), b.residual.z());
+        std::cout << formatted("residual G^fs = (%.3g N, %.3g N, %.3g Nm)\n", b.residual.x(), b.residual.y(),
+                               b.residual.z());
     });
 }
 

@@ -1,5 +1,6 @@
 // prehensile-cli batch: many projects in one process, one per line of a JSON Lines file.
 #include "Commands.h"
+#include "LineReader.h"
 
 #include "io/AnalysisJson.h"
 #include "io/ProjectFile.h"
@@ -11,21 +12,25 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <fcntl.h>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sys/stat.h>
 #include <thread>
+#include <unistd.h>
 #include <vector>
 
 namespace prehensile::cli {
 
 namespace {
 
-/// Lines read, analysed in parallel and written in order at a time: bounded memory whatever the
-/// file's length.
+/// Lines read, analysed in parallel and written in order at a time: at most blockLines lines, and
+/// no more than blockBytes of them held (a block of 2048 lines of 4 MiB would be 8 GiB), so memory
+/// stays bounded whatever the file's length and the lines' lengths.
 constexpr std::size_t blockLines = 2048;
+constexpr std::size_t blockBytes = std::size_t{64} << 20;
 
 struct Shard {
     long index = 1; ///< 1 to count
@@ -49,39 +54,11 @@ std::optional<Shard> parseShard(const std::string& word)
 
 struct Line {
     std::size_t number = 0; ///< 1-based, in the whole file
-    std::string text;       ///< the line, or its first maxProjectFileBytes + 1 bytes if it is longer
+    std::string text;       ///< the line; empty if it is longer than a project may be
     std::size_t bytes = 0;  ///< the line's whole length (without its newline)
     std::string out;
     int exitCode = Success;
 };
-
-/// Reads the next line (without its newline) into text, keeping at most keep bytes of it: a
-/// longer line is read to its end but not held, so that a line of gigabytes without a newline
-/// costs no memory before it is refused. bytes: the line's whole length. False at the end of the
-/// input with nothing read.
-bool readLine(std::istream& in, std::string& text, std::size_t keep, std::size_t& bytes)
-{
-    text.clear();
-    bytes = 0;
-    std::streambuf* buffer = in.rdbuf();
-    bool any = false;
-    for (;;) {
-        const std::streambuf::int_type c = buffer->sbumpc();
-        if (std::streambuf::traits_type::eq_int_type(c, std::streambuf::traits_type::eof())) {
-            in.setstate(std::ios::eofbit);
-            return any;
-        }
-        any = true;
-        const char ch = std::streambuf::traits_type::to_char_type(c);
-        if (ch == '\n') {
-            return true;
-        }
-        if (bytes < keep) {
-            text.push_back(ch);
-        }
-        ++bytes;
-    }
-}
 
 /// The result line of one project line: its analysis as `analyze --format json` writes it,
 /// compact, with "line" first; or the error, naming the field.
@@ -110,6 +87,26 @@ void analyseLine(Line& line, bool sensitivities)
     const std::string json = analysisToJson(a, *r.grasp, -1);
     line.out = head + json.substr(1); // json is "{...}\n"
     line.exitCode = a.valid() ? Success : Degenerate;
+}
+
+/// "14 projects analysed", or "100000 projects: 89995 analysed (5 degenerate), 10000 could not be
+/// read": every project counted once, the degenerate ones among those analysed.
+std::string batchSummary(std::size_t projects, std::size_t failed, std::size_t degenerate)
+{
+    const auto count = [](std::size_t n, const char* word) {
+        return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
+    };
+    if (failed == 0 && degenerate == 0) {
+        return count(projects, "project") + " analysed";
+    }
+    std::string text = count(projects, "project") + ": " + std::to_string(projects - failed) + " analysed";
+    if (degenerate > 0) {
+        text += " (" + std::to_string(degenerate) + " degenerate)";
+    }
+    if (failed > 0) {
+        text += ", " + std::to_string(failed) + " could not be read";
+    }
+    return text;
 }
 
 } // namespace
@@ -143,31 +140,37 @@ void addBatchCommand(CLI::App& app, RunState& state)
             return;
         }
         const bool fromStdin = options->input == "-";
-        std::ifstream file;
+        const std::string inputName = fromStdin ? "standard input" : "\"" + options->input + "\"";
+        int fd = STDIN_FILENO;
         if (!fromStdin) {
+            fd = ::open(options->input.c_str(), O_RDONLY | O_CLOEXEC);
+            if (fd < 0) {
+                std::cerr << "prehensile-cli: cannot open " << inputName << ": " << std::strerror(errno) << "\n";
+                state.exitCode = BadInput;
+                return;
+            }
+        }
+        const std::unique_ptr<int, void (*)(int*)> closeInput(fromStdin ? nullptr : &fd, [](int* f) { ::close(*f); });
+        // A folder (given by name, or as standard input: batch - < /tmp) holds no lines: reading it
+        // fails, and it must not pass for an empty file.
+        if (struct stat st{}; ::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+            std::cerr << "prehensile-cli: cannot " << (fromStdin ? "read " : "open ") << inputName
+                      << ": it is a folder\n";
+            state.exitCode = BadInput;
+            return;
+        }
+        if (!fromStdin && !options->output.empty()) {
             std::error_code ec;
-            if (std::filesystem::is_directory(options->input, ec)) {
-                std::cerr << "prehensile-cli: cannot open \"" << options->input << "\": it is a folder\n";
-                state.exitCode = BadInput;
-                return;
-            }
-            file.open(options->input, std::ios::binary);
-            if (!file) {
-                std::cerr << "prehensile-cli: cannot open \"" << options->input << "\": " << std::strerror(errno)
-                          << "\n";
-                state.exitCode = BadInput;
-                return;
-            }
-            if (!options->output.empty() && std::filesystem::equivalent(options->input, options->output, ec)) {
+            if (std::filesystem::equivalent(options->input, options->output, ec)) {
                 std::cerr << "prehensile-cli: -o: " << options->output
                           << " is the input file; the results would overwrite the projects\n";
                 state.exitCode = BadInput;
                 return;
             }
         }
-        std::istream& in = fromStdin ? std::cin : file;
         SafeFileStream out;
-        if (!options->output.empty()) {
+        const bool toStdout = options->output.empty();
+        if (!toStdout) {
             if (const SafeWriteResult opened = out.open(options->output); !opened.ok()) {
                 std::cerr << "prehensile-cli: " << opened.error << "\n";
                 state.exitCode = WriteFailed;
@@ -177,15 +180,18 @@ void addBatchCommand(CLI::App& app, RunState& state)
         const int threads = options->threads > 0 ? options->threads
                                                  : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
         std::size_t number = 0;
-        std::size_t analysed = 0;
+        std::size_t projects = 0;
         std::size_t failed = 0;
         std::size_t degenerate = 0;
         std::vector<Line> block;
+        std::size_t held = 0; // bytes of the block's lines
+        // Analyses the block and writes its results in order; false once a write has failed.
         const auto flush = [&]() -> bool {
             std::atomic<std::size_t> next{0};
             const auto work = [&]() {
                 for (std::size_t k = next.fetch_add(1); k < block.size(); k = next.fetch_add(1)) {
                     analyseLine(block[k], !options->noSensitivities);
+                    block[k].text = std::string(); // the project is done with
                 }
             };
             std::vector<std::thread> pool;
@@ -198,21 +204,24 @@ void addBatchCommand(CLI::App& app, RunState& state)
                 t.join();
             }
             for (const Line& line : block) {
-                ++analysed;
+                ++projects;
                 failed += line.exitCode == BadInput ? 1 : 0;
                 degenerate += line.exitCode == Degenerate ? 1 : 0;
-                if (options->output.empty()) {
+                if (toStdout) {
                     std::cout << line.out;
                 } else if (!out.write(line.out)) {
                     return false;
                 }
             }
             block.clear();
-            return true;
+            held = 0;
+            return toStdout ? standardOutputWritten(state) : true;
         };
+        LineReader reader(fd, maxProjectFileBytes);
         std::string text;
         std::size_t bytes = 0;
-        while (readLine(in, text, maxProjectFileBytes + 1, bytes)) {
+        bool writing = true;
+        while (writing && reader.next(text, bytes)) {
             ++number;
             if (static_cast<long>((number - 1) % static_cast<std::size_t>(shard->count)) != shard->index - 1) {
                 continue;
@@ -220,36 +229,35 @@ void addBatchCommand(CLI::App& app, RunState& state)
             if (bytes <= maxProjectFileBytes && text.find_first_not_of(" \t\r") == std::string::npos) {
                 continue; // a blank line is no project
             }
+            held += text.capacity();
             block.push_back({number, std::move(text), bytes, {}, Success});
             text = std::string();
-            if (block.size() == blockLines && !flush()) {
-                break;
+            if (block.size() == blockLines || held >= blockBytes) {
+                writing = flush();
             }
         }
-        if (in.bad()) {
-            std::cerr << "prehensile-cli: cannot read \"" << options->input << "\": " << std::strerror(errno) << "\n";
+        if (!reader.error().empty()) {
+            std::cerr << "prehensile-cli: cannot read " << inputName << ": " << reader.error() << "\n";
             state.exitCode = BadInput;
             return; // the stream's destructor removes the half-written temporary file
         }
-        if (out.error().empty()) {
-            flush(); // a failed write shows in out.error()
+        if (writing) {
+            writing = flush(); // a failed write shows in out.error(), or in standard output's check
         }
-        if (!options->output.empty()) {
+        if (toStdout && !writing) {
+            return; // the reason is on stderr, the exit status 3
+        }
+        if (!toStdout) {
             const SafeWriteResult committed = out.error().empty() ? out.commit() : SafeWriteResult{out.error()};
             if (!committed.ok()) {
                 std::cerr << "prehensile-cli: " << committed.error << "\n";
                 state.exitCode = WriteFailed;
                 return;
             }
-        } else {
-            std::cout.flush();
         }
-        std::cerr << "prehensile-cli: " << analysed << " project" << (analysed == 1 ? "" : "s") << " analysed";
+        std::cerr << "prehensile-cli: " << batchSummary(projects, failed, degenerate);
         if (shard->count > 1) {
             std::cerr << " (shard " << shard->index << "/" << shard->count << " of " << number << " lines)";
-        }
-        if (failed > 0 || degenerate > 0) {
-            std::cerr << ": " << failed << " could not be read, " << degenerate << " degenerate";
         }
         std::cerr << "\n";
         state.exitCode = failed > 0 ? BadInput : degenerate > 0 ? Degenerate : Success;

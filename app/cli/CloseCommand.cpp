@@ -6,7 +6,6 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <numbers>
@@ -65,13 +64,13 @@ void addCloseCommand(CLI::App& app, RunState& state)
                 r.grasp->fingers[static_cast<std::size_t>(j.finger)].joints[static_cast<std::size_t>(j.joint)];
             const bool revolute = joint.type == JointType::Revolute;
             const double unit = revolute ? 180.0 / std::numbers::pi : 1000.0;
-            std::printf("%s.q0 = %.9g %s (%+.6g %s%s)\n", jointPath(j.finger, j.joint).c_str(), j.to * unit,
-                        revolute ? "deg" : "mm", (j.to - j.from) * unit, revolute ? "deg" : "mm",
-                        j.touched ? "" : ", no touch");
+            std::cout << formatted("%s.q0 = %.9g %s (%+.6g %s%s)\n", jointPath(j.finger, j.joint).c_str(), j.to * unit,
+                                   revolute ? "deg" : "mm", (j.to - j.from) * unit, revolute ? "deg" : "mm",
+                                   j.touched ? "" : ", no touch");
         }
         if (r.createdContacts > 0) {
-            std::printf("%d contact%s created where links touch\n", r.createdContacts,
-                        r.createdContacts == 1 ? "" : "s");
+            std::cout << formatted("%d contact%s created where links touch\n", r.createdContacts,
+                                   r.createdContacts == 1 ? "" : "s");
         }
     });
 }

@@ -12,12 +12,28 @@ class App;
 namespace prehensile::cli {
 
 /// Exit codes of prehensile-cli.
-enum ExitCode : int { Success = 0, Degenerate = 1, BadInput = 2, WriteFailed = 3 };
+/// Exit codes of prehensile-cli (docs/cli.md). Interrupted: stopped by Ctrl-C (128 + SIGINT, as
+/// a shell reports it).
+enum ExitCode : int { Success = 0, Degenerate = 1, BadInput = 2, WriteFailed = 3, Interrupted = 130 };
 
-/// Shared state of one run: the exit code the chosen subcommand sets.
+class StandardOutput;
+
+/// Shared state of one run: the exit code the chosen subcommand sets, and standard output.
 struct RunState {
     int exitCode = Success;
+    StandardOutput* standardOutput = nullptr;
+    bool standardOutputReported = false;
 };
+
+/// Flushes standard output (std::cout, which main() points at a StandardOutput). True when every
+/// byte printed so far was written; otherwise prints "prehensile-cli: cannot write standard
+/// output: REASON" (once), sets WriteFailed and returns false. A command that goes on after
+/// printing (batch, block by block) asks before it goes on and before it reports success; main()
+/// asks for every command at the end, closing standard output.
+bool standardOutputWritten(RunState& state, bool close = false);
+
+/// printf's formatting into a string, for lines printed through std::cout.
+[[gnu::format(printf, 1, 2)]] std::string formatted(const char* format, ...);
 
 /// Loads a project for a command; on failure prints the error to stderr, sets BadInput and
 /// returns nothing.

@@ -1,14 +1,16 @@
 // prehensile-cli: headless analysis of grasp projects. Links the core only; needs no display.
 #include "Commands.h"
-
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
+#include "StandardOutput.h"
 
 #include "io/ProjectFile.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 namespace prehensile::cli {
@@ -38,6 +40,38 @@ std::optional<Grasp> loadForCommand(const std::string& path, RunState& state)
     return std::move(r.grasp);
 }
 
+bool standardOutputWritten(RunState& state, bool close)
+{
+    StandardOutput* out = state.standardOutput;
+    const bool written = out == nullptr ? static_cast<bool>(std::cout.flush()) : (close ? out->close() : out->flush());
+    if (written) {
+        return true;
+    }
+    if (!state.standardOutputReported) {
+        state.standardOutputReported = true;
+        const std::string why = out == nullptr || out->error().empty() ? "a write failed" : out->error();
+        std::cerr << "prehensile-cli: cannot write standard output: " << why << "\n";
+    }
+    state.exitCode = WriteFailed;
+    return false;
+}
+
+std::string formatted(const char* format, ...)
+{
+    std::va_list args;
+    va_start(args, format);
+    std::va_list again;
+    va_copy(again, args);
+    const int size = std::vsnprintf(nullptr, 0, format, args);
+    va_end(args);
+    std::string text(static_cast<std::size_t>(std::max(size, 0)), '\0');
+    if (size > 0) {
+        std::vsnprintf(text.data(), text.size() + 1, format, again);
+    }
+    va_end(again);
+    return text;
+}
+
 std::optional<double> parseNumber(const std::string& word)
 {
     // strtod, every character used; hexadecimal refused (0x10 is not how a value is written
@@ -60,10 +94,14 @@ int main(int argc, char** argv)
 {
     using namespace prehensile::cli;
     CLI::App app{"Prehensile: stability of frictionless planar enveloping grasps.\n"
-                 "Exit status: 0 success, 1 degenerate grasp or failed check, 2 bad input."};
+                 "Exit status: 0 success, 1 degenerate grasp or failed check, 2 bad input, 3 an output "
+                 "(a file or standard output) could not be written, 130 stopped by Ctrl-C."};
     app.name("prehensile-cli");
     app.require_subcommand(1);
+    // Everything printed goes through one checked buffer; the close at the end is checked too.
+    StandardOutput standardOutput;
     RunState state;
+    state.standardOutput = &standardOutput;
     addAnalyzeCommand(app, state);
     addCheckCommand(app, state);
     addBalanceCommand(app, state);
@@ -77,12 +115,13 @@ int main(int argc, char** argv)
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
+        state.exitCode = app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
+        state.exitCode = app.exit(e);
     } catch (const CLI::ParseError& e) {
         app.exit(e);
-        return BadInput;
+        state.exitCode = BadInput;
     }
+    standardOutputWritten(state, true); // a failed write sets WriteFailed
     return state.exitCode;
 }

@@ -55,7 +55,7 @@ def test_bad_lines_are_reported_and_the_rest_analysed(jsonl, tmp_path):
     assert results[1]["error"]["message"]
     assert results[2]["error"]["path"] == "fingers[0].joints[0].stiffness"
     assert "-1" in results[2]["error"]["message"]
-    assert "4 projects analysed: 2 could not be read" in r.stderr
+    assert "4 projects: 2 analysed, 2 could not be read" in r.stderr
 
 
 def test_a_line_longer_than_a_project_is_refused_and_the_rest_analysed(jsonl, tmp_path):

@@ -1,6 +1,6 @@
 # The CLI as a user runs it: every project in projects/ against its golden analysis, exit codes,
 # messages on stderr.
-add_executable(prehensile-cli-tests CliTest.cpp MotionCliTest.cpp)
+add_executable(prehensile-cli-tests CliTest.cpp MotionCliTest.cpp StandardOutputCliTest.cpp BatchCliTest.cpp)
 target_link_libraries(prehensile-cli-tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(prehensile-cli-tests PRIVATE
   PREHENSILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
