@@ -14,6 +14,8 @@ add_executable(prehensile-cli
   cli/ModeEnergyCommand.cpp
   cli/MarginCommand.cpp
   cli/LineReader.cpp
+  cli/Interrupt.cpp
+  cli/ProgressReport.cpp
   cli/StandardOutput.cpp
 )
 target_link_libraries(prehensile-cli PRIVATE prehensile-core CLI11::CLI11)

@@ -1,14 +1,20 @@
 #include "Commands.h"
+#include "Interrupt.h"
+#include "ProgressReport.h"
 
 #include "design/StabilityMap.h"
 #include "io/DesignJson.h"
 #include "model/Validation.h"
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cmath>
+#include <future>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 namespace prehensile::cli {
 
@@ -39,6 +45,32 @@ bool parseAxis(const std::vector<std::string>& words, const char* option, MapAxi
     }
     axis = {words[0], *from, *to, static_cast<int>(*steps)};
     return true;
+}
+
+/// Empty when some point of the map has an analysis that is not degenerate; otherwise why none has,
+/// naming each step that failed and how often: "no point of the map has an analysis: re-balance
+/// failed at 12 of 16 points, degenerate at 4".
+std::string noAnalysisAnywhere(const StabilityMap& m)
+{
+    std::map<std::string, long> counts; // by word, in the words' order
+    for (std::size_t k = 0; k < m.verdicts.size(); ++k) {
+        const MapPointFailure failure = k < m.failures.size() ? m.failures[k] : MapPointFailure::None;
+        if (failure == MapPointFailure::None && m.verdicts[k] != Verdict::Degenerate) {
+            return {};
+        }
+        ++counts[failure == MapPointFailure::None ? "degenerate" : mapPointFailureName(failure)];
+    }
+    if (counts.size() == 1 && counts.begin()->first == "degenerate") {
+        return "the grasp is degenerate at every point of the map";
+    }
+    std::string why = "no point of the map has an analysis:";
+    bool first = true;
+    for (const auto& [word, count] : counts) {
+        why += (first ? " " : ", ") + word + " at " + std::to_string(count) +
+               (first ? " of " + std::to_string(m.verdicts.size()) + " points" : "");
+        first = false;
+    }
+    return why;
 }
 
 } // namespace
@@ -91,10 +123,30 @@ void addMapCommand(CLI::App& app, RunState& state)
         mapOptions.reclose = options->reclose;
         mapOptions.rebalance = options->rebalance;
         mapOptions.threads = options->threads;
-        const StabilityMap m = stabilityMap(*grasp, x, y, mapOptions);
+        // The map runs on its own thread while this one reports progress and watches for Ctrl-C;
+        // a stopped map writes nothing.
+        const Interrupt interrupt;
+        std::atomic<long> pointsDone{0};
+        mapOptions.cancel = &Interrupt::requested();
+        mapOptions.pointsDone = &pointsDone;
+        const long points = static_cast<long>(x.steps) * static_cast<long>(y.steps);
+        std::future<StabilityMap> running = std::async(
+            std::launch::async, [&grasp, &x, &y, &mapOptions] { return stabilityMap(*grasp, x, y, mapOptions); });
+        ProgressReport progress(std::cerr, "map", "points", points, ::isatty(STDERR_FILENO) == 1);
+        while (running.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready) {
+            progress.update(pointsDone.load());
+        }
+        progress.finish();
+        const StabilityMap m = running.get();
         if (!m.ok) {
             std::cerr << "prehensile-cli: " << options->file << ": --" << m.error << "\n";
             state.exitCode = BadInput;
+            return;
+        }
+        if (m.cancelled) {
+            std::cerr << "prehensile-cli: map: stopped by Ctrl-C after " << pointsDone.load() << " of " << points
+                      << " points; nothing written\n";
+            state.exitCode = Interrupted;
             return;
         }
         if (options->format == "json") {
@@ -102,12 +154,8 @@ void addMapCommand(CLI::App& app, RunState& state)
         } else {
             writeMapCsv(m, std::cout);
         }
-        bool any = false;
-        for (const Verdict v : m.verdicts) {
-            any = any || v != Verdict::Degenerate;
-        }
-        if (!any) {
-            std::cerr << "prehensile-cli: " << options->file << ": the grasp is degenerate at every point of the map\n";
+        if (const std::string why = noAnalysisAnywhere(m); !why.empty()) {
+            std::cerr << "prehensile-cli: " << options->file << ": " << why << "\n";
             state.exitCode = Degenerate;
         }
     });

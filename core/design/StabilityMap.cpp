@@ -39,15 +39,27 @@ DesignSteps designSteps(const MapOptions& options)
     return steps;
 }
 
-/// The quantity of the design w holds with both values set; sets verdict.
-double valueAt(DesignWorkspace& w, double xValue, double yValue, const MapOptions& options, Verdict& verdict)
+/// The quantity of the design w holds with both values set; sets verdict, and failure when a
+/// step before the analysis failed.
+double valueAt(DesignWorkspace& w, double xValue, double yValue, const MapOptions& options, Verdict& verdict,
+               MapPointFailure& failure)
 {
     verdict = Verdict::Degenerate;
+    failure = MapPointFailure::None;
     const std::array<double, 2> values{xValue, yValue};
     std::optional<Grasp> moved;
-    const Grasp* g = w.apply(values, designSteps(options), moved);
+    std::string why;
+    bool invalidValue = false;
+    const Grasp* g = w.apply(values, designSteps(options), moved, &why, &invalidValue);
     if (g == nullptr) {
-        return none; // no outline of that size, a hand that cannot close, forces that cannot balance
+        // No outline of that size, a hand that cannot close, forces that cannot balance: which
+        // one, from the steps asked for (re-closing runs before re-balancing).
+        const bool rebalanceFailed =
+            options.rebalance && (!options.reclose || why.starts_with("the forces do not balance"));
+        failure = invalidValue      ? MapPointFailure::OutlineNotValid
+                  : rebalanceFailed ? MapPointFailure::RebalanceFailed
+                                    : MapPointFailure::RecloseFailed;
+        return none;
     }
     AnalysisOptions analysisOptions;
     analysisOptions.sensitivities = false;
@@ -91,6 +103,23 @@ std::string checkAxis(const MapAxis& axis, const char* name)
 }
 
 } // namespace
+
+const char* mapPointFailureName(MapPointFailure failure)
+{
+    switch (failure) {
+    case MapPointFailure::None:
+        return "";
+    case MapPointFailure::OutlineNotValid:
+        return "outline not valid";
+    case MapPointFailure::RecloseFailed:
+        return "re-closing failed";
+    case MapPointFailure::RebalanceFailed:
+        return "re-balance failed";
+    case MapPointFailure::NotComputed:
+        return "not computed";
+    }
+    return "";
+}
 
 const char* mapQuantityName(MapQuantity quantity)
 {
@@ -148,7 +177,9 @@ StabilityMap stabilityMap(const Grasp& grasp, const MapAxis& x, const MapAxis& y
     }
     map.ok = true;
     map.values = Eigen::MatrixXd::Constant(y.steps, x.steps, none);
-    map.verdicts.assign(static_cast<std::size_t>(x.steps) * static_cast<std::size_t>(y.steps), Verdict::Degenerate);
+    const std::size_t points = static_cast<std::size_t>(x.steps) * static_cast<std::size_t>(y.steps);
+    map.verdicts.assign(points, Verdict::Degenerate);
+    map.failures.assign(points, MapPointFailure::NotComputed);
     // Rows are handed out one at a time; each point's value depends on its two values alone.
     std::atomic<int> nextRow{0};
     std::atomic<bool> stopped{false};
@@ -156,11 +187,11 @@ StabilityMap stabilityMap(const Grasp& grasp, const MapAxis& x, const MapAxis& y
         std::optional<DesignWorkspace> shared;
         const bool fresh = options.reclose || options.rebalance; // other values move: a copy per point
         for (int j = nextRow.fetch_add(1); j < y.steps; j = nextRow.fetch_add(1)) {
-            if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
-                stopped.store(true);
-                return;
-            }
             for (int i = 0; i < x.steps; ++i) {
+                if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
+                    stopped.store(true);
+                    return;
+                }
                 std::optional<DesignWorkspace> own;
                 DesignWorkspace* w = nullptr;
                 if (fresh) {
@@ -172,10 +203,12 @@ StabilityMap stabilityMap(const Grasp& grasp, const MapAxis& x, const MapAxis& y
                     }
                     w = &*shared;
                 }
-                Verdict verdict = Verdict::Degenerate;
-                map.values(j, i) = valueAt(*w, x.at(i), y.at(j), options, verdict);
-                map.verdicts[static_cast<std::size_t>(j) * static_cast<std::size_t>(x.steps) +
-                             static_cast<std::size_t>(i)] = verdict;
+                const std::size_t k =
+                    static_cast<std::size_t>(j) * static_cast<std::size_t>(x.steps) + static_cast<std::size_t>(i);
+                map.values(j, i) = valueAt(*w, x.at(i), y.at(j), options, map.verdicts[k], map.failures[k]);
+                if (options.pointsDone != nullptr) {
+                    options.pointsDone->fetch_add(1, std::memory_order_relaxed);
+                }
             }
             if (options.rowsDone != nullptr) {
                 options.rowsDone->fetch_add(1);

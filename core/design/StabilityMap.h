@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <atomic>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -29,6 +30,18 @@ std::optional<MapQuantity> mapQuantityFromName(std::string_view name);
 /// Most steps along one axis of a map (a million points in all).
 inline constexpr int maxMapSteps = 1000;
 
+/// The step that left a point of a map without an analysis, before analyze() could run.
+enum class MapPointFailure : std::uint8_t {
+    None,            ///< the point was analysed (its verdict says how it went)
+    OutlineNotValid, ///< the values give an outline of no size (a radius <= 0)
+    RecloseFailed,   ///< the hand does not close on the object there
+    RebalanceFailed, ///< the normal forces cannot be balanced there
+    NotComputed      ///< the map was cancelled before the point
+};
+
+/// "outline not valid", "re-closing failed", "re-balance failed", "not computed"; "" for None.
+const char* mapPointFailureName(MapPointFailure failure);
+
 /// One axis of a map: the parameter at `path` (as sweep takes it) over `steps` evenly spaced
 /// values from `from` to `to`, both ends included.
 struct MapAxis {
@@ -52,10 +65,13 @@ struct MapOptions {
     bool rebalance = false;
     /// Worker threads; 0: one per hardware thread. The values do not depend on it.
     int threads = 0;
-    /// Checked before every row; when it reads true the map stops (cancelled, values NaN beyond).
+    /// Checked before every point; when it reads true the map stops (cancelled, values NaN beyond):
+    /// a map over a slow grasp stops within a point's time, not a row's.
     const std::atomic<bool>* cancel = nullptr;
     /// Incremented as each row is done, for a progress bar.
     std::atomic<int>* rowsDone = nullptr;
+    /// Incremented as each point is done, for progress and an estimate of the time left.
+    std::atomic<long>* pointsDone = nullptr;
 };
 
 /// A stability map: the quantity over the grid of two parameters.
@@ -74,8 +90,11 @@ struct StabilityMap {
     /// no margin where the grasp is not stable, a point whose re-closing or re-balancing failed),
     /// +infinity for an eigenvalue rigid surfaces immobilise at first order.
     Eigen::MatrixXd values;
-    /// The verdict at each point, row by row (index j * x.steps + i).
+    /// The verdict at each point, row by row (index j * x.steps + i); Degenerate where a step
+    /// failed before the analysis (failures says which).
     std::vector<Verdict> verdicts;
+    /// The step that failed at each point, in the same order; None where the point was analysed.
+    std::vector<MapPointFailure> failures;
 };
 
 /// Maps the quantity over x times y. Each point is what analyze() (and the measure) gives for a

@@ -50,15 +50,23 @@ static std::string valueCell(double v)
     return std::isnan(v) ? std::string() : formatNumber(v);
 }
 
+/// The verdict at point (i, j), or the step that failed before it could be analysed ("re-balance
+/// failed": no verdict, since there is no analysis).
+static const char* pointVerdict(const StabilityMap& m, int j, int i)
+{
+    const std::size_t k =
+        static_cast<std::size_t>(j) * static_cast<std::size_t>(m.x.steps) + static_cast<std::size_t>(i);
+    const MapPointFailure failure = k < m.failures.size() ? m.failures[k] : MapPointFailure::None;
+    return failure == MapPointFailure::None ? verdictName(m.verdicts[k]) : mapPointFailureName(failure);
+}
+
 void writeMapCsv(const StabilityMap& m, std::ostream& out)
 {
     out << "x,y," << mapQuantityName(m.quantity) << ",verdict\n";
     for (int j = 0; j < m.y.steps; ++j) {
         for (int i = 0; i < m.x.steps; ++i) {
             out << formatNumber(m.x.at(i)) << "," << formatNumber(m.y.at(j)) << "," << valueCell(m.values(j, i)) << ","
-                << verdictName(m.verdicts[static_cast<std::size_t>(j) * static_cast<std::size_t>(m.x.steps) +
-                                          static_cast<std::size_t>(i)])
-                << "\n";
+                << pointVerdict(m, j, i) << "\n";
         }
     }
 }
@@ -87,8 +95,7 @@ void writeMapJson(const StabilityMap& m, std::ostream& out)
     for (int j = 0; j < m.y.steps; ++j) {
         Json row = Json::array();
         for (int i = 0; i < m.x.steps; ++i) {
-            row.push_back(verdictName(m.verdicts[static_cast<std::size_t>(j) * static_cast<std::size_t>(m.x.steps) +
-                                                 static_cast<std::size_t>(i)]));
+            row.push_back(pointVerdict(m, j, i));
         }
         out << (j == 0 ? "\n    " : ",\n    ") << row.dump();
     }

@@ -16,6 +16,7 @@
 #include <atomic>
 #include <cmath>
 #include <string>
+#include <thread>
 #include <vector>
 
 using namespace prehensile;
@@ -242,4 +243,64 @@ TEST(StabilityMap, RebalancingAtEveryPointKeepsEquilibrium)
         EXPECT_NE(balanced.verdicts[k], Verdict::NotInEquilibrium) << k;
     }
     EXPECT_GT(unbalanced, 0);
+}
+
+TEST(StabilityMap, CancelStopsWithinAPointAndEveryPointIsCounted)
+{
+    // One worker over a row of 1000 points (the layout checked at each): a cancel raised once the
+    // first point is done stops the map before its row ends, so a map of slow points stops
+    // within a point's time, not a row's. The points done are counted one by one.
+    const Grasp g = test::paperExample();
+    const MapAxis x{xPath, 50, 150, 1000};
+    const MapAxis y{yPath, 100, 200, 2};
+    std::atomic<bool> cancel{false};
+    std::atomic<long> pointsDone{0};
+    MapOptions options;
+    options.quantity = MapQuantity::Valid;
+    options.threads = 1;
+    options.cancel = &cancel;
+    options.pointsDone = &pointsDone;
+    std::thread watcher([&] {
+        while (pointsDone.load() < 1) {
+            std::this_thread::yield();
+        }
+        cancel.store(true);
+    });
+    const StabilityMap m = stabilityMap(g, x, y, options);
+    watcher.join();
+    ASSERT_TRUE(m.ok) << m.error;
+    EXPECT_TRUE(m.cancelled);
+    const long done = pointsDone.load();
+    EXPECT_GE(done, 1);
+    EXPECT_LT(done, 1000);
+    EXPECT_EQ(m.values(0, 0), 1.0);
+    EXPECT_TRUE(std::isnan(m.values(0, 999)));
+    EXPECT_EQ(m.failures[0], MapPointFailure::None);
+    EXPECT_EQ(m.failures[999], MapPointFailure::NotComputed);
+
+    // Uncancelled, every point is counted once.
+    pointsDone = 0;
+    MapOptions all;
+    all.pointsDone = &pointsDone;
+    const StabilityMap full = stabilityMap(g, {xPath, 50, 150, 7}, {yPath, 100, 200, 5}, all);
+    EXPECT_EQ(pointsDone.load(), 35);
+    EXPECT_EQ(std::count(full.failures.begin(), full.failures.end(), MapPointFailure::None), 35);
+}
+
+TEST(StabilityMap, APointWhoseReBalanceFailsSaysWhich)
+{
+    // Distal normals tilted far apart: at (-1.5, 1.5) no normal forces balance. That point has no
+    // value and its failure is the re-balance; (0.5, 0) balances and is analysed.
+    const Grasp g = test::paperExample();
+    const MapAxis x{"fingers[0].joints[1].contacts[0].normal_tilt", -1.5, 1.5, 4};
+    const MapAxis y{"fingers[1].joints[1].contacts[0].normal_tilt", -1.5, 1.5, 3};
+    MapOptions options;
+    options.rebalance = true;
+    const StabilityMap m = stabilityMap(g, x, y, options);
+    ASSERT_TRUE(m.ok) << m.error;
+    EXPECT_EQ(m.failures[2 * 4 + 0], MapPointFailure::RebalanceFailed);
+    EXPECT_TRUE(std::isnan(m.values(2, 0)));
+    EXPECT_EQ(m.failures[1 * 4 + 2], MapPointFailure::None);
+    EXPECT_EQ(m.verdicts[1 * 4 + 2], Verdict::Stable);
+    EXPECT_STREQ(mapPointFailureName(MapPointFailure::RebalanceFailed), "re-balance failed");
 }
