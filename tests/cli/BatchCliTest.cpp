@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <csignal>
+#include <cstdlib>
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
@@ -67,8 +68,17 @@ BatchRun feedBatch(const std::string& line, int lines, rlim_t addressSpace)
         const int err = ::open(errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
         ::dup2(out, STDOUT_FILENO);
         ::dup2(err, STDERR_FILENO);
+#ifdef __SANITIZE_ADDRESS__
+        // AddressSanitizer reserves terabytes of address space for its shadow, so no limit on
+        // it; freed memory goes back at once rather than into its quarantine, as without it.
+        (void)addressSpace;
+        const char* options = std::getenv("ASAN_OPTIONS");
+        const std::string asan = std::string(options != nullptr ? options : "") + ":quarantine_size_mb=0";
+        ::setenv("ASAN_OPTIONS", asan.c_str(), 1);
+#else
         const rlimit limit{addressSpace, addressSpace};
         ::setrlimit(RLIMIT_AS, &limit);
+#endif
         ::execl(PREHENSILE_CLI, PREHENSILE_CLI, "batch", "-", "--no-sensitivities", "--threads", "2",
                 static_cast<char*>(nullptr));
         ::_exit(127);
