@@ -19,6 +19,7 @@ add_library(prehensile-core STATIC
   equilibrium/ContactWrenches.cpp
   equilibrium/LeastDistance.cpp
   equilibrium/ForceBalance.cpp
+  equilibrium/ForceLimits.cpp
   model/PartPath.cpp
   model/Validation.cpp
   model/Polygon.cpp

@@ -558,8 +558,20 @@ void placeAndBalance(Grasp& grasp, double total, int contactCount, const CloseHa
             result.problems.push_back("forces: " + balanced.reason);
         } else {
             const double sum = balanced.forces.sum();
+            // Balanced forces scale as a whole and stay balanced to their relative rounding, as long as
+            // every force, and its products with the grasp's lengths, remain normal doubles.
+            constexpr double smallestForce = 1e-280;
+            const double weakest = balanced.forces.minCoeff() * (squeeze / sum);
             const ScaledForces scaled = scaleInternalForce(*balanced.grasp, squeeze / sum);
-            if (scaled.grasp) {
+            if (scaled.grasp && !(weakest >= smallestForce)) {
+                result.problems.push_back("forces: a squeeze of " + formatNumber(squeeze) +
+                                          " N leaves a normal force of " + formatRounded(weakest) + " N, below " +
+                                          formatNumber(smallestForce) +
+                                          " N, where a double no longer keeps the forces balanced to their relative "
+                                          "precision; squeeze at least " +
+                                          formatRounded(squeeze * (smallestForce / weakest)) + " N");
+                grasp = *balanced.grasp;
+            } else if (scaled.grasp) {
                 grasp = *scaled.grasp;
             } else {
                 result.problems.push_back("forces: " + scaled.message);

@@ -1,15 +1,17 @@
 #include "design/DesignPoint.h"
 
 #include "collision/CloseHand.h"
-#include "equilibrium/ForceBalance.h"
 #include "geometry/OutlineContacts.h"
+#include "model/PartPath.h"
 #include "model/Validation.h"
 
 #include <algorithm>
+#include <string_view>
 
 namespace prehensile {
 
-DesignWorkspace::DesignWorkspace(const Grasp& grasp, const std::vector<std::string>& paths) : grasp_(grasp)
+DesignWorkspace::DesignWorkspace(const Grasp& grasp, const std::vector<std::string>& paths)
+    : grasp_(grasp), paths_(paths)
 {
     parameters_.reserve(paths.size());
     for (const std::string& path : paths) {
@@ -18,6 +20,23 @@ DesignWorkspace::DesignWorkspace(const Grasp& grasp, const std::vector<std::stri
     for (const ParameterResolution& r : parameters_) {
         if (r.ok() && r.ref.followsOutline() != nullptr) {
             *r.ref.followsOutline() = false;
+        }
+    }
+}
+
+void DesignWorkspace::boundForces(std::span<const std::pair<double, double>> bounds)
+{
+    constexpr std::string_view normalForce = ".normal_force";
+    balance_.forceBounds.clear();
+    for (std::size_t k = 0; k < std::min(bounds.size(), paths_.size()); ++k) {
+        const std::string_view path = paths_[k];
+        if (!parameters_[k].ok() || !path.ends_with(normalForce)) {
+            continue;
+        }
+        const std::optional<PartAddress> part = parsePartPath(path.substr(0, path.size() - normalForce.size()));
+        if (part && part->kind == PartAddress::Kind::Contact) {
+            balance_.forceBounds.push_back(
+                {{part->finger, part->joint, part->contact}, bounds[k].first, bounds[k].second});
         }
     }
 }
@@ -68,7 +87,7 @@ const Grasp* DesignWorkspace::apply(std::span<const double> values, const Design
         g = &*moved;
     }
     if (steps.rebalance) {
-        ForceBalance balanced = balanceForces(*g);
+        ForceBalance balanced = balanceForces(*g, balance_);
         if (!balanced.balanced || !balanced.grasp) {
             return fail("the forces do not balance: " + balanced.reason);
         }

@@ -1,11 +1,13 @@
 #pragma once
 
+#include "equilibrium/ForceBalance.h"
 #include "mechanics/ParameterPath.h"
 #include "model/Grasp.h"
 
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace prehensile {
@@ -18,7 +20,8 @@ struct DesignSteps {
     /// Re-close the hand on the object (keepFingersClosed: the contacts back on the outline, the
     /// forces balanced and scaled to the grasp's total). Needs an outline.
     bool reclose = false;
-    /// Re-balance the normal forces (balanceForces), so that G^fs = 0.
+    /// Re-balance the normal forces (balanceForces), so that G^fs = 0; the forces among the
+    /// parameters stay within the bounds DesignWorkspace::boundForces gives.
     bool rebalance = false;
 };
 
@@ -34,6 +37,10 @@ public:
     const std::vector<ParameterResolution>& parameters() const { return parameters_; }
     /// Whether one of the parameters is a value of the object outline.
     bool outlineParameter() const;
+    /// Bounds (lower, upper; one pair per path, in their order) that a re-balance keeps each
+    /// normal force among the parameters within (the optimiser's: a force it sets and the
+    /// balance moves stays within them). Other parameters' pairs are not used.
+    void boundForces(std::span<const std::pair<double, double>> bounds);
 
     /// Sets the values (one per path) and applies the steps. Returns the grasp to analyse: this
     /// workspace's own, or `moved` when re-closing or re-balancing made a new one; null when there
@@ -46,6 +53,8 @@ public:
 private:
     Grasp grasp_;
     std::vector<ParameterResolution> parameters_;
+    std::vector<std::string> paths_;
+    BalanceOptions balance_;
 };
 
 /// Why parameters at these paths cannot be set in the grasp with these steps, naming the path

@@ -163,6 +163,12 @@ public:
         : workspace_(grasp, pathsOf(parameters)), parameters_(parameters), options_(options), progress_(progress),
           rho_(rho)
     {
+        // A force the optimiser sets stays within its bounds through the re-balance.
+        std::vector<std::pair<double, double>> bounds;
+        for (const DesignParameter& p : parameters) {
+            bounds.emplace_back(p.lower, p.upper);
+        }
+        workspace_.boundForces(bounds);
         // Analytic d lambda / dp needs the same contacts and the same S_p everywhere: re-closing
         // can move or create contacts (with the first contact's surface), so then every
         // derivative is a central difference.
@@ -523,6 +529,13 @@ std::string checkOptions(const Grasp& grasp, const std::vector<DesignParameter>&
     }
     if (std::string why = checkDesignParameters(grasp, paths, options.steps); !why.empty()) {
         return why;
+    }
+    for (const DesignParameter& p : parameters) {
+        if (options.steps.reclose && p.path.ends_with(".normal_force")) {
+            return p.path +
+                   ": re-closing the hand balances and scales every normal force anew, so this one would "
+                   "not stay within its bounds; optimise it with re-balancing alone, which keeps it within them";
+        }
     }
     if (options.minimumNormalForce &&
         !(std::isfinite(*options.minimumNormalForce) && *options.minimumNormalForce >= 1e-9)) {

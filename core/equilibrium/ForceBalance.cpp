@@ -7,6 +7,7 @@
 #include "equilibrium/ForceBalance.h"
 
 #include "equilibrium/ContactWrenches.h"
+#include "equilibrium/ForceLimits.h"
 #include "equilibrium/LeastDistance.h"
 #include "geometry/PlacedContacts.h"
 #include "mechanics/Load.h"
@@ -222,6 +223,11 @@ ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
         out.reason = "the grasp has no contacts, so there are no forces to balance";
         return out;
     }
+    const ForceLimits limits = forceLimits(s.w.contacts, options);
+    if (!limits.error.empty()) {
+        out.reason = limits.error;
+        return out;
+    }
     // With loads the forces must carry them: W f = the loads' wrench (G^fs = W f - it = 0). A
     // particular solution f_p (least norm) and f = f_p + N z keep that exact for every z.
     // The tangential forces of rolling and sticking contacts stay as they are: the normal forces
@@ -256,17 +262,23 @@ ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
         if (load != Eigen::Vector3d::Zero()) {
             // One set of forces carries the load: it balances if every one presses enough.
             Eigen::Index weakest = 0;
-            if (particular.minCoeff(&weakest) >= options.minimumForce) {
+            (particular - limits.lower).minCoeff(&weakest);
+            Eigen::Index strongest = 0;
+            const bool belowUpper = (limits.upper - particular).minCoeff(&strongest) >= 0.0;
+            if (particular(weakest) >= limits.lower(weakest) && belowUpper) {
                 out.forces = particular;
                 out.residual = s.w.unit * out.forces - load;
                 out.balanced = true;
                 out.grasp = withNormalForces(grasp, s.w.contacts, out.forces);
                 return out;
             }
-            const ContactRef& ref = s.w.contacts[static_cast<std::size_t>(weakest)];
+            const bool low = particular(weakest) < limits.lower(weakest);
+            const Eigen::Index c = low ? weakest : strongest;
+            const ContactRef& ref = s.w.contacts[static_cast<std::size_t>(c)];
             out.reason = "the only normal forces that carry " + carried + " leave " +
-                         contactPath(ref.finger, ref.joint, ref.contact) + " at " + formatNumber(particular(weakest)) +
-                         " N, below the minimum of " + formatNumber(options.minimumForce) +
+                         contactPath(ref.finger, ref.joint, ref.contact) + " at " + formatNumber(particular(c)) +
+                         (low ? " N, below the least of " + formatNumber(limits.lower(c))
+                              : " N, above its upper bound of " + formatNumber(limits.upper(c))) +
                          " N (the contacts have no internal force to add)";
             return out;
         }
@@ -284,9 +296,27 @@ ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
     const Eigen::VectorXd projected = q1.transpose() * target;
     // z = R^-1 (y + Q1^T e): LDP in y with A = N R^-1, b = f_min - f_p - A Q1^T e.
     const Eigen::MatrixXd a = r.transpose().triangularView<Eigen::Lower>().solve(s.basis.transpose()).transpose();
-    const Eigen::VectorXd b = Eigen::VectorXd::Constant(n, options.minimumForce) - particular - a * projected;
-    const std::optional<Eigen::VectorXd> y = leastDistance(a, b);
+    // The bounds: f_c <= u_c is -A_c y >= -(u_c - f_p,c - A_c Q1^T e).
+    const auto upperRows = static_cast<Eigen::Index>(limits.bounded.size());
+    Eigen::MatrixXd g(n + upperRows, k);
+    Eigen::VectorXd h(n + upperRows);
+    const Eigen::VectorXd centre = particular + a * projected; // f at y = 0
+    g.topRows(n) = a;
+    h.head(n) = limits.lower - centre;
+    for (Eigen::Index row = 0; row < upperRows; ++row) {
+        const Eigen::Index c = limits.bounded[static_cast<std::size_t>(row)];
+        g.row(n + row) = -a.row(c);
+        h(n + row) = centre(c) - limits.upper(c);
+    }
+    const std::optional<Eigen::VectorXd> y = leastDistance(g, h);
     if (!y) {
+        if (!limits.bounded.empty()) {
+            out.reason = "no normal forces of at least " + formatNumber(options.minimumForce) + " N" +
+                         boundsText(s.w.contacts, limits) +
+                         (load != Eigen::Vector3d::Zero() ? " carry " + carried : std::string(" balance the object")) +
+                         ": widen the bounds or leave some of the forces free";
+            return out;
+        }
         if (load != Eigen::Vector3d::Zero()) {
             // An internal force pressing at every contact, scaled up, would carry any load in the
             // range of W: so here some contact cannot press, and none of the ways to carry the
@@ -301,6 +331,12 @@ ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
     }
     const Eigen::VectorXd z = r.triangularView<Eigen::Upper>().solve(*y + projected);
     out.forces = particular + s.basis * z;
+    // A force outside its limits by the rounding of the least-distance solution only (it is
+    // feasible to 1e-9 of its scale) is put on its limit: "at least the minimum" and the bounds
+    // hold exactly, and the residual below reports what that leaves.
+    for (Eigen::Index c = 0; c < n; ++c) {
+        out.forces(c) = std::clamp(out.forces(c), limits.lower(c), limits.upper(c));
+    }
     out.residual = s.w.unit * out.forces - load;
     out.balanced = true;
     out.grasp = withNormalForces(grasp, s.w.contacts, out.forces);
@@ -345,9 +381,16 @@ ScaledForces scaleInternalForce(const Grasp& grasp, double factor)
     }
     const ScaledWrenches s = scaledWrenches(grasp, false);
     const Eigen::VectorXd& f = s.w.normalForces;
-    // The projection on null(W) is f less its projection on the row space of W: O(n).
-    const Eigen::VectorXd internal =
-        s.w.count() > 0 ? Eigen::VectorXd(f - s.rowSpace * (s.rowSpace.transpose() * f)) : Eigen::VectorXd(f);
+    // The projection on null(W) is f less its projection on the row space of W: O(n). Forces
+    // that balance (W f zero to the rounding of their own size) are internal as a whole: their
+    // part in the row space is that rounding, which keeps its size in newtons, so scaled down by
+    // 1e-12 the forces would no longer balance it (close --squeeze 1e-12 was "not in
+    // equilibrium"). Scaled whole, the balance keeps its relative accuracy at any factor.
+    const bool balanced =
+        s.w.count() > 0 && (s.scaled * f).norm() <= 1e-12 * (s.scaled.cwiseAbs() * f.cwiseAbs()).norm();
+    const Eigen::VectorXd internal = s.w.count() > 0 && !balanced
+                                         ? Eigen::VectorXd(f - s.rowSpace * (s.rowSpace.transpose() * f))
+                                         : Eigen::VectorXd(f);
     const Eigen::VectorXd scaled = (f - internal) + factor * internal;
     for (int c = 0; c < s.w.count(); ++c) {
         if (!(scaled(c) > 0.0)) {

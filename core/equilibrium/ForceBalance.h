@@ -10,8 +10,18 @@
 
 namespace prehensile {
 
+/// Bounds on one contact's balanced normal force, N (the optimiser's bounds of a force it sets;
+/// lower == upper holds it fixed).
+struct ForceBound {
+    ContactRef contact;
+    double lower = 0.0;
+    double upper = 0.0;
+};
+
 struct BalanceOptions {
     double minimumForce = 0.1; ///< every balanced normal force is at least this, N (> 0)
+    /// These contacts' forces also lie within their bounds (and above the minimum).
+    std::vector<ForceBound> forceBounds;
 };
 
 /// The result of balanceForces. Pre-torques are not part of it: the analysis derives them from
@@ -36,7 +46,8 @@ struct ForceBalance {
 /// contact normals in one half-plane, or the moment cannot be balanced (with the point the
 /// contacts turn the object about). With loads (Grasp::load) the forces carry them: W f equals
 /// the loads' wrench, with f = f_p + N z over a least-norm particular solution f_p; when no
-/// pressing forces can carry the load the reason says so.
+/// pressing forces can carry the load the reason says so. Bounds on some forces
+/// (BalanceOptions::forceBounds) are further inequalities of the same problem.
 ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options = {});
 
 /// The internal-force (squeezing) space of the contacts: forces with W f = 0.

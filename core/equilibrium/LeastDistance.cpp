@@ -84,10 +84,26 @@ std::optional<Eigen::VectorXd> leastDistance(const Eigen::MatrixXd& g, const Eig
     if (m == 0) {
         return Eigen::VectorXd::Zero(k);
     }
+    // Scaled to unit size first: G by its largest row norm (the same constraints, a row of
+    // rounding noise stays noise beside the others) and h by its largest |h_i| (the least-distance
+    // point of G x >= h / s is x / s). The NNLS below certifies infeasibility by a residual that
+    // falls like 1 / |x| and loses digits like |x|^2 (Lawson and Hanson: ||r||^2 = 1 / (1 + |x|^2)):
+    // unscaled, a load of 1e4 N on forces of 1 N made both tests below (the residual and the
+    // slack) decide by rounding, and balance failed at 1000 kg while 2000 kg balanced.
+    const double rowSize = g.rowwise().norm().maxCoeff();
+    const double boundSize = h.cwiseAbs().maxCoeff();
+    if (!(boundSize > 0.0)) {
+        return Eigen::VectorXd::Zero(k); // every bound is 0: x = 0 holds them
+    }
+    if (!(rowSize > 0.0)) {
+        return h.maxCoeff() > 0.0 ? std::nullopt : std::optional<Eigen::VectorXd>(Eigen::VectorXd::Zero(k));
+    }
+    const Eigen::MatrixXd scaledG = g / rowSize;
+    const Eigen::VectorXd scaledH = h / boundSize; // x = (boundSize / rowSize) x' with scaledG x' >= scaledH
     // min || [G^T; h^T] u - (0, ..., 0, 1) ||, u >= 0.
     Eigen::MatrixXd e(k + 1, m);
-    e.topRows(k) = g.transpose();
-    e.row(k) = h.transpose();
+    e.topRows(k) = scaledG.transpose();
+    e.row(k) = scaledH.transpose();
     Eigen::VectorXd f = Eigen::VectorXd::Zero(k + 1);
     f(k) = 1.0;
     const Eigen::VectorXd u = nonNegativeLeastSquares(e, f);
@@ -95,14 +111,14 @@ std::optional<Eigen::VectorXd> leastDistance(const Eigen::MatrixXd& g, const Eig
     if (r.norm() <= 1e-12 || !(r(k) < 0.0)) {
         return std::nullopt;
     }
-    Eigen::VectorXd x = -r.head(k) / r(k);
+    const Eigen::VectorXd x = -r.head(k) / r(k);
     // A feasible problem gives a feasible x; rounding aside, anything else is infeasibility.
-    const Eigen::VectorXd slack = g * x - h;
-    const double scale = 1.0 + h.cwiseAbs().maxCoeff() + (g.cwiseAbs() * x.cwiseAbs()).maxCoeff();
-    if (slack.size() > 0 && slack.minCoeff() < -1e-9 * scale) {
+    const Eigen::VectorXd slack = scaledG * x - scaledH;
+    const double scale = 1.0 + scaledH.cwiseAbs().maxCoeff() + (scaledG.cwiseAbs() * x.cwiseAbs()).maxCoeff();
+    if (slack.minCoeff() < -1e-9 * scale) {
         return std::nullopt;
     }
-    return x;
+    return Eigen::VectorXd(x * (boundSize / rowSize));
 }
 
 } // namespace prehensile

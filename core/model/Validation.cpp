@@ -25,6 +25,13 @@ std::string formatNumber(double value)
     return std::string(buffer, result.ptr);
 }
 
+std::string formatRounded(double value)
+{
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", value);
+    return buffer;
+}
+
 namespace {
 
 /// Relative tolerance of the S_p checks: symmetric to this fraction of its largest entry, and its
@@ -36,12 +43,33 @@ constexpr double spdTolerance = 1e-12;
 /// and force closure and epsilon would be about a half-plane, not the cone.
 constexpr double maxFriction = 1e3;
 
-/// A computed value for a message: 6 significant digits.
-std::string formatRounded(double value)
+/// The units of S_p's entries: x and y in N/m, zeta in Nm/rad, a translation-rotation coupling N/rad.
+constexpr const char* stiffnessUnits[3][3] = {
+    {"N/m", "N/m", "N/rad"}, {"N/m", "N/m", "N/rad"}, {"N/rad", "N/rad", "Nm/rad"}};
+constexpr const char* axisUnitsText = "x and y in N/m, zeta in Nm/rad";
+
+/// The first axis of S_p whose diagonal entry is not > 0, or -1.
+int nonPositiveAxis(const Eigen::Matrix3d& s)
 {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", value);
-    return buffer;
+    for (int a = 0; a < 3; ++a) {
+        if (!(s(a, a) > 0.0)) {
+            return a;
+        }
+    }
+    return -1;
+}
+
+/// Whether D S D (D = diag(1 / sqrt(S_ii)), unit diagonal) is positive definite with the margin
+/// spdTolerance: validateContact's rule, without its messages.
+bool scaledPositiveDefinite(const Eigen::Matrix3d& s)
+{
+    if (nonPositiveAxis(s) >= 0) {
+        return false;
+    }
+    const Eigen::Vector3d d = s.diagonal().cwiseSqrt().cwiseInverse();
+    const Eigen::Matrix3d scaled = d.asDiagonal() * s * d.asDiagonal();
+    const Eigen::LLT<Eigen::Matrix3d> llt(scaled - spdTolerance * Eigen::Matrix3d::Identity());
+    return llt.info() == Eigen::Success;
 }
 
 void add(std::vector<GraspProblem>& out, ProblemKind kind, std::string path, const std::string& what)
@@ -134,13 +162,41 @@ std::vector<GraspProblem> validateContact(const Contact& c, const std::string& p
     const Eigen::Matrix3d s = deformingStiffness(c);
     if ((s - s.transpose()).cwiseAbs().maxCoeff() > spdTolerance * s.cwiseAbs().maxCoeff()) {
         add(out, ProblemKind::InvalidValue, path + ".surface_stiffness", "S_p must be symmetric");
+    } else if (const int axis = nonPositiveAxis(s); axis >= 0) {
+        add(out, ProblemKind::InvalidValue, path + ".surface_stiffness",
+            std::string("S_p must be positive definite, but its ") + axisNames[axis] + " stiffness is " +
+                formatNumber(s(axis, axis)) + " " + stiffnessUnits[axis][axis] +
+                ": every axis needs a stiffness > 0 (" + axisUnitsText + ")");
     } else {
-        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(s, Eigen::EigenvaluesOnly);
-        // Positive definite with a margin against round-off, relative to the largest entry.
+        // Definiteness is judged on D S_p D with D = diag(1 / sqrt(S_ii)): unit-free, each axis on
+        // its own scale, so that N/m and Nm/rad never compare (a congruence: S_p is positive
+        // definite exactly when it is). Its eigenvalues lie in (0, 3]; a margin against round-off.
+        const Eigen::Vector3d d = s.diagonal().cwiseSqrt().cwiseInverse();
+        const Eigen::Matrix3d scaled = d.asDiagonal() * s * d.asDiagonal();
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scaled);
         const double lowest = eig.eigenvalues()(0);
-        if (!(lowest > spdTolerance * s.cwiseAbs().maxCoeff()) || !(lowest > 0.0)) {
+        if (!(lowest > spdTolerance)) {
+            // The direction it gives way along, in the axes' own units.
+            Eigen::Vector3d v = d.asDiagonal() * eig.eigenvectors().col(0);
+            Eigen::Index largest = 0;
+            v.cwiseAbs().maxCoeff(&largest);
+            v = v / v(largest) + Eigen::Vector3d::Zero(); // its largest component 1, no -0
+            std::string couplings;
+            for (int a = 0; a < 3; ++a) {
+                for (int b = a + 1; b < 3; ++b) {
+                    if (s(a, b) != 0.0) {
+                        couplings += std::string(couplings.empty() ? "" : ", ") + couplingNames[a][b] + " " +
+                                     formatNumber(s(a, b)) + " " + stiffnessUnits[a][b];
+                    }
+                }
+            }
             add(out, ProblemKind::InvalidValue, path + ".surface_stiffness",
-                "S_p must be positive definite, its smallest eigenvalue is " + formatRounded(lowest) + " N/m");
+                "S_p must be positive definite, but its couplings (" + couplings +
+                    ") are too strong for its diagonal (x " + formatNumber(s(0, 0)) + " N/m, y " +
+                    formatNumber(s(1, 1)) + " N/m, zeta " + formatNumber(s(2, 2)) +
+                    " Nm/rad): with each axis scaled by its own stiffness the smallest eigenvalue is " +
+                    formatRounded(lowest) + " (needs > 0), and S_p gives way along (x, y, zeta) = (" +
+                    formatRounded(v(0)) + " m, " + formatRounded(v(1)) + " m, " + formatRounded(v(2)) + " rad)");
         }
     }
     const double sum = c.kappaObject + c.kappaFinger;
@@ -223,15 +279,13 @@ bool contactLooksValid(const Contact& c)
     const Eigen::Matrix3d& s = c.anyRigid() ? (deforming = deformingStiffness(c)) : c.surfaceStiffness;
     const double big = s.cwiseAbs().maxCoeff();
     if (s(0, 1) == 0.0 && s(0, 2) == 0.0 && s(1, 2) == 0.0 && s(1, 0) == 0.0 && s(2, 0) == 0.0 && s(2, 1) == 0.0) {
-        // Diagonal S_p, the usual case: positive definite when the diagonal is (same margin).
-        return s.diagonal().minCoeff() > spdTolerance * big;
+        // Diagonal S_p, the usual case: positive definite when the diagonal is (D S D = I).
+        return s(0, 0) > 0.0 && s(1, 1) > 0.0 && s(2, 2) > 0.0;
     }
     if ((s - s.transpose()).cwiseAbs().maxCoeff() > spdTolerance * big) {
         return false;
     }
-    // Positive definite with the same margin as validateContact: S - margin I has a Cholesky factor.
-    const Eigen::LLT<Eigen::Matrix3d> llt(s - spdTolerance * big * Eigen::Matrix3d::Identity());
-    return big > 0.0 && llt.info() == Eigen::Success;
+    return scaledPositiveDefinite(s);
 }
 
 /// The same conditions as validateObjectShape for an outline other than a rounded polygon,

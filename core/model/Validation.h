@@ -56,5 +56,7 @@ std::vector<GraspProblem> validateTexts(const Grasp& grasp);
 
 /// Formats a number for messages: shortest form that reads back the same.
 std::string formatNumber(double value);
+/// Formats a computed value for messages: 6 significant digits.
+std::string formatRounded(double value);
 
 } // namespace prehensile

@@ -401,6 +401,27 @@ TEST(CliClose, ClosesAnOpenedFingerAndWritesTheClosedProject)
     fs::remove(out);
 }
 
+TEST(CliClose, ATinySqueezeIsInEquilibriumOrRefused)
+{
+    // --squeeze 1e-12 exited 0 with a grasp that analyze called "not in equilibrium"; 1e-12 and
+    // 1e-250 now balance, 1e-300 is refused naming the smallest squeeze, and nothing is written.
+    const fs::path out = fs::temp_directory_path() / "prehensile-cli-tiny-squeeze.grasp.json";
+    for (const char* squeeze : {"1e-12", "1e-250"}) {
+        fs::remove(out);
+        const CliRun r = runCli("close \"" + source("projects/paper-example.grasp.json") + "\" -o \"" + out.string() +
+                                "\" --squeeze " + squeeze);
+        ASSERT_EQ(r.status, 0) << squeeze << ": " << r.err;
+        const CliRun a = runCli("analyze \"" + out.string() + "\" --format json --no-sensitivities");
+        EXPECT_EQ(Json::parse(a.out)["verdict"], "stable") << squeeze;
+    }
+    fs::remove(out);
+    const CliRun refused = runCli("close \"" + source("projects/paper-example.grasp.json") + "\" -o \"" + out.string() +
+                                  "\" --squeeze 1e-300");
+    EXPECT_EQ(refused.status, 1);
+    EXPECT_NE(refused.err.find("squeeze at least 4e-280 N"), std::string::npos) << refused.err;
+    EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(CliClose, AFingerThatCannotReachWritesNothingAndExitsOne)
 {
     const fs::path far = paperExampleWith("prehensile-cli-far.grasp.json", "\"x\": -0.01", "\"x\": -0.2");

@@ -424,6 +424,24 @@ TEST(CliOptimise, MakesTheUnstableSqueezeStableAndWritesIt)
     EXPECT_FALSE(std::filesystem::exists(never));
 }
 
+TEST(CliOptimise, ARebalancedForceIsWrittenWithinItsBounds)
+{
+    // It reported feasible and wrote 3.628 N for bounds 3 to 3.5 N: the re-balance moved it.
+    const std::string path = "fingers[0].joints[0].contacts[0].normal_force";
+    const std::string out = tempPath("bounded.grasp.json");
+    const CliResult r = cli("optimise \"" + project("unstable-squeeze.grasp.json") + "\" --rebalance --param " + path +
+                            " 3 3.5 -o \"" + out + "\"");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Json j = Json::parse(r.out);
+    EXPECT_EQ(j["feasible"], true);
+    const Json written = Json::parse(std::ifstream(out));
+    const double force = written["fingers"][0]["joints"][0]["contacts"][0]["normal_force"].get<double>();
+    EXPECT_GE(force, 3.0);
+    EXPECT_LE(force, 3.5);
+    const Json a = Json::parse(cli("analyze \"" + out + "\" --format json").out);
+    EXPECT_NE(a["verdict"], "not in equilibrium");
+}
+
 TEST(CliOptimise, BadParametersExitTwoNamingThem)
 {
     const std::string kf = "fingers[0].joints[0].contacts[0].kappa_f";

@@ -8,6 +8,7 @@ add_executable(prehensile-core-tests
   OutlineContactsTest.cpp
   ExampleLayoutTest.cpp
   ForceBalanceTest.cpp
+  BalanceUnderLoadTest.cpp
   StiffnessOracleTest.cpp
   SensitivityTest.cpp
   ValidationTest.cpp

@@ -309,6 +309,43 @@ TEST(CloseHand, ClosesTheOpenedPaperExampleBackToItsPosture)
     }
 }
 
+TEST(CloseHand, AnySqueezeIsBalancedToTheAnalysisTolerance)
+{
+    // `close --squeeze 1e-12` wrote a grasp that was "not in equilibrium": scaling kept the
+    // balance's rounding (1e-16 N) while the forces went to 1e-13 N. Balanced forces now scale
+    // whole: from 1e-270 to 1e150 N the closed grasp is in equilibrium, with the squeeze's total.
+    const Grasp opened = openedPaperExample(20.0 * deg);
+    for (int e = -270; e <= 150; e += 10) {
+        CloseHandOptions o;
+        o.squeeze = std::pow(10.0, e);
+        const CloseHandResult r = closeHand(opened, o);
+        ASSERT_TRUE(r.ok()) << "1e" << e << ": " << (r.problems.empty() ? "" : r.problems.front());
+        const Analysis a = analyze(*r.grasp);
+        EXPECT_TRUE(a.inEquilibrium) << "1e" << e << ": " << a.reason;
+        double total = 0.0;
+        for (const Finger& f : r.grasp->fingers) {
+            for (const Joint& j : f.joints) {
+                for (const Contact& c : j.link.contacts) {
+                    total += c.normalForce;
+                }
+            }
+        }
+        EXPECT_NEAR(total, o.squeeze, 1e-12 * o.squeeze) << "1e" << e;
+    }
+    // Below where a force stays a normal double with room for its products: refused in words,
+    // naming the smallest squeeze.
+    CloseHandOptions tiny;
+    tiny.squeeze = 1e-300;
+    const CloseHandResult r = closeHand(opened, tiny);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.problems.front().rfind("forces: a squeeze of 1e-300 N leaves a normal force of 2.5e-301 N, below "
+                                       "1e-280 N, where a double no longer keeps the forces balanced to their "
+                                       "relative precision; squeeze at least 4e-280 N",
+                                       0),
+              0u)
+        << r.problems.front();
+}
+
 TEST(CloseHand, ClosingAClosedExampleChangesNothing)
 {
     // Every shipped example with an outline is closed already: closing it moves no joint and no

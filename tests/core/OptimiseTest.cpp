@@ -17,6 +17,7 @@
 #include <Eigen/Dense>
 #include <atomic>
 #include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -257,14 +258,91 @@ TEST(Optimiser, MakesTheUnstableSqueezeStable)
         EXPECT_GT(r.best.objective, 0.0);
         EXPECT_EQ(r.best.objective, unitFreeLambdaMin(end, r.characteristicLength));
         EXPECT_LT(r.start.objective, 0.0);
-        // The forces as the balance left them: within the bounds but for its rounding.
+        // The forces as the balance left them: within the bounds, which the balance keeps.
         for (std::size_t k = 0; k < params.size(); ++k) {
-            EXPECT_GE(r.best.values(static_cast<Eigen::Index>(k)), 0.5 * (1.0 - 1e-9));
-            EXPECT_LE(r.best.values(static_cast<Eigen::Index>(k)), 4.0 * (1.0 + 1e-9));
+            EXPECT_GE(r.best.values(static_cast<Eigen::Index>(k)), 0.5);
+            EXPECT_LE(r.best.values(static_cast<Eigen::Index>(k)), 4.0);
             EXPECT_GE(r.best.setValues(static_cast<Eigen::Index>(k)), 0.5);
             EXPECT_LE(r.best.setValues(static_cast<Eigen::Index>(k)), 4.0);
         }
     }
+}
+
+// `optimise unstable-squeeze --rebalance --param fingers[0].joints[0].contacts[0].normal_force 3 3.5`
+// reported a feasible design and wrote 3.628 N: the re-balance moved the very force being
+// optimised out of its bounds. The balance keeps it within them.
+TEST(Optimiser, ARebalancedForceStaysWithinItsBounds)
+{
+    const Grasp g = example("unstable-squeeze.grasp.json");
+    const std::string path = "fingers[0].joints[0].contacts[0].normal_force";
+    OptimiseOptions o;
+    o.steps.rebalance = true;
+    const OptimiseResult r = optimiseDesign(g, {{path, 3.0, 3.5}}, o);
+    ASSERT_TRUE(r.ok) << r.error;
+    ASSERT_TRUE(r.feasible) << r.message;
+    ASSERT_TRUE(r.grasp.has_value());
+    Grasp written = *r.grasp;
+    const double force = resolveParameter(written, path).ref.value();
+    EXPECT_GE(force, 3.0);
+    EXPECT_LE(force, 3.5);
+    EXPECT_TRUE(analyze(written).inEquilibrium);
+    // Re-closing sets every force anew: refused, naming the force.
+    OptimiseOptions reclose;
+    reclose.steps.reclose = true;
+    const OptimiseResult refused = optimiseDesign(example("paper-example.grasp.json"), {{path, 1.0, 3.0}}, reclose);
+    EXPECT_FALSE(refused.ok);
+    EXPECT_EQ(refused.error.rfind(path + ": re-closing the hand balances and scales every normal force anew", 0), 0u)
+        << refused.error;
+}
+
+// The property: over random bounds on random sets of forces, no evaluated and no written value
+// lies outside its bounds.
+TEST(Optimiser, NoValueEverLeavesItsBounds)
+{
+    std::mt19937 rng(20261222);
+    auto uni = [&rng](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+    const std::vector<Grasp> grasps{example("unstable-squeeze.grasp.json"), example("paper-example.grasp.json")};
+    const std::vector<DesignParameter> forces = fourContacts("normal_force", 0.0, 0.0);
+    int checked = 0;
+    int written = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+        const Grasp& g = grasps[static_cast<std::size_t>(trial) % grasps.size()];
+        std::vector<DesignParameter> params;
+        for (const DesignParameter& f : forces) {
+            if (params.empty() || uni(0.0, 1.0) < 0.4) {
+                const double lower = uni(0.1, 4.0);
+                params.push_back({f.path, lower, lower + uni(0.01, 3.0)});
+            }
+        }
+        if (uni(0.0, 1.0) < 0.5) {
+            params.push_back({"fingers[0].joints[1].contacts[0].kappa_f", 50.0, 400.0});
+        }
+        OptimiseOptions o;
+        o.steps.rebalance = true;
+        o.method = trial % 2 == 0 ? OptimiserMethod::Gradient : OptimiserMethod::DerivativeFree;
+        o.maxEvaluations = 25;
+        const OptimiseResult r = optimiseDesign(g, params, o);
+        ASSERT_TRUE(r.ok) << r.error;
+        for (const OptimiseEvaluation& e : r.evaluations) {
+            for (std::size_t k = 0; k < params.size(); ++k) {
+                const double v = e.values(static_cast<Eigen::Index>(k));
+                ASSERT_GE(v, params[k].lower) << "trial " << trial << ", " << params[k].path;
+                ASSERT_LE(v, params[k].upper) << "trial " << trial << ", " << params[k].path;
+                ++checked;
+            }
+        }
+        if (r.grasp) {
+            Grasp out = *r.grasp;
+            for (const DesignParameter& p : params) {
+                const double v = resolveParameter(out, p.path).ref.value();
+                ASSERT_GE(v, p.lower) << "trial " << trial << ", " << p.path;
+                ASSERT_LE(v, p.upper) << "trial " << trial << ", " << p.path;
+            }
+            ++written;
+        }
+    }
+    EXPECT_GE(checked, 500);
+    EXPECT_GE(written, 10);
 }
 
 // The paper's grasp over its four kappa_f, 50 to 400 1/m: the optimiser reaches the largest

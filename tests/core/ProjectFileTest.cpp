@@ -559,8 +559,8 @@ const std::vector<BadFile> badFiles = {
     {"negative-surface-offset.json", "fingers[0].joints[0].contacts[0].surface_offset",
      "fingers[0].joints[0].contacts[0].surface_offset: expected a number >= 0 m, got -0.005"},
     {"sp-not-positive-definite.json", "fingers[0].joints[0].contacts[0].surface_stiffness",
-     "fingers[0].joints[0].contacts[0].surface_stiffness: S_p must be positive definite, its smallest eigenvalue "
-     "is 0 N/m"},
+     "fingers[0].joints[0].contacts[0].surface_stiffness: S_p must be positive definite, but its zeta stiffness is 0 "
+     "Nm/rad: every axis needs a stiffness > 0 (x and y in N/m, zeta in Nm/rad)"},
     {"bad-side.json", "fingers[0].joints[0].contacts[0].side",
      "fingers[0].joints[0].contacts[0].side: expected \"left\" or \"right\", got \"up\""},
     {"bad-joint-type.json", "fingers[0].joints[0].type",

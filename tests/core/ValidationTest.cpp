@@ -58,14 +58,42 @@ TEST(Validation, SurfaceStiffnessMustBePositiveDefinite)
     const Analysis a = analyze(g);
     ASSERT_FALSE(a.problems.empty());
     EXPECT_EQ(a.problems.front().path, "fingers[0].joints[1].contacts[0].surface_stiffness");
-    EXPECT_EQ(a.problems.front().message.rfind("fingers[0].joints[1].contacts[0].surface_stiffness: S_p must be "
-                                               "positive definite, its smallest eigenvalue is -100 N/m",
-                                               0),
-              0u)
-        << a.problems.front().message;
+    // The real reason, each number with its unit: the coupling beats the diagonal (600 > 500).
+    EXPECT_EQ(a.problems.front().message,
+              "fingers[0].joints[1].contacts[0].surface_stiffness: S_p must be positive definite, but its couplings "
+              "(xy 600 N/m) are too strong for its diagonal (x 500 N/m, y 500 N/m, zeta 10 Nm/rad): with each axis "
+              "scaled by its own stiffness the smallest eigenvalue is -0.2 (needs > 0), and S_p gives way along "
+              "(x, y, zeta) = (1 m, -1 m, 0 rad)");
     contactOf(g, 0, 1).surfaceStiffness(1, 0) = 0.0;
     EXPECT_EQ(analyze(g).problems.front().message,
               "fingers[0].joints[1].contacts[0].surface_stiffness: S_p must be symmetric");
+}
+
+TEST(Validation, SurfaceStiffnessIsJudgedAxisByAxisInItsOwnUnits)
+{
+    // diag(1e9 N/m, 1e9 N/m, 1e-4 Nm/rad) is positive definite; it was refused as "its smallest
+    // eigenvalue is 0.0001 N/m", N/m and Nm/rad compared as one number.
+    Grasp g = test::paperExample();
+    contactOf(g, 0, 1).surfaceStiffness = Eigen::Vector3d(1e9, 1e9, 1e-4).asDiagonal();
+    EXPECT_TRUE(validateGrasp(g).empty()) << validateGrasp(g).front().message;
+    EXPECT_TRUE(analyze(g).valid()) << analyze(g).reason;
+    // With a coupling that the scaled matrix still holds (|x_zeta| < sqrt(1e9 * 1e-4) = 316 N/rad).
+    contactOf(g, 0, 1).surfaceStiffness(0, 2) = contactOf(g, 0, 1).surfaceStiffness(2, 0) = 300.0;
+    EXPECT_TRUE(validateGrasp(g).empty()) << validateGrasp(g).front().message;
+    // Past it: refused, naming the coupling and the axes with their units.
+    contactOf(g, 0, 1).surfaceStiffness(0, 2) = contactOf(g, 0, 1).surfaceStiffness(2, 0) = 400.0;
+    const std::vector<GraspProblem> p = validateGrasp(g);
+    ASSERT_FALSE(p.empty());
+    EXPECT_EQ(p.front().path, "fingers[0].joints[1].contacts[0].surface_stiffness");
+    EXPECT_NE(p.front().message.find("its couplings (x_zeta 400 N/rad) are too strong for its diagonal (x 1e+09 N/m, "
+                                     "y 1e+09 N/m, zeta 1e-04 Nm/rad)"),
+              std::string::npos)
+        << p.front().message;
+    // A zero or negative axis: named with its unit.
+    contactOf(g, 0, 1).surfaceStiffness = Eigen::Vector3d(500.0, -2.0, 10.0).asDiagonal();
+    EXPECT_EQ(validateGrasp(g).front().message,
+              "fingers[0].joints[1].contacts[0].surface_stiffness: S_p must be positive definite, but its y stiffness "
+              "is -2 N/m: every axis needs a stiffness > 0 (x and y in N/m, zeta in Nm/rad)");
 }
 
 TEST(Validation, JointStiffnessMustBePositive)
