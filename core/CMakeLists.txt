@@ -37,6 +37,7 @@ add_library(prehensile-core STATIC
   mechanics/ModeEnergyCurve.cpp
   mechanics/ParameterPath.cpp
   mechanics/ParameterSweep.cpp
+  mechanics/EigenvalueSign.cpp
   io/ProjectFile.cpp
   io/ProjectFileWriter.cpp
   io/ProjectMigration.cpp

@@ -3,6 +3,7 @@
 #include "collision/LayoutFinding.h"
 #include "design/DesignPoint.h"
 #include "design/WorkerThreads.h"
+#include "mechanics/EigenvalueSign.h"
 #include "model/Validation.h"
 #include "quality/GraspQuality.h"
 #include "quality/LoadMargin.h"
@@ -39,10 +40,28 @@ DesignSteps designSteps(const MapOptions& options)
     return steps;
 }
 
-/// The quantity of the design w holds with both values set; sets verdict.
-double valueAt(DesignWorkspace& w, double xValue, double yValue, const MapOptions& options, Verdict& verdict)
+/// Which eigenvalue a quantity is (0 to 2), or -1.
+int eigenvalueIndex(MapQuantity quantity)
+{
+    switch (quantity) {
+    case MapQuantity::LambdaMin:
+        return 0;
+    case MapQuantity::Lambda2:
+        return 1;
+    case MapQuantity::Lambda3:
+        return 2;
+    default:
+        return -1;
+    }
+}
+
+/// The quantity of the design w holds with both values set; sets verdict, and sign for an
+/// eigenvalue quantity (eigenvalueSign: the sweep's rule).
+double valueAt(DesignWorkspace& w, double xValue, double yValue, const MapOptions& options, Verdict& verdict,
+               signed char& sign)
 {
     verdict = Verdict::Degenerate;
+    sign = 0;
     const std::array<double, 2> values{xValue, yValue};
     std::optional<Grasp> moved;
     const Grasp* g = w.apply(values, designSteps(options), moved);
@@ -54,6 +73,10 @@ double valueAt(DesignWorkspace& w, double xValue, double yValue, const MapOption
     thread_local Analysis a; // a map's worker analyses cell after cell: the storage is reused
     analyzeInto(*g, analysisOptions, a);
     verdict = a.verdict;
+    if (const int k = eigenvalueIndex(options.quantity); k >= 0 && a.valid()) {
+        sign =
+            static_cast<signed char>(eigenvalueSign(a.eigenvalues, k, analysisOptions.tolerances.relativeEigenvalue));
+    }
     switch (options.quantity) {
     case MapQuantity::LambdaMin:
         return a.valid() ? a.eigenvalues(0) : none;
@@ -149,6 +172,9 @@ StabilityMap stabilityMap(const Grasp& grasp, const MapAxis& x, const MapAxis& y
     map.ok = true;
     map.values = Eigen::MatrixXd::Constant(y.steps, x.steps, none);
     map.verdicts.assign(static_cast<std::size_t>(x.steps) * static_cast<std::size_t>(y.steps), Verdict::Degenerate);
+    if (eigenvalueIndex(options.quantity) >= 0) {
+        map.signs.assign(map.verdicts.size(), 0);
+    }
     // Rows are handed out one at a time; each point's value depends on its two values alone.
     std::atomic<int> nextRow{0};
     std::atomic<bool> stopped{false};
@@ -173,9 +199,14 @@ StabilityMap stabilityMap(const Grasp& grasp, const MapAxis& x, const MapAxis& y
                     w = &*shared;
                 }
                 Verdict verdict = Verdict::Degenerate;
-                map.values(j, i) = valueAt(*w, x.at(i), y.at(j), options, verdict);
-                map.verdicts[static_cast<std::size_t>(j) * static_cast<std::size_t>(x.steps) +
-                             static_cast<std::size_t>(i)] = verdict;
+                signed char sign = 0;
+                map.values(j, i) = valueAt(*w, x.at(i), y.at(j), options, verdict, sign);
+                const std::size_t at =
+                    static_cast<std::size_t>(j) * static_cast<std::size_t>(x.steps) + static_cast<std::size_t>(i);
+                map.verdicts[at] = verdict;
+                if (!map.signs.empty()) {
+                    map.signs[at] = sign;
+                }
             }
             if (options.rowsDone != nullptr) {
                 options.rowsDone->fetch_add(1);
@@ -201,11 +232,17 @@ std::vector<ContourSegment> zeroContour(const StabilityMap& map, double relative
         }
     }
     const double zero = relativeZero * largest;
-    const auto sign = [zero](double value) {
+    const auto signOf = [zero](double value) {
         if (!std::isfinite(value) || std::abs(value) <= zero) {
             return 0;
         }
         return value > 0.0 ? 1 : -1;
+    };
+    const auto columns = static_cast<std::size_t>(v.cols());
+    const bool pointSigns = map.signs.size() == static_cast<std::size_t>(v.size());
+    const auto sign = [&](int j, int i) {
+        const auto at = static_cast<std::size_t>(j) * columns + static_cast<std::size_t>(i);
+        return pointSigns ? static_cast<int>(map.signs[at]) : signOf(v(j, i));
     };
     // The point on the edge from p to q (parameter values) where the linear interpolation of
     // the values vp, vq is zero: the sweep's zero crossing formula.
@@ -221,9 +258,10 @@ std::vector<ContourSegment> zeroContour(const StabilityMap& map, double relative
             const std::array<double, 4> value{v(j, i), v(j, i + 1), v(j + 1, i + 1), v(j + 1, i)};
             std::array<int, 4> s{};
             bool signless = false;
-            for (int k = 0; k < 4; ++k) {
-                s[static_cast<std::size_t>(k)] = sign(value[static_cast<std::size_t>(k)]);
-                signless = signless || s[static_cast<std::size_t>(k)] == 0;
+            const std::array<std::array<int, 2>, 4> corner{{{j, i}, {j, i + 1}, {j + 1, i + 1}, {j + 1, i}}};
+            for (std::size_t k = 0; k < 4; ++k) {
+                s[k] = sign(corner[k][0], corner[k][1]);
+                signless = signless || s[k] == 0;
             }
             if (signless) {
                 continue;

@@ -76,6 +76,10 @@ struct StabilityMap {
     Eigen::MatrixXd values;
     /// The verdict at each point, row by row (index j * x.steps + i).
     std::vector<Verdict> verdicts;
+    /// For an eigenvalue quantity: its sign at each point by eigenvalueSign (the sweep's rule, with
+    /// the point's own eigenvalues and the verdict's tolerance), row by row; the zero contour
+    /// follows it. Empty for the other quantities.
+    std::vector<signed char> signs;
 };
 
 /// Maps the quantity over x times y. Each point is what analyze() (and the measure) gives for a
@@ -94,8 +98,9 @@ struct ContourSegment {
 /// Where the map's values cross zero (lambda_min: where stability is lost), by marching squares:
 /// each segment end lies on a grid edge whose two values have opposite signs, at the point where
 /// the value interpolated linearly along that edge is zero (as a sweep's zero crossing), so the
-/// contour meets a row or a column exactly where the sweep along it crosses. A value within
-/// relativeZero of the largest finite |value| counts as zero and has no sign; a cell with a
+/// contour meets a row or a column exactly where the sweep along it crosses. The signs are the
+/// map's `signs` (an eigenvalue: the sweep's rule, point by point); for another quantity a value
+/// within relativeZero of the largest finite |value| counts as zero and has no sign. A cell with a
 /// corner that has none (NaN, infinite or zero) has no segment. A cell whose four signs alternate
 /// (a saddle) is split by the sign of its centre's mean.
 std::vector<ContourSegment> zeroContour(const StabilityMap& map, double relativeZero = 1e-9);

@@ -1,6 +1,7 @@
 #include "mechanics/ParameterSweep.h"
 
 #include "geometry/OutlineContacts.h"
+#include "mechanics/EigenvalueSign.h"
 #include "mechanics/ParameterPath.h"
 #include "model/Validation.h"
 #include "quality/GraspQuality.h"
@@ -85,26 +86,8 @@ SweepResult sweepParameter(const Grasp& grasp, const std::string& path, double f
 
 std::vector<ZeroCrossing> eigenvalueZeroCrossings(const std::vector<SweepPoint>& points, double relativeZero)
 {
-    // The sign of lambda_1, 0 within the verdict's tolerance (a marginal grasp does not cross).
-    auto sign = [relativeZero](const SweepPoint& p) {
-        const double l = p.eigenvalues(0);
-        // The finite eigenvalues set the scale (a direction rigid surfaces immobilise is +inf);
-        // a lambda_1 itself infinite (immobilised in every direction) has no sign to interpolate
-        // a crossing from.
-        double scale = 0.0;
-        for (int k = 0; k < 3; ++k) {
-            if (std::isfinite(p.eigenvalues(k))) {
-                scale = std::max(scale, std::abs(p.eigenvalues(k)));
-            }
-        }
-        if (std::isinf(l)) {
-            return 0;
-        }
-        if (std::abs(l) <= relativeZero * scale) {
-            return 0;
-        }
-        return l > 0.0 ? 1 : -1;
-    };
+    // The sign of lambda_1 by the rule the map's contour follows too.
+    auto sign = [relativeZero](const SweepPoint& p) { return eigenvalueSign(p.eigenvalues, 0, relativeZero); };
     std::vector<ZeroCrossing> crossings;
     const SweepPoint* lastSigned = nullptr;
     for (const SweepPoint& p : points) {

@@ -68,8 +68,9 @@ SweepResult sweepParameter(const Grasp& grasp, const std::string& path, double f
                            const SweepOptions& options = {});
 
 /// The sign changes of lambda_1 along the points, interpolated linearly between the two steps
-/// that enclose each. A lambda_1 within relativeZero of the point's largest |lambda| counts as
-/// zero and has no sign (a marginal grasp stays marginal); no crossing spans an invalid step.
+/// that enclose each. The sign is eigenvalueSign's (EigenvalueSign.h, as a map's zero contour):
+/// a lambda_1 within relativeZero of the point's largest |lambda| counts as zero and has no sign
+/// (a marginal grasp stays marginal); no crossing spans an invalid step.
 std::vector<ZeroCrossing> eigenvalueZeroCrossings(const std::vector<SweepPoint>& points, double relativeZero = 1e-9);
 
 } // namespace prehensile

@@ -5,6 +5,7 @@
 #include "design/StabilityMap.h"
 #include "TestGrasps.h"
 #include "collision/LayoutFinding.h"
+#include "mechanics/EigenvalueSign.h"
 #include "mechanics/ParameterPath.h"
 #include "mechanics/ParameterSweep.h"
 #include "quality/GraspQuality.h"
@@ -167,6 +168,54 @@ TEST(StabilityMap, TheZeroContourMeetsEachRowAndColumnWhereItsSweepCrosses)
         }
     }
     EXPECT_GE(crossingsChecked, 4);
+}
+
+TEST(StabilityMap, SweepAndContourAgreeNextToAZeroCrossing)
+{
+    // A kappa_o sweep from c (1 - 1e-6) to c (1 + 1e-4), c where lambda_1 = 0: its first point's
+    // lambda_1 is zero within the verdict's tolerance (1e-9 of its own largest |lambda|), so the
+    // sweep finds no crossing, while the map judged zero against 1e-9 of its largest |value| (the
+    // row's lambda_1 of 1e-6 N/m at most) and drew a segment. One rule: no segment either.
+    const Grasp g = test::paperExample();
+    const auto lambdaAt = [&](double kappa) {
+        Grasp copy = g;
+        resolveParameter(copy, xPath).ref.set(kappa);
+        return analyze(copy).eigenvalues(0);
+    };
+    double stable = 100.0; // lambda_1 > 0
+    double unstable = 120.0;
+    ASSERT_GT(lambdaAt(stable), 0.0);
+    ASSERT_LT(lambdaAt(unstable), 0.0);
+    for (int k = 0; k < 60; ++k) {
+        const double middle = 0.5 * (stable + unstable);
+        (lambdaAt(middle) > 0.0 ? stable : unstable) = middle;
+    }
+    const double c = stable;
+    const MapAxis x{xPath, c * (1.0 - 1e-6), c * (1.0 + 1e-4), 11};
+    Grasp probe = g;
+    const double yValue = resolveParameter(probe, yPath).ref.value();
+    const MapAxis y{yPath, yValue, yValue * (1.0 + 1e-12), 2};
+    const StabilityMap map = stabilityMap(g, x, y);
+    ASSERT_TRUE(map.ok) << map.error;
+    ASSERT_EQ(map.signs.size(), 22u);
+    Grasp row = g;
+    resolveParameter(row, yPath).ref.set(y.at(0));
+    const SweepResult sweep = sweepParameter(row, xPath, x.from, x.to, x.steps);
+    ASSERT_TRUE(sweep.ok);
+    // The first points are marginal and the rest unstable: no crossing in either.
+    EXPECT_EQ(sweep.points.front().verdict, Verdict::Marginal);
+    EXPECT_EQ(sweep.points.back().verdict, Verdict::Unstable);
+    EXPECT_TRUE(sweep.zeroCrossings.empty());
+    int marginal = 0;
+    for (int i = 0; i < x.steps; ++i) {
+        const SweepPoint& p = sweep.points[static_cast<std::size_t>(i)];
+        EXPECT_EQ(map.signs[static_cast<std::size_t>(i)], eigenvalueSign(p.eigenvalues, 0, 1e-9)) << i;
+        EXPECT_EQ(map.signs[static_cast<std::size_t>(i)] == 0, p.verdict == Verdict::Marginal) << i;
+        marginal += p.verdict == Verdict::Marginal ? 1 : 0;
+    }
+    EXPECT_GE(marginal, 1);
+    EXPECT_LT(marginal, x.steps);
+    EXPECT_TRUE(zeroContour(map).empty());
 }
 
 TEST(StabilityMap, ASaddleCellIsSplitByItsCentre)
