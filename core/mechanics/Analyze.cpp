@@ -170,6 +170,24 @@ template <class Matrix> void resizeTo(Matrix& m, Eigen::Index rows, Eigen::Index
     }
 }
 
+/// The Frobenius norm of m for the accuracy estimate, at any scale: Eigen's norm() squares the
+/// entries, which overflows past 1e154 (a squeeze of 1e153 N gave "rounding error up to inf") and
+/// loses digits below 1e-154, so there the scaled stableNorm() decides. The estimate then scales
+/// with the forces and stiffnesses, as the eigenvalues do.
+template <class Matrix> double scaledNorm(const Matrix& m)
+{
+    const double n = m.norm();
+    return n >= 1e-140 && n <= 1e140 ? n : m.stableNorm();
+}
+
+/// Whether a sum of squares lies where it is exact to rounding (no overflow, no underflow):
+/// otherwise the fixed-size solve's accuracy estimate leaves the finger to the general path,
+/// whose norms are scaled.
+bool squareSumInRange(double squares)
+{
+    return squares <= 1e280 && (squares == 0.0 || squares >= 1e-280);
+}
+
 /// Makes the largest-magnitude component of each column positive, for reproducible output.
 void normaliseSigns(Eigen::Matrix3d& vectors)
 {
@@ -356,7 +374,7 @@ bool schurComplement(const Finger& finger, const FingerJacobians& jac, int fullS
             out.q = Eigen::MatrixXd::Zero(3, fullSize);
             out.stiffness = u.template topLeftCorner<3, 3>();
             out.internalNegativeModes = 0;
-            result.termSize = out.stiffness.norm();
+            result.termSize = scaledNorm(out.stiffness);
             result.solveRoundoff = 3.0 * result.termSize;
             rcond = 1.0;
             return true;
@@ -437,8 +455,8 @@ bool schurComplement(const Finger& finger, const FingerJacobians& jac, int fullS
     out.stiffness = 0.5 * (h + h.transpose());
     // Accuracy (docs/analysis.md): the solve for X loses log10 kappa digits of X, and the
     // difference U_ee - X^T U_we loses those of its terms' size over its own.
-    const double uee = u.template topLeftCorner<3, 3>().norm();
-    const double xb = x.norm() * bt.norm();
+    const double uee = scaledNorm(u.template topLeftCorner<3, 3>());
+    const double xb = scaledNorm(x) * scaledNorm(bt);
     result.termSize = uee + xb;
     result.solveRoundoff = static_cast<double>(3 + m) * (uee + xb / rcond);
     return true;
@@ -833,6 +851,9 @@ FixedSolve condensedSlidingSolve(const Finger& finger, const FingerJacobians& ja
             ueeSquared += u * u;
         }
     }
+    if (!squareSumInRange(ueeSquared) || !squareSumInRange(xx) || !squareSumInRange(bb)) {
+        return FixedSolve::Undecided;
+    }
     const double uee = std::sqrt(ueeSquared);
     const double xb = std::sqrt(xx) * std::sqrt(bb);
     result.termSize = uee + xb;
@@ -1074,8 +1095,8 @@ bool mixedSchurComplement(const Finger& finger, const FingerJacobians& jac, int 
     } else {
         out.internalNegativeModes = 0;
     }
-    const double keeNorm = kee.norm();
-    const double xb = x.norm() * mre.norm();
+    const double keeNorm = scaledNorm(kee);
+    const double xb = scaledNorm(x) * scaledNorm(mre);
     result.termSize = keeNorm + xb;
     result.solveRoundoff = static_cast<double>(3 + r) * (keeNorm + xb / rcond);
     result.mixed = true;
@@ -1124,7 +1145,7 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
         out.tangentialForceRates.resize(3, 0);
         out.frictionNeeded.resize(0);
         out.stiffness = u;
-        result.termSize = u.norm();
+        result.termSize = scaledNorm(u);
         result.solveRoundoff = 3.0 * result.termSize;
         return result;
     }
@@ -1153,7 +1174,7 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     constexpr double unitRoundoff = std::numeric_limits<double>::epsilon();
     if (form == SolveForm::Compliance || rigid ||
         (form == SolveForm::Automatic &&
-         (!solved || unitRoundoff * result.solveRoundoff > 1e-10 * out.stiffness.norm()))) {
+         (!solved || unitRoundoff * result.solveRoundoff > 1e-10 * scaledNorm(out.stiffness)))) {
         FingerAnalysis mixedOut = out;
         FingerResult mixedResult = result;
         double mixedRcond = 0.0;
@@ -1462,7 +1483,7 @@ void analyzeInto(const Grasp& grasp, const AnalysisOptions& options, Analysis& a
         a.stiffness += load.stiffness;
         // The equilibrium tolerance scales with every force that must balance.
         forceScale += load.wrench.head<2>().norm() + std::abs(load.wrench.z()) / std::max(lengthScale, 1e-9);
-        termSize += load.stiffness.norm();
+        termSize += scaledNorm(load.stiffness);
     }
     if (!a.stiffness.allFinite() || !a.wrench.allFinite()) {
         a.verdict = Verdict::Degenerate;
@@ -1534,11 +1555,11 @@ void analyzeInto(const Grasp& grasp, const AnalysisOptions& options, Analysis& a
         std::abs(a.wrench.x()) <= tolForce && std::abs(a.wrench.y()) <= tolForce && std::abs(a.wrench.z()) <= tolMoment;
     // The finite eigenvalues set the scale (a grasp immobilised in every direction has none: H^fs's).
     const double lambdaScale =
-        allowedCount > 0 ? a.eigenvalues.head(allowedCount).cwiseAbs().maxCoeff() : a.stiffness.norm();
+        allowedCount > 0 ? a.eigenvalues.head(allowedCount).cwiseAbs().maxCoeff() : scaledNorm(a.stiffness);
     const double tolLambda = options.tolerances.relativeEigenvalue * lambdaScale;
     const double lambdaMin = a.eigenvalues(0);
-    estimateAccuracy(grasp, solveRoundoff + 3.0 * a.stiffness.norm(), termSize, std::max(lengthScale, 1e-6), tolLambda,
-                     lambdaScale, a);
+    estimateAccuracy(grasp, solveRoundoff + 3.0 * scaledNorm(a.stiffness), termSize, std::max(lengthScale, 1e-6),
+                     tolLambda, lambdaScale, a);
     // The sign of lambda_1 is known when the rounding bound is below |lambda_1|; a zero within
     // tolerance is known when the bound is below the tolerance.
     const bool resolved = a.accuracy.stiffnessError < std::max(std::abs(lambdaMin), tolLambda);

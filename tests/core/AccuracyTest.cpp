@@ -13,6 +13,7 @@
 #include "RandomGrasps.h"
 #include "TestGrasps.h"
 #include "mechanics/Analysis.h"
+#include "model/Validation.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -226,4 +227,89 @@ TEST(Accuracy, NoConfidentVerdictOnDigitsThatAreNotThere)
     for (const Analysis& a : {moved, s}) {
         EXPECT_FALSE(a.stable());
     }
+}
+
+namespace {
+
+/// Every force, stiffness and load times `factor`: the mechanics are homogeneous of degree one
+/// in them, so H^fs and its eigenvalues scale by exactly `factor` (a power of 2 rounds nothing).
+Grasp scaledLoads(Grasp g, double factor)
+{
+    const auto scaleContact = [factor](Contact& c) {
+        c.normalForce *= factor;
+        c.tangentialForce *= factor;
+        c.surfaceStiffness *= factor;
+    };
+    for (Finger& f : g.fingers) {
+        for (Contact& c : f.baseContacts) {
+            scaleContact(c);
+        }
+        for (Joint& j : f.joints) {
+            j.stiffness *= factor;
+            for (Contact& c : j.link.contacts) {
+                scaleContact(c);
+            }
+        }
+    }
+    g.load.mass *= factor;
+    g.load.externalWrench *= factor;
+    return g;
+}
+
+} // namespace
+
+TEST(Accuracy, DigitsDoNotDependOnTheScaleOfForcesAndStiffnesses)
+{
+    // `close --squeeze 1e153` reported "0 significant digits, rounding error up to inf": the
+    // estimate squared norms of 1e155 N/m. Scaled by 2^k from 2^-480 (1e-144) to 2^500 (3e150),
+    // every example and some random grasps keep their verdict, eigenvalues scaled exactly, and
+    // digits within 0.5 of the unscaled ones.
+    std::vector<std::pair<std::string, Grasp>> grasps = test::exampleGrasps();
+    for (std::uint32_t seed = 1; seed <= 6; ++seed) {
+        grasps.emplace_back("random " + std::to_string(seed), test::randomGrasp(seed));
+    }
+    int compared = 0;
+    for (const auto& [name, grasp] : grasps) {
+        const Analysis reference = analyze(grasp);
+        // Rigid axes enter the compliance form's saddle-point matrix as constraints of unit
+        // size beside compliances of 1 / S: that solve, and its estimate, are not scale-free.
+        bool rigid = false;
+        for (const Finger& f : grasp.fingers) {
+            for (const Joint& j : f.joints) {
+                for (const Contact& c : j.link.contacts) {
+                    rigid = rigid || c.anyRigid();
+                }
+            }
+            for (const Contact& c : f.baseContacts) {
+                rigid = rigid || c.anyRigid();
+            }
+        }
+        if (!reference.valid() || rigid) {
+            continue;
+        }
+        for (int k = -480; k <= 500; k += 20) {
+            const double factor = std::ldexp(1.0, k);
+            const Grasp scaled = scaledLoads(grasp, factor);
+            if (!validateLoad(scaled.load).empty()) {
+                continue; // a mass past 1e6 kg is refused: that grasp only as far as it goes
+            }
+            const Analysis a = analyze(scaled);
+            ASSERT_EQ(a.verdict, reference.verdict) << name << " times 2^" << k << ": " << a.reason;
+            for (int p = 0; p < 3; ++p) {
+                if (std::isinf(reference.eigenvalues(p))) { // immobilised
+                    EXPECT_EQ(a.eigenvalues(p), reference.eigenvalues(p)) << name << " times 2^" << k;
+                    continue;
+                }
+                EXPECT_NEAR(a.eigenvalues(p) / factor, reference.eigenvalues(p),
+                            1e-9 * reference.eigenvalues.head(3 - reference.immobilised).cwiseAbs().maxCoeff())
+                    << name << " times 2^" << k;
+            }
+            EXPECT_NEAR(a.accuracy.digits, reference.accuracy.digits, 0.5) << name << " times 2^" << k;
+            EXPECT_NEAR(a.accuracy.lambdaMinDigits, reference.accuracy.lambdaMinDigits, 0.5)
+                << name << " times 2^" << k;
+            EXPECT_TRUE(std::isfinite(a.accuracy.stiffnessError)) << name << " times 2^" << k;
+            ++compared;
+        }
+    }
+    EXPECT_GE(compared, 10 * 40);
 }

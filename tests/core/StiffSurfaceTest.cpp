@@ -171,22 +171,27 @@ TEST(StiffSurfaces, SoftExamplesKeepTheStiffnessForm)
     EXPECT_LE(switched, 9);
 }
 
-TEST(StiffSurfaces, AnOverflowingStiffnessIsNamedAsTheCause)
+TEST(StiffSurfaces, AStiffnessNear1e300KeepsABoundedRoundingEstimate)
 {
-    // S_p near 1e300: the rounding bound of H^fs overflows, so the verdict is unresolved and the
-    // reason names the stiffness (not the grasp's distance from the base origin).
-    Grasp g = frictionalPinch();
-    for (Finger& f : g.fingers) {
-        for (Joint& j : f.joints) {
-            for (Contact& c : j.link.contacts) {
-                c.surfaceStiffness = Eigen::Vector3d(1e300, 1e300, 1e296).asDiagonal();
+    // S_p near 1e300: the rounding bound of H^fs used to overflow (its norms squared the
+    // entries), leaving the verdict unresolved. Taken scaled, the bound is finite and the verdict
+    // is that of the same surfaces at 1e200 (both in the stiff limit), with the same lambda_1.
+    const auto stiffened = [](double s) {
+        Grasp g = frictionalPinch();
+        for (Finger& f : g.fingers) {
+            for (Joint& j : f.joints) {
+                for (Contact& c : j.link.contacts) {
+                    c.surfaceStiffness = Eigen::Vector3d(s, s, 1e-4 * s).asDiagonal();
+                }
             }
         }
-    }
-    const Analysis a = analyze(g);
+        return g;
+    };
+    const Analysis a = analyze(stiffened(1e300));
+    const Analysis b = analyze(stiffened(1e200));
     ASSERT_TRUE(a.valid()) << a.reason;
-    EXPECT_EQ(a.verdict, Verdict::Unresolved) << a.reason;
-    EXPECT_FALSE(std::isfinite(a.accuracy.stiffnessError));
-    EXPECT_NE(a.reason.find("too large for its rounding to be bounded"), std::string::npos) << a.reason;
-    EXPECT_EQ(a.reason.find("base origin"), std::string::npos) << a.reason;
+    EXPECT_TRUE(std::isfinite(a.accuracy.stiffnessError));
+    EXPECT_NE(a.verdict, Verdict::Unresolved) << a.reason;
+    EXPECT_EQ(a.verdict, b.verdict) << a.reason;
+    EXPECT_NEAR(a.eigenvalues(0), b.eigenvalues(0), 1e-9 * std::abs(b.eigenvalues(0)));
 }
