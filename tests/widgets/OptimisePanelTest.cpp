@@ -6,6 +6,7 @@
 #include "WidgetTestSupport.h"
 #include "commands/ReplaceGraspCommand.h"
 #include "document/GraspDocument.h"
+#include "mechanics/ParameterPath.h"
 #include "panels/SensitivityTable.h"
 #include "panels/optimise/OptimiseRunner.h"
 
@@ -27,6 +28,8 @@ private slots:
     void badBoundsAreRefusedNamingTheParameter();
     void cancelStopsTheRun();
     void partsAreAddedFromTheSelection();
+    void applyKeepsARebalancedForceWithinItsBounds();
+    void boundsBeyondAnyRangeAreRefusedAsTheCliRefusesThem();
 };
 
 namespace {
@@ -199,6 +202,42 @@ void OptimisePanelTest::partsAreAddedFromTheSelection()
     doc.setSelection(GraspRef::jointRef(0, 1));
     QVERIFY(panel.addSelection());
     QCOMPARE(panel.parameterPath(2), QStringLiteral("fingers[0].joints[1].stiffness"));
+}
+
+void OptimisePanelTest::applyKeepsARebalancedForceWithinItsBounds()
+{
+    // As the CLI did, Apply wrote 3.628 N for bounds 3 to 3.5 N: the re-balance moved the force.
+    GraspDocument doc;
+    load(doc, squeezePath());
+    OptimisePanel panel(&doc);
+    const QString path = QStringLiteral("fingers[0].joints[0].contacts[0].normal_force");
+    QVERIFY(panel.addParameter(path, std::pair{3.0, 3.5})); // turns re-balancing on
+    QVERIFY(panel.run());
+    QVERIFY(waitForResult(panel));
+    QVERIFY2(panel.result()->feasible, panel.result()->message.c_str());
+    QVERIFY(panel.apply());
+    Grasp applied = doc.grasp();
+    const double force = resolveParameter(applied, path.toStdString()).ref.value();
+    QVERIFY2(force >= 3.0 && force <= 3.5, qPrintable(QString::number(force, 'g', 17)));
+}
+
+void OptimisePanelTest::boundsBeyondAnyRangeAreRefusedAsTheCliRefusesThem()
+{
+    // +-1.7e308 were narrowed to +-1e9 in silence and the run went ahead; the CLI refuses them.
+    // The same rule and the same words here.
+    GraspDocument doc;
+    load(doc, paperExamplePath());
+    OptimisePanel panel(&doc);
+    const QString kf = QStringLiteral("fingers[0].joints[0].contacts[0].kappa_f");
+    QVERIFY(panel.addParameter(kf, std::pair{-1.7e308, 1.7e308}));
+    QVERIFY(!panel.run());
+    QVERIFY(!panel.runner()->running());
+    std::vector<DesignParameter> parameters{{kf.toStdString(), -1.7e308, 1.7e308}};
+    const std::string core = optimiseInputError(doc.grasp(), parameters, OptimiseOptions{});
+    QVERIFY(!core.empty());
+    QCOMPARE(panel.statusText(), QString::fromStdString(core));
+    QVERIFY2(panel.statusText().startsWith(kf + QStringLiteral(": expected finite bounds whose span is finite")),
+             qPrintable(panel.statusText()));
 }
 
 QTEST_MAIN(OptimisePanelTest)

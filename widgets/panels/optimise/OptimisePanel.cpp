@@ -22,6 +22,7 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 #include <cmath>
+#include <limits>
 #include <qcustomplot.h>
 
 namespace prehensile::widgets {
@@ -54,7 +55,9 @@ QString shortPath(const QString& path)
 QDoubleSpinBox* boundBox(double value)
 {
     auto* box = new QDoubleSpinBox;
-    box->setRange(-1e9, 1e9);
+    // Any double: the bounds are judged by the core's rule (optimiseInputError), as the CLI's are,
+    // never narrowed here in silence.
+    box->setRange(-std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
     box->setDecimals(6);
     box->setButtonSymbols(QAbstractSpinBox::NoButtons);
     box->setValue(value);
