@@ -19,6 +19,7 @@ add_library(prehensile-core STATIC
   equilibrium/ContactWrenches.cpp
   equilibrium/LeastDistance.cpp
   equilibrium/ForceBalance.cpp
+  equilibrium/ForceLimits.cpp
   model/PartPath.cpp
   model/Validation.cpp
   model/Polygon.cpp
@@ -37,6 +38,7 @@ add_library(prehensile-core STATIC
   mechanics/ModeEnergyCurve.cpp
   mechanics/ParameterPath.cpp
   mechanics/ParameterSweep.cpp
+  mechanics/EigenvalueSign.cpp
   io/ProjectFile.cpp
   io/ProjectFileWriter.cpp
   io/ProjectMigration.cpp
