@@ -757,12 +757,25 @@ and problems names the fields.)doc");
             for (std::size_t k = 0; k < map.verdicts.size(); ++k) {
                 verdicts.mutable_data()[k] = static_cast<std::int8_t>(map.verdicts[k]);
             }
+            // The step that failed before a point's analysis ("" where it was analysed): its verdict
+            // then reads degenerate, which the failure explains.
+            py::list failures;
+            for (int j = 0; j < ay.steps; ++j) {
+                py::list row;
+                for (int i = 0; i < ax.steps; ++i) {
+                    const std::size_t k =
+                        static_cast<std::size_t>(j) * static_cast<std::size_t>(ax.steps) + static_cast<std::size_t>(i);
+                    row.append(mapPointFailureName(k < map.failures.size() ? map.failures[k] : MapPointFailure::None));
+                }
+                failures.append(row);
+            }
             const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> values = map.values;
             py::dict d;
             d["x"] = xs;
             d["y"] = ys;
             d["values"] = values;
             d["verdict"] = verdicts;
+            d["failure"] = failures;
             d["x_unit"] = map.xUnit;
             d["y_unit"] = map.yUnit;
             d["current"] = py::make_tuple(map.currentX, map.currentY);
@@ -772,8 +785,10 @@ and problems names the fields.)doc");
         py::arg("follow_outline") = false, py::arg("reclose") = false, py::arg("rebalance") = false,
         py::arg("threads") = 0,
         "A stability map: x and y are (path, from, to, steps); values[j, i] is the quantity at (x[i], y[j]) (NaN "
-        "where there is none), verdict the verdict codes. At most 1,000 steps an axis; Ctrl-C stops it after the rows "
-        "under way (KeyboardInterrupt).");
+        "where there is none), verdict the verdict codes, failure[j][i] the step that failed before the point's "
+        "analysis "
+        "(\"re-balance failed\", \"re-closing failed\", \"outline not valid\"; \"\" where it was analysed). At most "
+        "1,000 steps an axis; Ctrl-C stops it after the points under way (KeyboardInterrupt).");
     m.def(
         "mode_energy",
         [](Grasp grasp, int mode, double amplitude, int steps, bool firstOrder) {

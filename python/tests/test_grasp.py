@@ -225,3 +225,16 @@ def test_a_sweep_has_at_most_a_million_steps(paper):
         prehensile.sweep(paper, path, 1.0, 2.0, 1)
     with pytest.raises(prehensile.ParameterError, match="expected 2 to 1000 steps, got 1001"):
         prehensile.stability_map(paper, (path, 1.0, 2.0, 1001), ("object.pose.x", 0.0, 1e-3, 2))
+
+
+def test_a_map_point_whose_rebalance_fails_says_so(paper):
+    # The distal normals tilted far apart: at (-1.5, 1.5) no normal forces balance, so that point
+    # was never analysed (its verdict code reads degenerate) and its failure says why; (0.5, 0)
+    # balances and is analysed (no failure).
+    m = prehensile.stability_map(paper, ("fingers[0].joints[1].contacts[0].normal_tilt", -1.5, 1.5, 4),
+                                 ("fingers[1].joints[1].contacts[0].normal_tilt", -1.5, 1.5, 3), rebalance=True)
+    assert m["failure"][2][0] == "re-balance failed"
+    assert np.isnan(m["values"][2, 0])
+    assert m["failure"][1][2] == ""
+    assert prehensile.VERDICTS[m["verdict"][1, 2]] == "stable"
+    assert len(m["failure"]) == 3 and all(len(row) == 4 for row in m["failure"])

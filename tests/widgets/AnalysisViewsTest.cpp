@@ -56,6 +56,7 @@ private slots:
     void plotsShowTheirDataAndExportPngSvgPdf();
     void sweepRunsOffTheGuiThreadAndShadesTheUnstableRegion();
     void mapRunsOffTheGuiThreadAndAClickMovesTheDesign();
+    void aMapPointThatWasNeverAnalysedSaysWhichStepFailed();
     void balanceForcesIsOneUndoStepAndUndoRestoresTheFile();
     void snapContactIsOneUndoStepAndUndoRestoresTheFile();
     void closeHandIsOneUndoStepAndUndoRestoresTheFile();
@@ -351,6 +352,25 @@ void AnalysisViewsTest::plotsShowTheirDataAndExportPngSvgPdf()
     QString error;
     QVERIFY(!PlotExport::save(bars.plot(), dir.filePath(QStringLiteral("x.bmp")), &error));
     QVERIFY(error.contains(QStringLiteral(".svg")));
+}
+
+void AnalysisViewsTest::aMapPointThatWasNeverAnalysedSaysWhichStepFailed()
+{
+    // An end radius <= 0 gives no outline: those points were never analysed, and the hover line
+    // says so rather than calling them degenerate grasps.
+    GraspDocument doc;
+    loadPaperExample(doc);
+    MapPlot map(&doc);
+    map.resize(420, 480);
+    map.setMap(QStringLiteral("object.outline.radius"), -0.01, 0.02, QStringLiteral("fingers[0].joints[1].stiffness"),
+               5.0, 15.0, 4, MapQuantity::LambdaMin);
+    map.run();
+    QTRY_VERIFY_WITH_TIMEOUT(map.result().ok, 10000);
+    const QString refused = map.describe(-0.01, 5.0);
+    QVERIFY2(refused.contains(QStringLiteral("outline not valid")), qPrintable(refused));
+    QVERIFY2(!refused.contains(QStringLiteral("degenerate")), qPrintable(refused));
+    const QString analysed = map.describe(0.02, 15.0);
+    QVERIFY2(!analysed.contains(QStringLiteral("outline not valid")), qPrintable(analysed));
 }
 
 void AnalysisViewsTest::mapRunsOffTheGuiThreadAndAClickMovesTheDesign()

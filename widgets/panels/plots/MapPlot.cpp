@@ -337,6 +337,12 @@ QString MapPlot::describe(double x, double y) const
         return {};
     }
     const double v = m.values(j, i);
+    const std::size_t k =
+        static_cast<std::size_t>(j) * static_cast<std::size_t>(m.x.steps) + static_cast<std::size_t>(i);
+    // A step that failed before the analysis says so, rather than the verdict "degenerate".
+    const MapPointFailure failure = k < m.failures.size() ? m.failures[k] : MapPointFailure::None;
+    const QString verdict = failure != MapPointFailure::None ? QString::fromLatin1(mapPointFailureName(failure))
+                                                             : QString::fromLatin1(verdictName(m.verdicts[k]));
     const QString value = std::isnan(v)   ? tr("none")
                           : std::isinf(v) ? tr("∞ (immobilised at first order)")
                                           : QString::number(v, 'g', 5);
@@ -345,8 +351,7 @@ QString MapPlot::describe(double x, double y) const
         .arg(m.x.at(i), 0, 'g', 5)
         .arg(QString::fromStdString(parameterPathLabel(m.y.path, document_->grasp())))
         .arg(m.y.at(j), 0, 'g', 5)
-        .arg(QString::fromLatin1(mapQuantityName(m.quantity)), value,
-             QString::fromLatin1(verdictName(m.verdicts[static_cast<std::size_t>(j * m.x.steps + i)])));
+        .arg(QString::fromLatin1(mapQuantityName(m.quantity)), value, verdict);
 }
 
 void MapPlot::hover(QMouseEvent* event)
