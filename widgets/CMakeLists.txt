@@ -83,6 +83,7 @@ add_library(prehensile-widgets STATIC
   panels/ParameterPathBox.cpp
   panels/AnalysisPanel.cpp
   window/AppTheme.cpp
+  window/DialogFocus.cpp
   window/FileController.cpp
   window/EditController.cpp
   window/MainWindow.cpp
@@ -102,6 +103,7 @@ add_library(prehensile-widgets STATIC
   panels/PropertiesPanel.h
   panels/AnalysisPanel.h
   panels/ParameterPathBox.h
+  window/DialogFocus.h
   window/FileController.h
   window/EditController.h
   window/MainWindow.h

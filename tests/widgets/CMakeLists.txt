@@ -67,3 +67,10 @@ add_test(NAME widgets.DocumentFuzzRegressions
 set_tests_properties(widgets.DocumentFuzzRegressions PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config"
   TIMEOUT 300)
+
+# The editor in a real X window (Xvfb) driven by xdotool: after a dialog, the keyboard is the
+# window's again (Ctrl+Z undoes without a click first).
+add_test(NAME widgets.focus-after-dialog
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/focus-after-dialog.sh $<TARGET_FILE:prehensile>
+          ${PROJECT_SOURCE_DIR}/projects/paper-example.grasp.json)
+set_tests_properties(widgets.focus-after-dialog PROPERTIES TIMEOUT 120)

@@ -13,6 +13,7 @@
 #include "panels/PropertiesPanel.h"
 #include "window/AnalysisViews.h"
 #include "window/AppTheme.h"
+#include "window/DialogFocus.h"
 #include "window/EditController.h"
 #include "window/FileController.h"
 #include "window/ScreenFit.h"
@@ -67,6 +68,7 @@ MainWindow::MainWindow()
     setStatusBar(new StatusBar(this));
     canvas_ = new GraspCanvas(document_.get(), this);
     setCentralWidget(canvas_);
+    new DialogFocus(this, canvas_); // owned by the window
     createActions();
     createMenus();
     createDocks();
