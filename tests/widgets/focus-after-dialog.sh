@@ -28,24 +28,35 @@ xvfb-run -a -s "-screen 0 1280x800x24" bash -c '
   pid=$!
   trap "kill $pid 2>/dev/null" EXIT
   title() { xdotool getwindowname "$win"; }
+  # Waits up to 10 s for the title to show (1) or not show (0) the modified mark.
+  modified() {
+    for _ in $(seq 1 40); do
+      case "$(title)" in *"*"*) now=1 ;; *) now=0 ;; esac
+      [ "$now" = "$1" ] && return 0
+      sleep 0.25
+    done
+    return 1
+  }
   win=$(timeout 30 xdotool search --sync --name "unbalanced" | head -1)
   [ -n "$win" ] || { echo "FAIL: the editor window did not appear"; exit 1; }
   sleep 2
   xdotool mousemove 600 650 click 1
   sleep 0.5
   xdotool key ctrl+b
-  sleep 1.5
-  case "$(title)" in *"*"*) ;; *) echo "FAIL: Ctrl+B made no edit (title: $(title))"; exit 1 ;; esac
+  modified 1 || { echo "FAIL: Ctrl+B made no edit (title: $(title))"; exit 1; }
   xdotool key ctrl+o
   dialog=$(timeout 15 xdotool search --sync --name "Unsaved changes|Open grasp" | head -1)
   [ -n "$dialog" ] || { echo "FAIL: Ctrl+O opened no dialog"; exit 1; }
   sleep 1
   xdotool key Escape
-  sleep 1.5
+  for _ in $(seq 1 40); do
+    [ -z "$(xdotool search --onlyvisible --name "Unsaved changes|Open grasp" 2>/dev/null)" ] && break
+    sleep 0.25
+  done
+  [ -z "$(xdotool search --onlyvisible --name "Unsaved changes|Open grasp" 2>/dev/null)" ] ||
+    { echo "FAIL: Escape did not close the dialog"; exit 1; }
+  sleep 0.5
   xdotool key ctrl+z
-  sleep 1.5
-  case "$(title)" in
-    *"*"*) echo "FAIL: Ctrl+Z after the dialog did nothing: the window still reads \"$(title)\""; exit 1 ;;
-  esac
+  modified 0 || { echo "FAIL: Ctrl+Z after the dialog did nothing: the window still reads \"$(title)\""; exit 1; }
   echo "Ctrl+B, Ctrl+O and Escape, Ctrl+Z: the edit was undone (title: $(title))"
 '
