@@ -172,12 +172,21 @@ template <class Matrix> void resizeTo(Matrix& m, Eigen::Index rows, Eigen::Index
 
 /// The Frobenius norm of m for the accuracy estimate, at any scale: Eigen's norm() squares the
 /// entries, which overflows past 1e154 (a squeeze of 1e153 N gave "rounding error up to inf") and
-/// loses digits below 1e-154, so there the scaled stableNorm() decides. The estimate then scales
-/// with the forces and stiffnesses, as the eigenvalues do.
+/// loses digits below 1e-154, so there the norm is taken of m divided by its largest entry. The
+/// estimate then scales with the forces and stiffnesses, as the eigenvalues do. (Not Eigen's
+/// stableNorm(): on a fixed-size matrix it fails an assertion of Eigen's own in a build that keeps
+/// them, and a zero matrix, the common case, would take it.)
 template <class Matrix> double scaledNorm(const Matrix& m)
 {
     const double n = m.norm();
-    return n >= 1e-140 && n <= 1e140 ? n : m.stableNorm();
+    if ((n >= 1e-140 && n <= 1e140) || m.size() == 0) {
+        return n;
+    }
+    const double largest = m.cwiseAbs().maxCoeff();
+    if (!(largest > 0.0) || !std::isfinite(largest)) {
+        return largest == 0.0 ? 0.0 : n; // all zero; or an infinity or NaN, which the norm keeps
+    }
+    return largest * (m / largest).norm();
 }
 
 /// Whether a sum of squares lies where it is exact to rounding (no overflow, no underflow):
