@@ -25,6 +25,12 @@ add_library(prehensile-core STATIC
   model/Polygon.cpp
   mechanics/ContactJacobian.cpp
   mechanics/Analyze.cpp
+  mechanics/AnalysisWords.cpp
+  mechanics/Immobility.cpp
+  mechanics/CholeskySchur.cpp
+  mechanics/CondensedSolve.cpp
+  mechanics/MixedSchur.cpp
+  mechanics/Accuracy.cpp
   mechanics/SymmetricEigen3.cpp
   mechanics/Energy.cpp
   mechanics/Load.cpp
