@@ -39,6 +39,57 @@ void normaliseSigns(Eigen::Matrix3d& vectors)
     }
 }
 
+/// The sensitivities of H_i to the finger's parameters, eqs. (34)-(38), from Q_i and each
+/// contact's deformation J_c [I; Q^T].
+void appendSensitivities(int fingerIndex, const FingerJacobians& jac, const FingerAnalysis& out,
+                         const std::vector<Eigen::Matrix3d>& deformations, int n, std::vector<Sensitivity>& sens)
+{
+    const int nc = static_cast<int>(jac.contacts.size());
+    for (int c = 0; c < nc; ++c) {
+        const ContactJacobian& cj = jac.contacts[static_cast<std::size_t>(c)];
+        const double fx = -cj.normalForce;
+        Sensitivity s;
+        s.finger = fingerIndex;
+        s.joint = cj.ref.joint;
+        s.contact = cj.ref.contact;
+        // eqs. (34)-(36): dH/dkappa_o = f_x b_o b_o^T, dH/dkappa_f = f_x b_f b_f^T
+        // Rolling and sticking contacts too: the cross term b u^T + u b^T of the general
+        // dH/dkappa vanishes by the stationarity in the free alphas (rolling) or with b (sticking),
+        // docs/analysis.md, "Contact models".
+        s.kind = ParameterKind::KappaObject;
+        s.coefficient = fx;
+        s.direction = out.q.col(2 * c);
+        sens.push_back(s);
+        s.kind = ParameterKind::KappaFinger;
+        s.direction = out.q.col(2 * c + 1);
+        sens.push_back(s);
+        const Eigen::Matrix3d& jm = deformations[static_cast<std::size_t>(c)];
+        // dH/ds_p,rr = b b^T with b = (J_c [I; Q^T])^T e_r: the first-order surface deformation
+        // per object displacement, with alpha and beta following (eq. (38), corrected).
+        static constexpr ParameterKind kinds[3] = {ParameterKind::SurfaceStiffnessX, ParameterKind::SurfaceStiffnessY,
+                                                   ParameterKind::SurfaceStiffnessZeta};
+        s.coefficient = 1.0;
+        for (int r = 0; r < 3; ++r) {
+            if (cj.rigid[static_cast<std::size_t>(r)]) {
+                continue; // no stiffness to change
+            }
+            s.kind = kinds[r];
+            s.direction = jm.row(r).transpose();
+            sens.push_back(s);
+        }
+    }
+    for (int k = 0; k < n; ++k) {
+        Sensitivity s;
+        s.kind = ParameterKind::JointStiffness;
+        s.finger = fingerIndex;
+        s.joint = k;
+        s.contact = -1;
+        s.coefficient = 1.0;
+        s.direction = out.q.col(2 * nc + k); // eq. (37): b_sa
+        sens.push_back(s);
+    }
+}
+
 /// Assembles U_zz of one finger (z = eps, w) from its contacts and joints, then the Schur
 /// complement, eqs. (30)-(31); in the compliance form where the stiffness form would lose digits.
 FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2& objectPose, bool withSensitivities,
@@ -167,51 +218,10 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     if (!withSensitivities) {
         return result;
     }
-    for (int c = 0; c < nc; ++c) {
-        const ContactJacobian& cj = jac.contacts[static_cast<std::size_t>(c)];
-        const double fx = -cj.normalForce;
-        Sensitivity s;
-        s.finger = fingerIndex;
-        s.joint = cj.ref.joint;
-        s.contact = cj.ref.contact;
-        // eqs. (34)-(36): dH/dkappa_o = f_x b_o b_o^T, dH/dkappa_f = f_x b_f b_f^T
-        // Rolling and sticking contacts too: the cross term b u^T + u b^T of the general
-        // dH/dkappa vanishes by the stationarity in the free alphas (rolling) or with b (sticking),
-        // docs/analysis.md, "Contact models".
-        s.kind = ParameterKind::KappaObject;
-        s.coefficient = fx;
-        s.direction = out.q.col(2 * c);
-        sens.push_back(s);
-        s.kind = ParameterKind::KappaFinger;
-        s.direction = out.q.col(2 * c + 1);
-        sens.push_back(s);
-        const Eigen::Matrix3d& jm = deformations[static_cast<std::size_t>(c)];
-        // dH/ds_p,rr = b b^T with b = (J_c [I; Q^T])^T e_r: the first-order surface deformation
-        // per object displacement, with alpha and beta following (eq. (38), corrected).
-        static constexpr ParameterKind kinds[3] = {ParameterKind::SurfaceStiffnessX, ParameterKind::SurfaceStiffnessY,
-                                                   ParameterKind::SurfaceStiffnessZeta};
-        s.coefficient = 1.0;
-        for (int r = 0; r < 3; ++r) {
-            if (cj.rigid[static_cast<std::size_t>(r)]) {
-                continue; // no stiffness to change
-            }
-            s.kind = kinds[r];
-            s.direction = jm.row(r).transpose();
-            sens.push_back(s);
-        }
-    }
-    for (int k = 0; k < n; ++k) {
-        Sensitivity s;
-        s.kind = ParameterKind::JointStiffness;
-        s.finger = fingerIndex;
-        s.joint = k;
-        s.contact = -1;
-        s.coefficient = 1.0;
-        s.direction = out.q.col(2 * nc + k); // eq. (37): b_sa
-        sens.push_back(s);
-    }
+    appendSensitivities(fingerIndex, jac, out, deformations, n, sens);
     return result;
 }
+
 /// The first rolling or sticking contact whose forces need more friction than it has, in words;
 /// nullopt if none. Such a contact slips: its model, and the equilibrium, do not hold.
 std::optional<std::string> firstSlippingContact(const Grasp& grasp, const Analysis& a)
@@ -263,6 +273,122 @@ std::optional<GraspProblem> firstNonFinite(const Analysis& a)
     return std::nullopt;
 }
 
+/// a.immobilised, a.eigenvalues and a.eigenvectors from H^fs and the fingers' forbidden
+/// displacements: the allowed directions first (their eigenvalues in order), then the forbidden
+/// ones at an infinite eigenvalue.
+void eigenOfAllowed(Analysis& a)
+{
+    // Rigid surfaces (docs/analysis.md, "Rigid surfaces"): the object displacements some finger
+    // forbids at first order span the sum of the fingers' forbidden spaces; on the rest, the
+    // allowed ones, H^fs is finite and decides at second order.
+    int forbiddenColumns = 0;
+    for (const FingerAnalysis& f : a.fingers) {
+        forbiddenColumns += static_cast<int>(f.immobilised.cols());
+    }
+    Eigen::Matrix3d basis = Eigen::Matrix3d::Identity(); // allowed directions first, then forbidden
+    if (forbiddenColumns > 0) {
+        Eigen::Matrix<double, 3, Eigen::Dynamic> all(3, forbiddenColumns);
+        int at = 0;
+        for (const FingerAnalysis& f : a.fingers) {
+            all.middleCols(at, f.immobilised.cols()) = f.immobilised;
+            at += static_cast<int>(f.immobilised.cols());
+        }
+        const Eigen::JacobiSVD<Eigen::Matrix<double, 3, Eigen::Dynamic>> svd(all, Eigen::ComputeFullU);
+        const Eigen::VectorXd& sigma = svd.singularValues();
+        for (Eigen::Index k = 0; k < sigma.size(); ++k) {
+            a.immobilised += sigma(k) > rigidRankTolerance * sigma(0) ? 1 : 0;
+        }
+        const Eigen::Matrix3d u = svd.matrixU();
+        basis.leftCols(3 - a.immobilised) = u.rightCols(3 - a.immobilised);
+        basis.rightCols(a.immobilised) = u.leftCols(a.immobilised);
+    }
+    const int allowedCount = 3 - a.immobilised;
+    if (a.immobilised == 0) {
+        symmetricEigen3(a.stiffness, a.eigenvalues, a.eigenvectors);
+    } else {
+        a.eigenvalues.setConstant(std::numeric_limits<double>::infinity());
+        a.eigenvectors = basis;
+        if (allowedCount > 0) {
+            const Eigen::MatrixXd b = basis.leftCols(allowedCount);
+            const Eigen::MatrixXd reduced = b.transpose() * a.stiffness * b;
+            const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(reduced);
+            a.eigenvalues.head(allowedCount) = eig.eigenvalues();
+            a.eigenvectors.leftCols(allowedCount) = b * eig.eigenvectors();
+        }
+    }
+}
+
+/// a.verdict and a.reason once H^fs, its eigenvalues, the equilibrium and the accuracy are known
+/// (docs/analysis.md): tolLambda is the zero band of lambda_1, size the grasp's length scale.
+void decideVerdict(const Grasp& grasp, double tolLambda, double size, Analysis& a)
+{
+    const double lambdaMin = a.eigenvalues(0);
+    const int allowedCount = 3 - a.immobilised;
+    int internalUnstableFinger = -1;
+    for (std::size_t i = 0; i < a.fingers.size() && internalUnstableFinger < 0; ++i) {
+        if (a.fingers[i].internalNegativeModes > 0) {
+            internalUnstableFinger = static_cast<int>(i);
+        }
+    }
+    // The sign of lambda_1 is known when the rounding bound is below |lambda_1|; a zero within
+    // tolerance is known when the bound is below the tolerance.
+    const bool resolved = a.accuracy.stiffnessError < std::max(std::abs(lambdaMin), tolLambda);
+    const std::optional<std::string> slip = firstSlippingContact(grasp, a);
+    // A contact outside its friction cone is told first: with its forces as they are its rolling or
+    // sticking cannot hold, balanced or not (a larger normal force may make it hold).
+    if (slip) {
+        a.verdict = Verdict::NotInEquilibrium;
+        a.reason = *slip;
+    } else if (!a.inEquilibrium) {
+        a.verdict = Verdict::NotInEquilibrium;
+        a.reason = "G^fs = (" + formatNumber(a.wrench.x()) + " N, " + formatNumber(a.wrench.y()) + " N, " +
+                   formatNumber(a.wrench.z()) + " Nm) is not zero: the contact forces do not balance" +
+                   (grasp.load.any() ? " the load" : "");
+    } else if (internalUnstableFinger >= 0) {
+        a.verdict = Verdict::Unstable;
+        a.reason = fingerPath(internalUnstableFinger) + ": the finger is unstable by itself (U_ww has " +
+                   std::to_string(a.fingers[static_cast<std::size_t>(internalUnstableFinger)].internalNegativeModes) +
+                   " negative eigenvalue(s)): its contacts slide away or its joints give way";
+    } else if (!resolved) {
+        a.verdict = Verdict::Unresolved;
+        a.reason = "the sign of lambda_1 = " + formatNumber(lambdaMin) + " is not known: " + a.accuracy.warning;
+    } else if (a.immobilised == 3) {
+        a.verdict = Verdict::Stable;
+        a.reason = "G^fs = 0 and the rigid surfaces immobilise the object at first order: no displacement of it "
+                   "keeps every rigid contact closed";
+    } else if (a.immobilised > 0) {
+        // Rimon and Burdick: what first order leaves free, second order decides.
+        const std::string first = "the rigid surfaces immobilise the object at first order along " +
+                                  std::to_string(a.immobilised) + " direction" + (a.immobilised > 1 ? "s" : "") +
+                                  ", and on the " + std::to_string(allowedCount) + " they allow ";
+        if (lambdaMin < -tolLambda) {
+            a.verdict = Verdict::Unstable;
+            a.reason = first + "H^fs has a negative eigenvalue, lambda_1 = " + formatNumber(lambdaMin) +
+                       ": the object escapes at second order, " + describeDisplacement(a.eigenvectors.col(0), size);
+        } else if (lambdaMin <= tolLambda) {
+            a.verdict = Verdict::Marginal;
+            a.reason = first + "H^fs is zero within tolerance, lambda_1 = " + formatNumber(lambdaMin) +
+                       ": neither first nor second order decides whether it escapes, " +
+                       describeDisplacement(a.eigenvectors.col(0), size);
+        } else {
+            a.verdict = Verdict::Stable;
+            a.reason = "G^fs = 0; " + first + "H^fs is positive definite: immobilised at second order";
+        }
+    } else if (lambdaMin < -tolLambda) {
+        a.verdict = Verdict::Unstable;
+        a.reason = "H^fs has a negative eigenvalue, lambda_1 = " + formatNumber(lambdaMin);
+    } else if (lambdaMin <= tolLambda) {
+        a.verdict = Verdict::Marginal;
+        a.reason = "the smallest eigenvalue of H^fs is zero within tolerance, lambda_1 = " + formatNumber(lambdaMin);
+    } else {
+        a.verdict = Verdict::Stable;
+        a.reason = "G^fs = 0 and H^fs is positive definite";
+    }
+    if (a.verdict != Verdict::Unresolved && !a.accuracy.warning.empty()) {
+        a.reason += " (" + a.accuracy.warning + ")";
+    }
+}
+
 } // namespace
 
 Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
@@ -303,7 +429,6 @@ void analyzeInto(const Grasp& grasp, const AnalysisOptions& options, Analysis& a
     if (options.sensitivities) {
         a.sensitivities.reserve(grasp.fingers.size() * 12);
     }
-    int internalUnstableFinger = -1;
     double forceScale = 0.0;
     double lengthScale = 0.0;
     double solveRoundoff = 0.0;
@@ -325,9 +450,6 @@ void analyzeInto(const Grasp& grasp, const AnalysisOptions& options, Analysis& a
         lengthScale = std::max(lengthScale, r.leverArm);
         solveRoundoff += r.solveRoundoff;
         termSize += r.termSize;
-        if (a.fingers[i].internalNegativeModes > 0 && internalUnstableFinger < 0) {
-            internalUnstableFinger = static_cast<int>(i);
-        }
         a.wrench += a.fingers[i].wrench;       // eq. (33)
         a.stiffness += a.fingers[i].stiffness; // eq. (33)
     }
@@ -348,44 +470,8 @@ void analyzeInto(const Grasp& grasp, const AnalysisOptions& options, Analysis& a
         a.sensitivities.clear();
         return;
     }
-    // Rigid surfaces (docs/analysis.md, "Rigid surfaces"): the object displacements some finger
-    // forbids at first order span the sum of the fingers' forbidden spaces; on the rest, the
-    // allowed ones, H^fs is finite and decides at second order.
-    int forbiddenColumns = 0;
-    for (const FingerAnalysis& f : a.fingers) {
-        forbiddenColumns += static_cast<int>(f.immobilised.cols());
-    }
-    Eigen::Matrix3d basis = Eigen::Matrix3d::Identity(); // allowed directions first, then forbidden
-    if (forbiddenColumns > 0) {
-        Eigen::Matrix<double, 3, Eigen::Dynamic> all(3, forbiddenColumns);
-        int at = 0;
-        for (const FingerAnalysis& f : a.fingers) {
-            all.middleCols(at, f.immobilised.cols()) = f.immobilised;
-            at += static_cast<int>(f.immobilised.cols());
-        }
-        const Eigen::JacobiSVD<Eigen::Matrix<double, 3, Eigen::Dynamic>> svd(all, Eigen::ComputeFullU);
-        const Eigen::VectorXd& sigma = svd.singularValues();
-        for (Eigen::Index k = 0; k < sigma.size(); ++k) {
-            a.immobilised += sigma(k) > rigidRankTolerance * sigma(0) ? 1 : 0;
-        }
-        const Eigen::Matrix3d u = svd.matrixU();
-        basis.leftCols(3 - a.immobilised) = u.rightCols(3 - a.immobilised);
-        basis.rightCols(a.immobilised) = u.leftCols(a.immobilised);
-    }
+    eigenOfAllowed(a);
     const int allowedCount = 3 - a.immobilised;
-    if (a.immobilised == 0) {
-        symmetricEigen3(a.stiffness, a.eigenvalues, a.eigenvectors);
-    } else {
-        a.eigenvalues.setConstant(std::numeric_limits<double>::infinity());
-        a.eigenvectors = basis;
-        if (allowedCount > 0) {
-            const Eigen::MatrixXd b = basis.leftCols(allowedCount);
-            const Eigen::MatrixXd reduced = b.transpose() * a.stiffness * b;
-            const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(reduced);
-            a.eigenvalues.head(allowedCount) = eig.eigenvalues();
-            a.eigenvectors.leftCols(allowedCount) = b * eig.eigenvectors();
-        }
-    }
     normaliseSigns(a.eigenvectors);
     for (Sensitivity& s : a.sensitivities) {
         for (int p = 0; p < 3; ++p) {
@@ -413,67 +499,9 @@ void analyzeInto(const Grasp& grasp, const AnalysisOptions& options, Analysis& a
     const double lambdaScale =
         allowedCount > 0 ? a.eigenvalues.head(allowedCount).cwiseAbs().maxCoeff() : scaledNorm(a.stiffness);
     const double tolLambda = options.tolerances.relativeEigenvalue * lambdaScale;
-    const double lambdaMin = a.eigenvalues(0);
     estimateAccuracy(grasp, solveRoundoff + 3.0 * scaledNorm(a.stiffness), termSize, std::max(lengthScale, 1e-6),
                      tolLambda, lambdaScale, a);
-    // The sign of lambda_1 is known when the rounding bound is below |lambda_1|; a zero within
-    // tolerance is known when the bound is below the tolerance.
-    const bool resolved = a.accuracy.stiffnessError < std::max(std::abs(lambdaMin), tolLambda);
-    const std::optional<std::string> slip = firstSlippingContact(grasp, a);
-    // A contact outside its friction cone is told first: with its forces as they are its rolling or
-    // sticking cannot hold, balanced or not (a larger normal force may make it hold).
-    if (slip) {
-        a.verdict = Verdict::NotInEquilibrium;
-        a.reason = *slip;
-    } else if (!a.inEquilibrium) {
-        a.verdict = Verdict::NotInEquilibrium;
-        a.reason = "G^fs = (" + formatNumber(a.wrench.x()) + " N, " + formatNumber(a.wrench.y()) + " N, " +
-                   formatNumber(a.wrench.z()) + " Nm) is not zero: the contact forces do not balance" +
-                   (grasp.load.any() ? " the load" : "");
-    } else if (internalUnstableFinger >= 0) {
-        a.verdict = Verdict::Unstable;
-        a.reason = fingerPath(internalUnstableFinger) + ": the finger is unstable by itself (U_ww has " +
-                   std::to_string(a.fingers[static_cast<std::size_t>(internalUnstableFinger)].internalNegativeModes) +
-                   " negative eigenvalue(s)): its contacts slide away or its joints give way";
-    } else if (!resolved) {
-        a.verdict = Verdict::Unresolved;
-        a.reason = "the sign of lambda_1 = " + formatNumber(lambdaMin) + " is not known: " + a.accuracy.warning;
-    } else if (a.immobilised == 3) {
-        a.verdict = Verdict::Stable;
-        a.reason = "G^fs = 0 and the rigid surfaces immobilise the object at first order: no displacement of it "
-                   "keeps every rigid contact closed";
-    } else if (a.immobilised > 0) {
-        // Rimon and Burdick: what first order leaves free, second order decides.
-        const double size = std::max(lengthScale, 1e-6);
-        const std::string first = "the rigid surfaces immobilise the object at first order along " +
-                                  std::to_string(a.immobilised) + " direction" + (a.immobilised > 1 ? "s" : "") +
-                                  ", and on the " + std::to_string(allowedCount) + " they allow ";
-        if (lambdaMin < -tolLambda) {
-            a.verdict = Verdict::Unstable;
-            a.reason = first + "H^fs has a negative eigenvalue, lambda_1 = " + formatNumber(lambdaMin) +
-                       ": the object escapes at second order, " + describeDisplacement(a.eigenvectors.col(0), size);
-        } else if (lambdaMin <= tolLambda) {
-            a.verdict = Verdict::Marginal;
-            a.reason = first + "H^fs is zero within tolerance, lambda_1 = " + formatNumber(lambdaMin) +
-                       ": neither first nor second order decides whether it escapes, " +
-                       describeDisplacement(a.eigenvectors.col(0), size);
-        } else {
-            a.verdict = Verdict::Stable;
-            a.reason = "G^fs = 0; " + first + "H^fs is positive definite: immobilised at second order";
-        }
-    } else if (lambdaMin < -tolLambda) {
-        a.verdict = Verdict::Unstable;
-        a.reason = "H^fs has a negative eigenvalue, lambda_1 = " + formatNumber(lambdaMin);
-    } else if (lambdaMin <= tolLambda) {
-        a.verdict = Verdict::Marginal;
-        a.reason = "the smallest eigenvalue of H^fs is zero within tolerance, lambda_1 = " + formatNumber(lambdaMin);
-    } else {
-        a.verdict = Verdict::Stable;
-        a.reason = "G^fs = 0 and H^fs is positive definite";
-    }
-    if (a.verdict != Verdict::Unresolved && !a.accuracy.warning.empty()) {
-        a.reason += " (" + a.accuracy.warning + ")";
-    }
+    decideVerdict(grasp, tolLambda, std::max(lengthScale, 1e-6), a);
 }
 
 } // namespace prehensile
