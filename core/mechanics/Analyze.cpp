@@ -160,15 +160,29 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     if (form == SolveForm::Compliance || rigid ||
         (form == SolveForm::Automatic &&
          (!solved || unitRoundoff * result.solveRoundoff > 1e-10 * scaledNorm(out.stiffness)))) {
-        FingerAnalysis mixedOut = out;
-        FingerResult mixedResult = result;
         double mixedRcond = 0.0;
-        if (mixedSchurComplement(finger, jac, m, free, mixedOut, mixedRcond, mixedResult) &&
-            (!solved || form == SolveForm::Compliance || rigid || mixedResult.solveRoundoff < result.solveRoundoff)) {
-            out = std::move(mixedOut);
-            result = std::move(mixedResult);
-            rcond = mixedRcond;
-            solved = true;
+        if (!solved) {
+            // Nothing of the stiffness form to keep: the compliance form writes out and result
+            // directly (a failed solve has set only out.immobilised, reset here).
+            solved = mixedSchurComplement(finger, jac, m, free, out, mixedRcond, result);
+            if (solved) {
+                rcond = mixedRcond;
+            } else {
+                resizeTo(out.immobilised, 3, 0);
+            }
+        } else {
+            // The compliance form beside the stiffness form's result, into storage kept per thread
+            // (copies that reuse it; the swap hands the better one over without allocating).
+            thread_local FingerAnalysis mixedOut;
+            thread_local FingerResult mixedResult;
+            mixedOut = out;
+            mixedResult = result;
+            if (mixedSchurComplement(finger, jac, m, free, mixedOut, mixedRcond, mixedResult) &&
+                mixedResult.solveRoundoff < result.solveRoundoff) {
+                std::swap(out, mixedOut);
+                std::swap(result, mixedResult);
+                rcond = mixedRcond;
+            }
         }
     }
     if (!solved) {

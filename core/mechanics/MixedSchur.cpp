@@ -1,18 +1,21 @@
 // The compliance (mixed) form of a finger: the surface forces as unknowns beside w, rigid axes as
 // constraints, their rank decisions, and the inertia of the saddle-point matrix.
 
+#include "mechanics/detail/BunchKaufman.h"
 #include "mechanics/detail/FingerSolve.h"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
-#include <vector>
 
 namespace prehensile::detail {
 
 namespace {
+
+/// Fingers up to this many variables z = (eps, w), and this many contact rows (three a contact),
+/// are solved in the compliance form without the heap.
+constexpr int mixedSmallZ = 24;
+constexpr int mixedSmallRows = 24;
 
 /// C = S_p^-1 over the axes that deform, zero on the rigid ones (which are coupled to none).
 Eigen::Matrix3d surfaceCompliance(const ContactJacobian& cj)
@@ -38,6 +41,265 @@ Eigen::Matrix3d surfaceCompliance(const ContactJacobian& cj)
     return c;
 }
 
+/// The matrices of one finger's compliance form, at most MaxZ variables z = (eps, w), MaxC
+/// contact rows (3 per contact) and MaxR unknowns (w, f) of the saddle-point system: sizes the
+/// compiler knows, so that nothing goes to the heap (Eigen::Dynamic: any size, on the heap).
+template <int MaxZ, int MaxC, int MaxR> struct MixedSystem {
+    template <int Rows, int Cols> using Max = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, Rows, Cols>;
+    using Indices = Eigen::Matrix<int, Eigen::Dynamic, 1, 0, MaxC, 1>;
+
+    Max<MaxZ, MaxZ> k0;                                              ///< K_0 over (eps, w_free)
+    Max<MaxC, MaxZ> j;                                               ///< every contact row of J over (eps, w_free)
+    Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, MaxC> compliance; ///< C of contact c at columns 3c..3c+2
+    Indices freeRows;                                                ///< the deforming axes' rows of j
+    Indices rigidRows;                                               ///< the rigid axes' rows of j
+    int m = 0;                                                       ///< dim w_free
+    // The rank decisions of the rigid rows
+    Max<MaxC, MaxZ> jr; ///< the rigid rows, each of unit length
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MaxC, 1> rowLength;
+    Max<MaxC, MaxC> keep;                                  ///< U: the independent combinations kept
+    Eigen::Matrix3d allowed = Eigen::Matrix3d::Identity(); ///< B (3 x d): the displacements allowed
+    int d = 3;
+};
+
+/// K_0, J and the contacts' compliances of the finger, over w_free = T^-1 w where a basis T is given.
+template <class System>
+void assembleMixed(const Finger& finger, const FingerJacobians& jac, int fullSize, const Eigen::MatrixXd* basis,
+                   System& s)
+{
+    const int nc = static_cast<int>(jac.contacts.size());
+    const int nz = 3 + fullSize;
+    s.k0.setZero(nz, nz);
+    assembleEnergyHessianInto(finger, jac, s.k0, false);
+    s.j.setZero(3 * nc, nz);
+    for (int c = 0; c < nc; ++c) {
+        const ContactJacobian& cj = jac.contacts[static_cast<std::size_t>(c)];
+        for (int col = 0; col < cj.count; ++col) {
+            s.j.template block<3, 1>(3 * c, cj.index[static_cast<std::size_t>(col)]) += cj.twists.col(col);
+        }
+    }
+    s.m = fullSize;
+    if (basis != nullptr) {
+        s.m = static_cast<int>(basis->cols());
+        decltype(s.k0) tz = decltype(s.k0)::Zero(nz, 3 + s.m);
+        tz.template topLeftCorner<3, 3>().setIdentity();
+        tz.bottomRightCorner(fullSize, s.m) = *basis;
+        s.k0 = (tz.transpose() * s.k0 * tz).eval();
+        s.j = (s.j * tz).eval();
+    }
+    s.compliance.resize(3, 3 * nc);
+    s.freeRows.resize(3 * nc);
+    s.rigidRows.resize(3 * nc);
+    int nf = 0;
+    int nr = 0;
+    for (int c = 0; c < nc; ++c) {
+        const ContactJacobian& cj = jac.contacts[static_cast<std::size_t>(c)];
+        s.compliance.template middleCols<3>(3 * c) = surfaceCompliance(cj);
+        for (int a = 0; a < 3; ++a) {
+            if (cj.rigid[static_cast<std::size_t>(a)]) {
+                s.rigidRows(nr++) = 3 * c + a;
+            } else {
+                s.freeRows(nf++) = 3 * c + a;
+            }
+        }
+    }
+    s.freeRows.conservativeResize(nf);
+    s.rigidRows.conservativeResize(nr);
+}
+
+/// The rigid rows, each scaled to unit length (D^-1 J_R), their rank over w and what it forbids:
+/// out.immobilised, B and U (docs/analysis.md, "Rigid surfaces").
+template <class System> void decideRigidRank(System& s, FingerAnalysis& out)
+{
+    const int nr = static_cast<int>(s.rigidRows.size());
+    const int m = s.m;
+    s.jr.resize(nr, 3 + m);
+    s.rowLength.setOnes(nr);
+    for (int k = 0; k < nr; ++k) {
+        s.jr.row(k) = s.j.row(s.rigidRows(k));
+        const double length = s.jr.row(k).norm();
+        if (length > 0.0) {
+            s.rowLength(k) = length;
+            s.jr.row(k) /= length;
+        }
+    }
+    s.keep.setIdentity(nr, nr);
+    s.allowed.setIdentity();
+    s.d = 3;
+    resizeTo(out.immobilised, 3, 0);
+    if (nr == 0) {
+        return;
+    }
+    using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, decltype(s.jr)::MaxRowsAtCompileTime,
+                               decltype(s.jr)::MaxColsAtCompileTime>;
+    Rows jrw = s.jr.rightCols(m);
+    for (int k = 0; k < m; ++k) {
+        const double length = jrw.col(k).norm();
+        if (length > 0.0) {
+            jrw.col(k) /= length;
+        }
+    }
+    int p = 0;
+    decltype(s.keep) u = decltype(s.keep)::Identity(nr, nr);
+    if (m > 0) {
+        const Eigen::JacobiSVD<Rows> svd(jrw, Eigen::ComputeFullU);
+        const auto& sigma = svd.singularValues();
+        for (Eigen::Index k = 0; k < sigma.size(); ++k) {
+            p += sigma(k) > rigidRankTolerance * sigma(0) && sigma(0) > 0.0 ? 1 : 0;
+        }
+        u = svd.matrixU();
+    }
+    if (p < nr) {
+        using Forbidding = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, decltype(s.jr)::MaxRowsAtCompileTime, 3>;
+        const Forbidding forbidding = u.rightCols(nr - p).transpose() * s.jr.leftCols(3); // N^T J_R,eps
+        const Eigen::JacobiSVD<Forbidding> svd(forbidding, Eigen::ComputeFullV);
+        const auto& sigma = svd.singularValues();
+        int forbidden = 0;
+        for (Eigen::Index k = 0; k < sigma.size(); ++k) {
+            forbidden += sigma(k) > rigidRankTolerance ? 1 : 0;
+        }
+        const Eigen::Matrix3d v = svd.matrixV();
+        out.immobilised = v.leftCols(forbidden);
+        s.d = 3 - forbidden;
+        s.allowed.leftCols(s.d) = v.rightCols(s.d);
+        s.keep = u.leftCols(p);
+    }
+}
+
+/// Ruiz equilibration of the symmetric m: scaled = D m D with D = diag(scale), each row of scaled
+/// of largest entry near 1 (N/m beside m/N, rad beside m). Ten sweeps, row after row, as Ruiz's
+/// method takes them; the largest entry of row k of D |m| D is read from column k of |m| (m is
+/// symmetric), a product per entry instead of rescaling the whole row and column at every step.
+template <class Matrix, class Vector> void equilibrate(const Matrix& m, Vector& scale, Matrix& scaled)
+{
+    const int r = static_cast<int>(m.rows());
+    scaled = m.cwiseAbs();
+    scale.setOnes(r);
+    for (int it = 0; it < 10; ++it) {
+        for (int k = 0; k < r; ++k) {
+            double big = 0.0;
+            for (int i = 0; i < r; ++i) {
+                big = std::max(big, scaled(i, k) * scale(i));
+            }
+            big *= scale(k);
+            if (big > 0.0) {
+                scale(k) *= 1.0 / std::sqrt(big);
+            }
+        }
+    }
+    scaled = scale.asDiagonal() * m * scale.asDiagonal();
+}
+
+/// mixedSchurComplement at sizes up to MaxZ, MaxC, MaxR (see MixedSystem).
+template <int MaxZ, int MaxC, int MaxR>
+bool mixedSchurComplementUpTo(const Finger& finger, const FingerJacobians& jac, int fullSize,
+                              const Eigen::MatrixXd* basis, FingerAnalysis& out, double& rcond, FingerResult& result)
+{
+    using RMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MaxR, MaxR>;
+    using RBlock = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MaxR, 3>;
+    using RVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MaxR, 1>;
+    using CMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MaxC, MaxZ>;
+    const int nc = static_cast<int>(jac.contacts.size());
+    MixedSystem<MaxZ, MaxC, MaxR> s;
+    assembleMixed(finger, jac, fullSize, basis, s);
+    decideRigidRank(s, out);
+    const int m = s.m;
+    const int d = s.d;
+    const int nf = static_cast<int>(s.freeRows.size());
+    const int nr = static_cast<int>(s.rigidRows.size());
+    const auto b = s.allowed.leftCols(d);
+    const int np = static_cast<int>(s.keep.cols());
+    const int r = m + nf + np;
+    // The constraint rows of the saddle-point system: the deforming axes, then U^T D^-1 J_R.
+    CMatrix jc(nf + np, 3 + m);
+    for (int k = 0; k < nf; ++k) {
+        jc.row(k) = s.j.row(s.freeRows(k));
+    }
+    if (np > 0) {
+        jc.bottomRows(np) = s.keep.transpose() * s.jr;
+    }
+    RMatrix mrr = RMatrix::Zero(r, r);
+    mrr.topLeftCorner(m, m) = s.k0.bottomRightCorner(m, m);
+    mrr.topRightCorner(m, nf + np) = jc.rightCols(m).transpose();
+    mrr.bottomLeftCorner(nf + np, m) = jc.rightCols(m);
+    for (int k = 0; k < nf; ++k) {
+        const int rowK = s.freeRows(k);
+        for (int l = 0; l < nf; ++l) {
+            const int rowL = s.freeRows(l);
+            if (rowK / 3 == rowL / 3) {
+                mrr(m + k, m + l) = -s.compliance(rowK % 3, rowL);
+            }
+        }
+    }
+    RBlock mre(r, d);
+    mre.topRows(m) = s.k0.bottomLeftCorner(m, 3) * b;
+    mre.bottomRows(nf + np) = jc.leftCols(3) * b;
+    using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
+    const Small kee = b.transpose() * s.k0.template topLeftCorner<3, 3>() * b;
+    RVector scale;
+    RMatrix scaled;
+    equilibrate(mrr, scale, scaled);
+    // One symmetric indefinite factorisation decides the singularity (its rcond is FullPivLU's
+    // estimate, of the same matrix), solves, and counts the negative eigenvalues (Sylvester).
+    RBlock x = RBlock::Zero(r, d); // M_rr^-1 M_re
+    int negative = 0;
+    if (r > 0) {
+        BunchKaufman<MaxR> ldlt;
+        const bool factored = ldlt.compute(scaled);
+        rcond = factored ? ldlt.rcond() : 0.0;
+        if (!factored || !(rcond > mixedSingularRcond)) {
+            return false;
+        }
+        if (d > 0) { // immobilised in every direction: nothing to solve for
+            x = scale.asDiagonal() * mre;
+            ldlt.solveInPlace(x);
+            x = scale.asDiagonal() * x;
+        }
+        negative = ldlt.negativeEigenvalues();
+    } else {
+        rcond = 1.0;
+    }
+    const Small hAllowed = kee - mre.transpose() * x;
+    const Eigen::Matrix3d h = b * hAllowed * b.transpose();
+    out.stiffness = 0.5 * (h + h.transpose());
+    // w = -X_w s with s = B^T eps: Q_i = -(T X_w B^T)^T.
+    const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, MaxZ, 3> xw = x.topRows(m) * b.transpose();
+    if (basis != nullptr) {
+        out.q = -(*basis * xw).transpose();
+    } else {
+        out.q = -xw.transpose();
+    }
+    // [w; f] = -M_rr^-1 M_re s: d f / d eps = -X_f B^T on the deforming rows; the rigid rows' forces
+    // are D^-1 U lambda (their Lagrangian term lambda^T U^T D^-1 J_R z); and q = C f.
+    result.forceRates.setZero(3 * nc, 3);
+    for (int k = 0; k < nf; ++k) {
+        result.forceRates.row(s.freeRows(k)) = -x.row(m + k) * b.transpose();
+    }
+    if (np > 0) {
+        const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, MaxC, 3> rigidRates =
+            -(s.keep * x.bottomRows(np)) * b.transpose();
+        for (int k = 0; k < nr; ++k) {
+            result.forceRates.row(s.rigidRows(k)) = rigidRates.row(k) / s.rowLength(k);
+        }
+    }
+    resizeTo(result.deformationRates, 3 * nc, 3);
+    for (int c = 0; c < nc; ++c) {
+        result.deformationRates.template middleRows<3>(3 * c) =
+            s.compliance.template middleCols<3>(3 * c) * result.forceRates.template middleRows<3>(3 * c);
+    }
+    // Inertia: eliminating the deforming axes' forces (-C_FF) leaves U_ww over them, bordered by
+    // the p kept rigid rows; by Haynsworth and the inertia of a bordered matrix, U_ww on the
+    // constraints' null space has the negative eigenvalues of M_rr less nf + p.
+    out.internalNegativeModes = r > 0 ? std::max(0, negative - (nf + np)) : 0;
+    const double keeNorm = scaledNorm(kee);
+    const double xb = scaledNorm(x) * scaledNorm(mre);
+    result.termSize = keeNorm + xb;
+    result.solveRoundoff = static_cast<double>(3 + r) * (keeNorm + xb / rcond);
+    result.mixed = true;
+    out.complianceForm = true;
+    return true;
+}
+
 } // namespace
 
 /// H_i, Q_i and the contact force rates in the compliance (mixed) form (docs/analysis.md,
@@ -53,188 +315,18 @@ Eigen::Matrix3d surfaceCompliance(const ContactJacobian& cj)
 /// left null space of J_R,w: those directions go to out.immobilised, the redundant rows are
 /// replaced by their p = rank J_R,w independent combinations U^T J_R (the forces along N are
 /// statically indeterminate: the rates given are the least-squares ones), and H_i, Q_i and the
-/// rates are those of eps = B s on E_i. Solved by LU with full pivoting after Ruiz equilibration.
-/// False when M_rr is singular.
+/// rates are those of eps = B s on E_i. Solved by the symmetric indefinite L D L^T (Bunch-Kaufman)
+/// after Ruiz equilibration. False when M_rr is singular.
 bool mixedSchurComplement(const Finger& finger, const FingerJacobians& jac, int fullSize, const Eigen::MatrixXd* basis,
                           FingerAnalysis& out, double& rcond, FingerResult& result)
 {
-    const int nc = static_cast<int>(jac.contacts.size());
-    const int nz = 3 + fullSize;
-    Eigen::MatrixXd k0 = Eigen::MatrixXd::Zero(nz, nz);
-    assembleEnergyHessianInto(finger, jac, k0, false);
-    Eigen::MatrixXd j = Eigen::MatrixXd::Zero(3 * nc, nz);
-    for (int c = 0; c < nc; ++c) {
-        const ContactJacobian& cj = jac.contacts[static_cast<std::size_t>(c)];
-        for (int col = 0; col < cj.count; ++col) {
-            j.block<3, 1>(3 * c, cj.index[static_cast<std::size_t>(col)]) += cj.twists.col(col);
-        }
+    const int rows = 3 * static_cast<int>(jac.contacts.size());
+    if (3 + fullSize <= mixedSmallZ && rows <= mixedSmallRows) {
+        return mixedSchurComplementUpTo<mixedSmallZ, mixedSmallRows, mixedSmallZ + mixedSmallRows>(
+            finger, jac, fullSize, basis, out, rcond, result);
     }
-    int m = fullSize;
-    if (basis != nullptr) {
-        m = static_cast<int>(basis->cols());
-        Eigen::MatrixXd tz = Eigen::MatrixXd::Zero(nz, 3 + m);
-        tz.topLeftCorner<3, 3>().setIdentity();
-        tz.bottomRightCorner(fullSize, m) = *basis;
-        k0 = (tz.transpose() * k0 * tz).eval();
-        j = (j * tz).eval();
-    }
-    std::vector<Eigen::Matrix3d> compliance(static_cast<std::size_t>(nc));
-    std::vector<int> freeRows;
-    std::vector<int> rigidRows;
-    for (int c = 0; c < nc; ++c) {
-        const ContactJacobian& cj = jac.contacts[static_cast<std::size_t>(c)];
-        compliance[static_cast<std::size_t>(c)] = surfaceCompliance(cj);
-        for (int a = 0; a < 3; ++a) {
-            (cj.rigid[static_cast<std::size_t>(a)] ? rigidRows : freeRows).push_back(3 * c + a);
-        }
-    }
-    const int nf = static_cast<int>(freeRows.size());
-    const int nr = static_cast<int>(rigidRows.size());
-    // The rigid rows, each scaled to unit length (D^-1 J_R), their rank over w and what it forbids.
-    Eigen::MatrixXd jr(nr, 3 + m);
-    Eigen::VectorXd rowLength = Eigen::VectorXd::Ones(nr);
-    for (int k = 0; k < nr; ++k) {
-        jr.row(k) = j.row(rigidRows[static_cast<std::size_t>(k)]);
-        const double length = jr.row(k).norm();
-        if (length > 0.0) {
-            rowLength(k) = length;
-            jr.row(k) /= length;
-        }
-    }
-    Eigen::MatrixXd keep = Eigen::MatrixXd::Identity(nr, nr); // U: the independent combinations kept
-    Eigen::Matrix3d allowed = Eigen::Matrix3d::Identity();    // B (3 x d)
-    int d = 3;
-    resizeTo(out.immobilised, 3, 0);
-    if (nr > 0) {
-        Eigen::MatrixXd jrw = jr.rightCols(m);
-        Eigen::VectorXd colLength = Eigen::VectorXd::Ones(m);
-        for (int k = 0; k < m; ++k) {
-            const double length = jrw.col(k).norm();
-            if (length > 0.0) {
-                colLength(k) = length;
-                jrw.col(k) /= length;
-            }
-        }
-        int p = 0;
-        Eigen::MatrixXd u = Eigen::MatrixXd::Identity(nr, nr);
-        if (m > 0) {
-            const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jrw, Eigen::ComputeFullU);
-            const Eigen::VectorXd& sigma = svd.singularValues();
-            for (Eigen::Index k = 0; k < sigma.size(); ++k) {
-                p += sigma(k) > rigidRankTolerance * sigma(0) && sigma(0) > 0.0 ? 1 : 0;
-            }
-            u = svd.matrixU();
-        }
-        if (p < nr) {
-            const Eigen::MatrixXd forbidding = u.rightCols(nr - p).transpose() * jr.leftCols(3); // N^T J_R,eps
-            const Eigen::JacobiSVD<Eigen::MatrixXd> svd(forbidding, Eigen::ComputeFullV);
-            const Eigen::VectorXd& sigma = svd.singularValues();
-            int forbidden = 0;
-            for (Eigen::Index k = 0; k < sigma.size(); ++k) {
-                forbidden += sigma(k) > rigidRankTolerance ? 1 : 0;
-            }
-            const Eigen::Matrix3d v = svd.matrixV();
-            out.immobilised = v.leftCols(forbidden);
-            d = 3 - forbidden;
-            allowed.leftCols(d) = v.rightCols(d);
-            keep = u.leftCols(p);
-        }
-    }
-    const Eigen::MatrixXd b = allowed.leftCols(d);
-    const int np = static_cast<int>(keep.cols());
-    const int r = m + nf + np;
-    // The constraint rows of the saddle-point system: the deforming axes, then U^T D^-1 J_R.
-    Eigen::MatrixXd jc(nf + np, 3 + m);
-    for (int k = 0; k < nf; ++k) {
-        jc.row(k) = j.row(freeRows[static_cast<std::size_t>(k)]);
-    }
-    if (np > 0) {
-        jc.bottomRows(np) = keep.transpose() * jr;
-    }
-    Eigen::MatrixXd mrr = Eigen::MatrixXd::Zero(r, r);
-    mrr.topLeftCorner(m, m) = k0.bottomRightCorner(m, m);
-    mrr.topRightCorner(m, nf + np) = jc.rightCols(m).transpose();
-    mrr.bottomLeftCorner(nf + np, m) = jc.rightCols(m);
-    for (int k = 0; k < nf; ++k) {
-        const int rowK = freeRows[static_cast<std::size_t>(k)];
-        for (int l = 0; l < nf; ++l) {
-            const int rowL = freeRows[static_cast<std::size_t>(l)];
-            if (rowK / 3 == rowL / 3) {
-                mrr(m + k, m + l) = -compliance[static_cast<std::size_t>(rowK / 3)](rowK % 3, rowL % 3);
-            }
-        }
-    }
-    Eigen::MatrixXd mre(r, d);
-    mre.topRows(m) = k0.bottomLeftCorner(m, 3) * b;
-    mre.bottomRows(nf + np) = jc.leftCols(3) * b;
-    const Eigen::MatrixXd kee = b.transpose() * k0.topLeftCorner<3, 3>() * b;
-    // Ruiz equilibration: symmetric scaling to unit row maxima (N/m beside m/N, rad beside m).
-    Eigen::VectorXd scale = Eigen::VectorXd::Ones(r);
-    Eigen::MatrixXd scaled = mrr;
-    for (int it = 0; it < 10; ++it) {
-        for (int k = 0; k < r; ++k) {
-            const double big = scaled.row(k).cwiseAbs().maxCoeff();
-            if (big > 0.0) {
-                const double f = 1.0 / std::sqrt(big);
-                scale(k) *= f;
-                scaled.row(k) *= f;
-                scaled.col(k) *= f;
-            }
-        }
-    }
-    Eigen::MatrixXd x = Eigen::MatrixXd::Zero(r, d); // M_rr^-1 M_re
-    if (r > 0) {
-        const Eigen::FullPivLU<Eigen::MatrixXd> lu(scaled);
-        rcond = lu.rcond();
-        if (!lu.isInvertible() || !(rcond > mixedSingularRcond)) {
-            return false;
-        }
-        if (d > 0) { // immobilised in every direction: nothing to solve for (and no empty solve)
-            x = scale.asDiagonal() * lu.solve(scale.asDiagonal() * mre);
-        }
-    } else {
-        rcond = 1.0;
-    }
-    const Eigen::MatrixXd hAllowed = kee - mre.transpose() * x;
-    const Eigen::Matrix3d h = b * hAllowed * b.transpose();
-    out.stiffness = 0.5 * (h + h.transpose());
-    // w = -X_w s with s = B^T eps: Q_i = -(T X_w B^T)^T.
-    const Eigen::MatrixXd xw = x.topRows(m) * b.transpose();
-    out.q = basis != nullptr ? Eigen::MatrixXd(-(*basis * xw).transpose()) : Eigen::MatrixXd(-xw.transpose());
-    // [w; f] = -M_rr^-1 M_re s: d f / d eps = -X_f B^T on the deforming rows; the rigid rows' forces
-    // are D^-1 U lambda (their Lagrangian term lambda^T U^T D^-1 J_R z); and q = C f.
-    result.forceRates = Eigen::MatrixXd::Zero(3 * nc, 3);
-    for (int k = 0; k < nf; ++k) {
-        result.forceRates.row(freeRows[static_cast<std::size_t>(k)]) = -x.row(m + k) * b.transpose();
-    }
-    if (np > 0) {
-        const Eigen::MatrixXd rigidRates = -(keep * x.bottomRows(np)) * b.transpose();
-        for (int k = 0; k < nr; ++k) {
-            result.forceRates.row(rigidRows[static_cast<std::size_t>(k)]) = rigidRates.row(k) / rowLength(k);
-        }
-    }
-    result.deformationRates.resize(3 * nc, 3);
-    for (int c = 0; c < nc; ++c) {
-        result.deformationRates.middleRows<3>(3 * c) =
-            compliance[static_cast<std::size_t>(c)] * result.forceRates.middleRows<3>(3 * c);
-    }
-    // Inertia: eliminating the deforming axes' forces (-C_FF) leaves U_ww over them, bordered by
-    // the p kept rigid rows; by Haynsworth and the inertia of a bordered matrix, U_ww on the
-    // constraints' null space has the negative eigenvalues of M_rr less nf + p.
-    if (r > 0) {
-        const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(scaled, Eigen::EigenvaluesOnly);
-        out.internalNegativeModes =
-            std::max(0, static_cast<int>((eig.eigenvalues().array() < 0.0).count()) - (nf + np));
-    } else {
-        out.internalNegativeModes = 0;
-    }
-    const double keeNorm = scaledNorm(kee);
-    const double xb = scaledNorm(x) * scaledNorm(mre);
-    result.termSize = keeNorm + xb;
-    result.solveRoundoff = static_cast<double>(3 + r) * (keeNorm + xb / rcond);
-    result.mixed = true;
-    out.complianceForm = true;
-    return true;
+    return mixedSchurComplementUpTo<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>(finger, jac, fullSize, basis, out,
+                                                                                    rcond, result);
 }
 
 } // namespace prehensile::detail

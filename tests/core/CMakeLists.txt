@@ -2,6 +2,7 @@ add_executable(prehensile-core-tests
   PaperExampleTest.cpp
   AnalyzeIntoTest.cpp
   CondensedSolveTest.cpp
+  BunchKaufmanTest.cpp
   ProjectFileTest.cpp
   ProjectMigrationTest.cpp
   OutlineGeometryTest.cpp
