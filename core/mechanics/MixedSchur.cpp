@@ -7,8 +7,6 @@
 #include <Eigen/Cholesky>
 #include <Eigen/SVD>
 #include <algorithm>
-#include <cmath>
-#include <limits>
 
 namespace prehensile::detail {
 
@@ -169,44 +167,27 @@ template <class System> void decideRigidRank(System& s, FingerAnalysis& out)
 }
 
 /// Ruiz equilibration of the symmetric m: scaled = D m D with D = diag(scale), each row of scaled
-/// of largest entry near 1 (N/m beside m/N, rad beside m). Ruiz's sweeps, row after row: first with
-/// each factor rounded to a power of two (exact, and cheap: no square root), until a sweep changes
-/// no scale (at most ten), then three with the factors themselves, which bring each row's largest
-/// entry to within a few per cent of 1, as ten such sweeps from the start did. The largest entry of
-/// row k of D |m| D is read from column k of |m| (m is symmetric), a product per entry instead of
-/// rescaling the whole row and column at every step.
+/// of largest entry near 1 (N/m beside m/N, rad beside m). Ten sweeps, row after row, as Ruiz's
+/// method takes them; the largest entry of row k of D |m| D is read from column k of |m| (m is
+/// symmetric), a product per entry instead of rescaling the whole row and column at every step.
 template <class Matrix, class Vector> void equilibrate(const Matrix& m, Vector& scale, Matrix& scaled)
 {
     const int r = static_cast<int>(m.rows());
     scaled = m.cwiseAbs();
     scale.setOnes(r);
-    const auto rowMaximum = [&](int k) {
-        double big = 0.0;
-        for (int i = 0; i < r; ++i) {
-            big = std::max(big, scaled(i, k) * scale(i));
-        }
-        return big * scale(k);
-    };
     for (int it = 0; it < 10; ++it) {
-        bool changed = false;
         for (int k = 0; k < r; ++k) {
-            const double big = rowMaximum(k);
-            if (big > 0.0 && big < std::numeric_limits<double>::infinity()) {
-                // 1 / sqrt(big) to a power of two: big = 2^e x with 1 <= x < 2, the factor 2^(-e / 2)
-                const int shift = -(std::ilogb(big) / 2);
-                if (shift != 0) {
-                    scale(k) = std::ldexp(scale(k), shift);
-                    changed = true;
+            double lanes[4] = {0.0, 0.0, 0.0, 0.0}; // four running maxima: the same maximum in any order
+            int i = 0;
+            for (; i + 4 <= r; i += 4) {
+                for (int lane = 0; lane < 4; ++lane) {
+                    lanes[lane] = std::max(lanes[lane], scaled(i + lane, k) * scale(i + lane));
                 }
             }
-        }
-        if (!changed) {
-            break;
-        }
-    }
-    for (int it = 0; it < 3; ++it) {
-        for (int k = 0; k < r; ++k) {
-            const double big = rowMaximum(k);
+            for (; i < r; ++i) {
+                lanes[0] = std::max(lanes[0], scaled(i, k) * scale(i));
+            }
+            const double big = std::max(std::max(lanes[0], lanes[1]), std::max(lanes[2], lanes[3])) * scale(k);
             if (big > 0.0) {
                 scale(k) *= 1.0 / std::sqrt(big);
             }

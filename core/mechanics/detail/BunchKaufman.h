@@ -228,12 +228,18 @@ private:
             if (kp != kk) {
                 std::swap(x(kk), x(kp));
             }
-            for (int i = k + size; i < n; ++i) {
-                x(i) -= f_(i, k) * x(k) + (size == 2 ? f_(i, k + 1) * x(k + 1) : 0.0);
-            }
             if (size == 1) {
-                x(k) /= f_(k, k);
+                const double xk = x(k);
+                for (int i = k + 1; i < n; ++i) {
+                    x(i) -= f_(i, k) * xk;
+                }
+                x(k) = xk / f_(k, k);
             } else {
+                const double xk0 = x(k);
+                const double xk1 = x(k + 1);
+                for (int i = k + 2; i < n; ++i) {
+                    x(i) -= f_(i, k) * xk0 + f_(i, k + 1) * xk1;
+                }
                 const double d11 = f_(k, k);
                 const double d21 = f_(k + 1, k);
                 const double d22 = f_(k + 1, k + 1);
