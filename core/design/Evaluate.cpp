@@ -38,7 +38,7 @@ constexpr std::array<OutputName, 11> outputNames{{{EvaluateOutput::Eigenvalues, 
 constexpr double none = std::numeric_limits<double>::quiet_NaN();
 
 /// Designs handed to a thread at a time: large enough that the shared counter costs nothing
-/// against ~1 us a design, small enough that two threads finish together.
+/// against a block's analyses, small enough that two threads finish together.
 constexpr std::size_t blockRows = 256;
 
 double smallestNormalForce(const Grasp& g)

@@ -21,8 +21,8 @@ struct SweepOptions {
     /// whose kappa_o follows the outline keep following it while a position or pose is swept.
     /// A swept kappa_o itself stops following the outline.
     bool followOutline = false;
-    /// Also the grasp measures at every step (force closure, epsilon L1, load margins): about
-    /// 0.1 ms a point on a five-finger hand, so only on request.
+    /// Also the grasp measures at every step (force closure, epsilon L1, load margins): many
+    /// times the analysis of a point, so only on request.
     bool measures = false;
     /// Checked before every step; when it reads true the sweep stops and returns the points done.
     const std::atomic<bool>* cancel = nullptr;
