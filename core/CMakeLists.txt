@@ -46,10 +46,12 @@ add_library(prehensile-core STATIC
   io/JsonReader.cpp
   io/AnalysisJson.cpp
   io/FullMarginJson.cpp
+  io/HintsJson.cpp
   io/SafeWrite.cpp
   quality/GraspQuality.cpp
   quality/LoadMargin.cpp
   quality/FullLoadMargin.cpp
+  quality/GraspHints.cpp
   design/StabilityMap.cpp
   design/DesignPoint.cpp
   design/Optimise.cpp

@@ -1,6 +1,7 @@
 #include "io/AnalysisJson.h"
 
 #include "geometry/PlacedContacts.h"
+#include "io/HintsJson.h"
 
 #include "quality/GraspQuality.h"
 #include "quality/LoadMargin.h"
@@ -191,6 +192,7 @@ std::string analysisToJson(const Analysis& a, const Grasp& g, int indent)
     j["verdict"] = verdictName(a.verdict);
     j["stable"] = a.stable();
     j["reason"] = a.reason;
+    j["hints"] = hintsJson(graspHints(g, a, HintReader::CommandLine));
     const LayoutSummary layout = summarizeLayout(checkLayout(g));
     j["layout"] = {{"errors", layout.errors},
                    {"warnings", layout.warnings},
@@ -316,6 +318,7 @@ std::string analysisToText(const Analysis& a, const Grasp& g)
             << " (prehensile-cli check lists them); the numbers below are about a grasp that cannot exist\n";
     }
     out << "verdict: " << verdictName(a.verdict) << " (" << a.reason << ")\n";
+    out << hintsText(graspHints(g, a, HintReader::CommandLine));
     out << "layout: " << layoutSummaryText(layout)
         << "; grasp valid: " << (graspValid(a.stable(), layout) ? "yes" : "no") << "\n";
     out << qualityText(graspQuality(g)) << "\n";

@@ -107,7 +107,12 @@ TEST(CliAnalyze, EveryProjectMatchesItsGoldenAnalysis)
         std::ifstream in(golden);
         ASSERT_TRUE(in.good()) << "no golden analysis " << golden;
         const Json expected = Json::parse(in);
-        expectClose(Json::parse(r.out), expected, name);
+        // The hints are prose, like the reason: CliAnalyze.HintsNameTheFix checks them.
+        Json actual = Json::parse(r.out);
+        if (!expected.contains("hints")) {
+            actual.erase("hints");
+        }
+        expectClose(actual, expected, name);
     }
 }
 
@@ -148,6 +153,39 @@ TEST(CliAnalyze, JsonHasTheDocumentedKeys)
         }
     }
     EXPECT_TRUE(found);
+}
+
+// The hints name the fix in the command line's words: the frictionless disc turns freely about its
+// centre (the object origin: (0, 0) m, to 1e-12 m), the squeezed grasp names a parameter path, and a
+// stable grasp has none (an empty array, so a script can always read the key).
+TEST(CliAnalyze, HintsNameTheFix)
+{
+    const CliRun disc = runCli("analyze \"" + source("projects/three-finger-disc.grasp.json") + "\" --format json");
+    ASSERT_EQ(disc.status, 0) << disc.err;
+    const Json d = Json::parse(disc.out);
+    ASSERT_EQ(d["verdict"], "marginal");
+    ASSERT_EQ(d["hints"].size(), 1u) << d["hints"].dump();
+    const Json& turn = d["hints"][0];
+    EXPECT_EQ(turn["kind"], "concurrent-normals");
+    EXPECT_NEAR(turn["point"][0].get<double>(), 0.0, 1e-12);
+    EXPECT_NEAR(turn["point"][1].get<double>(), 0.0, 1e-12);
+    EXPECT_NE(turn["text"].get<std::string>().find("contact_model"), std::string::npos) << turn["text"];
+
+    const CliRun squeeze = runCli("analyze \"" + source("projects/unstable-squeeze.grasp.json") + "\" --format json");
+    const Json u = Json::parse(squeeze.out);
+    ASSERT_EQ(u["verdict"], "unstable");
+    // The top of the ranking is the object's curvature; the second hint is the hand's own top.
+    ASSERT_EQ(u["hints"].size(), 2u) << u["hints"].dump();
+    EXPECT_EQ(u["hints"][0]["kind"], "move-parameter");
+    EXPECT_EQ(u["hints"][1]["kind"], "move-parameter");
+    EXPECT_EQ(u["hints"][0]["parameter"].get<std::string>().rfind("fingers[", 0), 0u) << u["hints"][0];
+    EXPECT_EQ(std::abs(u["hints"][0]["direction"].get<int>()), 1);
+
+    const CliRun text = runCli("analyze \"" + source("projects/three-finger-disc.grasp.json") + "\"");
+    EXPECT_NE(text.out.find("\nhint: Every contact slides"), std::string::npos) << text.out;
+
+    const CliRun paper = runCli("analyze \"" + source("projects/paper-example.grasp.json") + "\" --format json");
+    EXPECT_TRUE(Json::parse(paper.out)["hints"].empty());
 }
 
 TEST(CliAnalyze, TextOutputShowsVerdictAndMatrix)
