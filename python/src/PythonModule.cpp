@@ -15,6 +15,7 @@
 #include "model/PaperExample.h"
 #include "model/PartPath.h"
 #include "model/Validation.h"
+#include "quality/GraspHints.h"
 #include "quality/GraspQuality.h"
 #include "quality/LoadMargin.h"
 
@@ -520,6 +521,41 @@ Arrays are numpy: wrench (3,), stiffness (3, 3), eigenvalues (3,) ascending, eig
                 return d;
             },
             "(K, 3): row k is d lambda / dp of sensitivity_paths[k]")
+        .def(
+            "hints",
+            [](const Analysis& a, const Grasp& grasp) {
+                if (a.valid() && a.fingers.size() != grasp.fingers.size()) {
+                    raise("ParameterError",
+                          "grasp: the analysis is of a grasp of " + std::to_string(a.fingers.size()) +
+                              " fingers, this one has " + std::to_string(grasp.fingers.size()) +
+                              ": pass the grasp that was analysed",
+                          "grasp");
+                }
+                py::list out;
+                for (const GraspHint& h : graspHints(grasp, a, HintReader::Python)) {
+                    py::dict d;
+                    d["kind"] = hintKindName(h.kind);
+                    d["text"] = h.text;
+                    d["brief"] = h.brief;
+                    if (h.kind == HintKind::MoveParameter) {
+                        d["parameter"] = h.parameter;
+                        d["value"] = h.value;
+                        d["direction"] = h.direction;
+                        d["relative"] = h.relative;
+                    }
+                    d["point"] = h.point ? py::object(py::make_tuple(h.point->x(), h.point->y())) : py::none();
+                    d["mode"] = h.kind == HintKind::Balance ? py::none() : py::object(vectorArray(h.mode));
+                    out.append(d);
+                }
+                return out;
+            },
+            py::arg("grasp"),
+            R"doc(The hints that name the fix for this verdict (docs/python.md, "Hints"): a list of dicts, each
+with kind ("balance", "concurrent-normals", "move-parameter", "free-mode"), text (why, and the
+fix), brief, point ((x, y) m of the object frame, or None), mode (the displacement nothing
+resists, or None) and, for move-parameter, parameter (a path), value, direction (+1 raise,
+-1 lower: the way that raises lambda_1) and relative (d ln lambda_1 / d ln p). `grasp` is
+the grasp that was analysed; empty for a stable grasp.)doc")
         .def("__repr__", [](const Analysis& a) {
             return std::string("<prehensile.Analysis ") + verdictName(a.verdict) + ": " + a.reason + ">";
         });

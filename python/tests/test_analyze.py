@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import prehensile
-from conftest import PROJECTS, run_cli
+from conftest import PROJECTS, project, run_cli
 
 
 def cli_json(path):
@@ -112,3 +112,40 @@ def test_help_reads_well():
     doc = prehensile.analyze.__doc__
     assert "analyze(grasp" in doc and "sensitivities" in doc and "verdict" in doc
     assert "values" in prehensile.evaluate.__doc__ and "GIL" in prehensile.evaluate.__doc__
+
+
+@pytest.mark.parametrize("path", PROJECTS, ids=os.path.basename)
+def test_hints_are_the_cli_hints_in_python_words(path):
+    expected = cli_json(path)["hints"]
+    grasp = prehensile.load(path)
+    hints = prehensile.analyze(grasp).hints(grasp)
+    assert [h["kind"] for h in hints] == [h["kind"] for h in expected]
+    for h, e in zip(hints, expected):
+        assert (h["point"] is None) == ("point" not in e)
+        if h["point"] is not None:
+            assert list(h["point"]) == e["point"]
+        if h["kind"] == "move-parameter":
+            assert (h["parameter"], h["direction"], h["relative"]) == (e["parameter"], e["direction"], e["relative"])
+        if h["kind"] == "balance":
+            assert "prehensile.balance(grasp)" in h["text"]
+
+
+def test_the_hint_of_an_unstable_grasp_says_which_way_raises_lambda_1():
+    grasp = prehensile.load(project("unstable-squeeze.grasp.json"))
+    a = prehensile.analyze(grasp)
+    # The object's curvature tops the ranking, then the hand's own top parameter: a 0.1 % move of
+    # either the way its hint says raises lambda_1.
+    moves = [h for h in a.hints(grasp) if h["kind"] == "move-parameter"]
+    assert len(moves) == 2 and moves[0]["parameter"].endswith("kappa_o")
+    for hint in moves:
+        moved = grasp.copy()
+        step = 0.001 * hint["direction"] * math.copysign(1.0, hint["value"])
+        moved.set(hint["parameter"], hint["value"] * (1.0 + step))
+        assert prehensile.analyze(moved).eigenvalues[0] > a.eigenvalues[0], hint["text"]
+    # The frictionless disc: the point nothing resists turning about is the disc's centre.
+    disc = prehensile.load(project("three-finger-disc.grasp.json"))
+    (turn,) = [h for h in prehensile.analyze(disc).hints(disc) if h["kind"] == "concurrent-normals"]
+    assert max(abs(turn["point"][0]), abs(turn["point"][1])) < 1e-12
+    assert "rolling or sticking" in turn["text"]
+    with pytest.raises(prehensile.ParameterError):
+        prehensile.analyze(disc).hints(grasp)

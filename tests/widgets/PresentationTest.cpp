@@ -126,6 +126,7 @@ private slots:
     void parameterListsUseTheSensitivityTablesWords();
     void theUnbalancedWrenchPointsWhereTheObjectWouldMove();
     void notInEquilibriumPointsToBalanceForces();
+    void weakGraspsNameTheirFix();
     void eigenvalueBarsShowTheirRatio();
     void theOptimiseAxisCountsWholeEvaluations();
     void rigidPadsAreDrawnApartFromSpringyOnes();
@@ -383,6 +384,42 @@ void PresentationTest::notInEquilibriumPointsToBalanceForces()
     QVERIFY(window.document()->analysis().inEquilibrium);
     QCOMPARE(window.document()->undoStack()->count(), 1);
     QVERIFY2(!verdict->text().contains(QStringLiteral("Ctrl+B")), qPrintable(verdict->text()));
+}
+
+// The hints of core/quality/GraspHints, in the editor's words: the banner's reason gives them in
+// full, the status bar the first in a few words (all of them in its tooltip).
+void PresentationTest::weakGraspsNameTheirFix()
+{
+    MainWindow window;
+    window.files()->setInteractive(false);
+    QString error;
+    QVERIFY2(
+        window.document()->load(QStringLiteral(PREHENSILE_SOURCE_DIR "/projects/three-finger-disc.grasp.json"), &error),
+        qPrintable(error));
+    window.document()->recomputeNow();
+    QCOMPARE(window.document()->analysis().verdict, Verdict::Marginal);
+    auto* reason = window.findChild<QLabel*>(QStringLiteral("verdictReason"));
+    auto* verdict = window.findChild<QLabel*>(QStringLiteral("statusVerdict"));
+    QVERIFY(reason != nullptr && verdict != nullptr);
+    QVERIFY2(reason->text().contains(QStringLiteral("every normal passes through the circle's centre")),
+             qPrintable(reason->text()));
+    QVERIFY2(reason->text().contains(QStringLiteral("rolling or sticking")), qPrintable(reason->text()));
+    QVERIFY2(reason->text().contains(QStringLiteral("Contact model")), qPrintable(reason->text()));
+    QVERIFY2(verdict->text().contains(QStringLiteral("turns freely: make contacts roll or stick")),
+             qPrintable(verdict->text()));
+    QVERIFY2(verdict->toolTip().contains(QStringLiteral("the circle's centre")), qPrintable(verdict->toolTip()));
+
+    // Unstable: the parameter by the Sensitivities table's name, and which way.
+    QVERIFY2(
+        window.document()->load(QStringLiteral(PREHENSILE_SOURCE_DIR "/projects/unstable-squeeze.grasp.json"), &error),
+        qPrintable(error));
+    window.document()->recomputeNow();
+    QCOMPARE(window.document()->analysis().verdict, Verdict::Unstable);
+    QVERIFY2(reason->text().contains(QStringLiteral("left, link 2: κ_o, the object's curvature")),
+             qPrintable(reason->text()));
+    QVERIFY2(reason->text().contains(QStringLiteral("the Sensitivities table ranks them all")),
+             qPrintable(reason->text()));
+    QVERIFY2(verdict->text().contains(QStringLiteral("lower left, link 2: κ_o")), qPrintable(verdict->text()));
 }
 
 void PresentationTest::eigenvalueBarsShowTheirRatio()

@@ -2,9 +2,11 @@
 
 #include "mechanics/FirstOrderMotion.h"
 #include "model/Grasp.h"
+#include "quality/GraspHints.h"
 
 #include <QObject>
 #include <QRegularExpression>
+#include <QStringList>
 #include <algorithm>
 #include <cmath>
 
@@ -197,12 +199,19 @@ QString AnalysisFormat::reason(const Analysis& a, const Grasp& g)
     return roundNumbers(core);
 }
 
-QString AnalysisFormat::equilibriumHint(const Analysis& a)
+QString AnalysisFormat::hints(const Analysis& a, const Grasp& g)
 {
-    if (a.verdict != Verdict::NotInEquilibrium || a.inEquilibrium) {
-        return {};
+    QStringList lines;
+    for (const GraspHint& h : graspHints(g, a, HintReader::Editor)) {
+        lines.push_back(roundNumbers(QString::fromStdString(h.text)));
     }
-    return QObject::tr("Balance Forces (Ctrl+B) finds contact forces that carry the load.");
+    return lines.join(QLatin1Char('\n'));
+}
+
+QString AnalysisFormat::hintBrief(const Analysis& a, const Grasp& g)
+{
+    const std::vector<GraspHint> all = graspHints(g, a, HintReader::Editor);
+    return all.empty() ? QString() : roundNumbers(QString::fromStdString(all.front().brief));
 }
 
 QString AnalysisFormat::roundNumbers(const QString& text)

@@ -50,8 +50,12 @@ public:
     /// The verdict's reason as the editor shows it: the core's sentence with G^fs rounded to its
     /// resolution in display units and every other number rounded to six significant digits.
     static QString reason(const Analysis& analysis, const Grasp& grasp);
-    /// The hint that goes with a verdict of not in equilibrium (empty for any other verdict).
-    static QString equilibriumHint(const Analysis& analysis);
+    /// The hints that name the fix (quality/GraspHints, in the editor's words), one a line, each
+    /// rounded as reason() is; empty for a stable grasp. A grasp out of equilibrium hears
+    /// "Balance Forces (Ctrl+B) ..." first.
+    static QString hints(const Analysis& analysis, const Grasp& grasp);
+    /// The first hint in a few words, for the status bar ("Balance Forces: Ctrl+B"); empty without one.
+    static QString hintBrief(const Analysis& analysis, const Grasp& grasp);
     /// Every number in `text` written with more than six significant digits, rounded to six
     /// ("-0.030000000000000023 Nm" reads "-0.03 Nm").
     static QString roundNumbers(const QString& text);

@@ -312,10 +312,10 @@ void AnalysisPanel::showAnalysis()
         shownVerdict_ = a.verdict;
         shownLayoutErrors_ = layout.errors;
     }
-    // Rounded to the digits it has, G^fs in display units, and the way out of an unbalanced grasp.
+    // Rounded to the digits it has, G^fs in display units, and the hints that name the fix.
     QString reason = AnalysisFormat::reason(a, document_->grasp());
-    if (const QString hint = AnalysisFormat::equilibriumHint(a); !hint.isEmpty()) {
-        reason += QLatin1Char('\n') + hint;
+    if (const QString hints = AnalysisFormat::hints(a, document_->grasp()); !hints.isEmpty()) {
+        reason += QLatin1Char('\n') + hints;
     }
     if (reason_->text() != reason) {
         reason_->setText(reason);

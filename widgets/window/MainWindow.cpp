@@ -457,12 +457,13 @@ void MainWindow::updateVerdict()
                     .arg(AnalysisFormat::number(a.eigenvalues(0), a.stiffness.cwiseAbs().maxCoeff()),
                          AnalysisFormat::eigenvalueUnit(a.eigenvectors.col(0)));
     }
-    const QString hint = AnalysisFormat::equilibriumHint(a);
-    if (!hint.isEmpty() && !shown.layoutInvalid) {
-        text += tr("   · Balance Forces: Ctrl+B"); // the way out, in the verdict's own words (the tooltip)
+    // The way out in a few words; the hints in full in the tooltip.
+    const QString brief = AnalysisFormat::hintBrief(a, document_->grasp());
+    if (!brief.isEmpty() && !shown.layoutInvalid) {
+        text += tr("   · %1").arg(brief);
     }
     verdictLabel_->setText(text);
-    verdictLabel_->setToolTip(hint);
+    verdictLabel_->setToolTip(AnalysisFormat::hints(a, document_->grasp()));
     const int key = (static_cast<int>(a.verdict) + 1) * (shown.layoutInvalid ? -1 : 1);
     if (verdictLabel_->property("verdict").toInt() != key) {
         verdictLabel_->setProperty("verdict", key);
