@@ -31,7 +31,8 @@ std::string qualityText(const GraspQuality& quality);
 /// The layout counts in words: "8 errors, 0 warnings", "not checked (...)".
 std::string layoutSummaryText(const LayoutSummary& layout);
 
-/// The analysis as JSON text (docs/cli.md lists the keys): verdict, stable, reason, layout
+/// The analysis as JSON text (docs/cli.md lists the keys): verdict, stable, reason, hints (graspHints
+/// in the command line's words), layout
 /// (error and warning counts of checkLayout), grasp_valid (stable and no layout error), force_closure
 /// and epsilon (graspQuality), load (the loads and their wrench), margin (loadMargin, without the
 /// curve), wrench, stiffness, eigenvalues,
@@ -51,7 +52,7 @@ std::vector<ContactModelLine> contactModelLines(const Analysis& analysis, const 
 
 std::string analysisToJson(const Analysis& analysis, const Grasp& grasp, int indent = 2);
 
-/// The analysis as text for people.
+/// The analysis as text for people; the hints are lines "hint: ..." under the verdict.
 std::string analysisToText(const Analysis& analysis, const Grasp& grasp);
 
 } // namespace prehensile
