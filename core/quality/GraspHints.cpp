@@ -149,7 +149,8 @@ GraspHint concurrencyHint(const Analysis& a, const NormalConcurrency& nc, int mo
     if (!nc.circleCentre) {
         h.text += " So does a contact whose normal misses that point.";
     }
-    h.brief = "turns freely: make contacts roll or stick";
+    h.brief = "turns freely about " + (nc.circleCentre ? std::string("the circle's centre") : where) +
+              ": make contacts roll or stick";
     return h;
 }
 
@@ -197,7 +198,7 @@ std::optional<GraspHint> parameterHint(const Grasp& grasp, const Analysis& a, co
     } else {
         h.text = "Of the hand's own parameters, " + label + " moves λ_1 most" + rate + ".";
     }
-    h.brief = verb + " " + label;
+    h.brief = first ? verb + " " + label + " to raise λ_1" : "or, of the hand's own, " + verb + " " + label;
     return h;
 }
 

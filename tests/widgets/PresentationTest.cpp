@@ -401,11 +401,14 @@ void PresentationTest::weakGraspsNameTheirFix()
     auto* reason = window.findChild<QLabel*>(QStringLiteral("verdictReason"));
     auto* verdict = window.findChild<QLabel*>(QStringLiteral("statusVerdict"));
     QVERIFY(reason != nullptr && verdict != nullptr);
-    QVERIFY2(reason->text().contains(QStringLiteral("every normal passes through the circle's centre")),
+    QVERIFY2(reason->text().contains(
+                 QStringLiteral("Hint: turns freely about the circle's centre: make contacts roll or stick")),
              qPrintable(reason->text()));
-    QVERIFY2(reason->text().contains(QStringLiteral("rolling or sticking")), qPrintable(reason->text()));
-    QVERIFY2(reason->text().contains(QStringLiteral("Contact model")), qPrintable(reason->text()));
-    QVERIFY2(verdict->text().contains(QStringLiteral("turns freely: make contacts roll or stick")),
+    QVERIFY2(reason->toolTip().contains(QStringLiteral("every normal passes through the circle's centre")),
+             qPrintable(reason->toolTip()));
+    QVERIFY2(reason->toolTip().contains(QStringLiteral("rolling or sticking")), qPrintable(reason->toolTip()));
+    QVERIFY2(reason->toolTip().contains(QStringLiteral("Contact model")), qPrintable(reason->toolTip()));
+    QVERIFY2(verdict->text().contains(QStringLiteral("turns freely about the circle's centre")),
              qPrintable(verdict->text()));
     QVERIFY2(verdict->toolTip().contains(QStringLiteral("the circle's centre")), qPrintable(verdict->toolTip()));
 
@@ -415,10 +418,13 @@ void PresentationTest::weakGraspsNameTheirFix()
         qPrintable(error));
     window.document()->recomputeNow();
     QCOMPARE(window.document()->analysis().verdict, Verdict::Unstable);
-    QVERIFY2(reason->text().contains(QStringLiteral("left, link 2: κ_o, the object's curvature")),
+    QVERIFY2(reason->text().contains(QStringLiteral("Hint: lower left, link 2: κ_o to raise λ_1; or, of the "
+                                                    "hand's own, raise left, link 2: surface stiffness y")),
              qPrintable(reason->text()));
-    QVERIFY2(reason->text().contains(QStringLiteral("the Sensitivities table ranks them all")),
-             qPrintable(reason->text()));
+    QVERIFY2(reason->toolTip().contains(QStringLiteral("left, link 2: κ_o, the object's curvature")),
+             qPrintable(reason->toolTip()));
+    QVERIFY2(reason->toolTip().contains(QStringLiteral("the Sensitivities table ranks them all")),
+             qPrintable(reason->toolTip()));
     QVERIFY2(verdict->text().contains(QStringLiteral("lower left, link 2: κ_o")), qPrintable(verdict->text()));
 }
 

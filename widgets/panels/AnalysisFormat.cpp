@@ -208,6 +208,20 @@ QString AnalysisFormat::hints(const Analysis& a, const Grasp& g)
     return lines.join(QLatin1Char('\n'));
 }
 
+QString AnalysisFormat::hintLine(const Analysis& a, const Grasp& g)
+{
+    QStringList full;
+    QStringList briefs;
+    for (const GraspHint& h : graspHints(g, a, HintReader::Editor)) {
+        (h.kind == HintKind::Balance ? full : briefs)
+            .push_back(roundNumbers(QString::fromStdString(h.kind == HintKind::Balance ? h.text : h.brief)));
+    }
+    if (!briefs.isEmpty()) {
+        full.push_back(QObject::tr("Hint: %1 (the tooltip says why).").arg(briefs.join(QStringLiteral("; "))));
+    }
+    return full.join(QLatin1Char('\n'));
+}
+
 QString AnalysisFormat::hintBrief(const Analysis& a, const Grasp& g)
 {
     const std::vector<GraspHint> all = graspHints(g, a, HintReader::Editor);

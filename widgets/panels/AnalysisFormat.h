@@ -54,6 +54,9 @@ public:
     /// rounded as reason() is; empty for a stable grasp. A grasp out of equilibrium hears
     /// "Balance Forces (Ctrl+B) ..." first.
     static QString hints(const Analysis& analysis, const Grasp& grasp);
+    /// The hints as the banner's reason ends with them: each in a few words (the balance hint in
+    /// full, it is one line), after "Hint: "; empty without hints. The full text is for the tooltip.
+    static QString hintLine(const Analysis& analysis, const Grasp& grasp);
     /// The first hint in a few words, for the status bar ("Balance Forces: Ctrl+B"); empty without one.
     static QString hintBrief(const Analysis& analysis, const Grasp& grasp);
     /// Every number in `text` written with more than six significant digits, rounded to six

@@ -312,14 +312,19 @@ void AnalysisPanel::showAnalysis()
         shownVerdict_ = a.verdict;
         shownLayoutErrors_ = layout.errors;
     }
-    // Rounded to the digits it has, G^fs in display units, and the hints that name the fix.
+    // Rounded to the digits it has, G^fs in display units, and the hints that name the fix: in a
+    // few words, in full in the tooltip. A grasp that is not stable has no load margin to show, and
+    // its line gives the hint its room (the eigenvalues and H^fs stay in view at 1280 x 800).
     QString reason = AnalysisFormat::reason(a, document_->grasp());
-    if (const QString hints = AnalysisFormat::hints(a, document_->grasp()); !hints.isEmpty()) {
-        reason += QLatin1Char('\n') + hints;
+    const QString hintLine = AnalysisFormat::hintLine(a, document_->grasp());
+    if (!hintLine.isEmpty()) {
+        reason += QLatin1Char('\n') + hintLine;
     }
     if (reason_->text() != reason) {
         reason_->setText(reason);
+        reason_->setToolTip(AnalysisFormat::hints(a, document_->grasp()));
     }
+    margin_->setVisible(a.stable() || hintLine.isEmpty());
 
     // Force closure and epsilon: geometry and friction only, shown whatever the stiffness says.
     const GraspQuality q = graspQuality(document_->grasp());
