@@ -33,6 +33,30 @@ inline const char* contactModelName(ContactModel m)
     return "sliding";
 }
 
+/// Where a contact lies. Pinned: its geometry (position, side, surface offset, normal tilt,
+/// kappa_f) and material are stored as typed. Otherwise it lies on an element of its link's
+/// surface (model/LinkProfile.h) at the arc parameter Contact::arc, and its geometry and material
+/// are derived from that element (geometry/ContactGeometry.h, deriveContactGeometry).
+enum class ContactPlace {
+    Pinned,  ///< typed by hand, stored as is (a base contact is always pinned)
+    BoxFace, ///< on the long face of the link's box on Contact::side; arc: m from the joint end
+    Segment  ///< on profile segment Contact::segment of its link; arc: m from its midpoint
+};
+
+/// "pinned", "face", "segment": the words of the project file.
+inline const char* contactPlaceName(ContactPlace p)
+{
+    switch (p) {
+    case ContactPlace::BoxFace:
+        return "face";
+    case ContactPlace::Segment:
+        return "segment";
+    case ContactPlace::Pinned:
+        break;
+    }
+    return "pinned";
+}
+
 /// One contact between a link surface and the object (SI units).
 ///
 /// The finger contact frame Lf sits on the link surface: its x axis is the outward normal of
@@ -69,6 +93,11 @@ struct Contact {
     /// tau_p = (-normalForce, -f_t, 0)). A sliding contact carries none; a rolling or sticking one
     /// may, up to friction * normalForce.
     double tangentialForce = 0.0;
+    /// Where it lies: pinned (the default), on a box face or on a profile segment.
+    ContactPlace on = ContactPlace::Pinned;
+    int segment = 0;  ///< index into Link::profile when on == Segment
+    double arc = 0.0; ///< s, m: along the face from the joint end, or along the segment from its midpoint
+    bool pinned() const { return on == ContactPlace::Pinned; }
 
     friend bool operator==(const Contact& a, const Contact& b)
     {
@@ -76,7 +105,8 @@ struct Contact {
                a.normalTilt == b.normalTilt && a.kappaFinger == b.kappaFinger && a.kappaObject == b.kappaObject &&
                a.surfaceStiffness == b.surfaceStiffness && a.normalForce == b.normalForce &&
                a.kappaObjectFromOutline == b.kappaObjectFromOutline && a.friction == b.friction && a.model == b.model &&
-               a.tangentialForce == b.tangentialForce && a.rigid == b.rigid;
+               a.tangentialForce == b.tangentialForce && a.rigid == b.rigid && a.on == b.on && a.segment == b.segment &&
+               a.arc == b.arc;
     }
 };
 

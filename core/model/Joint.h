@@ -1,6 +1,7 @@
 #pragma once
 
 #include "model/Contact.h"
+#include "model/LinkProfile.h"
 
 #include <vector>
 
@@ -13,6 +14,11 @@ struct Link {
     double length = 0.0;    ///< m; the next joint sits at the end of the link
     double thickness = 0.0; ///< m; drawing and layout checks only
     std::vector<Contact> contacts;
+    /// Profile segments (pads) on its surface besides the box's two long faces, at most
+    /// GraspLimits::maxSegmentsPerLink.
+    std::vector<ProfileSegment> profile;
+    /// The material of the box faces and of the segments without their own.
+    SurfaceMaterial surface;
 
     friend bool operator==(const Link&, const Link&) = default;
 };
