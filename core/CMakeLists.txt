@@ -10,6 +10,7 @@ add_library(prehensile-core STATIC
   mechanics/SensitivityRanking.cpp
   geometry/OutlineHandles.cpp
   geometry/LinkSurface.cpp
+  geometry/ContactGeometry.cpp
   geometry/PlaceContact.cpp
   geometry/FingerMirror.cpp
   collision/CollisionBodies.cpp
@@ -22,6 +23,7 @@ add_library(prehensile-core STATIC
   equilibrium/ForceLimits.cpp
   model/PartPath.cpp
   model/Validation.cpp
+  model/ProfileValidation.cpp
   model/Polygon.cpp
   mechanics/ContactJacobian.cpp
   mechanics/Analyze.cpp

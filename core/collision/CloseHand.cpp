@@ -1,6 +1,7 @@
 #include "collision/CloseHand.h"
 
 #include "collision/CollisionBodies.h"
+#include "geometry/ContactGeometry.h"
 #include "geometry/Kinematics.h"
 #include "geometry/LinkSurface.h"
 #include "geometry/ObjectOutline.h"
@@ -19,6 +20,7 @@
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 namespace prehensile {
 
@@ -56,8 +58,8 @@ LinkShape linkShape(const Link& link, int finger, int joint)
     if (link.length > 0.0 && link.thickness > 0.0) {
         shape.pieces.push_back(linkBox(link));
     }
-    for (const Contact& c : link.contacts) {
-        const PadSurface pad = padSurface(c, link.thickness);
+    for (const LinkPad& linkPad : linkPads(link)) {
+        const PadSurface& pad = linkPad.surface;
         for (auto& piece : pad.bodyPieces(padSegments)) {
             shape.pieces.push_back(std::move(piece));
         }
@@ -528,6 +530,95 @@ void copySurface(const Grasp& grasp, Contact& c)
     c.surfaceStiffness = Eigen::Vector3d(500.0, 500.0, 10.0).asDiagonal();
 }
 
+/// Where a profile element of a link touches the outline: its gap, when within the touch tolerance
+/// and tangent there (the element's normal opposite the outline's: not its edge), in the base frame.
+std::optional<SurfaceGap> elementTouch(const PadSurface& local, const Transform2& frame, const ObjectOutline& outline,
+                                       double tolerance)
+{
+    const PadSurface pad = transformed(local, frame);
+    const SurfaceGap g = padGap(pad, outline);
+    if (!(std::abs(g.gap) <= tolerance)) {
+        return std::nullopt;
+    }
+    const double mismatch = std::acos(std::clamp(-pad.normalAt(g.s).dot(g.nearest.normal), -1.0, 1.0));
+    if (mismatch > PlaceContactOptions{}.maxNormalMismatch) {
+        return std::nullopt;
+    }
+    return g;
+}
+
+/// Contacts are what the profile does (docs/analysis.md, "Where a contact lies"): a contact on an
+/// element of the link that no longer touches the outline is removed, and each element that
+/// touches with no contact on it gets one where it touches, on the element, with its material and
+/// a kappa_o that follows the outline. Segments come before the box faces they stand on, and a
+/// touch within the link's thickness of a contact already there is that contact's. Pinned contacts
+/// are left as they are.
+void makeAndBreakContacts(Link& link, const Transform2& frame, const ObjectOutline& outline, double tolerance,
+                          double normalForce, CloseHandResult& result)
+{
+    struct Element {
+        int segment = -1; ///< -1: a box face
+        Side side = Side::Left;
+        PadSurface surface;
+        std::optional<SurfaceGap> touch;
+    };
+    std::vector<Element> elements;
+    for (std::size_t k = 0; k < link.profile.size(); ++k) {
+        elements.push_back({static_cast<int>(k), link.profile[k].side, segmentSurface(link.profile[k]), {}});
+    }
+    if (link.length > 0.0 && link.thickness > 0.0) {
+        elements.push_back({-1, Side::Left, faceSurface(link, Side::Left), {}});
+        elements.push_back({-1, Side::Right, faceSurface(link, Side::Right), {}});
+    }
+    for (Element& e : elements) {
+        e.touch = elementTouch(e.surface, frame, outline, tolerance);
+    }
+    const auto elementOf = [&](const Contact& c) -> const Element* {
+        for (const Element& e : elements) {
+            if (c.on == ContactPlace::Segment ? e.segment == c.segment
+                                              : (c.on == ContactPlace::BoxFace && e.segment < 0 && e.side == c.side)) {
+                return &e;
+            }
+        }
+        return nullptr;
+    };
+    const std::size_t before = link.contacts.size();
+    std::erase_if(link.contacts, [&](const Contact& c) {
+        if (c.pinned()) {
+            return false;
+        }
+        const Element* e = elementOf(c);
+        return e == nullptr || !e->touch;
+    });
+    result.removedContacts += static_cast<int>(before - link.contacts.size());
+    const auto contactPoint = [&](const Contact& c) {
+        return Eigen::Vector2d((frame * contactFrameOnLink(c)).topRightCorner<2, 1>());
+    };
+    for (const Element& e : elements) {
+        if (!e.touch || static_cast<int>(link.contacts.size()) >= GraspLimits::maxContactsPerLink) {
+            continue;
+        }
+        const bool taken = std::any_of(link.contacts.begin(), link.contacts.end(), [&](const Contact& c) {
+            return (!c.pinned() && elementOf(c) == &e) ||
+                   (contactPoint(c) - e.touch->point).norm() < std::max(link.thickness, tolerance);
+        });
+        if (taken) {
+            continue;
+        }
+        Contact like;
+        like.kappaObject = e.touch->nearest.curvature;
+        like.kappaObjectFromOutline = true;
+        like.normalForce = normalForce;
+        Contact probe;
+        probe.on = e.segment < 0 ? ContactPlace::BoxFace : ContactPlace::Segment;
+        probe.segment = std::max(0, e.segment);
+        probe.side = e.side;
+        const double s = arcOfPadParameter(link, probe, e.touch->s);
+        link.contacts.push_back(contactOn(link, e.segment, e.side, s, like));
+        ++result.createdContacts;
+    }
+}
+
 /// Every contact on the outline where its pad touches, then the forces balanced and scaled to the
 /// squeeze (the options', else `total` of the grasp's `contactCount` contacts before).
 void placeAndBalance(Grasp& grasp, double total, int contactCount, const CloseHandOptions& options,
@@ -547,7 +638,7 @@ void placeAndBalance(Grasp& grasp, double total, int contactCount, const CloseHa
     // Contacts that follow the outline take kappa_o exactly as the editor derives it (at the outline
     // point nearest the contact point): the same number as the touch's to rounding, and then the
     // stored and the derived value are one.
-    applyOutlineCurvatures(grasp);
+    deriveContactGeometry(grasp);
 
     if (options.balance && result.problems.empty()) {
         int count = 0;
@@ -636,13 +727,16 @@ CloseHandResult closeHand(const Grasp& input, const CloseHandOptions& options)
         double nearest = std::numeric_limits<double>::infinity();
         for (std::size_t j = 0; j < finger.joints.size(); ++j) {
             Link& link = finger.joints[j].link;
+            makeAndBreakContacts(link, frames.joints[j], outline, options.touchTolerance,
+                                 contactCount > 0 ? total / contactCount : 1.0, result);
             const LinkGap g = linkGap(link, frames.joints[j], outline);
             nearest = std::min(nearest, g.gap.gap);
             if (!link.contacts.empty() || !(std::abs(g.gap.gap) <= options.touchTolerance) ||
                 static_cast<int>(link.contacts.size()) >= GraspLimits::maxContactsPerLink) {
                 continue;
             }
-            // A link that touches with none: a flat contact where it touches.
+            // A link that touches with none, not with its profile (the end of its box): a flat contact
+            // where it touches, pinned.
             const Transform2 toLink = rigidInverse(frames.joints[j]);
             const Eigen::Vector2d p = toLink.topLeftCorner<2, 2>() * g.gap.point + toLink.topRightCorner<2, 1>();
             const Eigen::Vector2d n = -(toLink.topLeftCorner<2, 2>() * g.gap.nearest.normal);

@@ -51,6 +51,8 @@ struct CloseHandResult {
     std::vector<std::string> problems;
     std::vector<ClosedJoint> joints;
     int createdContacts = 0;
+    /// How many contacts on a profile element were removed because the element no longer touches.
+    int removedContacts = 0;
     bool ok() const { return grasp.has_value() && problems.empty(); }
 };
 

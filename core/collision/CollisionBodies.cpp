@@ -156,9 +156,10 @@ std::vector<Body> layoutBodies(const Grasp& grasp, const BoxUnits& units)
                 body.bounds = polygonBounds(body.polygon);
                 bodies.push_back(body);
             }
-            // The pads: part of the link, so the same body for every check.
-            for (const Contact& c : link.contacts) {
-                for (const auto& piece : padSurface(c, link.thickness).bodyPieces(padPolygonSegments)) {
+            // The pads (its profile segments and the pads of its pinned contacts): part of the link,
+            // so the same body for every check.
+            for (const LinkPad& linkPad : linkPads(link)) {
+                for (const auto& piece : linkPad.surface.bodyPieces(padPolygonSegments)) {
                     std::vector<b2Vec2> pv;
                     for (const Eigen::Vector2d& p : piece) {
                         pv.push_back(units.toBox(f.topLeftCorner<2, 2>() * p + f.topRightCorner<2, 1>()));

@@ -1,11 +1,14 @@
 #include "collision/CollisionBodies.h"
 #include "collision/LayoutFinding.h"
+#include "geometry/Kinematics.h"
+#include "geometry/LinkSurface.h"
 #include "geometry/PlacedContacts.h"
 #include "model/Validation.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace prehensile {
 
@@ -181,6 +184,71 @@ void checkContacts(const Grasp& grasp, const ObjectOutline& outline, const Layou
     }
 }
 
+/// Where a link carries its surface (docs/layout-checks.md, "Beyond the link's ends"): a link of
+/// length 0 carries no contact and no profile segment, and each pad of its layout shape (a profile
+/// segment, or a pinned contact's pad) meets the link along its axis: the pad's body, projected on
+/// the link axis, overlaps [0, length]. A fingertip pad whose arc reaches back over the end of the
+/// box stands on it; one wholly past the end (or behind the joint) stands on nothing.
+void checkLinkEnds(const Grasp& grasp, std::vector<LayoutFinding>& out)
+{
+    constexpr int bodySegments = 8; // chords of a pad's surface; its ends are exact
+    for (std::size_t f = 0; f < grasp.fingers.size(); ++f) {
+        const Finger& finger = grasp.fingers[f];
+        const FingerFrames frames = fingerFrames(finger);
+        for (std::size_t j = 0; j < finger.joints.size(); ++j) {
+            const Link& link = finger.joints[j].link;
+            const int fi = static_cast<int>(f);
+            const int ji = static_cast<int>(j);
+            const LayoutPart linkPart{LayoutPart::Kind::Link, fi, ji, -1};
+            const Eigen::Vector2d joint = frames.joints[j].topRightCorner<2, 1>();
+            if (link.length == 0.0 && (!link.contacts.empty() || !link.profile.empty())) {
+                const auto count = [](std::size_t n, const char* one, const char* many) {
+                    return std::to_string(n) + " " + (n == 1 ? one : many);
+                };
+                out.push_back({FindingSeverity::Error,
+                               FindingKind::BeyondLinkEnds,
+                               {linkPart},
+                               joint,
+                               0.0,
+                               jointPath(fi, ji) + ": a link of length 0 carries " +
+                                   count(link.contacts.size(), "contact", "contacts") + " and " +
+                                   count(link.profile.size(), "profile segment", "profile segments") +
+                                   ": there is no link for them to lie on (give it a length, or move them to a "
+                                   "link that has one)"});
+                continue;
+            }
+            for (const LinkPad& pad : linkPads(link)) {
+                double lo = std::numeric_limits<double>::infinity();
+                double hi = -lo;
+                for (const Eigen::Vector2d& p : pad.surface.bodyOutline(bodySegments)) {
+                    lo = std::min(lo, p.x());
+                    hi = std::max(hi, p.x());
+                }
+                if (hi >= 0.0 && lo <= link.length) {
+                    continue;
+                }
+                const double beyond = lo > link.length ? lo - link.length : -hi;
+                const std::string what = pad.segment >= 0
+                                             ? jointPath(fi, ji) + ".profile[" + std::to_string(pad.segment) + "]"
+                                             : contactPath(fi, ji, pad.contact);
+                const LayoutPart part =
+                    pad.segment >= 0 ? linkPart : LayoutPart{LayoutPart::Kind::Contact, fi, ji, pad.contact};
+                const Transform2& frame = frames.joints[j];
+                const Eigen::Vector2d place =
+                    frame.topLeftCorner<2, 2>() * pad.surface.point + frame.topRightCorner<2, 1>();
+                out.push_back({FindingSeverity::Error,
+                               FindingKind::BeyondLinkEnds,
+                               {part},
+                               place,
+                               beyond,
+                               what + (pad.segment >= 0 ? ": the profile segment" : ": the contact's pad") + " lies " +
+                                   mm(beyond) + (lo > link.length ? " past the end of its link" : " behind its joint") +
+                                   " (the link is " + mm(link.length) + " long): it stands on nothing"});
+            }
+        }
+    }
+}
+
 /// A bound on how far any part of the layout lies from the base origin, in m: poses, link
 /// lengths and thicknesses, prismatic slides, contact positions and the outline's size, summed.
 double layoutExtentBound(const Grasp& grasp)
@@ -203,7 +271,13 @@ double layoutExtentBound(const Grasp& grasp)
     for (const Finger& f : grasp.fingers) {
         double reach = poseReach(f.base) + contactReach(f.baseContacts);
         for (const Joint& j : f.joints) {
-            reach += std::abs(j.link.length) + std::abs(j.link.thickness) + contactReach(j.link.contacts) +
+            double segmentReach = 0.0;
+            for (const ProfileSegment& s : j.link.profile) {
+                segmentReach =
+                    std::max(segmentReach, std::abs(s.position) + std::abs(s.surfaceOffset) + std::abs(s.halfLength));
+            }
+            reach += std::abs(j.link.length) + std::abs(j.link.thickness) +
+                     std::max(contactReach(j.link.contacts), segmentReach) +
                      (j.type == JointType::Prismatic ? std::abs(j.initialValue) : 0.0);
         }
         extent = std::max(extent, reach);
@@ -243,6 +317,7 @@ std::vector<LayoutFinding> checkLayout(const Grasp& grasp, const LayoutCheckOpti
     }
     checkBodies(grasp, outline, options, out);
     checkContacts(grasp, outline, options, out);
+    checkLinkEnds(grasp, out);
     std::stable_sort(out.begin(), out.end(), [](const LayoutFinding& a, const LayoutFinding& b) {
         return static_cast<int>(a.severity) < static_cast<int>(b.severity);
     });
@@ -315,6 +390,8 @@ const char* findingKindName(FindingKind kind)
         return "curvature-mismatch";
     case FindingKind::ChecksSkipped:
         return "checks-skipped";
+    case FindingKind::BeyondLinkEnds:
+        return "beyond-link-ends";
     }
     return "checks-skipped";
 }

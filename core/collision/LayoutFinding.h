@@ -18,7 +18,9 @@ enum class FindingKind {
     NormalMismatch,        ///< a finger normal is not opposite the outline normal
     CurvatureSum,          ///< kappa_o + kappa_f <= 0 at a contact
     CurvatureMismatch,     ///< a hand-set kappa_o differs from the outline's curvature there
-    ChecksSkipped          ///< checks that could not run: no outline (info), a layout too large (warning)
+    ChecksSkipped,         ///< checks that could not run: no outline (info), a layout too large (warning)
+    BeyondLinkEnds         ///< a profile segment or a pinned contact's pad lies past its link's ends, or a
+                           ///< link of length 0 carries a contact or a segment
 };
 
 /// A part of the layout a finding is about.

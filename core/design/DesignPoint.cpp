@@ -1,7 +1,7 @@
 #include "design/DesignPoint.h"
 
 #include "collision/CloseHand.h"
-#include "geometry/OutlineContacts.h"
+#include "geometry/ContactGeometry.h"
 #include "model/PartPath.h"
 #include "model/Validation.h"
 
@@ -18,8 +18,8 @@ DesignWorkspace::DesignWorkspace(const Grasp& grasp, const std::vector<std::stri
         parameters_.push_back(resolveParameter(grasp_, path));
     }
     for (const ParameterResolution& r : parameters_) {
-        if (r.ok() && r.ref.followsOutline() != nullptr) {
-            *r.ref.followsOutline() = false;
+        if (r.ok()) {
+            r.ref.stopFollowing();
         }
     }
 }
@@ -73,7 +73,7 @@ const Grasp* DesignWorkspace::apply(std::span<const double> values, const Design
         }
     }
     if (steps.followOutline || outline) {
-        applyOutlineCurvatures(grasp_);
+        deriveContactGeometry(grasp_);
     }
     moved.reset();
     const Grasp* g = &grasp_;

@@ -201,6 +201,69 @@ PadSurface padSurface(const Contact& contact, double linkThickness)
     return pad;
 }
 
+Contact segmentMidpoint(const ProfileSegment& segment)
+{
+    Contact c;
+    c.side = segment.side;
+    c.position = segment.position;
+    c.surfaceOffset = segment.surfaceOffset;
+    c.normalTilt = segment.normalTilt;
+    c.kappaFinger = segment.kappaFinger;
+    return c;
+}
+
+PadSurface segmentSurface(const ProfileSegment& segment)
+{
+    const Transform2 lf = contactFrameOnLink(segmentMidpoint(segment));
+    PadSurface pad;
+    pad.point = lf.topRightCorner<2, 1>();
+    pad.normal = lf.topLeftCorner<2, 1>();
+    pad.curvature = segment.kappaFinger;
+    pad.halfWidth = std::max(0.0, segment.halfLength);
+    pad.depth = std::max(0.0, segment.surfaceOffset);
+    return pad;
+}
+
+PadSurface faceSurface(const Link& link, Side side)
+{
+    const double sign = side == Side::Left ? 1.0 : -1.0;
+    const double h = 0.5 * std::max(0.0, link.thickness);
+    PadSurface pad;
+    pad.point = {0.5 * link.length, sign * h};
+    pad.normal = {0.0, sign};
+    pad.curvature = 0.0;
+    pad.halfWidth = 0.5 * std::max(0.0, link.length);
+    pad.depth = h;
+    return pad;
+}
+
+PadSurface contactSurface(const Link& link, const Contact& contact)
+{
+    if (contact.on == ContactPlace::BoxFace) {
+        return faceSurface(link, contact.side);
+    }
+    if (contact.on == ContactPlace::Segment && contact.segment >= 0 &&
+        static_cast<std::size_t>(contact.segment) < link.profile.size()) {
+        return segmentSurface(link.profile[static_cast<std::size_t>(contact.segment)]);
+    }
+    return padSurface(contact, link.thickness);
+}
+
+std::vector<LinkPad> linkPads(const Link& link)
+{
+    std::vector<LinkPad> pads;
+    pads.reserve(link.profile.size() + link.contacts.size());
+    for (std::size_t k = 0; k < link.profile.size(); ++k) {
+        pads.push_back({segmentSurface(link.profile[k]), static_cast<int>(k), -1});
+    }
+    for (std::size_t c = 0; c < link.contacts.size(); ++c) {
+        if (link.contacts[c].pinned()) {
+            pads.push_back({padSurface(link.contacts[c], link.thickness), -1, static_cast<int>(c)});
+        }
+    }
+    return pads;
+}
+
 PadSurface transformed(const PadSurface& pad, const Transform2& frame)
 {
     PadSurface out = pad;
@@ -280,7 +343,7 @@ LinkGap linkGap(const Link& link, const Transform2& frame, const ObjectOutline& 
                     g = segmentGap(a.point, b.point, outline);
                 }
                 if (!any || g.gap < best.gap.gap) {
-                    best = {g, -1};
+                    best = {g, -1, -1};
                     any = true;
                 }
             }
@@ -289,16 +352,16 @@ LinkGap linkGap(const Link& link, const Transform2& frame, const ObjectOutline& 
                 const SurfaceGap g =
                     segmentGap(apply(frame, local[k]), apply(frame, local[(k + 1) % local.size()]), outline);
                 if (!any || g.gap < best.gap.gap) {
-                    best = {g, -1};
+                    best = {g, -1, -1};
                     any = true;
                 }
             }
         }
     }
-    for (std::size_t c = 0; c < link.contacts.size(); ++c) {
-        const SurfaceGap g = padGap(transformed(padSurface(link.contacts[c], link.thickness), frame), outline);
+    for (const LinkPad& pad : linkPads(link)) {
+        const SurfaceGap g = padGap(transformed(pad.surface, frame), outline);
         if (!any || g.gap < best.gap.gap) {
-            best = {g, static_cast<int>(c)};
+            best = {g, pad.contact, pad.segment};
             any = true;
         }
     }

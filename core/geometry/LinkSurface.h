@@ -46,6 +46,33 @@ struct PadSurface {
 /// The pad of a contact on a link of the given thickness (a base contact: thickness 0).
 PadSurface padSurface(const Contact& contact, double linkThickness);
 
+/// A contact at a profile segment's midpoint: its side, position, surface offset, normal tilt and
+/// kappa_f exactly as the segment stores them, the rest Contact's defaults.
+Contact segmentMidpoint(const ProfileSegment& segment);
+
+/// The surface of a profile segment in its link's joint frame: the pad its midpoint describes,
+/// running halfLength to each side.
+PadSurface segmentSurface(const ProfileSegment& segment);
+
+/// The long face of a link's box on `side` as a flat pad in the joint frame, from its midpoint
+/// (length / 2, +-thickness / 2) over half the length each way.
+PadSurface faceSurface(const Link& link, Side side);
+
+/// The surface a contact of `link` lies on, in the joint frame: its profile segment, its box face
+/// or, pinned (or on an element that does not exist), its own pad.
+PadSurface contactSurface(const Link& link, const Contact& contact);
+
+/// One pad of a link's layout shape: a profile segment (segment >= 0) or a pinned contact's pad
+/// (contact >= 0).
+struct LinkPad {
+    PadSurface surface;
+    int segment = -1;
+    int contact = -1;
+};
+/// The pads of a link's layout shape besides its box: every profile segment, then the pad of every
+/// pinned contact (a contact on an element adds nothing: its surface is the element's).
+std::vector<LinkPad> linkPads(const Link& link);
+
 /// The same pad in another frame (for example the base frame, via the carrier's transform).
 PadSurface transformed(const PadSurface& pad, const Transform2& frame);
 
@@ -71,12 +98,13 @@ SurfaceGap padGap(const PadSurface& pad, const ObjectOutline& outline);
 /// Least signed distance from the outline of the segment from a to b.
 SurfaceGap segmentGap(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const ObjectOutline& outline);
 
-/// Least signed distance from the outline of a link's layout shape (box edges and every pad) in
-/// the base frame, with the link's joint frame `frame`; `which` is -1 for the box, else the
-/// index of the pad's contact.
+/// Least signed distance from the outline of a link's layout shape (box edges and every pad of
+/// linkPads) in the base frame, with the link's joint frame `frame`; `which` is the index of the
+/// pinned contact whose pad it is and `segment` that of the profile segment, both -1 for the box.
 struct LinkGap {
     SurfaceGap gap;
     int which = -1;
+    int segment = -1;
 };
 LinkGap linkGap(const Link& link, const Transform2& frame, const ObjectOutline& outline);
 

@@ -24,46 +24,6 @@ std::vector<ContactOutlinePoint> outlineCurvatureAtContacts(const Grasp& grasp)
     return out;
 }
 
-bool applyOutlineCurvatures(Grasp& grasp, std::vector<OutlineCurvatureChange>* changes)
-{
-    // Only the contacts that follow the outline need its nearest point (on every edit, hence on
-    // every drag move: 1,408 closest-point searches on a 256-vertex outline were a third of one).
-    bool any = false;
-    for (const Finger& f : grasp.fingers) {
-        for (const Contact& c : f.baseContacts) {
-            any = any || c.kappaObjectFromOutline;
-        }
-        for (const Joint& j : f.joints) {
-            for (const Contact& c : j.link.contacts) {
-                any = any || c.kappaObjectFromOutline;
-            }
-        }
-    }
-    if (!any) {
-        return false;
-    }
-    const ObjectOutline outline(grasp);
-    if (outline.empty()) {
-        return false;
-    }
-    bool changed = false;
-    for (const PlacedContact& pc : placedContacts(grasp)) {
-        Contact* contact = contactAt(grasp, pc.ref);
-        if (contact == nullptr || !contact->kappaObjectFromOutline) {
-            continue;
-        }
-        const double curvature = outline.closestPoint(pc.point()).curvature;
-        if (contact->kappaObject != curvature) {
-            if (changes != nullptr) {
-                changes->push_back({pc.ref, contact->kappaObject, curvature});
-            }
-            contact->kappaObject = curvature;
-            changed = true;
-        }
-    }
-    return changed;
-}
-
 namespace {
 
 /// One candidate placement of the contact.

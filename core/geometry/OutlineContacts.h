@@ -21,18 +21,6 @@ struct ContactOutlinePoint {
 /// Empty when the grasp has no outline.
 std::vector<ContactOutlinePoint> outlineCurvatureAtContacts(const Grasp& grasp);
 
-/// One kappa_o that applyOutlineCurvatures changed: the contact, its value before and after.
-struct OutlineCurvatureChange {
-    ContactRef ref;
-    double before = 0.0;
-    double after = 0.0;
-};
-
-/// Sets kappa_o of every contact whose kappaObjectFromOutline is set to the outline's curvature
-/// at its nearest outline point. Returns whether any value changed (false without an outline);
-/// with `changes`, appends each change to it.
-bool applyOutlineCurvatures(Grasp& grasp, std::vector<OutlineCurvatureChange>* changes = nullptr);
-
 struct SnapOptions {
     /// Largest distance left between the link surface and the outline that still counts as
     /// touching (a link that only just misses the object cannot touch it by sliding), m.

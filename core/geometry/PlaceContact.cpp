@@ -1,5 +1,6 @@
 #include "geometry/PlaceContact.h"
 
+#include "geometry/ContactGeometry.h"
 #include "geometry/Kinematics.h"
 #include "model/Validation.h"
 
@@ -56,7 +57,12 @@ PadSurface placedPad(const Grasp& grasp, const ContactRef& ref)
     if (!carrierOf(grasp, ref, carrier, contact, thickness)) {
         return {};
     }
-    return transformed(padSurface(*contact, thickness), carrier);
+    if (ref.joint < 0) {
+        return transformed(padSurface(*contact, thickness), carrier);
+    }
+    const Link& link =
+        grasp.fingers[static_cast<std::size_t>(ref.finger)].joints[static_cast<std::size_t>(ref.joint)].link;
+    return transformed(contactSurface(link, *contact), carrier);
 }
 
 ContactOnOutline placeContactOnOutline(const Grasp& grasp, const ContactRef& ref, const PlaceContactOptions& options)
@@ -75,7 +81,13 @@ ContactOnOutline placeContactOnOutline(const Grasp& grasp, const ContactRef& ref
         result.message = path + ": the object has no outline to place the contact on";
         return result;
     }
-    const PadSurface pad = transformed(padSurface(*contact, thickness), carrier);
+    const Link* link =
+        ref.joint < 0
+            ? nullptr
+            : &grasp.fingers[static_cast<std::size_t>(ref.finger)].joints[static_cast<std::size_t>(ref.joint)].link;
+    const bool onProfile = link != nullptr && !contact->pinned();
+    const PadSurface pad =
+        transformed(link != nullptr ? contactSurface(*link, *contact) : padSurface(*contact, thickness), carrier);
     result.touch = padGap(pad, outline);
     const double gap = result.touch.gap;
     if (!(std::abs(gap) <= options.maxGap)) {
@@ -93,6 +105,16 @@ ContactOnOutline placeContactOnOutline(const Grasp& grasp, const ContactRef& ref
         result.message = path + ": it touches the object with the edge of its pad, the normals " +
                          formatNumber(std::round(mismatch * 180.0 / std::numbers::pi * 100.0) / 100.0) +
                          " deg from opposite (move the contact along its link, or change kappa_f)";
+        return result;
+    }
+    if (onProfile) {
+        // A contact on its link's profile moves along its element: only s changes, and the
+        // geometry is the element's there (contactOnElement).
+        Contact placed = *contact;
+        placed.arc = arcOfPadParameter(*link, *contact, result.touch.s);
+        placed = contactOnElement(*link, placed);
+        placed.kappaObject = result.touch.nearest.curvature;
+        result.contact = placed;
         return result;
     }
     // Back to the carrier's frame: the point and the normal of the pad where it touches.

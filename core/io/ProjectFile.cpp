@@ -2,7 +2,7 @@
 // Every step throws FieldError, caught once at the boundary, so nothing half-built escapes.
 #include "io/ProjectFile.h"
 
-#include "geometry/OutlineContacts.h"
+#include "geometry/ContactGeometry.h"
 #include "io/FieldError.h"
 #include "io/JsonDocument.h"
 #include "io/JsonReader.h"
@@ -10,7 +10,9 @@
 #include "io/ProjectVocabulary.h"
 #include "model/Validation.h"
 
+#include <array>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -131,18 +133,50 @@ double readStiffnessAxis(const ObjectReader& s, std::string_view key, bool& rigi
     return readNumber(value, s.pathOf(key));
 }
 
-void readSurfaceStiffness(const Json& value, const std::string& path, Contact& c)
+void readSurfaceStiffness(const Json& value, const std::string& path, Eigen::Matrix3d& stiffness,
+                          std::array<bool, 3>& rigid)
 {
     const ObjectReader s(value, path, {"x", "y", "zeta", "xy", "x_zeta", "y_zeta"});
-    const double xx = readStiffnessAxis(s, "x", c.rigid[0]);
-    const double yy = readStiffnessAxis(s, "y", c.rigid[1]);
-    const double zz = readStiffnessAxis(s, "zeta", c.rigid[2]);
+    const double xx = readStiffnessAxis(s, "x", rigid[0]);
+    const double yy = readStiffnessAxis(s, "y", rigid[1]);
+    const double zz = readStiffnessAxis(s, "zeta", rigid[2]);
     const double xy = s.number("xy", 0.0);
     const double xz = s.number("x_zeta", 0.0);
     const double yz = s.number("y_zeta", 0.0);
-    c.surfaceStiffness << xx, xy, xz, //
-        xy, yy, yz,                   //
+    stiffness << xx, xy, xz, //
+        xy, yy, yz,          //
         xz, yz, zz;
+}
+
+/// A surface material (version 7): the link's "surface" or a segment's "material".
+SurfaceMaterial readMaterial(const Json& value, const std::string& path)
+{
+    const ObjectReader material(value, path, {"surface_stiffness", "friction", "contact_model"});
+    SurfaceMaterial m;
+    readSurfaceStiffness(material.required("surface_stiffness"), material.pathOf("surface_stiffness"),
+                         m.surfaceStiffness, m.rigid);
+    m.friction = material.number("friction", 0.0);
+    if (const Json* model = material.optional("contact_model")) {
+        m.model = readChoice(*model, material.pathOf("contact_model"), contactModelNames);
+    }
+    return m;
+}
+
+ProfileSegment readSegment(const Json& value, const std::string& path)
+{
+    const ObjectReader segment(
+        value, path, {"side", "position", "surface_offset", "normal_tilt", "kappa_f", "half_length", "material"});
+    ProfileSegment s;
+    s.side = readChoice(segment.required("side"), segment.pathOf("side"), sideNames);
+    s.position = segment.number("position");
+    s.surfaceOffset = segment.number("surface_offset");
+    s.normalTilt = segment.number("normal_tilt", 0.0);
+    s.kappaFinger = segment.number("kappa_f");
+    s.halfLength = segment.number("half_length");
+    if (const Json* material = segment.optional("material")) {
+        s.material = readMaterial(*material, segment.pathOf("material"));
+    }
+    return s;
 }
 
 Contact readContact(const Json& value, const std::string& path)
@@ -150,16 +184,48 @@ Contact readContact(const Json& value, const std::string& path)
     const ObjectReader contact(value, path,
                                {"position", "side", "surface_offset", "normal_tilt", "kappa_f", "kappa_o",
                                 "kappa_o_from_outline", "surface_stiffness", "normal_force", "friction",
-                                "contact_model", "tangential_force"});
+                                "contact_model", "tangential_force", "on", "segment", "s"});
     Contact c;
-    c.position = contact.number("position");
-    c.side = readChoice(contact.required("side"), contact.pathOf("side"), sideNames);
-    c.surfaceOffset = contact.number("surface_offset");
+    if (const Json* on = contact.optional("on")) {
+        c.on = readChoice(*on, contact.pathOf("on"), contactPlaceNames);
+    }
+    // A contact on its link's profile (version 7) says where it lies; its geometry and material are
+    // the element's (deriveContactGeometry, after reading), so the values written for readers are
+    // optional. A pinned one has them all.
+    const bool derived = !c.pinned();
+    if (c.on == ContactPlace::Segment) {
+        const Json& segment = contact.required("segment");
+        if (!segment.is_number_integer() || segment.get<std::int64_t>() < 0 ||
+            segment.get<std::int64_t>() >= GraspLimits::maxSegmentsPerLink) {
+            throw FieldError(contact.pathOf("segment"), "expected the index of a profile segment (0 to " +
+                                                            std::to_string(GraspLimits::maxSegmentsPerLink - 1) +
+                                                            "), got " + describeJson(segment));
+        }
+        c.segment = static_cast<int>(segment.get<std::int64_t>());
+    } else if (contact.optional("segment") != nullptr) {
+        throw FieldError(contact.pathOf("segment"), std::string("only a contact on a segment has one (this one is ") +
+                                                        contactPlaceName(c.on) + ")");
+    }
+    if (derived) {
+        c.arc = contact.number("s");
+    } else if (contact.optional("s") != nullptr) {
+        throw FieldError(contact.pathOf("s"), "a pinned contact has no arc parameter (give \"on\" first)");
+    }
+    c.position = derived ? contact.number("position", 0.0) : contact.number("position");
+    if (c.on == ContactPlace::Segment && contact.optional("side") == nullptr) {
+        c.side = Side::Left; // the segment's
+    } else {
+        c.side = readChoice(contact.required("side"), contact.pathOf("side"), sideNames);
+    }
+    c.surfaceOffset = derived ? contact.number("surface_offset", 0.0) : contact.number("surface_offset");
     c.normalTilt = contact.number("normal_tilt", 0.0);
-    c.kappaFinger = contact.number("kappa_f");
+    c.kappaFinger = derived ? contact.number("kappa_f", 0.0) : contact.number("kappa_f");
     c.kappaObject = contact.number("kappa_o");
     c.kappaObjectFromOutline = contact.boolean("kappa_o_from_outline", false);
-    readSurfaceStiffness(contact.required("surface_stiffness"), contact.pathOf("surface_stiffness"), c);
+    if (const Json* stiffness =
+            derived ? contact.optional("surface_stiffness") : &contact.required("surface_stiffness")) {
+        readSurfaceStiffness(*stiffness, contact.pathOf("surface_stiffness"), c.surfaceStiffness, c.rigid);
+    }
     c.normalForce = contact.number("normal_force");
     c.friction = contact.number("friction", 0.0);
     if (const Json* model = contact.optional("contact_model")) {
@@ -189,9 +255,9 @@ std::vector<Contact> readContacts(const ObjectReader& owner, std::string_view to
 
 Joint readJoint(const Json& value, const std::string& path)
 {
-    const ObjectReader joint(
-        value, path,
-        {"type", "offset_angle", "q0", "stiffness", "closing_direction", "length", "thickness", "contacts"});
+    const ObjectReader joint(value, path,
+                             {"type", "offset_angle", "q0", "stiffness", "closing_direction", "length", "thickness",
+                              "contacts", "profile", "surface"});
     Joint j;
     j.type = readChoice(joint.required("type"), joint.pathOf("type"), jointTypeNames);
     j.offsetAngle = joint.number("offset_angle", 0.0);
@@ -208,6 +274,16 @@ Joint readJoint(const Json& value, const std::string& path)
     j.link.length = joint.number("length");
     j.link.thickness = joint.number("thickness", 0.0);
     j.link.contacts = readContacts(joint, "contacts per link");
+    if (const Json* profile = joint.optional("profile")) {
+        const std::string profilePath = joint.pathOf("profile");
+        const Json& array = readArray(*profile, profilePath, GraspLimits::maxSegmentsPerLink, "segments per link");
+        for (std::size_t i = 0; i < array.size(); ++i) {
+            j.link.profile.push_back(readSegment(array[i], elementPath(profilePath, i)));
+        }
+    }
+    if (const Json* surface = joint.optional("surface")) {
+        j.link.surface = readMaterial(*surface, joint.pathOf("surface"));
+    }
     return j;
 }
 
@@ -301,22 +377,34 @@ std::pair<std::string, std::string> distinguished(double a, double b)
     }
 }
 
-/// One source of truth for kappa_o: a contact whose kappa_o follows the outline takes the
-/// outline's curvature at load, as every edit in the editor does, so the editor and the CLI
-/// analyse the same grasp whatever the file's stored value. Each value changed is a note. (An
-/// outline's curvature is finite, so the grasp stays valid; kappa_o + kappa_f <= 0 is a degenerate
-/// grasp, which loads and whose analysis names the field.)
-void takeOutlineCurvatures(Grasp& grasp, std::vector<std::string>& notes)
+/// One source of truth for every derived value (deriveContactGeometry): a contact on its link's
+/// profile takes its geometry and material from its element, and a contact whose kappa_o follows
+/// the outline takes the outline's curvature at load, as every edit in the editor does, so the
+/// editor and the CLI analyse the same grasp whatever the file's stored values. Each value changed
+/// is a note. (An outline's curvature is finite, so the grasp stays valid; kappa_o + kappa_f <= 0 is
+/// a degenerate grasp, which loads and whose analysis names the field.)
+void takeDerivedValues(Grasp& grasp, std::vector<std::string>& notes)
 {
-    std::vector<OutlineCurvatureChange> changes;
-    if (!applyOutlineCurvatures(grasp, &changes)) {
+    std::vector<DerivedChange> changes;
+    if (!deriveContactGeometry(grasp, &changes)) {
         return;
     }
-    for (const OutlineCurvatureChange& c : changes) {
-        const auto [before, after] = distinguished(c.before, c.after);
-        notes.push_back(contactPath(c.ref.finger, c.ref.joint, c.ref.contact) + ".kappa_o: " + before +
-                        " 1/m in the file, but kappa_o_from_outline is set and the outline's curvature there is " +
-                        after + " 1/m; the outline's value is used (saving writes it)");
+    for (const DerivedChange& c : changes) {
+        const std::string path = contactPath(c.ref.finger, c.ref.joint, c.ref.contact) + "." + c.field;
+        if (c.field == "kappa_o") {
+            const auto [before, after] = distinguished(c.before, c.after);
+            notes.push_back(path + ": " + before +
+                            " 1/m in the file, but kappa_o_from_outline is set and the outline's curvature there is " +
+                            after + " 1/m; the outline's value is used (saving writes it)");
+        } else if (c.field == "side" || c.field == "surface_stiffness" || c.field == "rigid" ||
+                   c.field == "contact_model") {
+            notes.push_back(path + ": the file's value is not that of the profile element the contact lies on; the "
+                                   "element's is used (saving writes it)");
+        } else {
+            const auto [before, after] = distinguished(c.before, c.after);
+            notes.push_back(path + ": " + before + " in the file, but the profile element the contact lies on gives " +
+                            after + "; the element's value is used (saving writes it)");
+        }
     }
 }
 
@@ -342,11 +430,23 @@ LoadResult parseProject(const std::string& text)
         }
         const int version = projectFormatVersionOf(document);
         Grasp grasp = readGrasp(migrate(std::move(document), version));
+        if (version < 7) {
+            // The one step of the migration to version 7 taken on the model, where its rule lives:
+            // each contact's pad becomes a profile segment its contact lies on (padsToProfile).
+            for (Finger& finger : grasp.fingers) {
+                for (Joint& joint : finger.joints) {
+                    padsToProfile(joint.link);
+                }
+            }
+        }
         if (std::optional<ProjectFileError> invalid = firstInvalidValue(grasp)) {
             return {std::nullopt, std::move(*invalid), {}};
         }
         std::vector<std::string> notes;
-        takeOutlineCurvatures(grasp, notes);
+        takeDerivedValues(grasp, notes);
+        if (std::optional<ProjectFileError> invalid = firstInvalidValue(grasp)) {
+            return {std::nullopt, std::move(*invalid), {}}; // what the profile gives, checked too
+        }
         return {std::move(grasp), {}, std::move(notes)};
     } catch (const FieldError& e) {
         return {std::nullopt, {e.path(), e.message()}, {}};

@@ -4,6 +4,8 @@
 #include "io/ProjectFile.h"
 #include "io/ProjectVocabulary.h"
 
+#include <array>
+
 namespace prehensile {
 
 namespace {
@@ -49,14 +51,13 @@ Json outlineJson(const ObjectShape& shape)
 
 /// The diagonal always; the off-diagonals only when the matrix has any, so the usual diagonal
 /// S_p stays three numbers. The upper triangle is written: S_p is symmetric.
-Json surfaceStiffnessJson(const Contact& c)
+Json surfaceStiffnessJson(const Eigen::Matrix3d& s, const std::array<bool, 3>& rigid)
 {
-    const Eigen::Matrix3d& s = c.surfaceStiffness;
     Json j;
     // a rigid axis has no number: "rigid" (version 6)
-    j["x"] = c.rigid[0] ? Json("rigid") : Json(s(0, 0));
-    j["y"] = c.rigid[1] ? Json("rigid") : Json(s(1, 1));
-    j["zeta"] = c.rigid[2] ? Json("rigid") : Json(s(2, 2));
+    j["x"] = rigid[0] ? Json("rigid") : Json(s(0, 0));
+    j["y"] = rigid[1] ? Json("rigid") : Json(s(1, 1));
+    j["zeta"] = rigid[2] ? Json("rigid") : Json(s(2, 2));
     if (s(0, 1) != 0.0 || s(0, 2) != 0.0 || s(1, 2) != 0.0) {
         j["xy"] = s(0, 1);
         j["x_zeta"] = s(0, 2);
@@ -65,11 +66,53 @@ Json surfaceStiffnessJson(const Contact& c)
     return j;
 }
 
+/// A surface material (version 7): S_p always, friction and the model when not the defaults.
+Json materialJson(const SurfaceMaterial& m)
+{
+    Json j;
+    j["surface_stiffness"] = surfaceStiffnessJson(m.surfaceStiffness, m.rigid);
+    if (m.friction != 0.0) {
+        j["friction"] = m.friction;
+    }
+    if (m.model != ContactModel::Sliding) {
+        j["contact_model"] = nameOf(contactModelNames, m.model);
+    }
+    return j;
+}
+
+Json profileJson(const std::vector<ProfileSegment>& profile)
+{
+    Json array = Json::array();
+    for (const ProfileSegment& s : profile) {
+        Json j;
+        j["side"] = nameOf(sideNames, s.side);
+        j["position"] = s.position;
+        j["surface_offset"] = s.surfaceOffset;
+        j["normal_tilt"] = s.normalTilt;
+        j["kappa_f"] = s.kappaFinger;
+        j["half_length"] = s.halfLength;
+        if (s.material) {
+            j["material"] = materialJson(*s.material);
+        }
+        array.push_back(std::move(j));
+    }
+    return array;
+}
+
 Json contactsJson(const std::vector<Contact>& contacts)
 {
     Json array = Json::array();
     for (const Contact& c : contacts) {
         Json j;
+        if (!c.pinned()) {
+            // Where it lies (version 7); the geometry and material below are the element's, written
+            // for readers of the file (the loader derives them again).
+            j["on"] = nameOf(contactPlaceNames, c.on);
+            if (c.on == ContactPlace::Segment) {
+                j["segment"] = c.segment;
+            }
+            j["s"] = c.arc;
+        }
         j["position"] = c.position;
         j["side"] = nameOf(sideNames, c.side);
         j["surface_offset"] = c.surfaceOffset;
@@ -77,7 +120,7 @@ Json contactsJson(const std::vector<Contact>& contacts)
         j["kappa_f"] = c.kappaFinger;
         j["kappa_o"] = c.kappaObject;
         j["kappa_o_from_outline"] = c.kappaObjectFromOutline;
-        j["surface_stiffness"] = surfaceStiffnessJson(c);
+        j["surface_stiffness"] = surfaceStiffnessJson(c.surfaceStiffness, c.rigid);
         j["normal_force"] = c.normalForce;
         if (c.friction != 0.0) {
             j["friction"] = c.friction; // absent: frictionless, as every file before version 3
@@ -106,6 +149,13 @@ Json jointJson(const Joint& joint)
     j["length"] = joint.link.length;
     j["thickness"] = joint.link.thickness;
     j["contacts"] = contactsJson(joint.link.contacts);
+    // The profile and the surface material (version 7) only when there are any.
+    if (!joint.link.profile.empty()) {
+        j["profile"] = profileJson(joint.link.profile);
+    }
+    if (!(joint.link.surface == SurfaceMaterial{})) {
+        j["surface"] = materialJson(joint.link.surface);
+    }
     return j;
 }
 

@@ -17,6 +17,9 @@ inline constexpr std::array<EnumName<Side>, 2> sideNames{{{Side::Left, "left"}, 
 inline constexpr std::array<EnumName<ContactModel>, 3> contactModelNames{
     {{ContactModel::Sliding, "sliding"}, {ContactModel::Rolling, "rolling"}, {ContactModel::Sticking, "sticking"}}};
 
+inline constexpr std::array<EnumName<ContactPlace>, 3> contactPlaceNames{
+    {{ContactPlace::Pinned, "pinned"}, {ContactPlace::BoxFace, "face"}, {ContactPlace::Segment, "segment"}}};
+
 inline constexpr std::array<EnumName<JointType>, 2> jointTypeNames{
     {{JointType::Revolute, "revolute"}, {JointType::Prismatic, "prismatic"}}};
 

@@ -132,14 +132,19 @@ bool resolveContact(PathWalker& walk, Contact& c, ParameterResolution& out)
         const char* key;
         double* entry;
         const char* unit;
+        ContactValue value;
     };
-    const Field fields[] = {{"position", &c.position, "m"},        {"surface_offset", &c.surfaceOffset, "m"},
-                            {"normal_tilt", &c.normalTilt, "rad"}, {"kappa_f", &c.kappaFinger, "1/m"},
-                            {"kappa_o", &c.kappaObject, "1/m"},    {"normal_force", &c.normalForce, "N"},
-                            {"friction", &c.friction, "1"},        {"tangential_force", &c.tangentialForce, "N"}};
+    const Field fields[] = {{"position", &c.position, "m", ContactValue::Geometry},
+                            {"surface_offset", &c.surfaceOffset, "m", ContactValue::Geometry},
+                            {"normal_tilt", &c.normalTilt, "rad", ContactValue::Geometry},
+                            {"kappa_f", &c.kappaFinger, "1/m", ContactValue::Geometry},
+                            {"kappa_o", &c.kappaObject, "1/m", ContactValue::KappaObject},
+                            {"normal_force", &c.normalForce, "N", ContactValue::Force},
+                            {"friction", &c.friction, "1", ContactValue::Material},
+                            {"tangential_force", &c.tangentialForce, "N", ContactValue::Force}};
     for (const Field& f : fields) {
         if (p->key == f.key) {
-            out.ref = ParameterRef(f.entry, nullptr, p->key == "kappa_o" ? &c.kappaObjectFromOutline : nullptr);
+            out.ref = ParameterRef(f.entry, nullptr, &c, f.value);
             out.unit = f.unit;
             return walk.expectEnd();
         }
@@ -171,7 +176,8 @@ bool resolveContact(PathWalker& walk, Contact& c, ParameterResolution& out)
                                  (c.rigid[static_cast<std::size_t>(t.row)] ? table[t.row].key : table[t.col].key) +
                                  ": it has no stiffness to set (give the axis a stiffness first)");
             }
-            out.ref = ParameterRef(&s(t.row, t.col), t.row == t.col ? nullptr : &s(t.col, t.row), nullptr);
+            out.ref =
+                ParameterRef(&s(t.row, t.col), t.row == t.col ? nullptr : &s(t.col, t.row), &c, ContactValue::Material);
             out.unit = t.unit;
             return walk.expectEnd();
         }

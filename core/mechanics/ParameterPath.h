@@ -1,5 +1,6 @@
 #pragma once
 
+#include "geometry/ContactGeometry.h"
 #include "model/Grasp.h"
 
 #include <string>
@@ -21,8 +22,9 @@ namespace prehensile {
 class ParameterRef {
 public:
     ParameterRef() = default;
-    ParameterRef(double* entry, double* mirror, bool* followsOutline)
-        : entry_(entry), mirror_(mirror), followsOutline_(followsOutline)
+    /// `contact` and `value`: the contact the entry belongs to and which of its values it is.
+    ParameterRef(double* entry, double* mirror, Contact* contact = nullptr, ContactValue value = ContactValue::Force)
+        : entry_(entry), mirror_(mirror), contact_(contact), value_(value)
     {
     }
 
@@ -35,14 +37,25 @@ public:
             *mirror_ = v;
         }
     }
-    /// For kappa_o: the contact's kappaObjectFromOutline flag (a value set by hand no longer
-    /// follows the outline); null for every other parameter.
-    bool* followsOutline() const { return followsOutline_; }
+    /// The value is set by hand: a contact's value stops following (setByHand, ContactGeometry.h).
+    void stopFollowing() const
+    {
+        if (contact_ != nullptr) {
+            prehensile::setByHand(*contact_, value_);
+        }
+    }
+    /// set() of a value set by hand: set, then stopFollowing().
+    void setByHand(double v) const
+    {
+        set(v);
+        stopFollowing();
+    }
 
 private:
     double* entry_ = nullptr;
     double* mirror_ = nullptr;
-    bool* followsOutline_ = nullptr;
+    Contact* contact_ = nullptr;
+    ContactValue value_ = ContactValue::Force;
 };
 
 /// The parameter at a path, or why there is none.
@@ -51,7 +64,7 @@ struct ParameterResolution {
     std::string unit;  ///< SI unit of the value: "m", "rad", "1/m", "N", "N/m", "Nm/rad", "N/rad", "kg", "Nm", "m/s^2"
     std::string error; ///< starts with the path up to the bad part, then what is wrong; empty when ok
     /// A value of the object outline: it changes an analysis only through the kappa_o of the
-    /// contacts that follow the outline (applyOutlineCurvatures after setting it).
+    /// contacts that follow the outline (deriveContactGeometry after setting it).
     bool outline = false;
 
     bool ok() const { return error.empty(); }

@@ -1,5 +1,6 @@
 #include "mechanics/ParameterSweep.h"
 
+#include "geometry/ContactGeometry.h"
 #include "geometry/OutlineContacts.h"
 #include "mechanics/EigenvalueSign.h"
 #include "mechanics/ParameterPath.h"
@@ -38,9 +39,7 @@ SweepResult sweepParameter(const Grasp& grasp, const std::string& path, double f
     }
     result.unit = resolved.unit;
     result.currentValue = resolved.ref.value();
-    if (bool* follows = resolved.ref.followsOutline(); follows != nullptr) {
-        *follows = false; // a swept kappa_o is set by hand
-    }
+    resolved.ref.stopFollowing(); // a swept value is set by hand
     result.ok = true;
     result.points.reserve(static_cast<std::size_t>(steps));
     for (int k = 0; k < steps; ++k) {
@@ -59,7 +58,7 @@ SweepResult sweepParameter(const Grasp& grasp, const std::string& path, double f
         }
         // An outline value reaches the analysis only through the contacts that follow it.
         if (options.followOutline || resolved.outline) {
-            applyOutlineCurvatures(work);
+            deriveContactGeometry(work);
         }
         const Analysis a = analyze(work, options.analysis);
         p.verdict = a.verdict;

@@ -236,6 +236,10 @@ std::vector<GraspProblem> validateJoint(const Joint& j, const std::string& path)
             "at most " + std::to_string(GraspLimits::maxContactsPerLink) + " contacts per link, got " +
                 std::to_string(j.link.contacts.size()));
     }
+    if (!profilePlain(j.link)) {
+        std::vector<GraspProblem> profile = validateProfile(j.link, path);
+        out.insert(out.end(), profile.begin(), profile.end());
+    }
     return out;
 }
 
@@ -321,7 +325,8 @@ bool jointLooksValid(const Joint& j)
                                   nonFiniteCarry(j.stiffness) | nonFiniteCarry(j.link.length) |
                                   nonFiniteCarry(j.link.thickness);
     return noNonFinite(carries) && j.stiffness > 0.0 && j.link.length >= 0.0 && j.link.thickness >= 0.0 &&
-           static_cast<int>(j.link.contacts.size()) <= GraspLimits::maxContactsPerLink;
+           static_cast<int>(j.link.contacts.size()) <= GraspLimits::maxContactsPerLink &&
+           (profilePlain(j.link) || validateProfile(j.link, std::string()).empty());
 }
 
 } // namespace
@@ -501,6 +506,12 @@ std::vector<GraspProblem> validateGrasp(const Grasp& g)
         for (std::size_t k = 0; k < baseCount; ++k) {
             if (!contactLooksValid(f.baseContacts[k])) {
                 append(validateContact(f.baseContacts[k], contactPath(fi, -1, static_cast<int>(k))));
+            }
+            if (!f.baseContacts[k].pinned()) {
+                const std::string path = contactPath(fi, -1, static_cast<int>(k)) + ".on";
+                add(out, ProblemKind::InvalidValue, path,
+                    std::string("a contact on the finger base lies on no link's profile: expected it pinned, got \"") +
+                        contactPlaceName(f.baseContacts[k].on) + "\"");
             }
         }
         totalContacts += static_cast<int>(baseCount);

@@ -31,6 +31,14 @@ std::vector<GraspProblem> validateGrasp(const Grasp& grasp);
 std::vector<GraspProblem> validateContact(const Contact& contact, const std::string& path);
 std::vector<GraspProblem> validateJoint(const Joint& joint, const std::string& path);
 
+/// Problems of a link's profile (model/LinkProfile.h) and of where its contacts lie: at most
+/// maxSegmentsPerLink segments, finite values, a half length > 0 of at most a quarter turn, valid
+/// materials, and each contact on an element that exists, within it. Part of validateJoint.
+std::vector<GraspProblem> validateProfile(const Link& link, const std::string& jointPath);
+/// Whether the link has no profile, the default surface material and only pinned contacts (the
+/// usual case before version 7: nothing for validateProfile to check).
+bool profilePlain(const Link& link);
+
 /// Problems of the object outline (sizes > 0, a polygon of 3 to 256 vertices enclosing an area,
 /// finite numbers), with paths like "object.outline.radius". The file loader applies the same
 /// rules, so what an editor accepts always saves to a file that loads.

@@ -5,6 +5,7 @@
 #include "design/Evaluate.h"
 #include "design/StabilityMap.h"
 #include "equilibrium/ForceBalance.h"
+#include "geometry/ContactGeometry.h"
 #include "geometry/OutlineContacts.h"
 #include "io/ProjectFile.h"
 #include "io/SafeWrite.h"
@@ -299,10 +300,7 @@ grasp["fingers[0].joints[1].stiffness"] = 0.5.)doc")
                 if (!std::isfinite(value)) {
                     raise("ParameterError", path + ": expected a finite number, got " + formatNumber(value), path);
                 }
-                r.ref.set(value);
-                if (r.ref.followsOutline() != nullptr) {
-                    *r.ref.followsOutline() = false; // set by hand: no longer the outline's
-                }
+                r.ref.setByHand(value);
                 std::vector<GraspProblem> problems = validateGrasp(next);
                 if (r.outline) {
                     std::vector<GraspProblem> shape = validateObjectShape(next.objectShape);
@@ -313,9 +311,7 @@ grasp["fingers[0].joints[1].stiffness"] = 0.5.)doc")
                         raise("ParameterError", p.message, p.path);
                     }
                 }
-                if (r.outline) {
-                    applyOutlineCurvatures(next);
-                }
+                deriveContactGeometry(next);
                 g = std::move(next);
             },
             py::arg("path"), py::arg("value"),
@@ -323,7 +319,8 @@ grasp["fingers[0].joints[1].stiffness"] = 0.5.)doc")
 
 A value the model refuses (a stiffness <= 0, kappa_o + kappa_f <= 0, a non-finite number)
 raises ParameterError naming the path and the value, and leaves the grasp as it was. A kappa_o
-set by hand stops following the outline; a value of the outline re-applies its curvatures to
+set by hand stops following the outline, and a geometry or material value of a contact on a
+link's profile pins it there; a value of the outline re-applies its curvatures to
 the contacts that follow it.)doc")
         .def(
             "__setitem__",

@@ -57,9 +57,7 @@ TEST(Evaluate, EveryRowEqualsAnalyzeOfItsDesignOnRandomGrasps)
             for (std::size_t k = 0; k < paths.size(); ++k) {
                 ParameterResolution res = resolveParameter(g, paths[k]);
                 res.ref.set(values[r * paths.size() + k]);
-                if (res.ref.followsOutline() != nullptr) {
-                    *res.ref.followsOutline() = false;
-                }
+                res.ref.stopFollowing();
             }
             AnalysisOptions ao;
             ao.sensitivities = false;

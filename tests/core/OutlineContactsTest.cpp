@@ -2,6 +2,7 @@
 #include "LayoutTestGrasps.h"
 #include "collision/LayoutFinding.h"
 #include "collision/LayoutFindingFormat.h"
+#include "geometry/ContactGeometry.h"
 #include "geometry/PlacedContacts.h"
 
 #include <gtest/gtest.h>
@@ -52,10 +53,10 @@ TEST(OutlineCurvatureAtContacts, AppliesOnlyToContactsThatFollowTheOutline)
     contact(g, 0, 0).kappaObject = 20.0;
     contact(g, 0, 1).kappaObject = 20.0;
     contact(g, 0, 0).kappaObjectFromOutline = true;
-    EXPECT_TRUE(applyOutlineCurvatures(g));
+    EXPECT_TRUE(deriveContactGeometry(g));
     EXPECT_NEAR(contact(g, 0, 0).kappaObject, 100.0, 1e-12);
     EXPECT_EQ(contact(g, 0, 1).kappaObject, 20.0);
-    EXPECT_FALSE(applyOutlineCurvatures(g)); // nothing left to change
+    EXPECT_FALSE(deriveContactGeometry(g)); // nothing left to change
 }
 
 TEST(SnapContact, SlidesBackToTheTangentPoint)

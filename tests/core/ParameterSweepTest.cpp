@@ -3,6 +3,7 @@
 #include "mechanics/ParameterSweep.h"
 #include "ExampleProjects.h"
 #include "TestGrasps.h"
+#include "geometry/ContactGeometry.h"
 #include "geometry/OutlineContacts.h"
 #include "mechanics/Analysis.h"
 #include "mechanics/ParameterPath.h"
@@ -220,7 +221,7 @@ TEST(ParameterSweep, AnOutlineSizeReachesTheAnalysisThroughTheContactsThatFollow
             }
         }
     }
-    applyOutlineCurvatures(g);
+    deriveContactGeometry(g);
     const SweepResult r = sweepParameter(g, "object.outline.radius", -0.002, 0.014, 9);
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_EQ(r.unit, "m");
@@ -234,7 +235,7 @@ TEST(ParameterSweep, AnOutlineSizeReachesTheAnalysisThroughTheContactsThatFollow
         }
         Grasp copy = g;
         copy.objectShape.radius = p.value;
-        applyOutlineCurvatures(copy);
+        deriveContactGeometry(copy);
         const Analysis a = analyze(copy, AnalysisOptions{.sensitivities = false, .tolerances = {}});
         EXPECT_EQ(p.verdict, a.verdict) << "radius " << p.value;
         EXPECT_EQ(p.eigenvalues, a.eigenvalues) << "radius " << p.value; // bit for bit

@@ -6,6 +6,7 @@
 
 #include "LayoutTestGrasps.h"
 #include "TestGrasps.h"
+#include "geometry/ContactGeometry.h"
 #include "geometry/OutlineContacts.h"
 #include "mechanics/Analysis.h"
 
@@ -139,7 +140,7 @@ Grasp everyFeatureGrasp()
     palm.baseContacts.push_back(makeContact(0.0, Side::Left, 100.0, 0.0));
     palm.baseContacts.push_back(makeContact(0.004, Side::Left, 100.0, 0.0));
     g.fingers.push_back(palm);
-    applyOutlineCurvatures(g); // as every grasp that loads: a kappa_o that follows the outline is its value
+    deriveContactGeometry(g); // as every grasp that loads: a kappa_o that follows the outline is its value
     return g;
 }
 
@@ -157,10 +158,17 @@ TEST(ProjectFile, TheShippedPaperExampleIsTheOneDefinition)
 {
     // projects/paper-example.grasp.json is model/PaperExample's grasp, value for value and byte for
     // byte: the editor, the tests and the file cannot drift apart.
+    // Since version 7 its pads are profile segments its contacts lie on (padsToProfile).
     std::ifstream in(sourcePath("projects/paper-example.grasp.json"), std::ios::binary);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    EXPECT_EQ(parsed(text), paperExample());
-    EXPECT_EQ(serializeProject(paperExample()), text);
+    Grasp profiled = paperExample();
+    for (Finger& f : profiled.fingers) {
+        for (Joint& j : f.joints) {
+            padsToProfile(j.link);
+        }
+    }
+    EXPECT_EQ(parsed(text), profiled);
+    EXPECT_EQ(serializeProject(profiled), text);
 }
 
 TEST(ProjectFile, PaperExampleRoundTripsExactly)
@@ -227,7 +235,7 @@ TEST(ProjectFile, ArbitraryDoublesReadBackBitExactly)
                 }
             }
         }
-        applyOutlineCurvatures(g); // the contacts moved on the outline
+        deriveContactGeometry(g); // the contacts moved on the outline
         EXPECT_EQ(parsed(serializeProject(g)), g) << "trial " << trial;
     }
 }
@@ -236,7 +244,7 @@ TEST(ProjectFile, ArbitraryDoublesReadBackBitExactly)
 /// S_p off-diagonals only when non-zero, two-space indent, final newline.
 const char* const canonicalText = R"({
   "format": "prehensile-grasp",
-  "version": 6,
+  "version": 7,
   "name": "canonical",
   "description": "",
   "object": {
@@ -958,7 +966,7 @@ TEST(ProjectFileOutlineCurvature, AStoredValueThatDiffersIsTakenFromTheOutlineWi
     EXPECT_NE(r.notes[0].find("curvature there is 100 1/m"), std::string::npos) << r.notes[0];
     // What is analysed is the grasp on its outline, not the stored 90.
     Grasp expected = file;
-    applyOutlineCurvatures(expected);
+    deriveContactGeometry(expected);
     EXPECT_EQ(*r.grasp, expected);
     EXPECT_EQ(analyze(*r.grasp).eigenvalues, analyze(expected).eigenvalues);
     // Saved and loaded again, nothing more changes.

@@ -78,9 +78,7 @@ Outcome setAsAUserWould(MainWindow& window, const std::string& path, double valu
         return {true, r.error};
     }
     r.ref.set(value);
-    if (r.ref.followsOutline() != nullptr) {
-        *r.ref.followsOutline() = false;
-    }
+    r.ref.stopFollowing();
     if (const std::vector<GraspProblem> problems = validateGrasp(after); !problems.empty()) {
         return {true, problems.front().message};
     }

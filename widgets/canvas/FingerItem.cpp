@@ -51,13 +51,20 @@ void FingerItem::syncWithModel(const Finger& finger, int index)
         link.end = link.start + joint.link.length * link.axis;
         link.railStart = origin(end * rotation(joint.offsetAngle));
         link.thickness = joint.link.thickness;
-        for (const Contact& c : joint.link.contacts) {
-            std::vector<Eigen::Vector2d> outline = padSurface(c, joint.link.thickness).bodyOutline(padDrawSegments);
+        // The profile segments and the pads of pinned contacts (linkPads), drawn alike.
+        for (const LinkPad& pad : linkPads(joint.link)) {
+            std::vector<Eigen::Vector2d> outline = pad.surface.bodyOutline(padDrawSegments);
             for (Eigen::Vector2d& q : outline) {
                 q = frame.topLeftCorner<2, 2>() * q + frame.topRightCorner<2, 1>();
             }
             link.pads.push_back(std::move(outline));
-            link.rigidPads.push_back(c.anyRigid());
+            if (pad.segment >= 0) {
+                const ProfileSegment& s = joint.link.profile[static_cast<std::size_t>(pad.segment)];
+                const SurfaceMaterial& m = s.material ? *s.material : joint.link.surface;
+                link.rigidPads.push_back(m.rigid[0] || m.rigid[1] || m.rigid[2]);
+            } else {
+                link.rigidPads.push_back(joint.link.contacts[static_cast<std::size_t>(pad.contact)].anyRigid());
+            }
         }
         links_.push_back(link);
         end = frame * translation(Eigen::Vector2d(joint.link.length, 0.0));

@@ -1,6 +1,7 @@
 #include "commands/SnapContactCommand.h"
 
 #include "document/GraspDocument.h"
+#include "geometry/ContactGeometry.h"
 #include "geometry/OutlineContacts.h"
 
 namespace prehensile::widgets {
@@ -40,7 +41,7 @@ std::unique_ptr<SnapContactCommand> SnapContactCommand::create(GraspDocument* do
     Finger& f = after.fingers.at(contact.finger);
     auto& list = contact.joint < 0 ? f.baseContacts : f.joints.at(contact.joint).link.contacts;
     list.at(contact.contact) = *snap.contact;
-    applyOutlineCurvatures(after);
+    deriveContactGeometry(after);
     if (after == g) {
         return fail(QObject::tr("The contact already touches the outline."));
     }

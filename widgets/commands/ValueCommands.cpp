@@ -1,6 +1,7 @@
 #include "commands/ValueCommands.h"
 
 #include "document/GraspDocument.h"
+#include "geometry/ContactGeometry.h"
 
 namespace prehensile::widgets {
 
@@ -59,16 +60,28 @@ CommandPtr resizeLinkCommand(GraspDocument* document, int finger, int joint, dou
 CommandPtr slideContactCommand(GraspDocument* document, const GraspRef& contact, double before, double after,
                                int serial)
 {
-    return make<double>(
-        document, CommandId::SlideContact, contact, QObject::tr("Slide contact"), before, after,
-        [contact](GraspDocument& d, double v) { d.setContactPosition(contact, v); }, nullptr, serial);
+    // The whole contact is the command's value, so that undo also gives back where it lay: a contact
+    // on a box face slides along it; one on a profile segment is pinned where it is slid to.
+    Contact from = document->contact(contact);
+    from.position = before;
+    Contact to = from;
+    if (to.on == ContactPlace::BoxFace) {
+        to.arc = after;
+    }
+    to.position = after;
+    keepHandEdits(from, to);
+    return make<Contact>(
+        document, CommandId::SlideContact, contact, QObject::tr("Slide contact"), from, to,
+        [contact](GraspDocument& d, const Contact& v) { d.setContact(contact, v); }, nullptr, serial);
 }
 
 CommandPtr editContactCommand(GraspDocument* document, const GraspRef& contact, const Contact& before,
                               const Contact& after, int serial, const QString& text)
 {
+    Contact kept = after; // a value set by hand stops following (ContactGeometry.h)
+    keepHandEdits(before, kept);
     return make<Contact>(
-        document, CommandId::EditContact, contact, text.isEmpty() ? QObject::tr("Edit contact") : text, before, after,
+        document, CommandId::EditContact, contact, text.isEmpty() ? QObject::tr("Edit contact") : text, before, kept,
         [contact](GraspDocument& d, const Contact& v) { d.setContact(contact, v); }, nullptr, serial);
 }
 

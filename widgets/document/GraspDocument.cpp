@@ -1,5 +1,6 @@
 #include "document/GraspDocument.h"
 
+#include "geometry/ContactGeometry.h"
 #include "geometry/OutlineContacts.h"
 #include "geometry/OutlineHandles.h"
 #include "io/ProjectFile.h"
@@ -52,7 +53,7 @@ void GraspDocument::changed(bool structural)
     // Contacts whose kappa_o follows the outline take its curvature as part of the same edit
     // (and so of the same undo step). A file is shown as it was written.
     if (followOutline_) {
-        applyOutlineCurvatures(grasp_);
+        deriveContactGeometry(grasp_);
     }
     stale_ = true;
     if (!recomputeScheduled_) {

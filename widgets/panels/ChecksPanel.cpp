@@ -50,6 +50,8 @@ QString kindTitle(FindingKind k)
         return QObject::tr("κ_o differs from outline");
     case FindingKind::ChecksSkipped:
         return QObject::tr("Checks skipped");
+    case FindingKind::BeyondLinkEnds:
+        return QObject::tr("Beyond the link");
     }
     return {};
 }

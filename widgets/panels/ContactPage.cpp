@@ -62,9 +62,7 @@ ContactPage::ContactPage(GraspDocument* document, QWidget* parent) : PropertyPag
         QStringLiteral("normalTilt"), tr("Edit normal tilt"), [](Contact& c, double v) { c.normalTilt = v; });
     kappaObject_ = contactField(tr("κ_o (object)"), curvatureSpec(), QStringLiteral("kappaObject"), tr("Edit κ_o"),
                                 [](Contact& c, double v) {
-                                    // A value typed by hand stops following the outline.
-                                    c.kappaObject = v;
-                                    c.kappaObjectFromOutline = false;
+                                    c.kappaObject = v; // set by hand: stops following (editContactCommand)
                                 });
     kappaFromOutline_ = new KappaFromOutlineBox(document_, this);
     addRow(QString(), kappaFromOutline_);

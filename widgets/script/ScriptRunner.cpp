@@ -433,10 +433,7 @@ bool ScriptRunner::set(const ScriptStep& s)
             return error(s, s.parameter + ": the object has no outline (set object.outline.kind first)");
         }
         outline = r.outline;
-        r.ref.set(*s.value);
-        if (r.ref.followsOutline() != nullptr) {
-            *r.ref.followsOutline() = false; // a kappa_o set by hand stops following the outline
-        }
+        r.ref.setByHand(*s.value);
     }
     std::vector<GraspProblem> problems = validateGrasp(after);
     if (s.expectRefused) {

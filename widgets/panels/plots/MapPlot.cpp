@@ -387,14 +387,9 @@ bool MapPlot::moveDesignTo(double x, double y)
         status_->setText(QString::fromStdString(rx.ok() ? ry.error : rx.error));
         return false;
     }
-    rx.ref.set(x);
-    ry.ref.set(y);
-    for (const ParameterResolution* r : {&rx, &ry}) {
-        if (r->ref.followsOutline() != nullptr) {
-            *r->ref.followsOutline() = false; // set by hand, as the map did
-        }
-    }
-    applyOutlineCurvatures(after);
+    rx.ref.setByHand(x); // set by hand, as the map did
+    ry.ref.setByHand(y);
+    deriveContactGeometry(after);
     if (const std::vector<GraspProblem> problems = validateGrasp(after); !problems.empty()) {
         status_->setText(QString::fromStdString(problems.front().message));
         return false;
