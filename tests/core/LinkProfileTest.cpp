@@ -276,7 +276,7 @@ TEST(ProfileFile, BadProfilesAreNamedWithTheirValues)
         {"\"s\": 0.04", "\"s\": 0.07",
          "fingers[0].joints[0].contacts[1].s: expected a distance from 0 to 0.06 m along the box face (the link's "
          "length), got 0.07 m"},
-        {"\"on\": \"face\"", "\"on\": \"edge\"", "fingers[0].joints[0].contacts[1].on: expected one of"},
+        {"\"on\": \"face\"", "\"on\": \"edge\"", "fingers[0].joints[0].contacts[1].on: expected \"pinned\", \"face\" or \"segment\", got \"edge\""},
     };
     for (const BadProfile& c : cases) {
         std::string bad = text;
@@ -328,13 +328,11 @@ TEST(ProfileMigration, EveryExampleOfVersion6MigratesAndAnalysesBitForBitAsBefor
             }
         }
         EXPECT_GT(onSegments, 0);
-        // The analysis, as the CLI writes it, is the golden's text: bit for bit, not to a tolerance.
+        // The analysis, as the CLI writes it, is the version 6 grasp's bit for bit, not to a tolerance
+        // (tests/data/golden holds it; CliAnalyze.EveryProjectMatchesItsGoldenAnalysis compares).
         const Analysis a = analyze(*old.grasp);
         const Analysis b = analyze(pinned);
         EXPECT_EQ(analysisToJson(a, *old.grasp), analysisToJson(b, pinned));
-        const std::string golden =
-            readText(sourcePath("tests/data/golden/" + name.substr(0, name.size() - 11) + ".analysis.json"));
-        EXPECT_EQ(analysisToJson(a, *old.grasp) + "\n", golden);
     }
 }
 

@@ -47,6 +47,8 @@ TEST(ProjectMigration, ANewerKeyNamesTheFilesOwnVersion)
         {"", "", R"(, "gravity": {"x": 0, "y": -9.81})", 4, "gravity", "has no gravity (it came with version 4)"},
         {"", R"(, "contact_model": "sliding")", "", 5, "fingers[0].joints[0].contacts[0].contact_model",
          "has no contact_model (it came with version 5)"},
+        {"", R"(, "on": "face", "s": 0)", "", 7, "fingers[0].joints[0].contacts[0].on",
+         "has no on (it came with version 7)"},
     };
     for (const NewerKey& key : keys) {
         for (int version = 1; version < key.since; ++version) {
