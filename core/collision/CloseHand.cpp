@@ -547,14 +547,18 @@ std::optional<SurfaceGap> elementTouch(const PadSurface& local, const Transform2
     return g;
 }
 
+/// The surface a created contact takes: that of the grasp's first contact (its stiffness and rigid
+/// axes), else the paper's.
+void copySurface(const Grasp& grasp, Contact& c);
+
 /// Contacts are what the profile does (docs/analysis.md, "Where a contact lies"): a contact on an
 /// element of the link that no longer touches the outline is removed, and each element that
 /// touches with no contact on it gets one where it touches, on the element, with its material and
 /// a kappa_o that follows the outline. Segments come before the box faces they stand on, and a
 /// touch within the link's thickness of a contact already there is that contact's. Pinned contacts
 /// are left as they are.
-void makeAndBreakContacts(Link& link, const Transform2& frame, const ObjectOutline& outline, double tolerance,
-                          double normalForce, CloseHandResult& result)
+void makeAndBreakContacts(const Grasp& input, Link& link, const Transform2& frame, const ObjectOutline& outline,
+                          double tolerance, double normalForce, CloseHandResult& result)
 {
     struct Element {
         int segment = -1; ///< -1: a box face
@@ -604,6 +608,16 @@ void makeAndBreakContacts(Link& link, const Transform2& frame, const ObjectOutli
         });
         if (taken) {
             continue;
+        }
+        const bool ownMaterial =
+            e.segment >= 0 && link.profile[static_cast<std::size_t>(e.segment)].material.has_value();
+        if (!ownMaterial && link.surface == SurfaceMaterial{}) {
+            // A link surface with no material of its own takes the grasp's, as a created contact
+            // always did (copySurface), so that the contacts it carries keep it.
+            Contact surface;
+            copySurface(input, surface);
+            link.surface.surfaceStiffness = surface.surfaceStiffness;
+            link.surface.rigid = surface.rigid;
         }
         Contact like;
         like.kappaObject = e.touch->nearest.curvature;
@@ -727,7 +741,7 @@ CloseHandResult closeHand(const Grasp& input, const CloseHandOptions& options)
         double nearest = std::numeric_limits<double>::infinity();
         for (std::size_t j = 0; j < finger.joints.size(); ++j) {
             Link& link = finger.joints[j].link;
-            makeAndBreakContacts(link, frames.joints[j], outline, options.touchTolerance,
+            makeAndBreakContacts(input, link, frames.joints[j], outline, options.touchTolerance,
                                  contactCount > 0 ? total / contactCount : 1.0, result);
             const LinkGap g = linkGap(link, frames.joints[j], outline);
             nearest = std::min(nearest, g.gap.gap);

@@ -44,6 +44,49 @@ void validateMaterial(std::vector<GraspProblem>& out, const SurfaceMaterial& m, 
 
 } // namespace
 
+bool profileLooksValid(const Link& link)
+{
+    // validateProfile's rules without a message: the usual case (every drag) builds no string.
+    const auto materialOk = [](const SurfaceMaterial& m) {
+        return m == SurfaceMaterial{} ||
+               (m.surfaceStiffness.allFinite() && std::isfinite(m.friction) && m.friction >= 0.0 &&
+                (m.model == ContactModel::Sliding || m.friction > 0.0) &&
+                (m.surfaceStiffness - m.surfaceStiffness.transpose()).isZero(0.0) && !m.rigid[0] && !m.rigid[1] &&
+                !m.rigid[2] && m.surfaceStiffness.isDiagonal(0.0) && m.surfaceStiffness(0, 0) > 0.0 &&
+                m.surfaceStiffness(1, 1) > 0.0 && m.surfaceStiffness(2, 2) > 0.0 &&
+                m.friction <= maxFrictionCoefficient);
+    };
+    if (link.profile.size() > static_cast<std::size_t>(GraspLimits::maxSegmentsPerLink) || !materialOk(link.surface)) {
+        return false;
+    }
+    for (const ProfileSegment& s : link.profile) {
+        const bool finite = std::isfinite(s.position) && std::isfinite(s.surfaceOffset) &&
+                            std::isfinite(s.normalTilt) && std::isfinite(s.kappaFinger) && std::isfinite(s.halfLength);
+        if (!finite || s.surfaceOffset < 0.0 || !(s.halfLength > 0.0) ||
+            std::abs(s.kappaFinger) * s.halfLength > 0.5 * std::numbers::pi * (1.0 + 1e-12) ||
+            (s.material && !materialOk(*s.material))) {
+            return false;
+        }
+    }
+    for (const Contact& c : link.contacts) {
+        if (c.pinned()) {
+            continue;
+        }
+        if (!std::isfinite(c.arc)) {
+            return false;
+        }
+        if (c.on == ContactPlace::BoxFace) {
+            if (c.arc < 0.0 || c.arc > link.length) {
+                return false;
+            }
+        } else if (c.segment < 0 || static_cast<std::size_t>(c.segment) >= link.profile.size() ||
+                   std::abs(c.arc) > link.profile[static_cast<std::size_t>(c.segment)].halfLength) {
+            return false;
+        }
+    }
+    return true;
+}
+
 bool profilePlain(const Link& link)
 {
     if (!link.profile.empty() || !(link.surface == SurfaceMaterial{})) {

@@ -41,7 +41,7 @@ constexpr double spdTolerance = 1e-12;
 /// Largest friction coefficient accepted. Real pairs of surfaces stay below about 5 (rubber on
 /// rough ground); past 1e3 the normal would vanish from the cone's edges n +- mu t in rounding,
 /// and force closure and epsilon would be about a half-plane, not the cone.
-constexpr double maxFriction = 1e3;
+constexpr double maxFriction = maxFrictionCoefficient;
 
 /// The units of S_p's entries: x and y in N/m, zeta in Nm/rad, a translation-rotation coupling N/rad.
 constexpr const char* stiffnessUnits[3][3] = {
@@ -326,7 +326,7 @@ bool jointLooksValid(const Joint& j)
                                   nonFiniteCarry(j.link.thickness);
     return noNonFinite(carries) && j.stiffness > 0.0 && j.link.length >= 0.0 && j.link.thickness >= 0.0 &&
            static_cast<int>(j.link.contacts.size()) <= GraspLimits::maxContactsPerLink &&
-           (profilePlain(j.link) || validateProfile(j.link, std::string()).empty());
+           (profilePlain(j.link) || profileLooksValid(j.link));
 }
 
 } // namespace

@@ -13,6 +13,10 @@ enum class ProblemKind {
     Degenerate    ///< the values are each fine but the grasp has no stiffness analysis
 };
 
+/// The largest friction coefficient a contact or material may have (past it the normal would vanish
+/// from the friction cone's edges in rounding).
+inline constexpr double maxFrictionCoefficient = 1e3;
+
 /// One thing wrong with a grasp. `path` names the field as in the project file, e.g.
 /// "fingers[1].joints[0].contacts[0].kappa_o"; `message` starts with it and says what is wrong
 /// and what the value was.
@@ -38,6 +42,9 @@ std::vector<GraspProblem> validateProfile(const Link& link, const std::string& j
 /// Whether the link has no profile, the default surface material and only pinned contacts (the
 /// usual case before version 7: nothing for validateProfile to check).
 bool profilePlain(const Link& link);
+/// Whether validateProfile finds nothing, without building a message (a material other than a
+/// plain diagonal one is left to validateProfile).
+bool profileLooksValid(const Link& link);
 
 /// Problems of the object outline (sizes > 0, a polygon of 3 to 256 vertices enclosing an area,
 /// finite numbers), with paths like "object.outline.radius". The file loader applies the same
