@@ -276,7 +276,8 @@ TEST(ProfileFile, BadProfilesAreNamedWithTheirValues)
         {"\"s\": 0.04", "\"s\": 0.07",
          "fingers[0].joints[0].contacts[1].s: expected a distance from 0 to 0.06 m along the box face (the link's "
          "length), got 0.07 m"},
-        {"\"on\": \"face\"", "\"on\": \"edge\"", "fingers[0].joints[0].contacts[1].on: expected \"pinned\", \"face\" or \"segment\", got \"edge\""},
+        {"\"on\": \"face\"", "\"on\": \"edge\"",
+         "fingers[0].joints[0].contacts[1].on: expected \"pinned\", \"face\" or \"segment\", got \"edge\""},
     };
     for (const BadProfile& c : cases) {
         std::string bad = text;

@@ -537,8 +537,8 @@ const std::vector<BadFile> badFiles = {
     {"duplicate-key.json", "fingers[0].joints[0].q0", "fingers[0].joints[0].q0: duplicate key"},
     {"missing-format.json", "", "missing required key \"format\""},
     {"wrong-format.json", "format", "format: expected \"prehensile-grasp\", got string \"some-other-tool\""},
-    {"version-too-new.json", "version", "version: unsupported format version 7 (this build reads versions 1 to 6)"},
-    {"version-zero.json", "version", "version: unsupported format version 0 (this build reads versions 1 to 6)"},
+    {"version-too-new.json", "version", "version: unsupported format version 8 (this build reads versions 1 to 7)"},
+    {"version-zero.json", "version", "version: unsupported format version 0 (this build reads versions 1 to 7)"},
     {"version-not-integer.json", "version", "version: expected a whole number, got 1.5"},
     {"unknown-key-typo.json", "fingers[0].joints[0].stifness",
      "fingers[0].joints[0].stifness: unknown key (did you mean \"stiffness\"?)"},
@@ -646,9 +646,9 @@ TEST(ProjectFileBadFiles, HugeVersionNumbersAreUnsupportedNotWrapped)
 {
     const std::string text = R"({"format": "prehensile-grasp", "version": 18446744073709551615})";
     EXPECT_EQ(parseProject(text).error.message,
-              "version: unsupported format version 18446744073709551615 (this build reads versions 1 to 6)");
+              "version: unsupported format version 18446744073709551615 (this build reads versions 1 to 7)");
     EXPECT_EQ(parseProject(R"({"format": "prehensile-grasp", "version": -4294967295})").error.message,
-              "version: unsupported format version -4294967295 (this build reads versions 1 to 6)");
+              "version: unsupported format version -4294967295 (this build reads versions 1 to 7)");
 }
 
 TEST(ProjectFileBadFiles, SyntaxErrorColumnsCountCharactersNotBytes)
@@ -856,6 +856,17 @@ TEST(ProjectFileVersion2, ClosingDirectionIsReadWrittenAndOptional)
         "fingers[0].joints[0].closing_direction: expected 1 or -1 (the sense of q that closes the joint), got 0.5");
 }
 
+/// The grasp an older file (before version 7) of `g` reads as: its pads are profile segments.
+Grasp withProfilesFromPads(Grasp g)
+{
+    for (Finger& f : g.fingers) {
+        for (Joint& j : f.joints) {
+            padsToProfile(j.link);
+        }
+    }
+    return g;
+}
+
 TEST(ProjectFileVersion2, AVersion1FileReadsAsTheSameGrasp)
 {
     // The migration from version 1 changes nothing: the same text as version 1 and as version 2
@@ -864,10 +875,10 @@ TEST(ProjectFileVersion2, AVersion1FileReadsAsTheSameGrasp)
     const std::string v1 = std::regex_replace(v2, currentVersion(), "\"version\": 1");
     ASSERT_NE(v1, v2);
     const Grasp a = parsed(v1);
-    EXPECT_EQ(a, parsed(v2));
-    EXPECT_EQ(a, canonicalGrasp());
+    EXPECT_EQ(a, withProfilesFromPads(parsed(v2)));
+    EXPECT_EQ(a, withProfilesFromPads(canonicalGrasp()));
     EXPECT_EQ(a.fingers[0].joints[0].closingDirection, 0);
-    EXPECT_EQ(serializeProject(a), v2);
+    EXPECT_EQ(serializeProject(a), serializeProject(withProfilesFromPads(canonicalGrasp())));
     // A version 1 file with the new key is refused: version 1 did not have it.
     Grasp g = canonicalGrasp();
     g.fingers[0].joints[0].closingDirection = 1;
@@ -909,8 +920,8 @@ TEST(ProjectFileVersion3, AVersion2FileReadsAsTheSameGraspAndRefusesFriction)
     const std::string v3 = serializeProject(canonicalGrasp());
     const std::string v2 = std::regex_replace(v3, currentVersion(), "\"version\": 2");
     ASSERT_NE(v2, v3);
-    EXPECT_EQ(parsed(v2), canonicalGrasp());
-    EXPECT_EQ(serializeProject(parsed(v2)), v3);
+    EXPECT_EQ(parsed(v2), withProfilesFromPads(canonicalGrasp()));
+    EXPECT_EQ(serializeProject(parsed(v2)), serializeProject(withProfilesFromPads(canonicalGrasp())));
     for (const bool palm : {false, true}) {
         Grasp g = canonicalGrasp();
         (palm ? g.fingers[1].baseContacts[0] : g.fingers[0].joints[0].link.contacts[0]).friction = 0.5;
