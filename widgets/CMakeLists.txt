@@ -76,6 +76,7 @@ add_library(prehensile-widgets STATIC
   panels/PropertyPage.cpp
   panels/ContactPage.cpp
   panels/JointPage.cpp
+  panels/ProfileSection.cpp
   panels/FingerPage.cpp
   panels/ObjectPage.cpp
   panels/PropertiesPanel.cpp
@@ -98,6 +99,7 @@ add_library(prehensile-widgets STATIC
   panels/PropertyPage.h
   panels/ContactPage.h
   panels/JointPage.h
+  panels/ProfileSection.h
   panels/FingerPage.h
   panels/ObjectPage.h
   panels/PropertiesPanel.h

@@ -4,9 +4,11 @@
 #include "document/GraspDocument.h"
 #include "document/Units.h"
 #include "model/Validation.h"
+#include "panels/ProfileSection.h"
 #include "panels/WheelGuard.h"
 
 #include <QComboBox>
+#include <QFormLayout>
 #include <QSignalBlocker>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -65,6 +67,18 @@ JointPage::JointPage(GraspDocument* document, QWidget* parent) : PropertyPage(do
         j.closingDirection = index == 0 ? 0 : (index == 1 ? 1 : -1);
         push(j, tr("Change closing direction"), nullptr);
     });
+    profile_ = new ProfileSection(
+        this, outerLayout(),
+        [this](const QString& label, const FieldSpec& spec, const QString& name, QFormLayout* into) {
+            return addField(label, spec, name, into);
+        },
+        [this](const Joint& after, const QString& what, ValueField* field) { push(after, what, field); },
+        [this]() -> const Joint* {
+            if (!document_->isValidRef(target_) || target_.joint < 0) {
+                return nullptr;
+            }
+            return &document_->grasp().fingers.at(target_.finger).joints.at(target_.joint);
+        });
     outerLayout()->addStretch(1);
 }
 
@@ -131,6 +145,7 @@ void JointPage::refresh()
     stiffness_->setValue(j.stiffness);
     length_->setValue(j.link.length);
     thickness_->setValue(j.link.thickness);
+    profile_->refresh(j);
 }
 
 } // namespace prehensile::widgets

@@ -9,9 +9,12 @@ class QComboBox;
 
 namespace prehensile::widgets {
 
+class ProfileSection;
+
 /// Properties of one joint and the link it drives: type, placement (offset angle), q0, the
 /// joint stiffness s_a (logarithmic slider), link length and thickness. Units follow the type:
-/// degrees and Nm/rad for revolute joints, mm and N/m for prismatic ones.
+/// degrees and Nm/rad for revolute joints, mm and N/m for prismatic ones. Below them the link's
+/// surface: its profile segments and materials (ProfileSection).
 class JointPage : public PropertyPage {
     Q_OBJECT
 public:
@@ -32,6 +35,7 @@ private:
     ValueField* stiffness_;
     ValueField* length_;
     ValueField* thickness_;
+    ProfileSection* profile_;
     JointType shownType_ = JointType::Revolute;
 };
 
