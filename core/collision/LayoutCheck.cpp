@@ -1,5 +1,6 @@
 #include "collision/CollisionBodies.h"
 #include "collision/LayoutFinding.h"
+#include "geometry/Kinematics.h"
 #include "geometry/PlacedContacts.h"
 #include "model/Validation.h"
 
@@ -181,6 +182,36 @@ void checkContacts(const Grasp& grasp, const ObjectOutline& outline, const Layou
     }
 }
 
+/// A joint whose q0 lies outside [q_min, q_max]: the drawn posture is one the hand cannot take.
+void checkJointLimits(const Grasp& grasp, std::vector<LayoutFinding>& out)
+{
+    for (std::size_t f = 0; f < grasp.fingers.size(); ++f) {
+        const Finger& finger = grasp.fingers[f];
+        for (std::size_t j = 0; j < finger.joints.size(); ++j) {
+            const Joint& joint = finger.joints[j];
+            const bool below = joint.initialValue < joint.minValue;
+            if (!below && !(joint.initialValue > joint.maxValue)) {
+                continue;
+            }
+            const bool revolute = joint.type == JointType::Revolute;
+            const auto shown = [revolute](double q) { return revolute ? degrees(q) : mm(q); };
+            const double limit = below ? joint.minValue : joint.maxValue;
+            const LayoutPart part{LayoutPart::Kind::Link, static_cast<int>(f), static_cast<int>(j), -1};
+            LayoutFinding finding{FindingSeverity::Error,
+                                  FindingKind::JointOutsideLimits,
+                                  {part},
+                                  fingerFrames(finger).joints[j].topRightCorner<2, 1>(),
+                                  std::abs(joint.initialValue - limit),
+                                  partPath(part) + ": q0 = " + shown(joint.initialValue) + " is " +
+                                      shown(std::abs(joint.initialValue - limit)) + (below ? " below" : " above") +
+                                      " its " + (below ? "lower limit q_min = " : "upper limit q_max = ") +
+                                      shown(limit)};
+            finding.unit = revolute ? "rad" : "m";
+            out.push_back(std::move(finding));
+        }
+    }
+}
+
 /// A bound on how far any part of the layout lies from the base origin, in m: poses, link
 /// lengths and thicknesses, prismatic slides, contact positions and the outline's size, summed.
 double layoutExtentBound(const Grasp& grasp)
@@ -241,6 +272,7 @@ std::vector<LayoutFinding> checkLayout(const Grasp& grasp, const LayoutCheckOpti
                        "object: no outline, so link-object penetration, contact gap, normal and outline "
                        "curvature checks are skipped"});
     }
+    checkJointLimits(grasp, out);
     checkBodies(grasp, outline, options, out);
     checkContacts(grasp, outline, options, out);
     std::stable_sort(out.begin(), out.end(), [](const LayoutFinding& a, const LayoutFinding& b) {
@@ -313,6 +345,8 @@ const char* findingKindName(FindingKind kind)
         return "curvature-sum";
     case FindingKind::CurvatureMismatch:
         return "curvature-mismatch";
+    case FindingKind::JointOutsideLimits:
+        return "joint-limit";
     case FindingKind::ChecksSkipped:
         return "checks-skipped";
     }

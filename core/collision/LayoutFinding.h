@@ -18,6 +18,7 @@ enum class FindingKind {
     NormalMismatch,        ///< a finger normal is not opposite the outline normal
     CurvatureSum,          ///< kappa_o + kappa_f <= 0 at a contact
     CurvatureMismatch,     ///< a hand-set kappa_o differs from the outline's curvature there
+    JointOutsideLimits,    ///< a joint's q0 lies below its q_min or above its q_max
     ChecksSkipped          ///< checks that could not run: no outline (info), a layout too large (warning)
 };
 
@@ -42,6 +43,8 @@ struct LayoutFinding {
     Eigen::Vector2d place = Eigen::Vector2d::Zero();
     double value = 0.0;
     std::string message;
+    /// The unit of `value` when the kind alone does not say it (a joint limit: rad or m).
+    const char* unit = nullptr;
 };
 
 /// Tolerances of the layout checks (docs/layout-checks.md).

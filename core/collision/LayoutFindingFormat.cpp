@@ -34,6 +34,8 @@ const char* findingValueUnit(FindingKind kind)
     case FindingKind::CurvatureSum:
     case FindingKind::CurvatureMismatch:
         return "1/m";
+    case FindingKind::JointOutsideLimits:
+        return "rad";
     case FindingKind::ChecksSkipped:
         return "";
     }
@@ -78,7 +80,7 @@ std::string layoutFindingsToJson(const std::vector<LayoutFinding>& findings)
         j["parts"] = parts;
         j["place"] = {f.place.x(), f.place.y()};
         j["value"] = f.value;
-        j["unit"] = findingValueUnit(f.kind);
+        j["unit"] = f.unit != nullptr ? f.unit : findingValueUnit(f.kind);
         j["message"] = f.message;
         list.push_back(j);
     }

@@ -15,7 +15,8 @@ std::string layoutFindingsToText(const std::vector<LayoutFinding>& findings);
 /// "message"}]}, two-space indent, final newline.
 std::string layoutFindingsToJson(const std::vector<LayoutFinding>& findings);
 
-/// Unit of a finding's value: "m", "rad", "1/m" or "" (checks skipped).
+/// Unit of a finding's value: "m", "rad", "1/m" or "" (checks skipped); a joint-limit finding
+/// carries its own (rad for a revolute joint, m for a prismatic one) in LayoutFinding::unit.
 const char* findingValueUnit(FindingKind kind);
 
 } // namespace prehensile

@@ -189,9 +189,9 @@ std::vector<Contact> readContacts(const ObjectReader& owner, std::string_view to
 
 Joint readJoint(const Json& value, const std::string& path)
 {
-    const ObjectReader joint(
-        value, path,
-        {"type", "offset_angle", "q0", "stiffness", "closing_direction", "length", "thickness", "contacts"});
+    const ObjectReader joint(value, path,
+                             {"type", "offset_angle", "q0", "stiffness", "closing_direction", "q_min", "q_max",
+                              "length", "thickness", "contacts"});
     Joint j;
     j.type = readChoice(joint.required("type"), joint.pathOf("type"), jointTypeNames);
     j.offsetAngle = joint.number("offset_angle", 0.0);
@@ -204,6 +204,12 @@ Joint readJoint(const Json& value, const std::string& path)
                              "expected 1 or -1 (the sense of q that closes the joint), got " + describeJson(*closing));
         }
         j.closingDirection = closing->get<double>() > 0.0 ? 1 : -1;
+    }
+    if (joint.optional("q_min") != nullptr) {
+        j.minValue = joint.number("q_min");
+    }
+    if (joint.optional("q_max") != nullptr) {
+        j.maxValue = joint.number("q_max");
     }
     j.link.length = joint.number("length");
     j.link.thickness = joint.number("thickness", 0.0);

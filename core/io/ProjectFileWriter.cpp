@@ -103,6 +103,12 @@ Json jointJson(const Joint& joint)
     if (joint.closingDirection != 0) {
         j["closing_direction"] = joint.closingDirection > 0 ? 1 : -1;
     }
+    if (joint.hasMinValue()) {
+        j["q_min"] = joint.minValue;
+    }
+    if (joint.hasMaxValue()) {
+        j["q_max"] = joint.maxValue;
+    }
     j["length"] = joint.link.length;
     j["thickness"] = joint.link.thickness;
     j["contacts"] = contactsJson(joint.link.contacts);

@@ -151,9 +151,35 @@ Json migrate5To6(Json document, int original)
     return document;
 }
 
+/// Version 7 adds the optional per-joint limits `q_min` and `q_max`; a version 6 document has
+/// none, so every joint is free as before. One that has either is refused.
+Json migrate6To7(Json document, int original)
+{
+    const Json* fingers = document.is_object() && document.contains("fingers") ? &document["fingers"] : nullptr;
+    if (fingers == nullptr || !fingers->is_array()) {
+        return document;
+    }
+    for (std::size_t f = 0; f < fingers->size(); ++f) {
+        const Json& finger = (*fingers)[f];
+        if (!finger.is_object() || !finger.contains("joints") || !finger["joints"].is_array()) {
+            continue;
+        }
+        for (std::size_t j = 0; j < finger["joints"].size(); ++j) {
+            const Json& joint = finger["joints"][j];
+            for (const char* key : {"q_min", "q_max"}) {
+                if (joint.is_object() && joint.contains(key)) {
+                    throw FieldError(jointPath(static_cast<int>(f), static_cast<int>(j)) + "." + key,
+                                     notInVersion(original, key, 7));
+                }
+            }
+        }
+    }
+    return document;
+}
+
 /// migrations[k] lifts version oldestProjectFormatVersion + k to the next one.
 constexpr std::array<Migration, projectFormatVersion - oldestProjectFormatVersion> migrations{
-    migrate1To2, migrate2To3, migrate3To4, migrate4To5, migrate5To6};
+    migrate1To2, migrate2To3, migrate3To4, migrate4To5, migrate5To6, migrate6To7};
 
 std::string unsupportedVersion(const std::string& version)
 {

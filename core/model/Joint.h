@@ -2,6 +2,7 @@
 
 #include "model/Contact.h"
 
+#include <limits>
 #include <vector>
 
 namespace prehensile {
@@ -30,7 +31,15 @@ struct Joint {
     /// The sense of q that closes the hand (+1 or -1); 0: the default, towards the side the
     /// contacts of this link and the links after it face (closingDirection in CloseHand.h).
     int closingDirection = 0;
+    /// Joint limits q_min < q_max, in the units of q0 and measured like it (file keys q_min and
+    /// q_max, version 7); -infinity and +infinity: no limit, and then the key is not written.
+    /// Close Hand stops a joint at its limit; a q0 outside them is a layout error.
+    double minValue = -std::numeric_limits<double>::infinity();
+    double maxValue = std::numeric_limits<double>::infinity();
     Link link;
+
+    bool hasMinValue() const { return minValue > -std::numeric_limits<double>::infinity(); }
+    bool hasMaxValue() const { return maxValue < std::numeric_limits<double>::infinity(); }
 
     friend bool operator==(const Joint&, const Joint&) = default;
 };

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 
 namespace prehensile {
 
@@ -231,6 +232,19 @@ std::vector<GraspProblem> validateJoint(const Joint& j, const std::string& path)
         add(out, ProblemKind::InvalidValue, path + ".thickness",
             "expected a number >= 0 m, got " + formatNumber(j.link.thickness));
     }
+    // A limit is a finite number, or the infinity on its own side: none.
+    const char* unit = j.type == JointType::Revolute ? " rad" : " m";
+    if (std::isnan(j.minValue) || j.minValue == std::numeric_limits<double>::infinity()) {
+        add(out, ProblemKind::InvalidValue, path + ".q_min",
+            "expected a finite number (or no limit), got " + formatNumber(j.minValue));
+    } else if (std::isnan(j.maxValue) || j.maxValue == -std::numeric_limits<double>::infinity()) {
+        add(out, ProblemKind::InvalidValue, path + ".q_max",
+            "expected a finite number (or no limit), got " + formatNumber(j.maxValue));
+    } else if (!(j.minValue < j.maxValue)) {
+        add(out, ProblemKind::InvalidValue, path + ".q_max",
+            "the upper joint limit q_max must be above the lower one q_min, got q_min = " + formatNumber(j.minValue) +
+                unit + " and q_max = " + formatNumber(j.maxValue) + unit);
+    }
     if (static_cast<int>(j.link.contacts.size()) > GraspLimits::maxContactsPerLink) {
         add(out, ProblemKind::InvalidValue, path + ".contacts",
             "at most " + std::to_string(GraspLimits::maxContactsPerLink) + " contacts per link, got " +
@@ -321,6 +335,8 @@ bool jointLooksValid(const Joint& j)
                                   nonFiniteCarry(j.stiffness) | nonFiniteCarry(j.link.length) |
                                   nonFiniteCarry(j.link.thickness);
     return noNonFinite(carries) && j.stiffness > 0.0 && j.link.length >= 0.0 && j.link.thickness >= 0.0 &&
+           j.minValue < j.maxValue && j.minValue < std::numeric_limits<double>::infinity() &&
+           j.maxValue > -std::numeric_limits<double>::infinity() &&
            static_cast<int>(j.link.contacts.size()) <= GraspLimits::maxContactsPerLink;
 }
 

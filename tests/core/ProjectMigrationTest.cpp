@@ -47,6 +47,8 @@ TEST(ProjectMigration, ANewerKeyNamesTheFilesOwnVersion)
         {"", "", R"(, "gravity": {"x": 0, "y": -9.81})", 4, "gravity", "has no gravity (it came with version 4)"},
         {"", R"(, "contact_model": "sliding")", "", 5, "fingers[0].joints[0].contacts[0].contact_model",
          "has no contact_model (it came with version 5)"},
+        {R"(, "q_min": -1)", "", "", 7, "fingers[0].joints[0].q_min", "has no q_min (it came with version 7)"},
+        {R"(, "q_max": 1)", "", "", 7, "fingers[0].joints[0].q_max", "has no q_max (it came with version 7)"},
     };
     for (const NewerKey& key : keys) {
         for (int version = 1; version < key.since; ++version) {

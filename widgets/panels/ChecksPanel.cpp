@@ -48,6 +48,8 @@ QString kindTitle(FindingKind k)
         return QObject::tr("κ_o + κ_f ≤ 0");
     case FindingKind::CurvatureMismatch:
         return QObject::tr("κ_o differs from outline");
+    case FindingKind::JointOutsideLimits:
+        return QObject::tr("Joint past its limit");
     case FindingKind::ChecksSkipped:
         return QObject::tr("Checks skipped");
     }
