@@ -15,6 +15,7 @@ add_library(prehensile-core STATIC
   collision/CollisionBodies.cpp
   collision/LayoutCheck.cpp
   collision/CloseHand.cpp
+  collision/CloseHandExplain.cpp
   collision/LayoutFindingFormat.cpp
   equilibrium/ContactWrenches.cpp
   equilibrium/LeastDistance.cpp
@@ -45,6 +46,7 @@ add_library(prehensile-core STATIC
   io/JsonDocument.cpp
   io/JsonReader.cpp
   io/AnalysisJson.cpp
+  io/CloseHandJson.cpp
   io/FullMarginJson.cpp
   io/SafeWrite.cpp
   quality/GraspQuality.cpp

@@ -1,5 +1,6 @@
 #include "collision/CloseHand.h"
 
+#include "collision/CloseHandExplain.h"
 #include "collision/CollisionBodies.h"
 #include "geometry/Kinematics.h"
 #include "geometry/LinkSurface.h"
@@ -45,7 +46,8 @@ struct LinkShape {
     int joint = -1; ///< -1: the palm disc at the finger base
     double radius = 0.0;
     std::vector<std::vector<Eigen::Vector2d>> pieces;
-    double sagitta = 0.0; ///< farthest a polygon's chord strays inside a pad's surface, m
+    std::vector<int> pieceContact; ///< per piece: -1 the box, k the pad of contact k
+    double sagitta = 0.0;          ///< farthest a polygon's chord strays inside a pad's surface, m
 };
 
 LinkShape linkShape(const Link& link, int finger, int joint)
@@ -55,11 +57,13 @@ LinkShape linkShape(const Link& link, int finger, int joint)
     shape.joint = joint;
     if (link.length > 0.0 && link.thickness > 0.0) {
         shape.pieces.push_back(linkBox(link));
+        shape.pieceContact.push_back(-1);
     }
-    for (const Contact& c : link.contacts) {
-        const PadSurface pad = padSurface(c, link.thickness);
+    for (std::size_t k = 0; k < link.contacts.size(); ++k) {
+        const PadSurface pad = padSurface(link.contacts[k], link.thickness);
         for (auto& piece : pad.bodyPieces(padSegments)) {
             shape.pieces.push_back(std::move(piece));
+            shape.pieceContact.push_back(static_cast<int>(k));
         }
         shape.sagitta = std::max(shape.sagitta, pad.sagitta(padSegments));
     }
@@ -69,6 +73,7 @@ LinkShape linkShape(const Link& link, int finger, int joint)
 struct WorldPiece {
     std::array<b2Vec2, b2_maxPolygonVertices> v{};
     int count = 0;
+    int index = 0; ///< of the piece in its LinkShape
     b2AABB box{};
 };
 
@@ -95,11 +100,13 @@ WorldShape place(const LinkShape& shape, const Transform2& frame, const BoxUnits
         return w;
     }
     bool first = true;
-    for (const auto& local : shape.pieces) {
+    for (std::size_t i = 0; i < shape.pieces.size(); ++i) {
+        const auto& local = shape.pieces[i];
         if (local.empty()) {
             continue;
         }
         WorldPiece p;
+        p.index = static_cast<int>(i);
         for (const Eigen::Vector2d& v : local) {
             if (p.count == b2_maxPolygonVertices) {
                 break;
@@ -131,7 +138,8 @@ float boxDistance(const b2AABB& a, const b2AABB& b)
     return std::sqrt(dx * dx + dy * dy);
 }
 
-float proxyDistance(const b2DistanceProxy& a, const b2DistanceProxy& b)
+float proxyDistance(const b2DistanceProxy& a, const b2DistanceProxy& b, b2Vec2* pointA = nullptr,
+                    b2Vec2* pointB = nullptr)
 {
     b2DistanceInput input;
     input.proxyA = a;
@@ -143,29 +151,47 @@ float proxyDistance(const b2DistanceProxy& a, const b2DistanceProxy& b)
     cache.count = 0;
     b2DistanceOutput output;
     b2Distance(&output, &cache, &input);
+    if (pointA != nullptr) {
+        *pointA = output.pointA;
+        *pointB = output.pointB;
+    }
     return output.distance;
 }
 
 /// Proxies of a placed shape: one per polygon, or the disc.
-std::vector<std::pair<b2DistanceProxy, b2AABB>> proxies(const WorldShape& w)
+struct Proxy {
+    b2DistanceProxy proxy;
+    b2AABB box;
+    int piece = -1;
+};
+std::vector<Proxy> proxies(const WorldShape& w)
 {
-    std::vector<std::pair<b2DistanceProxy, b2AABB>> out;
+    std::vector<Proxy> out;
     if (w.disc) {
         b2DistanceProxy p;
         p.Set(&w.centre, 1, w.radius);
-        out.emplace_back(p, w.box);
+        out.push_back({p, w.box, -1});
         return out;
     }
     for (const WorldPiece& piece : w.pieces) {
         b2DistanceProxy p;
         p.Set(piece.v.data(), piece.count, 0.0f);
-        out.emplace_back(p, piece.box);
+        out.push_back({p, piece.box, piece.index});
     }
     return out;
 }
 
+/// Where two placed shapes come nearest: the pieces (LinkShape indices, -1 a disc) and the
+/// witness point on a's.
+struct NearestPieces {
+    int pieceA = -1;
+    int pieceB = -1;
+    b2Vec2 pointA{0.0f, 0.0f};
+    b2Vec2 pointB{0.0f, 0.0f};
+};
+
 /// Least distance between two placed shapes, Box2D units, or `bound` when it is no less.
-float shapeDistance(const WorldShape& a, const WorldShape& b, float bound)
+float shapeDistance(const WorldShape& a, const WorldShape& b, float bound, NearestPieces* where = nullptr)
 {
     if (boxDistance(a.box, b.box) >= bound) {
         return bound;
@@ -173,10 +199,18 @@ float shapeDistance(const WorldShape& a, const WorldShape& b, float bound)
     float best = bound;
     const auto pa = proxies(a);
     const auto pb = proxies(b);
-    for (const auto& [proxyA, boxA] : pa) {
-        for (const auto& [proxyB, boxB] : pb) {
-            if (boxDistance(boxA, boxB) < best) {
-                best = std::min(best, proxyDistance(proxyA, proxyB));
+    for (const Proxy& A : pa) {
+        for (const Proxy& B : pb) {
+            if (boxDistance(A.box, B.box) < best) {
+                b2Vec2 pointA;
+                b2Vec2 pointB;
+                const float d = proxyDistance(A.proxy, B.proxy, &pointA, &pointB);
+                if (d < best) {
+                    best = d;
+                    if (where != nullptr) {
+                        *where = {A.piece, B.piece, pointA, pointB};
+                    }
+                }
             }
         }
     }
@@ -190,7 +224,9 @@ float objectDistance(const WorldShape& a, const collision::ObjectBody& object, f
         return bound;
     }
     float best = bound;
-    for (const auto& [proxyA, boxA] : proxies(a)) {
+    for (const Proxy& pr : proxies(a)) {
+        const b2DistanceProxy& proxyA = pr.proxy;
+        const b2AABB& boxA = pr.box;
         if (object.disc) {
             b2DistanceProxy disc;
             disc.Set(&object.circle.m_p, 1, object.circle.m_radius);
@@ -213,18 +249,6 @@ std::string fingerLabel(const Grasp& grasp, int finger)
 {
     const std::string& name = grasp.fingers[static_cast<std::size_t>(finger)].name;
     return fingerPath(finger) + (name.empty() ? "" : " (" + name + ")");
-}
-
-std::string shapeName(const LinkShape& s)
-{
-    return s.joint < 0 ? "the palm at " + fingerPath(s.finger) + ".base" : jointPath(s.finger, s.joint);
-}
-
-std::string jointValue(const Joint& joint, double q)
-{
-    return joint.type == JointType::Revolute
-               ? formatNumber(std::round(q * 180.0 / std::numbers::pi * 1e4) / 1e4) + " deg"
-               : formatNumber(std::round(q * 1e7) / 1e4) + " mm";
 }
 
 /// Root of g(t) on [a, b] with g(a) > 0 >= g(b): Illinois false position to the tolerance.
@@ -285,13 +309,60 @@ public:
         Finger& finger = grasp_.fingers[static_cast<std::size_t>(finger_)];
         for (std::size_t j = 0; j < finger.joints.size(); ++j) {
             if (!closeJoint(j)) {
-                return; // a collision: the joints after it stay as they are
+                // A collision: the joints after it stay as they are.
+                for (std::size_t k = j + 1; k < finger.joints.size(); ++k) {
+                    const double q = finger.joints[k].initialValue;
+                    ClosedJoint record{finger_, static_cast<int>(k), closingDirection(finger, k), q, q, false, {}, {}};
+                    record.stop.cause = StopCause::EarlierJoint;
+                    fillGap(record.stop, k);
+                    result_.joints.push_back(record);
+                }
+                return;
             }
         }
     }
 
 private:
     Finger& finger() { return grasp_.fingers[static_cast<std::size_t>(finger_)]; }
+
+    /// The part of a link (finger f, joint k) at a point of it (base frame) that lies on piece
+    /// `piece` of its shape (-1: the palm disc).
+    LinkPartRef partAt(const LinkShape& s, int piece, const Eigen::Vector2d& point, const Transform2& frame) const
+    {
+        LinkPartRef ref{s.finger, s.joint, LinkPart::None, -1};
+        if (s.joint < 0 || piece < 0 || piece >= static_cast<int>(s.pieceContact.size())) {
+            return ref;
+        }
+        const int contact = s.pieceContact[static_cast<std::size_t>(piece)];
+        if (contact >= 0) {
+            ref.part = LinkPart::Pad;
+            ref.contact = contact;
+            return ref;
+        }
+        const Link& link =
+            grasp_.fingers[static_cast<std::size_t>(s.finger)].joints[static_cast<std::size_t>(s.joint)].link;
+        ref.part = boxPartAt(link, rigidInverse(frame), point);
+        return ref;
+    }
+
+    /// The least gap between the outline and the links from `joint` on where they stand, and the
+    /// part that attains it.
+    void fillGap(JointStop& stop, std::size_t joint)
+    {
+        const FingerFrames frames = fingerFrames(finger());
+        stop.gap = std::numeric_limits<double>::infinity();
+        for (std::size_t k = joint; k < finger().joints.size(); ++k) {
+            const Link& link = finger().joints[k].link;
+            const LinkGap g = linkGap(link, frames.joints[k], outline_);
+            if (g.gap.gap < stop.gap) {
+                stop.gap = g.gap.gap;
+                stop.nearest = {finger_, static_cast<int>(k), LinkPart::Pad, g.which};
+                if (g.which < 0) {
+                    stop.nearest.part = boxPartAt(link, rigidInverse(frames.joints[k]), g.gap.point);
+                }
+            }
+        }
+    }
 
     /// Exact least gap between the outline and the links from `joint` on, m.
     double exactGap(std::size_t joint)
@@ -327,7 +398,18 @@ private:
         Joint& joint = finger().joints[j];
         const int direction = closingDirection(finger(), j);
         const double start = joint.initialValue;
-        ClosedJoint record{finger_, static_cast<int>(j), direction, start, start, false};
+        ClosedJoint record{finger_, static_cast<int>(j), direction, start, start, false, {}, {}};
+        const auto finish = [&](StopCause cause) {
+            record.stop.cause = cause;
+            record.to = joint.initialValue;
+            fillGap(record.stop, j);
+            if (cause == StopCause::Object || cause == StopCause::TouchingAlready) {
+                record.stop.touching = record.stop.nearest;
+            }
+            result_.joints.push_back(record);
+        };
+        // How far the joint's limit lets it close (infinity: no limit; 0 or less: at or past it).
+        const double limitTravel = direction > 0 ? joint.maxValue - start : start - joint.minValue;
 
         // Speed bound: how far any point of the moving links goes per unit of q.
         std::vector<FingerFrames> frames;
@@ -364,13 +446,20 @@ private:
         }
         reach += margin;
         if (!(reach > 0.0)) {
-            result_.joints.push_back(record);
+            finish(StopCause::NothingMoves);
             return true;
         }
-        const double range =
+        const double freeRange =
             joint.type == JointType::Revolute
                 ? options_.maxTurn
                 : (pivot - outline_.frame().topRightCorner<2, 1>()).norm() + outline_.boundingRadius() + 2.0 * reach;
+        const bool limitBinds = limitTravel <= freeRange;
+        const double range = std::min(freeRange, limitTravel);
+        if (!(range > 0.0)) {
+            // At its limit already (or past it, which the layout checks report): it does not move.
+            finish(std::abs(exactGap(j)) <= touchingAlready ? StopCause::TouchingAlready : StopCause::JointLimit);
+            return true;
+        }
 
         auto setTravel = [&](double t) { joint.initialValue = start + direction * t; };
         // The links that do not move while this joint closes, placed once.
@@ -382,6 +471,8 @@ private:
         }
         double travelled = 0.0;
         bool reached = false;
+        bool ranOut = false;
+        bool atLimit = false;
         // Conservative advancement on Box2D distances.
         for (int iteration = 0; iteration < 1000; ++iteration) {
             setTravel(travelled);
@@ -406,28 +497,32 @@ private:
             float linkBox = static_cast<float>((toObject + margin) * BoxUnits::perMetre);
             const LinkShape* hit = nullptr;
             const LinkShape* hitBy = nullptr;
+            NearestPieces where;
             for (const WorldShape& other : statics) {
                 for (const WorldShape& w : movingShapes) {
-                    const float d = shapeDistance(w, other, linkBox);
+                    NearestPieces at;
+                    const float d = shapeDistance(w, other, linkBox, &at);
                     if (d < linkBox) {
                         linkBox = d;
                         hit = other.shape;
                         hitBy = w.shape;
+                        where = at;
                     }
                 }
             }
             const double toLink = linkBox / BoxUnits::perMetre - floatDistanceError;
             if (hit != nullptr && toLink <= linkContactDistance) {
-                result_.problems.push_back(fingerLabel(grasp_, finger_) + ": closing " +
-                                           jointPath(finger_, static_cast<int>(j)) + " makes " + shapeName(*hitBy) +
-                                           " touch " + shapeName(*hit) +
-                                           " at q0 = " + jointValue(joint, joint.initialValue) + ", before the object");
-                record.to = joint.initialValue;
-                result_.joints.push_back(record);
+                // Told in words with the others (explainStop); the problem is added there too.
+                record.stop.touching =
+                    partAt(*hitBy, where.pieceA, units_.fromBox(where.pointA), frameOf(*hitBy, frames));
+                record.stop.against = partAt(*hit, where.pieceB, units_.fromBox(where.pointB), frameOf(*hit, frames));
+                finish(hit->joint < 0 ? StopCause::Palm : StopCause::Link);
                 return false;
             }
             const double step = std::min(toObject, hit != nullptr ? toLink : toObject) / reach;
             if (travelled + step > range) {
+                // Nothing within reach before the end of the range: safe to go to a limit.
+                ranOut = true;
                 break;
             }
             travelled += step;
@@ -446,8 +541,8 @@ private:
             if (travelled == 0.0 && std::abs(ga) <= touchingAlready) {
                 // Touching as it stands (a closed hand closed again): it does not move.
                 record.touched = true;
-                record.to = joint.initialValue = start;
-                result_.joints.push_back(record);
+                joint.initialValue = start;
+                finish(StopCause::TouchingAlready);
                 return true;
             }
             if (ga <= 0.0) {
@@ -470,12 +565,19 @@ private:
                 double step = std::max(2.0 * ga / reach, options_.tolerance);
                 for (int k = 0; k < 400; ++k) {
                     b = a + step;
-                    if (b - travelled > range + 1.0) {
+                    const bool last = limitBinds && b >= range;
+                    if (last) {
+                        b = range;
+                    } else if (b - travelled > range + 1.0) {
                         break;
                     }
                     gb = gapAt(b);
                     if (gb <= 0.0) {
                         bracketed = true;
+                        break;
+                    }
+                    if (last) {
+                        atLimit = true;
                         break;
                     }
                     const double secant = gb < ga ? 1.2 * gb * (b - a) / (ga - gb) : 0.0;
@@ -489,9 +591,16 @@ private:
                 record.touched = true;
             }
         }
-        setTravel(record.touched ? travelled : 0.0);
-        record.to = joint.initialValue;
-        result_.joints.push_back(record);
+        if (record.touched) {
+            setTravel(travelled);
+            finish(StopCause::Object);
+        } else if (limitBinds && (atLimit || ranOut)) {
+            setTravel(range);
+            finish(StopCause::JointLimit);
+        } else {
+            setTravel(0.0);
+            finish(StopCause::NothingInRange);
+        }
         return true;
     }
 
@@ -624,6 +733,13 @@ CloseHandResult closeHand(const Grasp& input, const CloseHandOptions& options)
     for (std::size_t f = 0; f < grasp.fingers.size(); ++f) {
         FingerCloser(grasp, static_cast<int>(f), outline, object, units, options, result).close();
     }
+    // What stopped each joint, in words; a joint that stopped on a link or the palm is a problem.
+    for (ClosedJoint& j : result.joints) {
+        j.explanation = explainStop(grasp, j, options);
+        if (stoppedByABody(j)) {
+            result.problems.push_back(fingerLabel(grasp, j.finger) + ": " + j.explanation);
+        }
+    }
 
     // Which links touch; a finger none of whose links touch cannot reach.
     for (std::size_t f = 0; f < grasp.fingers.size(); ++f) {
@@ -662,9 +778,15 @@ CloseHandResult closeHand(const Grasp& input, const CloseHandOptions& options)
             ++result.createdContacts;
         }
         if (!(nearest <= options.touchTolerance)) {
+            std::string why;
+            for (const ClosedJoint& j : result.joints) {
+                if (j.finger == fi) {
+                    why += "; " + j.explanation;
+                }
+            }
             result.problems.push_back(fingerLabel(grasp, fi) +
                                       ": cannot reach the object: with every joint closed it stays " +
-                                      formatNumber(std::round(nearest * 1e7) / 1e4) + " mm away");
+                                      formatNumber(std::round(nearest * 1e7) / 1e4) + " mm away" + why);
         }
     }
 
@@ -773,12 +895,34 @@ CloseHandResult keepFingersClosed(const Grasp& input, const CloseHandOptions& op
     CloseHandResult result;
     if (ok) {
         placeAndBalance(grasp, total, contactCount, options, result);
-        if (result.problems.empty()) {
+        // Newton keeps the pads on the outline; a box or another pad can still go in.
+        if (result.problems.empty() && deepestLinkBody(grasp) <= keptBodyTolerance) {
+            result.changed = changedValues(input, grasp);
             result.grasp = std::move(grasp);
             return result;
         }
     }
-    return closeHand(input, options);
+    CloseHandResult closed = closeHand(input, options);
+    closed.fellBack = true;
+    std::string why;
+    if (!closed.ok()) {
+        why = closed.problems.empty() ? std::string("the hand does not close") : closed.problems.front();
+    } else if (const double depth = deepestLinkBody(*closed.grasp); depth > keptBodyTolerance) {
+        why =
+            "closing again leaves a link body " + formatNumber(std::round(depth * 1e7) / 1e4) + " mm inside the object";
+    } else {
+        closed.changed = changedValues(input, *closed.grasp);
+        return closed;
+    }
+    // Refused: no state, the caller keeps the grasp it had.
+    if (!closed.ok() && !closed.problems.empty()) {
+        closed.problems.erase(closed.problems.begin()); // said in the first line
+    }
+    closed.grasp.reset();
+    closed.changed.clear();
+    closed.problems.insert(closed.problems.begin(),
+                           "the fingers cannot follow the object: " + why + "; the fingers are left as they were");
+    return closed;
 }
 
 } // namespace prehensile

@@ -22,6 +22,8 @@ add_executable(prehensile-core-tests
   SafeWriteTest.cpp
   AccuracyTest.cpp
   CloseHandTest.cpp
+  CloseHandStopTest.cpp
+  KeepFingersClosedTest.cpp
   LoadTest.cpp
   LoadMarginTest.cpp
   FullLoadMarginTest.cpp
