@@ -1,6 +1,7 @@
 #include "Commands.h"
 
 #include "collision/CloseHand.h"
+#include "io/CloseHandJson.h"
 #include "io/ProjectFile.h"
 #include "model/Validation.h"
 
@@ -19,17 +20,23 @@ void addCloseCommand(CLI::App& app, RunState& state)
         std::string output;
         double squeeze = 0.0;
         double minimumForce = BalanceOptions{}.minimumForce;
+        std::string format = "text";
     };
     auto options = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand(
         "close", "Close the hand onto the object outline: each joint, base to tip, turns in its closing direction "
-                 "until a link touches; the contacts are placed where the pads touch and the forces balanced; "
-                 "writes the closed project. Exits 1 when a finger cannot reach or links would collide");
+                 "until a link touches or it reaches its limit; the contacts are placed where the pads touch and the "
+                 "forces balanced; writes the closed project and says what stopped each joint. Exits 1 when a "
+                 "finger cannot reach or links would collide");
     cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
     cmd->add_option("-o,--output", options->output, "closed project file to write")->required();
     cmd->add_option("--squeeze", options->squeeze,
                     "total of the normal forces after closing, N (> 0; default: the project's total)");
     cmd->add_option("--min-force", options->minimumForce, "smallest normal force, N (> 0)");
+    cmd->add_option("--format", options->format,
+                    "output format: text, or json (what each joint did and what stopped it, on stdout even when "
+                    "nothing is written)")
+        ->check(CLI::IsMember({"text", "json"}));
     cmd->callback([options, &state]() {
         if (!requirePositiveForce("--min-force", options->minimumForce, state)) {
             return;
@@ -46,9 +53,18 @@ void addCloseCommand(CLI::App& app, RunState& state)
         co.squeeze = options->squeeze;
         co.balanceOptions.minimumForce = options->minimumForce;
         const CloseHandResult r = closeHand(*grasp, co);
+        const bool json = options->format == "json";
         if (!r.ok()) {
             for (const std::string& p : r.problems) {
                 std::cerr << "prehensile-cli: " << options->file << ": " << p << "\n";
+            }
+            if (json) {
+                std::cout << closeHandToJson(r, r.grasp ? *r.grasp : *grasp);
+            } else if (!r.joints.empty()) {
+                std::cerr << "prehensile-cli: what stopped each joint:\n";
+                for (const ClosedJoint& j : r.joints) {
+                    std::cerr << "  " << j.explanation << "\n";
+                }
             }
             std::cerr << "prehensile-cli: nothing written\n";
             state.exitCode = Degenerate;
@@ -59,6 +75,10 @@ void addCloseCommand(CLI::App& app, RunState& state)
             state.exitCode = WriteFailed;
             return;
         }
+        if (json) {
+            std::cout << closeHandToJson(r, *r.grasp);
+            return;
+        }
         for (const ClosedJoint& j : r.joints) {
             const Joint& joint =
                 r.grasp->fingers[static_cast<std::size_t>(j.finger)].joints[static_cast<std::size_t>(j.joint)];
@@ -67,6 +87,7 @@ void addCloseCommand(CLI::App& app, RunState& state)
             std::cout << formatted("%s.q0 = %.9g %s (%+.6g %s%s)\n", jointPath(j.finger, j.joint).c_str(), j.to * unit,
                                    revolute ? "deg" : "mm", (j.to - j.from) * unit, revolute ? "deg" : "mm",
                                    j.touched ? "" : ", no touch");
+            std::cout << "  " << j.explanation << "\n";
         }
         if (r.createdContacts > 0) {
             std::cout << formatted("%d contact%s created where links touch\n", r.createdContacts,

@@ -60,12 +60,20 @@ CloseHandCommand::CloseHandCommand(GraspDocument* document, const Grasp& before,
 {
 }
 
-std::unique_ptr<CloseHandCommand> CloseHandCommand::create(GraspDocument* document, double squeeze, QString* why)
+std::unique_ptr<CloseHandCommand> CloseHandCommand::create(GraspDocument* document, double squeeze, QString* why,
+                                                           QString* explanation)
 {
     const Grasp& g = document->grasp();
     CloseHandOptions options;
     options.squeeze = squeeze;
     const CloseHandResult r = closeHand(g, options);
+    QStringList stops;
+    for (const ClosedJoint& j : r.joints) {
+        stops << QString::fromStdString(j.explanation);
+    }
+    if (explanation != nullptr) {
+        *explanation = stops.join(QStringLiteral("; "));
+    }
     if (!r.ok()) {
         if (why != nullptr) {
             QStringList lines;
@@ -73,6 +81,9 @@ std::unique_ptr<CloseHandCommand> CloseHandCommand::create(GraspDocument* docume
                 lines << QString::fromStdString(p);
             }
             *why = QObject::tr("The hand does not close onto the object:\n%1").arg(lines.join(QLatin1Char('\n')));
+            if (!stops.empty()) {
+                *why += QObject::tr("\n\nWhat stopped each joint:\n%1").arg(stops.join(QLatin1Char('\n')));
+            }
         }
         return nullptr;
     }

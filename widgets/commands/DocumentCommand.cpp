@@ -34,6 +34,9 @@ void DocumentCommand::redoKeepingClosed(const std::function<void()>& change)
     const CloseHandResult kept = keepFingersClosed(document_->grasp());
     if (kept.ok()) {
         setFingers(document_, kept.grasp->fingers);
+        // Nothing changes without the status bar saying which.
+        document_->reportKeepClosedChanges(QString::fromStdString(
+            (kept.fellBack ? "closed again; changed " : "changed ") + describeChanges(kept.changed)));
     } else {
         document_->reportKeepClosedProblem(QString::fromStdString(kept.problems.front()));
     }

@@ -56,6 +56,8 @@ public:
     void setKeepFingersClosed(bool on);
     /// A command could not keep the fingers on the object: the reason, for the status bar.
     void reportKeepClosedProblem(const QString& problem) { emit keepClosedProblem(problem); }
+    /// A command kept the fingers on the object: the values it changed, for the status bar.
+    void reportKeepClosedChanges(const QString& changes) { emit keepClosedChanges(changes); }
 
     // Setters used by commands.
     bool setObjectPose(const Pose2& pose);
@@ -98,6 +100,7 @@ signals:
     void modifiedChanged(bool modified);
     void keepFingersClosedChanged(bool on);
     void keepClosedProblem(const QString& problem);
+    void keepClosedChanges(const QString& changes);
 
 private:
     void changed(bool structural);

@@ -7,9 +7,14 @@
 #include "panels/WheelGuard.h"
 
 #include <QComboBox>
+#include <QLineEdit>
+#include <QLocale>
 #include <QSignalBlocker>
 #include <QUndoStack>
 #include <QVBoxLayout>
+
+#include <cmath>
+#include <limits>
 
 namespace prehensile::widgets {
 
@@ -65,7 +70,86 @@ JointPage::JointPage(GraspDocument* document, QWidget* parent) : PropertyPage(do
         j.closingDirection = index == 0 ? 0 : (index == 1 ? 1 : -1);
         push(j, tr("Change closing direction"), nullptr);
     });
+    minValue_ = limitField(tr("q min"), QStringLiteral("minValue"), false);
+    maxValue_ = limitField(tr("q max"), QStringLiteral("maxValue"), true);
     outerLayout()->addStretch(1);
+}
+
+QLineEdit* JointPage::limitField(const QString& label, const QString& name, bool upper)
+{
+    auto* field = new QLineEdit(this);
+    field->setObjectName(name);
+    field->setPlaceholderText(tr("none"));
+    field->setToolTip(upper ? tr("The joint's upper limit q_max, measured like q₀ (empty: none). Close Hand stops the "
+                                 "joint there; a q₀ above it is a layout error.")
+                            : tr("The joint's lower limit q_min, measured like q₀ (empty: none). Close Hand stops the "
+                                 "joint there; a q₀ below it is a layout error."));
+    addRow(label, field);
+    connect(field, &QLineEdit::editingFinished, this, [this, field, upper] { editLimit(field, upper); });
+    return field;
+}
+
+void JointPage::editLimit(QLineEdit* field, bool upper)
+{
+    if (!document_->isValidRef(target_) || target_.joint < 0) {
+        return;
+    }
+    if (!field->isModified()) {
+        return; // focus passed through: the shown, rounded value is not an edit
+    }
+    field->setModified(false);
+    Joint after = document_->grasp().fingers.at(target_.finger).joints.at(target_.joint);
+    const double none = upper ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+    QString text = field->text().trimmed();
+    for (const QString& unit : {QStringLiteral("°"), QStringLiteral("deg"), QStringLiteral("mm")}) {
+        if (text.endsWith(unit)) {
+            text = text.chopped(unit.size()).trimmed();
+        }
+    }
+    double si = none;
+    if (!text.isEmpty()) {
+        bool ok = false;
+        double shown = QLocale().toDouble(text, &ok);
+        if (!ok) {
+            shown = text.toDouble(&ok);
+        }
+        if (!ok || !std::isfinite(shown)) {
+            lastErrorBox(field, tr("%1: expected a number or nothing (no limit), got \"%2\"")
+                                    .arg(upper ? QStringLiteral("q_max") : QStringLiteral("q_min"), text));
+            return;
+        }
+        si = shown / (after.type == JointType::Revolute ? degPerRad : mmPerMetre);
+    }
+    double& limit = upper ? after.maxValue : after.minValue;
+    if (limit == si) {
+        return;
+    }
+    limit = si;
+    push(after, upper ? tr("Change upper joint limit") : tr("Change lower joint limit"), nullptr);
+    refresh();
+}
+
+void JointPage::lastErrorBox(QLineEdit* field, const QString& message)
+{
+    field->setToolTip(message);
+    refresh();
+    emit rejected(message);
+}
+
+void JointPage::showLimit(QLineEdit* field, double si, JointType type)
+{
+    if (field->hasFocus() && field->isModified()) {
+        return; // being typed
+    }
+    const QSignalBlocker block(field);
+    if (!std::isfinite(si)) {
+        field->clear();
+        return;
+    }
+    const bool revolute = type == JointType::Revolute;
+    // The digits the q0 field shows: 2 decimals of a degree, 3 of a mm.
+    field->setText(QLocale().toString(si * (revolute ? degPerRad : mmPerMetre), 'f', revolute ? 2 : 3) +
+                   (revolute ? QStringLiteral(" °") : QStringLiteral(" mm")));
 }
 
 ValueField* JointPage::jointField(const QString& label, const FieldSpec& spec, const QString& name, const QString& what,
@@ -131,6 +215,8 @@ void JointPage::refresh()
     stiffness_->setValue(j.stiffness);
     length_->setValue(j.link.length);
     thickness_->setValue(j.link.thickness);
+    showLimit(minValue_, j.minValue, j.type);
+    showLimit(maxValue_, j.maxValue, j.type);
 }
 
 } // namespace prehensile::widgets

@@ -233,6 +233,9 @@ void MainWindow::createActions()
     connect(document_.get(), &GraspDocument::keepClosedProblem, this, [this](const QString& problem) {
         statusBar()->showMessage(tr("Fingers not kept on the object: %1").arg(problem), 8000);
     });
+    connect(document_.get(), &GraspDocument::keepClosedChanges, this, [this](const QString& changes) {
+        statusBar()->showMessage(tr("Fingers kept on the object: %1").arg(changes), 8000);
+    });
     connect(fitAction_, &QAction::triggered, canvas_, &GraspCanvas::fitToView);
     connect(zoomInAction_, &QAction::triggered, canvas_, &GraspCanvas::zoomIn);
     connect(zoomOutAction_, &QAction::triggered, canvas_, &GraspCanvas::zoomOut);
@@ -476,7 +479,8 @@ void MainWindow::updateVerdict()
 bool MainWindow::closeHand()
 {
     QString why;
-    auto command = CloseHandCommand::create(document_.get(), 0.0, &why);
+    QString explanation;
+    auto command = CloseHandCommand::create(document_.get(), 0.0, &why, &explanation);
     if (!command) {
         statusBar()->showMessage(why.section(QLatin1Char('\n'), 0, 1).replace(QLatin1Char('\n'), QLatin1Char(' ')),
                                  15000);
@@ -489,7 +493,7 @@ bool MainWindow::closeHand()
         return false;
     }
     document_->undoStack()->push(command.release());
-    statusBar()->showMessage(tr("Hand closed onto the object"), 5000);
+    statusBar()->showMessage(tr("Hand closed onto the object: %1").arg(explanation), 15000);
     return true;
 }
 
