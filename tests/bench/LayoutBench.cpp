@@ -11,8 +11,10 @@
 #include <benchmark/benchmark.h>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 using namespace prehensile;
 
@@ -170,6 +172,40 @@ void BM_KeepFingersClosed_FiveFingerHandMoved(benchmark::State& state)
     }
 }
 BENCHMARK(BM_KeepFingersClosed_FiveFingerHandMoved)->Unit(benchmark::kMicrosecond);
+
+/// The keep-closed drag: one move of a mouse drag of the object. 16 seeded drags of up to 5 mm,
+/// each in 25 equal moves, every move kept closed from the state the move before left (as the
+/// editor's merged command does); the inputs of those 400 moves are made once, then timed in
+/// turn. The body check and, when taken, the fallback to closing are in the time. The median
+/// over the repetitions is the figure (target <= 4 ms).
+void BM_KeepFingersClosed_FiveFingerHandDrag(benchmark::State& state)
+{
+    const Grasp start = fiveFingerHandProject();
+    std::mt19937 rng(32);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<Grasp> moves;
+    for (int d = 0; d < 16; ++d) {
+        const double length = 0.005 * std::sqrt(unit(rng));
+        const double angle = 2.0 * std::numbers::pi * unit(rng);
+        Grasp kept = start;
+        for (int m = 1; m <= 25; ++m) {
+            Grasp g = kept;
+            g.objectPose.x = start.objectPose.x + length * std::cos(angle) * m / 25.0;
+            g.objectPose.y = start.objectPose.y + length * std::sin(angle) * m / 25.0;
+            moves.push_back(g);
+            const CloseHandResult r = keepFingersClosed(g);
+            kept = r.ok() ? *r.grasp : g;
+        }
+    }
+    std::size_t k = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(keepFingersClosed(moves[k++ % moves.size()]));
+    }
+}
+BENCHMARK(BM_KeepFingersClosed_FiveFingerHandDrag)
+    ->Unit(benchmark::kMicrosecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 /// The same hand closed already: what keeping the fingers on the object costs when nothing moved.
 void BM_CloseHand_Hand5x4Closed(benchmark::State& state)
