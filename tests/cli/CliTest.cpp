@@ -436,6 +436,46 @@ TEST(CliClose, AFingerThatCannotReachWritesNothingAndExitsOne)
     fs::remove(far);
 }
 
+TEST(CliClose, SaysWhatStoppedEachJointInTextAndJson)
+{
+    // Written: each joint's q0 line is followed by what stopped it. Not written: the JSON on
+    // standard output still gives every joint's stop, and standard error lists them after the problems.
+    const fs::path opened = paperExampleWith("prehensile-cli-opened-json.grasp.json", "\"q0\": 0.7853981633974483",
+                                             "\"q0\": 0.4363323129985824");
+    const fs::path out = fs::temp_directory_path() / "prehensile-cli-closed-json.grasp.json";
+    const CliRun text = runCli("close \"" + opened.string() + "\" -o \"" + out.string() + "\"");
+    ASSERT_EQ(text.status, 0) << text.err;
+    EXPECT_NE(text.out.find("  fingers[0].joints[0] stopped after 20 deg: "), std::string::npos) << text.out;
+    const CliRun json = runCli("close \"" + opened.string() + "\" -o \"" + out.string() + "\" --format json");
+    ASSERT_EQ(json.status, 0) << json.err;
+    const Json j = Json::parse(json.out);
+    EXPECT_EQ(j["closed"], true);
+    ASSERT_EQ(j["joints"].size(), 4u);
+    EXPECT_EQ(j["joints"][0]["path"], "fingers[0].joints[0]");
+    EXPECT_EQ(j["joints"][0]["unit"], "rad");
+    EXPECT_EQ(j["joints"][0]["stop"]["cause"], "object");
+    EXPECT_EQ(j["joints"][0]["stop"]["touching"]["part"], "pad");
+    EXPECT_LE(std::abs(j["joints"][0]["stop"]["gap"].get<double>()), 1e-7);
+
+    const fs::path far = paperExampleWith("prehensile-cli-far-json.grasp.json", "\"x\": -0.01", "\"x\": -0.2");
+    fs::remove(out);
+    const CliRun refused = runCli("close \"" + far.string() + "\" -o \"" + out.string() + "\" --format json");
+    EXPECT_EQ(refused.status, 1);
+    EXPECT_FALSE(fs::exists(out));
+    const Json r = Json::parse(refused.out);
+    EXPECT_EQ(r["closed"], false);
+    EXPECT_EQ(r["joints"][2]["stop"]["cause"], "nothing-in-range");
+    EXPECT_GT(r["joints"][2]["stop"]["gap"].get<double>(), 0.1);
+    const CliRun words = runCli("close \"" + far.string() + "\" -o \"" + out.string() + "\"");
+    EXPECT_NE(words.err.find("what stopped each joint:\n  fingers[0].joints[0]"), std::string::npos) << words.err;
+    EXPECT_NE(words.err.find("fingers[1].joints[0] did not move: nothing touches within 180 deg of turning"),
+              std::string::npos)
+        << words.err;
+    fs::remove(opened);
+    fs::remove(far);
+    fs::remove(out);
+}
+
 TEST(CliAnalyze, AKappaThatFollowsTheOutlineIsTheOutlinesWithANote)
 {
     // The first contact follows the outline (a stadium end, 100 1/m) but stores 90: the CLI

@@ -1,5 +1,6 @@
 // Close Hand says what stopped every joint (ClosedJoint::stop and its words), honours the joint
 // limits q_min and q_max, and the layout checks report a q0 outside them.
+#include "LayoutTestGrasps.h"
 #include "TestGrasps.h"
 #include "collision/CloseHand.h"
 #include "collision/LayoutFinding.h"
@@ -142,23 +143,34 @@ TEST(CloseHandStop, AJointStopsAtItsLimitAndAFarLimitChangesNothing)
 
 TEST(CloseHandStop, AFingerThatCannotReachSaysWhatEachJointDid)
 {
+    // The left finger 190 mm away: its first joint turns half a turn with nothing touching and is
+    // left where it was; its second folds until its box meets the finger's own palm disc. Both
+    // are told in the "cannot reach" problem, with the gap of some 170 mm that is left.
     Grasp g = test::paperExampleWithOutline();
     g.fingers[1].base.x = -0.2;
     const CloseHandResult r = closeHand(g);
     ASSERT_FALSE(r.ok());
-    int told = 0;
-    for (const ClosedJoint& j : r.joints) {
-        if (j.finger != 1) {
-            continue;
-        }
-        EXPECT_EQ(j.stop.cause, StopCause::NothingInRange) << j.explanation;
-        EXPECT_TRUE(contains(j.explanation, "nothing touches within 180 deg of turning")) << j.explanation;
-        EXPECT_GT(j.stop.gap, 0.1); // some 130 mm
+    ASSERT_EQ(r.joints.size(), 4u);
+    const ClosedJoint& first = r.joints[2];
+    const ClosedJoint& second = r.joints[3];
+    EXPECT_EQ(first.stop.cause, StopCause::NothingInRange) << first.explanation;
+    EXPECT_EQ(first.to, first.from);
+    EXPECT_TRUE(contains(first.explanation, "fingers[1].joints[0] did not move: nothing touches within 180 deg of "
+                                            "turning"))
+        << first.explanation;
+    EXPECT_EQ(second.stop.cause, StopCause::Palm) << second.explanation;
+    EXPECT_EQ(second.stop.against.finger, 1);
+    EXPECT_EQ(second.stop.against.joint, -1);
+    EXPECT_TRUE(contains(second.explanation, "touches the palm disc at fingers[1].base (gap 0 mm)"))
+        << second.explanation;
+    for (const ClosedJoint* j : {&first, &second}) {
+        EXPECT_GT(j->stop.gap, 0.1) << j->explanation;
+        int told = 0;
         for (const std::string& p : r.problems) {
-            told += contains(p, "cannot reach") && contains(p, j.explanation) ? 1 : 0;
+            told += contains(p, "cannot reach") && contains(p, j->explanation) ? 1 : 0;
         }
+        EXPECT_EQ(told, 1) << j->explanation;
     }
-    EXPECT_EQ(told, 2);
 }
 
 TEST(JointLimits, AQ0OutsideItsLimitsIsALayoutErrorInDisplayUnits)
