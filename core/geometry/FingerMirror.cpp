@@ -37,6 +37,10 @@ Finger mirroredFinger(const Grasp& grasp, const Finger& finger)
         j.offsetAngle = -j.offsetAngle;
         if (j.type == JointType::Revolute) {
             j.initialValue = -j.initialValue;
+            // The limits mirror with q: [q_min, q_max] becomes [-q_max, -q_min].
+            const double lower = -j.maxValue;
+            j.maxValue = -j.minValue;
+            j.minValue = lower;
         }
         j.closingDirection = j.type == JointType::Revolute ? -j.closingDirection : j.closingDirection;
         for (Contact& c : j.link.contacts) {

@@ -5,6 +5,7 @@
 #include "collision/CloseHand.h"
 #include "collision/LayoutFinding.h"
 #include "collision/LayoutFindingFormat.h"
+#include "geometry/FingerMirror.h"
 #include "io/ProjectFile.h"
 #include "model/Validation.h"
 
@@ -226,4 +227,19 @@ TEST(JointLimits, SaveLoadAndRefuseLimitsInTheWrongOrder)
     bad.maxValue = std::numeric_limits<double>::infinity();
     bad.minValue = std::numeric_limits<double>::infinity();
     EXPECT_EQ(validateJoint(bad, "j").front().path, "j.q_min");
+}
+
+TEST(JointLimits, AMirroredFingerMirrorsItsLimits)
+{
+    // Add Finger mirrors a revolute joint's q: its limits [q_min, q_max] become [-q_max, -q_min]
+    // (exactly, a sign change); a joint without limits stays without.
+    const Grasp paper = test::paperExampleWithOutline();
+    Finger f = paper.fingers[0];
+    f.joints[0].minValue = 0.1;
+    f.joints[0].maxValue = 0.9;
+    const Finger m = mirroredFinger(paper, f);
+    EXPECT_EQ(m.joints[0].minValue, -0.9);
+    EXPECT_EQ(m.joints[0].maxValue, -0.1);
+    EXPECT_FALSE(m.joints[1].hasMinValue());
+    EXPECT_FALSE(m.joints[1].hasMaxValue());
 }
