@@ -349,30 +349,64 @@ private:
     /// part that attains it.
     void fillGap(JointStop& stop, std::size_t joint)
     {
-        const FingerFrames frames = fingerFrames(finger());
-        stop.gap = std::numeric_limits<double>::infinity();
-        for (std::size_t k = joint; k < finger().joints.size(); ++k) {
-            const Link& link = finger().joints[k].link;
-            const LinkGap g = linkGap(link, frames.joints[k], outline_);
-            if (g.gap.gap < stop.gap) {
-                stop.gap = g.gap.gap;
-                stop.nearest = {finger_, static_cast<int>(k), LinkPart::Pad, g.which};
-                if (g.which < 0) {
-                    stop.nearest.part = boxPartAt(link, rigidInverse(frames.joints[k]), g.gap.point);
-                }
-            }
+        const GapAt& g = gapAt(joint);
+        stop.gap = g.gap;
+        stop.nearest = {finger_, g.link, LinkPart::Pad, g.which};
+        if (g.link >= 0 && g.which < 0) {
+            stop.nearest.part =
+                boxPartAt(finger().joints[static_cast<std::size_t>(g.link)].link, rigidInverse(g.frame), g.point);
+        }
+        if (g.link < 0) {
+            stop.nearest = {};
         }
     }
 
     /// Exact least gap between the outline and the links from `joint` on, m.
-    double exactGap(std::size_t joint)
-    {
-        const FingerFrames frames = fingerFrames(finger());
+    double exactGap(std::size_t joint) { return gapAt(joint).gap; }
+
+    /// The least gap of the links from a joint on in one posture, where it is attained.
+    struct GapAt {
+        std::size_t joint = 0;
+        std::vector<double> q; ///< the finger's joint values it was found at
         double gap = std::numeric_limits<double>::infinity();
-        for (std::size_t k = joint; k < finger().joints.size(); ++k) {
-            gap = std::min(gap, linkGap(finger().joints[k].link, frames.joints[k], outline_).gap.gap);
+        int link = -1;
+        int which = -1;
+        Eigen::Vector2d point = Eigen::Vector2d::Zero();
+        Transform2 frame = Transform2::Identity();
+    };
+
+    /// The exact gap of the present posture; the last few are kept, so that the stop's gap costs
+    /// nothing when the refinement has just found it there.
+    const GapAt& gapAt(std::size_t joint)
+    {
+        std::vector<double> q;
+        q.reserve(finger().joints.size());
+        for (const Joint& jt : finger().joints) {
+            q.push_back(jt.initialValue);
         }
-        return gap;
+        for (const GapAt& g : recentGaps_) {
+            if (g.joint == joint && g.q == q) {
+                return g;
+            }
+        }
+        const FingerFrames frames = fingerFrames(finger());
+        GapAt found;
+        found.joint = joint;
+        found.q = std::move(q);
+        for (std::size_t k = joint; k < finger().joints.size(); ++k) {
+            const LinkGap g = linkGap(finger().joints[k].link, frames.joints[k], outline_);
+            if (g.gap.gap < found.gap) {
+                found.gap = g.gap.gap;
+                found.link = static_cast<int>(k);
+                found.which = g.which;
+                found.point = g.gap.point;
+                found.frame = frames.joints[k];
+            }
+        }
+        recentGaps_[nextGap_] = std::move(found);
+        const std::size_t at = nextGap_;
+        nextGap_ = (nextGap_ + 1) % recentGaps_.size();
+        return recentGaps_[at];
     }
 
     /// The frame of a shape's carrier in the present posture.
@@ -612,6 +646,8 @@ private:
     const CloseHandOptions& options_;
     CloseHandResult& result_;
     std::vector<LinkShape> shapes_;
+    std::array<GapAt, 4> recentGaps_{};
+    std::size_t nextGap_ = 0;
 };
 
 double totalForce(const Grasp& grasp, int& count)
