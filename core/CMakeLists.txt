@@ -16,6 +16,7 @@ add_library(prehensile-core STATIC
   collision/CollisionBodies.cpp
   collision/LayoutCheck.cpp
   collision/CloseHand.cpp
+  collision/CloseHandExplain.cpp
   collision/LayoutFindingFormat.cpp
   equilibrium/ContactWrenches.cpp
   equilibrium/LeastDistance.cpp
@@ -53,6 +54,7 @@ add_library(prehensile-core STATIC
   io/JsonDocument.cpp
   io/JsonReader.cpp
   io/AnalysisJson.cpp
+  io/CloseHandJson.cpp
   io/FullMarginJson.cpp
   io/HintsJson.cpp
   io/SafeWrite.cpp

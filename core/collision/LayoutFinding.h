@@ -19,8 +19,9 @@ enum class FindingKind {
     CurvatureSum,          ///< kappa_o + kappa_f <= 0 at a contact
     CurvatureMismatch,     ///< a hand-set kappa_o differs from the outline's curvature there
     ChecksSkipped,         ///< checks that could not run: no outline (info), a layout too large (warning)
-    BeyondLinkEnds         ///< a profile segment or a pinned contact's pad lies past its link's ends, or a
+    BeyondLinkEnds,        ///< a profile segment or a pinned contact's pad lies past its link's ends, or a
                            ///< link of length 0 carries a contact or a segment
+    JointOutsideLimits     ///< a joint's q0 lies below its q_min or above its q_max
 };
 
 /// A part of the layout a finding is about.
@@ -44,6 +45,8 @@ struct LayoutFinding {
     Eigen::Vector2d place = Eigen::Vector2d::Zero();
     double value = 0.0;
     std::string message;
+    /// The unit of `value` when the kind alone does not say it (a joint limit: rad or m).
+    const char* unit = nullptr;
 };
 
 /// Tolerances of the layout checks (docs/layout-checks.md).

@@ -152,9 +152,10 @@ Json migrate5To6(Json document, int original)
 }
 
 /// Version 7 adds link profiles: the optional per-joint keys `profile` and `surface` and the
-/// per-contact keys `on`, `segment` and `s` (where a contact lies). A version 6 document has none:
-/// its contacts' pads become profile segments, a step the reader takes on the model
-/// (padsToProfile), where that rule lives. One that has any of the keys is refused.
+/// per-contact keys `on`, `segment` and `s` (where a contact lies), and the optional per-joint
+/// limits `q_min` and `q_max`. A version 6 document has none: its contacts' pads become profile
+/// segments, a step the reader takes on the model (padsToProfile), where that rule lives, and every
+/// joint is free as before. One that has any of the keys is refused.
 Json migrate6To7(Json document, int original)
 {
     refuseContactKeys(document, {"on", "segment", "s"}, original, 7);
@@ -169,7 +170,7 @@ Json migrate6To7(Json document, int original)
         }
         for (std::size_t j = 0; j < finger["joints"].size(); ++j) {
             const Json& joint = finger["joints"][j];
-            for (const char* key : {"profile", "surface"}) {
+            for (const char* key : {"profile", "surface", "q_min", "q_max"}) {
                 if (joint.is_object() && joint.contains(key)) {
                     throw FieldError(jointPath(static_cast<int>(f), static_cast<int>(j)) + "." + key,
                                      notInVersion(original, key, 7));

@@ -49,6 +49,8 @@ TEST(ProjectMigration, ANewerKeyNamesTheFilesOwnVersion)
          "has no contact_model (it came with version 5)"},
         {"", R"(, "on": "face", "s": 0)", "", 7, "fingers[0].joints[0].contacts[0].on",
          "has no on (it came with version 7)"},
+        {R"(, "q_min": -1)", "", "", 7, "fingers[0].joints[0].q_min", "has no q_min (it came with version 7)"},
+        {R"(, "q_max": 1)", "", "", 7, "fingers[0].joints[0].q_max", "has no q_max (it came with version 7)"},
     };
     for (const NewerKey& key : keys) {
         for (int version = 1; version < key.since; ++version) {
