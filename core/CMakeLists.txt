@@ -23,6 +23,7 @@ add_library(prehensile-core STATIC
   model/PartPath.cpp
   model/Validation.cpp
   model/Polygon.cpp
+  model/Palm.cpp
   mechanics/ContactJacobian.cpp
   mechanics/Analyze.cpp
   mechanics/SymmetricEigen3.cpp
@@ -54,6 +55,8 @@ add_library(prehensile-core STATIC
   design/DesignPoint.cpp
   design/Optimise.cpp
   design/Evaluate.cpp
+  design/HandTemplate.cpp
+  design/HandTemplateSearch.cpp
   io/DesignJson.cpp
 )
 add_library(Prehensile::core ALIAS prehensile-core)

@@ -129,7 +129,7 @@ std::vector<Body> layoutBodies(const Grasp& grasp, const BoxUnits& units)
         const Finger& finger = grasp.fingers[i];
         const FingerFrames frames = fingerFrames(finger);
         const int fi = static_cast<int>(i);
-        if (!finger.joints.empty() && finger.joints.front().link.thickness > 0.0) {
+        if (!grasp.palm && !finger.joints.empty() && finger.joints.front().link.thickness > 0.0) {
             Body palm;
             palm.part = {LayoutPart::Kind::Palm, fi, -1, -1};
             palm.disc = true;
@@ -173,7 +173,79 @@ std::vector<Body> layoutBodies(const Grasp& grasp, const BoxUnits& units)
             }
         }
     }
+    if (grasp.palm) {
+        for (Body& b : palmBodies(*grasp.palm, units)) {
+            bodies.push_back(b);
+        }
+    }
     return bodies;
+}
+
+std::vector<Body> palmBodies(const Palm& palm, const BoxUnits& units)
+{
+    std::vector<Body> bodies;
+    const std::size_t n = palm.points.size();
+    const double h = 0.5 * palm.thickness;
+    const LayoutPart part{LayoutPart::Kind::Palm, -1, -1, -1};
+    for (const Eigen::Vector2d& p : palm.points) {
+        Body disc;
+        disc.part = part;
+        disc.disc = true;
+        disc.circle.m_p = units.toBox(p);
+        disc.circle.m_radius = static_cast<float>(h * BoxUnits::perMetre);
+        disc.bounds = circleBounds(disc.circle);
+        bodies.push_back(disc);
+    }
+    const std::size_t segments = palm.closed && n > 2 ? n : (n > 0 ? n - 1 : 0);
+    for (std::size_t k = 0; k < segments; ++k) {
+        const Eigen::Vector2d a = palm.points[k];
+        const Eigen::Vector2d b = palm.points[(k + 1) % n];
+        const Eigen::Vector2d along = b - a;
+        if (!(along.norm() > 0.0)) {
+            continue;
+        }
+        const Eigen::Vector2d across = Eigen::Vector2d(-along.y(), along.x()).normalized() * h;
+        Body box;
+        box.part = part;
+        if (setPolygon(box.polygon, {units.toBox(a - across), units.toBox(b - across), units.toBox(b + across),
+                                     units.toBox(a + across)})) {
+            box.bounds = polygonBounds(box.polygon);
+            bodies.push_back(box);
+        }
+    }
+    return bodies;
+}
+
+double mountLength(const Palm& palm, const Link& firstLink)
+{
+    return palm.thickness + firstLink.thickness;
+}
+
+std::optional<Body> firstLinkPastMount(const Grasp& grasp, int finger, const BoxUnits& units)
+{
+    const Finger& f = grasp.fingers[static_cast<std::size_t>(finger)];
+    if (!grasp.palm || f.joints.empty()) {
+        return std::nullopt;
+    }
+    const Link& link = f.joints.front().link;
+    const double from = mountLength(*grasp.palm, link);
+    if (!(link.length > from) || !(link.thickness > 0.0)) {
+        return std::nullopt;
+    }
+    const Transform2 frame = fingerFrames(f).joints.front();
+    const double h = 0.5 * link.thickness;
+    const Eigen::Vector2d corners[4] = {{from, -h}, {link.length, -h}, {link.length, h}, {from, h}};
+    std::vector<b2Vec2> v;
+    for (const Eigen::Vector2d& c : corners) {
+        v.push_back(units.toBox(frame.topLeftCorner<2, 2>() * c + frame.topRightCorner<2, 1>()));
+    }
+    Body body;
+    body.part = {LayoutPart::Kind::Link, finger, 0, -1};
+    if (!setPolygon(body.polygon, v)) {
+        return std::nullopt;
+    }
+    body.bounds = polygonBounds(body.polygon);
+    return body;
 }
 
 ObjectBody objectBody(const ObjectOutline& outline, double chordTolerance, const BoxUnits& units)

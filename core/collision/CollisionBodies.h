@@ -58,9 +58,23 @@ struct Overlap {
 inline constexpr int padPolygonSegments = 5;
 
 /// Links as boxes (length x thickness about the axis; none for a zero length or thickness) with
-/// the pads of their contacts (PadSurface, each piece a body of the link), and a palm disc at each
-/// finger base whose first link has a thickness (radius half of it).
+/// the pads of their contacts (PadSurface, each piece a body of the link), and the palm: the
+/// grasp's plate when it has one (palmBodies), else a palm disc at each finger base whose first
+/// link has a thickness (radius half of it).
 std::vector<Body> layoutBodies(const Grasp& grasp, const BoxUnits& units);
+
+/// The palm plate as bodies of part Palm (finger -1): a box along each segment of its mid-line and
+/// a disc at each point, the thickness across: together every point within half the thickness of
+/// the mid-line.
+std::vector<Body> palmBodies(const Palm& palm, const BoxUnits& units);
+
+/// The first link's mount: the part of link 0 within this distance of its joint along the link
+/// sits in the palm by design (the palm's thickness and the link's together), m.
+double mountLength(const Palm& palm, const Link& firstLink);
+
+/// Link 0 of a finger past its mount (the box from mountLength to its end), or nothing when the
+/// link ends within it: the part that must stay out of the palm.
+std::optional<Body> firstLinkPastMount(const Grasp& grasp, int finger, const BoxUnits& units);
 
 /// Most vertices of the object's polygon; a finer tessellation is coarsened to fit.
 inline constexpr std::size_t maxObjectVertices = 512;

@@ -49,12 +49,21 @@ bool adjacent(const LayoutPart& a, const LayoutPart& b)
     if (a.kind == LayoutPart::Kind::Palm && b.kind == LayoutPart::Kind::Palm) {
         return true;
     }
+    // The palm plate and a first link meet at its mount: checked past the mount only
+    // (collision::firstLinkPastMount).
+    if ((a.kind == LayoutPart::Kind::Palm && a.finger < 0 && b.kind == LayoutPart::Kind::Link && b.joint == 0) ||
+        (b.kind == LayoutPart::Kind::Palm && b.finger < 0 && a.kind == LayoutPart::Kind::Link && a.joint == 0)) {
+        return true;
+    }
     return a.finger == b.finger && std::abs(a.joint - b.joint) <= 1;
 }
 
 std::string bodyName(const LayoutPart& p)
 {
-    return p.kind == LayoutPart::Kind::Palm ? "palm at " + partPath(p) + ".base" : partPath(p);
+    if (p.kind == LayoutPart::Kind::Palm) {
+        return p.finger < 0 ? std::string("palm") : "palm at " + partPath(p) + ".base";
+    }
+    return partPath(p);
 }
 
 /// A link is its box and its pads, several bodies of one part: one finding per pair of parts,
@@ -70,6 +79,52 @@ void keepDeepest(std::vector<LayoutFinding>& out, LayoutFinding finding)
         }
     }
     out.push_back(std::move(finding));
+}
+
+/// With a palm plate: each first link past its mount stays out of the plate, and each finger
+/// base sits on it.
+void checkMounts(const Grasp& grasp, const std::vector<Body>& bodies, const BoxUnits& units,
+                 const LayoutCheckOptions& options, std::vector<LayoutFinding>& out)
+{
+    const Palm& palm = *grasp.palm;
+    for (std::size_t f = 0; f < grasp.fingers.size(); ++f) {
+        const int fi = static_cast<int>(f);
+        const Finger& finger = grasp.fingers[f];
+        if (finger.joints.empty()) {
+            continue;
+        }
+        if (const std::optional<Body> past = collision::firstLinkPastMount(grasp, fi, units)) {
+            for (const Body& body : bodies) {
+                if (body.part.kind != LayoutPart::Kind::Palm) {
+                    continue;
+                }
+                const auto o = collision::overlap(*past, body, units);
+                if (o && o->depth > options.linkOverlapTolerance) {
+                    keepDeepest(out, {FindingSeverity::Error,
+                                      FindingKind::LinkLinkOverlap,
+                                      {past->part, body.part},
+                                      o->place,
+                                      o->depth,
+                                      partPath(past->part) + " and palm: overlap by " + mm(o->depth) +
+                                          " past the link's mount (its first " +
+                                          mm(collision::mountLength(palm, finger.joints.front().link)) +
+                                          "; tolerance " + mm(options.linkOverlapTolerance) + ")"});
+                }
+            }
+        }
+        const Eigen::Vector2d base(finger.base.x, finger.base.y);
+        const double off = distanceToPalm(palm, base);
+        if (off > PalmLimits::mountTolerance) {
+            const std::string name = finger.name.empty() ? fingerPath(fi) : fingerPath(fi) + " (" + finger.name + ")";
+            out.push_back({FindingSeverity::Warning,
+                           FindingKind::BaseOffPalm,
+                           {{LayoutPart::Kind::Palm, fi, -1, -1}, {LayoutPart::Kind::Palm, -1, -1, -1}},
+                           base,
+                           off,
+                           name + ": its base is " + mm(off) + " off the palm (tolerance " +
+                               mm(PalmLimits::mountTolerance) + ")"});
+        }
+    }
 }
 
 void checkBodies(const Grasp& grasp, const ObjectOutline& outline, const LayoutCheckOptions& options,
@@ -109,6 +164,9 @@ void checkBodies(const Grasp& grasp, const ObjectOutline& outline, const LayoutC
                                       mm(o->depth) + " (tolerance " + mm(options.linkOverlapTolerance) + ")"});
             }
         }
+    }
+    if (grasp.palm) {
+        checkMounts(grasp, bodies, units, options, out);
     }
 }
 
@@ -207,6 +265,11 @@ double layoutExtentBound(const Grasp& grasp)
                      (j.type == JointType::Prismatic ? std::abs(j.initialValue) : 0.0);
         }
         extent = std::max(extent, reach);
+    }
+    if (grasp.palm) {
+        for (const Eigen::Vector2d& p : grasp.palm->points) {
+            extent = std::max(extent, std::abs(p.x()) + std::abs(p.y()) + std::abs(grasp.palm->thickness));
+        }
     }
     return extent;
 }
@@ -313,6 +376,8 @@ const char* findingKindName(FindingKind kind)
         return "curvature-sum";
     case FindingKind::CurvatureMismatch:
         return "curvature-mismatch";
+    case FindingKind::BaseOffPalm:
+        return "base-off-palm";
     case FindingKind::ChecksSkipped:
         return "checks-skipped";
     }
@@ -340,7 +405,7 @@ std::string partPath(const LayoutPart& part)
     case LayoutPart::Kind::Object:
         return "object";
     case LayoutPart::Kind::Palm:
-        return fingerPath(part.finger);
+        return part.finger < 0 ? std::string("palm") : fingerPath(part.finger);
     case LayoutPart::Kind::Link:
         return jointPath(part.finger, part.joint);
     case LayoutPart::Kind::Contact:

@@ -18,6 +18,7 @@ enum class FindingKind {
     NormalMismatch,        ///< a finger normal is not opposite the outline normal
     CurvatureSum,          ///< kappa_o + kappa_f <= 0 at a contact
     CurvatureMismatch,     ///< a hand-set kappa_o differs from the outline's curvature there
+    BaseOffPalm,           ///< a finger's base is off the palm plate (a warning)
     ChecksSkipped          ///< checks that could not run: no outline (info), a layout too large (warning)
 };
 
@@ -25,7 +26,7 @@ enum class FindingKind {
 struct LayoutPart {
     enum class Kind { Object, Palm, Link, Contact };
     Kind kind = Kind::Object;
-    int finger = -1;  ///< Palm, Link, Contact
+    int finger = -1;  ///< Palm (-1: the grasp's palm plate), Link, Contact
     int joint = -1;   ///< Link; Contact (-1: a base / palm contact)
     int contact = -1; ///< Contact
 
@@ -62,8 +63,10 @@ struct LayoutCheckOptions {
 inline constexpr double maxCheckedLayoutExtent = 100.0;
 
 /// Every layout problem of the grasp in its drawn configuration: errors first, then warnings, then
-/// information. Links are boxes of length x thickness about their axis; the palm is a disc at each
-/// finger base of the first link's thickness; the object is its outline.
+/// information. Links are boxes of length x thickness about their axis; the palm is the grasp's
+/// plate when it has one (a link's first mountLength may sit in it, and a finger base farther
+/// than PalmLimits::mountTolerance from it is a warning), else a disc at each finger base of the
+/// first link's thickness; the object is its outline.
 std::vector<LayoutFinding> checkLayout(const Grasp& grasp, const LayoutCheckOptions& options = {});
 
 bool hasErrors(const std::vector<LayoutFinding>& findings);

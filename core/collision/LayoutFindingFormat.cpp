@@ -28,6 +28,7 @@ const char* findingValueUnit(FindingKind kind)
     case FindingKind::LinkObjectPenetration:
     case FindingKind::LinkLinkOverlap:
     case FindingKind::ContactGap:
+    case FindingKind::BaseOffPalm:
         return "m";
     case FindingKind::NormalMismatch:
         return "rad";

@@ -229,10 +229,28 @@ Finger readFinger(const Json& value, const std::string& path)
     return f;
 }
 
+/// The optional top-level "palm" (version 7): {"points": [[x, y], ...], "closed": bool, "thickness": m}.
+/// The count is bounded before anything is read; the rest of the rules are validatePalm's.
+Palm readPalm(const Json& value)
+{
+    const ObjectReader palm(value, "palm", {"points", "closed", "thickness"});
+    Palm p;
+    const std::string path = palm.pathOf("points");
+    const Json& array = readArray(palm.required("points"), path, PalmLimits::maxPoints, "palm points");
+    p.points.reserve(array.size());
+    for (std::size_t i = 0; i < array.size(); ++i) {
+        p.points.push_back(readVertex(array[i], elementPath(path, i)));
+    }
+    p.closed = palm.boolean("closed", false);
+    p.thickness = readPositive(palm, "thickness");
+    return p;
+}
+
 /// Reads a document of the current version.
 Grasp readGrasp(const Json& document)
 {
-    const ObjectReader root(document, "", {"format", "version", "name", "description", "object", "gravity", "fingers"});
+    const ObjectReader root(document, "",
+                            {"format", "version", "name", "description", "object", "gravity", "fingers", "palm"});
     Grasp g;
     g.name = readText(root, "name", maxNameBytes);
     g.description = readText(root, "description", maxDescriptionBytes);
@@ -259,6 +277,9 @@ Grasp readGrasp(const Json& document)
     g.fingers.reserve(fingers.size());
     for (std::size_t i = 0; i < fingers.size(); ++i) {
         g.fingers.push_back(readFinger(fingers[i], elementPath("fingers", i)));
+    }
+    if (const Json* palm = root.optional("palm")) {
+        g.palm = readPalm(*palm);
     }
     return g;
 }

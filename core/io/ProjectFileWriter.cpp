@@ -154,6 +154,14 @@ std::string serializeProject(const Grasp& grasp)
     for (const Finger& finger : grasp.fingers) {
         root["fingers"].push_back(fingerJson(finger));
     }
+    // The palm (version 7) only when there is one: a file without it reads as before.
+    if (grasp.palm) {
+        Json points = Json::array();
+        for (const Eigen::Vector2d& p : grasp.palm->points) {
+            points.push_back({p.x(), p.y()});
+        }
+        root["palm"] = {{"points", points}, {"closed", grasp.palm->closed}, {"thickness", grasp.palm->thickness}};
+    }
     // dump writes the shortest digits that read back to the same double. Invalid UTF-8 in a
     // name is replaced rather than thrown: saving must not fail on a label.
     return root.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";

@@ -151,9 +151,19 @@ Json migrate5To6(Json document, int original)
     return document;
 }
 
+/// Version 7 adds the optional top-level `palm`; a version 6 document has none, so its layout is
+/// checked with a disc at each finger base as before. One that has it is refused.
+Json migrate6To7(Json document, int original)
+{
+    if (document.is_object() && document.contains("palm")) {
+        throw FieldError("palm", notInVersion(original, "palm", 7));
+    }
+    return document;
+}
+
 /// migrations[k] lifts version oldestProjectFormatVersion + k to the next one.
 constexpr std::array<Migration, projectFormatVersion - oldestProjectFormatVersion> migrations{
-    migrate1To2, migrate2To3, migrate3To4, migrate4To5, migrate5To6};
+    migrate1To2, migrate2To3, migrate3To4, migrate4To5, migrate5To6, migrate6To7};
 
 std::string unsupportedVersion(const std::string& version)
 {

@@ -2,11 +2,13 @@
 
 #include "model/Finger.h"
 #include "model/ObjectShape.h"
+#include "model/Palm.h"
 #include "model/Pose2.h"
 
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +50,9 @@ struct Grasp {
     ObjectShape objectShape;
     ObjectLoad load;
     std::vector<Finger> fingers;
+    /// The plate the fingers mount on (file format version 7); none: the editor draws a plate
+    /// joining the bases, and the layout checks put a disc at each base.
+    std::optional<Palm> palm;
 
     friend bool operator==(const Grasp&, const Grasp&) = default;
 };

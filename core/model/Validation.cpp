@@ -397,6 +397,39 @@ std::vector<GraspProblem> validateObjectShape(const ObjectShape& shape)
     return out;
 }
 
+std::vector<GraspProblem> validatePalm(const Palm& palm)
+{
+    std::vector<GraspProblem> out;
+    const std::string p = "palm";
+    if (!(palm.thickness > 0.0) || !std::isfinite(palm.thickness)) {
+        add(out, ProblemKind::InvalidValue, p + ".thickness",
+            "expected a positive number (the plate's thickness, m), got " + formatNumber(palm.thickness));
+    }
+    const std::size_t n = palm.points.size();
+    const std::size_t fewest = palm.closed ? 3 : 2;
+    if (n < fewest || n > PalmLimits::maxPoints) {
+        add(out, ProblemKind::InvalidValue, p + ".points",
+            std::string(palm.closed ? "a closed" : "an open") + " palm needs " + std::to_string(fewest) + " to " +
+                std::to_string(PalmLimits::maxPoints) + " points, got " + std::to_string(n));
+        return out;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!palm.points[i].allFinite()) {
+            add(out, ProblemKind::InvalidValue, p + ".points[" + std::to_string(i) + "]", "expected finite numbers");
+            return out;
+        }
+    }
+    const std::size_t segments = palm.closed ? n : n - 1;
+    for (std::size_t k = 0; k < segments; ++k) {
+        if (palm.points[k] == palm.points[(k + 1) % n]) {
+            add(out, ProblemKind::InvalidValue, p + ".points[" + std::to_string((k + 1) % n) + "]",
+                "the same point as points[" + std::to_string(k) + "]: a palm segment needs a length");
+            return out;
+        }
+    }
+    return out;
+}
+
 std::vector<GraspProblem> validateTexts(const Grasp& g)
 {
     std::vector<GraspProblem> out;
@@ -461,6 +494,9 @@ std::vector<GraspProblem> validateGrasp(const Grasp& g)
     }
     if (!(g.load == ObjectLoad{})) {
         append(validateLoad(g.load));
+    }
+    if (g.palm) {
+        append(validatePalm(*g.palm));
     }
     if (g.fingers.empty()) {
         add(out, ProblemKind::InvalidValue, "fingers", "a grasp needs at least one finger");

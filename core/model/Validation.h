@@ -36,6 +36,10 @@ std::vector<GraspProblem> validateJoint(const Joint& joint, const std::string& p
 /// rules, so what an editor accepts always saves to a file that loads.
 std::vector<GraspProblem> validateObjectShape(const ObjectShape& shape);
 
+/// Problems of the palm (palm.thickness > 0; palm.points 2 to PalmLimits::maxPoints finite points,
+/// 3 for a closed palm, no two consecutive ones the same).
+std::vector<GraspProblem> validatePalm(const Palm& palm);
+
 /// The ranges the loads are accepted in: far beyond any hand, short of where squares overflow.
 struct LoadLimits {
     static constexpr double maxMass = 1e6;     ///< kg

@@ -24,7 +24,8 @@ GraspRef refOf(const LayoutPart& part)
     case LayoutPart::Kind::Object:
         return GraspRef::object();
     case LayoutPart::Kind::Palm:
-        return GraspRef::fingerRef(part.finger);
+        // The grasp's palm plate (finger -1) is no part the editor selects.
+        return part.finger < 0 ? GraspRef{} : GraspRef::fingerRef(part.finger);
     case LayoutPart::Kind::Link:
         return GraspRef::jointRef(part.finger, part.joint);
     case LayoutPart::Kind::Contact:
@@ -48,6 +49,8 @@ QString kindTitle(FindingKind k)
         return QObject::tr("κ_o + κ_f ≤ 0");
     case FindingKind::CurvatureMismatch:
         return QObject::tr("κ_o differs from outline");
+    case FindingKind::BaseOffPalm:
+        return QObject::tr("Base off palm");
     case FindingKind::ChecksSkipped:
         return QObject::tr("Checks skipped");
     }
