@@ -7,6 +7,7 @@ add_executable(prehensile-cli
   cli/CheckCommand.cpp
   cli/BalanceCommand.cpp
   cli/CloseCommand.cpp
+  cli/NewCommand.cpp
   cli/SweepCommand.cpp
   cli/MapCommand.cpp
   cli/OptimiseCommand.cpp

@@ -1,0 +1,168 @@
+// Close Hand on 500 random hand/object pairs built from the hand templates (issue 32): random
+// finger counts, phalanges, link lengths and thicknesses, object kinds, sizes, offsets and turns,
+// each hand opened by a random angle, its bases placed so that the first link can reach.
+#include "collision/CloseHand.h"
+#include "collision/LayoutFinding.h"
+#include "collision/LayoutFindingFormat.h"
+#include "design/HandTemplate.h"
+#include "geometry/Kinematics.h"
+#include "geometry/LinkSurface.h"
+#include "geometry/ObjectOutline.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+
+using namespace prehensile;
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+struct Pair {
+    HandTemplateSpec spec;
+    TemplatePlacement placement;
+    Grasp open;
+};
+
+Pair randomPair(std::mt19937& rng)
+{
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const auto in = [&](double lo, double hi) { return lo + (hi - lo) * u(rng); };
+    Pair p;
+    HandTemplateSpec& s = p.spec;
+    s.fingers = 2 + static_cast<int>(u(rng) * 4.0);   // 2 to 5
+    s.phalanges = 1 + static_cast<int>(u(rng) * 3.0); // 1 to 3
+    double size = 0.0;
+    switch (static_cast<int>(u(rng) * 4.0)) {
+    case 0:
+        s.object = {TemplateObjectKind::Disc, in(0.015, 0.040), 0.0};
+        size = s.object.a;
+        break;
+    case 1: {
+        const double a = in(0.015, 0.040);
+        s.object = {TemplateObjectKind::Ellipse, a, a * in(0.5, 1.0)};
+        size = a;
+        break;
+    }
+    case 2: {
+        const double r = in(0.010, 0.025);
+        s.object = {TemplateObjectKind::Stadium, r, in(0.010, 0.040)};
+        size = r + 0.5 * s.object.b;
+        break;
+    }
+    default: {
+        const double side = in(0.030, 0.060);
+        s.object = {TemplateObjectKind::RoundedSquare, side, side * in(0.05, 0.3)};
+        size = 0.5 * side * std::numbers::sqrt2;
+        break;
+    }
+    }
+    s.linkThickness = in(0.004, 0.010);
+    // Phalanges shorter towards the tip, as a hand's are.
+    s.linkLengths.push_back(size * in(0.6, 1.0));
+    for (int k = 1; k < s.phalanges; ++k) {
+        s.linkLengths.push_back(s.linkLengths.back() * in(0.6, 0.9));
+    }
+    // The first link's side reaches the object's bounding disc at this fraction of its length
+    // (past 1 a later link touches first).
+    const double reach = in(0.7, 1.4);
+    p.placement.curl = in(10.0, 30.0) * pi / 180.0;
+    p.placement.baseDistance = std::hypot(reach * s.linkLengths[0], size + 0.5 * s.linkThickness);
+    p.placement.opening = in(5.0, 40.0) * pi / 180.0;
+    p.placement.objectRotation = in(0.0, 2.0 * pi);
+    p.open = buildOpenHand(s, p.placement);
+    // An offset of the object, up to 3 mm, within what the links still reach.
+    p.open.objectPose.x = in(-0.003, 0.003);
+    p.open.objectPose.y = in(-0.003, 0.003);
+    return p;
+}
+
+/// A finger can reach when its first link, turned about its base, sweeps over the object: the
+/// object comes nearer its base than the link is long.
+bool canReach(const Grasp& g, std::size_t finger, const ObjectOutline& outline)
+{
+    const Finger& f = g.fingers[finger];
+    const Eigen::Vector2d base(f.base.x, f.base.y);
+    return outline.signedDistance(base) < f.joints.front().link.length;
+}
+
+bool touches(const Grasp& g, std::size_t finger, const ObjectOutline& outline, double tolerance)
+{
+    const Finger& f = g.fingers[finger];
+    const FingerFrames frames = fingerFrames(f);
+    for (std::size_t j = 0; j < f.joints.size(); ++j) {
+        if (std::abs(linkGap(f.joints[j].link, frames.joints[j], outline).gap.gap) <= tolerance) {
+            return true;
+        }
+    }
+    return false;
+}
+
+/// A problem names a body: a finger, link or contact path, the palm or the object.
+bool namesABody(const std::string& problem)
+{
+    return problem.find("fingers[") != std::string::npos || problem.find("palm") != std::string::npos ||
+           problem.find("object") != std::string::npos;
+}
+
+} // namespace
+
+TEST(CloseHandRandom, FiveHundredHandObjectPairsTouchWhereTheyReachAndStayLayoutClean)
+{
+    std::mt19937 rng(20261222);
+    constexpr int pairs = 500;
+    int reaching = 0;
+    int touching = 0;
+    int clean = 0;
+    int closedWithoutProblems = 0;
+    int failures = 0;
+    int failuresNamingBodies = 0;
+    int jointsRecorded = 0;
+    int jointsExpected = 0;
+    const CloseHandOptions options;
+    for (int n = 0; n < pairs; ++n) {
+        const Pair p = randomPair(rng);
+        const CloseHandResult r = closeHand(p.open, options);
+        ASSERT_TRUE(r.grasp.has_value()) << "pair " << n << ": " << (r.problems.empty() ? "" : r.problems.front());
+        const ObjectOutline outline(p.open);
+        for (std::size_t f = 0; f < p.open.fingers.size(); ++f) {
+            if (canReach(p.open, f, outline)) {
+                ++reaching;
+                const bool t = touches(*r.grasp, f, outline, options.touchTolerance);
+                touching += t ? 1 : 0;
+                EXPECT_TRUE(t) << "pair " << n << ", fingers[" << f << "] can reach but does not touch";
+            }
+            jointsExpected += static_cast<int>(p.open.fingers[f].joints.size());
+        }
+        jointsRecorded += static_cast<int>(r.joints.size());
+        const std::vector<LayoutFinding> findings = checkLayout(*r.grasp);
+        if (!hasErrors(findings)) {
+            ++clean;
+        }
+        if (r.problems.empty()) {
+            ++closedWithoutProblems;
+        } else {
+            ++failures;
+            bool all = true;
+            for (const std::string& problem : r.problems) {
+                all = all && namesABody(problem);
+                EXPECT_TRUE(namesABody(problem)) << "pair " << n << ": " << problem;
+            }
+            failuresNamingBodies += all ? 1 : 0;
+        }
+    }
+    std::printf("close hand on %d random pairs: %d of %d reaching fingers touch; %d layout-clean; %d closed "
+                "without a problem; %d with problems, %d of them naming the bodies; %d of %d joints reported\n",
+                pairs, touching, reaching, clean, closedWithoutProblems, failures, failuresNamingBodies, jointsRecorded,
+                jointsExpected);
+    EXPECT_EQ(touching, reaching);
+    EXPECT_GE(clean, pairs * 99 / 100);
+    EXPECT_EQ(failuresNamingBodies, failures);
+    // Every joint of a finger that closed is reported; a collision stops a finger's later joints.
+    EXPECT_GE(jointsRecorded, pairs); // at least one joint a pair
+    EXPECT_GE(reaching, pairs * 2);   // the generator makes reachable hands: 2 fingers or more each
+}
