@@ -85,6 +85,8 @@ add_library(prehensile-widgets STATIC
   window/AppTheme.cpp
   window/DialogFocus.cpp
   window/FileController.cpp
+  window/NewHandDialog.cpp
+  window/NewHandPreview.cpp
   window/EditController.cpp
   window/MainWindow.cpp
   window/ScreenFit.cpp
@@ -105,6 +107,8 @@ add_library(prehensile-widgets STATIC
   panels/ParameterPathBox.h
   window/DialogFocus.h
   window/FileController.h
+  window/NewHandDialog.h
+  window/NewHandPreview.h
   window/EditController.h
   window/MainWindow.h
   window/ScreenFit.h

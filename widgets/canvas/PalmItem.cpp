@@ -50,10 +50,39 @@ QPolygonF convexHull(std::vector<QPointF> points)
     return QPolygonF(QList<QPointF>(hull.begin(), hull.end()));
 }
 
+/// The grasp's palm plate in mm: its mid-line stroked by its thickness with round joins and caps,
+/// exactly the plate the layout checks see (every point within half the thickness of the
+/// mid-line). A closed palm is a frame: its inside stays open.
+QPainterPath platePath(const Palm& palm)
+{
+    QPolygonF line;
+    for (const Eigen::Vector2d& p : palm.points) {
+        const QPointF q(1000.0 * p.x(), 1000.0 * p.y());
+        if (!(std::abs(q.x()) <= maxPlateMm && std::abs(q.y()) <= maxPlateMm)) {
+            return {};
+        }
+        line << q;
+    }
+    QPainterPath mid;
+    mid.addPolygon(line);
+    if (palm.closed) {
+        mid.closeSubpath();
+    }
+    QPainterPathStroker stroker;
+    stroker.setWidth(1000.0 * palm.thickness);
+    stroker.setCapStyle(Qt::RoundCap);
+    stroker.setJoinStyle(Qt::RoundJoin);
+    return stroker.createStroke(mid).simplified();
+}
+
 } // namespace
 
 void PalmItem::syncWithModel(const Grasp& grasp)
 {
+    if (grasp.palm) {
+        hull_ = platePath(*grasp.palm);
+        return;
+    }
     std::vector<QPointF> bases;
     double thickest = 0.0;
     for (const Finger& f : grasp.fingers) {

@@ -9,7 +9,8 @@ class QPainter;
 
 namespace prehensile::widgets {
 
-/// The palm (a plate joining the finger bases) and the grasp base frame at the origin.
+/// The palm and the grasp base frame at the origin: the grasp's palm plate when it has one (file
+/// format version 7), else a plate joining the finger bases.
 class PalmItem {
 public:
     void syncWithModel(const Grasp& grasp);

@@ -20,9 +20,9 @@ struct ActionSpec {
     std::set<std::string> keys; ///< allowed besides "do" and "comment"
 };
 
-const std::array<ActionSpec, 21>& actions()
+const std::array<ActionSpec, 22>& actions()
 {
-    static const std::array<ActionSpec, 21> specs{{
+    static const std::array<ActionSpec, 22> specs{{
         {"drag", ScriptAction::Drag, {"target", "by_mm", "to_mm", "moves", "shift"}},
         {"set", ScriptAction::Set, {"parameter", "value", "expect_refused"}},
         {"select", ScriptAction::Select, {"target"}},
@@ -34,6 +34,10 @@ const std::array<ActionSpec, 21>& actions()
         {"close", ScriptAction::Close, {"squeeze"}},
         {"keep_closed", ScriptAction::KeepClosed, {"on"}},
         {"new", ScriptAction::New, {}},
+        {"new_hand",
+         ScriptAction::NewHand,
+         {"template", "fingers", "phalanges", "link_lengths", "thickness", "palm_width", "object", "contact_model",
+          "friction", "squeeze"}},
         {"add_finger", ScriptAction::AddFinger, {"target"}},
         {"delete", ScriptAction::Delete, {"target"}},
         {"save", ScriptAction::Save, {"file"}},
@@ -140,15 +144,82 @@ std::string fileName(const json& v, const std::string& where)
     return f;
 }
 
+/// The fields of a new_hand step, as prehensile-cli new takes them (sizes in m).
+HandTemplateSpec handSpec(const json& j, const std::string& where)
+{
+    HandTemplateSpec spec;
+    auto field = [&where](const char* key) { return where + "." + key; };
+    if (j.contains("template")) {
+        const std::optional<HandTemplateKind> kind = handTemplateFromName(text(j.at("template"), field("template")));
+        if (!kind) {
+            fail(field("template"), "expected \"fingers\" or \"parallel-gripper\", got " + shown(j.at("template")));
+        }
+        spec.hand = *kind;
+    }
+    if (j.contains("fingers")) {
+        spec.fingers = count(j.at("fingers"), field("fingers"), 2, maxTemplateFingers);
+    }
+    if (j.contains("phalanges")) {
+        spec.phalanges = count(j.at("phalanges"), field("phalanges"), 1, 10);
+    }
+    if (j.contains("link_lengths")) {
+        const json& v = j.at("link_lengths");
+        if (!v.is_array() || v.empty()) {
+            fail(field("link_lengths"), "expected an array of lengths in m, got " + shown(v));
+        }
+        for (std::size_t k = 0; k < v.size(); ++k) {
+            spec.linkLengths.push_back(number(v[k], field("link_lengths") + "[" + std::to_string(k) + "]"));
+        }
+    }
+    if (j.contains("thickness")) {
+        spec.linkThickness = number(j.at("thickness"), field("thickness"));
+    }
+    if (j.contains("palm_width")) {
+        spec.palmWidth = number(j.at("palm_width"), field("palm_width"));
+    }
+    if (!j.contains("object")) {
+        fail(field("object"), "missing (the object: \"disc:R\", \"ellipse:A,B\", \"stadium:R,L\" or "
+                              "\"rounded-square:S,R\", sizes in m)");
+    }
+    std::string error;
+    const std::optional<TemplateObject> object = parseTemplateObject(text(j.at("object"), field("object")), error);
+    if (!object) {
+        fail(field("object"), error);
+    }
+    spec.object = *object;
+    if (j.contains("contact_model")) {
+        const std::string model = text(j.at("contact_model"), field("contact_model"));
+        if (model == "rolling") {
+            spec.contactModel = ContactModel::Rolling;
+        } else if (model == "sticking") {
+            spec.contactModel = ContactModel::Sticking;
+        } else if (model != "sliding") {
+            fail(field("contact_model"),
+                 "expected \"sliding\", \"rolling\" or \"sticking\", got " + shown(j.at("contact_model")));
+        }
+    }
+    if (j.contains("friction")) {
+        spec.friction = number(j.at("friction"), field("friction"));
+    }
+    if (j.contains("squeeze")) {
+        spec.squeeze = number(j.at("squeeze"), field("squeeze"));
+    }
+    if (const std::vector<std::string> problems = validateHandTemplate(spec); !problems.empty()) {
+        fail(where, problems.front());
+    }
+    return spec;
+}
+
 ScriptStep parseStep(const json& j, const std::string& where)
 {
     if (!j.is_object()) {
         fail(where, "expected an object such as {\"do\": \"undo\"}, got " + shown(j));
     }
     if (!j.contains("do")) {
-        fail(where + ".do", "missing (what the step does: new, drag, set, select, add_finger, delete, undo, redo, "
-                            "balance, close, keep_closed, scale_squeeze, "
-                            "snap, save, screenshot, write_analysis, expect, wait, autosave, map, optimise)");
+        fail(where + ".do",
+             "missing (what the step does: new, new_hand, drag, set, select, add_finger, delete, undo, redo, "
+             "balance, close, keep_closed, scale_squeeze, "
+             "snap, save, screenshot, write_analysis, expect, wait, autosave, map, optimise)");
     }
     const std::string name = text(j.at("do"), where + ".do");
     const auto spec =
@@ -253,6 +324,9 @@ ScriptStep parseStep(const json& j, const std::string& where)
         }
         break;
     case ScriptAction::New:
+        break;
+    case ScriptAction::NewHand:
+        s.hand = handSpec(j, where);
         break;
     case ScriptAction::AddFinger:
     case ScriptAction::Delete:

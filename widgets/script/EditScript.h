@@ -1,5 +1,7 @@
 #pragma once
 
+#include "design/HandTemplate.h"
+
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -20,6 +22,7 @@ enum class ScriptAction {
     Close,         ///< Close the hand onto the outline (closeHand), with an optional squeeze
     KeepClosed,    ///< Turn "Keep fingers on the object" on or off
     New,           ///< File > New: the closed two-finger grasp round a stadium
+    NewHand,       ///< File > New Hand: a hand from a template, closed and balanced (buildHandFromTemplate)
     AddFinger,     ///< Add Finger: the mirror image of the selected finger (else a default one)
     Delete,        ///< Delete the selected part
     Save,          ///< save the project (to `file`, or to the file it came from)
@@ -78,6 +81,7 @@ struct ScriptStep {
     bool reclose = false;                        ///< map, optimise
     bool rebalance = false;                      ///< map, optimise
     double seconds = 0.0;                        ///< wait
+    HandTemplateSpec hand;                       ///< new_hand
 
     // expect
     std::vector<std::string> verdicts; ///< any of these verdicts

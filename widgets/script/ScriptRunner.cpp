@@ -232,6 +232,18 @@ bool ScriptRunner::step(const ScriptStep& s)
         }
         say(s, "new grasp: " + doc->grasp().name);
         return true;
+    case ScriptAction::NewHand: {
+        const HandTemplateResult built = buildHandFromTemplate(s.hand);
+        if (!built.ok()) {
+            return error(s, "New Hand: no stable, layout-valid grasp: " + built.why);
+        }
+        if (!window_->files()->newDocumentFrom(*built.grasp, QObject::tr("New hand"))) {
+            return error(s, "New Hand did not open a new grasp");
+        }
+        say(s, "new hand: " + doc->grasp().name + " (" + verdictName(built.verdict) + ", placement " +
+                   std::to_string(built.tried) + " of those tried)");
+        return true;
+    }
     case ScriptAction::AddFinger: {
         if (!s.target.empty() && !selectTarget(s)) {
             return false;

@@ -1,4 +1,5 @@
 #include "window/FileController.h"
+#include "window/NewHandDialog.h"
 
 #include "io/ProjectFile.h"
 
@@ -74,6 +75,27 @@ bool FileController::newDocument()
     document_->reset(ExampleGrasps::newGrasp());
     emit status(tr("New grasp"));
     return true;
+}
+
+bool FileController::newDocumentFrom(const Grasp& grasp, const QString& statusText)
+{
+    if (!maybeSave()) {
+        return false;
+    }
+    document_->reset(grasp);
+    emit status(statusText);
+    return true;
+}
+
+bool FileController::newHand()
+{
+    NewHandDialog dialog(window_);
+    if (dialog.exec() != QDialog::Accepted || !dialog.result().ok()) {
+        return false;
+    }
+    return newDocumentFrom(
+        *dialog.result().grasp,
+        tr("New hand: %1, stable and layout-valid").arg(QString::fromStdString(dialog.result().grasp->name)));
 }
 
 bool FileController::open()

@@ -5,6 +5,10 @@
 
 class QWidget;
 
+namespace prehensile {
+struct Grasp;
+}
+
 namespace prehensile::widgets {
 
 class GraspDocument;
@@ -20,6 +24,10 @@ public:
     void setInteractive(bool interactive) { interactive_ = interactive; }
 
     bool newDocument();
+    /// Opens `grasp` as a new untitled document (as New does, asking to save changes first).
+    bool newDocumentFrom(const Grasp& grasp, const QString& statusText);
+    /// File > New Hand...: the template dialog; OK opens its stable, valid grasp as newDocumentFrom does.
+    bool newHand();
     bool open();
     bool openFile(const QString& filePath);
     /// Opens a shipped example as an untitled copy: Save asks where to keep it, so the example

@@ -159,6 +159,10 @@ void MainWindow::createActions()
         return a;
     };
     newAction_ = make(tr("&New"), QKeySequence::New, s->standardIcon(QStyle::SP_FileIcon));
+    newHandAction_ = make(tr("New &Hand…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
+    newHandAction_->setObjectName(QStringLiteral("newHandAction"));
+    newHandAction_->setToolTip(tr("A hand from a template round an object, closed and balanced: a stable, "
+                                  "layout-valid grasp in one step, with a preview"));
     openAction_ = make(tr("&Open…"), QKeySequence::Open, s->standardIcon(QStyle::SP_DialogOpenButton));
     saveAction_ = make(tr("&Save"), QKeySequence::Save, s->standardIcon(QStyle::SP_DialogSaveButton));
     // Spelled out: QKeySequence::SaveAs is empty on some platforms (no shortcut at all on X11 here).
@@ -212,6 +216,7 @@ void MainWindow::createActions()
     removeAction_->setShortcuts({QKeySequence::Delete, QKeySequence(Qt::Key_Backspace)});
 
     connect(newAction_, &QAction::triggered, files_.get(), &FileController::newDocument);
+    connect(newHandAction_, &QAction::triggered, files_.get(), &FileController::newHand);
     connect(openAction_, &QAction::triggered, files_.get(), &FileController::open);
     connect(saveAction_, &QAction::triggered, files_.get(), &FileController::save);
     connect(saveAsAction_, &QAction::triggered, files_.get(), &FileController::saveAs);
@@ -250,6 +255,7 @@ void MainWindow::createMenus()
 {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->addAction(newAction_);
+    file->addAction(newHandAction_);
     file->addAction(openAction_);
     exampleMenu_ = file->addMenu(tr("Open &Example"));
     recentMenu_ = file->addMenu(tr("Open &Recent"));

@@ -115,6 +115,7 @@ private:
     QLabel* verdictLabel_ = nullptr;
 
     QAction* newAction_ = nullptr;
+    QAction* newHandAction_ = nullptr;
     QAction* resetLayoutAction_ = nullptr;
     QAction* openAction_ = nullptr;
     QAction* saveAction_ = nullptr;
