@@ -236,7 +236,7 @@ TEST(ProjectFile, ArbitraryDoublesReadBackBitExactly)
 /// S_p off-diagonals only when non-zero, two-space indent, final newline.
 const char* const canonicalText = R"({
   "format": "prehensile-grasp",
-  "version": 6,
+  "version": 7,
   "name": "canonical",
   "description": "",
   "object": {
