@@ -320,13 +320,19 @@ std::vector<TemplatePlacement> templatePlacements(const HandTemplateSpec& spec)
     const std::vector<double> spreads =
         pinches(spec) ? std::vector<double>{50.0 * pi / 180.0, 35.0 * pi / 180.0, 65.0 * pi / 180.0}
                       : std::vector<double>{0.0};
-    for (double spread : spreads) {
-        for (double rotation : rotations) {
-            for (double d : distances) {
-                for (double opening : openings) {
-                    out.push_back({d, opening, rotation, spread});
-                    if (spec.hand == HandTemplateKind::ParallelGripper) {
-                        break; // a jaw's opening is its distance
+    // Curled fingers sweep less room: for hands whose fingers would sweep into each other.
+    const std::vector<double> curls = spec.hand == HandTemplateKind::Fingers && spec.phalanges > 1
+                                          ? std::vector<double>{0.0, 25.0 * pi / 180.0}
+                                          : std::vector<double>{0.0};
+    for (double curl : curls) {
+        for (double spread : spreads) {
+            for (double rotation : rotations) {
+                for (double d : distances) {
+                    for (double opening : openings) {
+                        out.push_back({d, opening, rotation, spread, curl});
+                        if (spec.hand == HandTemplateKind::ParallelGripper) {
+                            break; // a jaw's opening is its distance
+                        }
                     }
                 }
             }

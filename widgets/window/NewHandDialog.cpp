@@ -29,7 +29,7 @@ struct TemplateChoice {
 constexpr TemplateChoice templateChoices[] = {
     {QT_TRANSLATE_NOOP("NewHandDialog", "Three fingers at 120°"), HandTemplateKind::Fingers, 3, 3},
     {QT_TRANSLATE_NOOP("NewHandDialog", "Two fingers"), HandTemplateKind::Fingers, 2, 2},
-    {QT_TRANSLATE_NOOP("NewHandDialog", "Five-finger hand"), HandTemplateKind::Fingers, 5, 3},
+    {QT_TRANSLATE_NOOP("NewHandDialog", "Five-finger hand"), HandTemplateKind::Fingers, 5, 2},
     {QT_TRANSLATE_NOOP("NewHandDialog", "Parallel gripper"), HandTemplateKind::ParallelGripper, 2, 1},
 };
 
