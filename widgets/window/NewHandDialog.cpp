@@ -73,6 +73,9 @@ NewHandDialog::NewHandDialog(QWidget* parent) : QDialog(parent)
     friction_->setRange(0.0, 5.0);
     friction_->setDecimals(2);
     friction_->setSingleStep(0.1);
+    // Rolling with friction by default: a frictionless disc can never resist turning.
+    contactModel_->setCurrentIndex(static_cast<int>(ContactModel::Rolling));
+    friction_->setValue(0.5);
     squeeze_ = new QDoubleSpinBox(this);
     squeeze_->setRange(0.01, 1000.0);
     squeeze_->setDecimals(2);
