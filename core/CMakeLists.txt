@@ -26,6 +26,7 @@ add_library(prehensile-core STATIC
   model/Validation.cpp
   model/ProfileValidation.cpp
   model/Polygon.cpp
+  model/Palm.cpp
   mechanics/ContactJacobian.cpp
   mechanics/Analyze.cpp
   mechanics/AnalysisWords.cpp
@@ -66,6 +67,8 @@ add_library(prehensile-core STATIC
   design/DesignPoint.cpp
   design/Optimise.cpp
   design/Evaluate.cpp
+  design/HandTemplate.cpp
+  design/HandTemplateSearch.cpp
   io/DesignJson.cpp
 )
 add_library(Prehensile::core ALIAS prehensile-core)

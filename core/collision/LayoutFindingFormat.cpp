@@ -29,6 +29,7 @@ const char* findingValueUnit(FindingKind kind)
     case FindingKind::LinkLinkOverlap:
     case FindingKind::ContactGap:
     case FindingKind::BeyondLinkEnds:
+    case FindingKind::BaseOffPalm:
         return "m";
     case FindingKind::NormalMismatch:
         return "rad";

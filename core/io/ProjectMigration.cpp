@@ -153,11 +153,15 @@ Json migrate5To6(Json document, int original)
 
 /// Version 7 adds link profiles: the optional per-joint keys `profile` and `surface` and the
 /// per-contact keys `on`, `segment` and `s` (where a contact lies), and the optional per-joint
-/// limits `q_min` and `q_max`. A version 6 document has none: its contacts' pads become profile
+/// limits `q_min` and `q_max`, and the optional top-level `palm`. A version 6 document has none: its contacts' pads become profile
 /// segments, a step the reader takes on the model (padsToProfile), where that rule lives, and every
-/// joint is free as before. One that has any of the keys is refused.
+/// joint is free as before (its layout is checked with a disc at each finger base). One that has any
+/// of the keys is refused.
 Json migrate6To7(Json document, int original)
 {
+    if (document.is_object() && document.contains("palm")) {
+        throw FieldError("palm", notInVersion(original, "palm", 7));
+    }
     refuseContactKeys(document, {"on", "segment", "s"}, original, 7);
     const Json* fingers = document.is_object() && document.contains("fingers") ? &document["fingers"] : nullptr;
     if (fingers == nullptr || !fingers->is_array()) {

@@ -36,6 +36,9 @@ add_executable(prehensile-core-tests
   EvaluateTest.cpp
   GraspHintsTest.cpp
   LinkProfileTest.cpp
+  PalmTest.cpp
+  HandTemplateTest.cpp
+  CloseHandRandomTest.cpp
 )
 target_link_libraries(prehensile-core-tests PRIVATE prehensile-core GTest::gtest_main)
 target_compile_definitions(prehensile-core-tests PRIVATE PREHENSILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
