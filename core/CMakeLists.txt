@@ -54,7 +54,9 @@ add_library(prehensile-core STATIC
   design/DesignPoint.cpp
   design/Optimise.cpp
   design/Evaluate.cpp
+  design/GraspPlanner.cpp
   io/DesignJson.cpp
+  io/PlanJson.cpp
 )
 add_library(Prehensile::core ALIAS prehensile-core)
 target_include_directories(prehensile-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,7 @@
 #include "design/Optimise.h"
 
 #include "collision/LayoutFinding.h"
+#include "design/Halton.h"
 #include "model/Validation.h"
 #include "quality/GraspQuality.h"
 #include "quality/LoadMargin.h"
@@ -100,35 +101,6 @@ double smallestNormalForce(const Grasp& g, std::string* where)
         }
     }
     return smallest;
-}
-
-/// The first few primes: the bases of the Halton sequence of Multistart (one per parameter).
-std::array<int, maxDesignParameters> haltonBases()
-{
-    std::array<int, maxDesignParameters> primes{};
-    int found = 0;
-    for (int n = 2; found < maxDesignParameters; ++n) {
-        bool prime = true;
-        for (int d = 2; d * d <= n; ++d) {
-            prime = prime && n % d != 0;
-        }
-        if (prime) {
-            primes[static_cast<std::size_t>(found++)] = n;
-        }
-    }
-    return primes;
-}
-
-/// Element k (from 1) of the van der Corput sequence in base b: a point of [0, 1).
-double radicalInverse(int k, int b)
-{
-    double value = 0.0;
-    double scale = 1.0 / b;
-    for (int n = k; n > 0; n /= b) {
-        value += (n % b) * scale;
-        scale /= b;
-    }
-    return value;
 }
 
 std::string nloptResultWords(nlopt::result r)
@@ -762,7 +734,7 @@ OptimiseResult optimiseDesign(const Grasp& grasp, const std::vector<DesignParame
 
     std::vector<std::vector<double>> starts{u0};
     if (options.method == OptimiserMethod::Multistart) {
-        const std::array<int, maxDesignParameters> bases = haltonBases();
+        const std::array<int, maxDesignParameters> bases = haltonBases<maxDesignParameters>();
         for (int s = 1; s < std::min(options.starts, options.maxEvaluations); ++s) {
             std::vector<double> u(n);
             for (std::size_t k = 0; k < n; ++k) {

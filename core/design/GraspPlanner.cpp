@@ -1,0 +1,596 @@
+#include "design/GraspPlanner.h"
+
+#include "collision/CloseHand.h"
+#include "collision/LayoutFinding.h"
+#include "design/Halton.h"
+#include "design/WorkerThreads.h"
+#include "geometry/PlaceContact.h"
+#include "geometry/PlacedContacts.h"
+#include "model/Validation.h"
+#include "quality/GraspQuality.h"
+#include "quality/LoadMargin.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <nlopt.hpp>
+#include <numbers>
+#include <random>
+
+namespace prehensile {
+
+namespace {
+
+constexpr double none = std::numeric_limits<double>::quiet_NaN();
+/// The share of the candidates spent sampling the box; the rest go to the local searches.
+constexpr double sampledShare = 0.3;
+/// Fewest candidates a local search is given: COBYLA needs n + 1 to build its first simplex and
+/// some more to move.
+constexpr int leastLocalBudget = 25;
+/// Most local searches at once (their starts are the best distinct samples).
+constexpr int mostLocalSearches = 8;
+/// A local search stops when a step moves every searched value by less than this share of its range.
+constexpr double localTolerance = 1e-4;
+/// The initial steps of the local searches: half a sample spacing, a quarter, an eighth, a sixteenth.
+constexpr std::size_t stepLevels = 4;
+/// Most waves of local searches.
+constexpr int mostWaves = 400;
+/// The best feasible candidates whose spread sets the local searches' steps along each axis.
+constexpr std::size_t bestForSpread = 20;
+/// A pad this near the outline after closing reaches it, m (closeHand's touch tolerance).
+constexpr double reachTolerance = CloseHandOptions{}.touchTolerance;
+
+/// The searched axes: x, y, theta, then the squeeze when it is searched.
+struct SearchBox {
+    std::array<double, 4> lower{};
+    std::array<double, 4> upper{};
+    std::size_t dimensions = 3;
+
+    std::array<double, 4> valuesOf(const std::vector<double>& u) const
+    {
+        std::array<double, 4> v = lower;
+        for (std::size_t k = 0; k < dimensions; ++k) {
+            const double uk = std::clamp(u[k], 0.0, 1.0);
+            v[k] = uk >= 1.0 ? upper[k] : lower[k] + uk * (upper[k] - lower[k]);
+        }
+        return v;
+    }
+
+    std::vector<double> shareOf(const std::array<double, 4>& v) const
+    {
+        std::vector<double> u(dimensions, 0.0);
+        for (std::size_t k = 0; k < dimensions; ++k) {
+            u[k] = upper[k] > lower[k] ? std::clamp((v[k] - lower[k]) / (upper[k] - lower[k]), 0.0, 1.0) : 0.0;
+        }
+        return u;
+    }
+};
+
+double totalNormalForce(const Grasp& grasp)
+{
+    double total = 0.0;
+    for (const PlacedContact& pc : placedContacts(grasp)) {
+        total += pc.contact->normalForce;
+    }
+    return total;
+}
+
+std::string millimetres(double metres)
+{
+    char buffer[48];
+    std::snprintf(buffer, sizeof buffer, "%.3f mm", metres * 1e3);
+    return buffer;
+}
+
+std::string degrees(double radians)
+{
+    char buffer[48];
+    std::snprintf(buffer, sizeof buffer, "%.2f deg", radians * 180.0 / std::numbers::pi);
+    return buffer;
+}
+
+std::string shortNumber(double v, const char* unit)
+{
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.4g %s", v, unit);
+    return buffer;
+}
+
+const char* objectiveUnit(DesignObjective objective)
+{
+    return objective == DesignObjective::LambdaMin ? "N/m" : objective == DesignObjective::LoadMargin ? "N" : "N/N";
+}
+
+const char* objectiveWords(DesignObjective objective)
+{
+    return objective == DesignObjective::LambdaMin    ? "unit-free lambda_min"
+           : objective == DesignObjective::LoadMargin ? "load margin"
+                                                      : "epsilon L1";
+}
+
+/// The plan's shared state: the grasp, the box and the candidates evaluated.
+class Planner {
+public:
+    Planner(const Grasp& grasp, const PlanOptions& options, const SearchBox& box, double rho, double squeeze)
+        : grasp_(grasp), options_(options), box_(box), rho_(rho), squeeze_(squeeze)
+    {
+    }
+
+    bool cancelled() const { return options_.cancel != nullptr && options_.cancel->load(std::memory_order_relaxed); }
+
+    PlanCandidate evaluate(const std::array<double, 4>& v, int search) const
+    {
+        const Pose2 pose{v[0], v[1], v[2]};
+        const double squeeze = box_.dimensions == 4 ? v[3] : squeeze_;
+        PlanCandidate c = evaluatePlanCandidate(grasp_, pose, squeeze, options_.objective, rho_);
+        c.search = search;
+        if (options_.done != nullptr) {
+            options_.done->fetch_add(1, std::memory_order_relaxed);
+        }
+        return c;
+    }
+
+    const Grasp& grasp_;
+    const PlanOptions& options_;
+    const SearchBox& box_;
+    double rho_;
+    double squeeze_;
+};
+
+/// One COBYLA run from a sample: what it evaluated, in order.
+struct LocalSearch {
+    const Planner* planner = nullptr;
+    int search = 0;
+    std::vector<PlanCandidate> evaluated;
+    double lowest = std::numeric_limits<double>::infinity();
+    bool wantStable = false;
+    std::vector<double> lastU;
+
+    /// The candidate at u, evaluated once for the objective and the constraint NLopt ask for there.
+    const PlanCandidate& at(const std::vector<double>& u)
+    {
+        if (!evaluated.empty() && u == lastU) {
+            return evaluated.back();
+        }
+        if (planner->cancelled()) {
+            throw nlopt::forced_stop();
+        }
+        evaluated.push_back(planner->evaluate(planner->box_.valuesOf(u), search));
+        lastU = u;
+        return evaluated.back();
+    }
+
+    /// A candidate whose only fault may be pads short of the outline: its objective stands, and
+    /// the reach constraint turns the search back.
+    static bool shortOfReach(const PlanCandidate& c)
+    {
+        return !c.feasible && c.reachGap > reachTolerance && c.verdict != Verdict::Degenerate &&
+               std::isfinite(c.objective);
+    }
+
+    double value(const std::vector<double>& u)
+    {
+        const PlanCandidate& c = at(u);
+        const bool usable = (c.feasible && (c.stable || !wantStable)) || shortOfReach(c);
+        if (usable) {
+            const double v = std::isinf(c.objective) ? std::numeric_limits<double>::max() : c.objective;
+            if (c.feasible) {
+                lowest = std::min(lowest, v);
+            }
+            return v;
+        }
+        // A value below any the search has seen, so that it turns back.
+        const double floor = std::isfinite(lowest) ? lowest : 0.0;
+        return floor - 10.0 * (1.0 + std::abs(floor));
+    }
+
+    /// <= 0 where every pad reaches the outline: the farthest gap, mm, less the tolerance.
+    double reach(const std::vector<double>& u)
+    {
+        const PlanCandidate& c = at(u);
+        return shortOfReach(c) ? 1e3 * (c.reachGap - reachTolerance) : -1e3 * reachTolerance;
+    }
+
+    void run(const std::vector<double>& start, double startValue, int budget, const std::vector<double>& step)
+    {
+        lowest = startValue;
+        const unsigned n = static_cast<unsigned>(start.size());
+        nlopt::opt opt(nlopt::LN_COBYLA, n);
+        opt.set_lower_bounds(std::vector<double>(n, 0.0));
+        opt.set_upper_bounds(std::vector<double>(n, 1.0));
+        opt.set_max_objective([](const std::vector<double>& u, std::vector<double>&,
+                                 void* data) { return static_cast<LocalSearch*>(data)->value(u); },
+                              this);
+        opt.add_inequality_constraint([](const std::vector<double>& u, std::vector<double>&,
+                                         void* data) { return static_cast<LocalSearch*>(data)->reach(u); },
+                                      this, 0.0);
+        opt.set_xtol_abs(localTolerance);
+        opt.set_maxeval(budget);
+        opt.set_initial_step(step);
+        std::vector<double> u = start;
+        double best = 0.0;
+        try {
+            opt.optimize(u, best);
+        } catch (const nlopt::forced_stop&) {
+        } catch (const std::exception&) {
+            // Rounding or a failed step ends this search; what it evaluated stands.
+        }
+    }
+};
+
+} // namespace
+
+bool betterCandidate(const PlanCandidate& a, const PlanCandidate& b)
+{
+    if (a.feasible != b.feasible) {
+        return a.feasible;
+    }
+    if (a.stable != b.stable) {
+        return a.stable;
+    }
+    const double fa = std::isnan(a.objective) ? -std::numeric_limits<double>::infinity() : a.objective;
+    const double fb = std::isnan(b.objective) ? -std::numeric_limits<double>::infinity() : b.objective;
+    if (fa != fb) {
+        return fa > fb;
+    }
+    return a.index < b.index;
+}
+
+double planCharacteristicLength(const Grasp& grasp, const PlanOptions& options)
+{
+    if (options.characteristicLength) {
+        return *options.characteristicLength;
+    }
+    Eigen::Vector2d origin;
+    double rho = none;
+    defaultQualityScale(grasp, {}, origin, rho);
+    return std::isfinite(rho) && rho > 0.0 ? rho : none;
+}
+
+std::string planInputError(const Grasp& grasp, const PlanOptions& options)
+{
+    if (grasp.objectShape.kind == OutlineKind::None) {
+        return "object: it has no outline to place and close the hand onto";
+    }
+    if (options.candidates < 1 || options.candidates > maxPlanCandidates) {
+        return "candidates: expected 1 to " + std::to_string(maxPlanCandidates) + ", got " +
+               std::to_string(options.candidates);
+    }
+    const std::array<const char*, 3> axes{"x", "y", "theta"};
+    const std::array<double, 3> lower{options.lowerOffset.x, options.lowerOffset.y, options.lowerOffset.theta};
+    const std::array<double, 3> upper{options.upperOffset.x, options.upperOffset.y, options.upperOffset.theta};
+    const std::array<double, 3> widest{1.0, 1.0, 2.0 * std::numbers::pi};
+    for (std::size_t k = 0; k < 3; ++k) {
+        if (!std::isfinite(lower[k]) || !std::isfinite(upper[k]) || lower[k] > upper[k]) {
+            return std::string("bounds of ") + axes[k] +
+                   ": expected finite offsets, the lower not above the upper, got " + formatNumber(lower[k]) + " and " +
+                   formatNumber(upper[k]);
+        }
+        if (upper[k] - lower[k] > widest[k]) {
+            return std::string("bounds of ") + axes[k] + ": the range searched is at most " + formatNumber(widest[k]) +
+                   (k < 2 ? " m" : " rad") + ", got " + formatNumber(upper[k] - lower[k]);
+        }
+    }
+    if (options.squeezeLower.has_value() != options.squeezeUpper.has_value()) {
+        return "squeeze: give both bounds or neither";
+    }
+    if (options.squeezeLower && !(std::isfinite(*options.squeezeLower) && std::isfinite(*options.squeezeUpper) &&
+                                  *options.squeezeLower > 0.0 && *options.squeezeLower <= *options.squeezeUpper)) {
+        return "squeeze: expected bounds > 0 N, the lower not above the upper, got " +
+               formatNumber(*options.squeezeLower) + " and " + formatNumber(*options.squeezeUpper);
+    }
+    if (options.threads < 0) {
+        return "threads: expected 0 (one per hardware thread) or more, got " + std::to_string(options.threads);
+    }
+    if (options.keep < 0 || options.keep > 1000) {
+        return "keep: expected 0 to 1000, got " + std::to_string(options.keep);
+    }
+    if (options.characteristicLength &&
+        !(*options.characteristicLength >= 1e-9 && *options.characteristicLength <= 1e3)) {
+        return "characteristic length: expected a length from 1e-9 to 1000 m, got " +
+               formatNumber(*options.characteristicLength);
+    }
+    if (!std::isfinite(planCharacteristicLength(grasp, options))) {
+        return "characteristic length: the grasp has none; give one";
+    }
+    return {};
+}
+
+PlanCandidate evaluatePlanCandidate(const Grasp& grasp, const Pose2& pose, double squeeze, DesignObjective objective,
+                                    double rho, Grasp* closed)
+{
+    PlanCandidate c;
+    c.pose = pose;
+    c.squeeze = squeeze;
+    c.objective = none;
+    c.lambdaMin = none;
+    Grasp placed = grasp;
+    placed.objectPose = pose;
+    CloseHandOptions co;
+    co.squeeze = squeeze;
+    CloseHandResult r = closeHand(placed, co);
+    if (!r.grasp) {
+        c.violation = r.problems.empty() ? std::string("the hand does not close") : r.problems.front();
+        return c;
+    }
+    const Grasp& g = *r.grasp;
+    for (const PlacedContact& pc : placedContacts(g)) {
+        c.reachGap = std::max(c.reachGap, placeContactOnOutline(g, pc.ref).touch.gap);
+    }
+    AnalysisOptions ao;
+    ao.sensitivities = false;
+    const Analysis a = analyze(g, ao);
+    c.verdict = a.verdict;
+    c.stable = a.stable();
+    if (a.valid()) {
+        c.lambdaMin = unitFreeLambdaMin(a, rho);
+    }
+    std::string noValue;
+    switch (objective) {
+    case DesignObjective::LambdaMin:
+        c.objective = c.lambdaMin;
+        break;
+    case DesignObjective::LoadMargin:
+        if (a.stable()) {
+            const LoadMargin m = loadMargin(g, a, 360);
+            c.objective = m.ok ? m.weakest.margin : none;
+            noValue = m.ok ? "" : "no load margin: " + m.why;
+        } else {
+            noValue = "no load margin: the grasp is not stable";
+        }
+        break;
+    case DesignObjective::EpsilonL1:
+        c.objective = graspQuality(g).epsilonL1;
+        break;
+    }
+    if (!r.problems.empty()) {
+        c.violation = "closing: " + r.problems.front();
+    } else if (!a.valid()) {
+        c.violation = "no analysis: " + a.reason;
+    } else if (!a.inEquilibrium) {
+        c.violation = "not in equilibrium";
+    } else if (std::isnan(c.objective)) {
+        c.violation = noValue.empty() ? std::string("no value of the objective") : noValue;
+    } else {
+        const std::vector<LayoutFinding> findings = checkLayout(g);
+        const LayoutSummary s = summarizeLayout(findings);
+        if (s.errors > 0 || s.incomplete) {
+            const auto first = std::find_if(findings.begin(), findings.end(), [](const LayoutFinding& f) {
+                return f.severity == FindingSeverity::Error;
+            });
+            c.violation = "layout: " + (first != findings.end() ? first->message : std::string("not checked"));
+        }
+    }
+    c.feasible = c.violation.empty();
+    if (closed != nullptr) {
+        *closed = std::move(*r.grasp);
+    }
+    return c;
+}
+
+PlanResult planGrasp(const Grasp& grasp, const PlanOptions& options)
+{
+    PlanResult result;
+    result.objective = options.objective;
+    if (std::string why = planInputError(grasp, options); !why.empty()) {
+        result.error = why;
+        return result;
+    }
+    result.ok = true;
+    const double rho = planCharacteristicLength(grasp, options);
+    result.characteristicLength = rho;
+    const double ownSqueeze = totalNormalForce(grasp);
+
+    // The box: the pose offsets, then the squeeze when searched (axes not searched stay fixed).
+    SearchBox box;
+    const Pose2& p0 = grasp.objectPose;
+    box.lower = {p0.x + options.lowerOffset.x, p0.y + options.lowerOffset.y, p0.theta + options.lowerOffset.theta,
+                 options.squeezeLower.value_or(ownSqueeze)};
+    box.upper = {p0.x + options.upperOffset.x, p0.y + options.upperOffset.y, p0.theta + options.upperOffset.theta,
+                 options.squeezeUpper.value_or(ownSqueeze)};
+    box.dimensions = options.squeezeLower && *options.squeezeUpper > *options.squeezeLower ? 4 : 3;
+    const double squeeze = options.squeezeLower ? std::clamp(ownSqueeze, box.lower[3], box.upper[3]) : ownSqueeze;
+    const Planner planner(grasp, options, box, rho, squeeze);
+    const std::size_t n = box.dimensions;
+
+    // Samples: the grasp's own pose (clamped into the box), then the shifted Halton points.
+    const int sampled = std::max(1, static_cast<int>(std::ceil(sampledShare * options.candidates)));
+    std::vector<std::vector<double>> points;
+    points.push_back(box.shareOf({p0.x, p0.y, p0.theta, squeeze}));
+    std::mt19937 random(options.seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::array<double, 4> shift{};
+    for (double& s : shift) {
+        s = unit(random);
+    }
+    const std::array<int, 4> bases = haltonBases<4>();
+    for (int k = 1; k < sampled; ++k) {
+        std::vector<double> u(n);
+        for (std::size_t d = 0; d < n; ++d) {
+            const double h = radicalInverse(k, bases[d]) + shift[d];
+            u[d] = h - std::floor(h);
+        }
+        points.push_back(std::move(u));
+    }
+    std::vector<PlanCandidate> samples(points.size());
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> stopped{false};
+    runOnThreads(options.threads, points.size(), [&]() {
+        for (std::size_t i = next.fetch_add(1); i < points.size(); i = next.fetch_add(1)) {
+            if (planner.cancelled()) {
+                stopped.store(true);
+                return;
+            }
+            // The grasp's own pose exactly (u would round it), clamped into the box.
+            std::array<double, 4> v = box.valuesOf(points[i]);
+            if (i == 0) {
+                const std::array<double, 4> own{p0.x, p0.y, p0.theta, squeeze};
+                for (std::size_t k = 0; k < 4; ++k) {
+                    v[k] = std::clamp(own[k], box.lower[k], box.upper[k]);
+                }
+            }
+            samples[i] = planner.evaluate(v, -1);
+        }
+    });
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        samples[i].index = static_cast<int>(i);
+    }
+    result.candidates = samples;
+    result.cancelled = stopped.load();
+
+    // Local searches in waves: each from the best feasible candidates so far (one search per
+    // thread), with half the initial step of the wave before, in a cycle of four steps (COBYLA
+    // ends when its trust region shrinks; a restart from where it ended moves on along a ridge).
+    // A start lies at least its step from the starts of that step before. A wave spends at most
+    // half of what is left, the last all of it.
+    const double spacing = std::pow(static_cast<double>(samples.size()), -1.0 / static_cast<double>(n));
+    std::array<std::vector<std::vector<double>>, stepLevels> used;
+    int searchCount = 0;
+    for (int wave = 0, idle = 0; !result.cancelled && idle < stepLevels && wave < mostWaves; ++wave) {
+        const int level = wave % stepLevels;
+        const double step = 0.5 * spacing * std::pow(0.5, level);
+        const int left = options.candidates - static_cast<int>(result.candidates.size());
+        if (left < leastLocalBudget) {
+            break;
+        }
+        std::vector<int> order;
+        for (const PlanCandidate& c : result.candidates) {
+            if (c.feasible) {
+                order.push_back(c.index);
+            }
+        }
+        std::sort(order.begin(), order.end(), [&](int a, int b) {
+            return betterCandidate(result.candidates[static_cast<std::size_t>(a)],
+                                   result.candidates[static_cast<std::size_t>(b)]);
+        });
+        // The initial step along each axis: the spread of the best feasible candidates along it
+        // (a narrow band of good poses gets a short step, a long ridge a long one), at most the
+        // wave's step, at least a few tolerances.
+        std::vector<double> steps(n, step);
+        {
+            const std::size_t top = std::min<std::size_t>(order.size(), bestForSpread);
+            if (top >= n + 1) {
+                for (std::size_t k = 0; k < n; ++k) {
+                    double mean = 0.0;
+                    double square = 0.0;
+                    for (std::size_t i = 0; i < top; ++i) {
+                        const PlanCandidate& c = result.candidates[static_cast<std::size_t>(order[i])];
+                        const double uk = box.shareOf({c.pose.x, c.pose.y, c.pose.theta, c.squeeze})[k];
+                        mean += uk;
+                        square += uk * uk;
+                    }
+                    mean /= static_cast<double>(top);
+                    const double spread = std::sqrt(std::max(0.0, square / static_cast<double>(top) - mean * mean));
+                    steps[k] = std::clamp(spread * std::pow(0.5, level), 4.0 * localTolerance, step);
+                }
+            }
+        }
+        const bool lastWave = left < 4 * leastLocalBudget;
+        const int wanted = lastWave ? 1 : std::clamp(left / (8 * leastLocalBudget), 1, mostLocalSearches);
+        const auto apart = [&](const std::vector<double>& u, const std::vector<std::vector<double>>& from) {
+            return std::all_of(from.begin(), from.end(), [&](const std::vector<double>& v) {
+                double d = 0.0;
+                for (std::size_t k = 0; k < n; ++k) {
+                    d = std::max(d, std::abs(u[k] - v[k]));
+                }
+                return d >= step;
+            });
+        };
+        std::vector<int> starts;
+        std::vector<std::vector<double>> chosen;
+        for (int i : order) {
+            if (static_cast<int>(starts.size()) >= wanted) {
+                break;
+            }
+            const PlanCandidate& c = result.candidates[static_cast<std::size_t>(i)];
+            std::vector<double> u = box.shareOf({c.pose.x, c.pose.y, c.pose.theta, c.squeeze});
+            if (apart(u, used[static_cast<std::size_t>(level)]) && apart(u, chosen)) {
+                starts.push_back(i);
+                chosen.push_back(std::move(u));
+            }
+        }
+        if (starts.empty()) {
+            ++idle; // every good candidate is near a start of this step: try the next
+            continue;
+        }
+        idle = 0;
+        used[static_cast<std::size_t>(level)].insert(used[static_cast<std::size_t>(level)].end(), chosen.begin(),
+                                                     chosen.end());
+        const bool wantStable = result.candidates[static_cast<std::size_t>(order.front())].stable;
+        const int spend = lastWave ? left : left / 2;
+        const int count = static_cast<int>(starts.size());
+        std::vector<LocalSearch> searches(starts.size());
+        std::atomic<std::size_t> nextSearch{0};
+        runOnThreads(options.threads, starts.size(), [&]() {
+            for (std::size_t s = nextSearch.fetch_add(1); s < starts.size(); s = nextSearch.fetch_add(1)) {
+                const int budget = spend / count + (s + 1 == starts.size() ? spend % count : 0);
+                LocalSearch& search = searches[s];
+                search.planner = &planner;
+                search.search = searchCount + static_cast<int>(s);
+                search.wantStable = wantStable;
+                const PlanCandidate& from = result.candidates[static_cast<std::size_t>(starts[s])];
+                search.run(chosen[s], from.objective, budget, steps);
+            }
+        });
+        searchCount += count;
+        for (LocalSearch& s : searches) {
+            for (PlanCandidate& c : s.evaluated) {
+                c.index = static_cast<int>(result.candidates.size());
+                result.candidates.push_back(std::move(c));
+            }
+        }
+        result.cancelled = planner.cancelled();
+    }
+
+    for (const PlanCandidate& c : result.candidates) {
+        if (c.feasible) {
+            result.ranking.push_back(c.index);
+        }
+    }
+    std::sort(result.ranking.begin(), result.ranking.end(), [&](int a, int b) {
+        return betterCandidate(result.candidates[static_cast<std::size_t>(a)],
+                               result.candidates[static_cast<std::size_t>(b)]);
+    });
+    const std::size_t kept = std::min(result.ranking.size(), static_cast<std::size_t>(options.keep));
+    for (std::size_t k = 0; k < kept; ++k) {
+        const PlanCandidate& c = result.candidates[static_cast<std::size_t>(result.ranking[k])];
+        Grasp closed;
+        evaluatePlanCandidate(grasp, c.pose, c.squeeze, options.objective, rho, &closed);
+        result.grasps.push_back(std::move(closed));
+    }
+
+    const int count = static_cast<int>(result.candidates.size());
+    const auto stableCount = std::count_if(result.ranking.begin(), result.ranking.end(), [&](int i) {
+        return result.candidates[static_cast<std::size_t>(i)].stable;
+    });
+    const std::string counted = std::to_string(count) + " candidates, " + std::to_string(result.ranking.size()) +
+                                " closed, balanced and laid out without error, " + std::to_string(stableCount) +
+                                " of them stable";
+    if (result.cancelled) {
+        result.message = "cancelled after " + counted;
+        return result;
+    }
+    if (result.ranking.empty() || !result.candidates[static_cast<std::size_t>(result.ranking.front())].stable) {
+        const auto closest = std::min_element(result.candidates.begin(), result.candidates.end(), betterCandidate);
+        result.message =
+            "no stable valid grasp in " + counted +
+            (closest != result.candidates.end() && !closest->violation.empty()
+                 ? "; the best candidate: " + closest->violation
+                 : std::string(closest != result.candidates.end()
+                                   ? "; the best candidate is " + std::string(verdictName(closest->verdict))
+                                   : ""));
+        return result;
+    }
+    const PlanCandidate& best = result.candidates[static_cast<std::size_t>(result.ranking.front())];
+    result.found = true;
+    result.message = std::string(objectiveWords(options.objective)) + " " +
+                     shortNumber(best.objective, objectiveUnit(options.objective)) + " with the object at x " +
+                     millimetres(best.pose.x) + ", y " + millimetres(best.pose.y) + ", theta " +
+                     degrees(best.pose.theta) + " and a squeeze of " + shortNumber(best.squeeze, "N") +
+                     ", the best of " + counted;
+    return result;
+}
+
+} // namespace prehensile
