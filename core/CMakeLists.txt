@@ -55,6 +55,7 @@ add_library(prehensile-core STATIC
   design/Optimise.cpp
   design/Evaluate.cpp
   design/GraspPlanner.cpp
+  design/PlanCandidate.cpp
   io/DesignJson.cpp
   io/PlanJson.cpp
 )

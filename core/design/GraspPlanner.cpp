@@ -1,14 +1,9 @@
 #include "design/GraspPlanner.h"
 
 #include "collision/CloseHand.h"
-#include "collision/LayoutFinding.h"
 #include "design/Halton.h"
 #include "design/WorkerThreads.h"
-#include "geometry/PlaceContact.h"
 #include "geometry/PlacedContacts.h"
-#include "model/Validation.h"
-#include "quality/GraspQuality.h"
-#include "quality/LoadMargin.h"
 
 #include <algorithm>
 #include <array>
@@ -23,7 +18,6 @@ namespace prehensile {
 
 namespace {
 
-constexpr double none = std::numeric_limits<double>::quiet_NaN();
 /// The share of the candidates spent sampling the box; the rest go to the local searches.
 constexpr double sampledShare = 0.3;
 /// Fewest candidates a local search is given: COBYLA needs n + 1 to build its first simplex and
@@ -222,154 +216,6 @@ struct LocalSearch {
 
 } // namespace
 
-bool betterCandidate(const PlanCandidate& a, const PlanCandidate& b)
-{
-    if (a.feasible != b.feasible) {
-        return a.feasible;
-    }
-    if (a.stable != b.stable) {
-        return a.stable;
-    }
-    const double fa = std::isnan(a.objective) ? -std::numeric_limits<double>::infinity() : a.objective;
-    const double fb = std::isnan(b.objective) ? -std::numeric_limits<double>::infinity() : b.objective;
-    if (fa != fb) {
-        return fa > fb;
-    }
-    return a.index < b.index;
-}
-
-double planCharacteristicLength(const Grasp& grasp, const PlanOptions& options)
-{
-    if (options.characteristicLength) {
-        return *options.characteristicLength;
-    }
-    Eigen::Vector2d origin;
-    double rho = none;
-    defaultQualityScale(grasp, {}, origin, rho);
-    return std::isfinite(rho) && rho > 0.0 ? rho : none;
-}
-
-std::string planInputError(const Grasp& grasp, const PlanOptions& options)
-{
-    if (grasp.objectShape.kind == OutlineKind::None) {
-        return "object: it has no outline to place and close the hand onto";
-    }
-    if (options.candidates < 1 || options.candidates > maxPlanCandidates) {
-        return "candidates: expected 1 to " + std::to_string(maxPlanCandidates) + ", got " +
-               std::to_string(options.candidates);
-    }
-    const std::array<const char*, 3> axes{"x", "y", "theta"};
-    const std::array<double, 3> lower{options.lowerOffset.x, options.lowerOffset.y, options.lowerOffset.theta};
-    const std::array<double, 3> upper{options.upperOffset.x, options.upperOffset.y, options.upperOffset.theta};
-    const std::array<double, 3> widest{1.0, 1.0, 2.0 * std::numbers::pi};
-    for (std::size_t k = 0; k < 3; ++k) {
-        if (!std::isfinite(lower[k]) || !std::isfinite(upper[k]) || lower[k] > upper[k]) {
-            return std::string("bounds of ") + axes[k] +
-                   ": expected finite offsets, the lower not above the upper, got " + formatNumber(lower[k]) + " and " +
-                   formatNumber(upper[k]);
-        }
-        if (upper[k] - lower[k] > widest[k]) {
-            return std::string("bounds of ") + axes[k] + ": the range searched is at most " + formatNumber(widest[k]) +
-                   (k < 2 ? " m" : " rad") + ", got " + formatNumber(upper[k] - lower[k]);
-        }
-    }
-    if (options.squeezeLower.has_value() != options.squeezeUpper.has_value()) {
-        return "squeeze: give both bounds or neither";
-    }
-    if (options.squeezeLower && !(std::isfinite(*options.squeezeLower) && std::isfinite(*options.squeezeUpper) &&
-                                  *options.squeezeLower > 0.0 && *options.squeezeLower <= *options.squeezeUpper)) {
-        return "squeeze: expected bounds > 0 N, the lower not above the upper, got " +
-               formatNumber(*options.squeezeLower) + " and " + formatNumber(*options.squeezeUpper);
-    }
-    if (options.threads < 0) {
-        return "threads: expected 0 (one per hardware thread) or more, got " + std::to_string(options.threads);
-    }
-    if (options.keep < 0 || options.keep > 1000) {
-        return "keep: expected 0 to 1000, got " + std::to_string(options.keep);
-    }
-    if (options.characteristicLength &&
-        !(*options.characteristicLength >= 1e-9 && *options.characteristicLength <= 1e3)) {
-        return "characteristic length: expected a length from 1e-9 to 1000 m, got " +
-               formatNumber(*options.characteristicLength);
-    }
-    if (!std::isfinite(planCharacteristicLength(grasp, options))) {
-        return "characteristic length: the grasp has none; give one";
-    }
-    return {};
-}
-
-PlanCandidate evaluatePlanCandidate(const Grasp& grasp, const Pose2& pose, double squeeze, DesignObjective objective,
-                                    double rho, Grasp* closed)
-{
-    PlanCandidate c;
-    c.pose = pose;
-    c.squeeze = squeeze;
-    c.objective = none;
-    c.lambdaMin = none;
-    Grasp placed = grasp;
-    placed.objectPose = pose;
-    CloseHandOptions co;
-    co.squeeze = squeeze;
-    CloseHandResult r = closeHand(placed, co);
-    if (!r.grasp) {
-        c.violation = r.problems.empty() ? std::string("the hand does not close") : r.problems.front();
-        return c;
-    }
-    const Grasp& g = *r.grasp;
-    for (const PlacedContact& pc : placedContacts(g)) {
-        c.reachGap = std::max(c.reachGap, placeContactOnOutline(g, pc.ref).touch.gap);
-    }
-    AnalysisOptions ao;
-    ao.sensitivities = false;
-    const Analysis a = analyze(g, ao);
-    c.verdict = a.verdict;
-    c.stable = a.stable();
-    if (a.valid()) {
-        c.lambdaMin = unitFreeLambdaMin(a, rho);
-    }
-    std::string noValue;
-    switch (objective) {
-    case DesignObjective::LambdaMin:
-        c.objective = c.lambdaMin;
-        break;
-    case DesignObjective::LoadMargin:
-        if (a.stable()) {
-            const LoadMargin m = loadMargin(g, a, 360);
-            c.objective = m.ok ? m.weakest.margin : none;
-            noValue = m.ok ? "" : "no load margin: " + m.why;
-        } else {
-            noValue = "no load margin: the grasp is not stable";
-        }
-        break;
-    case DesignObjective::EpsilonL1:
-        c.objective = graspQuality(g).epsilonL1;
-        break;
-    }
-    if (!r.problems.empty()) {
-        c.violation = "closing: " + r.problems.front();
-    } else if (!a.valid()) {
-        c.violation = "no analysis: " + a.reason;
-    } else if (!a.inEquilibrium) {
-        c.violation = "not in equilibrium";
-    } else if (std::isnan(c.objective)) {
-        c.violation = noValue.empty() ? std::string("no value of the objective") : noValue;
-    } else {
-        const std::vector<LayoutFinding> findings = checkLayout(g);
-        const LayoutSummary s = summarizeLayout(findings);
-        if (s.errors > 0 || s.incomplete) {
-            const auto first = std::find_if(findings.begin(), findings.end(), [](const LayoutFinding& f) {
-                return f.severity == FindingSeverity::Error;
-            });
-            c.violation = "layout: " + (first != findings.end() ? first->message : std::string("not checked"));
-        }
-    }
-    c.feasible = c.violation.empty();
-    if (closed != nullptr) {
-        *closed = std::move(*r.grasp);
-    }
-    return c;
-}
-
 PlanResult planGrasp(const Grasp& grasp, const PlanOptions& options)
 {
     PlanResult result;
@@ -397,8 +243,6 @@ PlanResult planGrasp(const Grasp& grasp, const PlanOptions& options)
 
     // Samples: the grasp's own pose (clamped into the box), then the shifted Halton points.
     const int sampled = std::max(1, static_cast<int>(std::ceil(sampledShare * options.candidates)));
-    std::vector<std::vector<double>> points;
-    points.push_back(box.shareOf({p0.x, p0.y, p0.theta, squeeze}));
     std::mt19937 random(options.seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     std::array<double, 4> shift{};
@@ -406,46 +250,62 @@ PlanResult planGrasp(const Grasp& grasp, const PlanOptions& options)
         s = unit(random);
     }
     const std::array<int, 4> bases = haltonBases<4>();
-    for (int k = 1; k < sampled; ++k) {
-        std::vector<double> u(n);
-        for (std::size_t d = 0; d < n; ++d) {
-            const double h = radicalInverse(k, bases[d]) + shift[d];
-            u[d] = h - std::floor(h);
-        }
-        points.push_back(std::move(u));
-    }
-    std::vector<PlanCandidate> samples(points.size());
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> stopped{false};
-    runOnThreads(options.threads, points.size(), [&]() {
-        for (std::size_t i = next.fetch_add(1); i < points.size(); i = next.fetch_add(1)) {
-            if (planner.cancelled()) {
-                stopped.store(true);
-                return;
+    int nextPoint = 0; // of the shifted Halton sequence; point 0 is the grasp's own pose
+    // Evaluates the next `count` points of the sequence on the worker threads, appended in order.
+    const auto sample = [&](int count) {
+        const std::size_t first = result.candidates.size();
+        std::vector<std::array<double, 4>> values;
+        for (int k = nextPoint; k < nextPoint + count; ++k) {
+            std::vector<double> u(n);
+            for (std::size_t d = 0; d < n; ++d) {
+                const double h = radicalInverse(k, bases[d]) + shift[d];
+                u[d] = h - std::floor(h);
             }
-            // The grasp's own pose exactly (u would round it), clamped into the box.
-            std::array<double, 4> v = box.valuesOf(points[i]);
-            if (i == 0) {
+            std::array<double, 4> v = box.valuesOf(u);
+            if (k == 0) {
+                // The grasp's own pose exactly (u would round it), clamped into the box.
                 const std::array<double, 4> own{p0.x, p0.y, p0.theta, squeeze};
-                for (std::size_t k = 0; k < 4; ++k) {
-                    v[k] = std::clamp(own[k], box.lower[k], box.upper[k]);
+                for (std::size_t d = 0; d < 4; ++d) {
+                    v[d] = std::clamp(own[d], box.lower[d], box.upper[d]);
                 }
             }
-            samples[i] = planner.evaluate(v, -1);
+            values.push_back(v);
         }
-    });
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-        samples[i].index = static_cast<int>(i);
+        nextPoint += count;
+        std::vector<PlanCandidate> samples(values.size());
+        std::vector<char> evaluated(values.size(), 0);
+        std::atomic<std::size_t> next{0};
+        runOnThreads(options.threads, values.size(), [&]() {
+            for (std::size_t i = next.fetch_add(1); i < values.size(); i = next.fetch_add(1)) {
+                if (planner.cancelled()) {
+                    return;
+                }
+                samples[i] = planner.evaluate(values[i], -1);
+                evaluated[i] = 1;
+            }
+        });
+        for (std::size_t i = 0; i < samples.size(); ++i) {
+            if (evaluated[i] != 0) {
+                samples[i].index = static_cast<int>(result.candidates.size());
+                result.candidates.push_back(std::move(samples[i]));
+            }
+        }
+        result.cancelled = planner.cancelled();
+        return result.candidates.size() - first;
+    };
+    sample(sampled);
+    // Nothing feasible to search from: the rest sample the box too.
+    if (std::none_of(result.candidates.begin(), result.candidates.end(),
+                     [](const PlanCandidate& c) { return c.feasible; })) {
+        sample(options.candidates - sampled);
     }
-    result.candidates = samples;
-    result.cancelled = stopped.load();
 
     // Local searches in waves: each from the best feasible candidates so far (one search per
     // thread), with half the initial step of the wave before, in a cycle of four steps (COBYLA
     // ends when its trust region shrinks; a restart from where it ended moves on along a ridge).
     // A start lies at least its step from the starts of that step before. A wave spends at most
     // half of what is left, the last all of it.
-    const double spacing = std::pow(static_cast<double>(samples.size()), -1.0 / static_cast<double>(n));
+    const double spacing = std::pow(static_cast<double>(sampled), -1.0 / static_cast<double>(n));
     std::array<std::vector<std::vector<double>>, stepLevels> used;
     int searchCount = 0;
     for (int wave = 0, idle = 0; !result.cancelled && idle < stepLevels && wave < mostWaves; ++wave) {
@@ -542,6 +402,13 @@ PlanResult planGrasp(const Grasp& grasp, const PlanOptions& options)
             }
         }
         result.cancelled = planner.cancelled();
+    }
+
+    // What the local searches left (every start near one before, or a search that ended early)
+    // samples the box further.
+    if (const int left = options.candidates - static_cast<int>(result.candidates.size());
+        left > 0 && !result.cancelled) {
+        sample(left);
     }
 
     for (const PlanCandidate& c : result.candidates) {

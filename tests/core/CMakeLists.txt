@@ -31,6 +31,7 @@ add_executable(prehensile-core-tests
   RigidSurfaceTest.cpp
   OptimiseTest.cpp
   EvaluateTest.cpp
+  GraspPlannerTest.cpp
 )
 target_link_libraries(prehensile-core-tests PRIVATE prehensile-core GTest::gtest_main)
 target_compile_definitions(prehensile-core-tests PRIVATE PREHENSILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
