@@ -10,6 +10,7 @@ add_executable(prehensile-cli
   cli/SweepCommand.cpp
   cli/MapCommand.cpp
   cli/OptimiseCommand.cpp
+  cli/PlanCommand.cpp
   cli/BatchCommand.cpp
   cli/ModeEnergyCommand.cpp
   cli/MarginCommand.cpp

@@ -57,5 +57,6 @@ void addMarginCommand(CLI::App& app, RunState& state);
 void addMapCommand(CLI::App& app, RunState& state);
 void addOptimiseCommand(CLI::App& app, RunState& state);
 void addBatchCommand(CLI::App& app, RunState& state);
+void addPlanCommand(CLI::App& app, RunState& state);
 
 } // namespace prehensile::cli

@@ -112,6 +112,7 @@ int main(int argc, char** argv)
     addMapCommand(app, state);
     addOptimiseCommand(app, state);
     addBatchCommand(app, state);
+    addPlanCommand(app, state);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
