@@ -47,6 +47,9 @@ add_library(prehensile-widgets STATIC
   panels/optimise/OptimiseRunner.cpp
   canvas/overlays/DesignPreviewOverlay.cpp
   panels/optimise/OptimisePanel.cpp
+  panels/plan/PlanRunner.cpp
+  panels/plan/PlanPanel.cpp
+  panels/plan/PlanThumbnail.cpp
   panels/plots/ModeEnergyPlot.cpp
   panels/plots/PlotsPanel.cpp
   panels/ChecksPanel.cpp

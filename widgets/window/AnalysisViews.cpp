@@ -14,6 +14,7 @@
 #include "panels/ModeAnimationPanel.h"
 #include "panels/SensitivityTable.h"
 #include "panels/optimise/OptimisePanel.h"
+#include "panels/plan/PlanPanel.h"
 #include "panels/plots/PlotsPanel.h"
 
 #include <QCheckBox>
@@ -60,6 +61,12 @@ AnalysisViews::AnalysisViews(QMainWindow* window, GraspDocument* document, Grasp
     // The best design of a run, drawn dashed over the current one until it is applied.
     previewOverlay_ = static_cast<DesignPreviewOverlay*>(canvas_->addOverlay(std::make_unique<DesignPreviewOverlay>()));
     connect(optimise_, &OptimisePanel::previewChanged, previewOverlay_,
+            [this](const std::optional<Grasp>& design) { previewOverlay_->setDesign(design); });
+    // The grasp planner: its chosen candidate drawn dashed the same way.
+    plan_ = new PlanPanel(document_);
+    planDock_ = addDock(plan_, tr("Plan"), QStringLiteral("planDock"), Qt::RightDockWidgetArea);
+    connect(plan_, &PlanPanel::status, this, &AnalysisViews::status);
+    connect(plan_, &PlanPanel::previewChanged, previewOverlay_,
             [this](const std::optional<Grasp>& design) { previewOverlay_->setDesign(design); });
     // "Optimise this parameter" in the sensitivity table's context menu.
     connect(sensitivityTable_, &SensitivityTable::optimiseRequested, this, [this](const QString& path) {
@@ -108,13 +115,14 @@ void AnalysisViews::deleteDocks()
 {
     animator_->stop();
     for (QDockWidget** d :
-         {&checksDock_, &equilibriumDock_, &sensitivityDock_, &plotsDock_, &optimiseDock_, &modeDock_}) {
+         {&checksDock_, &equilibriumDock_, &sensitivityDock_, &plotsDock_, &optimiseDock_, &planDock_, &modeDock_}) {
         delete *d;
         *d = nullptr;
     }
     checks_ = nullptr;
     equilibrium_ = nullptr;
     optimise_ = nullptr;
+    plan_ = nullptr;
 }
 
 QDockWidget* AnalysisViews::addDock(QWidget* content, const QString& title, const QString& name, int area)

@@ -19,6 +19,7 @@ class ModeAnimationOverlay;
 class ModeAnimator;
 class DesignPreviewOverlay;
 class OptimisePanel;
+class PlanPanel;
 class PlotsPanel;
 class SensitivityOverlay;
 class SensitivityTable;
@@ -45,6 +46,8 @@ public:
     OptimisePanel* optimisePanel() const { return optimise_; }
     DesignPreviewOverlay* previewOverlay() const { return previewOverlay_; }
     QDockWidget* optimiseDock() const { return optimiseDock_; }
+    PlanPanel* planPanel() const { return plan_; }
+    QDockWidget* planDock() const { return planDock_; }
     ModeAnimator* animator() const { return animator_.get(); }
     ModeAnimationOverlay* animationOverlay() const { return animationOverlay_; }
 
@@ -76,6 +79,8 @@ private:
     OptimisePanel* optimise_ = nullptr;
     DesignPreviewOverlay* previewOverlay_ = nullptr;
     QDockWidget* optimiseDock_ = nullptr;
+    PlanPanel* plan_ = nullptr;
+    QDockWidget* planDock_ = nullptr;
     QDockWidget* equilibriumDock_ = nullptr;
     QDockWidget* sensitivityDock_ = nullptr;
     QDockWidget* plotsDock_ = nullptr;

@@ -334,7 +334,7 @@ void MainWindow::arrangeDocks()
 {
     // Two columns round the canvas, which keeps the largest area: the selection's properties over
     // History | Mode Animation on the left; the verdict and eigenvalues over Checks | Equilibrium |
-    // Sensitivities | Plots | Optimise on the right. Column widths follow the window (1280 to 1680 px wide).
+    // Sensitivities | Plots | Optimise | Plan on the right. Column widths follow the window (1280 to 1680 px wide).
     auto named = [this](const char* name) { return findChild<QDockWidget*>(QString::fromLatin1(name)); };
     QDockWidget* mode = named("modeDock");
     QDockWidget* checks = named("checksDock");
@@ -342,8 +342,9 @@ void MainWindow::arrangeDocks()
     QDockWidget* sensitivity = named("sensitivityDock");
     QDockWidget* plots = named("plotsDock");
     QDockWidget* optimise = named("optimiseDock");
-    for (QDockWidget* d :
-         {propertiesDock_, historyDock_, mode, analysisDock_, checks, equilibrium, sensitivity, plots, optimise}) {
+    QDockWidget* plan = named("planDock");
+    for (QDockWidget* d : {propertiesDock_, historyDock_, mode, analysisDock_, checks, equilibrium, sensitivity, plots,
+                           optimise, plan}) {
         if (d == nullptr) {
             return; // the analysis views are not built yet
         }
@@ -359,6 +360,7 @@ void MainWindow::arrangeDocks()
     tabifyDockWidget(equilibrium, sensitivity);
     tabifyDockWidget(sensitivity, plots);
     tabifyDockWidget(plots, optimise);
+    tabifyDockWidget(optimise, plan);
     historyDock_->raise();
     checks->raise();
     const QSize before = size();
