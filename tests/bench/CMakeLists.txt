@@ -9,6 +9,7 @@ add_executable(prehensile-core-bench
   FullMarginBench.cpp
   DesignBench.cpp
   EvaluateBench.cpp
+  PlanBench.cpp
 )
 target_include_directories(prehensile-core-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_link_libraries(prehensile-core-bench PRIVATE prehensile-core benchmark::benchmark benchmark::benchmark_main)
