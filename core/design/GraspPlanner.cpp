@@ -33,6 +33,8 @@ constexpr std::size_t stepLevels = 4;
 constexpr int mostWaves = 400;
 /// The best feasible candidates whose spread sets the local searches' steps along each axis.
 constexpr std::size_t bestForSpread = 20;
+/// Kept grasps lie at least this share of the box apart along some axis.
+constexpr double keptApart = 0.01;
 /// A pad this near the outline after closing reaches it, m (closeHand's touch tolerance).
 constexpr double reachTolerance = CloseHandOptions{}.touchTolerance;
 
@@ -420,12 +422,30 @@ PlanResult planGrasp(const Grasp& grasp, const PlanOptions& options)
         return betterCandidate(result.candidates[static_cast<std::size_t>(a)],
                                result.candidates[static_cast<std::size_t>(b)]);
     });
-    const std::size_t kept = std::min(result.ranking.size(), static_cast<std::size_t>(options.keep));
-    for (std::size_t k = 0; k < kept; ++k) {
-        const PlanCandidate& c = result.candidates[static_cast<std::size_t>(result.ranking[k])];
+    // The best few, each apart from those kept before it by 1 % of the box along some axis: the
+    // candidates a local search found beside each other are one grasp.
+    std::vector<std::vector<double>> keptAt;
+    for (int i : result.ranking) {
+        if (static_cast<int>(result.kept.size()) >= options.keep) {
+            break;
+        }
+        const PlanCandidate& c = result.candidates[static_cast<std::size_t>(i)];
+        std::vector<double> u = box.shareOf({c.pose.x, c.pose.y, c.pose.theta, c.squeeze});
+        const bool apart = std::all_of(keptAt.begin(), keptAt.end(), [&](const std::vector<double>& v) {
+            double d = 0.0;
+            for (std::size_t k = 0; k < n; ++k) {
+                d = std::max(d, std::abs(u[k] - v[k]));
+            }
+            return d >= keptApart;
+        });
+        if (!apart) {
+            continue;
+        }
         Grasp closed;
         evaluatePlanCandidate(grasp, c.pose, c.squeeze, options.objective, rho, &closed);
+        result.kept.push_back(i);
         result.grasps.push_back(std::move(closed));
+        keptAt.push_back(std::move(u));
     }
 
     const int count = static_cast<int>(result.candidates.size());

@@ -38,7 +38,7 @@ struct PlanOptions {
     std::uint32_t seed = 1;
     /// Worker threads; 0: one per hardware thread. The plan does not depend on it.
     int threads = 0;
-    /// Closed grasps kept, of the best candidates.
+    /// Closed grasps kept, of the best distinct candidates (PlanResult::kept).
     int keep = 10;
     /// rho of the unit-free lambda_min, m; default: that of epsilon for the grasp given
     /// (unitFreeStiffness), one for the whole plan.
@@ -84,7 +84,10 @@ struct PlanResult {
     std::vector<PlanCandidate> candidates; ///< every one, by index
     /// Indices into candidates of the feasible ones, best first.
     std::vector<int> ranking;
-    /// The closed grasps of the first `keep` of the ranking, in its order.
+    /// Indices into candidates of the best `keep` of the ranking that lie apart (by 1 % of the
+    /// box along some axis) from the better ones kept: distinct grasps, best first.
+    std::vector<int> kept;
+    /// Their closed grasps, in the same order.
     std::vector<Grasp> grasps;
 };
 

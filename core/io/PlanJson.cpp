@@ -34,6 +34,7 @@ nlohmann::ordered_json planReport(const PlanResult& r)
     report["cancelled"] = r.cancelled;
     report["message"] = r.message;
     report["ranking"] = r.ranking;
+    report["kept"] = r.kept;
     Json all = Json::array();
     for (const PlanCandidate& c : r.candidates) {
         all.push_back({{"index", c.index},

@@ -124,7 +124,9 @@ TEST(GraspPlanner, CandidatesAreTheClosedGraspsAnalysed)
     const PlanResult r = planGrasp(g, o);
     ASSERT_TRUE(r.ok) << r.error;
     ASSERT_TRUE(r.found) << r.message;
-    ASSERT_EQ(r.grasps.size(), std::min<std::size_t>(3, r.ranking.size()));
+    ASSERT_EQ(r.grasps.size(), r.kept.size());
+    ASSERT_EQ(r.kept.size(), 3u);
+    EXPECT_EQ(r.kept.front(), r.ranking.front());
     // Candidate 0 is the grasp's own pose, the paper's stable grasp: lambda_min as analysed.
     const PlanCandidate& own = r.candidates.front();
     EXPECT_EQ(own.pose, g.objectPose);
@@ -136,11 +138,17 @@ TEST(GraspPlanner, CandidatesAreTheClosedGraspsAnalysed)
     EXPECT_EQ(own.lambdaMin, lambda);
     EXPECT_TRUE(own.feasible && own.stable) << own.violation;
     for (std::size_t k = 0; k < r.grasps.size(); ++k) {
-        const PlanCandidate& c = r.candidates[static_cast<std::size_t>(r.ranking[k])];
+        const PlanCandidate& c = r.candidates[static_cast<std::size_t>(r.kept[k])];
         EXPECT_EQ(r.grasps[k].objectPose, c.pose);
         EXPECT_EQ(unitFreeLambdaMin(analyze(r.grasps[k]), r.characteristicLength), c.objective);
         if (k > 0) {
-            EXPECT_GE(r.candidates[static_cast<std::size_t>(r.ranking[k - 1])].objective, c.objective);
+            const PlanCandidate& before = r.candidates[static_cast<std::size_t>(r.kept[k - 1])];
+            EXPECT_GE(before.objective, c.objective);
+            // Distinct: 1 % of the box (10 mm, 10 mm, 180 deg) apart along some axis.
+            const double apart =
+                std::max({std::abs(c.pose.x - before.pose.x) / 0.01, std::abs(c.pose.y - before.pose.y) / 0.01,
+                          std::abs(c.pose.theta - before.pose.theta) / std::numbers::pi});
+            EXPECT_GE(apart, 0.01 * (1.0 - 1e-9));
         }
     }
 }

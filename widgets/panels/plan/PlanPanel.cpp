@@ -175,7 +175,7 @@ void PlanPanel::finished(const PlanResult& result)
     thumbnails_->clear();
     const QPalette p = palette();
     for (std::size_t k = 0; k < result.grasps.size() && k < static_cast<std::size_t>(shownCandidates); ++k) {
-        const PlanCandidate& c = result.candidates[static_cast<std::size_t>(result.ranking[k])];
+        const PlanCandidate& c = result.candidates[static_cast<std::size_t>(result.kept[k])];
         const QPixmap pixmap = planThumbnail(result.grasps[k], thumbnailPx, p.color(QPalette::WindowText),
                                              p.color(QPalette::AlternateBase), p.color(QPalette::Highlight));
         auto* item =
