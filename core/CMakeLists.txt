@@ -69,7 +69,10 @@ add_library(prehensile-core STATIC
   design/Evaluate.cpp
   design/HandTemplate.cpp
   design/HandTemplateSearch.cpp
+  design/GraspPlanner.cpp
+  design/PlanCandidate.cpp
   io/DesignJson.cpp
+  io/PlanJson.cpp
 )
 add_library(Prehensile::core ALIAS prehensile-core)
 target_include_directories(prehensile-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
