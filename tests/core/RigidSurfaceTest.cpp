@@ -13,7 +13,9 @@
 #include "mechanics/ParameterPath.h"
 #include "quality/LoadMargin.h"
 
+#include "geometry/ContactGeometry.h"
 #include <Eigen/Eigenvalues>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -274,6 +276,7 @@ TEST(RigidSurfaces, APalmPadImmobilisesEverything)
     // The right jaw's pad moved onto its base, where it is (the base frame is the jaw's at q = 0),
     // with the same force: the jaw's own link touches nothing.
     Contact palm = g.fingers[0].joints[0].link.contacts[0];
+    setByHand(palm, ContactValue::Geometry); // off its link's profile: typed by hand
     palm.model = ContactModel::Sticking;
     makeRigid(palm, {true, true, true});
     palm.position = g.fingers[0].joints[0].initialValue + g.fingers[0].joints[0].link.contacts[0].position;
@@ -436,7 +439,10 @@ TEST(RigidSurfaces, SensitivitiesMatchCentralDifferences)
 TEST(RigidSurfaces, FileRoundTripValidationAndRefusals)
 {
     Grasp g = frictionalPinch();
-    forEachContact(g, [](Contact& c) { makeRigid(c, {true, false, false}); });
+    forEachContact(g, [](Contact& c) {
+        setByHand(c, ContactValue::Material); // a material set by hand pins the contact
+        makeRigid(c, {true, false, false});
+    });
     const std::string text = serializeProject(g);
     EXPECT_NE(text.find("\"x\": \"rigid\""), std::string::npos);
     const LoadResult back = parseProject(text);
@@ -453,7 +459,8 @@ TEST(RigidSurfaces, FileRoundTripValidationAndRefusals)
     EXPECT_NE(bad.error.message.find("expected a number (N/m, Nm/rad) or \"rigid\", got \"soft\""), std::string::npos)
         << bad.error.message;
     std::string old = text;
-    old.replace(old.find("\"version\": 6"), 12, "\"version\": 5");
+    const std::string current = "\"version\": " + std::to_string(projectFormatVersion);
+    old.replace(old.find(current), current.size(), "\"version\": 5");
     const LoadResult v5 = parseProject(old);
     ASSERT_FALSE(v5.ok());
     EXPECT_NE(v5.error.message.find("format version 5 has no rigid surfaces (they came with version 6)"),
