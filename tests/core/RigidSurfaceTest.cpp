@@ -453,7 +453,7 @@ TEST(RigidSurfaces, FileRoundTripValidationAndRefusals)
     EXPECT_NE(bad.error.message.find("expected a number (N/m, Nm/rad) or \"rigid\", got \"soft\""), std::string::npos)
         << bad.error.message;
     std::string old = text;
-    old.replace(old.find("\"version\": 6"), 12, "\"version\": 5");
+    old.replace(old.find("\"version\": " + std::to_string(projectFormatVersion)), 12, "\"version\": 5");
     const LoadResult v5 = parseProject(old);
     ASSERT_FALSE(v5.ok());
     EXPECT_NE(v5.error.message.find("format version 5 has no rigid surfaces (they came with version 6)"),
