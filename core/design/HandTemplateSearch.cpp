@@ -39,6 +39,13 @@ Candidate tryPlacement(const HandTemplateSpec& spec, const TemplatePlacement& pl
     CloseHandOptions options;
     options.squeeze = spec.squeeze;
     Grasp open = buildOpenHand(spec, placement);
+    // The contacts closing makes take the material of the link surface they lie on.
+    for (Finger& f : open.fingers) {
+        for (Joint& j : f.joints) {
+            j.link.surface.model = spec.contactModel;
+            j.link.surface.friction = spec.friction;
+        }
+    }
     const CloseHandResult closed = closeHand(open, options);
     c.closeProblems = closed.problems;
     if (!closed.grasp) {

@@ -153,8 +153,8 @@ Json migrate5To6(Json document, int original)
 
 /// Version 7 adds link profiles: the optional per-joint keys `profile` and `surface` and the
 /// per-contact keys `on`, `segment` and `s` (where a contact lies), and the optional per-joint
-/// limits `q_min` and `q_max`, and the optional top-level `palm`. A version 6 document has none: its contacts' pads become profile
-/// segments, a step the reader takes on the model (padsToProfile), where that rule lives, and every
+/// limits `q_min` and `q_max`, and the optional top-level `palm`. A version 6 document has none: its contacts' pads
+/// become profile segments, a step the reader takes on the model (padsToProfile), where that rule lives, and every
 /// joint is free as before (its layout is checked with a disc at each finger base). One that has any
 /// of the keys is refused.
 Json migrate6To7(Json document, int original)

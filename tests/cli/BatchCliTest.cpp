@@ -31,7 +31,9 @@ std::string paperExampleLine(const std::string& from = "", const std::string& to
 {
     std::ifstream in(std::string(PREHENSILE_SOURCE_DIR) + "/projects/paper-example.grasp.json");
     std::string text((std::istreambuf_iterator<char>(in)), {});
-    if (!from.empty()) {
+    // The first link's contact and the profile segment it lies on (which its kappa_f follows) both
+    // take the change.
+    for (int k = 0; k < 2 && !from.empty(); ++k) {
         text.replace(text.find(from), from.size(), to);
     }
     std::string line;

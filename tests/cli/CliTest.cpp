@@ -227,9 +227,12 @@ TEST(CliAnalyze, DegenerateGraspExitsOne)
     {
         std::ifstream in(source("projects/paper-example.grasp.json"));
         std::string text((std::istreambuf_iterator<char>(in)), {});
-        const auto at = text.find("\"kappa_f\": 200");
-        ASSERT_NE(at, std::string::npos);
-        text.replace(at, 14, "\"kappa_f\": -200");
+        // The first contact and the profile segment it lies on (its kappa_f follows the segment's).
+        for (int k = 0; k < 2; ++k) {
+            const auto at = text.find("\"kappa_f\": 200");
+            ASSERT_NE(at, std::string::npos);
+            text.replace(at, 14, "\"kappa_f\": -200");
+        }
         std::ofstream(bad) << text;
     }
     const CliRun r = runCli("analyze \"" + bad.string() + "\" --format json");
@@ -492,7 +495,8 @@ TEST(CliClose, SaysWhatStoppedEachJointInTextAndJson)
     EXPECT_EQ(j["joints"][0]["path"], "fingers[0].joints[0]");
     EXPECT_EQ(j["joints"][0]["unit"], "rad");
     EXPECT_EQ(j["joints"][0]["stop"]["cause"], "object");
-    EXPECT_EQ(j["joints"][0]["stop"]["touching"]["part"], "pad");
+    EXPECT_EQ(j["joints"][0]["stop"]["touching"]["part"], "segment"); // the pad is a profile segment
+    EXPECT_TRUE(j["joints"][0]["stop"]["touching"]["segment"].is_number_integer());
     EXPECT_LE(std::abs(j["joints"][0]["stop"]["gap"].get<double>()), 1e-7);
 
     const fs::path far = paperExampleWith("prehensile-cli-far-json.grasp.json", "\"x\": -0.01", "\"x\": -0.2");

@@ -74,3 +74,10 @@ add_test(NAME widgets.focus-after-dialog
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/focus-after-dialog.sh $<TARGET_FILE:prehensile>
           ${PROJECT_SOURCE_DIR}/projects/paper-example.grasp.json)
 set_tests_properties(widgets.focus-after-dialog PROPERTIES TIMEOUT 120)
+
+# Issue 32's walkthrough: three grasps from File > New Hand in at most 5 edits each, driven by
+# xdotool in a real X window, saved and analysed by the CLI (stable, layout-valid, force-closed).
+add_test(NAME widgets.new-hand-walkthrough
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/new-hand-walkthrough.sh $<TARGET_FILE:prehensile>
+          $<TARGET_FILE:prehensile-cli>)
+set_tests_properties(widgets.new-hand-walkthrough PROPERTIES TIMEOUT 180)
