@@ -312,7 +312,11 @@ grasp["fingers[0].joints[1].stiffness"] = 0.5.)doc")
                         raise("ParameterError", p.message, p.path);
                     }
                 }
-                deriveContactGeometry(next);
+                // As a design point and a sweep do: kappa_o follows the outline when the outline
+                // changes (evaluate's and sweep's followOutline), not when the object only moves.
+                if (r.outline) {
+                    deriveContactGeometry(next);
+                }
                 g = std::move(next);
             },
             py::arg("path"), py::arg("value"),

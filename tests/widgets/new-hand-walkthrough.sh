@@ -50,6 +50,7 @@ xvfb-run -a -s "-screen 0 1680x1050x24" bash -c '
     waitfor "New Hand" || { echo "FAIL: $name: Ctrl+Shift+N opened no New Hand dialog"; exit 1; }
     sleep 1
     "$@"
+    xdotool key alt+t # the focus to the Template list: a spin box keeps Return to itself
     sleep 2 # the preview rebuilds once the edits pause
     if [ -n "$SHOTS" ]; then import -window root "$SHOTS/new-hand-$name.png"; fi
     xdotool key Return
@@ -68,8 +69,8 @@ xvfb-run -a -s "-screen 0 1680x1050x24" bash -c '
     echo "$name: $edits edits from File > New Hand"
   }
   disc() { :; } # the dialog starts with three fingers at 120 degrees round a 30 mm disc, rolling, mu 0.5
-  ellipse() { choose t "Tw"; choose o "E"; field a 20; choose c "S"; }
-  square() { choose o "R"; field a 50; field b 5; field p 2; }
+  ellipse() { choose t "Tw"; choose o "E"; field a 20; choose c "Sl"; field r 0; } # sliding, mu 0: frictionless
+  square() { choose o "R"; field a 50; field b 5; field p 2; choose c "S"; } # S after Rolling: sticking (mu 0.5)
   hand disc disc
   hand ellipse ellipse
   hand square square
@@ -85,6 +86,9 @@ problems = []
 if a["verdict"] != "stable": problems.append("verdict " + a["verdict"])
 if a["grasp_valid"] is not True: problems.append("grasp_valid false")
 if a["force_closure"]["closed"] is not True: problems.append("not force-closed: " + str(a["force_closure"]["why"]))
+if name == "ellipse" and any(c.get("friction", 0) != 0 or c.get("contact_model", "sliding") != "sliding"
+                          for c in a.get("contacts", [])):
+    problems.append("not frictionless")
 if problems:
     print("FAIL: " + name + ": " + "; ".join(problems)); sys.exit(1)
 print(name + ": stable, layout-valid, force-closed")
