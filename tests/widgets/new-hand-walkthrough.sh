@@ -53,7 +53,12 @@ xvfb-run -a -s "-screen 0 1680x1050x24" bash -c '
     xdotool key alt+t # the focus to the Template list: a spin box keeps Return to itself
     sleep 2 # the preview rebuilds once the edits pause
     if [ -n "$SHOTS" ]; then import -window root "$SHOTS/new-hand-$name.png"; fi
-    xdotool key Return
+    # OK is enabled once the rebuild after the last edit is done: Return until the dialog goes.
+    for _ in $(seq 1 30); do
+      [ -z "$(xdotool search --onlyvisible --name "New Hand" 2>/dev/null)" ] && break
+      xdotool key Return
+      sleep 0.5
+    done
     waitfor "New Hand" gone || { echo "FAIL: $name: OK did not close the dialog"; exit 1; }
     sleep 1
     xdotool key ctrl+shift+s
