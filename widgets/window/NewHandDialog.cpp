@@ -1,5 +1,6 @@
 #include "window/NewHandDialog.h"
 
+#include "panels/AnalysisFormat.h"
 #include "window/NewHandPreview.h"
 
 #include <QComboBox>
@@ -185,7 +186,8 @@ void NewHandDialog::rebuild()
         verdict_->setText(tr("Stable and layout-valid (placement %1 of those tried). OK opens it as a new grasp.")
                               .arg(result_.tried));
     } else {
-        verdict_->setText(tr("No stable, layout-valid grasp: %1").arg(QString::fromStdString(result_.why)));
+        verdict_->setText(tr("No stable, layout-valid grasp: %1")
+                              .arg(AnalysisFormat::roundNumbers(QString::fromStdString(result_.why))));
     }
     buttons_->button(QDialogButtonBox::Ok)->setEnabled(result_.ok());
 }
