@@ -26,14 +26,13 @@ std::string notInVersion(int original, const std::string& what, int since, const
            std::to_string(since) + ")";
 }
 
-/// Version 2 adds the optional per-joint key `closing_direction`; a version 1 document has none,
-/// so every joint keeps the default closing direction and nothing else changes. A version 1
-/// document that has the key was not written by a version 1 writer: it is refused.
-Json migrate1To2(Json document, int original)
+/// Throws for the first joint of the document that has one of `keys`: a document of version
+/// `original` cannot have them, they came with version `since`.
+void refuseJointKeys(const Json& document, std::initializer_list<const char*> keys, int original, int since)
 {
     const Json* fingers = document.is_object() && document.contains("fingers") ? &document["fingers"] : nullptr;
     if (fingers == nullptr || !fingers->is_array()) {
-        return document;
+        return;
     }
     for (std::size_t f = 0; f < fingers->size(); ++f) {
         const Json& finger = (*fingers)[f];
@@ -42,12 +41,22 @@ Json migrate1To2(Json document, int original)
         }
         for (std::size_t j = 0; j < finger["joints"].size(); ++j) {
             const Json& joint = finger["joints"][j];
-            if (joint.is_object() && joint.contains("closing_direction")) {
-                throw FieldError(jointPath(static_cast<int>(f), static_cast<int>(j)) + ".closing_direction",
-                                 notInVersion(original, "closing_direction", 2));
+            for (const char* key : keys) {
+                if (joint.is_object() && joint.contains(key)) {
+                    throw FieldError(jointPath(static_cast<int>(f), static_cast<int>(j)) + "." + key,
+                                     notInVersion(original, key, since));
+                }
             }
         }
     }
+}
+
+/// Version 2 adds the optional per-joint key `closing_direction`; a version 1 document has none,
+/// so every joint keeps the default closing direction and nothing else changes. A version 1
+/// document that has the key was not written by a version 1 writer: it is refused.
+Json migrate1To2(Json document, int original)
+{
+    refuseJointKeys(document, {"closing_direction"}, original, 2);
     return document;
 }
 
@@ -153,35 +162,17 @@ Json migrate5To6(Json document, int original)
 
 /// Version 7 adds link profiles: the optional per-joint keys `profile` and `surface` and the
 /// per-contact keys `on`, `segment` and `s` (where a contact lies), and the optional per-joint
-/// limits `q_min` and `q_max`, and the optional top-level `palm`. A version 6 document has none: its contacts' pads
-/// become profile segments, a step the reader takes on the model (padsToProfile), where that rule lives, and every
-/// joint is free as before (its layout is checked with a disc at each finger base). One that has any
-/// of the keys is refused.
+/// limits `q_min` and `q_max`, and the optional top-level `palm`. A version 6 document has none:
+/// its contacts' pads become profile segments, a step the reader takes on the model
+/// (padsToProfile), where that rule lives, and every joint is free as before (its layout is checked
+/// with a disc at each finger base). One that has any of the keys is refused.
 Json migrate6To7(Json document, int original)
 {
     if (document.is_object() && document.contains("palm")) {
         throw FieldError("palm", notInVersion(original, "palm", 7));
     }
     refuseContactKeys(document, {"on", "segment", "s"}, original, 7);
-    const Json* fingers = document.is_object() && document.contains("fingers") ? &document["fingers"] : nullptr;
-    if (fingers == nullptr || !fingers->is_array()) {
-        return document;
-    }
-    for (std::size_t f = 0; f < fingers->size(); ++f) {
-        const Json& finger = (*fingers)[f];
-        if (!finger.is_object() || !finger.contains("joints") || !finger["joints"].is_array()) {
-            continue;
-        }
-        for (std::size_t j = 0; j < finger["joints"].size(); ++j) {
-            const Json& joint = finger["joints"][j];
-            for (const char* key : {"profile", "surface", "q_min", "q_max"}) {
-                if (joint.is_object() && joint.contains(key)) {
-                    throw FieldError(jointPath(static_cast<int>(f), static_cast<int>(j)) + "." + key,
-                                     notInVersion(original, key, 7));
-                }
-            }
-        }
-    }
+    refuseJointKeys(document, {"profile", "surface", "q_min", "q_max"}, original, 7);
     return document;
 }
 
