@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+include(${CMAKE_CURRENT_SOURCE_DIR}/support/CMakeLists.txt)
 add_subdirectory(core)
 add_subdirectory(cli)
 add_subdirectory(fuzz)

@@ -13,4 +13,4 @@ add_executable(prehensile-core-bench
 )
 target_include_directories(prehensile-core-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_link_libraries(prehensile-core-bench PRIVATE prehensile-core benchmark::benchmark benchmark::benchmark_main)
-target_compile_definitions(prehensile-core-bench PRIVATE PREHENSILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+prehensile_test_source_dir(prehensile-core-bench)

@@ -42,5 +42,5 @@ add_executable(prehensile-core-tests
   GraspPlannerTest.cpp
 )
 target_link_libraries(prehensile-core-tests PRIVATE prehensile-core GTest::gtest_main)
-target_compile_definitions(prehensile-core-tests PRIVATE PREHENSILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+prehensile_test_source_dir(prehensile-core-tests)
 gtest_discover_tests(prehensile-core-tests DISCOVERY_TIMEOUT 60)

@@ -6,7 +6,7 @@ target_link_libraries(prehensile-load-pipeline PUBLIC prehensile-core)
 
 add_executable(prehensile-fuzz-corpus-tests FuzzCorpusTest.cpp HostileFileTest.cpp)
 target_link_libraries(prehensile-fuzz-corpus-tests PRIVATE prehensile-load-pipeline GTest::gtest_main)
-target_compile_definitions(prehensile-fuzz-corpus-tests PRIVATE PREHENSILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+prehensile_test_source_dir(prehensile-fuzz-corpus-tests)
 gtest_discover_tests(prehensile-fuzz-corpus-tests DISCOVERY_TIMEOUT 60)
 
 # libFuzzer needs clang; the rest of the tree is built with -fsanitize=fuzzer-no-link by the
