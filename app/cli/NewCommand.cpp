@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace prehensile::cli {
 
@@ -23,6 +24,7 @@ void addNewCommand(CLI::App& app, RunState& state)
         std::string contactModel = "sliding";
         double friction = 0.0;
         double squeeze = HandTemplateSpec{}.squeeze;
+        std::optional<double> padBulge;
         std::string output;
     };
     auto options = std::make_shared<Options>();
@@ -44,6 +46,9 @@ void addNewCommand(CLI::App& app, RunState& state)
         ->check(CLI::IsMember({"sliding", "rolling", "sticking"}));
     cmd->add_option("--friction", options->friction, "friction coefficient mu of every contact (>= 0)");
     cmd->add_option("--squeeze", options->squeeze, "total of the normal forces, N (> 0)");
+    cmd->add_option("--pad-bulge", options->padBulge,
+                    "how far each phalanx's rounded pad stands out of its face, m (0: flat phalanges; default "
+                    "0.0015 round a stadium or a rounded square, flat round a disc or an ellipse)");
     cmd->add_option("-o,--output", options->output, "project file to write")->required();
     cmd->callback([options, &state]() {
         HandTemplateSpec spec;
@@ -54,6 +59,7 @@ void addNewCommand(CLI::App& app, RunState& state)
         spec.palmWidth = options->palmWidth;
         spec.friction = options->friction;
         spec.squeeze = options->squeeze;
+        spec.padBulge = options->padBulge;
         for (const EnumName<ContactModel>& m : contactModelNames) {
             if (m.name == options->contactModel) {
                 spec.contactModel = m.value;

@@ -42,10 +42,19 @@ constexpr double touchingAlready = 1e-12;
 /// Two links this near count as colliding, m.
 constexpr double linkContactDistance = 1e-6;
 
-/// A link's layout shape in its joint frame: convex polygons (box and pads) or a palm disc.
+/// Which bodies a link shape is checked against while closing. A first link sits in the palm
+/// plate at its mount by design: its whole shape is checked against all but the plate, and its
+/// part past the mount (collision::mountLength) against the plate only, as the layout checks do.
+enum class Against { All, AllButPlate, PlateOnly };
+
+/// A link's layout shape in its joint frame: convex polygons (box and pads) or a palm disc; or a
+/// piece of the palm plate (finger -1) in the base frame: its boxes, or a disc at one of its points.
 struct LinkShape {
     int finger = 0;
-    int joint = -1; ///< -1: the palm disc at the finger base
+    int joint = -1; ///< -1: the palm disc at the finger base, or the palm plate
+    bool plate = false;
+    Against against = Against::All;
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero(); ///< of a plate disc, base frame
     double radius = 0.0;
     std::vector<std::vector<Eigen::Vector2d>> pieces;
     std::vector<int> pieceContact; ///< per piece: k the pad of pinned contact k, else -1
@@ -96,7 +105,7 @@ WorldShape place(const LinkShape& shape, const Transform2& frame, const BoxUnits
 {
     WorldShape w;
     w.shape = &shape;
-    if (shape.joint < 0) {
+    if (shape.joint < 0 && shape.pieces.empty()) {
         w.disc = true;
         w.centre = units.toBox(frame.topRightCorner<2, 1>());
         w.radius = static_cast<float>(shape.radius * BoxUnits::perMetre);
@@ -294,10 +303,13 @@ public:
         : grasp_(grasp), finger_(finger), outline_(outline), object_(object), units_(units), options_(options),
           result_(result)
     {
+        if (grasp.palm) {
+            addPlate(*grasp.palm);
+        }
         for (std::size_t f = 0; f < grasp.fingers.size(); ++f) {
             const Finger& other = grasp.fingers[f];
             const int fi = static_cast<int>(f);
-            if (!other.joints.empty() && other.joints.front().link.thickness > 0.0) {
+            if (!grasp.palm && !other.joints.empty() && other.joints.front().link.thickness > 0.0) {
                 LinkShape palm;
                 palm.finger = fi;
                 palm.radius = 0.5 * other.joints.front().link.thickness;
@@ -305,6 +317,9 @@ public:
             }
             for (std::size_t j = 0; j < other.joints.size(); ++j) {
                 shapes_.push_back(linkShape(other.joints[j].link, fi, static_cast<int>(j)));
+            }
+            if (grasp.palm && !other.joints.empty()) {
+                addPastMount(*grasp.palm, fi);
             }
         }
     }
@@ -330,11 +345,92 @@ public:
 private:
     Finger& finger() { return grasp_.fingers[static_cast<std::size_t>(finger_)]; }
 
+    /// The palm plate as the layout checks have it (collision::palmBodies): a disc of its
+    /// thickness at each point and a box along each segment.
+    void addPlate(const Palm& palm)
+    {
+        const double h = 0.5 * palm.thickness;
+        if (!(h > 0.0)) {
+            return;
+        }
+        for (const Eigen::Vector2d& p : palm.points) {
+            LinkShape disc;
+            disc.finger = -1;
+            disc.plate = true;
+            disc.centre = p;
+            disc.radius = h;
+            shapes_.push_back(disc);
+        }
+        LinkShape boxes;
+        boxes.finger = -1;
+        boxes.plate = true;
+        const std::size_t n = palm.points.size();
+        const std::size_t segments = palm.closed && n > 2 ? n : (n > 0 ? n - 1 : 0);
+        for (std::size_t k = 0; k < segments; ++k) {
+            const Eigen::Vector2d a = palm.points[k];
+            const Eigen::Vector2d b = palm.points[(k + 1) % n];
+            const Eigen::Vector2d along = b - a;
+            if (!(along.norm() > 0.0)) {
+                continue;
+            }
+            const Eigen::Vector2d across = Eigen::Vector2d(-along.y(), along.x()).normalized() * h;
+            boxes.pieces.push_back({a - across, b - across, b + across, a + across});
+            boxes.pieceContact.push_back(-1);
+            boxes.pieceSegment.push_back(-1);
+        }
+        if (!boxes.pieces.empty()) {
+            shapes_.push_back(std::move(boxes));
+        }
+    }
+
+    /// The first link of finger `fi` past its mount, checked against the plate only; the whole
+    /// first link is then checked against all but the plate.
+    void addPastMount(const Palm& palm, int fi)
+    {
+        const Link& link = grasp_.fingers[static_cast<std::size_t>(fi)].joints.front().link;
+        for (LinkShape& s : shapes_) {
+            if (s.finger == fi && s.joint == 0) {
+                s.against = Against::AllButPlate;
+            }
+        }
+        const double from = collision::mountLength(palm, link);
+        if (!(link.length > from) || !(link.thickness > 0.0)) {
+            return;
+        }
+        const double h = 0.5 * link.thickness;
+        LinkShape past;
+        past.finger = fi;
+        past.joint = 0;
+        past.against = Against::PlateOnly;
+        past.pieces.push_back({{from, -h}, {link.length, -h}, {link.length, h}, {from, h}});
+        past.pieceContact.push_back(-1);
+        past.pieceSegment.push_back(-1);
+        shapes_.push_back(std::move(past));
+    }
+
+    /// Whether a moving shape is checked against a standing one.
+    static bool checkedAgainst(const LinkShape& movingShape, const LinkShape& standing)
+    {
+        switch (movingShape.against) {
+        case Against::All:
+            return true;
+        case Against::AllButPlate:
+            return !standing.plate;
+        case Against::PlateOnly:
+            return standing.plate;
+        }
+        return true;
+    }
+
     /// The part of a link (finger f, joint k) at a point of it (base frame) that lies on piece
     /// `piece` of its shape (-1: the palm disc).
     LinkPartRef partAt(const LinkShape& s, int piece, const Eigen::Vector2d& point, const Transform2& frame) const
     {
         LinkPartRef ref{s.finger, s.joint, LinkPart::None, -1};
+        if (s.plate) {
+            ref.part = LinkPart::Palm;
+            return ref;
+        }
         if (s.joint < 0 || piece < 0 || piece >= static_cast<int>(s.pieceContact.size())) {
             return ref;
         }
@@ -430,6 +526,11 @@ private:
     /// The frame of a shape's carrier in the present posture.
     Transform2 frameOf(const LinkShape& s, const std::vector<FingerFrames>& frames) const
     {
+        if (s.plate) {
+            Transform2 at = Transform2::Identity();
+            at.topRightCorner<2, 1>() = s.centre;
+            return at;
+        }
         const FingerFrames& f = frames[static_cast<std::size_t>(s.finger)];
         return s.joint < 0 ? f.base : f.joints[static_cast<std::size_t>(s.joint)];
     }
@@ -517,7 +618,8 @@ private:
         // The links that do not move while this joint closes, placed once.
         std::vector<WorldShape> statics;
         for (const LinkShape& s : shapes_) {
-            if (!moving(s, j) && !adjacentToMoving(s, j) && !(s.finger == finger_ && s.joint < 0 && j == 0)) {
+            if (!moving(s, j) && !adjacentToMoving(s, j) && !(s.finger == finger_ && s.joint < 0 && j == 0) &&
+                s.against != Against::PlateOnly) {
                 statics.push_back(place(s, frameOf(s, frames), units_));
             }
         }
@@ -525,6 +627,37 @@ private:
         bool reached = false;
         bool ranOut = false;
         bool atLimit = false;
+        // A moving link that touches the palm plate where it stands (a first link may lie in it by
+        // up to the layout's overlap tolerance past its mount) is not stopped by it: the layout
+        // checks say whether it ends deeper.
+        std::vector<std::pair<const LinkShape*, const LinkShape*>> inPlateAtStart;
+        {
+            for (const LinkShape& s : shapes_) {
+                if (!moving(s, j) || s.pieces.empty()) {
+                    continue;
+                }
+                const WorldShape w = place(s, frameOf(s, frames), units_);
+                for (const WorldShape& other : statics) {
+                    const float touching = static_cast<float>(linkContactDistance * BoxUnits::perMetre);
+                    if (other.shape->plate && checkedAgainst(s, *other.shape) &&
+                        shapeDistance(w, other, 2.0f * touching) <= touching) {
+                        inPlateAtStart.emplace_back(&s, other.shape);
+                    }
+                }
+            }
+        }
+        // Still touching the plate it started in (once it has left, the plate stops it again).
+        const auto stillInPlate = [&](const LinkShape* m, const LinkShape* other, float distance) {
+            const auto at = std::find(inPlateAtStart.begin(), inPlateAtStart.end(), std::make_pair(m, other));
+            if (at == inPlateAtStart.end()) {
+                return false;
+            }
+            if (distance > static_cast<float>(2.0 * linkContactDistance * BoxUnits::perMetre)) {
+                inPlateAtStart.erase(at);
+                return false;
+            }
+            return true;
+        };
         // Conservative advancement on Box2D distances.
         for (int iteration = 0; iteration < 1000; ++iteration) {
             setTravel(travelled);
@@ -538,7 +671,9 @@ private:
             const float far = std::numeric_limits<float>::max();
             float objectBox = far;
             for (const WorldShape& w : movingShapes) {
-                objectBox = std::min(objectBox, objectDistance(w, object_, objectBox));
+                if (w.shape->against != Against::PlateOnly) {
+                    objectBox = std::min(objectBox, objectDistance(w, object_, objectBox));
+                }
             }
             const double toObject = objectBox / BoxUnits::perMetre - margin;
             if (toObject <= handOverDistance) {
@@ -552,8 +687,14 @@ private:
             NearestPieces where;
             for (const WorldShape& other : statics) {
                 for (const WorldShape& w : movingShapes) {
+                    if (!checkedAgainst(*w.shape, *other.shape)) {
+                        continue;
+                    }
                     NearestPieces at;
                     const float d = shapeDistance(w, other, linkBox, &at);
+                    if (stillInPlate(w.shape, other.shape, d)) {
+                        continue;
+                    }
                     if (d < linkBox) {
                         linkBox = d;
                         hit = other.shape;

@@ -49,13 +49,14 @@ enum class LinkPart {
     BoxEnd,  ///< an end face of the link's box (at the joint or at the next)
     BoxSide, ///< a long face of the link's box
     Pad,     ///< the pad of pinned contact `contact`
-    Segment  ///< profile segment `segment` of the link
+    Segment, ///< profile segment `segment` of the link
+    Palm     ///< the palm plate (Grasp::palm); finger and joint -1
 };
 
 /// A part of a link: finger, joint (the link's), which part and, for a pad, its contact.
 struct LinkPartRef {
     int finger = -1;
-    int joint = -1; ///< -1 with finger set: that finger's palm disc
+    int joint = -1; ///< -1 with finger set: that finger's palm disc; -1 with part Palm: the palm plate
     LinkPart part = LinkPart::None;
     int contact = -1;
     int segment = -1; ///< for a profile segment, its index in Link::profile

@@ -34,6 +34,9 @@ std::string jointAmount(const Joint& joint, double q)
 /// "the palm disc at fingers[1].base".
 std::string partWords(const LinkPartRef& ref, const ClosedJoint& of)
 {
+    if (ref.part == LinkPart::Palm) {
+        return "the palm";
+    }
     if (ref.joint < 0) {
         return "the palm disc at " + fingerPath(ref.finger) + ".base";
     }
@@ -53,6 +56,8 @@ std::string partWords(const LinkPartRef& ref, const ClosedJoint& of)
     case LinkPart::Segment:
         part = "profile segment " + std::to_string(ref.segment);
         break;
+    case LinkPart::Palm:
+        return "the palm";
     case LinkPart::None:
         return own ? "its link" : owner;
     }
@@ -107,6 +112,8 @@ const char* linkPartName(LinkPart part)
         return "pad";
     case LinkPart::Segment:
         return "segment";
+    case LinkPart::Palm:
+        return "palm";
     }
     return "";
 }

@@ -18,8 +18,13 @@ namespace prehensile {
 
 namespace {
 
-/// The share of the candidates spent sampling the box; the rest go to the local searches.
+/// The share of the candidates spent sampling the whole box, then the share spent sampling the
+/// part of it where the stable (else the feasible) samples lie; the rest go to the local searches.
+/// (A closed grasp is stable in a small part of the pose box, as on the paper's hand round its
+/// stadium: there the best poses lie in a band of 0.8 mm of the 10 mm searched in y and 9 deg of
+/// the 180 deg in theta, which 450 samples of the whole box miss one time in two.)
 constexpr double sampledShare = 0.3;
+constexpr double focusedShare = 0.3;
 /// Fewest candidates a local search is given: COBYLA needs n + 1 to build its first simplex and
 /// some more to move.
 constexpr int leastLocalBudget = 25;
@@ -33,6 +38,10 @@ constexpr std::size_t stepLevels = 4;
 constexpr int mostWaves = 400;
 /// The best feasible candidates whose spread sets the local searches' steps along each axis.
 constexpr std::size_t bestForSpread = 20;
+/// The first wave's starts lie this many sample spacings apart (along some axis): the best sample
+/// of each of several distinct regions, so that a high narrow peak whose best sample is only fair
+/// gets a search too, not only the broad hill the best samples sit on.
+constexpr double firstWaveApart = 2.0;
 /// Kept grasps lie at least this share of the box apart along some axis.
 constexpr double keptApart = 0.01;
 /// A pad this near the outline after closing reaches it, m (closeHand's touch tolerance).
@@ -135,9 +144,13 @@ public:
     double squeeze_;
 };
 
-/// One COBYLA run from a sample: what it evaluated, in order.
+/// One local run from a sample: what it evaluated, in order. COBYLA keeps the pads' reach as a
+/// constraint; Subplex (Rowan's Nelder-Mead on subspaces, which goes on past a kink of lambda_min
+/// where two eigenvalues cross, as at a symmetric pose) has no constraints: a pad short of the
+/// outline is penalised as an infeasible candidate is.
 struct LocalSearch {
     const Planner* planner = nullptr;
+    nlopt::algorithm algorithm = nlopt::LN_COBYLA;
     int search = 0;
     std::vector<PlanCandidate> evaluated;
     double lowest = std::numeric_limits<double>::infinity();
@@ -169,7 +182,8 @@ struct LocalSearch {
     double value(const std::vector<double>& u)
     {
         const PlanCandidate& c = at(u);
-        const bool usable = (c.feasible && (c.stable || !wantStable)) || shortOfReach(c);
+        const bool usable =
+            (c.feasible && (c.stable || !wantStable)) || (algorithm == nlopt::LN_COBYLA && shortOfReach(c));
         if (usable) {
             const double v = std::isinf(c.objective) ? std::numeric_limits<double>::max() : c.objective;
             if (c.feasible) {
@@ -193,15 +207,17 @@ struct LocalSearch {
     {
         lowest = startValue;
         const unsigned n = static_cast<unsigned>(start.size());
-        nlopt::opt opt(nlopt::LN_COBYLA, n);
+        nlopt::opt opt(algorithm, n);
         opt.set_lower_bounds(std::vector<double>(n, 0.0));
         opt.set_upper_bounds(std::vector<double>(n, 1.0));
         opt.set_max_objective([](const std::vector<double>& u, std::vector<double>&,
                                  void* data) { return static_cast<LocalSearch*>(data)->value(u); },
                               this);
-        opt.add_inequality_constraint([](const std::vector<double>& u, std::vector<double>&,
-                                         void* data) { return static_cast<LocalSearch*>(data)->reach(u); },
-                                      this, 0.0);
+        if (algorithm == nlopt::LN_COBYLA) {
+            opt.add_inequality_constraint([](const std::vector<double>& u, std::vector<double>&,
+                                             void* data) { return static_cast<LocalSearch*>(data)->reach(u); },
+                                          this, 0.0);
+        }
         opt.set_xtol_abs(localTolerance);
         opt.set_maxeval(budget);
         opt.set_initial_step(step);
@@ -253,15 +269,18 @@ PlanResult planGrasp(const Grasp& grasp, const PlanOptions& options)
     }
     const std::array<int, 4> bases = haltonBases<4>();
     int nextPoint = 0; // of the shifted Halton sequence; point 0 is the grasp's own pose
-    // Evaluates the next `count` points of the sequence on the worker threads, appended in order.
-    const auto sample = [&](int count) {
+    // Evaluates the next `count` points of the sequence on the worker threads, appended in order;
+    // they fill the part [from, to] of the box (shares of each axis).
+    std::vector<double> whole0(n, 0.0);
+    std::vector<double> whole1(n, 1.0);
+    const auto sample = [&](int count, const std::vector<double>& from, const std::vector<double>& to) {
         const std::size_t first = result.candidates.size();
         std::vector<std::array<double, 4>> values;
         for (int k = nextPoint; k < nextPoint + count; ++k) {
             std::vector<double> u(n);
             for (std::size_t d = 0; d < n; ++d) {
                 const double h = radicalInverse(k, bases[d]) + shift[d];
-                u[d] = h - std::floor(h);
+                u[d] = from[d] + (h - std::floor(h)) * (to[d] - from[d]);
             }
             std::array<double, 4> v = box.valuesOf(u);
             if (k == 0) {
@@ -295,11 +314,39 @@ PlanResult planGrasp(const Grasp& grasp, const PlanOptions& options)
         result.cancelled = planner.cancelled();
         return result.candidates.size() - first;
     };
-    sample(sampled);
+    sample(sampled, whole0, whole1);
     // Nothing feasible to search from: the rest sample the box too.
     if (std::none_of(result.candidates.begin(), result.candidates.end(),
                      [](const PlanCandidate& c) { return c.feasible; })) {
-        sample(options.candidates - sampled);
+        sample(options.candidates - sampled, whole0, whole1);
+    }
+    // Then the part of the box that holds the stable samples (else the feasible ones), one sample
+    // spacing wider on each side, more densely.
+    const double spacing = std::pow(static_cast<double>(sampled), -1.0 / static_cast<double>(n));
+    if (const int focused = static_cast<int>(std::ceil(focusedShare * options.candidates));
+        focused > 0 && !result.cancelled &&
+        static_cast<int>(result.candidates.size()) + focused <= options.candidates) {
+        std::vector<double> from(n, 1.0);
+        std::vector<double> to(n, 0.0);
+        const bool anyStable = std::any_of(result.candidates.begin(), result.candidates.end(),
+                                           [](const PlanCandidate& c) { return c.feasible && c.stable; });
+        for (const PlanCandidate& c : result.candidates) {
+            if (c.feasible && (c.stable || !anyStable)) {
+                const std::vector<double> u = box.shareOf({c.pose.x, c.pose.y, c.pose.theta, c.squeeze});
+                for (std::size_t d = 0; d < n; ++d) {
+                    from[d] = std::min(from[d], u[d]);
+                    to[d] = std::max(to[d], u[d]);
+                }
+            }
+        }
+        for (std::size_t d = 0; d < n; ++d) {
+            from[d] = std::max(0.0, from[d] - spacing);
+            to[d] = std::min(1.0, to[d] + spacing);
+        }
+        if (std::all_of(from.begin(), from.end(), [](double v) { return v <= 1.0; }) &&
+            std::equal(from.begin(), from.end(), to.begin(), [](double a, double b) { return a < b; })) {
+            sample(focused, from, to);
+        }
     }
 
     // Local searches in waves: each from the best feasible candidates so far (one search per
@@ -307,7 +354,6 @@ PlanResult planGrasp(const Grasp& grasp, const PlanOptions& options)
     // ends when its trust region shrinks; a restart from where it ended moves on along a ridge).
     // A start lies at least its step from the starts of that step before. A wave spends at most
     // half of what is left, the last all of it.
-    const double spacing = std::pow(static_cast<double>(sampled), -1.0 / static_cast<double>(n));
     std::array<std::vector<std::vector<double>>, stepLevels> used;
     int searchCount = 0;
     for (int wave = 0, idle = 0; !result.cancelled && idle < stepLevels && wave < mostWaves; ++wave) {
@@ -357,7 +403,7 @@ PlanResult planGrasp(const Grasp& grasp, const PlanOptions& options)
                 for (std::size_t k = 0; k < n; ++k) {
                     d = std::max(d, std::abs(u[k] - v[k]));
                 }
-                return d >= step;
+                return d >= (wave == 0 ? firstWaveApart * spacing : step);
             });
         };
         std::vector<int> starts;
@@ -390,6 +436,7 @@ PlanResult planGrasp(const Grasp& grasp, const PlanOptions& options)
                 const int budget = spend / count + (s + 1 == starts.size() ? spend % count : 0);
                 LocalSearch& search = searches[s];
                 search.planner = &planner;
+                search.algorithm = wave % 2 == 0 ? nlopt::LN_COBYLA : nlopt::LN_SBPLX;
                 search.search = searchCount + static_cast<int>(s);
                 search.wantStable = wantStable;
                 const PlanCandidate& from = result.candidates[static_cast<std::size_t>(starts[s])];
@@ -410,7 +457,7 @@ PlanResult planGrasp(const Grasp& grasp, const PlanOptions& options)
     // samples the box further.
     if (const int left = options.candidates - static_cast<int>(result.candidates.size());
         left > 0 && !result.cancelled) {
-        sample(left);
+        sample(left, whole0, whole1);
     }
 
     for (const PlanCandidate& c : result.candidates) {

@@ -243,6 +243,11 @@ std::vector<std::string> validateHandTemplate(const HandTemplateSpec& spec)
     }
     positive("link thickness", spec.linkThickness, "m");
     positive("palm thickness", spec.palmThickness, "m");
+    if (spec.padBulge &&
+        (!(*spec.padBulge >= 0.0) || !std::isfinite(*spec.padBulge) || *spec.padBulge > spec.linkThickness)) {
+        out.push_back("pad bulge: expected 0 (flat phalanges) to the link thickness " +
+                      formatNumber(spec.linkThickness) + " m, got " + formatNumber(*spec.padBulge) + " m");
+    }
     if (spec.palmWidth != 0.0) {
         positive("palm width", spec.palmWidth, "m");
     }
@@ -341,12 +346,60 @@ std::vector<TemplatePlacement> templatePlacements(const HandTemplateSpec& spec)
     return out;
 }
 
+double padBulgeOf(const HandTemplateSpec& spec)
+{
+    if (spec.padBulge) {
+        return *spec.padBulge;
+    }
+    const TemplateObjectKind k = spec.object.kind;
+    return k == TemplateObjectKind::Stadium || k == TemplateObjectKind::RoundedSquare ? defaultPadBulge : 0.0;
+}
+
+ProfileSegment templatePad(const Link& link, Side side, double bulge)
+{
+    // A circular arc through the two ends of a chord of 90 % of the link, on the box face, and
+    // through the point `bulge` out of the face in the middle.
+    const double c = 0.45 * link.length;
+    const double radius = (c * c + bulge * bulge) / (2.0 * bulge);
+    ProfileSegment pad;
+    pad.side = side;
+    pad.position = 0.5 * link.length;
+    pad.surfaceOffset = 0.5 * link.thickness + bulge;
+    pad.kappaFinger = 1.0 / radius;
+    pad.halfLength = radius * std::asin(std::min(1.0, c / radius));
+    return pad;
+}
+
+/// The rounded end of a phalanx: a circular arc about a point of the link axis through both corners
+/// of the box's end, from the top of the pad (bulge out of the closing face) round the end to the
+/// other corner; a phalanx tilted onto a flat face touches there, not at a sharp corner of its box.
+/// Seen from the arc's centre it runs from -45 deg to 135 deg of the link axis towards the closing
+/// side (its midpoint at 45 deg, a quarter turn to each side, as far as a segment may): past 90 deg
+/// it runs under the pad, so that a phalanx tilted tip-down touches the arc, not its end.
+ProfileSegment templateTip(const Link& link, Side side, double bulge)
+{
+    const double h = 0.5 * link.thickness;
+    const double radius = h + bulge;
+    const double back = std::sqrt(radius * radius - h * h); // the centre's distance behind the end
+    const double sign = side == Side::Left ? 1.0 : -1.0;
+    const double mid = pi / 4.0;
+    ProfileSegment tip;
+    tip.side = side;
+    tip.position = link.length - back + radius * std::cos(mid);
+    tip.surfaceOffset = radius * std::sin(mid);
+    tip.normalTilt = -sign * (0.5 * pi - mid); // the normal at `mid` from the link axis
+    tip.kappaFinger = 1.0 / radius;
+    tip.halfLength = radius * 0.5 * pi;
+    return tip;
+}
+
 Grasp buildOpenHand(const HandTemplateSpec& spec, const TemplatePlacement& placement)
 {
     const int n = fingerCount(spec);
     const int links = phalangeCount(spec);
     const double rho = boundingRadius(spec.object);
     const double d = placement.baseDistance;
+    const double bulge = padBulgeOf(spec);
     Grasp g;
     g.name = std::string(spec.hand == HandTemplateKind::ParallelGripper ? "Parallel gripper"
                                                                         : "Hand of " + std::to_string(n) + " fingers") +
@@ -382,6 +435,13 @@ Grasp buildOpenHand(const HandTemplateSpec& spec, const TemplatePlacement& place
                     j.initialValue = -sense * (touch + placement.opening);
                 } else {
                     j.initialValue = sense * placement.curl;
+                }
+                if (bulge > 0.0 && j.link.length > 0.0) {
+                    // The face that leads as the joint closes: +y of the link when it closes
+                    // counter-clockwise.
+                    const Side leading = sense > 0 ? Side::Left : Side::Right;
+                    j.link.profile.push_back(templatePad(j.link, leading, bulge));
+                    j.link.profile.push_back(templateTip(j.link, leading, bulge));
                 }
             }
             f.joints.push_back(j);

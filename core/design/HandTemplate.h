@@ -35,6 +35,13 @@ struct HandTemplateSpec {
     /// the object's bounding radius (the radius of the disc about its centre that holds it).
     std::vector<double> linkLengths;
     double linkThickness = 0.007; ///< m
+    /// Each phalanx carries a rounded pad on its closing side (a circular arc over 90 % of the
+    /// link, standing this far out of the box face in its middle) and a rounded tip (a quarter
+    /// circle through the box's corner), so that a phalanx lying on a flat face touches at a point
+    /// of curvature kappa_f > 0, as a point contact needs; 0: flat phalanges (box faces only), m.
+    /// None: defaultPadBulge for an object with straight sides (stadium, rounded square), else 0
+    /// (a convex finger surface on a curved object only lowers the rolling stiffness).
+    std::optional<double> padBulge;
     /// Inner width of the palm frame (twice the distance of the finger bases from the object's
     /// centre), m; 0: chosen by the search.
     double palmWidth = 0.0;
@@ -47,6 +54,11 @@ struct HandTemplateSpec {
 };
 
 inline constexpr int maxTemplateFingers = 8;
+/// The pad bulge a template gives an object with straight sides, m.
+inline constexpr double defaultPadBulge = 0.0015;
+
+/// The pad bulge of a template: its own, else the default for its object, m.
+double padBulgeOf(const HandTemplateSpec& spec);
 
 /// One placement of the hand round the object that the search tries.
 struct TemplatePlacement {

@@ -14,10 +14,17 @@ using Json = nlohmann::ordered_json;
 
 Json partJson(const LinkPartRef& ref)
 {
+    Json j;
+    if (ref.part == LinkPart::Palm) {
+        j["path"] = "palm";
+        j["part"] = "palm";
+        j["contact"] = nullptr;
+        j["segment"] = nullptr;
+        return j;
+    }
     if (ref.finger < 0) {
         return nullptr;
     }
-    Json j;
     j["path"] = ref.joint < 0 ? fingerPath(ref.finger) + ".base" : jointPath(ref.finger, ref.joint);
     j["part"] = ref.joint < 0 ? "palm" : linkPartName(ref.part);
     j["contact"] = ref.part == LinkPart::Pad ? Json(ref.contact) : Json(nullptr);

@@ -83,12 +83,11 @@ TEST(GraspPlanner, GridFileMatchesTheCode)
 
 // Issue 32's acceptance asks: from 20 random starting offsets of the object (up to 2 mm and
 // 20 deg), the planner finds a stable valid grasp whenever the 100 x 100 x 36 grid has one, within
-// 1 % of the grid's best unit-free lambda_min. What holds today, and is asserted: every run finds a
-// stable valid grasp, every run reaches at least 45 % of the grid's best, and at least 8 of the 20
-// reach it within 1 % (measured: 10 of 20; the others stop at 48-52 %). Since closing makes a
-// contact wherever a link touches, the grid's best (622 N/m) sits on a narrow ridge at the
-// symmetric pose (x 0.05 mm, theta 0) that half the local searches miss; the acceptance does not
-// hold yet.
+// 1 % of the grid's best unit-free lambda_min (issue 32), in every run. The grid's best (622 N/m)
+// lies at the symmetric pose (x 0.05 mm, theta 0) at the edge of a small stable region (y within
+// 0.8 mm of 10, theta within 9 deg of 180; above it the grasp is unstable); the planner's second,
+// focused sampling of the part of the box that holds the stable samples finds it from every start
+// (measured: the worst run 0.9926 of the grid's best; with the whole box sampled only, 10 of 20).
 TEST(GraspPlanner, FindsTheGridsBestFromRandomStartingOffsets)
 {
     const Grasp g = paperExample();
@@ -115,12 +114,12 @@ TEST(GraspPlanner, FindsTheGridsBestFromRandomStartingOffsets)
         ASSERT_TRUE(r.found);
         const PlanCandidate& best = r.candidates[static_cast<std::size_t>(r.ranking.front())];
         EXPECT_TRUE(best.feasible && best.stable);
-        EXPECT_GE(best.objective, 0.45 * gridBest);
+        EXPECT_GE(best.objective, 0.99 * gridBest);
         within += best.objective >= 0.99 * gridBest ? 1 : 0;
         EXPECT_LE(static_cast<int>(r.candidates.size()), o.candidates);
     }
     std::printf("runs within 1 %% of the grid's best: %d of 20\n", within);
-    EXPECT_GE(within, 8);
+    EXPECT_EQ(within, 20); // issue 32: within 1 % from every start (measured: the worst 0.9926 of the best)
 }
 
 // Each candidate is what closing and analysing the grasp at its pose gives, and a kept grasp is

@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+#include <cmath>
+#include <numbers>
+
 using namespace prehensile;
 
 namespace {
@@ -139,4 +143,66 @@ TEST(HandTemplate, TheOpenHandHasItsBasesOnThePalmAndNoContacts)
             }
         }
     }
+}
+
+// Round an object with straight sides each phalanx has a rounded pad and a rounded end on its
+// closing side: the pad's arc stands the bulge out of the box face in its middle and meets the face
+// 5 % from each end; the end's arc passes through both corners of the box's end. Round a disc the
+// phalanges are flat unless a bulge is given; 0 makes them flat everywhere.
+TEST(HandTemplate, PhalangesRoundAnObjectWithStraightSidesHaveRoundedPadsAndEnds)
+{
+    HandTemplateSpec s = acceptanceSquare();
+    EXPECT_EQ(padBulgeOf(s), defaultPadBulge);
+    const TemplatePlacement p = templatePlacements(s).front();
+    const Grasp g = buildOpenHand(s, p);
+    for (const Finger& f : g.fingers) {
+        for (const Joint& j : f.joints) {
+            const Link& link = j.link;
+            ASSERT_EQ(link.profile.size(), 2u);
+            const Side side = j.closingDirection > 0 ? Side::Left : Side::Right;
+            const double h = 0.5 * link.thickness;
+            const ProfileSegment& pad = link.profile[0];
+            EXPECT_EQ(pad.side, side);
+            EXPECT_DOUBLE_EQ(pad.surfaceOffset, h + defaultPadBulge);
+            // The arc's ends, its half length each side of the midpoint, lie on the face.
+            const double r = 1.0 / pad.kappaFinger;
+            const double turn = pad.halfLength / r;
+            EXPECT_NEAR(pad.position + r * std::sin(turn), 0.95 * link.length, 1e-15);
+            EXPECT_NEAR(pad.surfaceOffset - r * (1.0 - std::cos(turn)), h, 1e-15);
+            // The end: a circle about a point of the axis through (length, +h) and (length, -h).
+            const ProfileSegment& end = link.profile[1];
+            const double re = 1.0 / end.kappaFinger;
+            const double sign = side == Side::Left ? 1.0 : -1.0;
+            const double normal = sign * std::numbers::pi / 2.0 + end.normalTilt;
+            const Eigen::Vector2d mid(end.position, sign * end.surfaceOffset);
+            const Eigen::Vector2d centre = mid - re * Eigen::Vector2d(std::cos(normal), std::sin(normal));
+            EXPECT_NEAR(centre.y(), 0.0, 1e-15);
+            EXPECT_NEAR((Eigen::Vector2d(link.length, h) - centre).norm(), re, 1e-15);
+            EXPECT_NEAR((Eigen::Vector2d(link.length, -h) - centre).norm(), re, 1e-15);
+            EXPECT_NEAR(re, h + defaultPadBulge, 1e-15);
+        }
+    }
+    // A rounded end reaches past its box's end, which the layout allows for a segment that
+    // overlaps its link.
+    for (const LayoutFinding& f : checkLayout(g)) {
+        EXPECT_NE(f.kind, FindingKind::BeyondLinkEnds) << f.message;
+    }
+
+    HandTemplateSpec disc = acceptanceDisc();
+    EXPECT_EQ(padBulgeOf(disc), 0.0);
+    for (const Finger& f : buildOpenHand(disc, templatePlacements(disc).front()).fingers) {
+        for (const Joint& j : f.joints) {
+            EXPECT_TRUE(j.link.profile.empty());
+        }
+    }
+    s.padBulge = 0.0;
+    for (const Finger& f : buildOpenHand(s, p).fingers) {
+        for (const Joint& j : f.joints) {
+            EXPECT_TRUE(j.link.profile.empty());
+        }
+    }
+    s.padBulge = -0.001;
+    ASSERT_FALSE(validateHandTemplate(s).empty());
+    EXPECT_EQ(validateHandTemplate(s).front(),
+              "pad bulge: expected 0 (flat phalanges) to the link thickness 0.007 m, got -0.001 m");
 }

@@ -1,10 +1,13 @@
 #include "LayoutTestGrasps.h"
+#include "collision/CloseHand.h"
 #include "collision/LayoutFinding.h"
 #include "collision/LayoutFindingFormat.h"
+#include "io/CloseHandJson.h"
 #include "io/ProjectFile.h"
 #include "model/Validation.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <numbers>
 
 using namespace prehensile;
@@ -157,4 +160,31 @@ TEST(Palm, ThePlateInTheObjectIsAnError)
         }
     }
     EXPECT_TRUE(palm) << layoutFindingsToText(checkLayout(g));
+}
+
+// Close Hand stops a link at the palm plate as the layout checks see it: past the first link's
+// mount (palm thickness + link thickness = 16 mm), the link's corner on the plate's top face.
+TEST(Palm, CloseHandStopsALinkAtThePlateAndNamesIt)
+{
+    Grasp g = palmGrasp();
+    g.objectPose = {0.0, 0.200, 0.0}; // out of reach: only the plate can stop the link
+    Joint& j = g.fingers[0].joints[0];
+    j.link.contacts.clear();
+    j.initialValue = -std::numbers::pi / 2.0 + 0.3; // 17.2 deg above the plate, pointing along +x
+    j.closingDirection = -1;                        // clockwise: down onto the plate
+    const CloseHandResult r = closeHand(g, {});
+    ASSERT_TRUE(r.grasp.has_value());
+    ASSERT_EQ(r.joints.size(), 1u);
+    const ClosedJoint& closed = r.joints.front();
+    EXPECT_EQ(closed.stop.cause, StopCause::Palm);
+    EXPECT_EQ(closed.stop.against.part, LinkPart::Palm);
+    // The link's lower corner 16 mm out touches the top face: atan(3 / 16) above it. Box2D's
+    // float distances in mm stop it within about 1e-6 m of touching: 1e-6 / 16e-3 rad, and twice.
+    EXPECT_NEAR(closed.to, -std::numbers::pi / 2.0 + std::atan(0.003 / 0.016), 2e-4);
+    EXPECT_NE(closed.explanation.find("touches the palm"), std::string::npos) << closed.explanation;
+    EXPECT_TRUE(ofKind(checkLayout(*r.grasp), FindingKind::LinkLinkOverlap).empty())
+        << layoutFindingsToText(checkLayout(*r.grasp));
+    const nlohmann::json json = nlohmann::json::parse(closeHandToJson(r, *r.grasp));
+    EXPECT_EQ(json["joints"][0]["stop"]["against"]["path"], "palm") << json.dump();
+    EXPECT_EQ(json["joints"][0]["stop"]["cause"], "palm") << json.dump();
 }
