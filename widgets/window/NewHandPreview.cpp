@@ -1,6 +1,7 @@
 #include "window/NewHandPreview.h"
 
 #include "geometry/Kinematics.h"
+#include "geometry/LinkSurface.h"
 #include "geometry/ObjectOutline.h"
 #include "geometry/PlacedContacts.h"
 
@@ -95,6 +96,16 @@ void NewHandPreview::paintEvent(QPaintEvent*)
                 box << QPointF(1000.0 * q.x(), 1000.0 * q.y());
             }
             p.drawPolygon(box);
+            // The link's profile segments (a template's rounded pads and ends), as the canvas
+            // draws them: each segment's body, from its surface to its root line.
+            for (const ProfileSegment& segment : link.profile) {
+                QPolygonF body;
+                for (const Eigen::Vector2d& c : segmentSurface(segment).bodyOutline(12)) {
+                    const Eigen::Vector2d q = t.topLeftCorner<2, 2>() * c + t.topRightCorner<2, 1>();
+                    body << QPointF(1000.0 * q.x(), 1000.0 * q.y());
+                }
+                p.drawPolygon(body);
+            }
         }
     }
     p.setPen(Qt::NoPen);
