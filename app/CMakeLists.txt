@@ -15,6 +15,7 @@ add_executable(prehensile-cli
   cli/BatchCommand.cpp
   cli/ModeEnergyCommand.cpp
   cli/MarginCommand.cpp
+  cli/ExportCommand.cpp
   cli/LineReader.cpp
   cli/Interrupt.cpp
   cli/ProgressReport.cpp

@@ -73,6 +73,8 @@ add_library(prehensile-core STATIC
   design/PlanCandidate.cpp
   io/DesignJson.cpp
   io/PlanJson.cpp
+  export/MjcfWriter.cpp
+  export/MjcfExport.cpp
 )
 add_library(Prehensile::core ALIAS prehensile-core)
 target_include_directories(prehensile-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

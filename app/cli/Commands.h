@@ -59,5 +59,6 @@ void addOptimiseCommand(CLI::App& app, RunState& state);
 void addBatchCommand(CLI::App& app, RunState& state);
 void addNewCommand(CLI::App& app, RunState& state);
 void addPlanCommand(CLI::App& app, RunState& state);
+void addExportCommand(CLI::App& app, RunState& state);
 
 } // namespace prehensile::cli

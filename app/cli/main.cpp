@@ -114,6 +114,7 @@ int main(int argc, char** argv)
     addBatchCommand(app, state);
     addNewCommand(app, state);
     addPlanCommand(app, state);
+    addExportCommand(app, state);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,54 @@
+#include "Commands.h"
+
+#include "export/MjcfExport.h"
+#include "io/SafeWrite.h"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+
+namespace prehensile::cli {
+
+void addExportCommand(CLI::App& app, RunState& state)
+{
+    struct Options {
+        std::string file;
+        std::string output;
+        std::string format;
+    };
+    auto options = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand(
+        "export", "Export the grasp: as a MuJoCo model (mjcf: fingers as spring-loaded joint chains carrying the "
+                  "analysed pre-torques, the object on a planar joint, one soft contact per analysed contact; "
+                  "docs/simulation.md)");
+    cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
+    cmd->add_option("--format", options->format, "mjcf")->required()->check(CLI::IsMember({"mjcf"}));
+    cmd->add_option("-o,--output", options->output, "file to write")->required();
+    cmd->callback([options, &state]() {
+        const std::optional<Grasp> grasp = loadForCommand(options->file, state);
+        if (!grasp) {
+            return;
+        }
+        std::string text;
+        try {
+            const MjcfModel model = exportMjcf(*grasp);
+            text = model.xml;
+            for (const std::string& note : model.notes) {
+                std::cerr << "prehensile-cli: " << options->file << ": " << note << "\n";
+            }
+        } catch (const std::exception& e) {
+            std::cerr << "prehensile-cli: " << options->file << ": " << e.what() << "; nothing written\n";
+            state.exitCode = BadInput;
+            return;
+        }
+        if (const SafeWriteResult written = writeFileSafely(options->output, text); !written.ok()) {
+            std::cerr << "prehensile-cli: " << written.error << "\n";
+            state.exitCode = WriteFailed;
+            return;
+        }
+        std::cout << "wrote " << options->output << "\n";
+    });
+}
+
+} // namespace prehensile::cli
