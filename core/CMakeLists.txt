@@ -75,6 +75,7 @@ add_library(prehensile-core STATIC
   io/PlanJson.cpp
   export/MjcfWriter.cpp
   export/MjcfExport.cpp
+  export/SvgExport.cpp
 )
 add_library(Prehensile::core ALIAS prehensile-core)
 target_include_directories(prehensile-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
