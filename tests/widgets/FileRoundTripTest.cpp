@@ -12,6 +12,7 @@
 #include <QDir>
 #include <QFile>
 #include <QImage>
+#include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -33,6 +34,7 @@ private slots:
     void saveAsHasItsShortcut();
     void aStoredKappaThatDiffersFromTheOutlineIsTakenFromItAtOpen();
     void theExamplesAreFoundBesideTheExecutable();
+    void exportDrawingWritesAnSvgQtRendersToScale();
 };
 
 void FileRoundTripTest::openEditSaveReopenGivesEqualGrasps()
@@ -181,6 +183,30 @@ void FileRoundTripTest::examplesOpenAsUntitledCopies()
     QVERIFY(!window.files()->save()); // no file to save to without asking
     QVERIFY(in.open(QIODevice::ReadOnly));
     QCOMPARE(in.readAll(), bytes);
+}
+
+void FileRoundTripTest::exportDrawingWritesAnSvgQtRendersToScale()
+{
+    MainWindow window;
+    QVERIFY(window.findChild<QAction*>(QStringLiteral("exportDrawingAction")) != nullptr);
+    QTemporaryDir dir;
+    GraspDocument doc;
+    doc.reset(ExampleGrasps::paperExample());
+    FileController files(&doc, nullptr);
+    files.setInteractive(false); // a failure is reported, not shown in a box
+    const QString path = dir.filePath(QStringLiteral("paper.svg"));
+    QVERIFY(files.exportDrawingTo(path));
+    QSvgRenderer svg(path);
+    QVERIFY(svg.isValid());
+    // One user unit is one mm: the right finger's first joint (0.01, 0) m is at (10, -0) mm, in the view box.
+    QVERIFY(svg.elementExists(QStringLiteral("fingers[0].joints[0].joint")));
+    const QRectF joint = svg.boundsOnElement(QStringLiteral("fingers[0].joints[0].joint"));
+    QVERIFY2(std::abs(joint.center().x() - 10.0) < 1e-3 && std::abs(joint.center().y()) < 1e-3,
+             qPrintable(QStringLiteral("%1, %2").arg(joint.center().x()).arg(joint.center().y())));
+    QVERIFY(svg.viewBoxF().contains(joint));
+    // An unwritable place: refused, nothing written.
+    QVERIFY(!files.exportDrawingTo(dir.filePath(QStringLiteral("no/such/folder/paper.svg"))));
+    QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("no/such/folder/paper.svg"))));
 }
 
 void FileRoundTripTest::saveAsHasItsShortcut()

@@ -1,7 +1,9 @@
 #include "window/FileController.h"
 #include "window/NewHandDialog.h"
 
+#include "export/SvgExport.h"
 #include "io/ProjectFile.h"
+#include "io/SafeWrite.h"
 
 #include "document/ExampleGrasps.h"
 #include "document/GraspDocument.h"
@@ -182,6 +184,42 @@ bool FileController::saveAs()
         path += QStringLiteral(".grasp.json");
     }
     return saveTo(path);
+}
+
+bool FileController::exportDrawing()
+{
+    QString start = document_->filePath();
+    start = start.isEmpty() ? QDir::homePath() + QLatin1Char('/') + document_->displayName() + QStringLiteral(".svg")
+                            : QFileInfo(start).path() + QLatin1Char('/') + QFileInfo(start).completeBaseName() +
+                                  QStringLiteral(".svg");
+    start.replace(QStringLiteral(".grasp.svg"), QStringLiteral(".svg"));
+    if (!interactive_) {
+        lastError_ = tr("Export Drawing needs a file name, and there is no one to ask");
+        return false;
+    }
+    QString path =
+        QFileDialog::getSaveFileName(window_, tr("Export drawing"), start, tr("SVG drawings (*.svg);;All files (*)"));
+    if (path.isEmpty()) {
+        return false;
+    }
+    if (!path.endsWith(QStringLiteral(".svg"))) {
+        path += QStringLiteral(".svg");
+    }
+    return exportDrawingTo(path);
+}
+
+bool FileController::exportDrawingTo(const QString& filePath)
+{
+    const std::string svg = exportSvg(document_->grasp(), document_->analysis());
+    const SafeWriteResult written = writeFileSafely(filePath.toStdString(), svg);
+    if (!written.ok()) {
+        const QString error = QString::fromStdString(written.error);
+        fail(tr("Cannot export the drawing"), error);
+        emit status(tr("Drawing not exported: %1").arg(error));
+        return false;
+    }
+    emit status(tr("Exported the drawing to %1").arg(QDir::toNativeSeparators(filePath)));
+    return true;
 }
 
 bool FileController::saveTo(const QString& filePath)

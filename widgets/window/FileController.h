@@ -37,6 +37,10 @@ public:
     bool saveAs();
     bool saveTo(const QString& filePath);
     bool revert();
+    /// File > Export Drawing...: the grasp as an SVG drawing (core/export/SvgExport.h), with its
+    /// legend, where the user says; exportDrawingTo writes it to a given file.
+    bool exportDrawing();
+    bool exportDrawingTo(const QString& filePath);
     /// Asks whether to save unsaved changes; false when the user cancels.
     bool maybeSave();
 

@@ -168,6 +168,10 @@ void MainWindow::createActions()
     // Spelled out: QKeySequence::SaveAs is empty on some platforms (no shortcut at all on X11 here).
     saveAsAction_ = make(tr("Save &As…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
     saveAsAction_->setObjectName(QStringLiteral("saveAsAction"));
+    exportDrawingAction_ = make(tr("&Export Drawing…"), {});
+    exportDrawingAction_->setObjectName(QStringLiteral("exportDrawingAction"));
+    exportDrawingAction_->setToolTip(tr("The grasp as the canvas draws it, as an SVG drawing to scale in mm, with "
+                                        "the verdict and eigenvalues"));
     revertAction_ = make(tr("&Revert"), {});
     recoverAction_ = make(tr("Recover Unsaved &Work…"), {});
     recoverAction_->setEnabled(false); // until startRecovery()
@@ -220,6 +224,7 @@ void MainWindow::createActions()
     connect(openAction_, &QAction::triggered, files_.get(), &FileController::open);
     connect(saveAction_, &QAction::triggered, files_.get(), &FileController::save);
     connect(saveAsAction_, &QAction::triggered, files_.get(), &FileController::saveAs);
+    connect(exportDrawingAction_, &QAction::triggered, files_.get(), &FileController::exportDrawing);
     connect(revertAction_, &QAction::triggered, files_.get(), &FileController::revert);
     connect(recoverAction_, &QAction::triggered, this, [this] { offerRecovery(true); });
     connect(quitAction_, &QAction::triggered, this, &QWidget::close);
@@ -265,6 +270,7 @@ void MainWindow::createMenus()
     file->addSeparator();
     file->addAction(saveAction_);
     file->addAction(saveAsAction_);
+    file->addAction(exportDrawingAction_);
     file->addAction(revertAction_);
     file->addAction(recoverAction_);
     file->addSeparator();

@@ -120,6 +120,7 @@ private:
     QAction* openAction_ = nullptr;
     QAction* saveAction_ = nullptr;
     QAction* saveAsAction_ = nullptr;
+    QAction* exportDrawingAction_ = nullptr;
     QAction* revertAction_ = nullptr;
     QAction* recoverAction_ = nullptr;
     QAction* quitAction_ = nullptr;
