@@ -247,7 +247,12 @@ std::string exportSvg(const Grasp& grasp, const Analysis& analysis, const SvgOpt
             y += lineHeight;
         }
         high.y() = y;
-        high.x() = std::max(high.x(), low.x() + 2.0 * options.marginMm + 80.0); // room for the longest line
+        // Room for the longest line: DejaVu Sans averages under 0.62 em a character.
+        std::size_t longest = 0;
+        for (const std::string& line : lines) {
+            longest = std::max(longest, line.size());
+        }
+        high.x() = std::max(high.x(), low.x() + 2.0 * options.marginMm + 0.62 * 3.5 * static_cast<double>(longest));
     }
     const Eigen::Vector2d size = high - low;
     std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
