@@ -201,6 +201,23 @@ void writePad(const Contact& c, const Transform2& lf, const std::string& name, c
            body, "pad");
 }
 
+/// The loads as dead forces on the object's joints (MuJoCo's gravity would also pull the links,
+/// which the analysis takes as massless). The weight's moment about the object origin,
+/// (R(theta) c) x m g, enters to first order in theta, which is the order of H^fs.
+void writeLoads(const Grasp& grasp, const Eigen::Matrix2d& r0, MjcfWriter& w)
+{
+    const Eigen::Vector2d weight = grasp.load.mass * grasp.load.gravity;
+    const Eigen::Vector2d arm = r0 * grasp.load.centreOfMass;
+    const Eigen::Vector2d armTurned(-arm.y(), arm.x());
+    auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); };
+    const Eigen::Vector2d external = r0 * grasp.load.externalWrench.head<2>();
+    const double moment0 = cross(arm, weight) + grasp.load.externalWrench.z();
+    const double momentRate = cross(armTurned, weight);
+    w.constantForce("object.load.x", "object.x", weight.x() + external.x(), 0.0);
+    w.constantForce("object.load.y", "object.y", weight.y() + external.y(), 0.0);
+    w.constantForce("object.load.theta", "object.theta", moment0 - momentRate * grasp.objectPose.theta, momentRate);
+}
+
 } // namespace
 
 std::vector<double> linkInverseWeights(const Finger& finger, const std::vector<double>& masses,
@@ -289,6 +306,13 @@ MjcfModel exportMjcf(const Grasp& grasp, const MjcfOptions& options)
             const double stiff =
                 std::pow(4.0 * twoPi / (options.stepsPerPeriod * options.timestep), 2.0) / mc.inverseWeight;
             mc.normalStiffness = c.rigid[0] ? stiff : c.surfaceStiffness(0, 0);
+            if (!(mc.normalStiffness > 0.0) || !std::isfinite(mc.normalStiffness) || !std::isfinite(c.normalForce)) {
+                throw std::invalid_argument(mc.pair +
+                                            ": surface_stiffness.x must be a finite number > 0 and "
+                                            "normal_force finite, got " +
+                                            std::to_string(mc.normalStiffness) + " N/m and " +
+                                            std::to_string(c.normalForce) + " N");
+            }
             mc.normalForce = c.normalForce;
             mc.margin = c.normalForce / mc.normalStiffness;
             mc.flatPad = c.kappaFinger < 0.0;
@@ -367,19 +391,7 @@ MjcfModel exportMjcf(const Grasp& grasp, const MjcfOptions& options)
         }
     }
 
-    // Loads: dead forces on the object's joints (MuJoCo's gravity would also pull the links, which
-    // the analysis takes as massless). The weight's moment about the object origin,
-    // (R(theta) c) x m g, enters to first order in theta, which is the order of H^fs.
-    const Eigen::Vector2d weight = grasp.load.mass * grasp.load.gravity;
-    const Eigen::Vector2d arm = r0 * grasp.load.centreOfMass;
-    const Eigen::Vector2d armTurned(-arm.y(), arm.x());
-    auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); };
-    const Eigen::Vector2d external = r0 * grasp.load.externalWrench.head<2>();
-    const double moment0 = cross(arm, weight) + grasp.load.externalWrench.z();
-    const double momentRate = cross(armTurned, weight);
-    w.constantForce("object.load.x", "object.x", weight.x() + external.x(), 0.0);
-    w.constantForce("object.load.y", "object.y", weight.y() + external.y(), 0.0);
-    w.constantForce("object.load.theta", "object.theta", moment0 - momentRate * grasp.objectPose.theta, momentRate);
+    writeLoads(grasp, r0, w);
 
     model.xml = w.finish();
     if (object.names.empty()) {

@@ -65,8 +65,9 @@ struct MjcfModel {
     std::vector<std::string> notes;                         ///< what the model does not carry exactly
 };
 
-/// The grasp as MJCF. The grasp should be one the analysis accepts (validateGrasp); a grasp with
-/// a non-finite value throws std::invalid_argument naming the field.
+/// The grasp as MJCF, for a grasp the loader accepts. A contact whose normal stiffness is not a
+/// finite number > 0 (or whose normal force is not finite) throws std::invalid_argument naming the
+/// contact and the values.
 MjcfModel exportMjcf(const Grasp& grasp, const MjcfOptions& options = {});
 
 /// MuJoCo's body_invweight0 for the translation of each finger's links (the trace of
