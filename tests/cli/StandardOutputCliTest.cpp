@@ -67,6 +67,7 @@ std::vector<std::pair<std::string, std::string>> everyCommand(const std::string&
         {"optimise", optimise},
         {"batch", "batch \"" + jsonl + "\" --no-sensitivities"},
         {"batch from standard input", "batch - --no-sensitivities < \"" + jsonl + "\""},
+        {"export", "export " + paper + " --format svg -o \"" + out + ".svg\""},
         {"help", "--help"},
     };
 }

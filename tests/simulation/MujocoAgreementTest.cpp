@@ -214,6 +214,17 @@ TEST(MujocoAgreement, EveryExampleLoadsSettlesAndAnswersThePushAsTheVerdictSays)
                 EXPECT_NEAR(s.data->qfrc_passive[s.model->jnt_dofadr[id]], -tau, 1e-12 * (1.0 + std::abs(tau)));
             }
         }
+        // The exporter's inverse weights (linkInverseWeights, 2 / (3 m) for the object) are MuJoCo's
+        // body_invweight0, to rounding: the contacts' normal stiffness rests on them.
+        for (const MjcfContact& c : exported.contacts) {
+            const int pad = mj_name2id(s.model.get(), mjOBJ_GEOM, c.padGeom.c_str());
+            const int object = mj_name2id(s.model.get(), mjOBJ_GEOM, c.objectGeom.c_str());
+            ASSERT_GE(pad, 0);
+            ASSERT_GE(object, 0);
+            const double mujoco = s.model->body_invweight0[2 * s.model->geom_bodyid[pad]] +
+                                  s.model->body_invweight0[2 * s.model->geom_bodyid[object]];
+            EXPECT_NEAR(c.inverseWeight, mujoco, 1e-9 * mujoco) << c.pair;
+        }
         const Eigen::Vector3d drawn(grasp.objectPose.x, grasp.objectPose.y, grasp.objectPose.theta);
         run(s, 0.5);
         const Eigen::Vector3d settled = objectPose(s);
