@@ -11,6 +11,7 @@
 #include "io/ProjectFile.h"
 #include "io/SafeWrite.h"
 #include "mechanics/Analysis.h"
+#include "mechanics/Load.h"
 #include "model/PartPath.h"
 
 #include <mujoco/mujoco.h>
@@ -21,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -294,6 +296,66 @@ TEST(MujocoAgreement, EveryExampleLoadsSettlesAndAnswersThePushAsTheVerdictSays)
                     number("%.4f", worstForce).c_str(), pushes.c_str());
     }
     EXPECT_GE(asserted, 4);
+}
+
+} // namespace
+} // namespace prehensile::test
+
+namespace prehensile::test {
+namespace {
+
+// The loads as MuJoCo's actuator forces on the object's joints, against the core's load terms
+// (Load.h: the wrench and d2V/deps2 at the drawn pose) on 20 seeded random centres of mass,
+// external wrenches and object turns, and the moment at theta0 +- h against the exact dead-load
+// moment (R(theta) c) x m g + M: the affine moment is exact at theta0, its slope is the exact
+// derivative (to 1e-9 of m g |c|), and off theta0 it errs by at most m g |c| h^2 / 2 (second order).
+TEST(MujocoAgreement, LoadsAreTheAnalysedWrenchAndItsStiffness)
+{
+    mju_user_warning = recordWarning;
+    LoadResult loaded =
+        loadProjectFile(std::string(PREHENSILE_SOURCE_DIR) + "/projects/paper-example-under-gravity.grasp.json");
+    ASSERT_TRUE(loaded.ok());
+    std::srand(35);
+    auto uniform = [](double lo, double hi) { return lo + (hi - lo) * (std::rand() / static_cast<double>(RAND_MAX)); };
+    for (int trial = 0; trial < 20; ++trial) {
+        Grasp g = *loaded.grasp;
+        g.load.centreOfMass = Eigen::Vector2d(uniform(-0.01, 0.01), uniform(-0.01, 0.01));
+        g.load.externalWrench = Eigen::Vector3d(uniform(-1, 1), uniform(-1, 1), uniform(-0.01, 0.01));
+        g.load.gravity = Eigen::Vector2d(uniform(-10, 10), uniform(-10, 10));
+        g.objectPose.theta = uniform(-1.0, 1.0);
+        const LoadTerms terms = loadTerms(g);
+        const MjcfModel exported = exportMjcf(g);
+        Simulation s = load(exported.xml, "loads");
+        ASSERT_TRUE(s.model);
+        const int ax = mj_name2id(s.model.get(), mjOBJ_ACTUATOR, "object.load.x");
+        const int ay = mj_name2id(s.model.get(), mjOBJ_ACTUATOR, "object.load.y");
+        const int at = mj_name2id(s.model.get(), mjOBJ_ACTUATOR, "object.load.theta");
+        ASSERT_TRUE(ax >= 0 && ay >= 0 && at >= 0);
+        const double theta0 = g.objectPose.theta;
+        auto forcesAt = [&](double theta) {
+            s.data->qpos[s.objectQpos + 2] = theta;
+            mj_forward(s.model.get(), s.data.get());
+            return Eigen::Vector3d(s.data->actuator_force[ax], s.data->actuator_force[ay], s.data->actuator_force[at]);
+        };
+        const Eigen::Vector3d f0 = forcesAt(theta0);
+        const Eigen::Vector2d baseForce = Eigen::Rotation2Dd(theta0) * terms.wrench.head<2>();
+        const double scale = g.load.mass * g.load.gravity.norm() * (g.load.centreOfMass.norm() + 1e-3) + 1.0;
+        EXPECT_NEAR(f0.x(), baseForce.x(), 1e-12 * scale);
+        EXPECT_NEAR(f0.y(), baseForce.y(), 1e-12 * scale);
+        EXPECT_NEAR(f0.z(), terms.wrench.z(), 1e-12 * scale);
+        const double h = 1e-3;
+        const Eigen::Vector2d weight = g.load.mass * g.load.gravity;
+        auto exactMoment = [&](double theta) {
+            const Eigen::Vector2d arm = Eigen::Rotation2Dd(theta) * g.load.centreOfMass;
+            return arm.x() * weight.y() - arm.y() * weight.x() + g.load.externalWrench.z();
+        };
+        const double slope = (forcesAt(theta0 + h).z() - forcesAt(theta0 - h).z()) / (2.0 * h);
+        // d2V/dzeta2 = -d(moment)/dtheta
+        EXPECT_NEAR(slope, -terms.stiffness(2, 2), 1e-9 * scale);
+        const double bound = 0.5 * weight.norm() * g.load.centreOfMass.norm() * h * h;
+        EXPECT_LE(std::abs(forcesAt(theta0 + h).z() - exactMoment(theta0 + h)), bound * (1.0 + 1e-6) + 1e-15);
+        EXPECT_NEAR(f0.z(), exactMoment(theta0), 1e-12 * scale);
+    }
 }
 
 } // namespace
