@@ -360,3 +360,114 @@ TEST(MujocoAgreement, LoadsAreTheAnalysedWrenchAndItsStiffness)
 
 } // namespace
 } // namespace prehensile::test
+
+namespace prehensile::test {
+namespace {
+
+/// Area of the convex hull of points (Andrew's monotone chain).
+double hullArea(std::vector<Eigen::Vector2d> p)
+{
+    std::sort(p.begin(), p.end(),
+              [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+    auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+        return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+    };
+    std::vector<Eigen::Vector2d> h(2 * p.size());
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) {
+            --k;
+        }
+        h[k++] = p[i];
+    }
+    for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
+        while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0) {
+            --k;
+        }
+        h[k++] = p[i];
+    }
+    h.resize(k - 1);
+    double a = 0.0;
+    for (std::size_t i = 0; i < h.size(); ++i) {
+        const Eigen::Vector2d& u = h[i];
+        const Eigen::Vector2d& v = h[(i + 1) % h.size()];
+        a += u.x() * v.y() - v.x() * u.y();
+    }
+    return 0.5 * a;
+}
+
+// An outline MuJoCo has no primitive for, and not convex (a chevron with filleted corners): its
+// convex pieces reach MuJoCo as meshes whose areas add up to the outline's, so they cover it
+// without overlap, and every contact is paired with one of them.
+TEST(MujocoAgreement, ANonConvexOutlineIsItsConvexPiecesInMujoco)
+{
+    mju_user_warning = recordWarning;
+    LoadResult loaded = loadProjectFile(std::string(PREHENSILE_SOURCE_DIR) + "/projects/parallel-gripper.grasp.json");
+    ASSERT_TRUE(loaded.ok());
+    Grasp g = *loaded.grasp;
+    g.objectShape.kind = OutlineKind::RoundedPolygon;
+    g.objectShape.radius = 0.002;
+    g.objectShape.vertices = {{0.02, -0.01}, {0.02, 0.01}, {0.0, 0.0}, {-0.02, 0.01}, {-0.02, -0.01}, {0.0, -0.02}};
+    const ObjectOutline outline(g);
+    ASSERT_FALSE(outline.convex());
+    double area = 0.0;
+    const std::vector<Eigen::Vector2d> polygon = outline.tessellate(MjcfOptions{}.chordTolerance);
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+        const Eigen::Vector2d& u = polygon[i];
+        const Eigen::Vector2d& v = polygon[(i + 1) % polygon.size()];
+        area += 0.5 * (u.x() * v.y() - v.x() * u.y());
+    }
+    const MjcfModel exported = exportMjcf(g);
+    warnings.clear();
+    Simulation s = load(exported.xml, "non-convex");
+    ASSERT_TRUE(s.model);
+    EXPECT_TRUE(warnings.empty()) << warnings.front();
+    const int object = mj_name2id(s.model.get(), mjOBJ_BODY, "object");
+    double pieces = 0.0;
+    int meshes = 0;
+    for (int geom = 0; geom < s.model->ngeom; ++geom) {
+        if (s.model->geom_bodyid[geom] != object) {
+            continue;
+        }
+        ASSERT_EQ(s.model->geom_type[geom], mjGEOM_MESH);
+        const int mesh = s.model->geom_dataid[geom];
+        // MuJoCo keeps a mesh in its own frame: turned and shifted, but areas are kept; the upper
+        // face (half the vertices) is the piece.
+        const float* v = s.model->mesh_vert + 3 * s.model->mesh_vertadr[mesh];
+        std::vector<Eigen::Vector3d> points;
+        for (int k = 0; k < s.model->mesh_vertnum[mesh]; ++k) {
+            points.emplace_back(v[3 * k], v[3 * k + 1], v[3 * k + 2]);
+        }
+        // The mesh frame's axes are its principal axes: the extrusion is the one along which the
+        // points take two values only; project on the other two.
+        int axis = 0;
+        for (int a = 0; a < 3; ++a) {
+            double lo = 1e9, hi = -1e9;
+            for (const auto& p : points) {
+                lo = std::min(lo, p(a));
+                hi = std::max(hi, p(a));
+            }
+            const bool two = std::all_of(points.begin(), points.end(), [&](const auto& p) {
+                return std::min(p(a) - lo, hi - p(a)) < 1e-6 * (hi - lo);
+            });
+            if (two) {
+                axis = a;
+            }
+        }
+        std::vector<Eigen::Vector2d> face;
+        for (const auto& p : points) {
+            face.emplace_back(p((axis + 1) % 3), p((axis + 2) % 3));
+        }
+        pieces += hullArea(face);
+        ++meshes;
+    }
+    EXPECT_GT(meshes, 1);
+    // Vertices are stored as float by MuJoCo: areas to 1e-5.
+    EXPECT_NEAR(pieces, area, 1e-5 * area);
+    for (const MjcfContact& c : exported.contacts) {
+        EXPECT_EQ(c.objectGeom.rfind("object.pieces[", 0), 0u) << c.pair;
+    }
+}
+
+} // namespace
+} // namespace prehensile::test
