@@ -47,7 +47,7 @@ add_library(prehensile-core STATIC
   mechanics/FirstOrderMotion.cpp
   mechanics/ModeEnergyCurve.cpp
   mechanics/ParameterPath.cpp
-  mechanics/ParameterSweep.cpp
+  design/ParameterSweep.cpp
   mechanics/EigenvalueSign.cpp
   io/ProjectFile.cpp
   io/ProjectFileWriter.cpp

@@ -1,6 +1,6 @@
 #include "Commands.h"
 
-#include "mechanics/ParameterSweep.h"
+#include "design/ParameterSweep.h"
 #include "model/Validation.h"
 
 #include <CLI/CLI.hpp>

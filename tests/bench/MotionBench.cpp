@@ -2,11 +2,11 @@
 // (minimised over (alpha, beta)) on the paper example <= 50 ms.
 
 #include "TestGrasps.h"
+#include "design/ParameterSweep.h"
 #include "mechanics/Analysis.h"
 #include "mechanics/FirstOrderMotion.h"
 #include "mechanics/LargeMotionSolver.h"
 #include "mechanics/ModeEnergyCurve.h"
-#include "mechanics/ParameterSweep.h"
 
 #include <benchmark/benchmark.h>
 #include <cmath>

@@ -5,12 +5,12 @@
 #include "ExampleProjects.h"
 #include "RandomGrasps.h"
 #include "TestGrasps.h"
+#include "design/ParameterSweep.h"
 #include "equilibrium/ForceBalance.h"
 #include "mechanics/Analysis.h"
 #include "mechanics/LargeMotionSolver.h"
 #include "mechanics/LoadedEquilibrium.h"
 #include "mechanics/ParameterPath.h"
-#include "mechanics/ParameterSweep.h"
 #include "quality/GraspQuality.h"
 
 #include <Eigen/Cholesky>

@@ -1,6 +1,6 @@
 // Parameter paths and sweeps: each point is analyze() of the grasp with the value set.
 
-#include "mechanics/ParameterSweep.h"
+#include "design/ParameterSweep.h"
 #include "ExampleProjects.h"
 #include "TestGrasps.h"
 #include "geometry/ContactGeometry.h"

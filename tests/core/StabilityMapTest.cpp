@@ -5,9 +5,9 @@
 #include "design/StabilityMap.h"
 #include "TestGrasps.h"
 #include "collision/LayoutFinding.h"
+#include "design/ParameterSweep.h"
 #include "mechanics/EigenvalueSign.h"
 #include "mechanics/ParameterPath.h"
-#include "mechanics/ParameterSweep.h"
 #include "quality/GraspQuality.h"
 #include "quality/LoadMargin.h"
 

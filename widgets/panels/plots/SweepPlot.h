@@ -1,6 +1,6 @@
 #pragma once
 
-#include "mechanics/ParameterSweep.h"
+#include "design/ParameterSweep.h"
 
 #include "document/Units.h"
 

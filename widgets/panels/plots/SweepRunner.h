@@ -1,6 +1,6 @@
 #pragma once
 
-#include "mechanics/ParameterSweep.h"
+#include "design/ParameterSweep.h"
 #include "model/Grasp.h"
 #include "panels/plots/WorkerRun.h"
 

@@ -1,4 +1,4 @@
-#include "mechanics/ParameterSweep.h"
+#include "design/ParameterSweep.h"
 
 #include "geometry/ContactGeometry.h"
 #include "geometry/OutlineContacts.h"
