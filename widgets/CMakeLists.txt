@@ -29,7 +29,7 @@ add_library(prehensile-widgets STATIC
   canvas/overlays/LayoutOverlay.cpp
   canvas/overlays/WrenchOverlay.cpp
   canvas/overlays/SensitivityOverlay.cpp
-  canvas/overlays/ModeAnimator.cpp
+  presentation/ModeAnimator.cpp
   canvas/overlays/ModeAnimationOverlay.cpp
   panels/SensitivityTable.cpp
   panels/ModeAnimationPanel.cpp
@@ -83,7 +83,7 @@ add_library(prehensile-widgets STATIC
   panels/FingerPage.cpp
   panels/ObjectPage.cpp
   panels/PropertiesPanel.cpp
-  panels/AnalysisFormat.cpp
+  presentation/AnalysisFormat.cpp
   panels/ParameterPathBox.cpp
   panels/AnalysisPanel.cpp
   window/AppTheme.cpp
@@ -124,7 +124,7 @@ add_library(prehensile-widgets STATIC
   canvas/overlays/LayoutOverlay.h
   canvas/overlays/WrenchOverlay.h
   canvas/overlays/SensitivityOverlay.h
-  canvas/overlays/ModeAnimator.h
+  presentation/ModeAnimator.h
   canvas/overlays/ModeAnimationOverlay.h
   panels/SensitivityTable.h
   panels/ModeAnimationPanel.h

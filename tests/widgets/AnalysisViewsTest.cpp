@@ -4,7 +4,6 @@
 
 #include "canvas/overlays/LayoutOverlay.h"
 #include "canvas/overlays/ModeAnimationOverlay.h"
-#include "canvas/overlays/ModeAnimator.h"
 #include "canvas/overlays/SensitivityOverlay.h"
 #include "canvas/overlays/WrenchOverlay.h"
 #include "commands/BalanceForcesCommand.h"
@@ -25,6 +24,7 @@
 #include "panels/plots/PlotsPanel.h"
 #include "panels/plots/SweepPlot.h"
 #include "panels/plots/SweepRunner.h"
+#include "presentation/ModeAnimator.h"
 #include "quality/LoadMargin.h"
 
 #include <QDir>

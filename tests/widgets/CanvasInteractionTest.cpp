@@ -8,8 +8,8 @@
 #include "document/ExampleGrasps.h"
 #include "io/ProjectFile.h"
 #include "mechanics/Analysis.h"
-#include "panels/AnalysisFormat.h"
 #include "panels/AnalysisPanel.h"
+#include "presentation/AnalysisFormat.h"
 #include "quality/GraspQuality.h"
 
 #include <QTableWidget>

@@ -4,7 +4,7 @@
 #include "document/GraspDocument.h"
 #include "document/LayoutChecker.h"
 #include "document/Units.h"
-#include "panels/AnalysisFormat.h"
+#include "presentation/AnalysisFormat.h"
 
 #include <Eigen/Geometry>
 #include <QContextMenuEvent>

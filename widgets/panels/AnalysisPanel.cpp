@@ -4,9 +4,9 @@
 #include "document/LayoutChecker.h"
 #include "mechanics/FirstOrderMotion.h"
 #include "model/PartPath.h"
-#include "panels/AnalysisFormat.h"
 #include "panels/MarginSummary.h"
 #include "panels/plots/FullMarginRunner.h"
+#include "presentation/AnalysisFormat.h"
 #include "quality/GraspQuality.h"
 
 #include <QHeaderView>

@@ -1,6 +1,6 @@
 #include "panels/ChecksPanel.h"
 
-#include "panels/AnalysisFormat.h"
+#include "presentation/AnalysisFormat.h"
 
 #include "document/GraspDocument.h"
 #include "document/LayoutChecker.h"

@@ -1,6 +1,6 @@
 #include "panels/EquilibriumPanel.h"
 
-#include "panels/AnalysisFormat.h"
+#include "presentation/AnalysisFormat.h"
 
 #include "commands/BalanceForcesCommand.h"
 #include "commands/ScaleInternalForceCommand.h"

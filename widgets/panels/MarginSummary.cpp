@@ -1,8 +1,8 @@
 #include "panels/MarginSummary.h"
 
 #include "model/PartPath.h"
-#include "panels/AnalysisFormat.h"
 #include "panels/plots/FullMarginRunner.h"
+#include "presentation/AnalysisFormat.h"
 
 #include <QCoreApplication>
 #include <cmath>

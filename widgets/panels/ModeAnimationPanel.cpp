@@ -1,9 +1,9 @@
 #include "panels/ModeAnimationPanel.h"
 
-#include "canvas/overlays/ModeAnimator.h"
 #include "document/GraspDocument.h"
-#include "panels/AnalysisFormat.h"
 #include "panels/ShownRefresh.h"
+#include "presentation/AnalysisFormat.h"
+#include "presentation/ModeAnimator.h"
 
 #include <QCheckBox>
 #include <QComboBox>

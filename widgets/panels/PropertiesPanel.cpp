@@ -1,6 +1,6 @@
 #include "panels/PropertiesPanel.h"
 
-#include "panels/AnalysisFormat.h"
+#include "presentation/AnalysisFormat.h"
 
 #include "document/GraspDocument.h"
 #include "panels/ContactPage.h"

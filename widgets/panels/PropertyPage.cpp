@@ -2,7 +2,7 @@
 
 #include "document/GraspDocument.h"
 #include "model/Validation.h"
-#include "panels/AnalysisFormat.h"
+#include "presentation/AnalysisFormat.h"
 
 #include <QFormLayout>
 #include <QLabel>

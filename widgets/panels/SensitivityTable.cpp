@@ -2,8 +2,8 @@
 
 #include "document/GraspDocument.h"
 #include "mechanics/SensitivityRanking.h"
-#include "panels/AnalysisFormat.h"
 #include "panels/ShownRefresh.h"
+#include "presentation/AnalysisFormat.h"
 
 #include <QHeaderView>
 #include <QLabel>

@@ -1,6 +1,6 @@
 #include "panels/ValueField.h"
 
-#include "panels/AnalysisFormat.h"
+#include "presentation/AnalysisFormat.h"
 
 #include "panels/WheelGuard.h"
 

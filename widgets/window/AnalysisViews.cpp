@@ -4,7 +4,6 @@
 #include "canvas/overlays/DesignPreviewOverlay.h"
 #include "canvas/overlays/LayoutOverlay.h"
 #include "canvas/overlays/ModeAnimationOverlay.h"
-#include "canvas/overlays/ModeAnimator.h"
 #include "canvas/overlays/SensitivityOverlay.h"
 #include "canvas/overlays/WrenchOverlay.h"
 #include "document/GraspDocument.h"
@@ -16,6 +15,7 @@
 #include "panels/optimise/OptimisePanel.h"
 #include "panels/plan/PlanPanel.h"
 #include "panels/plots/PlotsPanel.h"
+#include "presentation/ModeAnimator.h"
 
 #include <QCheckBox>
 #include <QHBoxLayout>

@@ -1,6 +1,6 @@
 #include "window/NewHandDialog.h"
 
-#include "panels/AnalysisFormat.h"
+#include "presentation/AnalysisFormat.h"
 #include "window/NewHandPreview.h"
 
 #include <QComboBox>

@@ -3,8 +3,8 @@
 #include "canvas/ContactItem.h"
 #include "canvas/FingerItem.h"
 #include "canvas/ObjectItem.h"
-#include "canvas/overlays/ModeAnimator.h"
 #include "document/GraspDocument.h"
+#include "presentation/ModeAnimator.h"
 
 #include <QPainter>
 #include <QPainterPath>

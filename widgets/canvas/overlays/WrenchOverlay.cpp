@@ -6,7 +6,7 @@
 #include "document/GraspDocument.h"
 #include "document/Units.h"
 #include "mechanics/FirstOrderMotion.h"
-#include "panels/AnalysisFormat.h"
+#include "presentation/AnalysisFormat.h"
 
 #include <Eigen/Geometry>
 #include <QPainter>

@@ -1,9 +1,9 @@
 #include "panels/plots/EigenvaluePlot.h"
 
 #include "document/GraspDocument.h"
-#include "panels/AnalysisFormat.h"
 #include "panels/ShownRefresh.h"
 #include "panels/plots/PlotExport.h"
+#include "presentation/AnalysisFormat.h"
 
 #include <QCheckBox>
 #include <QVBoxLayout>

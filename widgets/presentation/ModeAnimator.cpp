@@ -1,4 +1,4 @@
-#include "canvas/overlays/ModeAnimator.h"
+#include "presentation/ModeAnimator.h"
 
 #include "document/GraspDocument.h"
 #include "mechanics/FirstOrderMotion.h"

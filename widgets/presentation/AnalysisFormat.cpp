@@ -1,4 +1,4 @@
-#include "panels/AnalysisFormat.h"
+#include "presentation/AnalysisFormat.h"
 
 #include "mechanics/FirstOrderMotion.h"
 #include "model/Grasp.h"
