@@ -1,101 +1,70 @@
 # libprehensile-core: C++20 + Eigen + a JSON library. No Qt.
-add_library(prehensile-core STATIC
-  geometry/Kinematics.cpp
-  model/PaperExample.cpp
-  geometry/ObjectOutline.cpp
-  geometry/EllipseClosestPoint.cpp
-  geometry/ConvexDecomposition.cpp
-  geometry/PlacedContacts.cpp
-  geometry/OutlineContacts.cpp
-  mechanics/SensitivityRanking.cpp
-  geometry/OutlineHandles.cpp
-  geometry/LinkSurface.cpp
-  geometry/ContactGeometry.cpp
-  geometry/PlaceContact.cpp
-  geometry/FingerMirror.cpp
-  collision/CollisionBodies.cpp
-  collision/LayoutCheck.cpp
-  collision/CloseHand.cpp
-  collision/CloseHandExplain.cpp
-  collision/LayoutFindingFormat.cpp
-  equilibrium/ContactWrenches.cpp
-  equilibrium/LeastDistance.cpp
-  equilibrium/ForceBalance.cpp
-  equilibrium/ForceLimits.cpp
-  model/PartPath.cpp
-  model/Validation.cpp
-  model/ProfileValidation.cpp
-  model/Polygon.cpp
-  model/Palm.cpp
-  mechanics/ContactJacobian.cpp
-  mechanics/Analyze.cpp
-  mechanics/AnalysisWords.cpp
-  mechanics/Immobility.cpp
-  mechanics/CholeskySchur.cpp
-  mechanics/CondensedSolve.cpp
-  mechanics/MixedSchur.cpp
-  mechanics/Accuracy.cpp
-  mechanics/SymmetricEigen3.cpp
-  mechanics/Energy.cpp
-  mechanics/Load.cpp
-  mechanics/LoadedEquilibrium.cpp
-  mechanics/LoadedEquilibriumSolver.cpp
-  mechanics/FingerEnergyFunction.cpp
-  mechanics/EnergyMinimizer.cpp
-  mechanics/LargeMotionSolver.cpp
-  mechanics/GraspPlacement.cpp
-  mechanics/FirstOrderMotion.cpp
-  mechanics/ModeEnergyCurve.cpp
-  mechanics/ParameterPath.cpp
-  design/ParameterSweep.cpp
-  mechanics/EigenvalueSign.cpp
-  io/ProjectFile.cpp
-  io/ProjectFileWriter.cpp
-  io/ProjectMigration.cpp
-  io/JsonDocument.cpp
-  io/JsonReader.cpp
-  io/AnalysisJson.cpp
-  io/CloseHandJson.cpp
-  io/FullMarginJson.cpp
-  io/HintsJson.cpp
-  io/SafeWrite.cpp
-  quality/GraspQuality.cpp
-  quality/LoadMargin.cpp
-  quality/FullLoadMargin.cpp
-  quality/GraspHints.cpp
-  design/StabilityMap.cpp
-  design/DesignPoint.cpp
-  design/Optimise.cpp
-  design/Evaluate.cpp
-  design/HandTemplate.cpp
-  design/HandTemplateSearch.cpp
-  design/GraspPlanner.cpp
-  design/PlanCandidate.cpp
-  io/DesignJson.cpp
-  io/PlanJson.cpp
-)
-add_library(Prehensile::core ALIAS prehensile-core)
-target_include_directories(prehensile-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(prehensile-core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
-# Boost.Container's small_vector (header only): a finger's contact list in its analysis.
+#
+# One static library per folder, prehensile-core-<folder>, each linking the folder below it, in the
+# order of the layer table (.ci/layers.txt, the line "core:"). A folder's sources see only the
+# headers of their own folder and of the folders below it: each target's include path is a folder
+# of the build tree holding links to just those source folders (layers/<folder>/), so an include
+# of a folder above ("quality/LoadMargin.h" from mechanics) does not compile. prehensile-core is
+# the umbrella the rest of the tree links: every folder, with core/ on the include path.
 find_package(Boost 1.74 REQUIRED CONFIG)
-target_link_libraries(prehensile-core PUBLIC Boost::headers)
-# Box2D's stateless collision functions, used only inside core/collision.
 find_package(box2d 2.4 REQUIRED)
-target_link_libraries(prehensile-core PRIVATE box2d::box2d)
-# Qhull's reentrant C library: the convex hull of the contact wrenches (quality/GraspQuality).
 find_package(Qhull REQUIRED)
-target_link_libraries(prehensile-core PRIVATE Qhull::qhull_r)
-# std::thread: the stability map's worker threads (design/StabilityMap).
 find_package(Threads REQUIRED)
-target_link_libraries(prehensile-core PUBLIC Threads::Threads)
-set_target_properties(prehensile-core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# Position-independent for the Python module, but a static library: nothing ever interposes one
-# of its functions, and saying so lets the compiler inline and specialise calls inside a file as
-# it does without -fPIC (analyze() on the paper example 1.18 -> 1.08 us: README, "Speed").
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(prehensile-core PRIVATE -fno-semantic-interposition)
-endif()
-# NLopt: the optimiser's algorithms (design/Optimise): MMA, SLSQP, COBYLA.
 find_package(NLopt REQUIRED)
-target_link_libraries(prehensile-core PRIVATE NLopt::nlopt)
+
+file(STRINGS ${PROJECT_SOURCE_DIR}/.ci/layers.txt prehensile_layer_lines REGEX "^core:")
+string(REGEX REPLACE "^core:[ ]*" "" prehensile_core_layers "${prehensile_layer_lines}")
+string(REPLACE " " ";" prehensile_core_layers "${prehensile_core_layers}")
+set(PREHENSILE_CORE_LAYERS ${prehensile_core_layers} CACHE INTERNAL "The core's folders, lowest first")
+
+# The include folder of a target in layer `folder`: links to that folder and every folder below.
+function(prehensile_core_layer_includes folder out)
+  set(dir ${PROJECT_BINARY_DIR}/core/layers/${folder})
+  file(MAKE_DIRECTORY ${dir})
+  foreach(layer IN LISTS PREHENSILE_CORE_LAYERS)
+    if(NOT EXISTS ${dir}/${layer})
+      file(CREATE_LINK ${PROJECT_SOURCE_DIR}/core/${layer} ${dir}/${layer} SYMBOLIC)
+    endif()
+    if(layer STREQUAL folder)
+      break()
+    endif()
+  endforeach()
+  set(${out} ${dir} PARENT_SCOPE)
+endfunction()
+
+# prehensile-core-<folder> from the sources given (relative to core/<folder>/), linked to the
+# folder below it in the layer table.
+function(prehensile_core_layer folder)
+  list(FIND PREHENSILE_CORE_LAYERS ${folder} rank)
+  if(rank LESS 0)
+    message(FATAL_ERROR "core/${folder}: not a folder of the layer table (.ci/layers.txt)")
+  endif()
+  set(target prehensile-core-${folder})
+  add_library(${target} STATIC ${ARGN})
+  prehensile_core_layer_includes(${folder} includes)
+  target_include_directories(${target} PRIVATE ${includes})
+  target_link_libraries(${target} PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers)
+  if(rank GREATER 0)
+    math(EXPR below "${rank} - 1")
+    list(GET PREHENSILE_CORE_LAYERS ${below} lower)
+    target_link_libraries(${target} PUBLIC prehensile-core-${lower})
+  endif()
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # Position-independent for the Python module, but a static library: nothing ever interposes one
+  # of its functions, and saying so lets the compiler inline and specialise calls inside a file as
+  # it does without -fPIC (docs/performance.md).
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -fno-semantic-interposition)
+  endif()
+endfunction()
+
+foreach(layer IN LISTS PREHENSILE_CORE_LAYERS)
+  add_subdirectory(${layer})
+endforeach()
+
+add_library(prehensile-core INTERFACE)
+add_library(Prehensile::core ALIAS prehensile-core)
+target_include_directories(prehensile-core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+foreach(layer IN LISTS PREHENSILE_CORE_LAYERS)
+  target_link_libraries(prehensile-core INTERFACE prehensile-core-${layer})
+endforeach()

@@ -1,0 +1,25 @@
+# prehensile-core-mechanics: analyze() and its kernels, energies, loads, large motions, parameter paths.
+prehensile_core_layer(mechanics
+  SensitivityRanking.cpp
+  ContactJacobian.cpp
+  Analyze.cpp
+  AnalysisWords.cpp
+  Immobility.cpp
+  CholeskySchur.cpp
+  CondensedSolve.cpp
+  MixedSchur.cpp
+  Accuracy.cpp
+  SymmetricEigen3.cpp
+  Energy.cpp
+  Load.cpp
+  LoadedEquilibrium.cpp
+  LoadedEquilibriumSolver.cpp
+  FingerEnergyFunction.cpp
+  EnergyMinimizer.cpp
+  LargeMotionSolver.cpp
+  GraspPlacement.cpp
+  FirstOrderMotion.cpp
+  ModeEnergyCurve.cpp
+  ParameterPath.cpp
+  EigenvalueSign.cpp
+)

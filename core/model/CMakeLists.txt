@@ -1,0 +1,9 @@
+# prehensile-core-model: value types: Grasp, Finger, Joint, Link, Contact, the outline, paths and validation.
+prehensile_core_layer(model
+  PaperExample.cpp
+  PartPath.cpp
+  Validation.cpp
+  ProfileValidation.cpp
+  Polygon.cpp
+  Palm.cpp
+)

@@ -1,0 +1,3 @@
+#pragma once
+
+#include "high/Upper.h"
