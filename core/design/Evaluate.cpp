@@ -1,6 +1,6 @@
 #include "design/Evaluate.h"
 
-#include "design/WorkerThreads.h"
+#include "design/DesignLoop.h"
 
 #include "collision/LayoutFinding.h"
 #include "model/Validation.h"
@@ -57,6 +57,37 @@ double smallestNormalForce(const Grasp& g)
     return std::isfinite(smallest) ? smallest : none;
 }
 
+/// Why the designs cannot be evaluated (the values' count or a value, a path, the threads),
+/// naming the field; empty when they can.
+std::string checkEvaluation(const Grasp& grasp, const std::vector<std::string>& paths, std::span<const double> values,
+                            const EvaluateOptions& options)
+{
+    const std::size_t p = paths.size();
+    if (p == 0 && !values.empty()) {
+        return "values: no parameter paths were given, but " + std::to_string(values.size()) + " values";
+    }
+    if (p > 0 && values.size() % p != 0) {
+        return "values: " + std::to_string(values.size()) + " values are not a whole number of rows of " +
+               std::to_string(p) + " (one per path)";
+    }
+    if (const std::string why = checkDesignParameters(grasp, paths, options.steps); !why.empty()) {
+        return why;
+    }
+    if (options.threads < 0) {
+        return "threads: expected 0 (one per hardware thread) or more, got " + std::to_string(options.threads);
+    }
+    const std::size_t rows = p == 0 ? 0 : values.size() / p;
+    for (std::size_t r = 0; r < rows; ++r) {
+        for (std::size_t k = 0; k < p; ++k) {
+            if (const double v = values[r * p + k]; !std::isfinite(v)) {
+                return "values[" + std::to_string(r) + ", " + std::to_string(k) + "] (" + paths[k] +
+                       "): expected a finite number, got " + formatNumber(v);
+            }
+        }
+    }
+    return {};
+}
+
 } // namespace
 
 const char* evaluateOutputName(EvaluateOutput output)
@@ -92,34 +123,12 @@ EvaluateResult evaluateDesigns(const Grasp& grasp, const std::vector<std::string
                                std::span<const double> values, const EvaluateOptions& options)
 {
     EvaluateResult result;
+    if (std::string why = checkEvaluation(grasp, paths, values, options); !why.empty()) {
+        result.error = std::move(why);
+        return result;
+    }
     const std::size_t p = paths.size();
-    if (p == 0 && !values.empty()) {
-        result.error = "values: no parameter paths were given, but " + std::to_string(values.size()) + " values";
-        return result;
-    }
-    if (p > 0 && values.size() % p != 0) {
-        result.error = "values: " + std::to_string(values.size()) + " values are not a whole number of rows of " +
-                       std::to_string(p) + " (one per path)";
-        return result;
-    }
-    if (const std::string why = checkDesignParameters(grasp, paths, options.steps); !why.empty()) {
-        result.error = why;
-        return result;
-    }
-    if (options.threads < 0) {
-        result.error = "threads: expected 0 (one per hardware thread) or more, got " + std::to_string(options.threads);
-        return result;
-    }
     const std::size_t rows = p == 0 ? 0 : values.size() / p;
-    for (std::size_t r = 0; r < rows; ++r) {
-        for (std::size_t k = 0; k < p; ++k) {
-            if (const double v = values[r * p + k]; !std::isfinite(v)) {
-                result.error = "values[" + std::to_string(r) + ", " + std::to_string(k) + "] (" + paths[k] +
-                               "): expected a finite number, got " + formatNumber(v);
-                return result;
-            }
-        }
-    }
     result.rows = rows;
     result.values.resize(outputNames.size());
     std::array<bool, outputNames.size()> wanted{};
@@ -134,11 +143,8 @@ EvaluateResult evaluateDesigns(const Grasp& grasp, const std::vector<std::string
 
     std::mutex errorsMutex;
     std::vector<EvaluateRowError> rowErrors;
-    std::atomic<std::size_t> nextBlock{0};
-    std::atomic<bool> stopped{false};
     // A design refused for a value the model does not accept: the first by row wins.
     std::atomic<std::size_t> firstInvalid{rows};
-    const bool fresh = options.steps.reclose || options.steps.rebalance;
     const auto put = [&result, &wanted](EvaluateOutput o, std::size_t r, auto&& row) {
         if (wanted[static_cast<std::size_t>(o)]) {
             result.values[static_cast<std::size_t>(o)].row(static_cast<Eigen::Index>(r)) = row;
@@ -154,90 +160,90 @@ EvaluateResult evaluateDesigns(const Grasp& grasp, const std::vector<std::string
         while (r < seen && !firstInvalid.compare_exchange_weak(seen, r)) {
         }
     };
-    const auto work = [&]() {
-        std::optional<DesignWorkspace> shared;
-        AnalysisOptions analysisOptions;
-        analysisOptions.sensitivities = false;
-        Analysis a; // one per thread, its storage reused from design to design
-        std::vector<EvaluateRowError> mine;
-        for (std::size_t b = nextBlock.fetch_add(1); b * blockRows < rows; b = nextBlock.fetch_add(1)) {
-            if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
-                stopped.store(true);
-                break;
+    // Re-closing and re-balancing move values other than the parameters: a fresh copy per
+    // design, as a map does, so that each starts from the grasp given.
+    DesignLoopOptions loop;
+    loop.designs = rows;
+    loop.blockSize = blockRows;
+    loop.fresh = options.steps.reclose || options.steps.rebalance;
+    loop.threads = options.threads;
+    loop.cancel = options.cancel;
+    AnalysisOptions analysisOptions;
+    analysisOptions.sensitivities = false;
+    const auto analyseDesign = [&](std::size_t r, DesignWorkspace& w, Analysis& a,
+                                   std::vector<EvaluateRowError>& mine) {
+        std::optional<Grasp> moved;
+        std::string why;
+        bool invalidValue = false;
+        const Grasp* g = w.apply(values.subspan(r * p, p), options.steps, moved, &why, &invalidValue);
+        if (g == nullptr) {
+            if (invalidValue && options.refuseInvalidValues) {
+                noteInvalid(r);
             }
-            const std::size_t end = std::min(rows, (b + 1) * blockRows);
-            for (std::size_t r = b * blockRows; r < end; ++r) {
-                // Re-closing and re-balancing move values other than the parameters: a fresh copy
-                // per design, as a map does, so that each starts from the grasp given.
-                std::optional<DesignWorkspace> own;
-                DesignWorkspace* w = nullptr;
-                if (fresh) {
-                    own.emplace(grasp, paths);
-                    w = &*own;
-                } else {
-                    if (!shared) {
-                        shared.emplace(grasp, paths);
-                    }
-                    w = &*shared;
-                }
-                std::optional<Grasp> moved;
-                std::string why;
-                bool invalidValue = false;
-                const Grasp* g = w->apply(values.subspan(r * p, p), options.steps, moved, &why, &invalidValue);
-                if (g == nullptr) {
-                    if (invalidValue && options.refuseInvalidValues) {
-                        noteInvalid(r);
-                    }
-                    mine.push_back({r, why});
-                    continue;
-                }
-                analyzeInto(*g, analysisOptions, a);
-                result.verdicts[r] = static_cast<std::int8_t>(a.verdict);
-                if (!a.valid()) {
-                    const bool refused = !a.problems.empty() && a.problems.front().kind == ProblemKind::InvalidValue;
-                    if (refused && options.refuseInvalidValues) {
-                        noteInvalid(r);
-                    }
-                    mine.push_back({r, a.reason});
-                    continue;
-                }
-                put(EvaluateOutput::Eigenvalues, r, a.eigenvalues.transpose());
-                putScalar(EvaluateOutput::InEquilibrium, r, a.inEquilibrium ? 1.0 : 0.0);
-                put(EvaluateOutput::Wrench, r, a.wrench.transpose());
-                if (wanted[static_cast<std::size_t>(EvaluateOutput::Stiffness)]) {
-                    const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> h = a.stiffness;
-                    put(EvaluateOutput::Stiffness, r, Eigen::Map<const Eigen::Matrix<double, 1, 9>>(h.data()));
-                }
-                if (wanted[static_cast<std::size_t>(EvaluateOutput::Eigenvectors)]) {
-                    const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> v = a.eigenvectors;
-                    put(EvaluateOutput::Eigenvectors, r, Eigen::Map<const Eigen::Matrix<double, 1, 9>>(v.data()));
-                }
-                putScalar(EvaluateOutput::Digits, r, a.accuracy.digits);
-                putScalar(EvaluateOutput::MinimumForce, r, smallestNormalForce(*g));
-                if (wanted[static_cast<std::size_t>(EvaluateOutput::Margin)]) {
-                    const LoadMargin m = loadMargin(*g, a, 360);
-                    putScalar(EvaluateOutput::Margin, r, m.ok ? m.weakest.margin : none);
-                }
-                if (wanted[static_cast<std::size_t>(EvaluateOutput::Epsilon)]) {
-                    putScalar(EvaluateOutput::Epsilon, r, graspQuality(*g).epsilonL1);
-                }
-                if (wanted[static_cast<std::size_t>(EvaluateOutput::Valid)]) {
-                    const bool valid = graspValid(a.stable(), summarizeLayout(checkLayout(*g)));
-                    putScalar(EvaluateOutput::Valid, r, valid ? 1.0 : 0.0);
-                }
-            }
-            if (options.done != nullptr) {
-                options.done->fetch_add(end - b * blockRows);
-            }
+            mine.push_back({r, why});
+            return;
         }
+        analyzeInto(*g, analysisOptions, a);
+        result.verdicts[r] = static_cast<std::int8_t>(a.verdict);
+        if (!a.valid()) {
+            const bool refused = !a.problems.empty() && a.problems.front().kind == ProblemKind::InvalidValue;
+            if (refused && options.refuseInvalidValues) {
+                noteInvalid(r);
+            }
+            mine.push_back({r, a.reason});
+            return;
+        }
+        put(EvaluateOutput::Eigenvalues, r, a.eigenvalues.transpose());
+        putScalar(EvaluateOutput::InEquilibrium, r, a.inEquilibrium ? 1.0 : 0.0);
+        put(EvaluateOutput::Wrench, r, a.wrench.transpose());
+        if (wanted[static_cast<std::size_t>(EvaluateOutput::Stiffness)]) {
+            const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> h = a.stiffness;
+            put(EvaluateOutput::Stiffness, r, Eigen::Map<const Eigen::Matrix<double, 1, 9>>(h.data()));
+        }
+        if (wanted[static_cast<std::size_t>(EvaluateOutput::Eigenvectors)]) {
+            const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> v = a.eigenvectors;
+            put(EvaluateOutput::Eigenvectors, r, Eigen::Map<const Eigen::Matrix<double, 1, 9>>(v.data()));
+        }
+        putScalar(EvaluateOutput::Digits, r, a.accuracy.digits);
+        putScalar(EvaluateOutput::MinimumForce, r, smallestNormalForce(*g));
+        if (wanted[static_cast<std::size_t>(EvaluateOutput::Margin)]) {
+            const LoadMargin m = loadMargin(*g, a, 360);
+            putScalar(EvaluateOutput::Margin, r, m.ok ? m.weakest.margin : none);
+        }
+        if (wanted[static_cast<std::size_t>(EvaluateOutput::Epsilon)]) {
+            putScalar(EvaluateOutput::Epsilon, r, graspQuality(*g).epsilonL1);
+        }
+        if (wanted[static_cast<std::size_t>(EvaluateOutput::Valid)]) {
+            const bool valid = graspValid(a.stable(), summarizeLayout(checkLayout(*g)));
+            putScalar(EvaluateOutput::Valid, r, valid ? 1.0 : 0.0);
+        }
+    };
+    const auto mergeErrors = [&errorsMutex, &rowErrors](std::vector<EvaluateRowError>& mine) {
         const std::lock_guard<std::mutex> lock(errorsMutex);
         rowErrors.insert(rowErrors.end(), mine.begin(), mine.end());
     };
-    runOnThreads(options.threads, (rows + blockRows - 1) / blockRows, work);
+    struct Visitor {
+        const decltype(analyseDesign)& design;
+        const decltype(mergeErrors)& merge;
+        const EvaluateOptions& options;
+        Analysis a; // one per thread, its storage reused from design to design
+        std::vector<EvaluateRowError> mine;
+        void operator()(std::size_t r, DesignWorkspace& w) { design(r, w, a, mine); }
+        void blockDone(std::size_t first, std::size_t end) const
+        {
+            if (options.done != nullptr) {
+                options.done->fetch_add(end - first);
+            }
+        }
+        void finish() { merge(mine); }
+    };
+    const bool cancelled = forEachDesign(grasp, paths, loop, [&] {
+        return Visitor{analyseDesign, mergeErrors, options, Analysis{}, {}};
+    });
     std::sort(rowErrors.begin(), rowErrors.end(),
               [](const EvaluateRowError& a, const EvaluateRowError& b) { return a.row < b.row; });
     result.rowErrors = std::move(rowErrors);
-    result.cancelled = stopped.load();
+    result.cancelled = cancelled;
     if (wanted[static_cast<std::size_t>(EvaluateOutput::Verdict)]) {
         auto& column = result.values[static_cast<std::size_t>(EvaluateOutput::Verdict)];
         for (std::size_t r = 0; r < rows; ++r) {

@@ -1,7 +1,7 @@
 #include "design/ParameterSweep.h"
 
-#include "geometry/ContactGeometry.h"
-#include "geometry/OutlineContacts.h"
+#include "design/DesignLoop.h"
+
 #include "mechanics/EigenvalueSign.h"
 #include "mechanics/ParameterPath.h"
 #include "model/Validation.h"
@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <span>
 
 namespace prehensile {
 
@@ -39,28 +41,30 @@ SweepResult sweepParameter(const Grasp& grasp, const std::string& path, double f
     }
     result.unit = resolved.unit;
     result.currentValue = resolved.ref.value();
-    resolved.ref.stopFollowing(); // a swept value is set by hand
     result.ok = true;
     result.points.reserve(static_cast<std::size_t>(steps));
-    for (int k = 0; k < steps; ++k) {
-        if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
-            result.cancelled = true;
-            break;
-        }
+    // One design a step, on this thread, in order: the workspace sets the value (a swept value is
+    // set by hand: it stops following the outline) and, with followOutline or for a value of the
+    // outline (which reaches the analysis only through the contacts that follow it), applies the
+    // outline's curvatures; a step at which the outline is not valid has no analysis.
+    DesignLoopOptions loop;
+    loop.designs = static_cast<std::size_t>(steps);
+    loop.threads = 1;
+    loop.cancel = options.cancel;
+    DesignSteps designSteps;
+    designSteps.followOutline = options.followOutline;
+    const auto step = [&](std::size_t k, DesignWorkspace& w) {
         SweepPoint p;
         // Exact ends: from at k = 0 and to at k = steps - 1.
         const double t = static_cast<double>(k) / (steps - 1);
-        p.value = k == steps - 1 ? to : from + (to - from) * t;
-        resolved.ref.set(p.value);
-        if (resolved.outline && !validateObjectShape(work.objectShape).empty()) {
+        p.value = k == static_cast<std::size_t>(steps - 1) ? to : from + (to - from) * t;
+        std::optional<Grasp> moved;
+        const Grasp* g = w.apply(std::span<const double>(&p.value, 1), designSteps, moved);
+        if (g == nullptr) {
             result.points.push_back(p); // no outline of that size (a radius <= 0): no analysis
-            continue;
+            return;
         }
-        // An outline value reaches the analysis only through the contacts that follow it.
-        if (options.followOutline || resolved.outline) {
-            deriveContactGeometry(work);
-        }
-        const Analysis a = analyze(work, options.analysis);
+        const Analysis a = analyze(*g, options.analysis);
         p.verdict = a.verdict;
         p.valid = a.valid();
         if (p.valid) {
@@ -68,10 +72,10 @@ SweepResult sweepParameter(const Grasp& grasp, const std::string& path, double f
             p.wrench = a.wrench;
         }
         if (options.measures) {
-            const GraspQuality q = graspQuality(work);
+            const GraspQuality q = graspQuality(*g);
             p.forceClosed = q.forceClosure;
             p.epsilonL1 = q.epsilonL1;
-            const LoadMargin m = loadMargin(work, a, 360);
+            const LoadMargin m = loadMargin(*g, a, 360);
             if (m.ok) {
                 p.marginWeakest = m.weakest.margin;
                 p.marginCounterClockwise = m.counterClockwise.margin;
@@ -79,7 +83,8 @@ SweepResult sweepParameter(const Grasp& grasp, const std::string& path, double f
             }
         }
         result.points.push_back(p);
-    }
+    };
+    result.cancelled = forEachDesign(grasp, {path}, loop, [&step] { return step; });
     result.zeroCrossings = eigenvalueZeroCrossings(result.points, options.analysis.tolerances.relativeEigenvalue);
     return result;
 }

@@ -1,8 +1,8 @@
 #include "design/StabilityMap.h"
 
 #include "collision/LayoutFinding.h"
+#include "design/DesignLoop.h"
 #include "design/DesignPoint.h"
-#include "design/WorkerThreads.h"
 #include "mechanics/EigenvalueSign.h"
 #include "model/Validation.h"
 #include "quality/GraspQuality.h"
@@ -206,46 +206,37 @@ StabilityMap stabilityMap(const Grasp& grasp, const MapAxis& x, const MapAxis& y
         map.signs.assign(points, 0);
     }
     // Rows are handed out one at a time; each point's value depends on its two values alone.
-    std::atomic<int> nextRow{0};
-    std::atomic<bool> stopped{false};
-    const auto work = [&]() {
-        std::optional<DesignWorkspace> shared;
-        const bool fresh = options.reclose || options.rebalance; // other values move: a copy per point
-        for (int j = nextRow.fetch_add(1); j < y.steps; j = nextRow.fetch_add(1)) {
-            for (int i = 0; i < x.steps; ++i) {
-                if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
-                    stopped.store(true);
-                    return;
-                }
-                std::optional<DesignWorkspace> own;
-                DesignWorkspace* w = nullptr;
-                if (fresh) {
-                    own.emplace(grasp, std::vector<std::string>{x.path, y.path});
-                    w = &*own;
-                } else {
-                    if (!shared) {
-                        shared.emplace(grasp, std::vector<std::string>{x.path, y.path});
-                    }
-                    w = &*shared;
-                }
-                const std::size_t k =
-                    static_cast<std::size_t>(j) * static_cast<std::size_t>(x.steps) + static_cast<std::size_t>(i);
-                signed char sign = 0;
-                map.values(j, i) = valueAt(*w, x.at(i), y.at(j), options, map.verdicts[k], map.failures[k], sign);
-                if (!map.signs.empty()) {
-                    map.signs[k] = sign;
-                }
-                if (options.pointsDone != nullptr) {
-                    options.pointsDone->fetch_add(1, std::memory_order_relaxed);
-                }
+    DesignLoopOptions loop;
+    loop.designs = points;
+    loop.blockSize = static_cast<std::size_t>(x.steps);
+    loop.fresh = options.reclose || options.rebalance;
+    loop.threads = options.threads;
+    loop.cancel = options.cancel;
+    struct Visitor {
+        StabilityMap& map;
+        const MapOptions& options;
+        void operator()(std::size_t k, DesignWorkspace& w)
+        {
+            const auto steps = static_cast<std::size_t>(map.x.steps);
+            const auto i = static_cast<int>(k % steps);
+            const auto j = static_cast<int>(k / steps);
+            signed char sign = 0;
+            map.values(j, i) = valueAt(w, map.x.at(i), map.y.at(j), options, map.verdicts[k], map.failures[k], sign);
+            if (!map.signs.empty()) {
+                map.signs[k] = sign;
             }
+            if (options.pointsDone != nullptr) {
+                options.pointsDone->fetch_add(1, std::memory_order_relaxed);
+            }
+        }
+        void blockDone(std::size_t, std::size_t) const
+        {
             if (options.rowsDone != nullptr) {
                 options.rowsDone->fetch_add(1);
             }
         }
     };
-    runOnThreads(options.threads, static_cast<std::size_t>(std::max(1, y.steps)), work);
-    map.cancelled = stopped.load();
+    map.cancelled = forEachDesign(grasp, {x.path, y.path}, loop, [&map, &options] { return Visitor{map, options}; });
     return map;
 }
 
