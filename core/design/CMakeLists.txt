@@ -1,5 +1,6 @@
 # prehensile-core-design: sweeps, maps, evaluation, optimisation, hand templates and planning.
 prehensile_core_layer(design
+  AnalysisReport.cpp
   ParameterSweep.cpp
   StabilityMap.cpp
   DesignPoint.cpp

@@ -3,11 +3,6 @@
 #include "geometry/PlacedContacts.h"
 #include "io/HintsJson.h"
 
-#include "quality/GraspQuality.h"
-#include "quality/LoadMargin.h"
-
-#include "collision/LayoutFinding.h"
-
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -188,20 +183,30 @@ std::string qualityText(const GraspQuality& q)
 
 std::string analysisToJson(const Analysis& a, const Grasp& g, int indent)
 {
+    return analysisToJson(a, g, analysisReport(g, a), indent);
+}
+
+std::string analysisToText(const Analysis& a, const Grasp& g)
+{
+    return analysisToText(a, g, analysisReport(g, a));
+}
+
+std::string analysisToJson(const Analysis& a, const Grasp& g, const AnalysisReport& report, int indent)
+{
     Json j;
     j["verdict"] = verdictName(a.verdict);
     j["stable"] = a.stable();
     j["reason"] = a.reason;
-    j["hints"] = hintsJson(graspHints(g, a, HintReader::CommandLine));
-    const LayoutSummary layout = summarizeLayout(checkLayout(g));
+    j["hints"] = hintsJson(report.hints);
+    const LayoutSummary& layout = report.layout;
     j["layout"] = {{"errors", layout.errors},
                    {"warnings", layout.warnings},
                    {"checked", !layout.incomplete},
                    {"has_outline", layout.hasOutline}};
     j["grasp_valid"] = graspValid(a.stable(), layout);
     j["load"] = loadJson(g, a);
-    j["margin"] = marginJson(loadMargin(g, a));
-    const GraspQuality quality = graspQuality(g);
+    j["margin"] = marginJson(report.margin);
+    const GraspQuality& quality = report.quality;
     j["force_closure"] = {{"closed", quality.forceClosure}, {"why", quality.why}};
     j["epsilon"] = {{"l1", quality.epsilonL1},
                     {"l_infinity", quality.epsilonLInfinity ? Json(*quality.epsilonLInfinity) : Json(nullptr)},
@@ -308,22 +313,22 @@ std::vector<ContactModelLine> contactModelLines(const Analysis& a, const Grasp& 
     return out;
 }
 
-std::string analysisToText(const Analysis& a, const Grasp& g)
+std::string analysisToText(const Analysis& a, const Grasp& g, const AnalysisReport& report)
 {
     std::ostringstream out;
     out << "grasp: " << (g.name.empty() ? "(unnamed)" : g.name) << "\n";
-    const LayoutSummary layout = summarizeLayout(checkLayout(g));
+    const LayoutSummary& layout = report.layout;
     if (layout.errors > 0 || layout.incomplete) {
         out << "LAYOUT INVALID: " << layoutSummaryText(layout)
             << " (prehensile-cli check lists them); the numbers below are about a grasp that cannot exist\n";
     }
     out << "verdict: " << verdictName(a.verdict) << " (" << a.reason << ")\n";
-    out << hintsText(graspHints(g, a, HintReader::CommandLine));
+    out << hintsText(report.hints);
     out << "layout: " << layoutSummaryText(layout)
         << "; grasp valid: " << (graspValid(a.stable(), layout) ? "yes" : "no") << "\n";
-    out << qualityText(graspQuality(g)) << "\n";
+    out << qualityText(report.quality) << "\n";
     out << loadText(g, a) << "\n";
-    out << marginText(loadMargin(g, a)) << "\n";
+    out << marginText(report.margin) << "\n";
     if (!a.valid()) {
         for (const GraspProblem& p : a.problems) {
             out << "  " << p.message << "\n";

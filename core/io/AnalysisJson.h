@@ -1,5 +1,6 @@
 #pragma once
 
+#include "design/AnalysisReport.h"
 #include "mechanics/Analysis.h"
 #include "model/Grasp.h"
 
@@ -7,11 +8,6 @@
 #include <vector>
 
 namespace prehensile {
-
-struct LayoutSummary;
-
-struct GraspQuality;
-struct LoadMargin;
 
 /// The loads in one line: "load: none", "load: 50 g at (0, 0) mm under gravity (0, -9.81) m/s^2; ...".
 std::string loadText(const Grasp& grasp, const Analysis& analysis);
@@ -50,9 +46,16 @@ struct ContactModelLine {
 /// The rolling and sticking contacts of the analysis, in its order; empty for a sliding grasp.
 std::vector<ContactModelLine> contactModelLines(const Analysis& analysis, const Grasp& grasp);
 
-std::string analysisToJson(const Analysis& analysis, const Grasp& grasp, int indent = 2);
+/// The report's hints, layout, margin and quality are written as they are: the writer computes
+/// none of them (analysisReport does).
+std::string analysisToJson(const Analysis& analysis, const Grasp& grasp, const AnalysisReport& report, int indent = 2);
 
 /// The analysis as text for people; the hints are lines "hint: ..." under the verdict.
+std::string analysisToText(const Analysis& analysis, const Grasp& grasp, const AnalysisReport& report);
+
+/// analysisToJson and analysisToText with the report assembled for them (analysisReport, in the
+/// command line's words).
+std::string analysisToJson(const Analysis& analysis, const Grasp& grasp, int indent = 2);
 std::string analysisToText(const Analysis& analysis, const Grasp& grasp);
 
 } // namespace prehensile
