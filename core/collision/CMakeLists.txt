@@ -3,6 +3,8 @@ prehensile_core_layer(collision
   CollisionBodies.cpp
   LayoutCheck.cpp
   CloseHand.cpp
+  ClosingShapes.cpp
+  ContactMaking.cpp
   CloseHandExplain.cpp
   LayoutFindingFormat.cpp
 )

@@ -1,7 +1,9 @@
 #include "collision/CloseHand.h"
 
 #include "collision/CloseHandExplain.h"
+#include "collision/ClosingShapes.h"
 #include "collision/CollisionBodies.h"
+#include "collision/ContactMaking.h"
 #include "geometry/ContactGeometry.h"
 #include "geometry/Kinematics.h"
 #include "geometry/LinkSurface.h"
@@ -26,265 +28,9 @@
 namespace prehensile {
 
 using collision::BoxUnits;
+using namespace detail; // the closing shapes and the contacts made (ClosingShapes.h, ContactMaking.h)
 
 namespace {
-
-constexpr int padSegments = collision::padPolygonSegments;
-/// The object's polygons stray from the outline by at most this while closing, m.
-constexpr double closingChordTolerance = 2e-5;
-/// Box2D computes in float in mm about an origin near the object: its distances are good to
-/// about this for layouts of some 100 mm, m.
-constexpr double floatDistanceError = 1e-6;
-/// Conservative advancement hands over to the exact refinement this far from a touch, m.
-constexpr double handOverDistance = 1e-5;
-/// A link this near the outline, either way, touches it already: its joint does not move, m.
-constexpr double touchingAlready = 1e-12;
-/// Two links this near count as colliding, m.
-constexpr double linkContactDistance = 1e-6;
-
-/// A link's layout shape in its joint frame: convex polygons (box and pads) or a palm disc.
-struct LinkShape {
-    int finger = 0;
-    int joint = -1; ///< -1: the palm disc at the finger base
-    double radius = 0.0;
-    std::vector<std::vector<Eigen::Vector2d>> pieces;
-    std::vector<int> pieceContact; ///< per piece: k the pad of pinned contact k, else -1
-    std::vector<int> pieceSegment; ///< per piece: k profile segment k, else -1 (-1 in both: the box)
-    double sagitta = 0.0;          ///< farthest a polygon's chord strays inside a pad's surface, m
-};
-
-LinkShape linkShape(const Link& link, int finger, int joint)
-{
-    LinkShape shape;
-    shape.finger = finger;
-    shape.joint = joint;
-    if (link.length > 0.0 && link.thickness > 0.0) {
-        shape.pieces.push_back(linkBox(link));
-        shape.pieceContact.push_back(-1);
-        shape.pieceSegment.push_back(-1);
-    }
-    for (const LinkPad& linkPad : linkPads(link)) {
-        const PadSurface& pad = linkPad.surface;
-        for (auto& piece : pad.bodyPieces(padSegments)) {
-            shape.pieces.push_back(std::move(piece));
-            shape.pieceContact.push_back(linkPad.contact);
-            shape.pieceSegment.push_back(linkPad.segment);
-        }
-        shape.sagitta = std::max(shape.sagitta, pad.sagitta(padSegments));
-    }
-    return shape;
-}
-
-struct WorldPiece {
-    std::array<b2Vec2, b2_maxPolygonVertices> v{};
-    int count = 0;
-    int index = 0; ///< of the piece in its LinkShape
-    b2AABB box{};
-};
-
-/// A link shape placed in the base frame, in Box2D units.
-struct WorldShape {
-    const LinkShape* shape = nullptr;
-    bool disc = false;
-    b2Vec2 centre{0.0f, 0.0f};
-    float radius = 0.0f;
-    std::vector<WorldPiece> pieces;
-    b2AABB box{};
-};
-
-WorldShape place(const LinkShape& shape, const Transform2& frame, const BoxUnits& units)
-{
-    WorldShape w;
-    w.shape = &shape;
-    if (shape.joint < 0) {
-        w.disc = true;
-        w.centre = units.toBox(frame.topRightCorner<2, 1>());
-        w.radius = static_cast<float>(shape.radius * BoxUnits::perMetre);
-        w.box.lowerBound = w.centre - b2Vec2(w.radius, w.radius);
-        w.box.upperBound = w.centre + b2Vec2(w.radius, w.radius);
-        return w;
-    }
-    bool first = true;
-    for (std::size_t i = 0; i < shape.pieces.size(); ++i) {
-        const auto& local = shape.pieces[i];
-        if (local.empty()) {
-            continue;
-        }
-        WorldPiece p;
-        p.index = static_cast<int>(i);
-        for (const Eigen::Vector2d& v : local) {
-            if (p.count == b2_maxPolygonVertices) {
-                break;
-            }
-            p.v[static_cast<std::size_t>(p.count++)] =
-                units.toBox(frame.topLeftCorner<2, 2>() * v + frame.topRightCorner<2, 1>());
-        }
-        p.box.lowerBound = p.box.upperBound = p.v[0];
-        for (int k = 1; k < p.count; ++k) {
-            p.box.lowerBound = b2Min(p.box.lowerBound, p.v[static_cast<std::size_t>(k)]);
-            p.box.upperBound = b2Max(p.box.upperBound, p.v[static_cast<std::size_t>(k)]);
-        }
-        if (first) {
-            w.box = p.box;
-            first = false;
-        } else {
-            w.box.Combine(p.box);
-        }
-        w.pieces.push_back(p);
-    }
-    return w;
-}
-
-/// Distance between two boxes, Box2D units (0 when they overlap).
-float boxDistance(const b2AABB& a, const b2AABB& b)
-{
-    const float dx = std::max({0.0f, a.lowerBound.x - b.upperBound.x, b.lowerBound.x - a.upperBound.x});
-    const float dy = std::max({0.0f, a.lowerBound.y - b.upperBound.y, b.lowerBound.y - a.upperBound.y});
-    return std::sqrt(dx * dx + dy * dy);
-}
-
-float proxyDistance(const b2DistanceProxy& a, const b2DistanceProxy& b, b2Vec2* pointA = nullptr,
-                    b2Vec2* pointB = nullptr)
-{
-    b2DistanceInput input;
-    input.proxyA = a;
-    input.proxyB = b;
-    input.transformA.SetIdentity();
-    input.transformB.SetIdentity();
-    input.useRadii = true;
-    b2SimplexCache cache;
-    cache.count = 0;
-    b2DistanceOutput output;
-    b2Distance(&output, &cache, &input);
-    if (pointA != nullptr) {
-        *pointA = output.pointA;
-        *pointB = output.pointB;
-    }
-    return output.distance;
-}
-
-/// Proxies of a placed shape: one per polygon, or the disc.
-struct Proxy {
-    b2DistanceProxy proxy;
-    b2AABB box;
-    int piece = -1;
-};
-std::vector<Proxy> proxies(const WorldShape& w)
-{
-    std::vector<Proxy> out;
-    if (w.disc) {
-        b2DistanceProxy p;
-        p.Set(&w.centre, 1, w.radius);
-        out.push_back({p, w.box, -1});
-        return out;
-    }
-    for (const WorldPiece& piece : w.pieces) {
-        b2DistanceProxy p;
-        p.Set(piece.v.data(), piece.count, 0.0f);
-        out.push_back({p, piece.box, piece.index});
-    }
-    return out;
-}
-
-/// Where two placed shapes come nearest: the pieces (LinkShape indices, -1 a disc) and the
-/// witness point on a's.
-struct NearestPieces {
-    int pieceA = -1;
-    int pieceB = -1;
-    b2Vec2 pointA{0.0f, 0.0f};
-    b2Vec2 pointB{0.0f, 0.0f};
-};
-
-/// Least distance between two placed shapes, Box2D units, or `bound` when it is no less.
-float shapeDistance(const WorldShape& a, const WorldShape& b, float bound, NearestPieces* where = nullptr)
-{
-    if (boxDistance(a.box, b.box) >= bound) {
-        return bound;
-    }
-    float best = bound;
-    const auto pa = proxies(a);
-    const auto pb = proxies(b);
-    for (const Proxy& A : pa) {
-        for (const Proxy& B : pb) {
-            if (boxDistance(A.box, B.box) < best) {
-                b2Vec2 pointA;
-                b2Vec2 pointB;
-                const float d = proxyDistance(A.proxy, B.proxy, &pointA, &pointB);
-                if (d < best) {
-                    best = d;
-                    if (where != nullptr) {
-                        *where = {A.piece, B.piece, pointA, pointB};
-                    }
-                }
-            }
-        }
-    }
-    return best;
-}
-
-/// Least distance between a placed shape and the object, Box2D units, or `bound`.
-float objectDistance(const WorldShape& a, const collision::ObjectBody& object, float bound)
-{
-    if (boxDistance(a.box, object.bounds) >= bound) {
-        return bound;
-    }
-    float best = bound;
-    for (const Proxy& pr : proxies(a)) {
-        const b2DistanceProxy& proxyA = pr.proxy;
-        const b2AABB& boxA = pr.box;
-        if (object.disc) {
-            b2DistanceProxy disc;
-            disc.Set(&object.circle.m_p, 1, object.circle.m_radius);
-            best = std::min(best, proxyDistance(proxyA, disc));
-            continue;
-        }
-        for (std::size_t k = 0; k < object.pieces.size(); ++k) {
-            if (boxDistance(boxA, object.pieceBounds[k]) >= best) {
-                continue;
-            }
-            b2DistanceProxy piece;
-            piece.Set(object.pieces[k].m_vertices, object.pieces[k].m_count, 0.0f);
-            best = std::min(best, proxyDistance(proxyA, piece));
-        }
-    }
-    return best;
-}
-
-std::string fingerLabel(const Grasp& grasp, int finger)
-{
-    const std::string& name = grasp.fingers[static_cast<std::size_t>(finger)].name;
-    return fingerPath(finger) + (name.empty() ? "" : " (" + name + ")");
-}
-
-/// Root of g(t) on [a, b] with g(a) > 0 >= g(b): Illinois false position to the tolerance.
-double touchRoot(const std::function<double(double)>& g, double a, double b, double ga, double gb, double tolerance)
-{
-    int side = 0;
-    for (int i = 0; i < 200 && b - a > tolerance; ++i) {
-        double c = (a * gb - b * ga) / (gb - ga);
-        if (!(c > a && c < b)) {
-            c = 0.5 * (a + b);
-        }
-        const double gc = g(c);
-        if (gc > 0.0) {
-            a = c;
-            ga = gc;
-            if (side == 1) {
-                gb *= 0.5;
-            }
-            side = 1;
-        } else {
-            b = c;
-            gb = gc;
-            if (side == -1) {
-                ga *= 0.5;
-            }
-            side = -1;
-        }
-    }
-    // The side that does not go into the object.
-    return a;
-}
 
 /// Closes one finger's joints in turn. Returns the problems found.
 class FingerCloser {
@@ -445,32 +191,15 @@ private:
         return s.finger == finger_ && s.joint == static_cast<int>(joint) - 1;
     }
 
-    bool closeJoint(std::size_t j)
+    /// The speed bound of conservative advancement: how far any point of the links that joint j
+    /// moves goes per unit of q (about `pivot`, the joint's position), plus `margin`, which it sets:
+    /// how far their polygons and Box2D's floats may stray from the surfaces, m.
+    double speedBound(std::size_t j, const std::vector<FingerFrames>& frames, const Eigen::Vector2d& pivot,
+                      double& margin)
     {
-        Joint& joint = finger().joints[j];
-        const int direction = closingDirection(finger(), j);
-        const double start = joint.initialValue;
-        ClosedJoint record{finger_, static_cast<int>(j), direction, start, start, false, {}, {}};
-        const auto finish = [&](StopCause cause) {
-            record.stop.cause = cause;
-            record.to = joint.initialValue;
-            fillGap(record.stop, j);
-            if (cause == StopCause::Object || cause == StopCause::TouchingAlready) {
-                record.stop.touching = record.stop.nearest;
-            }
-            result_.joints.push_back(record);
-        };
-        // How far the joint's limit lets it close (infinity: no limit; 0 or less: at or past it).
-        const double limitTravel = direction > 0 ? joint.maxValue - start : start - joint.minValue;
-
-        // Speed bound: how far any point of the moving links goes per unit of q.
-        std::vector<FingerFrames> frames;
-        for (const Finger& f : grasp_.fingers) {
-            frames.push_back(fingerFrames(f));
-        }
+        const Joint& joint = finger().joints[j];
         double reach = 1.0;
-        double margin = closingChordTolerance + floatDistanceError;
-        const Eigen::Vector2d pivot = frames[static_cast<std::size_t>(finger_)].joints[j].topRightCorner<2, 1>();
+        margin = closingChordTolerance + floatDistanceError;
         if (joint.type == JointType::Revolute) {
             reach = 0.0;
             for (const LinkShape& s : shapes_) {
@@ -496,7 +225,115 @@ private:
                 margin = std::max(margin, s.sagitta + closingChordTolerance + floatDistanceError);
             }
         }
-        reach += margin;
+        return reach + margin;
+    }
+
+    /// Where the links that joint j moves touch the outline, refined exactly from `travelled`
+    /// (where conservative advancement stopped, within handOverDistance): the touch bracketed, then
+    /// false position. The travel is along the joint's closing direction from `start`; `range` is
+    /// the most it may go, a joint limit when limitBinds.
+    struct Refined {
+        double travelled = 0.0;
+        bool touched = false;
+        bool atLimit = false;         ///< reached the limit without touching
+        bool touchingAlready = false; ///< touching at the start: the joint does not move
+    };
+    Refined refineTouch(std::size_t j, double start, int direction, double travelled, double reach, double range,
+                        bool limitBinds)
+    {
+        Joint& joint = finger().joints[j];
+        const auto setTravel = [&](double t) { joint.initialValue = start + direction * t; };
+        Refined out;
+        out.travelled = travelled;
+        // Exact refinement on the outline: bracket the touch, then false position.
+        auto gapAt = [&](double t) {
+            setTravel(t);
+            return exactGap(j);
+        };
+        double a = travelled;
+        double ga = gapAt(a);
+        double b = a;
+        double gb = ga;
+        bool bracketed = false;
+        if (travelled == 0.0 && std::abs(ga) <= touchingAlready) {
+            // Touching as it stands (a closed hand closed again): it does not move.
+            out.touchingAlready = true;
+            return out;
+        }
+        if (ga <= 0.0) {
+            // Already in (the start can be): back off until clear.
+            double back = std::max(-ga / reach, options_.tolerance);
+            for (int k = 0; k < 200 && gb <= 0.0; ++k, back *= 2.0) {
+                a = b - back;
+                ga = gapAt(a);
+                if (ga > 0.0) {
+                    bracketed = true;
+                    break;
+                }
+            }
+            if (!bracketed) {
+                a = b;
+            }
+        } else {
+            // Steps of twice the speed bound, or 1.2 times the secant's estimate of the touch
+            // when the gap falls faster: the touch is passed in a few steps and bracketed.
+            double step = std::max(2.0 * ga / reach, options_.tolerance);
+            for (int k = 0; k < 400; ++k) {
+                b = a + step;
+                const bool last = limitBinds && b >= range;
+                if (last) {
+                    b = range;
+                } else if (b - travelled > range + 1.0) {
+                    break;
+                }
+                gb = gapAt(b);
+                if (gb <= 0.0) {
+                    bracketed = true;
+                    break;
+                }
+                if (last) {
+                    out.atLimit = true;
+                    break;
+                }
+                const double secant = gb < ga ? 1.2 * gb * (b - a) / (ga - gb) : 0.0;
+                a = b;
+                ga = gb;
+                step = std::max({2.0 * ga / reach, secant, options_.tolerance});
+            }
+        }
+        if (bracketed) {
+            out.travelled = touchRoot(gapAt, a, b, ga, gb, options_.tolerance);
+            out.touched = true;
+        }
+        return out;
+    }
+
+    bool closeJoint(std::size_t j)
+    {
+        Joint& joint = finger().joints[j];
+        const int direction = closingDirection(finger(), j);
+        const double start = joint.initialValue;
+        ClosedJoint record{finger_, static_cast<int>(j), direction, start, start, false, {}, {}};
+        const auto finish = [&](StopCause cause) {
+            record.stop.cause = cause;
+            record.to = joint.initialValue;
+            fillGap(record.stop, j);
+            if (cause == StopCause::Object || cause == StopCause::TouchingAlready) {
+                record.stop.touching = record.stop.nearest;
+            }
+            result_.joints.push_back(record);
+        };
+        // How far the joint's limit lets it close (infinity: no limit; 0 or less: at or past it).
+        const double limitTravel = direction > 0 ? joint.maxValue - start : start - joint.minValue;
+
+        // Speed bound: how far any point of the moving links goes per unit of q.
+        std::vector<FingerFrames> frames;
+        for (const Finger& f : grasp_.fingers) {
+            frames.push_back(fingerFrames(f));
+        }
+        const Eigen::Vector2d pivot = frames[static_cast<std::size_t>(finger_)].joints[j].topRightCorner<2, 1>();
+        double margin = 0.0;
+        const double reach = speedBound(j, frames, pivot, margin);
         if (!(reach > 0.0)) {
             finish(StopCause::NothingMoves);
             return true;
@@ -580,68 +417,16 @@ private:
             travelled += step;
         }
         if (reached) {
-            // Exact refinement on the outline: bracket the touch, then false position.
-            auto gapAt = [&](double t) {
-                setTravel(t);
-                return exactGap(j);
-            };
-            double a = travelled;
-            double ga = gapAt(a);
-            double b = a;
-            double gb = ga;
-            bool bracketed = false;
-            if (travelled == 0.0 && std::abs(ga) <= touchingAlready) {
-                // Touching as it stands (a closed hand closed again): it does not move.
+            const Refined refined = refineTouch(j, start, direction, travelled, reach, range, limitBinds);
+            if (refined.touchingAlready) {
                 record.touched = true;
                 joint.initialValue = start;
                 finish(StopCause::TouchingAlready);
                 return true;
             }
-            if (ga <= 0.0) {
-                // Already in (the start can be): back off until clear.
-                double back = std::max(-ga / reach, options_.tolerance);
-                for (int k = 0; k < 200 && gb <= 0.0; ++k, back *= 2.0) {
-                    a = b - back;
-                    ga = gapAt(a);
-                    if (ga > 0.0) {
-                        bracketed = true;
-                        break;
-                    }
-                }
-                if (!bracketed) {
-                    a = b;
-                }
-            } else {
-                // Steps of twice the speed bound, or 1.2 times the secant's estimate of the touch
-                // when the gap falls faster: the touch is passed in a few steps and bracketed.
-                double step = std::max(2.0 * ga / reach, options_.tolerance);
-                for (int k = 0; k < 400; ++k) {
-                    b = a + step;
-                    const bool last = limitBinds && b >= range;
-                    if (last) {
-                        b = range;
-                    } else if (b - travelled > range + 1.0) {
-                        break;
-                    }
-                    gb = gapAt(b);
-                    if (gb <= 0.0) {
-                        bracketed = true;
-                        break;
-                    }
-                    if (last) {
-                        atLimit = true;
-                        break;
-                    }
-                    const double secant = gb < ga ? 1.2 * gb * (b - a) / (ga - gb) : 0.0;
-                    a = b;
-                    ga = gb;
-                    step = std::max({2.0 * ga / reach, secant, options_.tolerance});
-                }
-            }
-            if (bracketed) {
-                travelled = touchRoot(gapAt, a, b, ga, gb, options_.tolerance);
-                record.touched = true;
-            }
+            travelled = refined.travelled;
+            record.touched = refined.touched;
+            atLimit = refined.atLimit;
         }
         if (record.touched) {
             setTravel(travelled);
@@ -667,185 +452,6 @@ private:
     std::array<GapAt, 4> recentGaps_{};
     std::size_t nextGap_ = 0;
 };
-
-double totalForce(const Grasp& grasp, int& count)
-{
-    double total = 0.0;
-    count = 0;
-    for (const PlacedContact& pc : placedContacts(grasp)) {
-        total += pc.contact->normalForce;
-        ++count;
-    }
-    return total;
-}
-
-/// The surface a created contact takes: that of the grasp's first contact (its stiffness and rigid
-/// axes), else the paper's.
-void copySurface(const Grasp& grasp, Contact& c)
-{
-    for (const PlacedContact& pc : placedContacts(grasp)) {
-        c.surfaceStiffness = pc.contact->surfaceStiffness;
-        c.rigid = pc.contact->rigid;
-        return;
-    }
-    c.surfaceStiffness = Eigen::Vector3d(500.0, 500.0, 10.0).asDiagonal();
-}
-
-/// Where a profile element of a link touches the outline: its gap, when within the touch tolerance
-/// and tangent there (the element's normal opposite the outline's: not its edge), in the base frame.
-std::optional<SurfaceGap> elementTouch(const PadSurface& local, const Transform2& frame, const ObjectOutline& outline,
-                                       double tolerance)
-{
-    const PadSurface pad = transformed(local, frame);
-    const SurfaceGap g = padGap(pad, outline);
-    if (!(std::abs(g.gap) <= tolerance)) {
-        return std::nullopt;
-    }
-    const double mismatch = std::acos(std::clamp(-pad.normalAt(g.s).dot(g.nearest.normal), -1.0, 1.0));
-    if (mismatch > PlaceContactOptions{}.maxNormalMismatch) {
-        return std::nullopt;
-    }
-    return g;
-}
-
-/// The surface a created contact takes: that of the grasp's first contact (its stiffness and rigid
-/// axes), else the paper's.
-void copySurface(const Grasp& grasp, Contact& c);
-
-/// Contacts are what the profile does (docs/analysis.md, "Where a contact lies"): a contact on an
-/// element of the link that no longer touches the outline is removed, and each element that
-/// touches with no contact on it gets one where it touches, on the element, with its material and
-/// a kappa_o that follows the outline. Segments come before the box faces they stand on, and a
-/// touch within the link's thickness of a contact already there is that contact's. Pinned contacts
-/// are left as they are.
-void makeAndBreakContacts(const Grasp& input, Link& link, const Transform2& frame, const ObjectOutline& outline,
-                          double tolerance, double normalForce, CloseHandResult& result)
-{
-    struct Element {
-        int segment = -1; ///< -1: a box face
-        Side side = Side::Left;
-        PadSurface surface;
-        std::optional<SurfaceGap> touch;
-    };
-    std::vector<Element> elements;
-    for (std::size_t k = 0; k < link.profile.size(); ++k) {
-        elements.push_back({static_cast<int>(k), link.profile[k].side, segmentSurface(link.profile[k]), {}});
-    }
-    if (link.length > 0.0 && link.thickness > 0.0) {
-        elements.push_back({-1, Side::Left, faceSurface(link, Side::Left), {}});
-        elements.push_back({-1, Side::Right, faceSurface(link, Side::Right), {}});
-    }
-    for (Element& e : elements) {
-        e.touch = elementTouch(e.surface, frame, outline, tolerance);
-    }
-    const auto elementOf = [&](const Contact& c) -> const Element* {
-        for (const Element& e : elements) {
-            if (c.on == ContactPlace::Segment ? e.segment == c.segment
-                                              : (c.on == ContactPlace::BoxFace && e.segment < 0 && e.side == c.side)) {
-                return &e;
-            }
-        }
-        return nullptr;
-    };
-    const std::size_t before = link.contacts.size();
-    std::erase_if(link.contacts, [&](const Contact& c) {
-        if (c.pinned()) {
-            return false;
-        }
-        const Element* e = elementOf(c);
-        return e == nullptr || !e->touch;
-    });
-    result.removedContacts += static_cast<int>(before - link.contacts.size());
-    const auto contactPoint = [&](const Contact& c) {
-        return Eigen::Vector2d((frame * contactFrameOnLink(c)).topRightCorner<2, 1>());
-    };
-    for (const Element& e : elements) {
-        if (!e.touch || static_cast<int>(link.contacts.size()) >= GraspLimits::maxContactsPerLink) {
-            continue;
-        }
-        const bool taken = std::any_of(link.contacts.begin(), link.contacts.end(), [&](const Contact& c) {
-            return (!c.pinned() && elementOf(c) == &e) ||
-                   (contactPoint(c) - e.touch->point).norm() < std::max(link.thickness, tolerance);
-        });
-        if (taken) {
-            continue;
-        }
-        const bool ownMaterial =
-            e.segment >= 0 && link.profile[static_cast<std::size_t>(e.segment)].material.has_value();
-        if (!ownMaterial && link.surface == SurfaceMaterial{}) {
-            // A link surface with no material of its own takes the grasp's, as a created contact
-            // always did (copySurface), so that the contacts it carries keep it.
-            Contact surface;
-            copySurface(input, surface);
-            link.surface.surfaceStiffness = surface.surfaceStiffness;
-            link.surface.rigid = surface.rigid;
-        }
-        Contact like;
-        like.kappaObject = e.touch->nearest.curvature;
-        like.kappaObjectFromOutline = true;
-        like.normalForce = normalForce;
-        Contact probe;
-        probe.on = e.segment < 0 ? ContactPlace::BoxFace : ContactPlace::Segment;
-        probe.segment = std::max(0, e.segment);
-        probe.side = e.side;
-        const double s = arcOfPadParameter(link, probe, e.touch->s);
-        link.contacts.push_back(contactOn(link, e.segment, e.side, s, like));
-        ++result.createdContacts;
-    }
-}
-
-/// Every contact on the outline where its pad touches, then the forces balanced and scaled to the
-/// squeeze (the options', else `total` of the grasp's `contactCount` contacts before).
-void placeAndBalance(Grasp& grasp, double total, int contactCount, const CloseHandOptions& options,
-                     CloseHandResult& result)
-{
-    PlaceContactOptions place;
-    place.maxGap = options.touchTolerance;
-    for (const PlacedContact& pc : placedContacts(grasp)) {
-        const ContactOnOutline placed = placeContactOnOutline(grasp, pc.ref, place);
-        if (placed.contact) {
-            *contactAt(grasp, pc.ref) = *placed.contact;
-        } else {
-            result.problems.push_back(placed.message);
-        }
-    }
-
-    // Contacts that follow the outline take kappa_o exactly as the editor derives it (at the outline
-    // point nearest the contact point): the same number as the touch's to rounding, and then the
-    // stored and the derived value are one.
-    deriveContactGeometry(grasp);
-
-    if (options.balance && result.problems.empty()) {
-        int count = 0;
-        totalForce(grasp, count);
-        const double squeeze = options.squeeze > 0.0 ? options.squeeze : (contactCount > 0 ? total : count * 1.0);
-        const ForceBalance balanced = balanceForces(grasp, options.balanceOptions);
-        if (!balanced.balanced) {
-            result.problems.push_back("forces: " + balanced.reason);
-        } else {
-            const double sum = balanced.forces.sum();
-            // Balanced forces scale as a whole and stay balanced to their relative rounding, as long as
-            // every force, and its products with the grasp's lengths, remain normal doubles.
-            constexpr double smallestForce = 1e-280;
-            const double weakest = balanced.forces.minCoeff() * (squeeze / sum);
-            const ScaledForces scaled = scaleInternalForce(*balanced.grasp, squeeze / sum);
-            if (scaled.grasp && !(weakest >= smallestForce)) {
-                result.problems.push_back("forces: a squeeze of " + formatNumber(squeeze) +
-                                          " N leaves a normal force of " + formatRounded(weakest) + " N, below " +
-                                          formatNumber(smallestForce) +
-                                          " N, where a double no longer keeps the forces balanced to their relative "
-                                          "precision; squeeze at least " +
-                                          formatRounded(squeeze * (smallestForce / weakest)) + " N");
-                grasp = *balanced.grasp;
-            } else if (scaled.grasp) {
-                grasp = *scaled.grasp;
-            } else {
-                result.problems.push_back("forces: " + scaled.message);
-                grasp = *balanced.grasp;
-            }
-        }
-    }
-}
 
 } // namespace
 
