@@ -216,6 +216,173 @@ struct LocalSearch {
     }
 };
 
+/// The initial step along each axis of a wave's searches: the spread of the best feasible
+/// candidates along it (a narrow band of good poses gets a short step, a long ridge a long one),
+/// at most the wave's step, at least a few tolerances. `order`: the feasible candidates, best first.
+std::vector<double> waveSteps(const PlanResult& result, const std::vector<int>& order, const SearchBox& box,
+                              double step, int level)
+{
+    const std::size_t n = box.dimensions;
+    std::vector<double> steps(n, step);
+    const std::size_t top = std::min<std::size_t>(order.size(), bestForSpread);
+    if (top >= n + 1) {
+        for (std::size_t k = 0; k < n; ++k) {
+            double mean = 0.0;
+            double square = 0.0;
+            for (std::size_t i = 0; i < top; ++i) {
+                const PlanCandidate& c = result.candidates[static_cast<std::size_t>(order[i])];
+                const double uk = box.shareOf({c.pose.x, c.pose.y, c.pose.theta, c.squeeze})[k];
+                mean += uk;
+                square += uk * uk;
+            }
+            mean /= static_cast<double>(top);
+            const double spread = std::sqrt(std::max(0.0, square / static_cast<double>(top) - mean * mean));
+            steps[k] = std::clamp(spread * std::pow(0.5, level), 4.0 * localTolerance, step);
+        }
+    }
+    return steps;
+}
+
+/// The box the plan searches: the pose offsets about the grasp's pose, then the squeeze when
+/// searched (axes not searched stay fixed at `ownSqueeze`, the grasp's own).
+SearchBox searchBoxOf(const Grasp& grasp, const PlanOptions& options, double ownSqueeze)
+{
+    SearchBox box;
+    const Pose2& p0 = grasp.objectPose;
+    box.lower = {p0.x + options.lowerOffset.x, p0.y + options.lowerOffset.y, p0.theta + options.lowerOffset.theta,
+                 options.squeezeLower.value_or(ownSqueeze)};
+    box.upper = {p0.x + options.upperOffset.x, p0.y + options.upperOffset.y, p0.theta + options.upperOffset.theta,
+                 options.squeezeUpper.value_or(ownSqueeze)};
+    box.dimensions = options.squeezeLower && *options.squeezeUpper > *options.squeezeLower ? 4 : 3;
+    return box;
+}
+
+/// Points first to first + count - 1 of the Halton sequence shifted by `shift` (modulo 1), as
+/// values in the box; point 0 is `own` (the grasp's own pose and squeeze) exactly, clamped into the
+/// box (its share would round it).
+std::vector<std::array<double, 4>> haltonPoints(const SearchBox& box, const std::array<double, 4>& shift, int first,
+                                                int count, const std::array<double, 4>& own)
+{
+    const std::size_t n = box.dimensions;
+    const std::array<int, 4> bases = haltonBases<4>();
+    std::vector<std::array<double, 4>> values;
+    for (int k = first; k < first + count; ++k) {
+        std::vector<double> u(n);
+        for (std::size_t d = 0; d < n; ++d) {
+            const double h = radicalInverse(k, bases[d]) + shift[d];
+            u[d] = h - std::floor(h);
+        }
+        std::array<double, 4> v = box.valuesOf(u);
+        if (k == 0) {
+            for (std::size_t d = 0; d < 4; ++d) {
+                v[d] = std::clamp(own[d], box.lower[d], box.upper[d]);
+            }
+        }
+        values.push_back(v);
+    }
+    return values;
+}
+
+/// Whether the point u (shares of the box) is at least `distance` from every point of `from`
+/// along some axis.
+bool apartFromAll(const std::vector<double>& u, const std::vector<std::vector<double>>& from, double distance)
+{
+    return std::all_of(from.begin(), from.end(), [&](const std::vector<double>& v) {
+        double d = 0.0;
+        for (std::size_t k = 0; k < u.size() && k < v.size(); ++k) {
+            d = std::max(d, std::abs(u[k] - v[k]));
+        }
+        return d >= distance;
+    });
+}
+
+/// Up to `wanted` starts for a wave's searches, best first from `order`: each at least `step` (in
+/// shares of the box, along some axis) from the starts of this step before (`used`) and from each
+/// other. Sets their candidates' indices and their points in the box.
+void chooseStarts(const PlanResult& result, const std::vector<int>& order, const SearchBox& box, double step,
+                  int wanted, const std::vector<std::vector<double>>& used, std::vector<int>& starts,
+                  std::vector<std::vector<double>>& chosen)
+{
+    for (int i : order) {
+        if (static_cast<int>(starts.size()) >= wanted) {
+            break;
+        }
+        const PlanCandidate& c = result.candidates[static_cast<std::size_t>(i)];
+        std::vector<double> u = box.shareOf({c.pose.x, c.pose.y, c.pose.theta, c.squeeze});
+        if (apartFromAll(u, used, step) && apartFromAll(u, chosen, step)) {
+            starts.push_back(i);
+            chosen.push_back(std::move(u));
+        }
+    }
+}
+
+/// The feasible candidates best first (result.ranking), and the best few of them apart from each
+/// other (result.kept), each closed on the object again (result.grasps).
+void rankAndKeep(const Grasp& grasp, const PlanOptions& options, const SearchBox& box, double rho, PlanResult& result)
+{
+    for (const PlanCandidate& c : result.candidates) {
+        if (c.feasible) {
+            result.ranking.push_back(c.index);
+        }
+    }
+    std::sort(result.ranking.begin(), result.ranking.end(), [&](int a, int b) {
+        return betterCandidate(result.candidates[static_cast<std::size_t>(a)],
+                               result.candidates[static_cast<std::size_t>(b)]);
+    });
+    // The best few, each apart from those kept before it by 1 % of the box along some axis: the
+    // candidates a local search found beside each other are one grasp.
+    std::vector<std::vector<double>> keptAt;
+    for (int i : result.ranking) {
+        if (static_cast<int>(result.kept.size()) >= options.keep) {
+            break;
+        }
+        const PlanCandidate& c = result.candidates[static_cast<std::size_t>(i)];
+        std::vector<double> u = box.shareOf({c.pose.x, c.pose.y, c.pose.theta, c.squeeze});
+        if (!apartFromAll(u, keptAt, keptApart)) {
+            continue;
+        }
+        Grasp closed;
+        evaluatePlanCandidate(grasp, c.pose, c.squeeze, options.objective, rho, &closed);
+        result.kept.push_back(i);
+        result.grasps.push_back(std::move(closed));
+        keptAt.push_back(std::move(u));
+    }
+}
+
+/// The plan's message: how many candidates, how many of them valid and stable, and the best.
+void describePlan(const PlanOptions& options, PlanResult& result)
+{
+    const int count = static_cast<int>(result.candidates.size());
+    const auto stableCount = std::count_if(result.ranking.begin(), result.ranking.end(), [&](int i) {
+        return result.candidates[static_cast<std::size_t>(i)].stable;
+    });
+    const std::string counted = std::to_string(count) + " candidates, " + std::to_string(result.ranking.size()) +
+                                " closed, balanced and laid out without error, " + std::to_string(stableCount) +
+                                " of them stable";
+    if (result.cancelled) {
+        result.message = "cancelled after " + counted;
+        return;
+    }
+    if (result.ranking.empty() || !result.candidates[static_cast<std::size_t>(result.ranking.front())].stable) {
+        const auto closest = std::min_element(result.candidates.begin(), result.candidates.end(), betterCandidate);
+        result.message =
+            "no stable valid grasp in " + counted +
+            (closest != result.candidates.end() && !closest->violation.empty()
+                 ? "; the best candidate: " + closest->violation
+                 : std::string(closest != result.candidates.end()
+                                   ? "; the best candidate is " + std::string(verdictName(closest->verdict))
+                                   : ""));
+        return;
+    }
+    const PlanCandidate& best = result.candidates[static_cast<std::size_t>(result.ranking.front())];
+    result.found = true;
+    result.message = std::string(objectiveWords(options.objective)) + " " +
+                     shortNumber(best.objective, objectiveUnit(options.objective)) + " with the object at x " +
+                     millimetres(best.pose.x) + ", y " + millimetres(best.pose.y) + ", theta " +
+                     degrees(best.pose.theta) + " and a squeeze of " + shortNumber(best.squeeze, "N") +
+                     ", the best of " + counted;
+}
+
 } // namespace
 
 PlanResult planGrasp(const Grasp& grasp, const PlanOptions& options)
@@ -231,14 +398,8 @@ PlanResult planGrasp(const Grasp& grasp, const PlanOptions& options)
     result.characteristicLength = rho;
     const double ownSqueeze = totalNormalForce(grasp);
 
-    // The box: the pose offsets, then the squeeze when searched (axes not searched stay fixed).
-    SearchBox box;
+    const SearchBox box = searchBoxOf(grasp, options, ownSqueeze);
     const Pose2& p0 = grasp.objectPose;
-    box.lower = {p0.x + options.lowerOffset.x, p0.y + options.lowerOffset.y, p0.theta + options.lowerOffset.theta,
-                 options.squeezeLower.value_or(ownSqueeze)};
-    box.upper = {p0.x + options.upperOffset.x, p0.y + options.upperOffset.y, p0.theta + options.upperOffset.theta,
-                 options.squeezeUpper.value_or(ownSqueeze)};
-    box.dimensions = options.squeezeLower && *options.squeezeUpper > *options.squeezeLower ? 4 : 3;
     const double squeeze = options.squeezeLower ? std::clamp(ownSqueeze, box.lower[3], box.upper[3]) : ownSqueeze;
     const Planner planner(grasp, options, box, rho, squeeze);
     const std::size_t n = box.dimensions;
@@ -251,28 +412,12 @@ PlanResult planGrasp(const Grasp& grasp, const PlanOptions& options)
     for (double& s : shift) {
         s = unit(random);
     }
-    const std::array<int, 4> bases = haltonBases<4>();
     int nextPoint = 0; // of the shifted Halton sequence; point 0 is the grasp's own pose
     // Evaluates the next `count` points of the sequence on the worker threads, appended in order.
     const auto sample = [&](int count) {
         const std::size_t first = result.candidates.size();
-        std::vector<std::array<double, 4>> values;
-        for (int k = nextPoint; k < nextPoint + count; ++k) {
-            std::vector<double> u(n);
-            for (std::size_t d = 0; d < n; ++d) {
-                const double h = radicalInverse(k, bases[d]) + shift[d];
-                u[d] = h - std::floor(h);
-            }
-            std::array<double, 4> v = box.valuesOf(u);
-            if (k == 0) {
-                // The grasp's own pose exactly (u would round it), clamped into the box.
-                const std::array<double, 4> own{p0.x, p0.y, p0.theta, squeeze};
-                for (std::size_t d = 0; d < 4; ++d) {
-                    v[d] = std::clamp(own[d], box.lower[d], box.upper[d]);
-                }
-            }
-            values.push_back(v);
-        }
+        const std::vector<std::array<double, 4>> values =
+            haltonPoints(box, shift, nextPoint, count, {p0.x, p0.y, p0.theta, squeeze});
         nextPoint += count;
         std::vector<PlanCandidate> samples(values.size());
         std::vector<char> evaluated(values.size(), 0);
@@ -327,52 +472,12 @@ PlanResult planGrasp(const Grasp& grasp, const PlanOptions& options)
             return betterCandidate(result.candidates[static_cast<std::size_t>(a)],
                                    result.candidates[static_cast<std::size_t>(b)]);
         });
-        // The initial step along each axis: the spread of the best feasible candidates along it
-        // (a narrow band of good poses gets a short step, a long ridge a long one), at most the
-        // wave's step, at least a few tolerances.
-        std::vector<double> steps(n, step);
-        {
-            const std::size_t top = std::min<std::size_t>(order.size(), bestForSpread);
-            if (top >= n + 1) {
-                for (std::size_t k = 0; k < n; ++k) {
-                    double mean = 0.0;
-                    double square = 0.0;
-                    for (std::size_t i = 0; i < top; ++i) {
-                        const PlanCandidate& c = result.candidates[static_cast<std::size_t>(order[i])];
-                        const double uk = box.shareOf({c.pose.x, c.pose.y, c.pose.theta, c.squeeze})[k];
-                        mean += uk;
-                        square += uk * uk;
-                    }
-                    mean /= static_cast<double>(top);
-                    const double spread = std::sqrt(std::max(0.0, square / static_cast<double>(top) - mean * mean));
-                    steps[k] = std::clamp(spread * std::pow(0.5, level), 4.0 * localTolerance, step);
-                }
-            }
-        }
+        const std::vector<double> steps = waveSteps(result, order, box, step, level);
         const bool lastWave = left < 4 * leastLocalBudget;
         const int wanted = lastWave ? 1 : std::clamp(left / (8 * leastLocalBudget), 1, mostLocalSearches);
-        const auto apart = [&](const std::vector<double>& u, const std::vector<std::vector<double>>& from) {
-            return std::all_of(from.begin(), from.end(), [&](const std::vector<double>& v) {
-                double d = 0.0;
-                for (std::size_t k = 0; k < n; ++k) {
-                    d = std::max(d, std::abs(u[k] - v[k]));
-                }
-                return d >= step;
-            });
-        };
         std::vector<int> starts;
         std::vector<std::vector<double>> chosen;
-        for (int i : order) {
-            if (static_cast<int>(starts.size()) >= wanted) {
-                break;
-            }
-            const PlanCandidate& c = result.candidates[static_cast<std::size_t>(i)];
-            std::vector<double> u = box.shareOf({c.pose.x, c.pose.y, c.pose.theta, c.squeeze});
-            if (apart(u, used[static_cast<std::size_t>(level)]) && apart(u, chosen)) {
-                starts.push_back(i);
-                chosen.push_back(std::move(u));
-            }
-        }
+        chooseStarts(result, order, box, step, wanted, used[static_cast<std::size_t>(level)], starts, chosen);
         if (starts.empty()) {
             ++idle; // every good candidate is near a start of this step: try the next
             continue;
@@ -413,70 +518,8 @@ PlanResult planGrasp(const Grasp& grasp, const PlanOptions& options)
         sample(left);
     }
 
-    for (const PlanCandidate& c : result.candidates) {
-        if (c.feasible) {
-            result.ranking.push_back(c.index);
-        }
-    }
-    std::sort(result.ranking.begin(), result.ranking.end(), [&](int a, int b) {
-        return betterCandidate(result.candidates[static_cast<std::size_t>(a)],
-                               result.candidates[static_cast<std::size_t>(b)]);
-    });
-    // The best few, each apart from those kept before it by 1 % of the box along some axis: the
-    // candidates a local search found beside each other are one grasp.
-    std::vector<std::vector<double>> keptAt;
-    for (int i : result.ranking) {
-        if (static_cast<int>(result.kept.size()) >= options.keep) {
-            break;
-        }
-        const PlanCandidate& c = result.candidates[static_cast<std::size_t>(i)];
-        std::vector<double> u = box.shareOf({c.pose.x, c.pose.y, c.pose.theta, c.squeeze});
-        const bool apart = std::all_of(keptAt.begin(), keptAt.end(), [&](const std::vector<double>& v) {
-            double d = 0.0;
-            for (std::size_t k = 0; k < n; ++k) {
-                d = std::max(d, std::abs(u[k] - v[k]));
-            }
-            return d >= keptApart;
-        });
-        if (!apart) {
-            continue;
-        }
-        Grasp closed;
-        evaluatePlanCandidate(grasp, c.pose, c.squeeze, options.objective, rho, &closed);
-        result.kept.push_back(i);
-        result.grasps.push_back(std::move(closed));
-        keptAt.push_back(std::move(u));
-    }
-
-    const int count = static_cast<int>(result.candidates.size());
-    const auto stableCount = std::count_if(result.ranking.begin(), result.ranking.end(), [&](int i) {
-        return result.candidates[static_cast<std::size_t>(i)].stable;
-    });
-    const std::string counted = std::to_string(count) + " candidates, " + std::to_string(result.ranking.size()) +
-                                " closed, balanced and laid out without error, " + std::to_string(stableCount) +
-                                " of them stable";
-    if (result.cancelled) {
-        result.message = "cancelled after " + counted;
-        return result;
-    }
-    if (result.ranking.empty() || !result.candidates[static_cast<std::size_t>(result.ranking.front())].stable) {
-        const auto closest = std::min_element(result.candidates.begin(), result.candidates.end(), betterCandidate);
-        result.message =
-            "no stable valid grasp in " + counted +
-            (closest != result.candidates.end() && !closest->violation.empty()
-                 ? "; the best candidate: " + closest->violation
-                 : std::string(closest != result.candidates.end()
-                                   ? "; the best candidate is " + std::string(verdictName(closest->verdict))
-                                   : ""));
-        return result;
-    }
-    const PlanCandidate& best = result.candidates[static_cast<std::size_t>(result.ranking.front())];
-    result.found = true;
-    result.message = std::string(objectiveWords(options.objective)) + " " +
-                     shortNumber(best.objective, objectiveUnit(options.objective)) + " with the object at x " +
-                     millimetres(best.pose.x) + ", y " + millimetres(best.pose.y) + ", theta " +
-                     degrees(best.pose.theta) + " and a squeeze of " + shortNumber(best.squeeze, "N") +
-                     ", the best of " + counted;
+    rankAndKeep(grasp, options, box, rho, result);
+    describePlan(options, result);
     return result;
 }
 
