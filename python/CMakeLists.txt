@@ -1,12 +1,13 @@
 # The Python module prehensile (docs/python.md): the package's pure-Python files and the compiled
 # prehensile._core, laid out in build/<preset>/python/prehensile so that
 # PYTHONPATH=build/release/python imports it from the build tree.
-pybind11_add_module(prehensile-python MODULE src/PythonModule.cpp)
+pybind11_add_module(prehensile-python MODULE src/PythonModule.cpp src/Bindings.cpp src/BindGrasp.cpp src/BindAnalysis.cpp
+                    src/BindChecks.cpp src/BindBalance.cpp src/BindSweeps.cpp src/BindEvaluate.cpp)
 set_target_properties(prehensile-python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/prehensile)
 target_link_libraries(prehensile-python PRIVATE Prehensile::core)
 
-set(PREHENSILE_PYTHON_FILES __init__.py errors.py study.py _core.pyi py.typed)
+set(PREHENSILE_PYTHON_FILES __init__.py errors.py study.py _sampling.py _core.pyi py.typed)
 foreach(file ${PREHENSILE_PYTHON_FILES})
   configure_file(prehensile/${file} ${PROJECT_BINARY_DIR}/python/prehensile/${file} COPYONLY)
 endforeach()
