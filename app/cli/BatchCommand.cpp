@@ -2,6 +2,7 @@
 #include "Commands.h"
 #include "LineReader.h"
 
+#include "design/WorkerThreads.h"
 #include "io/AnalysisJson.h"
 #include "io/ProjectFile.h"
 #include "io/SafeWrite.h"
@@ -194,15 +195,7 @@ void addBatchCommand(CLI::App& app, RunState& state)
                     block[k].text = std::string(); // the project is done with
                 }
             };
-            std::vector<std::thread> pool;
-            const int n = std::min(threads, static_cast<int>(block.size()));
-            for (int t = 1; t < n; ++t) {
-                pool.emplace_back(work);
-            }
-            work();
-            for (std::thread& t : pool) {
-                t.join();
-            }
+            runOnThreads(threads, block.size(), work);
             for (const Line& line : block) {
                 ++projects;
                 failed += line.exitCode == BadInput ? 1 : 0;

@@ -39,6 +39,12 @@ bool standardOutputWritten(RunState& state, bool close = false);
 /// returns nothing.
 std::optional<Grasp> loadForCommand(const std::string& path, RunState& state);
 
+/// Whether --report names a file of its own: not the project read nor the -o project (two
+/// outputs into one file, or the report over the project it is about). When not, prints why to
+/// stderr and sets BadInput. An empty name is no file.
+bool reportHasItsOwnFile(const std::string& report, const std::string& project, const std::string& output,
+                         RunState& state);
+
 /// True when an option's force is a finite number > 0; otherwise prints "OPTION: expected a
 /// number > 0 N, got VALUE", sets BadInput and returns false.
 bool requirePositiveForce(const char* option, double value, RunState& state);

@@ -99,20 +99,8 @@ void addOptimiseCommand(CLI::App& app, RunState& state)
         if (rho->count() > 0) {
             o.characteristicLength = options->rho;
         }
-        // Two outputs into one file, or the report over the project it is about: refused.
-        {
-            std::error_code ec;
-            const auto same = [&ec](const std::string& a, const std::string& b) {
-                return !a.empty() && !b.empty() &&
-                       std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
-            };
-            if (same(options->report, options->file) || same(options->report, options->output)) {
-                std::cerr << "prehensile-cli: --report: " << options->report << " is also "
-                          << (same(options->report, options->file) ? "the project read" : "the -o project")
-                          << "; give the report a file of its own\n";
-                state.exitCode = BadInput;
-                return;
-            }
+        if (!reportHasItsOwnFile(options->report, options->file, options->output, state)) {
+            return;
         }
         std::vector<DesignParameter> parameters;
         for (const std::vector<std::string>& words : options->parameters) {

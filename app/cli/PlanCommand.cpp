@@ -75,19 +75,8 @@ void addPlanCommand(CLI::App& app, RunState& state)
             o.squeezeLower = options->squeeze[0];
             o.squeezeUpper = options->squeeze[1];
         }
-        {
-            std::error_code ec;
-            const auto same = [&ec](const std::string& a, const std::string& b) {
-                return !a.empty() && !b.empty() &&
-                       std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
-            };
-            if (same(options->report, options->file) || same(options->report, options->output)) {
-                std::cerr << "prehensile-cli: --report: " << options->report << " is also "
-                          << (same(options->report, options->file) ? "the project read" : "the -o project")
-                          << "; give the report a file of its own\n";
-                state.exitCode = BadInput;
-                return;
-            }
+        if (!reportHasItsOwnFile(options->report, options->file, options->output, state)) {
+            return;
         }
         const std::optional<Grasp> grasp = loadForCommand(options->file, state);
         if (!grasp) {

@@ -11,6 +11,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 namespace prehensile::cli {
@@ -38,6 +39,24 @@ std::optional<Grasp> loadForCommand(const std::string& path, RunState& state)
         std::cerr << "prehensile-cli: " << path << ": note: " << note << "\n";
     }
     return std::move(r.grasp);
+}
+
+bool reportHasItsOwnFile(const std::string& report, const std::string& project, const std::string& output,
+                         RunState& state)
+{
+    std::error_code ec;
+    const auto same = [&ec](const std::string& a, const std::string& b) {
+        return !a.empty() && !b.empty() &&
+               std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
+    };
+    if (same(report, project) || same(report, output)) {
+        std::cerr << "prehensile-cli: --report: " << report << " is also "
+                  << (same(report, project) ? "the project read" : "the -o project")
+                  << "; give the report a file of its own\n";
+        state.exitCode = BadInput;
+        return false;
+    }
+    return true;
 }
 
 bool standardOutputWritten(RunState& state, bool close)

@@ -114,6 +114,38 @@ bool argvHas(int argc, char* argv[], const char* option)
     return false;
 }
 
+/// --screenshot: the window with its file, the full load margin computed (up to 5 s), written to
+/// `screenshot`; without a display, the analysis as text too. The exit status.
+int writeScreenshot(prehensile::widgets::MainWindow& window, const QString& screenshot, bool dark, bool headless)
+{
+    window.setDarkTheme(dark);
+    window.resize(1680, 1050);
+    window.show();
+    window.canvas()->fitToView();
+    QApplication::processEvents();
+    // The full model's load margin comes from a worker thread: picture it, not "computing".
+    const auto* margin = prehensile::widgets::FullMarginRunner::of(window.document());
+    QElapsedTimer waited;
+    waited.start();
+    while (margin->state() == prehensile::widgets::FullMarginRunner::State::Computing && waited.elapsed() < 5000) {
+        QApplication::processEvents(QEventLoop::AllEvents, 20);
+        QThread::msleep(5);
+    }
+    QApplication::processEvents();
+    if (QString why; !window.saveScreenshot(screenshot, &why)) {
+        std::cerr << "prehensile: " << why.toStdString() << "\n";
+        return 1;
+    }
+    if (headless) {
+        std::cout << "prehensile: no display; wrote the window to " << screenshot.toStdString() << "\n\n";
+        prehensile::widgets::GraspDocument* doc = window.document();
+        std::cout << prehensile::analysisToText(doc->analysis(), doc->grasp());
+    } else {
+        std::cout << "wrote " << screenshot.toStdString() << "\n";
+    }
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -234,32 +266,7 @@ int main(int argc, char* argv[])
         return runner.run(*parsedScript, scriptStem(script));
     }
     if (!screenshot.isEmpty()) {
-        window.setDarkTheme(dark);
-        window.resize(1680, 1050);
-        window.show();
-        window.canvas()->fitToView();
-        QApplication::processEvents();
-        // The full model's load margin comes from a worker thread: picture it, not "computing".
-        const auto* margin = prehensile::widgets::FullMarginRunner::of(window.document());
-        QElapsedTimer waited;
-        waited.start();
-        while (margin->state() == prehensile::widgets::FullMarginRunner::State::Computing && waited.elapsed() < 5000) {
-            QApplication::processEvents(QEventLoop::AllEvents, 20);
-            QThread::msleep(5);
-        }
-        QApplication::processEvents();
-        if (QString why; !window.saveScreenshot(screenshot, &why)) {
-            std::cerr << "prehensile: " << why.toStdString() << "\n";
-            return 1;
-        }
-        if (headless) {
-            std::cout << "prehensile: no display; wrote the window to " << screenshot.toStdString() << "\n\n";
-            prehensile::widgets::GraspDocument* doc = window.document();
-            std::cout << prehensile::analysisToText(doc->analysis(), doc->grasp());
-        } else {
-            std::cout << "wrote " << screenshot.toStdString() << "\n";
-        }
-        return 0;
+        return writeScreenshot(window, screenshot, dark, headless);
     }
     if (dark) {
         window.setDarkTheme(true);
