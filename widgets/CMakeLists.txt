@@ -84,6 +84,7 @@ add_library(prehensile-widgets STATIC
   panels/ObjectPage.cpp
   panels/PropertiesPanel.cpp
   presentation/AnalysisFormat.cpp
+  presentation/VerdictModel.cpp
   panels/ParameterPathBox.cpp
   panels/AnalysisPanel.cpp
   window/AppTheme.cpp
@@ -125,6 +126,7 @@ add_library(prehensile-widgets STATIC
   canvas/overlays/WrenchOverlay.h
   canvas/overlays/SensitivityOverlay.h
   presentation/ModeAnimator.h
+  presentation/VerdictModel.h
   canvas/overlays/ModeAnimationOverlay.h
   panels/SensitivityTable.h
   panels/ModeAnimationPanel.h

@@ -5,6 +5,7 @@
 #include "document/LayoutChecker.h"
 #include "document/Units.h"
 #include "presentation/AnalysisFormat.h"
+#include "presentation/VerdictModel.h"
 
 #include <Eigen/Geometry>
 #include <QContextMenuEvent>
@@ -36,6 +37,7 @@ GraspCanvas::GraspCanvas(GraspDocument* document, QWidget* parent)
         }
     });
     connect(document_, &GraspDocument::analysisChanged, this, qOverload<>(&QWidget::update));
+    setVerdictModel(new VerdictModel(document_, this));
     connect(document_, &GraspDocument::selectionChanged, this, [this] {
         state_.selection = document_->selection();
         update();
@@ -317,34 +319,34 @@ void GraspCanvas::paintEvent(QPaintEvent*)
 
 void GraspCanvas::setLayoutChecker(LayoutChecker* checker)
 {
-    checker_ = checker;
-    // Repaint for the badge only when the error count it shows changes: the layout overlay
-    // repaints for the findings themselves, and a second paint per drag move costs.
-    connect(checker_, &LayoutChecker::findingsChanged, this, [this] {
-        const int errors = checker_->errorCount();
-        if (errors != badgeErrors_) {
-            badgeErrors_ = errors;
-            update();
+    verdict_->setLayoutChecker(checker);
+}
+
+void GraspCanvas::setVerdictModel(VerdictModel* model)
+{
+    if (verdict_ != nullptr) {
+        disconnect(verdict_, nullptr, this, nullptr);
+        if (verdict_->parent() == this) {
+            verdict_->deleteLater();
         }
-    });
+    }
+    verdict_ = model;
+    // Repaint for the badge when the shown verdict changes: the model signals a layout change
+    // only when the error count it shows does, and the layout overlay repaints for the findings.
+    connect(verdict_, &VerdictModel::changed, this, qOverload<>(&QWidget::update));
     update();
 }
 
 QString GraspCanvas::badgeText() const
 {
-    const Analysis& a = document_->analysis();
-    const LayoutSummary layout = checker_ != nullptr ? summarizeLayout(checker_->findings()) : LayoutSummary{};
-    const AnalysisFormat::ShownVerdict shown = AnalysisFormat::shownVerdict(a.verdict, layout);
-    // The banner's words (AnalysisPanel): "NO ANALYSIS" on both, never DEGENERATE on one.
-    return shown.title.toUpper();
+    // The banner's words (AnalysisPanel, the same VerdictModel): "NO ANALYSIS" on both.
+    return verdict_->shown().title.toUpper();
 }
 
 void GraspCanvas::paintStatusBadge(QPainter& painter)
 {
-    const Analysis& a = document_->analysis();
-    const LayoutSummary layout = checker_ != nullptr ? summarizeLayout(checker_->findings()) : LayoutSummary{};
     // One source for the verdict colours, and a layout error before the verdict.
-    const AnalysisFormat::ShownVerdict shown = AnalysisFormat::shownVerdict(a.verdict, layout);
+    const AnalysisFormat::ShownVerdict& shown = verdict_->shown();
     const QString text = badgeText();
     QFont font = painter.font();
     font.setBold(true);
@@ -363,7 +365,7 @@ void GraspCanvas::paintStatusBadge(QPainter& painter)
         small.setBold(false);
         small.setPointSizeF(font.pointSizeF() * 0.85);
         painter.setFont(small);
-        const QString detail = tr("mechanically %1").arg(AnalysisFormat::verdictTitle(a.verdict).toLower());
+        const QString detail = tr("mechanically %1").arg(AnalysisFormat::verdictTitle(verdict_->verdict()).toLower());
         const QFontMetricsF sm(small);
         const QRectF below(width() - sm.horizontalAdvance(detail) - 28.0, pill.bottom() + 3.0,
                            sm.horizontalAdvance(detail) + 12.0, sm.height() + 2.0);

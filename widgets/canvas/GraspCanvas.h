@@ -20,6 +20,7 @@ namespace prehensile::widgets {
 
 class GraspDocument;
 class LayoutChecker;
+class VerdictModel;
 
 /// The 2D view of the grasp. Thin items mirror the model (syncWithModel on every change); the
 /// SelectTool and the drag tools turn mouse and keys into undoable commands. Wheel zooms about
@@ -49,6 +50,9 @@ public:
     CanvasOverlay* addOverlay(std::unique_ptr<CanvasOverlay> overlay);
     /// The status badge counts the layout: a layout error is shown before the verdict.
     void setLayoutChecker(LayoutChecker* checker);
+    /// The verdict model the badge shows (the one the window's views share); until one is given,
+    /// the canvas's own.
+    void setVerdictModel(VerdictModel* model);
     /// The text of the status badge (tests read it).
     QString badgeText() const;
 
@@ -82,8 +86,7 @@ private:
     void updateHover(const QPointF& px, Qt::KeyboardModifiers modifiers);
     CanvasMouse mouseAt(const QPointF& px, Qt::KeyboardModifiers modifiers) const;
     void paintStatusBadge(QPainter& painter);
-    LayoutChecker* checker_ = nullptr;
-    int badgeErrors_ = 0;
+    VerdictModel* verdict_ = nullptr;
 
     GraspDocument* document_;
     CanvasState state_;

@@ -1,13 +1,12 @@
 #include "panels/AnalysisPanel.h"
 
 #include "document/GraspDocument.h"
-#include "document/LayoutChecker.h"
 #include "mechanics/FirstOrderMotion.h"
 #include "model/PartPath.h"
 #include "panels/MarginSummary.h"
 #include "panels/plots/FullMarginRunner.h"
 #include "presentation/AnalysisFormat.h"
-#include "quality/GraspQuality.h"
+#include "presentation/VerdictModel.h"
 
 #include <QHeaderView>
 #include <QLabel>
@@ -205,8 +204,9 @@ AnalysisPanel::AnalysisPanel(GraspDocument* document, QWidget* parent)
     // the analysis, so it has heard of a change (and called its result stale) by the time we show it.
     marginRunner_ = FullMarginRunner::of(document_);
     connect(marginRunner_, &FullMarginRunner::resultChanged, this, &AnalysisPanel::showMargin);
-    connect(document_, &GraspDocument::analysisChanged, this, &AnalysisPanel::showAnalysis);
-    showAnalysis();
+    // A model of its own until the window gives the one every view shares (setVerdictModel); it
+    // signals every new analysis.
+    setVerdictModel(new VerdictModel(document_, this));
 }
 
 void AnalysisPanel::showMargin()
@@ -269,13 +269,20 @@ QString AnalysisPanel::bannerDetailText() const
 
 void AnalysisPanel::setLayoutChecker(LayoutChecker* checker)
 {
-    checker_ = checker;
-    // Only the banner depends on the findings, and only on their error count.
-    connect(checker_, &LayoutChecker::findingsChanged, this, [this] {
-        if (checker_->errorCount() != shownLayoutErrors_) {
-            showAnalysis();
+    verdict_->setLayoutChecker(checker);
+}
+
+void AnalysisPanel::setVerdictModel(VerdictModel* model)
+{
+    if (verdict_ != nullptr) {
+        disconnect(verdict_, nullptr, this, nullptr);
+        if (verdict_->parent() == this) {
+            verdict_->deleteLater();
         }
-    });
+    }
+    verdict_ = model;
+    shownKey_ = -1;
+    connect(verdict_, &VerdictModel::changed, this, &AnalysisPanel::showAnalysis);
     showAnalysis();
 }
 
@@ -298,10 +305,9 @@ void AnalysisPanel::showAnalysis()
 {
     const Analysis& a = document_->analysis();
     const QColor colour = AnalysisFormat::verdictColour(a.verdict);
-    const LayoutSummary layout = checker_ != nullptr ? summarizeLayout(checker_->findings()) : LayoutSummary{};
-    if (!shownVerdict_ || *shownVerdict_ != a.verdict || shownLayoutErrors_ != layout.errors) {
-        // Style sheets are costly to apply: only when the verdict changes.
-        const AnalysisFormat::ShownVerdict shown = AnalysisFormat::shownVerdict(a.verdict, layout);
+    if (shownKey_ != verdict_->key()) {
+        // Style sheets are costly to apply: only when the shown verdict changes.
+        const AnalysisFormat::ShownVerdict& shown = verdict_->shown();
         banner_->setText(shown.title.toUpper());
         banner_->setStyleSheet(
             QStringLiteral("QLabel { background: %1; color: white; padding: 6px; }").arg(shown.colour.name()));
@@ -309,8 +315,7 @@ void AnalysisPanel::showAnalysis()
         bannerDetail_->setStyleSheet(QStringLiteral("QLabel { background: %1; color: white; padding: 0 6px 5px 6px; }")
                                          .arg(shown.colour.name()));
         bannerDetail_->setVisible(!shown.detail.isEmpty());
-        shownVerdict_ = a.verdict;
-        shownLayoutErrors_ = layout.errors;
+        shownKey_ = verdict_->key();
     }
     // Rounded to the digits it has, G^fs in display units, and the hints that name the fix: in a
     // few words, in full in the tooltip. A grasp that is not stable has no load margin to show, and
@@ -327,7 +332,7 @@ void AnalysisPanel::showAnalysis()
     margin_->setVisible(a.stable() || hintLine.isEmpty());
 
     // Force closure and epsilon: geometry and friction only, shown whatever the stiffness says.
-    const GraspQuality q = graspQuality(document_->grasp());
+    const GraspQuality& q = verdict_->quality();
     QString quality;
     if (q.forceClosure) {
         // One line: the unit (N per N of normal force) is in the tooltip.

@@ -15,6 +15,7 @@ namespace prehensile::widgets {
 class FullMarginRunner;
 class GraspDocument;
 class LayoutChecker;
+class VerdictModel;
 
 /// The live analysis: a verdict banner in colour, G^fs, H^fs, the eigenvalues with units and
 /// their eigenvectors, and the joint torques. On a degenerate grasp it shows the core's
@@ -36,6 +37,9 @@ public:
     QString bannerDetailText() const;
     /// The banner counts the layout: with a checker, a layout error is shown first.
     void setLayoutChecker(LayoutChecker* checker);
+    /// The verdict model the banner and the quality line show (the one the window's views share);
+    /// until one is given, the panel's own.
+    void setVerdictModel(VerdictModel* model);
     QString problemsText() const;
     /// The force-closure line ("Force closure: yes · ε L1 ..." or "Force closure: no: why").
     QString qualityText() const;
@@ -59,8 +63,8 @@ private:
     GraspDocument* document_;
     QLabel* banner_;
     QLabel* bannerDetail_;
-    LayoutChecker* checker_ = nullptr;
-    int shownLayoutErrors_ = -1;
+    VerdictModel* verdict_ = nullptr;
+    int shownKey_ = -1; ///< the VerdictModel::key the banner's style sheets are for
     QLabel* reason_;
     QLabel* problems_;
     QLabel* quality_;
@@ -72,7 +76,6 @@ private:
     QTableWidget* stiffness_;
     QTableWidget* eigen_;
     QTableWidget* torques_;
-    std::optional<Verdict> shownVerdict_;
     QStringList shownFingerNames_;
     bool heightsFitted_ = false;
 };

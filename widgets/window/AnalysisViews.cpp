@@ -16,6 +16,7 @@
 #include "panels/plan/PlanPanel.h"
 #include "panels/plots/PlotsPanel.h"
 #include "presentation/ModeAnimator.h"
+#include "presentation/VerdictModel.h"
 
 #include <QCheckBox>
 #include <QHBoxLayout>
@@ -31,8 +32,10 @@ namespace prehensile::widgets {
 
 AnalysisViews::AnalysisViews(QMainWindow* window, GraspDocument* document, GraspCanvas* canvas, QMenu* viewMenu)
     : window_(window), document_(document), canvas_(canvas), viewMenu_(viewMenu),
-      checker_(std::make_unique<LayoutChecker>(document)), animator_(std::make_unique<ModeAnimator>(document))
+      checker_(std::make_unique<LayoutChecker>(document)), verdict_(std::make_unique<VerdictModel>(document)),
+      animator_(std::make_unique<ModeAnimator>(document))
 {
+    verdict_->setLayoutChecker(checker_.get());
     layoutOverlay_ =
         static_cast<LayoutOverlay*>(canvas_->addOverlay(std::make_unique<LayoutOverlay>(document_, checker_.get())));
     wrenchOverlay_ = static_cast<WrenchOverlay*>(canvas_->addOverlay(std::make_unique<WrenchOverlay>(document_)));

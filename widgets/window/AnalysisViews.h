@@ -23,6 +23,7 @@ class PlanPanel;
 class PlotsPanel;
 class SensitivityOverlay;
 class SensitivityTable;
+class VerdictModel;
 class WrenchOverlay;
 
 /// The views that show why a grasp is (not) stable and physically possible: live layout checks
@@ -35,6 +36,8 @@ public:
     ~AnalysisViews() override;
 
     LayoutChecker* checker() const { return checker_.get(); }
+    /// The shown verdict of the document over the checker's findings, for every view that shows it.
+    VerdictModel* verdict() const { return verdict_.get(); }
     ChecksPanel* checksPanel() const { return checks_; }
     EquilibriumPanel* equilibriumPanel() const { return equilibrium_; }
     LayoutOverlay* layoutOverlay() const { return layoutOverlay_; }
@@ -66,6 +69,7 @@ private:
     GraspCanvas* canvas_;
     QMenu* viewMenu_;
     std::unique_ptr<LayoutChecker> checker_;
+    std::unique_ptr<VerdictModel> verdict_;
     ChecksPanel* checks_ = nullptr;
     EquilibriumPanel* equilibrium_ = nullptr;
     LayoutOverlay* layoutOverlay_ = nullptr;

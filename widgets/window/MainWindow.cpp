@@ -11,6 +11,7 @@
 #include "panels/EquilibriumPanel.h"
 #include "panels/PropertiesPanel.h"
 #include "presentation/AnalysisFormat.h"
+#include "presentation/VerdictModel.h"
 #include "window/AnalysisViews.h"
 #include "window/AppTheme.h"
 #include "window/DialogFocus.h"
@@ -111,15 +112,10 @@ MainWindow::MainWindow()
 
     connect(document_.get(), &GraspDocument::fileChanged, this, &MainWindow::updateTitle);
     connect(document_.get(), &GraspDocument::modifiedChanged, this, &MainWindow::updateTitle);
-    connect(document_.get(), &GraspDocument::analysisChanged, this, &MainWindow::updateVerdict);
-    connect(views_->checker(), &LayoutChecker::findingsChanged, this, [this] {
-        if (const int errors = views_->checker()->errorCount(); errors != shownLayoutErrors_) {
-            shownLayoutErrors_ = errors;
-            updateVerdict();
-        }
-    });
-    analysis_->setLayoutChecker(views_->checker());
-    canvas_->setLayoutChecker(views_->checker());
+    // One verdict model for the status bar, the banner and the badge: computed once per change.
+    connect(views_->verdict(), &VerdictModel::changed, this, &MainWindow::updateVerdict);
+    analysis_->setVerdictModel(views_->verdict());
+    canvas_->setVerdictModel(views_->verdict());
     connect(document_.get(), &GraspDocument::selectionChanged, this, &MainWindow::updateActions);
     connect(document_.get(), &GraspDocument::structureChanged, this, &MainWindow::updateActions);
     connect(document_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateActions);
@@ -458,8 +454,7 @@ void MainWindow::updateTitle()
 void MainWindow::updateVerdict()
 {
     const Analysis& a = document_->analysis();
-    const LayoutSummary layout = summarizeLayout(views_->checker()->findings());
-    const AnalysisFormat::ShownVerdict shown = AnalysisFormat::shownVerdict(a.verdict, layout);
+    const AnalysisFormat::ShownVerdict& shown = views_->verdict()->shown();
     QString text = shown.title;
     if (shown.layoutInvalid) {
         text += tr("   (%1)").arg(AnalysisFormat::verdictTitle(a.verdict).toLower());
@@ -475,7 +470,7 @@ void MainWindow::updateVerdict()
     }
     verdictLabel_->setText(text);
     verdictLabel_->setToolTip(AnalysisFormat::hints(a, document_->grasp()));
-    const int key = (static_cast<int>(a.verdict) + 1) * (shown.layoutInvalid ? -1 : 1);
+    const int key = views_->verdict()->key();
     if (verdictLabel_->property("verdict").toInt() != key) {
         verdictLabel_->setProperty("verdict", key);
         verdictLabel_->setStyleSheet(QStringLiteral("QLabel { color: white; background: %1; padding: 2px 10px; "

@@ -133,7 +133,6 @@ private:
     QAction* closeHandAction_ = nullptr;
     QAction* balanceAction_ = nullptr;
     QAction* keepClosedAction_ = nullptr;
-    int shownLayoutErrors_ = 0;
     QAction* fitAction_ = nullptr;
     QAction* zoomInAction_ = nullptr;
     QAction* zoomOutAction_ = nullptr;
