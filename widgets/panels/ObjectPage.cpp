@@ -125,6 +125,19 @@ ObjectPage::ObjectPage(GraspDocument* document, QWidget* parent) : PropertyPage(
     outlineColumn->addWidget(following_);
     outerLayout()->addWidget(outlineBox_);
 
+    buildLoadBox(length);
+
+    buildProjectBox();
+
+    summary_ = new QLabel(this);
+    summary_->setWordWrap(true);
+    summary_->setTextFormat(Qt::RichText);
+    outerLayout()->addWidget(summary_);
+    outerLayout()->addStretch(1);
+}
+
+void ObjectPage::buildLoadBox(const FieldSpec& length)
+{
     loadBox_ = new QGroupBox(tr("Loads"), this);
     loadBox_->setObjectName(QStringLiteral("loadBox"));
     auto* loadForm = new QFormLayout(loadBox_);
@@ -177,7 +190,10 @@ ObjectPage::ObjectPage(GraspDocument* document, QWidget* parent) : PropertyPage(
         editLoad([v](ObjectLoad& l) { l.externalWrench.z() = v; }, moment_, tr("Edit external moment"));
     });
     outerLayout()->addWidget(loadBox_);
+}
 
+void ObjectPage::buildProjectBox()
+{
     auto* project = new QGroupBox(tr("Project"), this);
     auto* projectForm = new QFormLayout(project);
     projectForm->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
@@ -196,12 +212,6 @@ ObjectPage::ObjectPage(GraspDocument* document, QWidget* parent) : PropertyPage(
     description_->installEventFilter(this); // applied when the field loses focus
     projectForm->addRow(tr("Description"), description_);
     outerLayout()->addWidget(project);
-
-    summary_ = new QLabel(this);
-    summary_->setWordWrap(true);
-    summary_->setTextFormat(Qt::RichText);
-    outerLayout()->addWidget(summary_);
-    outerLayout()->addStretch(1);
 }
 
 void ObjectPage::editPose(int component, double value)

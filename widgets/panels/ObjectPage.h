@@ -33,6 +33,10 @@ protected:
 
 private:
     void editTexts(const std::string& name, const std::string& description, const QString& text);
+    /// The Loads box (mass, centre of mass, gravity, external wrench) and the Project box (name,
+    /// description), below the outline.
+    void buildLoadBox(const FieldSpec& length);
+    void buildProjectBox();
     void editPose(int component, double value);
     void editShape(const std::function<void(ObjectShape&)>& change, ValueField* field, const QString& text = {});
     void changeKind(int index);

@@ -154,7 +154,38 @@ ProfileSection::ProfileSection(QWidget* page, QVBoxLayout* into, const AddField&
                 f, tr("Edit surface S_p"), [a](SurfaceMaterial& m, double x) { m.surfaceStiffness(a, a) = x; }, v);
         });
     }
-    auto* rigidRow = new QWidget(materialBody);
+    material->addRow(tr("Rigid"), buildRigidRow(materialBody));
+    friction_ =
+        addField(tr("Friction μ"), FieldSpec{QString(), 1.0, 3, 0.0, 100.0, SliderScale::Linear, 0.0, 2.0, 0.05},
+                 QStringLiteral("surfaceFriction"), material);
+    connect(friction_, &ValueField::edited, this, [this](double v) {
+        editMaterial(
+            friction_, tr("Edit surface friction"), [](SurfaceMaterial& m, double x) { m.friction = x; }, v);
+    });
+    model_ = new QComboBox(materialBody);
+    model_->setObjectName(QStringLiteral("surfaceContactModel"));
+    model_->addItems({tr("Sliding (frictionless)"), tr("Rolling (no slip)"), tr("Sticking")});
+    wheelOnlyWhenFocused(model_);
+    material->addRow(tr("Contact model"), model_);
+    connect(model_, &QComboBox::activated, this, [this](int index) {
+        editMaterial(
+            nullptr, tr("Change surface contact model"),
+            [](SurfaceMaterial& m, double i) {
+                m.model = models[std::clamp(static_cast<int>(i), 0, 2)];
+                // Rolling or sticking holds by friction: one step that stays valid.
+                if (m.model != ContactModel::Sliding && !(m.friction > 0.0)) {
+                    m.friction = 0.5;
+                }
+            },
+            index);
+    });
+    layout->addWidget(materialBody);
+    into->addWidget(box_);
+}
+
+QWidget* ProfileSection::buildRigidRow(QWidget* parent)
+{
+    auto* rigidRow = new QWidget(parent);
     auto* rigidLayout = new QHBoxLayout(rigidRow);
     rigidLayout->setContentsMargins(0, 0, 0, 0);
     const QString rigidLabels[3] = {tr("x"), tr("y"), tr("ζ")};
@@ -182,33 +213,7 @@ ProfileSection::ProfileSection(QWidget* page, QVBoxLayout* into, const AddField&
         });
     }
     rigidLayout->addStretch(1);
-    material->addRow(tr("Rigid"), rigidRow);
-    friction_ =
-        addField(tr("Friction μ"), FieldSpec{QString(), 1.0, 3, 0.0, 100.0, SliderScale::Linear, 0.0, 2.0, 0.05},
-                 QStringLiteral("surfaceFriction"), material);
-    connect(friction_, &ValueField::edited, this, [this](double v) {
-        editMaterial(
-            friction_, tr("Edit surface friction"), [](SurfaceMaterial& m, double x) { m.friction = x; }, v);
-    });
-    model_ = new QComboBox(materialBody);
-    model_->setObjectName(QStringLiteral("surfaceContactModel"));
-    model_->addItems({tr("Sliding (frictionless)"), tr("Rolling (no slip)"), tr("Sticking")});
-    wheelOnlyWhenFocused(model_);
-    material->addRow(tr("Contact model"), model_);
-    connect(model_, &QComboBox::activated, this, [this](int index) {
-        editMaterial(
-            nullptr, tr("Change surface contact model"),
-            [](SurfaceMaterial& m, double i) {
-                m.model = models[std::clamp(static_cast<int>(i), 0, 2)];
-                // Rolling or sticking holds by friction: one step that stays valid.
-                if (m.model != ContactModel::Sliding && !(m.friction > 0.0)) {
-                    m.friction = 0.5;
-                }
-            },
-            index);
-    });
-    layout->addWidget(materialBody);
-    into->addWidget(box_);
+    return rigidRow;
 }
 
 void ProfileSection::setElement(int element)

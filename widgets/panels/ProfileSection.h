@@ -41,6 +41,8 @@ public:
     void setElement(int element);
 
 private:
+    /// The element's Rigid ticks (x, y, zeta), in a row of their own.
+    QWidget* buildRigidRow(QWidget* parent);
     void edit(ValueField* field, const QString& what, const std::function<void(Link&, double)>& apply, double v);
     void editMaterial(ValueField* field, const QString& what,
                       const std::function<void(SurfaceMaterial&, double)>& apply, double v);

@@ -210,6 +210,276 @@ HandTemplateSpec handSpec(const json& j, const std::string& where)
     return spec;
 }
 
+/// The fields of one step: its JSON and where it is in the script ("steps[3]"), with readers
+/// whose messages name the field.
+struct StepFields {
+    const json& j;
+    const std::string& where;
+    bool has(const char* key) const { return j.contains(key); }
+    const json& at(const char* key) const { return j.at(key); }
+    std::string field(const char* key) const { return where + "." + key; }
+    void require(const char* key, const std::string& what) const
+    {
+        if (!has(key)) {
+            fail(field(key), "missing (" + what + ")");
+        }
+    }
+};
+
+/// The steps a map or an optimiser applies at every point.
+void readDesignSteps(const StepFields& f, ScriptStep& s)
+{
+    if (f.has("follow_outline")) {
+        s.followOutline = flag(f.at("follow_outline"), f.field("follow_outline"));
+    }
+    if (f.has("reclose")) {
+        s.reclose = flag(f.at("reclose"), f.field("reclose"));
+    }
+    if (f.has("rebalance")) {
+        s.rebalance = flag(f.at("rebalance"), f.field("rebalance"));
+    }
+}
+
+/// A drag: what it grabs, by how much or to where, in how many moves.
+void parseDrag(const StepFields& f, ScriptStep& s)
+{
+    f.require("target", "what to grab, e.g. \"fingers[0].joints[1]\"");
+    s.target = text(f.at("target"), f.field("target"));
+    if (f.has("by_mm") == f.has("to_mm")) {
+        fail(f.where, "a drag needs exactly one of by_mm (mouse travel) and to_mm (f.where the grabbed point goes)");
+    }
+    if (f.has("by_mm")) {
+        s.byMm = pair(f.at("by_mm"), f.field("by_mm"));
+    } else {
+        s.toMm = pair(f.at("to_mm"), f.field("to_mm"));
+    }
+    if (f.has("moves")) {
+        s.moves = count(f.at("moves"), f.field("moves"), 1, 1000);
+    }
+    if (f.has("shift")) {
+        s.shift = flag(f.at("shift"), f.field("shift"));
+    }
+}
+
+/// A set: the parameter and its value (a number, or a text such as a joint type).
+void parseSet(const StepFields& f, ScriptStep& s)
+{
+    f.require("parameter", "a parameter path, e.g. \"fingers[0].joints[1].contacts[0].kappa_o\"");
+    f.require("value", "the new value in SI units, as in the project file");
+    s.parameter = text(f.at("parameter"), f.field("parameter"));
+    if (f.at("value").is_string()) {
+        s.text = text(f.at("value"), f.field("value"));
+    } else {
+        s.value = number(f.at("value"), f.field("value"));
+    }
+    if (f.has("expect_refused")) {
+        s.expectRefused = flag(f.at("expect_refused"), f.field("expect_refused"));
+    }
+}
+
+/// A map: its two parameters, the quantity, the file and the steps at every point.
+void parseMap(const StepFields& f, ScriptStep& s)
+{
+    f.require("x", "[PATH, FROM, TO, STEPS]: the first parameter");
+    f.require("y", "[PATH, FROM, TO, STEPS]: the second parameter");
+    s.mapX = range(f.at("x"), f.field("x"), true);
+    s.mapY = range(f.at("y"), f.field("y"), true);
+    if (f.has("quantity")) {
+        s.quantity = text(f.at("quantity"), f.field("quantity"));
+        const std::set<std::string> known{"lambda_min", "lambda_2", "lambda_3", "margin", "epsilon", "valid"};
+        if (known.count(s.quantity) == 0) {
+            fail(f.field("quantity"), "unknown quantity \"" + s.quantity +
+                                          "\" (allowed: lambda_min, lambda_2, lambda_3, margin, epsilon, valid)");
+        }
+    }
+    if (f.has("file")) {
+        s.file = fileName(f.at("file"), f.field("file"));
+    }
+    readDesignSteps(f, s);
+}
+
+/// An optimise: its parameters and bounds, objective, method, constraints and steps.
+void parseOptimise(const StepFields& f, ScriptStep& s)
+{
+    f.require("parameters", "a list of [PATH, LOWER, UPPER]");
+    const json& list = f.at("parameters");
+    if (!list.is_array() || list.empty()) {
+        fail(f.field("parameters"), "expected a non-empty list of [PATH, LOWER, UPPER], got " + shown(list));
+    }
+    for (std::size_t k = 0; k < list.size(); ++k) {
+        s.optimiseParameters.push_back(range(list[k], f.field("parameters") + "[" + std::to_string(k) + "]", false));
+    }
+    if (f.has("objective")) {
+        s.objective = text(f.at("objective"), f.field("objective"));
+        if (s.objective != "lambda_min" && s.objective != "margin" && s.objective != "epsilon") {
+            fail(f.field("objective"),
+                 "unknown objective \"" + s.objective + "\" (allowed: lambda_min, margin, epsilon)");
+        }
+    }
+    if (f.has("method")) {
+        s.method = text(f.at("method"), f.field("method"));
+        if (s.method != "mma" && s.method != "slsqp" && s.method != "cobyla" && s.method != "multistart") {
+            fail(f.field("method"), "unknown method \"" + s.method + "\" (allowed: mma, slsqp, cobyla, multistart)");
+        }
+    }
+    if (f.has("min_force")) {
+        s.minimumNormalForce = number(f.at("min_force"), f.field("min_force"));
+        if (!(*s.minimumNormalForce > 0.0)) {
+            fail(f.field("min_force"), "expected a force > 0 N, got " + shown(f.at("min_force")));
+        }
+    }
+    if (f.has("clean_layout")) {
+        s.cleanLayout = flag(f.at("clean_layout"), f.field("clean_layout"));
+    }
+    if (f.has("evaluations")) {
+        s.evaluations = count(f.at("evaluations"), f.field("evaluations"), 1, 100000);
+    }
+    if (f.has("apply")) {
+        s.apply = flag(f.at("apply"), f.field("apply"));
+    }
+    if (f.has("file")) {
+        s.file = fileName(f.at("file"), f.field("file"));
+    }
+    readDesignSteps(f, s);
+}
+
+/// What an expect checks: the verdicts, and the one quantity it bounds (an eigenvalue, a
+/// parameter, epsilon, a margin, the map or the optimised result).
+void parseExpectTargets(const StepFields& f, ScriptStep& s)
+{
+    if (f.has("verdict")) {
+        const json& v = f.at("verdict");
+        const std::set<std::string> known{"stable", "marginal", "unstable", "not in equilibrium", "degenerate"};
+        std::vector<std::string> words;
+        if (v.is_string()) {
+            words.push_back(v.get<std::string>());
+        } else if (v.is_array() && !v.empty() &&
+                   std::all_of(v.begin(), v.end(), [](const json& e) { return e.is_string(); })) {
+            for (const json& e : v) {
+                words.push_back(e.get<std::string>());
+            }
+        } else {
+            fail(f.field("verdict"), "expected a verdict or a list of verdicts, got " + shown(v));
+        }
+        for (const std::string& w : words) {
+            if (known.count(w) == 0) {
+                fail(f.field("verdict"),
+                     "unknown verdict \"" + w +
+                         "\" (allowed: stable, marginal, unstable, not in equilibrium, degenerate)");
+            }
+        }
+        s.verdicts = words;
+    }
+    if (f.has("eigenvalue")) {
+        s.eigenvalue = count(f.at("eigenvalue"), f.field("eigenvalue"), 0, 2);
+    }
+    if (f.has("parameter")) {
+        s.parameter = text(f.at("parameter"), f.field("parameter"));
+    }
+    if (f.has("epsilon")) {
+        s.epsilon = text(f.at("epsilon"), f.field("epsilon"));
+        if (*s.epsilon != "l1" && *s.epsilon != "l_infinity") {
+            fail(f.field("epsilon"), "expected \"l1\" or \"l_infinity\", got \"" + *s.epsilon + "\"");
+        }
+    }
+    if (f.has("margin")) {
+        s.margin = text(f.at("margin"), f.field("margin"));
+        if (*s.margin != "weakest" && *s.margin != "counter_clockwise" && *s.margin != "clockwise") {
+            fail(f.field("margin"),
+                 "expected \"weakest\", \"counter_clockwise\" or \"clockwise\", got \"" + *s.margin + "\"");
+        }
+    }
+    if (f.has("map")) {
+        s.map = text(f.at("map"), f.field("map"));
+        if (*s.map != "smallest" && *s.map != "largest" && *s.map != "positive_share" && *s.map != "contour_segments") {
+            fail(f.field("map"), "expected \"smallest\", \"largest\", \"positive_share\" or "
+                                 "\"contour_segments\", got \"" +
+                                     *s.map + "\"");
+        }
+    }
+    if (f.has("optimised")) {
+        s.optimised = text(f.at("optimised"), f.field("optimised"));
+        if (*s.optimised != "objective" && *s.optimised != "start_objective" && *s.optimised != "evaluations") {
+            fail(f.field("optimised"),
+                 "expected \"objective\", \"start_objective\" or \"evaluations\", got \"" + *s.optimised + "\"");
+        }
+    }
+    if (f.has("optimise_feasible")) {
+        s.optimiseFeasible = flag(f.at("optimise_feasible"), f.field("optimise_feasible"));
+    }
+}
+
+/// An expect's bounds (min, max, value, tolerance) and its checks of the editor (force closure,
+/// check errors, residual, modified, valid, banner); that it checks something.
+void parseExpectBounds(const StepFields& f, ScriptStep& s)
+{
+    if ((s.eigenvalue ? 1 : 0) + (s.parameter.empty() ? 0 : 1) + (s.epsilon ? 1 : 0) + (s.margin ? 1 : 0) +
+            (s.map ? 1 : 0) + (s.optimised ? 1 : 0) >
+        1) {
+        fail(f.where, "one expect bounds one of an eigenvalue, a parameter, epsilon, a margin, the map or the "
+                      "optimised result");
+    }
+    if (f.has("min")) {
+        s.minimum = number(f.at("min"), f.field("min"));
+    }
+    if (f.has("max")) {
+        s.maximum = number(f.at("max"), f.field("max"));
+    }
+    if (f.has("value")) {
+        s.value = number(f.at("value"), f.field("value"));
+    }
+    if (f.has("tolerance")) {
+        s.tolerance = number(f.at("tolerance"), f.field("tolerance"));
+    }
+    const bool bounded = s.minimum || s.maximum || s.value;
+    const bool ranged = s.eigenvalue || s.epsilon || s.margin || s.map || s.optimised;
+    if (bounded && !ranged && s.parameter.empty()) {
+        fail(f.where, "min, max and value bound an eigenvalue, a parameter, epsilon, a margin, the map or the "
+                      "optimised result: name one");
+    }
+    if ((ranged || !s.parameter.empty()) && !bounded) {
+        fail(f.where, "give min, max or value for the " + std::string(s.eigenvalue  ? "eigenvalue"
+                                                                      : s.epsilon   ? "epsilon"
+                                                                      : s.margin    ? "margin"
+                                                                      : s.map       ? "map"
+                                                                      : s.optimised ? "optimised result"
+                                                                                    : "parameter"));
+    }
+    if (ranged && s.value) {
+        fail(f.field("value"), std::string(s.eigenvalue ? "an eigenvalue"
+                                           : s.epsilon  ? "epsilon"
+                                           : s.margin   ? "a margin"
+                                           : s.map      ? "the map"
+                                                        : "the optimised result") +
+                                   " is bounded with min and max");
+    }
+    if (f.has("force_closure")) {
+        s.forceClosure = flag(f.at("force_closure"), f.field("force_closure"));
+    }
+    if (f.has("no_check_errors")) {
+        s.noCheckErrors = flag(f.at("no_check_errors"), f.field("no_check_errors"));
+    }
+    if (f.has("max_residual")) {
+        s.maxResidual = number(f.at("max_residual"), f.field("max_residual"));
+    }
+    if (f.has("modified")) {
+        s.modified = flag(f.at("modified"), f.field("modified"));
+    }
+    if (f.has("grasp_valid")) {
+        s.graspValid = flag(f.at("grasp_valid"), f.field("grasp_valid"));
+    }
+    if (f.has("banner")) {
+        s.banner = text(f.at("banner"), f.field("banner"));
+    }
+    if (s.verdicts.empty() && !s.eigenvalue && s.parameter.empty() && !s.noCheckErrors && !s.maxResidual &&
+        !s.modified && !s.graspValid && !s.banner && !s.forceClosure && !s.epsilon && !s.margin && !s.map &&
+        !s.optimised && !s.optimiseFeasible) {
+        fail(f.where, "an expect needs something to check: verdict, eigenvalue, parameter, no_check_errors, "
+                      "max_residual, modified, grasp_valid, banner, force_closure, epsilon, margin, map, "
+                      "optimised or optimise_feasible");
+    }
+}
+
 ScriptStep parseStep(const json& j, const std::string& where)
 {
     if (!j.is_object()) {
@@ -244,57 +514,17 @@ ScriptStep parseStep(const json& j, const std::string& where)
     s.action = spec->action;
     s.where = where;
     s.name = name;
-    auto has = [&j](const char* key) { return j.contains(key); };
-    auto at = [&j](const char* key) -> const json& { return j.at(key); };
-    auto field = [&where](const char* key) { return where + "." + key; };
-    auto require = [&](const char* key, const std::string& what) {
-        if (!has(key)) {
-            fail(field(key), "missing (" + what + ")");
-        }
-    };
-    // The steps a map or an optimiser applies at every point.
-    auto steps = [&]() {
-        if (has("follow_outline")) {
-            s.followOutline = flag(at("follow_outline"), field("follow_outline"));
-        }
-        if (has("reclose")) {
-            s.reclose = flag(at("reclose"), field("reclose"));
-        }
-        if (has("rebalance")) {
-            s.rebalance = flag(at("rebalance"), field("rebalance"));
-        }
-    };
+    const StepFields fields{j, where};
+    const auto has = [&fields](const char* key) { return fields.has(key); };
+    const auto at = [&fields](const char* key) -> const json& { return fields.at(key); };
+    const auto field = [&fields](const char* key) { return fields.field(key); };
+    const auto require = [&fields](const char* key, const std::string& what) { fields.require(key, what); };
     switch (s.action) {
     case ScriptAction::Drag:
-        require("target", "what to grab, e.g. \"fingers[0].joints[1]\"");
-        s.target = text(at("target"), field("target"));
-        if (has("by_mm") == has("to_mm")) {
-            fail(where, "a drag needs exactly one of by_mm (mouse travel) and to_mm (where the grabbed point goes)");
-        }
-        if (has("by_mm")) {
-            s.byMm = pair(at("by_mm"), field("by_mm"));
-        } else {
-            s.toMm = pair(at("to_mm"), field("to_mm"));
-        }
-        if (has("moves")) {
-            s.moves = count(at("moves"), field("moves"), 1, 1000);
-        }
-        if (has("shift")) {
-            s.shift = flag(at("shift"), field("shift"));
-        }
+        parseDrag(fields, s);
         break;
     case ScriptAction::Set:
-        require("parameter", "a parameter path, e.g. \"fingers[0].joints[1].contacts[0].kappa_o\"");
-        require("value", "the new value in SI units, as in the project file");
-        s.parameter = text(at("parameter"), field("parameter"));
-        if (at("value").is_string()) {
-            s.text = text(at("value"), field("value"));
-        } else {
-            s.value = number(at("value"), field("value"));
-        }
-        if (has("expect_refused")) {
-            s.expectRefused = flag(at("expect_refused"), field("expect_refused"));
-        }
+        parseSet(fields, s);
         break;
     case ScriptAction::Select:
     case ScriptAction::Snap:
@@ -362,197 +592,16 @@ ScriptStep parseStep(const json& j, const std::string& where)
             fail(field("seconds"), "expected 0 to 3600 s, got " + shown(at("seconds")));
         }
         break;
-    case ScriptAction::Map: {
-        require("x", "[PATH, FROM, TO, STEPS]: the first parameter");
-        require("y", "[PATH, FROM, TO, STEPS]: the second parameter");
-        s.mapX = range(at("x"), field("x"), true);
-        s.mapY = range(at("y"), field("y"), true);
-        if (has("quantity")) {
-            s.quantity = text(at("quantity"), field("quantity"));
-            const std::set<std::string> known{"lambda_min", "lambda_2", "lambda_3", "margin", "epsilon", "valid"};
-            if (known.count(s.quantity) == 0) {
-                fail(field("quantity"), "unknown quantity \"" + s.quantity +
-                                            "\" (allowed: lambda_min, lambda_2, lambda_3, margin, epsilon, valid)");
-            }
-        }
-        if (has("file")) {
-            s.file = fileName(at("file"), field("file"));
-        }
-        steps();
+    case ScriptAction::Map:
+        parseMap(fields, s);
         break;
-    }
-    case ScriptAction::Optimise: {
-        require("parameters", "a list of [PATH, LOWER, UPPER]");
-        const json& list = at("parameters");
-        if (!list.is_array() || list.empty()) {
-            fail(field("parameters"), "expected a non-empty list of [PATH, LOWER, UPPER], got " + shown(list));
-        }
-        for (std::size_t k = 0; k < list.size(); ++k) {
-            s.optimiseParameters.push_back(range(list[k], field("parameters") + "[" + std::to_string(k) + "]", false));
-        }
-        if (has("objective")) {
-            s.objective = text(at("objective"), field("objective"));
-            if (s.objective != "lambda_min" && s.objective != "margin" && s.objective != "epsilon") {
-                fail(field("objective"),
-                     "unknown objective \"" + s.objective + "\" (allowed: lambda_min, margin, epsilon)");
-            }
-        }
-        if (has("method")) {
-            s.method = text(at("method"), field("method"));
-            if (s.method != "mma" && s.method != "slsqp" && s.method != "cobyla" && s.method != "multistart") {
-                fail(field("method"), "unknown method \"" + s.method + "\" (allowed: mma, slsqp, cobyla, multistart)");
-            }
-        }
-        if (has("min_force")) {
-            s.minimumNormalForce = number(at("min_force"), field("min_force"));
-            if (!(*s.minimumNormalForce > 0.0)) {
-                fail(field("min_force"), "expected a force > 0 N, got " + shown(at("min_force")));
-            }
-        }
-        if (has("clean_layout")) {
-            s.cleanLayout = flag(at("clean_layout"), field("clean_layout"));
-        }
-        if (has("evaluations")) {
-            s.evaluations = count(at("evaluations"), field("evaluations"), 1, 100000);
-        }
-        if (has("apply")) {
-            s.apply = flag(at("apply"), field("apply"));
-        }
-        if (has("file")) {
-            s.file = fileName(at("file"), field("file"));
-        }
-        steps();
+    case ScriptAction::Optimise:
+        parseOptimise(fields, s);
         break;
-    }
-    case ScriptAction::Expect: {
-        if (has("verdict")) {
-            const json& v = at("verdict");
-            const std::set<std::string> known{"stable", "marginal", "unstable", "not in equilibrium", "degenerate"};
-            std::vector<std::string> words;
-            if (v.is_string()) {
-                words.push_back(v.get<std::string>());
-            } else if (v.is_array() && !v.empty() &&
-                       std::all_of(v.begin(), v.end(), [](const json& e) { return e.is_string(); })) {
-                for (const json& e : v) {
-                    words.push_back(e.get<std::string>());
-                }
-            } else {
-                fail(field("verdict"), "expected a verdict or a list of verdicts, got " + shown(v));
-            }
-            for (const std::string& w : words) {
-                if (known.count(w) == 0) {
-                    fail(field("verdict"),
-                         "unknown verdict \"" + w +
-                             "\" (allowed: stable, marginal, unstable, not in equilibrium, degenerate)");
-                }
-            }
-            s.verdicts = words;
-        }
-        if (has("eigenvalue")) {
-            s.eigenvalue = count(at("eigenvalue"), field("eigenvalue"), 0, 2);
-        }
-        if (has("parameter")) {
-            s.parameter = text(at("parameter"), field("parameter"));
-        }
-        if (has("epsilon")) {
-            s.epsilon = text(at("epsilon"), field("epsilon"));
-            if (*s.epsilon != "l1" && *s.epsilon != "l_infinity") {
-                fail(field("epsilon"), "expected \"l1\" or \"l_infinity\", got \"" + *s.epsilon + "\"");
-            }
-        }
-        if (has("margin")) {
-            s.margin = text(at("margin"), field("margin"));
-            if (*s.margin != "weakest" && *s.margin != "counter_clockwise" && *s.margin != "clockwise") {
-                fail(field("margin"),
-                     "expected \"weakest\", \"counter_clockwise\" or \"clockwise\", got \"" + *s.margin + "\"");
-            }
-        }
-        if (has("map")) {
-            s.map = text(at("map"), field("map"));
-            if (*s.map != "smallest" && *s.map != "largest" && *s.map != "positive_share" &&
-                *s.map != "contour_segments") {
-                fail(field("map"), "expected \"smallest\", \"largest\", \"positive_share\" or "
-                                   "\"contour_segments\", got \"" +
-                                       *s.map + "\"");
-            }
-        }
-        if (has("optimised")) {
-            s.optimised = text(at("optimised"), field("optimised"));
-            if (*s.optimised != "objective" && *s.optimised != "start_objective" && *s.optimised != "evaluations") {
-                fail(field("optimised"),
-                     "expected \"objective\", \"start_objective\" or \"evaluations\", got \"" + *s.optimised + "\"");
-            }
-        }
-        if (has("optimise_feasible")) {
-            s.optimiseFeasible = flag(at("optimise_feasible"), field("optimise_feasible"));
-        }
-        if ((s.eigenvalue ? 1 : 0) + (s.parameter.empty() ? 0 : 1) + (s.epsilon ? 1 : 0) + (s.margin ? 1 : 0) +
-                (s.map ? 1 : 0) + (s.optimised ? 1 : 0) >
-            1) {
-            fail(where, "one expect bounds one of an eigenvalue, a parameter, epsilon, a margin, the map or the "
-                        "optimised result");
-        }
-        if (has("min")) {
-            s.minimum = number(at("min"), field("min"));
-        }
-        if (has("max")) {
-            s.maximum = number(at("max"), field("max"));
-        }
-        if (has("value")) {
-            s.value = number(at("value"), field("value"));
-        }
-        if (has("tolerance")) {
-            s.tolerance = number(at("tolerance"), field("tolerance"));
-        }
-        const bool bounded = s.minimum || s.maximum || s.value;
-        const bool ranged = s.eigenvalue || s.epsilon || s.margin || s.map || s.optimised;
-        if (bounded && !ranged && s.parameter.empty()) {
-            fail(where, "min, max and value bound an eigenvalue, a parameter, epsilon, a margin, the map or the "
-                        "optimised result: name one");
-        }
-        if ((ranged || !s.parameter.empty()) && !bounded) {
-            fail(where, "give min, max or value for the " + std::string(s.eigenvalue  ? "eigenvalue"
-                                                                        : s.epsilon   ? "epsilon"
-                                                                        : s.margin    ? "margin"
-                                                                        : s.map       ? "map"
-                                                                        : s.optimised ? "optimised result"
-                                                                                      : "parameter"));
-        }
-        if (ranged && s.value) {
-            fail(field("value"), std::string(s.eigenvalue ? "an eigenvalue"
-                                             : s.epsilon  ? "epsilon"
-                                             : s.margin   ? "a margin"
-                                             : s.map      ? "the map"
-                                                          : "the optimised result") +
-                                     " is bounded with min and max");
-        }
-        if (has("force_closure")) {
-            s.forceClosure = flag(at("force_closure"), field("force_closure"));
-        }
-        if (has("no_check_errors")) {
-            s.noCheckErrors = flag(at("no_check_errors"), field("no_check_errors"));
-        }
-        if (has("max_residual")) {
-            s.maxResidual = number(at("max_residual"), field("max_residual"));
-        }
-        if (has("modified")) {
-            s.modified = flag(at("modified"), field("modified"));
-        }
-        if (has("grasp_valid")) {
-            s.graspValid = flag(at("grasp_valid"), field("grasp_valid"));
-        }
-        if (has("banner")) {
-            s.banner = text(at("banner"), field("banner"));
-        }
-        if (s.verdicts.empty() && !s.eigenvalue && s.parameter.empty() && !s.noCheckErrors && !s.maxResidual &&
-            !s.modified && !s.graspValid && !s.banner && !s.forceClosure && !s.epsilon && !s.margin && !s.map &&
-            !s.optimised && !s.optimiseFeasible) {
-            fail(where, "an expect needs something to check: verdict, eigenvalue, parameter, no_check_errors, "
-                        "max_residual, modified, grasp_valid, banner, force_closure, epsilon, margin, map, "
-                        "optimised or optimise_feasible");
-        }
+    case ScriptAction::Expect:
+        parseExpectTargets(fields, s);
+        parseExpectBounds(fields, s);
         break;
-    }
     }
     return s;
 }

@@ -41,6 +41,86 @@ bool readParameter(const Grasp& g, const std::string& path, double* value, std::
     return true;
 }
 
+namespace {
+
+/// Whether v lies within the step's bounds (value +- tolerance, min, max), and the line that
+/// says so: "eigenvalue 0 >= 1 (3.2)" or "eigenvalue 0 >= 1, got 0.5".
+std::pair<bool, std::string> bounds(const ScriptStep& s, double v, const std::string& what)
+{
+    std::string range;
+    bool ok = true;
+    if (s.value) {
+        ok = std::abs(v - *s.value) <= s.tolerance;
+        range = " = " + formatScriptNumber(*s.value) + " +- " + formatScriptNumber(s.tolerance);
+    }
+    if (s.minimum) {
+        ok = ok && v >= *s.minimum;
+        range += " >= " + formatScriptNumber(*s.minimum);
+    }
+    if (s.maximum) {
+        ok = ok && v <= *s.maximum;
+        range += " <= " + formatScriptNumber(*s.maximum);
+    }
+    return std::make_pair(ok, what + range + (ok ? " (" : ", got ") + formatScriptNumber(v) + (ok ? ")" : ""));
+}
+
+/// What an expect reads of a map: its smallest or largest value, the share of its points above
+/// zero, or the number of segments of its zero contour.
+double mapMeasure(const StabilityMap& m, const std::string& which)
+{
+    if (which == "contour_segments") {
+        return static_cast<double>(zeroContour(m).size());
+    }
+    double smallest = std::numeric_limits<double>::infinity();
+    double largest = -std::numeric_limits<double>::infinity();
+    int positive = 0;
+    int counted = 0;
+    for (Eigen::Index k = 0; k < m.values.size(); ++k) {
+        const double v = m.values.data()[k];
+        if (std::isnan(v)) {
+            continue;
+        }
+        ++counted;
+        positive += v > 0.0 ? 1 : 0;
+        smallest = std::min(smallest, v);
+        largest = std::max(largest, v);
+    }
+    return which == "smallest"  ? smallest
+           : which == "largest" ? largest
+                                : (counted > 0 ? static_cast<double>(positive) / counted : 0.0);
+}
+
+/// The line of a no_check_errors expect (`wanted`: none expected) with the errors listed; sets ok.
+std::string checkErrorsLine(LayoutChecker* checker, bool wanted, bool& ok)
+{
+    const int errors = checker->errorCount();
+    ok = (errors == 0) == wanted;
+    std::string line = wanted ? "no check errors" : "check errors";
+    if (!ok || errors > 0) {
+        std::vector<LayoutFinding> errorsOnly;
+        for (const LayoutFinding& f : checker->findings()) {
+            if (f.severity == FindingSeverity::Error) {
+                errorsOnly.push_back(f);
+            }
+        }
+        std::string text = layoutFindingsToText(errorsOnly);
+        while (!text.empty() && text.back() == '\n') {
+            text.pop_back();
+        }
+        std::string indented;
+        for (char c : text) {
+            indented += c;
+            if (c == '\n') {
+                indented += "      ";
+            }
+        }
+        line += ", got " + std::to_string(errors) + (text.empty() ? "" : ":\n      " + indented);
+    }
+    return line;
+}
+
+} // namespace
+
 ExpectationResult evaluateExpectations(const ScriptStep& s, MainWindow& window, const ScriptResults& results)
 {
     ExpectationResult result;
@@ -58,23 +138,7 @@ ExpectationResult evaluateExpectations(const ScriptStep& s, MainWindow& window, 
         }
         (any ? held : failed).push_back("verdict " + wanted + (any ? "" : ", got " + verdict + ": " + a.reason));
     }
-    auto bounds = [&s](double v, const std::string& what) {
-        std::string range;
-        bool ok = true;
-        if (s.value) {
-            ok = std::abs(v - *s.value) <= s.tolerance;
-            range = " = " + formatScriptNumber(*s.value) + " +- " + formatScriptNumber(s.tolerance);
-        }
-        if (s.minimum) {
-            ok = ok && v >= *s.minimum;
-            range += " >= " + formatScriptNumber(*s.minimum);
-        }
-        if (s.maximum) {
-            ok = ok && v <= *s.maximum;
-            range += " <= " + formatScriptNumber(*s.maximum);
-        }
-        return std::make_pair(ok, what + range + (ok ? " (" : ", got ") + formatScriptNumber(v) + (ok ? ")" : ""));
-    };
+    const auto bounds = [&s](double v, const std::string& what) { return prehensile::widgets::bounds(s, v, what); };
     if (s.eigenvalue) {
         const std::string what = "eigenvalue " + std::to_string(*s.eigenvalue);
         if (!a.valid()) {
@@ -134,29 +198,7 @@ ExpectationResult evaluateExpectations(const ScriptStep& s, MainWindow& window, 
             return result;
         }
         const StabilityMap& m = *results.map;
-        double value = 0.0;
-        if (*s.map == "contour_segments") {
-            value = static_cast<double>(zeroContour(m).size());
-        } else {
-            double smallest = std::numeric_limits<double>::infinity();
-            double largest = -std::numeric_limits<double>::infinity();
-            int positive = 0;
-            int counted = 0;
-            for (Eigen::Index k = 0; k < m.values.size(); ++k) {
-                const double v = m.values.data()[k];
-                if (std::isnan(v)) {
-                    continue;
-                }
-                ++counted;
-                positive += v > 0.0 ? 1 : 0;
-                smallest = std::min(smallest, v);
-                largest = std::max(largest, v);
-            }
-            value = *s.map == "smallest"  ? smallest
-                    : *s.map == "largest" ? largest
-                                          : (counted > 0 ? static_cast<double>(positive) / counted : 0.0);
-        }
-        const auto [ok, line] = bounds(value, "map " + *s.map);
+        const auto [ok, line] = bounds(mapMeasure(m, *s.map), "map " + *s.map);
         (ok ? held : failed).push_back(line);
     }
     if (s.optimised || s.optimiseFeasible) {
@@ -180,30 +222,8 @@ ExpectationResult evaluateExpectations(const ScriptStep& s, MainWindow& window, 
         }
     }
     if (s.noCheckErrors) {
-        LayoutChecker* checker = window.analysisViews()->checker();
-        const int errors = checker->errorCount();
-        const bool ok = (errors == 0) == *s.noCheckErrors;
-        std::string line = *s.noCheckErrors ? "no check errors" : "check errors";
-        if (!ok || errors > 0) {
-            std::vector<LayoutFinding> errorsOnly;
-            for (const LayoutFinding& f : checker->findings()) {
-                if (f.severity == FindingSeverity::Error) {
-                    errorsOnly.push_back(f);
-                }
-            }
-            std::string text = layoutFindingsToText(errorsOnly);
-            while (!text.empty() && text.back() == '\n') {
-                text.pop_back();
-            }
-            std::string indented;
-            for (char c : text) {
-                indented += c;
-                if (c == '\n') {
-                    indented += "      ";
-                }
-            }
-            line += ", got " + std::to_string(errors) + (text.empty() ? "" : ":\n      " + indented);
-        }
+        bool ok = false;
+        const std::string line = checkErrorsLine(window.analysisViews()->checker(), *s.noCheckErrors, ok);
         (ok ? held : failed).push_back(line);
     }
     if (s.graspValid || s.banner) {

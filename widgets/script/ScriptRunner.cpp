@@ -281,6 +281,43 @@ bool ScriptRunner::step(const ScriptStep& s)
         say(s, "internal force scaled by " + num(s.factor));
         return true;
     }
+    case ScriptAction::Save:
+    case ScriptAction::Screenshot:
+    case ScriptAction::WriteAnalysis:
+        return write(s);
+    case ScriptAction::Expect:
+        return expect(s);
+    case ScriptAction::Map:
+        return map(s);
+    case ScriptAction::Optimise:
+        return optimise(s);
+    case ScriptAction::Autosave: {
+        window_->startRecovery(false);
+        if (!window_->autosave()->autosaveNow()) {
+            return error(s, "cannot write the recovery file in " + window_->autosave()->store().folder().toStdString());
+        }
+        say(s, window_->document()->isModified() ? "wrote " + window_->autosave()->store().recoveryPath().toStdString()
+                                                 : std::string("nothing to autosave: no unsaved changes"));
+        return true;
+    }
+    case ScriptAction::Wait: {
+        QElapsedTimer timer;
+        timer.start();
+        const qint64 ms = static_cast<qint64>(s.seconds * 1000.0);
+        while (timer.elapsed() < ms) {
+            QApplication::processEvents(QEventLoop::AllEvents, 50);
+        }
+        say(s, num(s.seconds) + " s");
+        return true;
+    }
+    }
+    return error(s, "unknown action");
+}
+
+bool ScriptRunner::write(const ScriptStep& s)
+{
+    GraspDocument* doc = window_->document();
+    switch (s.action) {
     case ScriptAction::Save: {
         const QString path = s.file.empty() ? doc->filePath() : outputPath(s.file);
         if (path.isEmpty()) {
@@ -311,33 +348,10 @@ bool ScriptRunner::step(const ScriptStep& s)
         say(s, "wrote " + path.toStdString());
         return true;
     }
-    case ScriptAction::Expect:
-        return expect(s);
-    case ScriptAction::Map:
-        return map(s);
-    case ScriptAction::Optimise:
-        return optimise(s);
-    case ScriptAction::Autosave: {
-        window_->startRecovery(false);
-        if (!window_->autosave()->autosaveNow()) {
-            return error(s, "cannot write the recovery file in " + window_->autosave()->store().folder().toStdString());
-        }
-        say(s, window_->document()->isModified() ? "wrote " + window_->autosave()->store().recoveryPath().toStdString()
-                                                 : std::string("nothing to autosave: no unsaved changes"));
-        return true;
+    default:
+        break;
     }
-    case ScriptAction::Wait: {
-        QElapsedTimer timer;
-        timer.start();
-        const qint64 ms = static_cast<qint64>(s.seconds * 1000.0);
-        while (timer.elapsed() < ms) {
-            QApplication::processEvents(QEventLoop::AllEvents, 50);
-        }
-        say(s, num(s.seconds) + " s");
-        return true;
-    }
-    }
-    return error(s, "unknown action");
+    return error(s, "not a step that writes a file");
 }
 
 bool ScriptRunner::drag(const ScriptStep& s)

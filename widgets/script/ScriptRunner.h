@@ -33,6 +33,8 @@ private:
     bool step(const ScriptStep& s);
     bool drag(const ScriptStep& s);
     bool set(const ScriptStep& s);
+    /// save, screenshot and write_analysis: the file in the output folder (save: or the project's).
+    bool write(const ScriptStep& s);
     /// Selects the step's target; false (reported) when it names no part of the grasp.
     bool selectTarget(const ScriptStep& s);
     bool expect(const ScriptStep& s);

@@ -157,32 +157,7 @@ OptimisePanel::OptimisePanel(GraspDocument* document, QWidget* parent)
     status_->setText(tr("Add parameters, then Run."));
     layout->addWidget(status_);
 
-    PlotExport::style(plot_);
-    plot_->xAxis->setLabel(tr("evaluation"));
-    // Evaluations are counted: whole-number ticks only (never "0.5 evaluations").
-    QSharedPointer<QCPAxisTickerFixed> counted(new QCPAxisTickerFixed);
-    counted->setTickStep(1.0);
-    counted->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
-    plot_->xAxis->setTicker(counted);
-    plot_->yAxis->setLabel(tr("objective"));
-    feasible_ = plot_->addGraph();
-    feasible_->setLineStyle(QCPGraph::lsNone);
-    feasible_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, QColor(0x2a, 0x6f, 0xdb), 5));
-    feasible_->setName(tr("meets the constraints"));
-    infeasible_ = plot_->addGraph();
-    infeasible_->setLineStyle(QCPGraph::lsNone);
-    infeasible_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCross, QColor(0xc0, 0x39, 0x2b), 6));
-    infeasible_->setName(tr("breaks one"));
-    best_ = plot_->addGraph();
-    best_->setLineStyle(QCPGraph::lsStepLeft);
-    best_->setPen(QPen(QColor(0x1e, 0x8e, 0x3e), 2.0));
-    best_->setName(tr("best so far"));
-    // The legend in one row above the axes, where it hides no evaluation.
-    plot_->legend->setVisible(true);
-    plot_->plotLayout()->insertRow(0);
-    plot_->plotLayout()->addElement(0, 0, plot_->legend);
-    plot_->legend->setFillOrder(QCPLegend::foColumnsFirst);
-    plot_->plotLayout()->setRowStretchFactor(0, 0.001);
+    stylePlot();
     plot_->setMinimumHeight(150);
     layout->addWidget(plot_, 2);
 
@@ -225,6 +200,36 @@ OptimisePanel::OptimisePanel(GraspDocument* document, QWidget* parent)
         updateApply(); // Apply needs a run of the design as it is now
     });
     fillPaths();
+}
+
+void OptimisePanel::stylePlot()
+{
+    PlotExport::style(plot_);
+    plot_->xAxis->setLabel(tr("evaluation"));
+    // Evaluations are counted: whole-number ticks only (never "0.5 evaluations").
+    QSharedPointer<QCPAxisTickerFixed> counted(new QCPAxisTickerFixed);
+    counted->setTickStep(1.0);
+    counted->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
+    plot_->xAxis->setTicker(counted);
+    plot_->yAxis->setLabel(tr("objective"));
+    feasible_ = plot_->addGraph();
+    feasible_->setLineStyle(QCPGraph::lsNone);
+    feasible_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, QColor(0x2a, 0x6f, 0xdb), 5));
+    feasible_->setName(tr("meets the constraints"));
+    infeasible_ = plot_->addGraph();
+    infeasible_->setLineStyle(QCPGraph::lsNone);
+    infeasible_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCross, QColor(0xc0, 0x39, 0x2b), 6));
+    infeasible_->setName(tr("breaks one"));
+    best_ = plot_->addGraph();
+    best_->setLineStyle(QCPGraph::lsStepLeft);
+    best_->setPen(QPen(QColor(0x1e, 0x8e, 0x3e), 2.0));
+    best_->setName(tr("best so far"));
+    // The legend in one row above the axes, where it hides no evaluation.
+    plot_->legend->setVisible(true);
+    plot_->plotLayout()->insertRow(0);
+    plot_->plotLayout()->addElement(0, 0, plot_->legend);
+    plot_->legend->setFillOrder(QCPLegend::foColumnsFirst);
+    plot_->plotLayout()->setRowStretchFactor(0, 0.001);
 }
 
 OptimisePanel::~OptimisePanel() = default;

@@ -76,6 +76,8 @@ protected:
     void changeEvent(QEvent* event) override;
 
 private:
+    /// The evaluations' plot: whole-number ticks, the three graphs and their legend in a row above.
+    void stylePlot();
     void fillPaths();
     void finished(const OptimiseResult& result);
     void takeEvaluations();
