@@ -29,3 +29,13 @@ endforeach()
 set_tests_properties(layers.upward-include-from-mechanics PROPERTIES
   PASS_REGULAR_EXPRESSION "quality/LoadMargin\\.h.*(No such file|not found)")
 
+# The length limits (.ci/check-lengths): the tree keeps them, and the check finds a file of 701
+# lines and a function of 151 beside one of 150 (tests/structure/long), and fails on them.
+add_test(NAME lengths.tree COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/.ci/check-lengths ${PROJECT_SOURCE_DIR})
+add_test(NAME lengths.check-fails-on-long
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/.ci/check-lengths ${CMAKE_CURRENT_SOURCE_DIR}/long)
+set_tests_properties(lengths.check-fails-on-long PROPERTIES WILL_FAIL TRUE)
+add_test(NAME lengths.check-names-long
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/.ci/check-lengths ${CMAKE_CURRENT_SOURCE_DIR}/long)
+set_tests_properties(lengths.check-names-long PROPERTIES PASS_REGULAR_EXPRESSION
+  "core/Long.cpp: 701 lines, more than 700\ncore/Long.cpp:4: tooLong: 151 lines, more than 150\ncheck-lengths: 2 file")
