@@ -34,6 +34,7 @@ add_executable(prehensile-core-tests
   RigidSurfaceTest.cpp
   OptimiseTest.cpp
   EvaluateTest.cpp
+  DesignLoopTest.cpp
   GraspHintsTest.cpp
   LinkProfileTest.cpp
   PalmTest.cpp
