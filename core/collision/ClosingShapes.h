@@ -74,19 +74,6 @@ void addPastMountShape(const Palm& palm, const Grasp& grasp, int finger, std::ve
 /// Whether a moving shape is checked against a standing one.
 bool checkedAgainst(const LinkShape& movingShape, const LinkShape& standing);
 
-/// A moving shape and a standing one.
-using ShapePair = std::pair<const LinkShape*, const LinkShape*>;
-
-/// The moving shapes that touch the palm plate where they stand: a first link may lie in it by
-/// up to the layout's overlap tolerance past its mount. The plate does not stop them until they
-/// have left it (stillInPlate); the layout checks say whether one ends deeper.
-std::vector<ShapePair> shapesTouchingThePlate(const std::vector<WorldShape>& moving,
-                                              const std::vector<WorldShape>& statics);
-
-/// Whether a moving shape still touches the plate piece it started in, `distance` (Box2D units)
-/// from it now; once it has left, it is dropped from `inPlate` and the plate stops it again.
-bool stillInPlate(std::vector<ShapePair>& inPlate, const LinkShape* moving, const LinkShape* standing, float distance);
-
 /// The part of a link at a point of it (base frame) that lies on piece `piece` of its shape (-1:
 /// the palm disc); the palm plate for a plate shape.
 LinkPartRef partOfShape(const Grasp& grasp, const LinkShape& s, int piece, const Eigen::Vector2d& point,
@@ -110,6 +97,19 @@ struct WorldShape {
 };
 
 WorldShape place(const LinkShape& shape, const Transform2& frame, const BoxUnits& units);
+
+/// A moving shape and a standing one.
+using ShapePair = std::pair<const LinkShape*, const LinkShape*>;
+
+/// The moving shapes that touch the palm plate where they stand: a first link may lie in it by
+/// up to the layout's overlap tolerance past its mount. The plate does not stop them until they
+/// have left it (stillInPlate); the layout checks say whether one ends deeper.
+std::vector<ShapePair> shapesTouchingThePlate(const std::vector<WorldShape>& moving,
+                                              const std::vector<WorldShape>& statics);
+
+/// Whether a moving shape still touches the plate piece it started in, `distance` (Box2D units)
+/// from it now; once it has left, it is dropped from `inPlate` and the plate stops it again.
+bool stillInPlate(std::vector<ShapePair>& inPlate, const LinkShape* moving, const LinkShape* standing, float distance);
 
 /// Distance between two boxes, Box2D units (0 when they overlap).
 float boxDistance(const b2AABB& a, const b2AABB& b);
