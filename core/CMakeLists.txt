@@ -24,11 +24,13 @@ add_library(prehensile-core STATIC
   equilibrium/ForceLimits.cpp
   model/PartPath.cpp
   model/Validation.cpp
+  model/JointCoupling.cpp
   model/ProfileValidation.cpp
   model/Polygon.cpp
   model/Palm.cpp
   mechanics/ContactJacobian.cpp
   mechanics/Analyze.cpp
+  mechanics/Actuation.cpp
   mechanics/AnalysisWords.cpp
   mechanics/Immobility.cpp
   mechanics/CholeskySchur.cpp

@@ -424,8 +424,7 @@ private:
             if (analyticHere && analytic_[k]) {
                 for (const Sensitivity& s : a.sensitivities) {
                     if (parameterPath(s) == parameters_[k].path) {
-                        const double bv = s.direction.dot(v);
-                        grad[k] = s.coefficient * bv * bv * range;
+                        grad[k] = s.eigenvalueDerivative(v) * range;
                         done = true;
                         break;
                     }

@@ -280,6 +280,9 @@ std::string analysisToJson(const Analysis& a, const Grasp& g, int indent)
                         {"direction", vec(s.direction)},
                         {"d_stiffness", rows(s.stiffnessDerivative())},
                         {"d_eigenvalues", vec(s.eigenvalueDerivatives)}});
+        if (s.paired()) { // an off-diagonal joint_stiffness entry: dH = c (b d^T + d b^T) / 2
+            sens.back()["paired_direction"] = vec(s.pairedDirection);
+        }
     }
     j["sensitivities"] = sens;
     return j.dump(indent) + "\n";

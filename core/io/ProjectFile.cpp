@@ -179,7 +179,10 @@ ProfileSegment readSegment(const Json& value, const std::string& path)
     return s;
 }
 
-Contact readContact(const Json& value, const std::string& path)
+/// computedForces: the contact's finger is actuated (forcesFromActuation), so its normal force is
+/// computed and the file has none (version 8); a placeholder of 1 N stands in the model until an
+/// analysis derives it.
+Contact readContact(const Json& value, const std::string& path, bool computedForces)
 {
     const ObjectReader contact(value, path,
                                {"position", "side", "surface_offset", "normal_tilt", "kappa_f", "kappa_o",
@@ -226,7 +229,15 @@ Contact readContact(const Json& value, const std::string& path)
             derived ? contact.optional("surface_stiffness") : &contact.required("surface_stiffness")) {
         readSurfaceStiffness(*stiffness, contact.pathOf("surface_stiffness"), c.surfaceStiffness, c.rigid);
     }
-    c.normalForce = contact.number("normal_force");
+    if (!computedForces) {
+        c.normalForce = contact.number("normal_force");
+    } else if (contact.optional("normal_force") != nullptr) {
+        throw FieldError(contact.pathOf("normal_force"),
+                         "the finger's contact forces come from its actuation (every joint has a rest_angle and a "
+                         "tendon pulls): they are computed, not typed; remove normal_force");
+    } else {
+        c.normalForce = 1.0;
+    }
     c.friction = contact.number("friction", 0.0);
     if (const Json* model = contact.optional("contact_model")) {
         c.model = readChoice(*model, contact.pathOf("contact_model"), contactModelNames);
@@ -237,7 +248,7 @@ Contact readContact(const Json& value, const std::string& path)
 
 /// The optional "contacts" array of a finger base or a link; the count is checked before any
 /// contact is read so a huge array costs nothing.
-std::vector<Contact> readContacts(const ObjectReader& owner, std::string_view tooMany)
+std::vector<Contact> readContacts(const ObjectReader& owner, std::string_view tooMany, bool computedForces)
 {
     std::vector<Contact> contacts;
     const Json* value = owner.optional("contacts");
@@ -248,16 +259,16 @@ std::vector<Contact> readContacts(const ObjectReader& owner, std::string_view to
     const Json& array = readArray(*value, path, GraspLimits::maxContactsPerLink, tooMany);
     contacts.reserve(array.size());
     for (std::size_t i = 0; i < array.size(); ++i) {
-        contacts.push_back(readContact(array[i], elementPath(path, i)));
+        contacts.push_back(readContact(array[i], elementPath(path, i), computedForces));
     }
     return contacts;
 }
 
-Joint readJoint(const Json& value, const std::string& path)
+Joint readJoint(const Json& value, const std::string& path, bool computedForces)
 {
     const ObjectReader joint(value, path,
                              {"type", "offset_angle", "q0", "stiffness", "closing_direction", "q_min", "q_max",
-                              "length", "thickness", "contacts", "profile", "surface"});
+                              "rest_angle", "length", "thickness", "contacts", "profile", "surface"});
     Joint j;
     j.type = readChoice(joint.required("type"), joint.pathOf("type"), jointTypeNames);
     j.offsetAngle = joint.number("offset_angle", 0.0);
@@ -277,9 +288,12 @@ Joint readJoint(const Json& value, const std::string& path)
     if (joint.optional("q_max") != nullptr) {
         j.maxValue = joint.number("q_max");
     }
+    if (joint.optional("rest_angle") != nullptr) {
+        j.restAngle = joint.number("rest_angle");
+    }
     j.link.length = joint.number("length");
     j.link.thickness = joint.number("thickness", 0.0);
-    j.link.contacts = readContacts(joint, "contacts per link");
+    j.link.contacts = readContacts(joint, "contacts per link", computedForces);
     if (const Json* profile = joint.optional("profile")) {
         const std::string profilePath = joint.pathOf("profile");
         const Json& array = readArray(*profile, profilePath, GraspLimits::maxSegmentsPerLink, "segments per link");
@@ -293,19 +307,99 @@ Joint readJoint(const Json& value, const std::string& path)
     return j;
 }
 
+/// forcesFromActuation of a finger object not yet read: joints, each with a "rest_angle", and a
+/// tendon whose "tension" is a number > 0. A value of the wrong type is reported where it is read.
+bool actuatedInDocument(const Json& finger)
+{
+    if (!finger.is_object() || !finger.contains("joints") || !finger.contains("tendons")) {
+        return false;
+    }
+    const Json& joints = finger["joints"];
+    if (!joints.is_array() || joints.empty()) {
+        return false;
+    }
+    for (const Json& j : joints) {
+        if (!j.is_object() || !j.contains("rest_angle")) {
+            return false;
+        }
+    }
+    const Json& tendons = finger["tendons"];
+    if (!tendons.is_array()) {
+        return false;
+    }
+    for (const Json& t : tendons) {
+        if (t.is_object() && t.contains("tension") && t["tension"].is_number() && t["tension"].get<double>() > 0.0) {
+            return true;
+        }
+    }
+    return false;
+}
+
+/// The optional "joint_stiffness" of a finger (version 8): rows of numbers, at most maxJoints of
+/// maxJoints each; the shape, the symmetry and the definiteness are validateJointCoupling's.
+std::vector<std::vector<double>> readJointStiffness(const Json& value, const std::string& path)
+{
+    const Json& rows = readArray(value, path, GraspLimits::maxJoints, "rows of joint_stiffness");
+    std::vector<std::vector<double>> out(rows.size());
+    for (std::size_t a = 0; a < rows.size(); ++a) {
+        const std::string rowPath = elementPath(path, a);
+        const Json& row = readArray(rows[a], rowPath, GraspLimits::maxJoints, "entries of a joint_stiffness row");
+        out[a].reserve(row.size());
+        for (std::size_t b = 0; b < row.size(); ++b) {
+            out[a].push_back(readNumber(row[b], elementPath(rowPath, b)));
+        }
+    }
+    return out;
+}
+
+/// One tendon (version 8): {"radii": [m per joint], "stiffness": N/m, "tension": N}.
+Tendon readTendon(const Json& value, const std::string& path)
+{
+    const ObjectReader tendon(value, path, {"radii", "stiffness", "tension"});
+    Tendon t;
+    const std::string radiiPath = tendon.pathOf("radii");
+    const Json& radii = readArray(tendon.required("radii"), radiiPath, GraspLimits::maxJoints, "radii per tendon");
+    t.radii.reserve(radii.size());
+    for (std::size_t j = 0; j < radii.size(); ++j) {
+        t.radii.push_back(readNumber(radii[j], elementPath(radiiPath, j)));
+    }
+    if (const Json* stiffness = tendon.optional("stiffness"); stiffness && stiffness->is_string()) {
+        throw FieldError(tendon.pathOf("stiffness"), "expected a number >= 0 N/m (0: a force-controlled motor), got " +
+                                                         describeJson(*stiffness) +
+                                                         " (an inextensible tendon is not supported yet)");
+    }
+    t.stiffness = tendon.number("stiffness", 0.0);
+    t.tension = tendon.number("tension", 0.0);
+    return t;
+}
+
 Finger readFinger(const Json& value, const std::string& path)
 {
-    const ObjectReader finger(value, path, {"name", "base", "contacts", "joints"});
+    const ObjectReader finger(value, path, {"name", "base", "contacts", "joints", "joint_stiffness", "tendons"});
     Finger f;
     f.name = readText(finger, "name", maxNameBytes);
     f.base = readPose(finger.required("base"), finger.pathOf("base"));
-    f.baseContacts = readContacts(finger, "contacts on a base");
+    // Whether the forces come from the actuation, from the document (as forcesFromActuation on
+    // the model), before any contact is read: its contacts then have no normal_force.
+    const bool computed = actuatedInDocument(value);
+    f.baseContacts = readContacts(finger, "contacts on a base", computed);
     if (const Json* joints = finger.optional("joints")) {
         const std::string jointsPath = finger.pathOf("joints");
         const Json& array = readArray(*joints, jointsPath, GraspLimits::maxJoints, "joints per finger");
         f.joints.reserve(array.size());
         for (std::size_t i = 0; i < array.size(); ++i) {
-            f.joints.push_back(readJoint(array[i], elementPath(jointsPath, i)));
+            f.joints.push_back(readJoint(array[i], elementPath(jointsPath, i), computed));
+        }
+    }
+    if (const Json* coupling = finger.optional("joint_stiffness")) {
+        f.jointStiffness = readJointStiffness(*coupling, finger.pathOf("joint_stiffness"));
+    }
+    if (const Json* tendons = finger.optional("tendons")) {
+        const std::string tendonsPath = finger.pathOf("tendons");
+        const Json& array = readArray(*tendons, tendonsPath, GraspLimits::maxTendonsPerFinger, "tendons per finger");
+        f.tendons.reserve(array.size());
+        for (std::size_t t = 0; t < array.size(); ++t) {
+            f.tendons.push_back(readTendon(array[t], elementPath(tendonsPath, t)));
         }
     }
     return f;

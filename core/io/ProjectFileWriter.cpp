@@ -3,6 +3,7 @@
 #include "io/JsonDocument.h"
 #include "io/ProjectFile.h"
 #include "io/ProjectVocabulary.h"
+#include "model/JointCoupling.h"
 
 #include <array>
 
@@ -99,7 +100,7 @@ Json profileJson(const std::vector<ProfileSegment>& profile)
     return array;
 }
 
-Json contactsJson(const std::vector<Contact>& contacts)
+Json contactsJson(const std::vector<Contact>& contacts, bool computedForces)
 {
     Json array = Json::array();
     for (const Contact& c : contacts) {
@@ -121,7 +122,9 @@ Json contactsJson(const std::vector<Contact>& contacts)
         j["kappa_o"] = c.kappaObject;
         j["kappa_o_from_outline"] = c.kappaObjectFromOutline;
         j["surface_stiffness"] = surfaceStiffnessJson(c.surfaceStiffness, c.rigid);
-        j["normal_force"] = c.normalForce;
+        if (!computedForces) {
+            j["normal_force"] = c.normalForce; // an actuated finger's are computed (version 8): not written
+        }
         if (c.friction != 0.0) {
             j["friction"] = c.friction; // absent: frictionless, as every file before version 3
         }
@@ -136,7 +139,7 @@ Json contactsJson(const std::vector<Contact>& contacts)
     return array;
 }
 
-Json jointJson(const Joint& joint)
+Json jointJson(const Joint& joint, bool computedForces)
 {
     Json j;
     j["type"] = nameOf(jointTypeNames, joint.type);
@@ -152,9 +155,12 @@ Json jointJson(const Joint& joint)
     if (joint.hasMaxValue()) {
         j["q_max"] = joint.maxValue;
     }
+    if (joint.restAngle) {
+        j["rest_angle"] = *joint.restAngle; // version 8
+    }
     j["length"] = joint.link.length;
     j["thickness"] = joint.link.thickness;
-    j["contacts"] = contactsJson(joint.link.contacts);
+    j["contacts"] = contactsJson(joint.link.contacts, computedForces);
     // The profile and the surface material (version 7) only when there are any.
     if (!joint.link.profile.empty()) {
         j["profile"] = profileJson(joint.link.profile);
@@ -170,10 +176,22 @@ Json fingerJson(const Finger& finger)
     Json j;
     j["name"] = finger.name;
     j["base"] = poseJson(finger.base);
-    j["contacts"] = contactsJson(finger.baseContacts);
+    const bool computed = forcesFromActuation(finger);
+    j["contacts"] = contactsJson(finger.baseContacts, computed);
     j["joints"] = Json::array();
     for (const Joint& joint : finger.joints) {
-        j["joints"].push_back(jointJson(joint));
+        j["joints"].push_back(jointJson(joint, computed));
+    }
+    // The coupling and the tendons (version 8) only when there are any: a file without them reads
+    // as before.
+    if (!finger.jointStiffness.empty()) {
+        j["joint_stiffness"] = finger.jointStiffness;
+    }
+    if (!finger.tendons.empty()) {
+        j["tendons"] = Json::array();
+        for (const Tendon& t : finger.tendons) {
+            j["tendons"].push_back({{"radii", t.radii}, {"stiffness", t.stiffness}, {"tension", t.tension}});
+        }
     }
     return j;
 }

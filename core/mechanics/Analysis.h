@@ -81,6 +81,9 @@ struct FingerAnalysis {
     /// Empty when every contact of the finger slides.
     Eigen::VectorXd frictionNeeded;
     int internalNegativeModes = 0; ///< negative eigenvalues of U_ww (finger unstable by itself)
+    /// The finger's normal forces came from its actuation (tendon tension and return springs,
+    /// mechanics/Actuation.h), not from the file: derived, shown as such.
+    bool forcesFromActuation = false;
     /// H_i came from the compliance form (a stiff S_p on which the stiffness form would lose
     /// digits, or a rigid axis: docs/analysis.md, "Stiff surfaces").
     bool complianceForm = false;
@@ -98,7 +101,12 @@ enum class ParameterKind {
     JointStiffness,
     SurfaceStiffnessX,
     SurfaceStiffnessY,
-    SurfaceStiffnessZeta
+    SurfaceStiffnessZeta,
+    /// An entry [joint][index] (joint <= index) of the finger's joint_stiffness, moved with its
+    /// mirror [index][joint] (version 8)
+    JointCoupling,
+    /// The stiffness k_t of the finger's tendon `index` (joint 0: the tendon starts there)
+    TendonStiffness
 };
 
 /// dH^fs / dp = coefficient * b b^T for one parameter p, eqs. (34)-(38); coefficient is the contact's
@@ -109,11 +117,30 @@ struct Sensitivity {
     int finger = 0;
     int joint = -1;   ///< -1: a base contact
     int contact = -1; ///< -1: a joint parameter
+    int index = -1;   ///< JointCoupling: the column of the entry; TendonStiffness: the tendon
     double coefficient = 1.0;
-    Eigen::Vector3d direction = Eigen::Vector3d::Zero();             ///< b
+    Eigen::Vector3d direction = Eigen::Vector3d::Zero(); ///< b
+    /// d: an off-diagonal joint_stiffness entry [a][b] moves H^fs by the rank-two
+    /// coefficient (b d^T + d b^T) / 2 with b, d the beta_a, beta_b columns of Q_i; unused (zero)
+    /// for every other parameter, whose dH/dp = coefficient b b^T.
+    Eigen::Vector3d pairedDirection = Eigen::Vector3d::Zero();
     Eigen::Vector3d eigenvalueDerivatives = Eigen::Vector3d::Zero(); ///< d lambda_p / dp, ascending p
 
-    Eigen::Matrix3d stiffnessDerivative() const { return coefficient * direction * direction.transpose(); }
+    bool paired() const { return kind == ParameterKind::JointCoupling && index != joint; }
+    Eigen::Matrix3d stiffnessDerivative() const
+    {
+        if (paired()) {
+            const Eigen::Matrix3d bd = direction * pairedDirection.transpose();
+            return 0.5 * coefficient * (bd + bd.transpose());
+        }
+        return coefficient * direction * direction.transpose();
+    }
+    /// d lambda / dp along a unit eigenvector v: v^T (dH/dp) v
+    double eigenvalueDerivative(const Eigen::Vector3d& v) const
+    {
+        const double proj = v.dot(direction);
+        return coefficient * proj * (paired() ? v.dot(pairedDirection) : proj);
+    }
 };
 
 /// Path of the parameter in the project file, e.g. "fingers[0].joints[1].contacts[0].kappa_o".

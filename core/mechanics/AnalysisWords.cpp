@@ -33,6 +33,12 @@ std::string parameterPath(const Sensitivity& s)
     if (s.kind == ParameterKind::JointStiffness) {
         return jointPath(s.finger, s.joint) + ".stiffness";
     }
+    if (s.kind == ParameterKind::JointCoupling) {
+        return jointStiffnessPath(s.finger, s.joint, s.index);
+    }
+    if (s.kind == ParameterKind::TendonStiffness) {
+        return tendonPath(s.finger, s.index) + ".stiffness";
+    }
     const std::string base = contactPath(s.finger, s.joint, s.contact);
     switch (s.kind) {
     case ParameterKind::KappaObject:
@@ -46,6 +52,8 @@ std::string parameterPath(const Sensitivity& s)
     case ParameterKind::SurfaceStiffnessZeta:
         return base + ".surface_stiffness.zeta";
     case ParameterKind::JointStiffness:
+    case ParameterKind::JointCoupling:
+    case ParameterKind::TendonStiffness:
         break;
     }
     return base;
@@ -64,6 +72,15 @@ const char* parameterUnit(const Sensitivity& s, const Grasp& grasp)
         return "N/m";
     case ParameterKind::SurfaceStiffnessZeta:
         return "Nm/rad";
+    case ParameterKind::JointCoupling: {
+        // K_ab couples a torque (or force) of joint a to the motion of joint b
+        const Finger& f = grasp.fingers.at(static_cast<std::size_t>(s.finger));
+        const bool ra = f.joints.at(static_cast<std::size_t>(s.joint)).type == JointType::Revolute;
+        const bool rb = f.joints.at(static_cast<std::size_t>(s.index)).type == JointType::Revolute;
+        return ra && rb ? "Nm/rad" : !ra && !rb ? "N/m" : "N/rad";
+    }
+    case ParameterKind::TendonStiffness:
+        return "N/m";
     }
     return "";
 }

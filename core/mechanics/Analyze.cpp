@@ -3,6 +3,8 @@
 
 #include "mechanics/Analysis.h"
 
+#include "mechanics/Actuation.h"
+
 #include "geometry/Kinematics.h"
 #include "mechanics/ContactJacobian.h"
 #include "mechanics/FirstOrderMotion.h"
@@ -10,6 +12,7 @@
 #include "mechanics/SymmetricEigen3.h"
 #include "mechanics/detail/FingerSolve.h"
 #include "model/Finite.h"
+#include "model/JointCoupling.h"
 #include "model/PartPath.h"
 
 #include <Eigen/Eigenvalues>
@@ -39,9 +42,47 @@ void normaliseSigns(Eigen::Matrix3d& vectors)
     }
 }
 
+/// The sensitivities of H_i to the finger's coupling (version 8), eq. (37) generalised: dH/dK_q =
+/// Q_b (dK_q) Q_b^T with Q_b the betas' columns of Q_i. An entry [a][b] of joint_stiffness moved
+/// with its mirror gives q_a q_b^T + q_b q_a^T (q_a q_a^T on the diagonal); a tendon's k_t gives
+/// (Q_b r)(Q_b r)^T.
+void appendCouplingSensitivities(const Finger& finger, int fingerIndex, const FingerAnalysis& out, int nc, int n,
+                                 std::vector<Sensitivity>& sens)
+{
+    Sensitivity s;
+    s.finger = fingerIndex;
+    s.contact = -1;
+    if (!finger.jointStiffness.empty()) {
+        s.kind = ParameterKind::JointCoupling;
+        for (int a = 0; a < n; ++a) {
+            for (int b = a; b < n; ++b) {
+                s.joint = a;
+                s.index = b;
+                s.coefficient = a == b ? 1.0 : 2.0;
+                s.direction = out.q.col(2 * nc + a);
+                s.pairedDirection = a == b ? Eigen::Vector3d::Zero() : Eigen::Vector3d(out.q.col(2 * nc + b));
+                sens.push_back(s);
+            }
+        }
+    }
+    s.kind = ParameterKind::TendonStiffness;
+    s.joint = 0;
+    s.coefficient = 1.0;
+    s.pairedDirection.setZero();
+    for (std::size_t t = 0; t < finger.tendons.size(); ++t) {
+        const Tendon& tendon = finger.tendons[t];
+        s.index = static_cast<int>(t);
+        s.direction.setZero();
+        for (int k = 0; k < n; ++k) {
+            s.direction += tendon.radii[static_cast<std::size_t>(k)] * out.q.col(2 * nc + k);
+        }
+        sens.push_back(s);
+    }
+}
+
 /// The sensitivities of H_i to the finger's parameters, eqs. (34)-(38), from Q_i and each
 /// contact's deformation J_c [I; Q^T].
-void appendSensitivities(int fingerIndex, const FingerJacobians& jac, const FingerAnalysis& out,
+void appendSensitivities(const Finger& finger, int fingerIndex, const FingerJacobians& jac, const FingerAnalysis& out,
                          const std::vector<Eigen::Matrix3d>& deformations, int n, std::vector<Sensitivity>& sens)
 {
     const int nc = static_cast<int>(jac.contacts.size());
@@ -88,6 +129,7 @@ void appendSensitivities(int fingerIndex, const FingerJacobians& jac, const Fing
         s.direction = out.q.col(2 * nc + k); // eq. (37): b_sa
         sens.push_back(s);
     }
+    appendCouplingSensitivities(finger, fingerIndex, out, nc, n, sens);
 }
 
 /// Assembles U_zz of one finger (z = eps, w) from its contacts and joints, then the Schur
@@ -98,6 +140,7 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     const Finger& finger = grasp.fingers[static_cast<std::size_t>(fingerIndex)];
     // out may hold an earlier design's finger (analyzeInto): what some paths leave unset is reset.
     out.internalNegativeModes = 0;
+    out.forcesFromActuation = false;
     out.complianceForm = false;
     resizeTo(out.immobilised, 3, 0);
     // One set of Jacobians per thread, its contact list reused: analyze() runs on every drag event.
@@ -232,7 +275,7 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     if (!withSensitivities) {
         return result;
     }
-    appendSensitivities(fingerIndex, jac, out, deformations, n, sens);
+    appendSensitivities(finger, fingerIndex, jac, out, deformations, n, sens);
     return result;
 }
 
@@ -412,7 +455,43 @@ Analysis analyze(const Grasp& grasp, const AnalysisOptions& options)
     return a;
 }
 
+namespace {
+
+void analyzeGivenForces(const Grasp& grasp, const AnalysisOptions& options, Analysis& a);
+
+} // namespace
+
 void analyzeInto(const Grasp& grasp, const AnalysisOptions& options, Analysis& a)
+{
+    if (!anyForcesFromActuation(grasp)) {
+        analyzeGivenForces(grasp, options, a); // the usual case: every force as typed
+        return;
+    }
+    // Forces from actuation (docs/analysis.md, "Actuation"): derived on every analysis, never stored.
+    // The grasp is checked as given first (its placeholders aside), then analysed with the forces.
+    if (std::vector<GraspProblem> problems = validateGrasp(grasp); !problems.empty()) {
+        analyzeGivenForces(grasp, options, a);
+        return;
+    }
+    const ActuatedForces forces = actuatedForces(grasp);
+    if (forces.problem) {
+        analyzeGivenForces(Grasp{}, options, a); // resets a to "no analysis"
+        a.verdict = Verdict::NotInEquilibrium;
+        a.reason = forces.problem->message;
+        a.problems = {*forces.problem};
+        a.fingers.clear();
+        a.fingers.resize(grasp.fingers.size());
+        return;
+    }
+    analyzeGivenForces(forces.grasp, options, a);
+    for (std::size_t i = 0; i < grasp.fingers.size() && i < a.fingers.size(); ++i) {
+        a.fingers[i].forcesFromActuation = forcesFromActuation(grasp.fingers[i]);
+    }
+}
+
+namespace {
+
+void analyzeGivenForces(const Grasp& grasp, const AnalysisOptions& options, Analysis& a)
 {
     // Everything analyze() leaves at its default, with the storage of a's vectors, matrices and
     // strings kept for the next design.
@@ -489,9 +568,8 @@ void analyzeInto(const Grasp& grasp, const AnalysisOptions& options, Analysis& a
     normaliseSigns(a.eigenvectors);
     for (Sensitivity& s : a.sensitivities) {
         for (int p = 0; p < 3; ++p) {
-            const double proj = a.eigenvectors.col(p).dot(s.direction);
             // d lambda = v^T dH v; a direction immobilised at first order stays so
-            s.eigenvalueDerivatives(p) = p < allowedCount ? s.coefficient * proj * proj : 0.0;
+            s.eigenvalueDerivatives(p) = p < allowedCount ? s.eigenvalueDerivative(a.eigenvectors.col(p)) : 0.0;
         }
     }
     // H^fs can be finite while Q_i or a sensitivity overflows (stiffnesses 1e300 apart):
@@ -517,5 +595,7 @@ void analyzeInto(const Grasp& grasp, const AnalysisOptions& options, Analysis& a
                      tolLambda, lambdaScale, a);
     decideVerdict(grasp, tolLambda, std::max(lengthScale, 1e-6), a);
 }
+
+} // namespace
 
 } // namespace prehensile

@@ -356,6 +356,16 @@ FixedSolve condensedSlidingSolve(const Finger& finger, const FingerJacobians& ja
         blocks.raw[n - 1 - k][n - 1 - k] += stiffness;
         blocks.condensed[n - 1 - k][n - 1 - k] += stiffness;
     }
+    if (hasJointCoupling(finger)) {
+        // K_c + sum k_t r r^T into the upper triangle of the betas' block (beta_a at n - 1 - a: the
+        // upper triangle holds a >= b); without coupling, diag(s_a) alone, as before.
+        forEachJointCoupling(finger, [&blocks](int a, int b, double v) {
+            if (a >= b) {
+                blocks.raw[n - 1 - a][n - 1 - b] += v;
+                blocks.condensed[n - 1 - a][n - 1 - b] += v;
+            }
+        });
+    }
     double x[maxRest][3]; // X = U_ww^-1 U_w eps over the betas, rest order
     Eigen::Matrix3d h;
     if (!solveBetaBlock<n>(blocks, x, h, lowest, highest)) {

@@ -3,6 +3,7 @@
 #include "geometry/Transform2.h"
 #include "mechanics/Analysis.h"
 #include "model/Finger.h"
+#include "model/JointCoupling.h"
 
 #include <Eigen/Core>
 #include <array>
@@ -47,7 +48,8 @@ void fingerJacobiansInto(const Finger& finger, const Transform2& objectPose, Fin
 
 /// Sets u ((3 + w) square) to U_zz (eq. (24), Appendix B in general form) of the finger: for each
 /// contact, J^T S_p J plus the pre-force term -f_x omega_a v_y,b over every pair of variables with a
-/// before b in the product (a = b included), plus diag(s_a).
+/// before b in the product (a = b included), plus the joint stiffness K_q = diag(s_a) + the coupling
+/// (model/JointCoupling.h).
 void assembleEnergyHessian(const Finger& finger, const FingerJacobians& jac, Eigen::MatrixXd& u);
 
 /// assembleEnergyHessian for any dense matrix type (fixed maximum sizes avoid the heap). Without
@@ -116,6 +118,14 @@ void assembleEnergyHessianInto(const Finger& finger, const FingerJacobians& jac,
     const int betaBase = size - static_cast<int>(finger.joints.size());
     for (std::size_t k = 0; k < finger.joints.size(); ++k) {
         u(betaBase + static_cast<int>(k), betaBase + static_cast<int>(k)) += finger.joints[k].stiffness;
+    }
+    if (hasJointCoupling(finger)) {
+        // K_c + sum k_t r r^T (model/JointCoupling.h); unmirrored, each pair once, in the lower triangle
+        forEachJointCoupling(finger, [&u, betaBase, mirror](int a, int b, double v) {
+            if (mirror || a >= b) {
+                u(betaBase + a, betaBase + b) += v;
+            }
+        });
     }
 }
 

@@ -3,6 +3,7 @@
 #include "geometry/Kinematics.h"
 #include "mechanics/ContactJacobian.h"
 #include "mechanics/Load.h"
+#include "model/JointCoupling.h"
 
 #include <Eigen/Cholesky>
 #include <numbers>
@@ -74,6 +75,12 @@ double fingerEnergy(const Grasp& grasp, int fingerIndex, const Eigen::Vector3d& 
         const double qca = jac.jointTorques(static_cast<Eigen::Index>(j)) / joint.stiffness;
         const double qa = qca + beta(static_cast<Eigen::Index>(j));
         energy += 0.5 * joint.stiffness * qa * qa;
+    }
+    // The coupling (joint_stiffness, tendons' k_t r r^T) adds 1/2 beta^T K beta: its springs carry no
+    // pre-torque, the joints' own ones carry all of tau_a (so the equilibrium is as typed).
+    if (hasJointCoupling(finger)) {
+        const Eigen::MatrixXd k = jointCoupling(finger);
+        energy += 0.5 * beta.dot(k * beta);
     }
     return energy;
 }

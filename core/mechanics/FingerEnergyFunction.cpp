@@ -1,5 +1,7 @@
 #include "mechanics/FingerEnergyFunction.h"
 
+#include "model/JointCoupling.h"
+
 #include "geometry/Kinematics.h"
 #include "mechanics/ContactJacobian.h"
 
@@ -66,6 +68,9 @@ FingerEnergyFunction::FingerEnergyFunction(const Grasp& grasp, int fingerIndex)
             addContact(joint.link.contacts[k], static_cast<int>(j), drawn.linkContacts[j][k]);
         }
     }
+    if (hasJointCoupling(finger)) {
+        coupling_ = jointCoupling(finger);
+    }
     if (!(energyScale_ > 0.0)) {
         energyScale_ = 1.0;
     }
@@ -130,6 +135,17 @@ double FingerEnergyFunction::evaluate(const Eigen::Vector3d& eps, const Eigen::V
         }
         if (hessian != nullptr) {
             (*hessian)(3 + na + k, 3 + na + k) += jt.stiffness;
+        }
+    }
+    if (coupling_.size() > 0) { // 1/2 beta^T K_c beta, its springs without pre-torque
+        const Eigen::VectorXd beta = w.segment(na, n);
+        const Eigen::VectorXd kb = coupling_ * beta;
+        energy += 0.5 * beta.dot(kb);
+        if (gradient != nullptr) {
+            gradient->segment(3 + na, n) += kb;
+        }
+        if (hessian != nullptr) {
+            hessian->block(3 + na, 3 + na, n, n) += coupling_;
         }
     }
 

@@ -81,6 +81,7 @@ private:
     Transform2 objectPose_;
     std::vector<ContactTerm> contacts_;
     std::vector<JointTerm> joints_;
+    Eigen::MatrixXd coupling_; ///< K_c + sum k_t r r^T (model/JointCoupling.h); 0 x 0 without
     double energyScale_ = 1.0;
     bool constrained_ = false;
     Eigen::MatrixXd freeBasis_;

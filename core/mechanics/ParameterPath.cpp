@@ -248,9 +248,40 @@ bool resolveOutline(PathWalker& walk, ObjectShape& shape, ParameterResolution& o
     return walk.expectEnd();
 }
 
+/// fingers[i].tendons[k].{stiffness, tension, radii[j]} (version 8).
+bool resolveTendon(PathWalker& walk, Tendon& tendon, ParameterResolution& out)
+{
+    const auto keys = {"stiffness", "tension", "radii"};
+    const PathPart* p = walk.next();
+    if (p == nullptr) {
+        return walk.fail("expected a tendon parameter " + allowedList(keys));
+    }
+    if (p->key == "radii") {
+        if (!walk.indexed(*p, tendon.radii.size(), "radii on this tendon")) {
+            return false;
+        }
+        out.ref = ParameterRef(&tendon.radii[*p->index], nullptr, nullptr);
+        out.unit = "m";
+        return walk.expectEnd();
+    }
+    if (!walk.notIndexed(*p)) {
+        return false;
+    }
+    if (p->key == "stiffness") {
+        out.ref = ParameterRef(&tendon.stiffness, nullptr, nullptr);
+        out.unit = "N/m";
+    } else if (p->key == "tension") {
+        out.ref = ParameterRef(&tendon.tension, nullptr, nullptr);
+        out.unit = "N";
+    } else {
+        return walk.fail("unknown parameter " + allowedList(keys));
+    }
+    return walk.expectEnd();
+}
+
 bool resolveFinger(PathWalker& walk, Finger& finger, ParameterResolution& out)
 {
-    const auto keys = {"base", "contacts", "joints"};
+    const auto keys = {"base", "contacts", "joints", "tendons"};
     const PathPart* p = walk.next();
     if (p == nullptr) {
         return walk.fail("expected a finger parameter " + allowedList(keys));
@@ -265,6 +296,10 @@ bool resolveFinger(PathWalker& walk, Finger& finger, ParameterResolution& out)
     if (p->key == "joints") {
         return walk.indexed(*p, finger.joints.size(), "joints on this finger") &&
                resolveJoint(walk, finger.joints[*p->index], out);
+    }
+    if (p->key == "tendons") {
+        return walk.indexed(*p, finger.tendons.size(), "tendons on this finger") &&
+               resolveTendon(walk, finger.tendons[*p->index], out);
     }
     return walk.fail("unknown key " + allowedList(keys));
 }

@@ -14,6 +14,7 @@ namespace prehensile {
 ///   object.mass, object.centre_of_mass.{x, y}, object.external_wrench.{x, y, moment}, gravity.{x, y}
 ///   fingers[i].base.{x, y, theta}
 ///   fingers[i].joints[j].{q0, offset_angle, stiffness, length}
+///   fingers[i].tendons[k].{stiffness, tension, radii[j]} (version 8)
 ///   fingers[i].contacts[k].FIELD, fingers[i].joints[j].contacts[k].FIELD with FIELD one of
 ///     position, surface_offset, normal_tilt, kappa_f, kappa_o, normal_force, friction (unit "1"),
 ///     surface_stiffness.{x, y, zeta, xy, x_zeta, y_zeta}

@@ -28,6 +28,13 @@ double parameterValue(const Sensitivity& s, const Grasp& grasp)
             .joints.at(static_cast<std::size_t>(s.joint))
             .stiffness;
     }
+    const Finger& f = grasp.fingers.at(static_cast<std::size_t>(s.finger));
+    if (s.kind == ParameterKind::JointCoupling) {
+        return f.jointStiffness.at(static_cast<std::size_t>(s.joint)).at(static_cast<std::size_t>(s.index));
+    }
+    if (s.kind == ParameterKind::TendonStiffness) {
+        return f.tendons.at(static_cast<std::size_t>(s.index)).stiffness;
+    }
     const Contact& c = contactOf(s, grasp);
     switch (s.kind) {
     case ParameterKind::KappaObject:
@@ -41,6 +48,8 @@ double parameterValue(const Sensitivity& s, const Grasp& grasp)
     case ParameterKind::SurfaceStiffnessZeta:
         return c.surfaceStiffness(2, 2);
     case ParameterKind::JointStiffness:
+    case ParameterKind::JointCoupling:
+    case ParameterKind::TendonStiffness:
         break;
     }
     return 0.0;

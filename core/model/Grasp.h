@@ -63,6 +63,7 @@ struct GraspLimits {
     static constexpr int maxJoints = 10;
     static constexpr int maxContactsPerLink = 8;
     static constexpr int maxSegmentsPerLink = 8;
+    static constexpr int maxTendonsPerFinger = 8;
     /// Longest name (of the grasp or of a finger) and description, in bytes of UTF-8.
     static constexpr std::size_t maxNameBytes = 256;
     static constexpr std::size_t maxDescriptionBytes = 64 * 1024;

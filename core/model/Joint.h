@@ -4,6 +4,7 @@
 #include "model/LinkProfile.h"
 
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace prehensile {
@@ -42,6 +43,11 @@ struct Joint {
     /// Close Hand stops a joint at its limit; a q0 outside them is a layout error.
     double minValue = -std::numeric_limits<double>::infinity();
     double maxValue = std::numeric_limits<double>::infinity();
+    /// The free value of the joint's return spring (file key rest_angle, version 8), in the units
+    /// of q0 and measured like it; none: the spring's pre-torque follows the typed contact forces
+    /// (eq. (27)). A finger whose joints all have one and whose tendon pulls gets its contact
+    /// forces from the actuation (mechanics/Actuation.h).
+    std::optional<double> restAngle;
     Link link;
 
     bool hasMinValue() const { return minValue > -std::numeric_limits<double>::infinity(); }

@@ -20,6 +20,16 @@ std::string contactPath(int finger, int joint, int contact)
     return (joint < 0 ? fingerPath(finger) : jointPath(finger, joint)) + ".contacts[" + std::to_string(contact) + "]";
 }
 
+std::string jointStiffnessPath(int finger, int row, int column)
+{
+    return fingerPath(finger) + ".joint_stiffness[" + std::to_string(row) + "][" + std::to_string(column) + "]";
+}
+
+std::string tendonPath(int finger, int tendon)
+{
+    return fingerPath(finger) + ".tendons[" + std::to_string(tendon) + "]";
+}
+
 std::string outlineHandlePath(int handle)
 {
     return "outline.handles[" + std::to_string(handle) + "]";

@@ -17,6 +17,10 @@ std::string fingerPath(int finger);
 std::string jointPath(int finger, int joint);
 /// "fingers[1].joints[0].contacts[2]"; joint -1: a palm contact, "fingers[1].contacts[2]".
 std::string contactPath(int finger, int joint, int contact);
+/// "fingers[1].joint_stiffness[0][2]": an entry of the finger's coupled joint stiffness (version 8).
+std::string jointStiffnessPath(int finger, int row, int column);
+/// "fingers[1].tendons[0]" (version 8).
+std::string tendonPath(int finger, int tendon);
 /// "outline.handles[2]": a handle of the object outline on the canvas (not a file field).
 std::string outlineHandlePath(int handle);
 

@@ -1,6 +1,7 @@
 #include "model/Validation.h"
 
 #include "model/Finite.h"
+#include "model/JointCoupling.h"
 #include "model/Polygon.h"
 
 #include <Eigen/Cholesky>
@@ -581,6 +582,9 @@ std::vector<GraspProblem> validateGrasp(const Grasp& g)
                 }
             }
             totalContacts += static_cast<int>(contactCount);
+        }
+        if (!f.jointStiffness.empty() || !f.tendons.empty()) {
+            append(validateJointCoupling(f, fi));
         }
     }
     if (!g.fingers.empty() && totalContacts == 0) {

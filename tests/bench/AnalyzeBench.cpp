@@ -162,6 +162,27 @@ Grasp rigidPaperExample(bool everyAxis)
     return g;
 }
 
+/// The paper example with a tendon of 2e4 N/m over both joints of each finger (version 8): the
+/// coupling fills the betas' block of the condensed solve.
+void BM_AnalyzePaperExampleWithTendons(benchmark::State& s)
+{
+    Grasp g = test::paperExample();
+    for (Finger& f : g.fingers) {
+        f.tendons.push_back({{0.01, 0.008}, 2e4, 5.0});
+    }
+    run(s, g, false);
+}
+
+/// The paper example with a coupled joint_stiffness on each finger.
+void BM_AnalyzePaperExampleWithJointCoupling(benchmark::State& s)
+{
+    Grasp g = test::paperExample();
+    for (Finger& f : g.fingers) {
+        f.jointStiffness = {{2.0, -1.0}, {-1.0, 2.0}};
+    }
+    run(s, g, false);
+}
+
 void BM_AnalyzePaperExampleRigidNormals(benchmark::State& s)
 {
     run(s, rigidPaperExample(false), false);
@@ -208,6 +229,8 @@ void BM_OraclePaperExample(benchmark::State& state)
 BENCHMARK(BM_AnalyzePaperExample)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AnalyzeIntoPaperExample)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AnalyzePaperExampleWithSensitivities)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AnalyzePaperExampleWithTendons)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AnalyzePaperExampleWithJointCoupling)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AnalyzePaperExampleRolling)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AnalyzePaperExampleSticking)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AnalyzePaperExampleStiffPads)->Unit(benchmark::kMicrosecond);

@@ -13,6 +13,8 @@ add_executable(prehensile-core-tests
   BalanceUnderLoadTest.cpp
   StiffnessOracleTest.cpp
   SensitivityTest.cpp
+  JointCouplingTest.cpp
+  ActuationTest.cpp
   ValidationTest.cpp
   FingerMotionTest.cpp
   ModeEnergyCurveTest.cpp

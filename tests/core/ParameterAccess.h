@@ -12,6 +12,13 @@ inline double& parameterRef(Grasp& g, const Sensitivity& s)
     if (s.kind == ParameterKind::JointStiffness) {
         return f.joints[static_cast<std::size_t>(s.joint)].stiffness;
     }
+    if (s.kind == ParameterKind::TendonStiffness) {
+        return f.tendons[static_cast<std::size_t>(s.index)].stiffness;
+    }
+    if (s.kind == ParameterKind::JointCoupling) {
+        // one entry; a test moves its mirror too (movePairedEntry)
+        return f.jointStiffness[static_cast<std::size_t>(s.joint)][static_cast<std::size_t>(s.index)];
+    }
     Contact& c = s.joint < 0
                      ? f.baseContacts[static_cast<std::size_t>(s.contact)]
                      : f.joints[static_cast<std::size_t>(s.joint)].link.contacts[static_cast<std::size_t>(s.contact)];
@@ -27,6 +34,8 @@ inline double& parameterRef(Grasp& g, const Sensitivity& s)
     case ParameterKind::SurfaceStiffnessZeta:
         return c.surfaceStiffness(2, 2);
     case ParameterKind::JointStiffness:
+    case ParameterKind::JointCoupling:
+    case ParameterKind::TendonStiffness:
         break;
     }
     return c.kappaObject;

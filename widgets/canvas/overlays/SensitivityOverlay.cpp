@@ -32,6 +32,10 @@ const char* familyLetter(ParameterKind k)
         return "y";
     case ParameterKind::SurfaceStiffnessZeta:
         return "ζ";
+    case ParameterKind::JointCoupling:
+        return "k";
+    case ParameterKind::TendonStiffness:
+        return "t";
     }
     return "";
 }
@@ -46,6 +50,8 @@ SensitivityFamily familyOf(ParameterKind kind)
     case ParameterKind::KappaFinger:
         return SensitivityFamily::FingerCurvature;
     case ParameterKind::JointStiffness:
+    case ParameterKind::JointCoupling:
+    case ParameterKind::TendonStiffness:
         return SensitivityFamily::JointStiffness;
     case ParameterKind::SurfaceStiffnessX:
     case ParameterKind::SurfaceStiffnessY:
