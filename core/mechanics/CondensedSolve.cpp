@@ -312,6 +312,19 @@ bool solveBetaBlock(const RestBlocks& blocks, double (*x)[3], Eigen::Matrix3d& h
     return true;
 }
 
+/// K_c + sum k_t r r^T into the upper triangle of the betas' block (beta_a at n - 1 - a: the upper
+/// triangle holds a >= b). Out of line: the fixed-size solve that calls it for coupled fingers only
+/// keeps the code the compiler gave it before (its speed on every drag event).
+[[gnu::noinline]] void addJointCoupling(const Finger& finger, int n, RestBlocks& blocks)
+{
+    forEachJointCoupling(finger, [&blocks, n](int a, int b, double v) {
+        if (a >= b) {
+            blocks.raw[n - 1 - a][n - 1 - b] += v;
+            blocks.condensed[n - 1 - a][n - 1 - b] += v;
+        }
+    });
+}
+
 /// schurComplement for a finger whose contacts all slide, by static condensation: U_ww's alpha
 /// block is block diagonal (the alphas of a contact meet no other contact), so each contact's
 /// alpha_o, alpha_f are eliminated on their own, from its own Jacobian, at sizes the compiler
@@ -357,14 +370,7 @@ FixedSolve condensedSlidingSolve(const Finger& finger, const FingerJacobians& ja
         blocks.condensed[n - 1 - k][n - 1 - k] += stiffness;
     }
     if (hasJointCoupling(finger)) {
-        // K_c + sum k_t r r^T into the upper triangle of the betas' block (beta_a at n - 1 - a: the
-        // upper triangle holds a >= b); without coupling, diag(s_a) alone, as before.
-        forEachJointCoupling(finger, [&blocks](int a, int b, double v) {
-            if (a >= b) {
-                blocks.raw[n - 1 - a][n - 1 - b] += v;
-                blocks.condensed[n - 1 - a][n - 1 - b] += v;
-            }
-        });
+        addJointCoupling(finger, n, blocks);
     }
     double x[maxRest][3]; // X = U_ww^-1 U_w eps over the betas, rest order
     Eigen::Matrix3d h;
