@@ -3,6 +3,7 @@ prehensile_core_layer(mechanics
   SensitivityRanking.cpp
   ContactJacobian.cpp
   Analyze.cpp
+  Actuation.cpp
   AnalysisWords.cpp
   Immobility.cpp
   CholeskySchur.cpp

@@ -3,6 +3,7 @@ prehensile_core_layer(model
   PaperExample.cpp
   PartPath.cpp
   Validation.cpp
+  JointCoupling.cpp
   ProfileValidation.cpp
   Polygon.cpp
   Palm.cpp
