@@ -3,6 +3,8 @@ add_library(prehensile-core STATIC
   geometry/Kinematics.cpp
   model/PaperExample.cpp
   geometry/ObjectOutline.cpp
+  geometry/PathOutline.cpp
+  geometry/BezierClosestPoint.cpp
   geometry/EllipseClosestPoint.cpp
   geometry/ConvexDecomposition.cpp
   geometry/PlacedContacts.cpp
@@ -26,6 +28,7 @@ add_library(prehensile-core STATIC
   model/Validation.cpp
   model/ProfileValidation.cpp
   model/Polygon.cpp
+  model/PathCurve.cpp
   model/Palm.cpp
   mechanics/ContactJacobian.cpp
   mechanics/Analyze.cpp

@@ -162,6 +162,8 @@ std::vector<std::string> outlineParameterPaths(OutlineKind kind)
         paths.emplace_back("object.outline.radius");
         paths.emplace_back("object.outline.length");
         break;
+    case OutlineKind::Path: // its segments are no single number: only its placement
+        break;
     }
     for (const char* p :
          {"object.outline.placement.x", "object.outline.placement.y", "object.outline.placement.theta"}) {

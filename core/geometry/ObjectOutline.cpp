@@ -1,5 +1,7 @@
 #include "geometry/ObjectOutline.h"
 
+#include "model/PathCurve.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -46,50 +48,6 @@ Piece arc(const Eigen::Vector2d& centre, double radius, double start, double swe
     p.start = start;
     p.sweep = sweep;
     return p;
-}
-
-/// Closest point of one piece to p (outline frame): point, outward normal, curvature, distance.
-OutlinePoint closestOnPiece(const Piece& piece, const Eigen::Vector2d& p)
-{
-    OutlinePoint out;
-    if (!piece.arc) {
-        const Eigen::Vector2d d = piece.b - piece.a;
-        const double length2 = d.squaredNorm();
-        const double t = length2 > 0.0 ? std::clamp((p - piece.a).dot(d) / length2, 0.0, 1.0) : 0.0;
-        out.point = piece.a + t * d;
-        out.normal = length2 > 0.0 ? rightOf(d).normalized() : Eigen::Vector2d::UnitX();
-        out.curvature = 0.0;
-    } else {
-        const double sign = piece.sweep >= 0.0 ? 1.0 : -1.0;
-        const Eigen::Vector2d r = p - piece.centre;
-        double angle = piece.start;
-        const bool wholeCircle = std::abs(piece.sweep) >= twoPi && r.squaredNorm() > 0.0;
-        if (!wholeCircle && r.squaredNorm() > 0.0) {
-            const double theta = std::atan2(r.y(), r.x());
-            // Angle travelled from the start in the direction of the sweep, in [0, 2 pi).
-            double along = std::fmod(sign * (theta - piece.start), twoPi);
-            if (along < 0.0) {
-                along += twoPi;
-            }
-            const double span = std::abs(piece.sweep);
-            if (along <= span) {
-                angle = theta;
-            } else {
-                // Past the end: the nearer end point.
-                const Eigen::Vector2d first = piece.centre + piece.radius * direction(piece.start);
-                const Eigen::Vector2d last = piece.centre + piece.radius * direction(piece.start + piece.sweep);
-                angle = (p - first).squaredNorm() <= (p - last).squaredNorm() ? piece.start : piece.start + piece.sweep;
-            }
-        }
-        // A whole circle: the nearest point is along r, no angle needed.
-        const Eigen::Vector2d u = wholeCircle ? Eigen::Vector2d(r.normalized()) : direction(angle);
-        out.point = piece.centre + piece.radius * u;
-        out.normal = sign * u;
-        out.curvature = piece.radius > 0.0 ? sign / piece.radius : 0.0;
-    }
-    const double distance = (p - out.point).norm();
-    out.signedDistance = (p - out.point).dot(out.normal) < 0.0 ? -distance : distance;
-    return out;
 }
 
 std::vector<Piece> stadiumPieces(double halfLength, double r)
@@ -181,6 +139,54 @@ int arcChords(double radius, double angle, double tolerance)
 
 } // namespace
 
+namespace detail {
+
+/// Closest point of one piece to p (outline frame): point, outward normal, curvature, distance.
+OutlinePoint closestOnPiece(const ObjectOutline::Piece& piece, const Eigen::Vector2d& p)
+{
+    OutlinePoint out;
+    if (!piece.arc) {
+        const Eigen::Vector2d d = piece.b - piece.a;
+        const double length2 = d.squaredNorm();
+        const double t = length2 > 0.0 ? std::clamp((p - piece.a).dot(d) / length2, 0.0, 1.0) : 0.0;
+        out.point = piece.a + t * d;
+        out.normal = length2 > 0.0 ? rightOf(d).normalized() : Eigen::Vector2d::UnitX();
+        out.curvature = 0.0;
+    } else {
+        const double sign = piece.sweep >= 0.0 ? 1.0 : -1.0;
+        const Eigen::Vector2d r = p - piece.centre;
+        double angle = piece.start;
+        const bool wholeCircle = std::abs(piece.sweep) >= twoPi && r.squaredNorm() > 0.0;
+        if (!wholeCircle && r.squaredNorm() > 0.0) {
+            const double theta = std::atan2(r.y(), r.x());
+            // Angle travelled from the start in the direction of the sweep, in [0, 2 pi).
+            double along = std::fmod(sign * (theta - piece.start), twoPi);
+            if (along < 0.0) {
+                along += twoPi;
+            }
+            const double span = std::abs(piece.sweep);
+            if (along <= span) {
+                angle = theta;
+            } else {
+                // Past the end: the nearer end point.
+                const Eigen::Vector2d first = piece.centre + piece.radius * direction(piece.start);
+                const Eigen::Vector2d last = piece.centre + piece.radius * direction(piece.start + piece.sweep);
+                angle = (p - first).squaredNorm() <= (p - last).squaredNorm() ? piece.start : piece.start + piece.sweep;
+            }
+        }
+        // A whole circle: the nearest point is along r, no angle needed.
+        const Eigen::Vector2d u = wholeCircle ? Eigen::Vector2d(r.normalized()) : direction(angle);
+        out.point = piece.centre + piece.radius * u;
+        out.normal = sign * u;
+        out.curvature = piece.radius > 0.0 ? sign / piece.radius : 0.0;
+    }
+    const double distance = (p - out.point).norm();
+    out.signedDistance = (p - out.point).dot(out.normal) < 0.0 ? -distance : distance;
+    return out;
+}
+
+} // namespace detail
+
 ObjectOutline::ObjectOutline(const ObjectShape& shape, const Pose2& objectPose)
     : kind_(shape.kind), frame_(fromPose(objectPose) * fromPose(shape.placement))
 {
@@ -209,6 +215,12 @@ ObjectOutline::ObjectOutline(const ObjectShape& shape, const Pose2& objectPose)
             kind_ = OutlineKind::None; // fewer than three distinct vertices: no outline
         }
         break;
+    case OutlineKind::Path:
+        buildPath(shape.path);
+        if (pieces_.empty()) {
+            kind_ = OutlineKind::None;
+        }
+        break;
     }
 }
 
@@ -220,10 +232,12 @@ OutlinePoint ObjectOutline::closestPoint(const Eigen::Vector2d& p) const
     OutlinePoint best;
     if (kind_ == OutlineKind::Ellipse) {
         best = closestPointOnEllipse(semiAxisX_, semiAxisY_, local);
+    } else if (kind_ == OutlineKind::Path) {
+        best = closestOnPath(local);
     } else {
         double bestDistance = std::numeric_limits<double>::infinity();
         for (const Piece& piece : pieces_) {
-            const OutlinePoint c = closestOnPiece(piece, local);
+            const OutlinePoint c = detail::closestOnPiece(piece, local);
             if (std::abs(c.signedDistance) < bestDistance) {
                 bestDistance = std::abs(c.signedDistance);
                 best = c;
@@ -258,7 +272,13 @@ OutlinePoint ObjectOutline::pointAt(double t) const
         const std::size_t index = std::min(static_cast<std::size_t>(t), pieces_.size() - 1);
         const double u = t - static_cast<double>(index);
         const Piece& piece = pieces_[index];
-        if (piece.arc) {
+        if (piece.bezier) {
+            const PathSegment curve = bezierOf(piece);
+            const Eigen::Vector2d first = bezierFirst(curve, u);
+            local.point = bezierPoint(curve, u);
+            local.normal = rightOf(first).normalized();
+            local.curvature = signedCurvature(first, bezierSecond(curve, u));
+        } else if (piece.arc) {
             const double sign = piece.sweep >= 0.0 ? 1.0 : -1.0;
             const Eigen::Vector2d radial = direction(piece.start + u * piece.sweep);
             local.point = piece.centre + piece.radius * radial;
@@ -291,6 +311,15 @@ std::vector<Eigen::Vector2d> ObjectOutline::tessellate(double chordTolerance) co
         }
     } else {
         for (const Piece& piece : pieces_) {
+            if (piece.bezier) {
+                // The curve's points from its start, without its end (segmentSteps: within the tolerance).
+                const PathSegment curve = bezierOf(piece);
+                const int n = segmentSteps(curve, chordTolerance);
+                for (int k = 0; k < n; ++k) {
+                    local.push_back(bezierPoint(curve, static_cast<double>(k) / n));
+                }
+                continue;
+            }
             if (!piece.arc) {
                 local.push_back(piece.a);
                 continue;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "geometry/BezierClosestPoint.h"
 #include "geometry/Transform2.h"
 #include "model/Grasp.h"
 #include "model/ObjectShape.h"
@@ -27,13 +28,22 @@ struct OutlinePoint {
 ///   arc of radius `radius` tangent to both edges (convex corners: curvature +1/r, reflex
 ///   corners: -1/r); where the two tangent points would pass the middle of an edge the corner's
 ///   radius is reduced so that they meet there. A clockwise vertex list is reversed.
+/// - path: its lines, arcs and cubic Beziers as pieces in order, counter-clockwise (a clockwise
+///   path is reversed), with a sharp corner (radius 0) wherever the direction jumps at a joint.
+///   Closest points on a Bezier are exact (BezierClosestPoint), its curvature
+///   kappa = (x'y'' - y'x'') / |r'|^3 with its sign. Where the curvature jumps at a joint (a line
+///   meeting an arc), a point whose nearest outline point is exactly the joint takes the curvature
+///   of the piece that starts there: the one-sided value on the counter-clockwise side.
 class ObjectOutline {
 public:
     /// A piece of a segment-and-arc chain, in the outline frame, counter-clockwise along the outline.
     struct Piece {
         bool arc = false;
-        Eigen::Vector2d a = Eigen::Vector2d::Zero(); ///< segment start
-        Eigen::Vector2d b = Eigen::Vector2d::Zero(); ///< segment end
+        bool bezier = false;                                ///< a cubic Bezier from a to b (path outlines)
+        Eigen::Vector2d a = Eigen::Vector2d::Zero();        ///< segment start
+        Eigen::Vector2d b = Eigen::Vector2d::Zero();        ///< segment end
+        Eigen::Vector2d control1 = Eigen::Vector2d::Zero(); ///< Bezier: the control point after a
+        Eigen::Vector2d control2 = Eigen::Vector2d::Zero(); ///< Bezier: the control point before b
         Eigen::Vector2d centre = Eigen::Vector2d::Zero();
         double radius = 0.0;
         double start = 0.0; ///< angle of the first arc point seen from the centre, rad
@@ -48,7 +58,8 @@ public:
     OutlineKind kind() const { return kind_; }
     /// Outline frame in the base frame.
     const Transform2& frame() const { return frame_; }
-    /// True when the enclosed region is convex (every kind but a rounded polygon with a reflex corner).
+    /// True when the enclosed region is convex (every kind but a rounded polygon with a reflex
+    /// corner, and a path that turns clockwise anywhere).
     bool convex() const { return convex_; }
     /// Radius of a disc about the outline-frame origin that holds the outline, m.
     double boundingRadius() const { return boundingRadius_; }
@@ -69,10 +80,21 @@ public:
     OutlinePoint pointAt(double t) const;
     double parameterEnd() const { return kind_ == OutlineKind::Ellipse ? 4.0 : static_cast<double>(pieces_.size()); }
 
-    /// The segment-and-arc chain in the outline frame (empty for an ellipse).
+    /// The segment-and-arc chain in the outline frame (empty for an ellipse); a path's Beziers too.
     const std::vector<Piece>& pieces() const { return pieces_; }
 
 private:
+    /// Where a piece lies: within `radius` of `centre`, a point on it; and its two ends.
+    struct PieceBound {
+        Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+        double radius = 0.0;
+        Eigen::Vector2d first = Eigen::Vector2d::Zero();
+        Eigen::Vector2d last = Eigen::Vector2d::Zero();
+    };
+    void buildPath(const std::vector<PathSegment>& path); // PathOutline.cpp
+    OutlinePoint closestOnPath(const Eigen::Vector2d& local) const;
+    OutlinePoint closestOnPathPiece(std::size_t k, const Eigen::Vector2d& local) const;
+
     OutlineKind kind_ = OutlineKind::None;
     Transform2 frame_ = Transform2::Identity();
     double semiAxisX_ = 0.0;
@@ -80,7 +102,18 @@ private:
     bool convex_ = true;
     double boundingRadius_ = 0.0;
     std::vector<Piece> pieces_;
+    std::vector<PieceBound> bounds_;                 ///< path: one per piece
+    std::vector<BezierClosestPoint> bezierSearches_; ///< path: one per piece (empty but for Beziers)
 };
+
+namespace detail {
+/// Closest point of one line or arc piece to p (outline frame), with its normal, curvature and
+/// signed distance.
+OutlinePoint closestOnPiece(const ObjectOutline::Piece& piece, const Eigen::Vector2d& p);
+} // namespace detail
+
+/// A Bezier piece as a path segment (the curve functions of model/PathCurve.h take one).
+PathSegment bezierOf(const ObjectOutline::Piece& piece);
 
 /// Closest point of the ellipse x^2/a^2 + y^2/b^2 = 1 to p (outline frame), with the outward
 /// normal, curvature and signed distance (Eberly, "Distance from a point to an ellipse").

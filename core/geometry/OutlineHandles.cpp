@@ -23,6 +23,24 @@ Eigen::Vector2d apply(const Transform2& t, const Eigen::Vector2d& p)
     return t.topLeftCorner<2, 2>() * p + t.topRightCorner<2, 1>();
 }
 
+/// The joint where segment k starts moved to `to`: the segment before ends there; a Bezier's
+/// control point next to the joint moves with it, keeping the tangent's direction and length.
+void movePathJoint(std::vector<PathSegment>& path, std::size_t k, const Eigen::Vector2d& to)
+{
+    const std::size_t n = path.size();
+    const Eigen::Vector2d delta = to - path[k].from;
+    PathSegment& after = path[k];
+    PathSegment& before = path[(k + n - 1) % n];
+    after.from = to;
+    if (after.kind == PathSegmentKind::Bezier) {
+        after.control1 += delta;
+    }
+    before.to = to;
+    if (before.kind == PathSegmentKind::Bezier) {
+        before.control2 += delta;
+    }
+}
+
 } // namespace
 
 std::vector<OutlineHandle> outlineHandles(const ObjectShape& shape, const Pose2& objectPose)
@@ -49,6 +67,11 @@ std::vector<OutlineHandle> outlineHandles(const ObjectShape& shape, const Pose2&
     case OutlineKind::RoundedPolygon:
         for (std::size_t k = 0; k < shape.vertices.size(); ++k) {
             add(OutlineHandleRole::Vertex, shape.vertices[k], static_cast<int>(k));
+        }
+        break;
+    case OutlineKind::Path:
+        for (std::size_t k = 0; k < shape.path.size(); ++k) {
+            add(OutlineHandleRole::Vertex, shape.path[k].from, static_cast<int>(k));
         }
         break;
     }
@@ -81,6 +104,10 @@ std::optional<ObjectShape> moveOutlineHandle(const ObjectShape& shape, const Pos
         out.length = std::max(2.0 * (std::abs(local.x()) - shape.radius), minimumOutlineSize);
         break;
     case OutlineHandleRole::Vertex: {
+        if (shape.kind == OutlineKind::Path) {
+            movePathJoint(out.path, static_cast<std::size_t>(h.vertex), local);
+            break; // validateObjectShape below refuses a path that crosses itself
+        }
         const std::size_t n = out.vertices.size();
         const std::size_t k = static_cast<std::size_t>(h.vertex);
         out.vertices[k] = local;
@@ -99,6 +126,30 @@ std::optional<ObjectShape> moveOutlineHandle(const ObjectShape& shape, const Pos
 
 namespace {
 
+/// The rectangle of half-extents ex, ey with corners rounded by r, as lines and quarter arcs
+/// counter-clockwise.
+std::vector<PathSegment> roundedRectanglePath(double ex, double ey, double r)
+{
+    const double quarter = 0.5 * std::numbers::pi;
+    const Eigen::Vector2d corners[4] = {{ex, -ey}, {ex, ey}, {-ex, ey}, {-ex, -ey}};
+    const Eigen::Vector2d along[4] = {{0.0, 1.0}, {-1.0, 0.0}, {0.0, -1.0}, {1.0, 0.0}};
+    std::vector<PathSegment> path;
+    for (int k = 0; k < 4; ++k) {
+        const Eigen::Vector2d& previous = along[(k + 3) % 4];
+        PathSegment arc;
+        arc.kind = PathSegmentKind::Arc;
+        arc.from = corners[k] - r * previous;
+        arc.to = corners[k] + r * along[k];
+        arc.sweep = quarter;
+        PathSegment line;
+        line.from = arc.to;
+        line.to = corners[(k + 1) % 4] - r * along[k];
+        path.push_back(arc);
+        path.push_back(line);
+    }
+    return path;
+}
+
 /// The shape scaled about the outline frame's origin by s.
 ObjectShape scaledShape(ObjectShape shape, double s)
 {
@@ -108,6 +159,12 @@ ObjectShape scaledShape(ObjectShape shape, double s)
     shape.length *= s;
     for (Eigen::Vector2d& v : shape.vertices) {
         v *= s;
+    }
+    for (PathSegment& segment : shape.path) {
+        segment.from *= s;
+        segment.to *= s;
+        segment.control1 *= s;
+        segment.control2 *= s;
     }
     return shape;
 }
@@ -201,6 +258,13 @@ ObjectShape outlineOfKind(const ObjectShape& shape, OutlineKind kind, const std:
             ey = std::max(ey, std::abs(v.y()));
         }
         break;
+    case OutlineKind::Path:
+        for (const Eigen::Vector2d& v :
+             ObjectOutline(ObjectShape{OutlineKind::Path, {}, 0, 0, 0, 0, {}, shape.path}, Pose2{}).tessellate(1e-5)) {
+            ex = std::max(ex, std::abs(v.x()));
+            ey = std::max(ey, std::abs(v.y()));
+        }
+        break;
     }
     ObjectShape out;
     out.kind = kind;
@@ -226,6 +290,9 @@ ObjectShape outlineOfKind(const ObjectShape& shape, OutlineKind kind, const std:
     case OutlineKind::RoundedPolygon:
         out.vertices = {{-ex, -ey}, {ex, -ey}, {ex, ey}, {-ex, ey}};
         out.radius = 0.2 * std::min(ex, ey);
+        break;
+    case OutlineKind::Path:
+        out.path = roundedRectanglePath(ex, ey, 0.2 * std::min(ex, ey));
         break;
     }
     if (shape.kind == OutlineKind::None) {

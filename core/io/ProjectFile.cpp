@@ -77,6 +77,40 @@ std::vector<Eigen::Vector2d> readPolygon(const Json& value, const std::string& p
     return vertices;
 }
 
+/// A path outline's segments (version 8). As for a polygon, the count is bounded before anything
+/// is read and the rules of a path (closed, no crossing, no cusp) are validateObjectShape's.
+std::vector<PathSegment> readPath(const Json& value, const std::string& path)
+{
+    const Json& array = readArray(value, path, GraspLimits::maxPathSegments, "segments");
+    std::vector<PathSegment> segments;
+    segments.reserve(array.size());
+    for (std::size_t i = 0; i < array.size(); ++i) {
+        const ObjectReader segment(array[i], elementPath(path, i));
+        PathSegment s;
+        s.kind = readChoice(segment.required("kind"), segment.pathOf("kind"), pathSegmentKindNames);
+        const std::string context =
+            "for a segment of kind \"" + std::string(nameOf(pathSegmentKindNames, s.kind)) + "\"";
+        switch (s.kind) {
+        case PathSegmentKind::Line:
+            segment.allowOnly({"kind", "from", "to"}, context);
+            break;
+        case PathSegmentKind::Arc:
+            segment.allowOnly({"kind", "from", "to", "sweep"}, context);
+            s.sweep = segment.number("sweep");
+            break;
+        case PathSegmentKind::Bezier:
+            segment.allowOnly({"kind", "from", "control1", "control2", "to"}, context);
+            s.control1 = readVertex(segment.required("control1"), segment.pathOf("control1"));
+            s.control2 = readVertex(segment.required("control2"), segment.pathOf("control2"));
+            break;
+        }
+        s.from = readVertex(segment.required("from"), segment.pathOf("from"));
+        s.to = readVertex(segment.required("to"), segment.pathOf("to"));
+        segments.push_back(s);
+    }
+    return segments;
+}
+
 ObjectShape readOutline(const Json& value, const std::string& path)
 {
     const ObjectReader outline(value, path);
@@ -109,6 +143,10 @@ ObjectShape readOutline(const Json& value, const std::string& path)
             throw FieldError(outline.pathOf("radius"), "expected a number >= 0 m, got " + formatNumber(shape.radius));
         }
         shape.vertices = readPolygon(outline.required("vertices"), outline.pathOf("vertices"));
+        break;
+    case OutlineKind::Path:
+        outline.allowOnly({"kind", "placement", "segments"}, context);
+        shape.path = readPath(outline.required("segments"), outline.pathOf("segments"));
         break;
     }
     if (const Json* placement = outline.optional("placement")) {

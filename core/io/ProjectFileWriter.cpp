@@ -45,6 +45,24 @@ Json outlineJson(const ObjectShape& shape)
             j["vertices"].push_back(Json::array({v.x(), v.y()}));
         }
         break;
+    case OutlineKind::Path:
+        j["segments"] = Json::array();
+        for (const PathSegment& s : shape.path) {
+            const auto point = [](const Eigen::Vector2d& v) { return Json::array({v.x(), v.y()}); };
+            Json segment;
+            segment["kind"] = nameOf(pathSegmentKindNames, s.kind);
+            segment["from"] = point(s.from);
+            if (s.kind == PathSegmentKind::Bezier) {
+                segment["control1"] = point(s.control1);
+                segment["control2"] = point(s.control2);
+            }
+            segment["to"] = point(s.to);
+            if (s.kind == PathSegmentKind::Arc) {
+                segment["sweep"] = s.sweep;
+            }
+            j["segments"].push_back(std::move(segment));
+        }
+        break;
     }
     return j;
 }

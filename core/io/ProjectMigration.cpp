@@ -176,9 +176,16 @@ Json migrate6To7(Json document, int original)
     return document;
 }
 
+/// Version 8 adds the `path` outline kind (`object.outline.segments`). The new keys are optional
+/// and a version 7 document reads exactly as before: the step only stamps the version.
+Json migrate7To8(Json document, int /*original*/)
+{
+    return document;
+}
+
 /// migrations[k] lifts version oldestProjectFormatVersion + k to the next one.
 constexpr std::array<Migration, projectFormatVersion - oldestProjectFormatVersion> migrations{
-    migrate1To2, migrate2To3, migrate3To4, migrate4To5, migrate5To6, migrate6To7};
+    migrate1To2, migrate2To3, migrate3To4, migrate4To5, migrate5To6, migrate6To7, migrate7To8};
 
 std::string unsupportedVersion(const std::string& version)
 {

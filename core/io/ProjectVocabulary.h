@@ -23,11 +23,15 @@ inline constexpr std::array<EnumName<ContactPlace>, 3> contactPlaceNames{
 inline constexpr std::array<EnumName<JointType>, 2> jointTypeNames{
     {{JointType::Revolute, "revolute"}, {JointType::Prismatic, "prismatic"}}};
 
-inline constexpr std::array<EnumName<OutlineKind>, 5> outlineKindNames{
+inline constexpr std::array<EnumName<OutlineKind>, 6> outlineKindNames{
     {{OutlineKind::None, "none"},
      {OutlineKind::Circle, "circle"},
      {OutlineKind::Ellipse, "ellipse"},
      {OutlineKind::Stadium, "stadium"},
-     {OutlineKind::RoundedPolygon, "rounded_polygon"}}};
+     {OutlineKind::RoundedPolygon, "rounded_polygon"},
+     {OutlineKind::Path, "path"}}};
+
+inline constexpr std::array<EnumName<PathSegmentKind>, 3> pathSegmentKindNames{
+    {{PathSegmentKind::Line, "line"}, {PathSegmentKind::Arc, "arc"}, {PathSegmentKind::Bezier, "bezier"}}};
 
 } // namespace prehensile

@@ -68,6 +68,8 @@ struct GraspLimits {
     static constexpr std::size_t maxDescriptionBytes = 64 * 1024;
     /// Most vertices a rounded-polygon outline may have.
     static constexpr std::size_t maxOutlineVertices = 256;
+    /// Most segments a path outline may have (an imported drawing's curve).
+    static constexpr std::size_t maxPathSegments = 4096;
 };
 
 } // namespace prehensile

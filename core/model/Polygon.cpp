@@ -11,6 +11,8 @@ double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
     return a.x() * b.y() - a.y() * b.x();
 }
 
+} // namespace
+
 /// Whether the closed segments ab and cd share a point.
 bool segmentsMeet(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
                   const Eigen::Vector2d& d)
@@ -28,8 +30,6 @@ bool segmentsMeet(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eige
     };
     return onSegment(a, b, c, d1) || onSegment(a, b, d, d2) || onSegment(c, d, a, d3) || onSegment(c, d, b, d4);
 }
-
-} // namespace
 
 std::optional<PolygonFault> polygonFault(const std::vector<Eigen::Vector2d>& vertices)
 {

@@ -10,6 +10,10 @@ namespace prehensile {
 // The rules of a rounded-polygon outline's vertices, in the model: the validation of a grasp and
 // the outline editing share them.
 
+/// Whether the closed segments ab and cd share a point.
+bool segmentsMeet(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                  const Eigen::Vector2d& d);
+
 /// True when the closed polygon has at least 3 vertices, no two non-adjacent edges meet and
 /// adjacent edges overlap nowhere but at their shared vertex.
 bool isSimplePolygon(const std::vector<Eigen::Vector2d>& vertices);

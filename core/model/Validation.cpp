@@ -1,6 +1,7 @@
 #include "model/Validation.h"
 
 #include "model/Finite.h"
+#include "model/PathCurve.h"
 #include "model/Polygon.h"
 
 #include <Eigen/Cholesky>
@@ -306,9 +307,9 @@ bool contactLooksValid(const Contact& c)
     return scaledPositiveDefinite(s);
 }
 
-/// The same conditions as validateObjectShape for an outline other than a rounded polygon,
-/// without building any string (every analysis of a grasp with an outline); a rounded polygon is
-/// left to validateObjectShape.
+/// The same conditions as validateObjectShape for an outline other than a rounded polygon or a
+/// path, without building any string (every analysis of a grasp with an outline); a rounded
+/// polygon and a path are left to validateObjectShape.
 bool shapeLooksValid(const ObjectShape& shape)
 {
     const auto positive = [](double v) { return v > 0.0 && finite(v); };
@@ -328,6 +329,7 @@ bool shapeLooksValid(const ObjectShape& shape)
     case OutlineKind::Stadium:
         return positive(shape.radius) && positive(shape.length);
     case OutlineKind::RoundedPolygon:
+    case OutlineKind::Path:
         return false;
     }
     return false;
@@ -411,6 +413,19 @@ std::vector<GraspProblem> validateObjectShape(const ObjectShape& shape)
                     ? edge(fault->first) + " has zero length: two consecutive vertices are the same point"
                     : "the outline crosses itself: " + edge(fault->first) + " meets " + edge(fault->second) +
                           "; list the vertices in order around the outline");
+        }
+        break;
+    }
+    case OutlineKind::Path: {
+        const std::size_t n = shape.path.size();
+        if (n > GraspLimits::maxPathSegments) {
+            add(out, ProblemKind::InvalidValue, p + ".path",
+                "a path may have at most " + std::to_string(GraspLimits::maxPathSegments) + " segments, got " +
+                    std::to_string(n));
+        } else if (const std::optional<PathFault> fault = pathFault(shape.path)) {
+            const bool named = n > 0 && fault->second < 0;
+            add(out, ProblemKind::InvalidValue, named ? p + ".path[" + std::to_string(fault->first) + "]" : p + ".path",
+                fault->message);
         }
         break;
     }

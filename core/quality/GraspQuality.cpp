@@ -3,6 +3,7 @@
 #include "geometry/Kinematics.h"
 #include "geometry/ObjectOutline.h"
 #include "geometry/Transform2.h"
+#include "model/PathCurve.h"
 #include "model/Validation.h"
 
 #include <Eigen/Geometry>
@@ -60,6 +61,27 @@ void addArc(RegionMoments& m, const ObjectOutline::Piece& p)
     m.area += area;
     m.first += first + area * p.centre;
     m.polar += polar + 2.0 * p.centre.dot(first) + p.centre.squaredNorm() * area;
+}
+
+/// A cubic Bezier of a path outline: Green's integrals of cross(B, B') (area), times B (first
+/// moment) and times |B|^2 (polar), of degrees 5, 8 and 11 in t, by six Gauss-Legendre points
+/// (exact to degree 11).
+void addBezier(RegionMoments& m, const ObjectOutline::Piece& p)
+{
+    static constexpr double nodes[6] = {-0.9324695142031521, -0.6612093864662645, -0.2386191860831969,
+                                        0.2386191860831969,  0.6612093864662645,  0.9324695142031521};
+    static constexpr double weights[6] = {0.1713244923791704, 0.3607615730481386, 0.4679139345726910,
+                                          0.4679139345726910, 0.3607615730481386, 0.1713244923791704};
+    const PathSegment curve = bezierOf(p);
+    for (int k = 0; k < 6; ++k) {
+        const double t = 0.5 * (1.0 + nodes[k]);
+        const double w = 0.5 * weights[k];
+        const Eigen::Vector2d b = bezierPoint(curve, t);
+        const double c = cross(b, bezierFirst(curve, t));
+        m.area += w * c / 2.0;
+        m.first += w * c * b / 3.0;
+        m.polar += w * c * b.squaredNorm() / 4.0;
+    }
 }
 
 /// The facets of the convex hull of `points` (3D) as outward unit normals n and offsets d, with
@@ -148,7 +170,9 @@ RegionMoments regionMoments(const ObjectShape& shape)
     local.placement = Pose2{};
     const ObjectOutline outline(local, Pose2{});
     for (const ObjectOutline::Piece& p : outline.pieces()) {
-        if (p.arc) {
+        if (p.bezier) {
+            addBezier(m, p);
+        } else if (p.arc) {
             addArc(m, p);
         } else {
             addSegment(m, p.a, p.b);

@@ -4,6 +4,7 @@ find_package(benchmark REQUIRED)
 add_executable(prehensile-core-bench
   AnalyzeBench.cpp
   LayoutBench.cpp
+  PathBench.cpp
   MotionBench.cpp
   QualityBench.cpp
   FullMarginBench.cpp

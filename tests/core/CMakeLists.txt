@@ -6,6 +6,8 @@ add_executable(prehensile-core-tests
   ProjectFileTest.cpp
   ProjectMigrationTest.cpp
   OutlineGeometryTest.cpp
+  PathOutlineTest.cpp
+  PathValidationTest.cpp
   LayoutCheckTest.cpp
   OutlineContactsTest.cpp
   ExampleLayoutTest.cpp

@@ -72,7 +72,7 @@ TEST(Palm, ReadsWritesAndRefusesItInOlderVersions)
     EXPECT_EQ(*back.grasp, g);
 
     std::string old = text;
-    old.replace(old.find("\"version\": 7"), 12, "\"version\": 6");
+    old.replace(old.find("\"version\": " + std::to_string(projectFormatVersion)), 12, "\"version\": 6");
     const LoadResult refused = parseProject(old);
     ASSERT_FALSE(refused.ok());
     EXPECT_EQ(refused.error.path, "palm");

@@ -244,7 +244,7 @@ TEST(ProjectFile, ArbitraryDoublesReadBackBitExactly)
 /// S_p off-diagonals only when non-zero, two-space indent, final newline.
 const char* const canonicalText = R"({
   "format": "prehensile-grasp",
-  "version": 7,
+  "version": 8,
   "name": "canonical",
   "description": "",
   "object": {
@@ -537,8 +537,8 @@ const std::vector<BadFile> badFiles = {
     {"duplicate-key.json", "fingers[0].joints[0].q0", "fingers[0].joints[0].q0: duplicate key"},
     {"missing-format.json", "", "missing required key \"format\""},
     {"wrong-format.json", "format", "format: expected \"prehensile-grasp\", got string \"some-other-tool\""},
-    {"version-too-new.json", "version", "version: unsupported format version 8 (this build reads versions 1 to 7)"},
-    {"version-zero.json", "version", "version: unsupported format version 0 (this build reads versions 1 to 7)"},
+    {"version-too-new.json", "version", "version: unsupported format version 9 (this build reads versions 1 to 8)"},
+    {"version-zero.json", "version", "version: unsupported format version 0 (this build reads versions 1 to 8)"},
     {"version-not-integer.json", "version", "version: expected a whole number, got 1.5"},
     {"unknown-key-typo.json", "fingers[0].joints[0].stifness",
      "fingers[0].joints[0].stifness: unknown key (did you mean \"stiffness\"?)"},
@@ -580,8 +580,8 @@ const std::vector<BadFile> badFiles = {
      "fingers[0].joints[0].contacts: at most 8 contacts per link, got 9"},
     {"too-many-palm-contacts.json", "fingers[0].contacts", "fingers[0].contacts: at most 8 contacts on a base, got 9"},
     {"bad-outline-kind.json", "object.outline.kind",
-     "object.outline.kind: expected \"none\", \"circle\", \"ellipse\", \"stadium\" or \"rounded_polygon\", got "
-     "\"square\""},
+     "object.outline.kind: expected \"none\", \"circle\", \"ellipse\", \"stadium\", \"rounded_polygon\" or "
+     "\"path\", got \"square\""},
     {"outline-missing-kind.json", "object.outline", "object.outline: missing required key \"kind\""},
     {"outline-key-of-other-kind.json", "object.outline.semi_axis_x",
      "object.outline.semi_axis_x: unknown key (allowed keys for kind \"circle\": \"kind\", \"placement\", "
@@ -646,9 +646,9 @@ TEST(ProjectFileBadFiles, HugeVersionNumbersAreUnsupportedNotWrapped)
 {
     const std::string text = R"({"format": "prehensile-grasp", "version": 18446744073709551615})";
     EXPECT_EQ(parseProject(text).error.message,
-              "version: unsupported format version 18446744073709551615 (this build reads versions 1 to 7)");
+              "version: unsupported format version 18446744073709551615 (this build reads versions 1 to 8)");
     EXPECT_EQ(parseProject(R"({"format": "prehensile-grasp", "version": -4294967295})").error.message,
-              "version: unsupported format version -4294967295 (this build reads versions 1 to 7)");
+              "version: unsupported format version -4294967295 (this build reads versions 1 to 8)");
 }
 
 TEST(ProjectFileBadFiles, SyntaxErrorColumnsCountCharactersNotBytes)

@@ -22,17 +22,19 @@
 #include <QTableWidget>
 #include <QUndoStack>
 #include <QVBoxLayout>
+#include <iterator>
 
 namespace prehensile::widgets {
 
 namespace {
 
-constexpr OutlineKind kindAt[] = {OutlineKind::None, OutlineKind::Circle, OutlineKind::Ellipse, OutlineKind::Stadium,
-                                  OutlineKind::RoundedPolygon};
+constexpr OutlineKind kindAt[] = {OutlineKind::None,    OutlineKind::Circle,         OutlineKind::Ellipse,
+                                  OutlineKind::Stadium, OutlineKind::RoundedPolygon, OutlineKind::Path};
+constexpr int kindCount = static_cast<int>(std::size(kindAt));
 
 int indexOf(OutlineKind kind)
 {
-    for (int i = 0; i < 5; ++i) {
+    for (int i = 0; i < kindCount; ++i) {
         if (kindAt[i] == kind) {
             return i;
         }
@@ -66,7 +68,7 @@ ObjectPage::ObjectPage(GraspDocument* document, QWidget* parent) : PropertyPage(
     kind_ = new QComboBox(outlineBox_);
     wheelOnlyWhenFocused(kind_);
     kind_->setObjectName(QStringLiteral("outlineKind"));
-    kind_->addItems({tr("None"), tr("Circle"), tr("Ellipse"), tr("Stadium"), tr("Rounded polygon")});
+    kind_->addItems({tr("None"), tr("Circle"), tr("Ellipse"), tr("Stadium"), tr("Rounded polygon"), tr("Path")});
     kind_->setToolTip(tr("The object's outline, for drawing, the layout checks and kappa_o from the outline. "
                          "A new kind keeps the size of the old one."));
     outlineForm_->addRow(tr("Kind"), kind_);
@@ -271,7 +273,7 @@ void ObjectPage::editLoad(const std::function<void(ObjectLoad&)>& change, ValueF
 void ObjectPage::changeKind(int index)
 {
     const Grasp& g = document_->grasp();
-    const OutlineKind kind = kindAt[std::clamp(index, 0, 4)];
+    const OutlineKind kind = kindAt[std::clamp(index, 0, kindCount - 1)];
     if (kind == g.objectShape.kind) {
         return;
     }

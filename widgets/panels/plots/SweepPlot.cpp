@@ -193,6 +193,8 @@ void SweepPlot::fillPaths()
     case OutlineKind::Stadium:
         paths << QStringLiteral("object.outline.radius") << QStringLiteral("object.outline.length");
         break;
+    case OutlineKind::Path: // no single size: its segments
+        break;
     }
     std::stable_sort(paths.begin(), paths.end(), [](const QString& x, const QString& y) {
         return x.endsWith(QLatin1String("kappa_o")) && !y.endsWith(QLatin1String("kappa_o"));
