@@ -29,6 +29,24 @@ ObjectShape makeShape(OutlineKind kind)
         s.vertices = {{-0.02, -0.01}, {0.03, -0.012}, {0.025, 0.02}, {-0.015, 0.018}};
         s.radius = 0.003;
         break;
+    case OutlineKind::Path: {
+        PathSegment a;
+        a.from = {-0.02, -0.01};
+        a.to = {0.02, -0.01};
+        PathSegment b;
+        b.kind = PathSegmentKind::Arc;
+        b.from = a.to;
+        b.to = {0.02, 0.01};
+        b.sweep = std::numbers::pi;
+        PathSegment c;
+        c.kind = PathSegmentKind::Bezier;
+        c.from = b.to;
+        c.control1 = {0.0, 0.02};
+        c.control2 = {-0.01, 0.02};
+        c.to = a.from;
+        s.path = {a, b, c};
+        break;
+    }
     case OutlineKind::None:
         break;
     }

@@ -1,6 +1,7 @@
 #include "RandomPaths.h"
 #include "TestGrasps.h"
 #include "geometry/ObjectOutline.h"
+#include "geometry/OutlineHandles.h"
 #include "io/ProjectFile.h"
 #include "model/PathCurve.h"
 #include "model/Validation.h"
@@ -173,4 +174,32 @@ TEST(PathValidation, Version7ReadsAsBefore)
     const LoadResult r = parseProject(text);
     ASSERT_TRUE(r.ok()) << r.error.message;
     EXPECT_TRUE(*r.grasp == g);
+}
+
+// A path's handles are its joints (the start of each segment); dragging one moves both segments'
+// ends there and a Bezier's neighbouring control point with it, and a drag that would make the
+// path cross itself is refused.
+TEST(PathValidation, JointHandlesMoveBothSegments)
+{
+    std::vector<PathSegment> p = square();
+    p[1] = bezier({0.02, 0}, {0.025, 0.005}, {0.025, 0.015}, {0.02, 0.02});
+    const ObjectShape shape = pathShape(p);
+    const std::vector<OutlineHandle> handles = outlineHandles(shape, Pose2{});
+    ASSERT_EQ(handles.size(), 4u);
+    EXPECT_EQ(handles[1].point, Eigen::Vector2d(0.02, 0.0));
+    const std::optional<ObjectShape> moved = moveOutlineHandle(shape, Pose2{}, 1, {0.022, -0.001});
+    ASSERT_TRUE(moved.has_value());
+    EXPECT_EQ(moved->path[0].to, Eigen::Vector2d(0.022, -0.001));
+    EXPECT_EQ(moved->path[1].from, Eigen::Vector2d(0.022, -0.001));
+    EXPECT_NEAR((moved->path[1].control1 - Eigen::Vector2d(0.027, 0.004)).norm(), 0.0, 1e-15);
+    EXPECT_EQ(moved->path[1].control2, p[1].control2);
+    EXPECT_FALSE(moveOutlineHandle(shape, Pose2{}, 1, {-0.01, 0.01}).has_value()); // segment 1 would cross segment 3
+    // Changing a circle to a path keeps its extent: a rounded rectangle of lines and arcs.
+    ObjectShape circle;
+    circle.kind = OutlineKind::Circle;
+    circle.radius = 0.02;
+    const ObjectShape asPath = outlineOfKind(circle, OutlineKind::Path, {});
+    EXPECT_TRUE(validateObjectShape(asPath).empty());
+    EXPECT_EQ(asPath.path.size(), 8u);
+    EXPECT_NEAR(ObjectOutline(asPath, Pose2{}).closestPoint({0.05, 0.0}).signedDistance, 0.03, 1e-15);
 }
