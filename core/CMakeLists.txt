@@ -76,6 +76,7 @@ add_library(prehensile-core STATIC
   design/PlanCandidate.cpp
   io/DesignJson.cpp
   io/PlanJson.cpp
+  import/DxfOutline.cpp
 )
 add_library(Prehensile::core ALIAS prehensile-core)
 target_include_directories(prehensile-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -102,3 +103,7 @@ endif()
 # NLopt: the optimiser's algorithms (design/Optimise): MMA, SLSQP, COBYLA.
 find_package(NLopt REQUIRED)
 target_link_libraries(prehensile-core PRIVATE NLopt::nlopt)
+# dxflib (libdxflib-dev): DXF drawings for import-outline (core/import). Its headers are included
+# as <dxflib/...> from /usr/include, so no include directory is added.
+find_library(DXFLIB_LIBRARY dxflib REQUIRED)
+target_link_libraries(prehensile-core PUBLIC ${DXFLIB_LIBRARY})

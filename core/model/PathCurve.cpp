@@ -1,14 +1,13 @@
 #include "model/PathCurve.h"
 
 #include "model/Polygon.h"
+#include "model/Validation.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace prehensile {
-
-std::string formatNumber(double value);
 
 namespace {
 

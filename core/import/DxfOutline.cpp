@@ -1,0 +1,317 @@
+#include "import/DxfOutline.h"
+
+#include "model/PathCurve.h"
+#include "model/Validation.h"
+
+#include <dxflib/dl_creationadapter.h>
+#include <dxflib/dl_dxf.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+namespace prehensile {
+
+namespace {
+
+constexpr double degree = std::numbers::pi / 180.0;
+
+/// A closed shape of the drawing, in drawing units.
+struct Found {
+    std::string what;
+    ObjectShape shape;
+};
+
+/// Lines and arcs waiting to be joined end to end.
+struct Loose {
+    PathSegment segment;
+    bool used = false;
+};
+
+class Collector : public DL_CreationAdapter {
+public:
+    std::vector<Found> shapes;
+    std::vector<Loose> loose;
+    int units = 0;
+    std::string error;
+
+    /// Every group passes here first: a real-valued group (codes 10-59, 110-149, 210-239) must
+    /// hold a finite number (dxflib would read "nan" or "1e999" as they come, or as 0).
+    void processCodeValuePair(unsigned int code, const std::string& value) override
+    {
+        ++pairs_;
+        const bool real = (code >= 10 && code <= 59) || (code >= 110 && code <= 149) || (code >= 210 && code <= 239);
+        if (!real || !error.empty()) {
+            return;
+        }
+        const std::string text = trimmed(value);
+        double number = 0.0;
+        const auto [ptr, err] = std::from_chars(text.data(), text.data() + text.size(), number);
+        if (err != std::errc{} || ptr != text.data() + text.size() || !std::isfinite(number)) {
+            error = "line " + std::to_string(2 * pairs_) + ": group code " + std::to_string(code) + " holds \"" +
+                    text.substr(0, 40) + "\", expected a finite number";
+        }
+    }
+    void setVariableInt(const std::string& key, int value, int) override
+    {
+        if (key == "$INSUNITS") {
+            units = value;
+        }
+    }
+    void addLine(const DL_LineData& d) override
+    {
+        finishPolyline();
+        PathSegment s;
+        s.from = {d.x1, d.y1};
+        s.to = {d.x2, d.y2};
+        loose.push_back({s});
+    }
+    void addArc(const DL_ArcData& d) override
+    {
+        finishPolyline();
+        // DXF arcs run counter-clockwise from angle1 to angle2 (degrees).
+        double sweep = std::fmod(d.angle2 - d.angle1, 360.0);
+        if (sweep <= 0.0) {
+            sweep += 360.0;
+        }
+        const Eigen::Vector2d c(d.cx, d.cy);
+        PathSegment s;
+        s.kind = PathSegmentKind::Arc;
+        s.from = c + d.radius * Eigen::Vector2d(std::cos(d.angle1 * degree), std::sin(d.angle1 * degree));
+        s.to = c + d.radius * Eigen::Vector2d(std::cos(d.angle2 * degree), std::sin(d.angle2 * degree));
+        s.sweep = sweep * degree;
+        loose.push_back({s});
+    }
+    void addCircle(const DL_CircleData& d) override
+    {
+        finishPolyline();
+        Found f;
+        f.shape.kind = OutlineKind::Circle;
+        f.shape.radius = d.radius;
+        f.shape.placement = {d.cx, d.cy, 0.0};
+        f.what = "CIRCLE";
+        shapes.push_back(f);
+    }
+    void addPolyline(const DL_PolylineData& d) override
+    {
+        finishPolyline();
+        inPolyline_ = true;
+        closed_ = (d.flags & 1) != 0;
+        vertices_.clear();
+    }
+    void addVertex(const DL_VertexData& d) override
+    {
+        if (inPolyline_) {
+            vertices_.push_back({Eigen::Vector2d(d.x, d.y), d.bulge});
+        }
+    }
+    void endSequence() override { finishPolyline(); }
+
+    void finish()
+    {
+        finishPolyline();
+        joinLoose();
+    }
+
+private:
+    static std::string trimmed(const std::string& v)
+    {
+        const std::size_t a = v.find_first_not_of(" \t\r\n");
+        const std::size_t b = v.find_last_not_of(" \t\r\n");
+        return a == std::string::npos ? std::string() : v.substr(a, b - a + 1);
+    }
+    std::size_t pairs_ = 0;
+    struct Vertex {
+        Eigen::Vector2d point;
+        double bulge = 0.0;
+    };
+    bool inPolyline_ = false;
+    bool closed_ = false;
+    std::vector<Vertex> vertices_;
+
+    void finishPolyline()
+    {
+        if (!inPolyline_) {
+            return;
+        }
+        inPolyline_ = false;
+        const std::size_t n = vertices_.size();
+        if (!closed_ || n < 2) {
+            return; // an open polyline is no outline
+        }
+        Found f;
+        f.shape.kind = OutlineKind::Path;
+        for (std::size_t k = 0; k < n; ++k) {
+            PathSegment s;
+            s.from = vertices_[k].point;
+            s.to = vertices_[(k + 1) % n].point;
+            if (vertices_[k].bulge != 0.0) {
+                s.kind = PathSegmentKind::Arc;
+                s.sweep = 4.0 * std::atan(vertices_[k].bulge);
+            }
+            f.shape.path.push_back(s);
+        }
+        f.what = "POLYLINE (" + std::to_string(n) + " segments)";
+        shapes.push_back(f);
+    }
+
+    /// Chains of LINEs and ARCs that close: each link found by its end (either way round).
+    void joinLoose()
+    {
+        double size = 0.0;
+        for (const Loose& l : loose) {
+            size = std::max({size, l.segment.from.cwiseAbs().maxCoeff(), l.segment.to.cwiseAbs().maxCoeff()});
+        }
+        const double tolerance = 1e-9 * std::max(size, 1.0);
+        for (std::size_t start = 0; start < loose.size(); ++start) {
+            if (loose[start].used) {
+                continue;
+            }
+            std::vector<PathSegment> chain{loose[start].segment};
+            loose[start].used = true;
+            std::vector<std::size_t> taken{start};
+            bool grew = true;
+            while (grew && (chain.back().to - chain.front().from).norm() > tolerance) {
+                grew = false;
+                for (std::size_t k = 0; k < loose.size(); ++k) {
+                    if (loose[k].used) {
+                        continue;
+                    }
+                    PathSegment s = loose[k].segment;
+                    if ((s.to - chain.back().to).norm() <= tolerance) {
+                        s = reversedPath({s}).front();
+                    }
+                    if ((s.from - chain.back().to).norm() <= tolerance) {
+                        s.from = chain.back().to;
+                        chain.push_back(s);
+                        loose[k].used = true;
+                        taken.push_back(k);
+                        grew = true;
+                        break;
+                    }
+                }
+            }
+            if ((chain.back().to - chain.front().from).norm() <= tolerance) {
+                chain.back().to = chain.front().from;
+                Found f;
+                f.shape.kind = OutlineKind::Path;
+                f.shape.path = chain;
+                f.what = "LINE and ARC loop (" + std::to_string(chain.size()) + " segments)";
+                shapes.push_back(f);
+            } else {
+                for (std::size_t k : taken) {
+                    loose[k].used = false; // an open chain: its pieces may close with others
+                }
+                loose[start].used = true;
+            }
+        }
+    }
+};
+
+/// Metres per drawing unit for $INSUNITS, or 0 when the code is not a length this reads.
+double metresPerUnit(int code)
+{
+    switch (code) {
+    case 0: // unitless: millimetres, as a drawing of a part is
+    case 4:
+        return 1e-3;
+    case 1:
+        return 0.0254;
+    case 2:
+        return 0.3048;
+    case 5:
+        return 1e-2;
+    case 6:
+        return 1.0;
+    default:
+        return 0.0;
+    }
+}
+
+ObjectShape scaled(ObjectShape s, double k)
+{
+    s.radius *= k;
+    s.placement.x *= k;
+    s.placement.y *= k;
+    for (PathSegment& p : s.path) {
+        p.from *= k;
+        p.to *= k;
+        p.control1 *= k;
+        p.control2 *= k;
+    }
+    return s;
+}
+
+} // namespace
+
+OutlineImport importDxfOutline(const std::string& file, const OutlineImportOptions& options)
+{
+    OutlineImport out;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) {
+        out.error = "cannot open \"" + file + "\": no such file";
+        return out;
+    }
+    if (!(options.scale > 0.0) || !std::isfinite(options.scale)) {
+        out.error = "--scale: expected a positive number, got " + formatRounded(options.scale);
+        return out;
+    }
+    Collector collector;
+    DL_Dxf dxf;
+    if (!dxf.in(file, &collector)) {
+        out.error = "\"" + file + "\": not a DXF file dxflib can read";
+        return out;
+    }
+    if (!collector.error.empty()) {
+        out.error = "\"" + file + "\" " + collector.error;
+        return out;
+    }
+    collector.finish();
+    const double perUnit = metresPerUnit(collector.units);
+    if (perUnit == 0.0) {
+        out.error = "$INSUNITS: the drawing's units (code " + std::to_string(collector.units) +
+                    ") are not inches, feet, mm, cm or m";
+        return out;
+    }
+    for (std::size_t k = 0; k < collector.shapes.size(); ++k) {
+        out.elements.push_back(std::to_string(k) + ": " + collector.shapes[k].what);
+    }
+    if (collector.shapes.empty()) {
+        out.error = "\"" + file +
+                    "\": no closed shape (a closed polyline, a circle, or lines and arcs that join "
+                    "into a loop)";
+        return out;
+    }
+    std::size_t pick = 0;
+    if (!options.element.empty()) {
+        std::size_t index = 0;
+        const char* end = options.element.data() + options.element.size();
+        const auto [ptr, err] = std::from_chars(options.element.data(), end, index);
+        if (err != std::errc{} || ptr != end || index >= collector.shapes.size()) {
+            out.error = "--element: no closed shape \"" + options.element + "\"; the drawing has " +
+                        std::to_string(collector.shapes.size()) + ": " + out.elements.front() +
+                        (collector.shapes.size() > 1 ? ", ..." : "");
+            return out;
+        }
+        pick = index;
+    } else if (collector.shapes.size() > 1) {
+        out.error = "the drawing has " + std::to_string(collector.shapes.size()) +
+                    " closed shapes; pick one with --element INDEX:";
+        for (const std::string& e : out.elements) {
+            out.error += "\n  " + e;
+        }
+        return out;
+    }
+    const ObjectShape shape = scaled(collector.shapes[pick].shape, perUnit * options.scale);
+    const std::vector<GraspProblem> problems = validateObjectShape(shape);
+    if (!problems.empty()) {
+        out.error = "shape " + out.elements[pick] + ": " + problems.front().message;
+        return out;
+    }
+    out.shape = shape;
+    return out;
+}
+
+} // namespace prehensile

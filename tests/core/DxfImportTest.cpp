@@ -1,0 +1,94 @@
+#include "geometry/ObjectOutline.h"
+#include "import/DxfOutline.h"
+
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <numbers>
+
+using namespace prehensile;
+
+namespace {
+
+std::string dataFile(const std::string& name)
+{
+    return std::string(PREHENSILE_SOURCE_DIR) + "/tests/data/import/" + name;
+}
+
+/// The rounded rectangle of the drawings: 40 x 20 mm, corners of 5 mm, centred on the origin.
+void expectRoundedRectangle(const ObjectShape& s)
+{
+    ASSERT_EQ(s.kind, OutlineKind::Path);
+    ASSERT_EQ(s.path.size(), 8u);
+    int arcs = 0;
+    for (const PathSegment& p : s.path) {
+        if (p.kind == PathSegmentKind::Arc) {
+            ++arcs;
+            EXPECT_NEAR(std::abs(p.sweep), 0.5 * std::numbers::pi, 1e-15);
+        }
+    }
+    EXPECT_EQ(arcs, 4);
+    const ObjectOutline outline(s, Pose2{});
+    // Exact curvatures: 1/(5 mm) on the corners (to rounding of the bulge, 1e-12 relative), 0 on
+    // the flats; the signed distance of a point 10 mm off a flat and 10 mm off a corner.
+    EXPECT_EQ(outline.closestPoint({0.0, -0.02}).curvature, 0.0);
+    EXPECT_NEAR(outline.closestPoint({0.0, -0.02}).signedDistance, 0.01, 1e-15);
+    const Eigen::Vector2d corner(0.015 + 0.015 / std::sqrt(2.0), 0.005 + 0.015 / std::sqrt(2.0));
+    EXPECT_NEAR(outline.closestPoint(corner).curvature, 200.0, 200.0 * 1e-12);
+    EXPECT_NEAR(outline.closestPoint(corner).signedDistance, 0.01, 1e-15);
+}
+
+} // namespace
+
+TEST(DxfImport, LwpolylineWithBulgesGivesLinesAndArcsWithExactCurvatures)
+{
+    const OutlineImport r = importDxfOutline(dataFile("rounded-rectangle.dxf"));
+    ASSERT_TRUE(r.shape.has_value()) << r.error;
+    expectRoundedRectangle(*r.shape);
+}
+
+TEST(DxfImport, LinesAndArcsThatJoinAreOnePath)
+{
+    const OutlineImport r = importDxfOutline(dataFile("lines-and-arcs.dxf"));
+    ASSERT_TRUE(r.shape.has_value()) << r.error;
+    expectRoundedRectangle(*r.shape);
+}
+
+TEST(DxfImport, SeveralShapesAreListedAndPickedByIndex)
+{
+    const OutlineImport all = importDxfOutline(dataFile("rectangle-and-circle.dxf"));
+    EXPECT_FALSE(all.shape.has_value());
+    EXPECT_EQ(all.error, "the drawing has 2 closed shapes; pick one with --element INDEX:\n  0: POLYLINE (8 "
+                         "segments)\n  1: CIRCLE");
+    OutlineImportOptions options;
+    options.element = "1";
+    options.scale = 2.0;
+    const OutlineImport circle = importDxfOutline(dataFile("rectangle-and-circle.dxf"), options);
+    ASSERT_TRUE(circle.shape.has_value()) << circle.error;
+    EXPECT_EQ(circle.shape->kind, OutlineKind::Circle);
+    EXPECT_NEAR(circle.shape->radius, 0.04, 1e-17);
+    EXPECT_NEAR(circle.shape->placement.x, 0.1, 1e-17);
+    options.element = "2";
+    EXPECT_NE(
+        importDxfOutline(dataFile("rectangle-and-circle.dxf"), options).error.find("--element: no closed shape \"2\""),
+        std::string::npos);
+}
+
+// Hostile drawings: each gives a message and no shape.
+TEST(DxfImport, HostileDrawingsGiveAMessage)
+{
+    const std::pair<const char*, const char*> cases[] = {
+        {"unknown-units.dxf", "$INSUNITS: the drawing's units (code 14) are not inches, feet, mm, cm or m"},
+        {"truncated.dxf", ""},
+        {"nan-coordinate.dxf", "line 28: group code 10 holds \"nan\", expected a finite number"},
+        {"self-intersecting.dxf", "the path crosses itself"},
+        {"no-closed-shape.dxf", "no closed shape"},
+        {"not-dxf.dxf", ""},
+        {"missing.dxf", "no such file"},
+    };
+    for (const auto& [file, words] : cases) {
+        const OutlineImport r = importDxfOutline(dataFile(file));
+        EXPECT_FALSE(r.shape.has_value()) << file;
+        EXPECT_FALSE(r.error.empty()) << file;
+        EXPECT_NE(r.error.find(words), std::string::npos) << file << ": " << r.error;
+    }
+}
