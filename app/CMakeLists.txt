@@ -6,6 +6,7 @@ add_executable(prehensile-cli
   cli/AnalyzeCommand.cpp
   cli/CheckCommand.cpp
   cli/BalanceCommand.cpp
+  cli/ImportOutlineCommand.cpp
   cli/CloseCommand.cpp
   cli/NewCommand.cpp
   cli/SweepCommand.cpp

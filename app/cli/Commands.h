@@ -58,6 +58,7 @@ void addMapCommand(CLI::App& app, RunState& state);
 void addOptimiseCommand(CLI::App& app, RunState& state);
 void addBatchCommand(CLI::App& app, RunState& state);
 void addNewCommand(CLI::App& app, RunState& state);
+void addImportOutlineCommand(CLI::App& app, RunState& state);
 void addPlanCommand(CLI::App& app, RunState& state);
 
 } // namespace prehensile::cli

@@ -113,6 +113,7 @@ int main(int argc, char** argv)
     addOptimiseCommand(app, state);
     addBatchCommand(app, state);
     addNewCommand(app, state);
+    addImportOutlineCommand(app, state);
     addPlanCommand(app, state);
     try {
         app.parse(argc, argv);

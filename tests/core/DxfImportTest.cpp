@@ -1,9 +1,15 @@
+#include "collision/LayoutFinding.h"
+#include "geometry/ContactGeometry.h"
 #include "geometry/ObjectOutline.h"
 #include "import/DxfOutline.h"
+#include "io/ProjectFile.h"
+#include "mechanics/Analysis.h"
 
 #include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <numbers>
+#include <sstream>
 
 using namespace prehensile;
 
@@ -12,6 +18,14 @@ namespace {
 std::string dataFile(const std::string& name)
 {
     return std::string(PREHENSILE_SOURCE_DIR) + "/tests/data/import/" + name;
+}
+
+std::string readWholeFile(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
 }
 
 /// The rounded rectangle of the drawings: 40 x 20 mm, corners of 5 mm, centred on the origin.
@@ -91,4 +105,37 @@ TEST(DxfImport, HostileDrawingsGiveAMessage)
         EXPECT_FALSE(r.error.empty()) << file;
         EXPECT_NE(r.error.find(words), std::string::npos) << file << ": " << r.error;
     }
+}
+
+// The paper example's own stadium (radius 10 mm, end centres 20 mm apart) drawn as a DXF
+// LWPOLYLINE of two lines and two half-circles (bulge 1): imported into the paper example, with
+// every contact following the outline, the analysis equals the stadium's to 1e-9 relative (the
+// arcs' centres and radii are recomputed from the bulges: rounding, 1e-16).
+TEST(DxfImport, ThePaperExamplesStadiumAnalysesAsToday)
+{
+    const LoadResult loaded =
+        parseProject(readWholeFile(std::string(PREHENSILE_SOURCE_DIR) + "/projects/paper-example.grasp.json"));
+    ASSERT_TRUE(loaded.ok()) << loaded.error.message;
+    Grasp today = *loaded.grasp;
+    for (Finger& f : today.fingers) {
+        for (Joint& j : f.joints) {
+            for (Contact& c : j.link.contacts) {
+                c.kappaObjectFromOutline = true;
+            }
+        }
+    }
+    Grasp imported = today;
+    const OutlineImport r = importDxfOutline(dataFile("paper-example-stadium.dxf"));
+    ASSERT_TRUE(r.shape.has_value()) << r.error;
+    imported.objectShape = *r.shape;
+    deriveContactGeometry(today);
+    deriveContactGeometry(imported);
+    const Analysis a = analyze(today);
+    const Analysis b = analyze(imported);
+    const double scale = a.stiffness.cwiseAbs().maxCoeff();
+    EXPECT_LE((a.stiffness - b.stiffness).cwiseAbs().maxCoeff(), 1e-9 * scale);
+    EXPECT_LE((a.eigenvalues - b.eigenvalues).cwiseAbs().maxCoeff(), 1e-9 * scale);
+    EXPECT_LE((a.wrench - b.wrench).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, a.wrench.cwiseAbs().maxCoeff()));
+    EXPECT_EQ(a.verdict, b.verdict);
+    EXPECT_EQ(checkLayout(today).size(), checkLayout(imported).size());
 }
