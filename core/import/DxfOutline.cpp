@@ -94,6 +94,23 @@ public:
         f.what = "CIRCLE";
         shapes.push_back(f);
     }
+    /// A whole ELLIPSE (its parameters run a full turn) is the exact ellipse, placed at its
+    /// centre and turned along its major axis; a part of one is no closed shape.
+    void addEllipse(const DL_EllipseData& d) override
+    {
+        finishPolyline();
+        const double major = std::hypot(d.mx, d.my);
+        if (std::abs(std::abs(d.angle2 - d.angle1) - 2.0 * std::numbers::pi) > 1e-9 || !(major > 0.0)) {
+            return;
+        }
+        Found f;
+        f.shape.kind = OutlineKind::Ellipse;
+        f.shape.semiAxisX = major;
+        f.shape.semiAxisY = d.ratio * major;
+        f.shape.placement = {d.cx, d.cy, std::atan2(d.my, d.mx)};
+        f.what = "ELLIPSE";
+        shapes.push_back(f);
+    }
     void addPolyline(const DL_PolylineData& d) override
     {
         finishPolyline();
@@ -233,6 +250,8 @@ double metresPerUnit(int code)
 ObjectShape scaled(ObjectShape s, double k)
 {
     s.radius *= k;
+    s.semiAxisX *= k;
+    s.semiAxisY *= k;
     s.placement.x *= k;
     s.placement.y *= k;
     for (PathSegment& p : s.path) {

@@ -139,3 +139,17 @@ TEST(DxfImport, ThePaperExamplesStadiumAnalysesAsToday)
     EXPECT_EQ(a.verdict, b.verdict);
     EXPECT_EQ(checkLayout(today).size(), checkLayout(imported).size());
 }
+
+// A whole ELLIPSE (in cm here: $INSUNITS 5) is the exact ellipse: semi-axes 30 cm along its major
+// axis (turned a quarter turn) and 15 cm, placed at its centre.
+TEST(DxfImport, WholeEllipseIsTheExactKind)
+{
+    const OutlineImport r = importDxfOutline(dataFile("ellipse.dxf"));
+    ASSERT_TRUE(r.shape.has_value()) << r.error;
+    EXPECT_EQ(r.shape->kind, OutlineKind::Ellipse);
+    EXPECT_NEAR(r.shape->semiAxisX, 0.30, 1e-15);
+    EXPECT_NEAR(r.shape->semiAxisY, 0.15, 1e-15);
+    EXPECT_NEAR(r.shape->placement.x, 0.05, 1e-15);
+    EXPECT_NEAR(r.shape->placement.y, -0.03, 1e-15);
+    EXPECT_NEAR(r.shape->placement.theta, 0.5 * std::numbers::pi, 1e-15);
+}
