@@ -1,6 +1,9 @@
 #include "RandomPaths.h"
 #include "TestGrasps.h"
+#include "collision/CloseHand.h"
+#include "collision/LayoutFinding.h"
 #include "geometry/ContactGeometry.h"
+#include "geometry/Kinematics.h"
 #include "geometry/ObjectOutline.h"
 #include "geometry/PlacedContacts.h"
 #include "model/PathCurve.h"
@@ -358,4 +361,44 @@ TEST(PathOutline, KappaAtContactsMatchesTurningOfTheNormal)
                 << "trial " << trial;
         }
     }
+}
+
+// Everything that takes an outline takes a path: the paper example opened 20 degrees at every
+// joint closes onto its stadium drawn as a path exactly as onto the stadium (joint angles to
+// 1e-9 rad, the same contacts), keeps closed after the object moves 0.2 mm alike, and the layout
+// checks find the same.
+TEST(PathOutline, CloseHandAndKeepClosedOnTheStadiumPathMatchTheStadium)
+{
+    Grasp stadium = test::paperExample();
+    for (Finger& f : stadium.fingers) {
+        for (std::size_t j = 0; j < f.joints.size(); ++j) {
+            f.joints[j].initialValue -= closingDirection(f, j) * 20.0 * std::numbers::pi / 180.0;
+        }
+    }
+    Grasp path = stadium;
+    path.objectShape = pathShape(stadiumPath(0.01, 0.01));
+    const CloseHandResult a = closeHand(stadium);
+    const CloseHandResult b = closeHand(path);
+    ASSERT_TRUE(a.ok());
+    ASSERT_TRUE(b.ok());
+    const auto expectSameJoints = [](const Grasp& x, const Grasp& y) {
+        for (std::size_t f = 0; f < x.fingers.size(); ++f) {
+            ASSERT_EQ(x.fingers[f].joints.size(), y.fingers[f].joints.size());
+            for (std::size_t j = 0; j < x.fingers[f].joints.size(); ++j) {
+                EXPECT_NEAR(x.fingers[f].joints[j].initialValue, y.fingers[f].joints[j].initialValue, 1e-9);
+                EXPECT_EQ(x.fingers[f].joints[j].link.contacts.size(), y.fingers[f].joints[j].link.contacts.size());
+            }
+        }
+    };
+    expectSameJoints(*a.grasp, *b.grasp);
+    EXPECT_EQ(checkLayout(*a.grasp).size(), checkLayout(*b.grasp).size());
+    Grasp movedA = *a.grasp;
+    Grasp movedB = *b.grasp;
+    movedA.objectPose.x += 0.0002;
+    movedB.objectPose.x += 0.0002;
+    const CloseHandResult ka = keepFingersClosed(movedA);
+    const CloseHandResult kb = keepFingersClosed(movedB);
+    ASSERT_EQ(ka.ok(), kb.ok());
+    ASSERT_TRUE(ka.grasp.has_value() && kb.grasp.has_value());
+    expectSameJoints(*ka.grasp, *kb.grasp);
 }
