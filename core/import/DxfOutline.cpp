@@ -66,7 +66,7 @@ public:
         PathSegment s;
         s.from = {d.x1, d.y1};
         s.to = {d.x2, d.y2};
-        loose.push_back({s});
+        addLoose(s);
     }
     void addArc(const DL_ArcData& d) override
     {
@@ -82,7 +82,7 @@ public:
         s.from = c + d.radius * Eigen::Vector2d(std::cos(d.angle1 * degree), std::sin(d.angle1 * degree));
         s.to = c + d.radius * Eigen::Vector2d(std::cos(d.angle2 * degree), std::sin(d.angle2 * degree));
         s.sweep = sweep * degree;
-        loose.push_back({s});
+        addLoose(s);
     }
     void addCircle(const DL_CircleData& d) override
     {
@@ -120,6 +120,10 @@ public:
     }
     void addVertex(const DL_VertexData& d) override
     {
+        if (inPolyline_ && vertices_.size() >= GraspLimits::maxPathSegments) {
+            tooMany("a polyline");
+            return;
+        }
         if (inPolyline_) {
             vertices_.push_back({Eigen::Vector2d(d.x, d.y), d.bulge});
         }
@@ -133,6 +137,23 @@ public:
     }
 
 private:
+    /// Past the most segments a path may have the drawing is refused as it is read (a hostile
+    /// file of millions of entities would otherwise be held whole).
+    void tooMany(const char* what)
+    {
+        if (error.empty()) {
+            error = std::string("has ") + what + " of more than " + std::to_string(GraspLimits::maxPathSegments) +
+                    " segments, more than an outline may have";
+        }
+    }
+    void addLoose(const PathSegment& s)
+    {
+        if (loose.size() >= GraspLimits::maxPathSegments) {
+            tooMany("lines and arcs");
+            return;
+        }
+        loose.push_back({s});
+    }
     static std::string trimmed(const std::string& v)
     {
         const std::size_t a = v.find_first_not_of(" \t\r\n");

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <numbers>
 #include <sstream>
+#include <unistd.h>
 
 using namespace prehensile;
 
@@ -152,4 +153,55 @@ TEST(DxfImport, WholeEllipseIsTheExactKind)
     EXPECT_NEAR(r.shape->placement.x, 0.05, 1e-15);
     EXPECT_NEAR(r.shape->placement.y, -0.03, 1e-15);
     EXPECT_NEAR(r.shape->placement.theta, 0.5 * std::numbers::pi, 1e-15);
+}
+
+// Generated hostile drawings: each of the rounded rectangle's 16 coordinates made "nan", "inf",
+// "1e999" or "12abc" in turn (64 drawings), each refused naming its line; and some 100 MB of
+// LINE entities (written to a temporary file at test time), refused once past 4096 segments
+// without holding the drawing.
+TEST(DxfImport, GeneratedHostileDrawingsGiveAMessage)
+{
+    const std::string text = readWholeFile(dataFile("rounded-rectangle.dxf"));
+    std::vector<std::string> lines;
+    std::stringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+        lines.push_back(line);
+    }
+    const std::filesystem::path scratch =
+        std::filesystem::temp_directory_path() / ("prehensile-dxf-" + std::to_string(::getpid()) + ".dxf");
+    int refused = 0;
+    for (std::size_t k = 0; k + 1 < lines.size(); ++k) {
+        if (lines[k] != "10" && lines[k] != "20") {
+            continue;
+        }
+        for (const char* bad : {"nan", "inf", "1e999", "12abc"}) {
+            std::ofstream out(scratch);
+            for (std::size_t i = 0; i < lines.size(); ++i) {
+                out << (i == k + 1 ? std::string(bad) : lines[i]) << "\n";
+            }
+            out.close();
+            const OutlineImport r = importDxfOutline(scratch.string());
+            EXPECT_FALSE(r.shape.has_value()) << bad << " at line " << k + 2;
+            EXPECT_NE(r.error.find("line " + std::to_string(k + 2) + ": group code " + lines[k] + " holds \"" + bad +
+                                   "\", expected a finite number"),
+                      std::string::npos)
+                << r.error;
+            ++refused;
+        }
+    }
+    EXPECT_EQ(refused, 64);
+    {
+        std::ofstream out(scratch);
+        out << "0\nSECTION\n2\nENTITIES\n";
+        const std::string line = "0\nLINE\n8\n0\n10\n1.0\n20\n2.0\n11\n3.0\n21\n4.0\n";
+        for (std::size_t bytes = 0; bytes < 100u * 1024u * 1024u; bytes += line.size()) {
+            out << line;
+        }
+        out << "0\nENDSEC\n0\nEOF\n";
+    }
+    EXPECT_GT(std::filesystem::file_size(scratch), 100u * 1024u * 1024u);
+    const OutlineImport huge = importDxfOutline(scratch.string());
+    EXPECT_FALSE(huge.shape.has_value());
+    EXPECT_NE(huge.error.find("has lines and arcs of more than 4096 segments"), std::string::npos) << huge.error;
+    std::filesystem::remove(scratch);
 }
