@@ -10,7 +10,9 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <numbers>
+#include <sstream>
 
 namespace prehensile {
 
@@ -286,26 +288,24 @@ ObjectShape scaled(ObjectShape s, double k)
 
 } // namespace
 
-OutlineImport importDxfOutline(const std::string& file, const OutlineImportOptions& options)
+namespace {
+
+/// The import once dxflib's reader is chosen: `read(dxf, collector)` parses the drawing.
+template <typename Read> OutlineImport importWith(const Read& read, const OutlineImportOptions& options)
 {
     OutlineImport out;
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec)) {
-        out.error = "cannot open \"" + file + "\": no such file";
-        return out;
-    }
     if (!(options.scale > 0.0) || !std::isfinite(options.scale)) {
         out.error = "--scale: expected a positive number, got " + formatRounded(options.scale);
         return out;
     }
     Collector collector;
     DL_Dxf dxf;
-    if (!dxf.in(file, &collector)) {
-        out.error = "\"" + file + "\": not a DXF file dxflib can read";
+    if (!read(dxf, collector)) {
+        out.error = "not a DXF drawing dxflib can read";
         return out;
     }
     if (!collector.error.empty()) {
-        out.error = "\"" + file + "\" " + collector.error;
+        out.error = collector.error;
         return out;
     }
     collector.finish();
@@ -319,8 +319,7 @@ OutlineImport importDxfOutline(const std::string& file, const OutlineImportOptio
         out.elements.push_back(std::to_string(k) + ": " + collector.shapes[k].what);
     }
     if (collector.shapes.empty()) {
-        out.error = "\"" + file +
-                    "\": no closed shape (a closed polyline, a circle, or lines and arcs that join "
+        out.error = "no closed shape (a closed polyline, a circle, a whole ellipse, or lines and arcs that join "
                     "into a loop)";
         return out;
     }
@@ -351,6 +350,49 @@ OutlineImport importDxfOutline(const std::string& file, const OutlineImportOptio
         return out;
     }
     out.shape = shape;
+    return out;
+}
+
+} // namespace
+
+OutlineImport importDxfOutline(std::istream& drawing, const OutlineImportOptions& options)
+{
+    // dxflib's stream reader does not pass the groups through processCodeValuePair: the same
+    // check of the real-valued groups runs over the text first.
+    const std::string text{std::istreambuf_iterator<char>(drawing), std::istreambuf_iterator<char>()};
+    Collector check;
+    std::istringstream lines(text);
+    for (std::string code, value; std::getline(lines, code) && std::getline(lines, value);) {
+        unsigned int number = 0;
+        const std::string trimmed = code.substr(0, code.find_last_not_of(" \t\r") + 1);
+        const std::size_t first = trimmed.find_first_not_of(' ');
+        const char* begin = trimmed.data() + (first == std::string::npos ? trimmed.size() : first);
+        const auto [ptr, err] = std::from_chars(begin, trimmed.data() + trimmed.size(), number);
+        if (err == std::errc{} && ptr == trimmed.data() + trimmed.size()) {
+            check.processCodeValuePair(number, value);
+        }
+    }
+    if (!check.error.empty()) {
+        OutlineImport out;
+        out.error = check.error;
+        return out;
+    }
+    std::istringstream stream(text);
+    return importWith([&stream](DL_Dxf& dxf, Collector& c) { return dxf.in(stream, &c); }, options);
+}
+
+OutlineImport importDxfOutline(const std::string& file, const OutlineImportOptions& options)
+{
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) {
+        OutlineImport out;
+        out.error = "cannot open \"" + file + "\": no such file";
+        return out;
+    }
+    OutlineImport out = importWith([&file](DL_Dxf& dxf, Collector& c) { return dxf.in(file, &c); }, options);
+    if (!out.shape && out.error.rfind("line ", 0) == 0) {
+        out.error = "\"" + file + "\" " + out.error;
+    }
     return out;
 }
 

@@ -205,3 +205,16 @@ TEST(DxfImport, GeneratedHostileDrawingsGiveAMessage)
     EXPECT_NE(huge.error.find("has lines and arcs of more than 4096 segments"), std::string::npos) << huge.error;
     std::filesystem::remove(scratch);
 }
+
+// The stream entrance (the DXF fuzzer's) reads as the file does and checks the same numbers.
+TEST(DxfImport, StreamReadsAsTheFile)
+{
+    std::istringstream good(readWholeFile(dataFile("rounded-rectangle.dxf")));
+    const OutlineImport r = importDxfOutline(good);
+    ASSERT_TRUE(r.shape.has_value()) << r.error;
+    EXPECT_TRUE(*r.shape == *importDxfOutline(dataFile("rounded-rectangle.dxf")).shape);
+    std::istringstream bad(readWholeFile(dataFile("nan-coordinate.dxf")));
+    EXPECT_EQ(importDxfOutline(bad).error, "line 28: group code 10 holds \"nan\", expected a finite number");
+    std::istringstream empty("");
+    EXPECT_FALSE(importDxfOutline(empty).error.empty());
+}

@@ -19,6 +19,11 @@ if(PREHENSILE_BUILD_FUZZERS)
     target_link_libraries(prehensile-project-fuzzer PRIVATE prehensile-load-pipeline)
     target_compile_options(prehensile-project-fuzzer PRIVATE -fsanitize=fuzzer)
     target_link_options(prehensile-project-fuzzer PRIVATE -fsanitize=fuzzer)
+    # Any bytes as a DXF drawing through the outline import (core/import/DxfOutline.h).
+    add_executable(prehensile-dxf-fuzzer DxfImportFuzzer.cpp)
+    target_link_libraries(prehensile-dxf-fuzzer PRIVATE prehensile-core)
+    target_compile_options(prehensile-dxf-fuzzer PRIVATE -fsanitize=fuzzer)
+    target_link_options(prehensile-dxf-fuzzer PRIVATE -fsanitize=fuzzer)
     # The editor's document under fuzzed edit scripts (the `fuzz-editor` preset builds the GUI).
     if(TARGET prehensile-widgets)
       set(CMAKE_AUTOMOC ON)
