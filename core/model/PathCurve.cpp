@@ -354,7 +354,20 @@ std::optional<PathFault> pathFault(const std::vector<PathSegment>& path)
             high = high.cwiseMax(s.control1).cwiseMax(s.control2);
         }
     }
-    const double tolerance = 1e-5 * std::max((high - low).norm(), pathJoinTolerance);
+    // The crossing test is quadratic in the chords where segments' boxes overlap: past 4,096
+    // chords in all (a hostile path of thousands of curves) the tolerance is coarsened by 4 until
+    // they fit, so that a check stays well under a second.
+    double tolerance = 1e-5 * std::max((high - low).norm(), pathJoinTolerance);
+    for (;;) {
+        long chords = 0;
+        for (const PathSegment& s : path) {
+            chords += segmentSteps(s, tolerance);
+        }
+        if (chords <= 4096 || !std::isfinite(tolerance)) {
+            break;
+        }
+        tolerance *= 4.0;
+    }
     std::vector<Polyline> lines;
     lines.reserve(n);
     for (std::size_t k = 0; k < n; ++k) {
