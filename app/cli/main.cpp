@@ -132,6 +132,7 @@ int main(int argc, char** argv)
     addOptimiseCommand(app, state);
     addBatchCommand(app, state);
     addNewCommand(app, state);
+    addImportOutlineCommand(app, state);
     addPlanCommand(app, state);
     addExportCommand(app, state);
     try {

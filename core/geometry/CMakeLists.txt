@@ -2,6 +2,8 @@
 prehensile_core_layer(geometry
   Kinematics.cpp
   ObjectOutline.cpp
+  PathOutline.cpp
+  BezierClosestPoint.cpp
   EllipseClosestPoint.cpp
   ConvexDecomposition.cpp
   PlacedContacts.cpp

@@ -176,8 +176,9 @@ Json migrate6To7(Json document, int original)
     return document;
 }
 
-/// Version 8 adds a finger's optional coupled `joint_stiffness` and `tendons`. A version 7 document
-/// has neither, so its joints stay independent springs as before: the step only stamps the version.
+/// Version 8 adds a finger's optional coupled `joint_stiffness` and `tendons`, a joint's
+/// `rest_angle`, and the `path` outline kind (`object.outline.segments`). A version 7 document has
+/// none of them and reads exactly as before: the step only stamps the version.
 Json migrate7To8(Json document, int /*original*/)
 {
     return document;

@@ -6,5 +6,6 @@ prehensile_core_layer(model
   JointCoupling.cpp
   ProfileValidation.cpp
   Polygon.cpp
+  PathCurve.cpp
   Palm.cpp
 )

@@ -6,6 +6,9 @@ add_executable(prehensile-core-tests
   ProjectFileTest.cpp
   ProjectMigrationTest.cpp
   OutlineGeometryTest.cpp
+  PathOutlineTest.cpp
+  PathValidationTest.cpp
+  DxfImportTest.cpp
   LayoutCheckTest.cpp
   OutlineContactsTest.cpp
   ExampleLayoutTest.cpp

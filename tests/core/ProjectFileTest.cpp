@@ -580,8 +580,8 @@ const std::vector<BadFile> badFiles = {
      "fingers[0].joints[0].contacts: at most 8 contacts per link, got 9"},
     {"too-many-palm-contacts.json", "fingers[0].contacts", "fingers[0].contacts: at most 8 contacts on a base, got 9"},
     {"bad-outline-kind.json", "object.outline.kind",
-     "object.outline.kind: expected \"none\", \"circle\", \"ellipse\", \"stadium\" or \"rounded_polygon\", got "
-     "\"square\""},
+     "object.outline.kind: expected \"none\", \"circle\", \"ellipse\", \"stadium\", \"rounded_polygon\" or "
+     "\"path\", got \"square\""},
     {"outline-missing-kind.json", "object.outline", "object.outline: missing required key \"kind\""},
     {"outline-key-of-other-kind.json", "object.outline.semi_axis_x",
      "object.outline.semi_axis_x: unknown key (allowed keys for kind \"circle\": \"kind\", \"placement\", "
