@@ -64,17 +64,8 @@ void addPlateShapes(const Palm& palm, std::vector<LinkShape>& shapes)
     LinkShape boxes;
     boxes.finger = -1;
     boxes.plate = true;
-    const std::size_t n = palm.points.size();
-    const std::size_t segments = palm.closed && n > 2 ? n : (n > 0 ? n - 1 : 0);
-    for (std::size_t k = 0; k < segments; ++k) {
-        const Eigen::Vector2d a = palm.points[k];
-        const Eigen::Vector2d b = palm.points[(k + 1) % n];
-        const Eigen::Vector2d along = b - a;
-        if (!(along.norm() > 0.0)) {
-            continue;
-        }
-        const Eigen::Vector2d across = Eigen::Vector2d(-along.y(), along.x()).normalized() * h;
-        boxes.pieces.push_back({a - across, b - across, b + across, a + across});
+    for (const std::array<Eigen::Vector2d, 4>& q : collision::palmSegmentBoxes(palm)) {
+        boxes.pieces.push_back({q[0], q[1], q[2], q[3]});
         boxes.pieceContact.push_back(-1);
         boxes.pieceSegment.push_back(-1);
     }

@@ -197,6 +197,22 @@ std::vector<Body> palmBodies(const Palm& palm, const BoxUnits& units)
         disc.bounds = circleBounds(disc.circle);
         bodies.push_back(disc);
     }
+    for (const std::array<Eigen::Vector2d, 4>& q : palmSegmentBoxes(palm)) {
+        Body box;
+        box.part = part;
+        if (setPolygon(box.polygon, {units.toBox(q[0]), units.toBox(q[1]), units.toBox(q[2]), units.toBox(q[3])})) {
+            box.bounds = polygonBounds(box.polygon);
+            bodies.push_back(box);
+        }
+    }
+    return bodies;
+}
+
+std::vector<std::array<Eigen::Vector2d, 4>> palmSegmentBoxes(const Palm& palm)
+{
+    std::vector<std::array<Eigen::Vector2d, 4>> boxes;
+    const std::size_t n = palm.points.size();
+    const double h = 0.5 * palm.thickness;
     const std::size_t segments = palm.closed && n > 2 ? n : (n > 0 ? n - 1 : 0);
     for (std::size_t k = 0; k < segments; ++k) {
         const Eigen::Vector2d a = palm.points[k];
@@ -206,15 +222,9 @@ std::vector<Body> palmBodies(const Palm& palm, const BoxUnits& units)
             continue;
         }
         const Eigen::Vector2d across = Eigen::Vector2d(-along.y(), along.x()).normalized() * h;
-        Body box;
-        box.part = part;
-        if (setPolygon(box.polygon, {units.toBox(a - across), units.toBox(b - across), units.toBox(b + across),
-                                     units.toBox(a + across)})) {
-            box.bounds = polygonBounds(box.polygon);
-            bodies.push_back(box);
-        }
+        boxes.push_back({a - across, b - across, b + across, a + across});
     }
-    return bodies;
+    return boxes;
 }
 
 double mountLength(const Palm& palm, const Link& firstLink)

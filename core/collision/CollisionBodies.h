@@ -10,6 +10,7 @@
 #include <box2d/b2_polygon_shape.h>
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -67,6 +68,10 @@ std::vector<Body> layoutBodies(const Grasp& grasp, const BoxUnits& units);
 /// a disc at each point, the thickness across: together every point within half the thickness of
 /// the mid-line.
 std::vector<Body> palmBodies(const Palm& palm, const BoxUnits& units);
+
+/// The palm plate's boxes, one along each segment of its mid-line as thick as the plate,
+/// counter-clockwise corners in the base frame (a segment of no length has none).
+std::vector<std::array<Eigen::Vector2d, 4>> palmSegmentBoxes(const Palm& palm);
 
 /// The first link's mount: the part of link 0 within this distance of its joint along the link
 /// sits in the palm by design (the palm's thickness and the link's together), m.
