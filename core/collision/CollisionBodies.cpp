@@ -185,7 +185,6 @@ std::vector<Body> layoutBodies(const Grasp& grasp, const BoxUnits& units)
 std::vector<Body> palmBodies(const Palm& palm, const BoxUnits& units)
 {
     std::vector<Body> bodies;
-    const std::size_t n = palm.points.size();
     const double h = 0.5 * palm.thickness;
     const LayoutPart part{LayoutPart::Kind::Palm, -1, -1, -1};
     for (const Eigen::Vector2d& p : palm.points) {
