@@ -192,7 +192,7 @@ void addBatchCommand(CLI::App& app, RunState& state)
             const auto work = [&]() {
                 for (std::size_t k = next.fetch_add(1); k < block.size(); k = next.fetch_add(1)) {
                     analyseLine(block[k], !options->noSensitivities);
-                    block[k].text = std::string(); // the project is done with
+                    std::string().swap(block[k].text); // the project is done with: its storage goes
                 }
             };
             runOnThreads(threads, block.size(), work);
@@ -224,7 +224,7 @@ void addBatchCommand(CLI::App& app, RunState& state)
             }
             held += text.capacity();
             block.push_back({number, std::move(text), bytes, {}, Success});
-            text = std::string();
+            std::string().swap(text);
             if (block.size() == blockLines || held >= blockBytes) {
                 writing = flush();
             }

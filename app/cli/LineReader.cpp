@@ -44,7 +44,8 @@ bool LineReader::next(std::string& text, std::size_t& bytes)
         if (bytes + piece <= keep_) {
             text.append(from, piece);
         } else if (bytes <= keep_) {
-            text = std::string(); // too long to hold: the storage goes now, not when the line ends
+            std::string().swap(text); // too long to hold: the storage goes now, not when the line ends
+            // (text = std::string() would keep it: a string moved from a short one keeps its buffer)
         }
         bytes += piece;
         begin_ += piece;

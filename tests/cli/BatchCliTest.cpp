@@ -121,8 +121,11 @@ int countLines(const std::string& text)
 TEST(CliBatch, LinesOverTheProjectLimitAreNotHeld)
 {
     // 60 lines of 5 MB, each longer than a project may be (4 MiB): refused by their length, and
-    // none of them held, so the run stays far below 200 MB (it held the first 4 MiB of each until
-    // its block of 2048 lines was done: 250 MB here, 1.2 GB for 300 such lines).
+    // none of them held. The run holds one line's first 4 MiB at a time (16-19 MB resident in
+    // all, the program's own 12 MB with it), so 48 MB is a bound with room. It once held the
+    // first 4 MiB of each until its block of 2048 lines was done (250 MB here, 1.2 GB for 300
+    // such lines), and then each line's 4 MiB buffer until the block's byte budget (64 MiB) was
+    // reached, as `text = std::string()` keeps a string's buffer (75-201 MB).
     ::signal(SIGPIPE, SIG_IGN);
     const std::string line = "{\"name\": \"" + std::string(5'000'000 - 13, 'x') + "\"}\n";
     const BatchRun r = feedBatch(line, 60, rlim_t{2} << 30);
@@ -130,20 +133,22 @@ TEST(CliBatch, LinesOverTheProjectLimitAreNotHeld)
     EXPECT_EQ(countLines(r.out), 60);
     EXPECT_NE(r.out.find("\"the line is 4999999 bytes, more than a project may be (4194304)\""), std::string::npos);
     EXPECT_EQ(r.err, "prehensile-cli: 60 projects: 0 analysed, 60 could not be read\n");
-    EXPECT_LT(r.peakKiB, 200 * 1000) << "peak resident set " << r.peakKiB << " KiB";
+    EXPECT_LT(r.peakKiB, 48 * 1000) << "peak resident set " << r.peakKiB << " KiB";
 }
 
 TEST(CliBatch, ABlockOfLargeProjectsIsBoundedByItsBytes)
 {
     // 60 lines just under the project limit (that do not parse) are projects to be read: a block
-    // holds no more of them than its byte budget (64 MiB), not all 60 (240 MB) at once.
+    // holds no more of them than its byte budget (64 MiB), not all 60 (240 MB) at once: 66 MB
+    // resident here, so 120 MB leaves room for the allocator's rounding and still fails at two
+    // blocks' worth.
     ::signal(SIGPIPE, SIG_IGN);
     const std::string line = "{\"name\" " + std::string(4'000'000, 'x') + "}\n";
     const BatchRun r = feedBatch(line, 60, rlim_t{2} << 30);
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_EQ(countLines(r.out), 60);
     EXPECT_EQ(r.err, "prehensile-cli: 60 projects: 0 analysed, 60 could not be read\n");
-    EXPECT_LT(r.peakKiB, 200 * 1000) << "peak resident set " << r.peakKiB << " KiB";
+    EXPECT_LT(r.peakKiB, 120 * 1000) << "peak resident set " << r.peakKiB << " KiB";
 }
 
 TEST(CliBatch, StandardInputThatIsAFolderIsAnError)
