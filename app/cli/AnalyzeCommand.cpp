@@ -26,6 +26,7 @@ void addAnalyzeCommand(CLI::App& app, RunState& state)
     auto options = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("analyze", "Wrench G^fs, stiffness H^fs, eigenvalues, verdict, joint torques "
                                                   "and sensitivities of a grasp project");
+    cmd->alias("analyse"); // the documented alias (docs/cli.md, "Spelling")
     cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
     cmd->add_option("--format", options->format, "output format")->check(CLI::IsMember({"text", "json"}));
     cmd->add_flag("--no-sensitivities", options->noSensitivities, "skip the sensitivities");

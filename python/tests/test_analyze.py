@@ -149,3 +149,10 @@ def test_the_hint_of_an_unstable_grasp_says_which_way_raises_lambda_1():
     assert "rolling or sticking" in turn["text"]
     with pytest.raises(prehensile.ParameterError):
         prehensile.analyze(disc).hints(grasp)
+
+
+def test_analyse_is_the_documented_alias_of_analyze():
+    # docs/python.md, "The analysis": the same function, so the same numbers.
+    grasp = prehensile.paper_example()
+    assert prehensile.analyse is prehensile.analyze
+    assert prehensile.analyse(grasp).eigenvalues.tolist() == prehensile.analyze(grasp).eigenvalues.tolist()

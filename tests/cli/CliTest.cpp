@@ -197,6 +197,26 @@ TEST(CliAnalyze, TextOutputShowsVerdictAndMatrix)
     EXPECT_NE(r.out.find("lambda_1 = "), std::string::npos);
 }
 
+TEST(CliAnalyze, TheBritishSpellingsAreAliases)
+{
+    // docs/cli.md, "Spelling": analyse is analyze, optimise is optimize, byte for byte.
+    const std::string file = "\"" + source("projects/paper-example.grasp.json") + "\"";
+    const CliRun analyze = runCli("analyze " + file + " --format json");
+    const CliRun analyse = runCli("analyse " + file + " --format json");
+    ASSERT_EQ(analyze.status, 0) << analyze.err;
+    EXPECT_EQ(analyse.status, 0) << analyse.err;
+    EXPECT_EQ(analyse.out, analyze.out);
+    const std::string optimiseArgs =
+        file + " --param fingers[0].joints[0].contacts[0].normal_force 0.5 2 --evaluations 20";
+    const CliRun optimize = runCli("optimize " + optimiseArgs);
+    const CliRun optimise = runCli("optimise " + optimiseArgs);
+    EXPECT_EQ(optimize.status, optimise.status) << optimize.err;
+    EXPECT_FALSE(optimize.out.empty()) << optimize.err;
+    EXPECT_EQ(optimize.out, optimise.out);
+    const CliRun help = runCli("--help");
+    EXPECT_NE(help.out.find("optimize"), std::string::npos) << help.out;
+}
+
 TEST(CliAnalyze, BadFileExitsTwoWithTheFieldOnStderr)
 {
     const fs::path bad = fs::temp_directory_path() / "prehensile-cli-bad.grasp.json";
