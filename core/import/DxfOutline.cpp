@@ -20,12 +20,6 @@ namespace {
 
 constexpr double degree = std::numbers::pi / 180.0;
 
-/// A closed shape of the drawing, in drawing units.
-struct Found {
-    std::string what;
-    ObjectShape shape;
-};
-
 /// Lines and arcs waiting to be joined end to end.
 struct Loose {
     PathSegment segment;
@@ -34,7 +28,7 @@ struct Loose {
 
 class Collector : public DL_CreationAdapter {
 public:
-    std::vector<Found> shapes;
+    std::vector<FoundOutline> shapes;
     std::vector<Loose> loose;
     int units = 0;
     std::string error;
@@ -89,7 +83,7 @@ public:
     void addCircle(const DL_CircleData& d) override
     {
         finishPolyline();
-        Found f;
+        FoundOutline f;
         f.shape.kind = OutlineKind::Circle;
         f.shape.radius = d.radius;
         f.shape.placement = {d.cx, d.cy, 0.0};
@@ -105,7 +99,7 @@ public:
         if (std::abs(std::abs(d.angle2 - d.angle1) - 2.0 * std::numbers::pi) > 1e-9 || !(major > 0.0)) {
             return;
         }
-        Found f;
+        FoundOutline f;
         f.shape.kind = OutlineKind::Ellipse;
         f.shape.semiAxisX = major;
         f.shape.semiAxisY = d.ratio * major;
@@ -181,7 +175,7 @@ private:
         if (!closed_ || n < 2) {
             return; // an open polyline is no outline
         }
-        Found f;
+        FoundOutline f;
         f.shape.kind = OutlineKind::Path;
         for (std::size_t k = 0; k < n; ++k) {
             PathSegment s;
@@ -235,7 +229,7 @@ private:
             }
             if ((chain.back().to - chain.front().from).norm() <= tolerance) {
                 chain.back().to = chain.front().from;
-                Found f;
+                FoundOutline f;
                 f.shape.kind = OutlineKind::Path;
                 f.shape.path = chain;
                 f.what = "LINE and ARC loop (" + std::to_string(chain.size()) + " segments)";
@@ -270,22 +264,6 @@ double metresPerUnit(int code)
     }
 }
 
-ObjectShape scaled(ObjectShape s, double k)
-{
-    s.radius *= k;
-    s.semiAxisX *= k;
-    s.semiAxisY *= k;
-    s.placement.x *= k;
-    s.placement.y *= k;
-    for (PathSegment& p : s.path) {
-        p.from *= k;
-        p.to *= k;
-        p.control1 *= k;
-        p.control2 *= k;
-    }
-    return s;
-}
-
 } // namespace
 
 namespace {
@@ -294,8 +272,7 @@ namespace {
 template <typename Read> OutlineImport importWith(const Read& read, const OutlineImportOptions& options)
 {
     OutlineImport out;
-    if (!(options.scale > 0.0) || !std::isfinite(options.scale)) {
-        out.error = "--scale: expected a positive number, got " + formatRounded(options.scale);
+    if (out.error = outlineScaleProblem(options.scale); !out.error.empty()) {
         return out;
     }
     Collector collector;
@@ -315,42 +292,10 @@ template <typename Read> OutlineImport importWith(const Read& read, const Outlin
                     ") are not inches, feet, mm, cm or m";
         return out;
     }
-    for (std::size_t k = 0; k < collector.shapes.size(); ++k) {
-        out.elements.push_back(std::to_string(k) + ": " + collector.shapes[k].what);
-    }
-    if (collector.shapes.empty()) {
-        out.error = "no closed shape (a closed polyline, a circle, a whole ellipse, or lines and arcs that join "
-                    "into a loop)";
-        return out;
-    }
-    std::size_t pick = 0;
-    if (!options.element.empty()) {
-        std::size_t index = 0;
-        const char* end = options.element.data() + options.element.size();
-        const auto [ptr, err] = std::from_chars(options.element.data(), end, index);
-        if (err != std::errc{} || ptr != end || index >= collector.shapes.size()) {
-            out.error = "--element: no closed shape \"" + options.element + "\"; the drawing has " +
-                        std::to_string(collector.shapes.size()) + ": " + out.elements.front() +
-                        (collector.shapes.size() > 1 ? ", ..." : "");
-            return out;
-        }
-        pick = index;
-    } else if (collector.shapes.size() > 1) {
-        out.error = "the drawing has " + std::to_string(collector.shapes.size()) +
-                    " closed shapes; pick one with --element INDEX:";
-        for (const std::string& e : out.elements) {
-            out.error += "\n  " + e;
-        }
-        return out;
-    }
-    const ObjectShape shape = scaled(collector.shapes[pick].shape, perUnit * options.scale);
-    const std::vector<GraspProblem> problems = validateObjectShape(shape);
-    if (!problems.empty()) {
-        out.error = "shape " + out.elements[pick] + ": " + problems.front().message;
-        return out;
-    }
-    out.shape = shape;
-    return out;
+    return chooseOutline(collector.shapes, perUnit, options,
+                         "no closed shape (a closed polyline, a circle, a whole ellipse, or lines and arcs that join "
+                         "into a loop)",
+                         "INDEX");
 }
 
 } // namespace

@@ -1,31 +1,12 @@
 #pragma once
 // Object outlines from DXF drawings (issue 35, item 2), read with dxflib (libdxflib-dev). Qt-free.
 
-#include "model/ObjectShape.h"
+#include "import/OutlineImport.h"
 
 #include <istream>
-#include <optional>
 #include <string>
-#include <vector>
 
 namespace prehensile {
-
-struct OutlineImportOptions {
-    /// Which closed shape to take when the drawing has several: its index among them (from 0);
-    /// empty: the only one.
-    std::string element;
-    /// Multiplies every length after the drawing's units are applied.
-    double scale = 1.0;
-};
-
-/// An imported outline, or the reason there is none (a message naming the entity, the value or
-/// the list of shapes to choose from).
-struct OutlineImport {
-    std::optional<ObjectShape> shape;
-    std::string error;
-    /// Each closed shape found, in order: "0: LWPOLYLINE (6 segments)", "1: CIRCLE r = 20 mm".
-    std::vector<std::string> elements;
-};
 
 /// The closed shapes of a DXF drawing, in its units ($INSUNITS: unitless, inches, feet, mm, cm
 /// or m; unitless is taken as mm): a closed LWPOLYLINE or POLYLINE becomes a path of lines and

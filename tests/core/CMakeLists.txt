@@ -9,6 +9,7 @@ add_executable(prehensile-core-tests
   PathOutlineTest.cpp
   PathValidationTest.cpp
   DxfImportTest.cpp
+  SvgImportTest.cpp
   LayoutCheckTest.cpp
   OutlineContactsTest.cpp
   ExampleLayoutTest.cpp
