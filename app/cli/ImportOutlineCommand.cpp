@@ -3,7 +3,7 @@
 #include "collision/LayoutFinding.h"
 #include "collision/LayoutFindingFormat.h"
 #include "geometry/ContactGeometry.h"
-#include "import/DxfOutline.h"
+#include "import/OutlineImport.h"
 #include "io/ProjectFile.h"
 #include "model/PartPath.h"
 #include "model/Validation.h"
@@ -28,19 +28,13 @@ void addImportOutlineCommand(CLI::App& app, RunState& state)
     CLI::App* cmd = app.add_subcommand("import-outline", "Make a drawing's closed shape the object's outline: keeps "
                                                          "the fingers, re-derives kappa_o of the contacts that follow "
                                                          "the outline, reports the layout; writes the project");
-    cmd->add_option("SHAPE", options->shape, "drawing (.dxf)")->required();
+    cmd->add_option("SHAPE", options->shape, "drawing (.svg or .dxf; by its start otherwise)")->required();
     cmd->add_option("--into", options->into, "project file (.grasp.json) whose outline it replaces")->required();
-    cmd->add_option("--element", options->element, "which closed shape, by index, when the drawing has several");
+    cmd->add_option("--element", options->element,
+                    "which closed shape, by index (or an SVG element's id), when the drawing has several");
     cmd->add_option("--scale", options->scale, "multiplies the drawing's lengths (after its units), > 0");
     cmd->add_option("-o,--output", options->output, "project file to write")->required();
     cmd->callback([options, &state]() {
-        const std::string extension = std::filesystem::path(options->shape).extension().string();
-        if (extension != ".dxf" && extension != ".DXF") {
-            std::cerr << "prehensile-cli: " << options->shape << ": expected a .dxf drawing, got \"" << extension
-                      << "\" (SVG import is not built yet)\n";
-            state.exitCode = BadInput;
-            return;
-        }
         std::optional<Grasp> grasp = loadForCommand(options->into, state);
         if (!grasp) {
             return;
@@ -48,7 +42,7 @@ void addImportOutlineCommand(CLI::App& app, RunState& state)
         OutlineImportOptions io;
         io.element = options->element;
         io.scale = options->scale;
-        const OutlineImport imported = importDxfOutline(options->shape, io);
+        const OutlineImport imported = importOutline(options->shape, io);
         if (!imported.shape) {
             std::cerr << "prehensile-cli: " << options->shape << ": " << imported.error << "\n";
             state.exitCode = BadInput;

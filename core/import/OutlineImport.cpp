@@ -1,9 +1,15 @@
 #include "import/OutlineImport.h"
 
+#include "import/DxfOutline.h"
+#include "import/SvgOutline.h"
 #include "model/Validation.h"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 namespace prehensile {
 
@@ -79,6 +85,54 @@ OutlineImport chooseOutline(const std::vector<FoundOutline>& found, double metre
         return out;
     }
     out.shape = shape;
+    return out;
+}
+
+DrawingKind drawingKind(const std::string& file)
+{
+    std::string extension = std::filesystem::path(file).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (extension == ".svg") {
+        return DrawingKind::Svg;
+    }
+    if (extension == ".dxf") {
+        return DrawingKind::Dxf;
+    }
+    std::ifstream in(file, std::ios::binary);
+    std::string head(512, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    const std::size_t first = head.find_first_not_of(" \t\r\n\xef\xbb\xbf");
+    if (first == std::string::npos) {
+        return DrawingKind::Unknown;
+    }
+    if (head.compare(first, 5, "<?xml") == 0 || head.compare(first, 4, "<svg") == 0 ||
+        (head[first] == '<' && head.find("<svg") != std::string::npos)) {
+        return DrawingKind::Svg;
+    }
+    const std::string line = head.substr(first, head.find_first_of("\r\n", first) - first);
+    if (line == "0" || line == "999") {
+        return DrawingKind::Dxf;
+    }
+    return DrawingKind::Unknown;
+}
+
+OutlineImport importOutline(const std::string& file, const OutlineImportOptions& options)
+{
+    switch (drawingKind(file)) {
+    case DrawingKind::Svg:
+        return importSvgOutline(file, options);
+    case DrawingKind::Dxf:
+        return importDxfOutline(file, options);
+    case DrawingKind::Unknown:
+        break;
+    }
+    OutlineImport out;
+    std::error_code ec;
+    out.error = std::filesystem::is_regular_file(file, ec)
+                    ? "expected a .dxf drawing or an .svg one; \"" + file + "\" is neither by its name nor by its start"
+                    : "cannot open \"" + file + "\": no such file";
     return out;
 }
 

@@ -49,4 +49,15 @@ ObjectShape scaledOutline(ObjectShape shape, double k);
 OutlineImport chooseOutline(const std::vector<FoundOutline>& found, double metresPerUnit,
                             const OutlineImportOptions& options, const std::string& noneFound, const char* pickWith);
 
+/// The drawing kinds import-outline reads.
+enum class DrawingKind { Unknown, Svg, Dxf };
+
+/// The kind of the drawing in `file`: by its extension (.svg, .dxf, any case), else by its first
+/// bytes (an XML declaration or <svg: SVG; a DXF group code 0 or 999 on the first line: DXF).
+DrawingKind drawingKind(const std::string& file);
+
+/// importSvgOutline or importDxfOutline by drawingKind; a drawing of neither kind is refused
+/// naming what was expected.
+OutlineImport importOutline(const std::string& file, const OutlineImportOptions& options = {});
+
 } // namespace prehensile

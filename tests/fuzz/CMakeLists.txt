@@ -24,6 +24,11 @@ if(PREHENSILE_BUILD_FUZZERS)
     target_link_libraries(prehensile-dxf-fuzzer PRIVATE prehensile-core)
     target_compile_options(prehensile-dxf-fuzzer PRIVATE -fsanitize=fuzzer)
     target_link_options(prehensile-dxf-fuzzer PRIVATE -fsanitize=fuzzer)
+    # Any bytes as an SVG drawing through the outline import (core/import/SvgOutline.h).
+    add_executable(prehensile-svg-fuzzer SvgImportFuzzer.cpp)
+    target_link_libraries(prehensile-svg-fuzzer PRIVATE prehensile-core)
+    target_compile_options(prehensile-svg-fuzzer PRIVATE -fsanitize=fuzzer)
+    target_link_options(prehensile-svg-fuzzer PRIVATE -fsanitize=fuzzer)
     # The editor's document under fuzzed edit scripts (the `fuzz-editor` preset builds the GUI).
     if(TARGET prehensile-widgets)
       set(CMAKE_AUTOMOC ON)
