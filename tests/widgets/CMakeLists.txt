@@ -1,7 +1,7 @@
 # Widget tests: QTest on the offscreen platform (no display needed).
 set(CMAKE_AUTOMOC ON)
 
-foreach(name CanvasInteractionTest UndoRestoresFileTest PropertiesTest FileRoundTripTest AnalysisViewsTest OutlineEditingTest RecoveryTest RobustnessTest WindowLayoutTest OptimisePanelTest PresentationTest MarginDisplayTest FarGeometryTest ShownStateTest NewHandDialogTest PlanPanelTest VerdictModelTest)
+foreach(name CanvasInteractionTest UndoRestoresFileTest PropertiesTest FileRoundTripTest AnalysisViewsTest OutlineEditingTest RecoveryTest RobustnessTest WindowLayoutTest OptimisePanelTest PresentationTest MarginDisplayTest FarGeometryTest ShownStateTest NewHandDialogTest PlanPanelTest VerdictModelTest ImportOutlineTest)
   add_executable(${name} ${name}.cpp WidgetTestSupport.h)
   target_link_libraries(${name} PRIVATE prehensile-widgets Qt6::Test)
   target_compile_definitions(${name} PRIVATE PREHENSILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,8 +2,13 @@
 #include "window/NewHandDialog.h"
 
 #include "export/SvgExport.h"
+#include "geometry/ContactGeometry.h"
+#include "import/OutlineImport.h"
 #include "io/ProjectFile.h"
 #include "io/SafeWrite.h"
+#include "model/Validation.h"
+
+#include "commands/ReplaceGraspCommand.h"
 
 #include "document/ExampleGrasps.h"
 #include "document/GraspDocument.h"
@@ -11,6 +16,7 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QMessageBox>
 #include <QSettings>
 
@@ -219,6 +225,61 @@ bool FileController::exportDrawingTo(const QString& filePath)
         return false;
     }
     emit status(tr("Exported the drawing to %1").arg(QDir::toNativeSeparators(filePath)));
+    return true;
+}
+
+bool FileController::importOutline()
+{
+    if (!interactive_) {
+        lastError_ = tr("Import Outline needs a file name, and there is no one to ask");
+        return false;
+    }
+    const QString start = document_->filePath().isEmpty() ? QDir::homePath() : QFileInfo(document_->filePath()).path();
+    const QString path = QFileDialog::getOpenFileName(
+        window_, tr("Import outline"), start,
+        tr("Drawings (*.svg *.dxf);;SVG drawings (*.svg);;DXF drawings (*.dxf);;All files (*)"));
+    return !path.isEmpty() && importOutlineFrom(path);
+}
+
+bool FileController::importOutlineFrom(const QString& filePath, const QString& element)
+{
+    OutlineImportOptions options;
+    options.element = element.toStdString();
+    OutlineImport imported = prehensile::importOutline(filePath.toStdString(), options);
+    if (!imported.shape && element.isEmpty() && imported.elements.size() > 1 && interactive_) {
+        QStringList shapes;
+        for (const std::string& e : imported.elements) {
+            shapes << QString::fromStdString(e);
+        }
+        bool chosen = false;
+        const QString shape = QInputDialog::getItem(
+            window_, tr("Import outline"),
+            tr("%1 holds %2 closed shapes. Import:").arg(QFileInfo(filePath).fileName()).arg(shapes.size()), shapes, 0,
+            false, &chosen);
+        if (!chosen) {
+            return false;
+        }
+        options.element = std::to_string(shapes.indexOf(shape));
+        imported = prehensile::importOutline(filePath.toStdString(), options);
+    }
+    const Grasp& before = document_->grasp();
+    Grasp after = before;
+    QString error = QString::fromStdString(imported.error);
+    if (imported.shape) {
+        after.objectShape = *imported.shape;
+        deriveContactGeometry(after); // the one derivation of kappa_o, for the contacts that follow it
+        if (const std::vector<GraspProblem> problems = validateGrasp(after); !problems.empty()) {
+            error = tr("with this outline, %1").arg(QString::fromStdString(problems.front().message));
+        }
+    }
+    if (!error.isEmpty()) {
+        const QString message = QStringLiteral("%1: %2").arg(QFileInfo(filePath).fileName(), error);
+        fail(tr("Cannot import the outline"), message, tr("Nothing was changed."));
+        emit status(tr("Outline not imported: %1").arg(message));
+        return false;
+    }
+    document_->undoStack()->push(new ReplaceGraspCommand(document_, tr("Import outline"), before, after));
+    emit status(tr("Imported the outline from %1").arg(QDir::toNativeSeparators(filePath)));
     return true;
 }
 

@@ -41,6 +41,14 @@ public:
     /// legend, where the user says; exportDrawingTo writes it to a given file.
     bool exportDrawing();
     bool exportDrawingTo(const QString& filePath);
+    /// File > Import Outline...: a drawing's closed shape (SVG or DXF, core/import/OutlineImport.h)
+    /// becomes the object's outline in one undo step, the contacts that follow the outline taking
+    /// its curvature; when the drawing has several, a list to choose from. importOutlineFrom
+    /// imports a given file, `element` picking a shape as import-outline's --element does. A
+    /// drawing that cannot be read is shown in a message box naming the element or line, and
+    /// nothing changes.
+    bool importOutline();
+    bool importOutlineFrom(const QString& filePath, const QString& element = {});
     /// Asks whether to save unsaved changes; false when the user cancels.
     bool maybeSave();
 

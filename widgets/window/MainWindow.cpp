@@ -168,6 +168,10 @@ void MainWindow::createActions()
     exportDrawingAction_->setObjectName(QStringLiteral("exportDrawingAction"));
     exportDrawingAction_->setToolTip(tr("The grasp as the canvas draws it, as an SVG drawing to scale in mm, with "
                                         "the verdict and eigenvalues"));
+    importOutlineAction_ = make(tr("&Import Outline…"), {});
+    importOutlineAction_->setObjectName(QStringLiteral("importOutlineAction"));
+    importOutlineAction_->setToolTip(tr("A closed shape of an SVG or DXF drawing as the object's outline, in one "
+                                        "undo step"));
     revertAction_ = make(tr("&Revert"), {});
     recoverAction_ = make(tr("Recover Unsaved &Work…"), {});
     recoverAction_->setEnabled(false); // until startRecovery()
@@ -221,6 +225,7 @@ void MainWindow::createActions()
     connect(saveAction_, &QAction::triggered, files_.get(), &FileController::save);
     connect(saveAsAction_, &QAction::triggered, files_.get(), &FileController::saveAs);
     connect(exportDrawingAction_, &QAction::triggered, files_.get(), &FileController::exportDrawing);
+    connect(importOutlineAction_, &QAction::triggered, files_.get(), &FileController::importOutline);
     connect(revertAction_, &QAction::triggered, files_.get(), &FileController::revert);
     connect(recoverAction_, &QAction::triggered, this, [this] { offerRecovery(true); });
     connect(quitAction_, &QAction::triggered, this, &QWidget::close);
@@ -266,6 +271,7 @@ void MainWindow::createMenus()
     file->addSeparator();
     file->addAction(saveAction_);
     file->addAction(saveAsAction_);
+    file->addAction(importOutlineAction_);
     file->addAction(exportDrawingAction_);
     file->addAction(revertAction_);
     file->addAction(recoverAction_);

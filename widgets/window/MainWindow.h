@@ -121,6 +121,7 @@ private:
     QAction* saveAction_ = nullptr;
     QAction* saveAsAction_ = nullptr;
     QAction* exportDrawingAction_ = nullptr;
+    QAction* importOutlineAction_ = nullptr;
     QAction* revertAction_ = nullptr;
     QAction* recoverAction_ = nullptr;
     QAction* quitAction_ = nullptr;
