@@ -310,3 +310,16 @@ TEST(SvgImport, GeneratedHugeDrawingsAreRefused)
     lots += "</svg>";
     EXPECT_NE(importSvgOutlineText(lots).error.find("the drawing holds more than 65536 segments"), std::string::npos);
 }
+
+// What an editor adds and this import does not read (unknown attributes, elements of other
+// namespaces, unknown elements, style and class) is passed over.
+TEST(SvgImport, ForeignAttributesAndElementsArePassedOver)
+{
+    const OutlineImport r = importSvgOutlineText(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" "
+        "data-name=\"sheet\"><inkscape:grid/><widget/><title>part</title>"
+        "<g inkscape:label=\"Layer 1\" class=\"layer\"><circle r=\"3\" data-name=\"b\" style=\"fill:red\"/></g></svg>");
+    ASSERT_TRUE(r.shape.has_value()) << r.error;
+    EXPECT_EQ(r.shape->kind, OutlineKind::Circle);
+    EXPECT_NEAR(r.shape->radius, 0.003, 1e-18);
+}
