@@ -323,3 +323,29 @@ TEST(SvgImport, ForeignAttributesAndElementsArePassedOver)
     EXPECT_EQ(r.shape->kind, OutlineKind::Circle);
     EXPECT_NEAR(r.shape->radius, 0.003, 1e-18);
 }
+
+// import-outline's choice of reader: the extension in any case, else the drawing's start.
+TEST(SvgImport, TheDrawingKindComesFromTheNameOrTheStart)
+{
+    EXPECT_EQ(drawingKind("part.SVG"), DrawingKind::Svg);
+    EXPECT_EQ(drawingKind("part.Dxf"), DrawingKind::Dxf);
+    const std::filesystem::path scratch = scratchFile("kind");
+    const std::pair<const char*, DrawingKind> starts[] = {
+        {"<?xml version=\"1.0\"?>\n<svg/>", DrawingKind::Svg},
+        {"  <!-- a drawing -->\n<svg xmlns=\"http://www.w3.org/2000/svg\"/>", DrawingKind::Svg},
+        {"  0\nSECTION\n", DrawingKind::Dxf},
+        {"999\ncomment\n0\nSECTION\n", DrawingKind::Dxf},
+        {"{\"version\": 8}", DrawingKind::Unknown},
+        {"", DrawingKind::Unknown},
+    };
+    const std::filesystem::path unnamed = scratch.string() + ".txt";
+    for (const auto& [text, kind] : starts) {
+        std::ofstream(unnamed) << text;
+        EXPECT_EQ(drawingKind(unnamed.string()), kind) << text;
+    }
+    EXPECT_NE(importOutline(unnamed.string()).error.find("expected a .dxf drawing or an .svg one"), std::string::npos);
+    std::filesystem::remove(unnamed);
+    EXPECT_NE(importOutline("no/such/drawing").error.find("no such file"), std::string::npos);
+    EXPECT_TRUE(importOutline(dataFile("circle-four-beziers.svg")).shape.has_value());
+    EXPECT_TRUE(importOutline(dataFile("rounded-rectangle.dxf")).shape.has_value());
+}
