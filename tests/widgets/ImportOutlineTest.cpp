@@ -9,8 +9,10 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDialog>
 #include <QDir>
-#include <QInputDialog>
+#include <QLabel>
+#include <QListWidget>
 #include <QTest>
 #include <QTimer>
 #include <QUndoStack>
@@ -97,7 +99,7 @@ void ImportOutlineTest::anImportIsOneUndoStepAndReappliesKappa()
 }
 
 // Several closed shapes: without anyone to ask, refused with the list and nothing changed; with
-// the list shown, the shape chosen in it is imported.
+// the list shown (and the selected shape drawn beside it), the shape chosen in it is imported.
 void ImportOutlineTest::severalShapesOfferAList()
 {
     GraspDocument doc;
@@ -112,16 +114,26 @@ void ImportOutlineTest::severalShapesOfferAList()
 
     files.setInteractive(true);
     QStringList offered;
-    QTimer::singleShot(0, this, [&offered] {
-        auto* dialog = qobject_cast<QInputDialog*>(QApplication::activeModalWidget());
+    bool previewed = false;
+    QTimer::singleShot(0, this, [&offered, &previewed] {
+        auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
         QVERIFY(dialog != nullptr);
-        offered = dialog->comboBoxItems();
-        dialog->setTextValue(offered.value(1));
+        QCOMPARE(dialog->objectName(), QStringLiteral("importOutlineChooser"));
+        auto* list = dialog->findChild<QListWidget*>();
+        QVERIFY(list != nullptr);
+        for (int i = 0; i < list->count(); ++i) {
+            offered << list->item(i)->text();
+        }
+        list->setCurrentRow(1);
+        for (const QLabel* label : dialog->findChildren<QLabel*>()) {
+            previewed = previewed || !label->pixmap().isNull();
+        }
         dialog->accept();
     });
     QVERIFY2(files.importOutlineFrom(dataFile(QStringLiteral("ellipse-and-circle.svg"))),
              qPrintable(files.lastError()));
     QCOMPARE(offered, QStringList({QStringLiteral("0: ellipse \"oval\""), QStringLiteral("1: circle \"disc\"")}));
+    QVERIFY(previewed); // the selected shape is drawn beside the list
     QCOMPARE(doc.grasp().objectShape.kind, OutlineKind::Circle);
     QCOMPARE(doc.undoStack()->count(), 1);
 }

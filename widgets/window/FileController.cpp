@@ -3,6 +3,7 @@
 
 #include "export/SvgExport.h"
 #include "geometry/ContactGeometry.h"
+#include "geometry/ObjectOutline.h"
 #include "import/OutlineImport.h"
 #include "io/ProjectFile.h"
 #include "io/SafeWrite.h"
@@ -13,11 +14,17 @@
 #include "document/ExampleGrasps.h"
 #include "document/GraspDocument.h"
 
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QInputDialog>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
 #include <QMessageBox>
+#include <QPainter>
+#include <QPainterPath>
 #include <QSettings>
 
 namespace prehensile::widgets {
@@ -25,6 +32,76 @@ namespace prehensile::widgets {
 namespace {
 const QString fileFilter = QObject::tr("Grasp projects (*.grasp.json *.json);;All files (*)");
 constexpr int maxRecent = 10;
+
+/// A drawing of `imported`'s outline fitted into a square of `side` px, y up; its message when
+/// there is no outline.
+QPixmap outlinePreview(const OutlineImport& imported, int side, const QPalette& palette)
+{
+    QPixmap pixmap(side, side);
+    pixmap.fill(palette.color(QPalette::Base));
+    QPainter painter(&pixmap);
+    painter.setRenderHint(QPainter::Antialiasing);
+    if (!imported.shape) {
+        painter.setPen(palette.color(QPalette::Text));
+        painter.drawText(pixmap.rect().adjusted(8, 8, -8, -8), Qt::TextWordWrap | Qt::AlignCenter,
+                         QString::fromStdString(imported.error));
+        return pixmap;
+    }
+    const std::vector<Eigen::Vector2d> points = ObjectOutline(*imported.shape, Pose2{}).tessellate(1e-5);
+    Eigen::Vector2d low = Eigen::Vector2d::Constant(1e300);
+    Eigen::Vector2d high = -low;
+    for (const Eigen::Vector2d& p : points) {
+        low = low.cwiseMin(p);
+        high = high.cwiseMax(p);
+    }
+    const double scale = 0.85 * side / std::max((high - low).maxCoeff(), 1e-12);
+    const Eigen::Vector2d middle = 0.5 * (low + high);
+    QPolygonF polygon;
+    for (const Eigen::Vector2d& p : points) {
+        polygon << QPointF(0.5 * side + scale * (p.x() - middle.x()), 0.5 * side - scale * (p.y() - middle.y()));
+    }
+    painter.setPen(QPen(palette.color(QPalette::Highlight), 2.0));
+    painter.setBrush(palette.color(QPalette::AlternateBase));
+    painter.drawPolygon(polygon);
+    return pixmap;
+}
+
+/// The list of a drawing's closed shapes with a drawing of the one selected: the index chosen, or
+/// -1 when cancelled.
+int chooseShape(QWidget* parent, const QString& filePath, const std::vector<std::string>& shapes)
+{
+    QDialog dialog(parent);
+    dialog.setObjectName(QStringLiteral("importOutlineChooser"));
+    dialog.setWindowTitle(QObject::tr("Import outline"));
+    auto* list = new QListWidget(&dialog);
+    for (const std::string& s : shapes) {
+        list->addItem(QString::fromStdString(s));
+    }
+    auto* preview = new QLabel(&dialog);
+    preview->setFixedSize(240, 240);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+    auto* text = new QLabel(
+        QObject::tr("%1 holds %2 closed shapes. Import:").arg(QFileInfo(filePath).fileName()).arg(shapes.size()),
+        &dialog);
+    auto* row = new QHBoxLayout;
+    row->addWidget(list, 1);
+    row->addWidget(preview);
+    auto* layout = new QVBoxLayout(&dialog);
+    layout->addWidget(text);
+    layout->addLayout(row);
+    layout->addWidget(buttons);
+    QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    QObject::connect(list, &QListWidget::itemDoubleClicked, &dialog, &QDialog::accept);
+    QObject::connect(list, &QListWidget::currentRowChanged, &dialog, [&](int index) {
+        OutlineImportOptions options;
+        options.element = std::to_string(std::max(index, 0));
+        preview->setPixmap(outlinePreview(importOutline(filePath.toStdString(), options), 240, dialog.palette()));
+    });
+    list->setCurrentRow(0);
+    return dialog.exec() == QDialog::Accepted ? list->currentRow() : -1;
+}
+
 } // namespace
 
 FileController::FileController(GraspDocument* document, QWidget* window) : document_(document), window_(window) {}
@@ -247,19 +324,11 @@ bool FileController::importOutlineFrom(const QString& filePath, const QString& e
     options.element = element.toStdString();
     OutlineImport imported = prehensile::importOutline(filePath.toStdString(), options);
     if (!imported.shape && element.isEmpty() && imported.elements.size() > 1 && interactive_) {
-        QStringList shapes;
-        for (const std::string& e : imported.elements) {
-            shapes << QString::fromStdString(e);
-        }
-        bool chosen = false;
-        const QString shape = QInputDialog::getItem(
-            window_, tr("Import outline"),
-            tr("%1 holds %2 closed shapes. Import:").arg(QFileInfo(filePath).fileName()).arg(shapes.size()), shapes, 0,
-            false, &chosen);
-        if (!chosen) {
+        const int chosen = chooseShape(window_, filePath, imported.elements);
+        if (chosen < 0) {
             return false;
         }
-        options.element = std::to_string(shapes.indexOf(shape));
+        options.element = std::to_string(chosen);
         imported = prehensile::importOutline(filePath.toStdString(), options);
     }
     const Grasp& before = document_->grasp();
