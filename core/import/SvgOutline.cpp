@@ -480,6 +480,26 @@ const xmlNode* nestedViewport(const xmlNode* node)
     return nullptr;
 }
 
+/// libxml2 reports some faults (bytes its encoding converter cannot read) through its generic
+/// handler, which prints to stderr whatever the parser's options; the import's message says them.
+/// Silenced while a drawing is parsed, the handler before put back after.
+void silent(void*, const char*, ...) {}
+
+class QuietLibxml {
+public:
+    QuietLibxml() : handler_(xmlGenericError), context_(xmlGenericErrorContext)
+    {
+        xmlSetGenericErrorFunc(nullptr, silent);
+    }
+    ~QuietLibxml() { xmlSetGenericErrorFunc(context_, handler_); }
+    QuietLibxml(const QuietLibxml&) = delete;
+    QuietLibxml& operator=(const QuietLibxml&) = delete;
+
+private:
+    xmlGenericErrorFunc handler_;
+    void* context_;
+};
+
 struct DocumentDeleter {
     void operator()(xmlDoc* d) const { xmlFreeDoc(d); }
 };
@@ -501,6 +521,7 @@ OutlineImport importSvgOutlineText(const std::string& text, const OutlineImportO
         return out;
     }
     xmlInitParser();
+    const QuietLibxml quiet;
     const std::unique_ptr<xmlParserCtxt, ParserDeleter> parser(xmlNewParserCtxt());
     // No network, no entity substitution (an entity bomb stays unexpanded), line numbers past
     // 65535, and libxml2's own limits of depth (256) and text (10 MB a node) kept.

@@ -231,7 +231,7 @@ TEST(SvgImport, UnitsComeFromWidthHeightAndViewBox)
 }
 
 // Hostile drawings (tests/data/import/svg-hostile): each is refused with a message naming the
-// line, the element or the attribute, and gives no shape.
+// line, the element or the attribute, gives no shape, and prints nothing.
 TEST(SvgImport, HostileDrawingsGiveAMessage)
 {
     const std::pair<const char*, const char*> cases[] = {
@@ -261,10 +261,13 @@ TEST(SvgImport, HostileDrawingsGiveAMessage)
         {"cusp.svg", "cusp"},
         {"deep-nesting.svg", "not well-formed XML"},
         {"only-use.svg", "no closed shape"},
+        {"bad-encoding.svg", "line 2: not well-formed XML"},
         {"missing.svg", "no such file"},
     };
     for (const auto& [file, words] : cases) {
+        testing::internal::CaptureStderr(); // libxml2 prints nothing of its own (its encoding errors)
         const OutlineImport r = importSvgOutline(dataFile(std::string("svg-hostile/") + file));
+        EXPECT_EQ(testing::internal::GetCapturedStderr(), "") << file;
         EXPECT_FALSE(r.shape.has_value()) << file;
         EXPECT_FALSE(r.error.empty()) << file;
         EXPECT_NE(r.error.find(words), std::string::npos) << file << ": " << r.error;
