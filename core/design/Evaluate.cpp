@@ -1,6 +1,7 @@
 #include "design/Evaluate.h"
 
 #include "design/DesignLoop.h"
+#include "mechanics/Actuation.h"
 
 #include "collision/LayoutFinding.h"
 #include "model/Validation.h"
@@ -41,8 +42,10 @@ constexpr double none = std::numeric_limits<double>::quiet_NaN();
 /// against a block's analyses, small enough that two threads finish together.
 constexpr std::size_t blockRows = 256;
 
-double smallestNormalForce(const Grasp& g)
+double smallestNormalForce(const Grasp& given)
 {
+    std::optional<Grasp> computed;
+    const Grasp& g = graspWithActualForces(given, computed); // an actuated finger's forces are computed
     double smallest = std::numeric_limits<double>::infinity();
     for (const Finger& f : g.fingers) {
         for (const Contact& c : f.baseContacts) {

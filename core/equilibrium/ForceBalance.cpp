@@ -10,7 +10,9 @@
 #include "equilibrium/ForceLimits.h"
 #include "equilibrium/LeastDistance.h"
 #include "geometry/PlacedContacts.h"
+#include "mechanics/Actuation.h"
 #include "mechanics/Load.h"
+#include "model/JointCoupling.h"
 #include "model/Validation.h"
 
 #include <Eigen/QR>
@@ -209,7 +211,106 @@ std::vector<Eigen::Index> pressingContacts(const Eigen::MatrixXd& wrenches)
     return remaining;
 }
 
+namespace {
+
+ForceBalance balanceGivenForces(const Grasp& grasp, const BalanceOptions& options);
+
+/// How far a held (computed) force may move in the balance of the others, relative: the rounding
+/// of the actuation's solve, far below the analysis' equilibrium tolerance (1e-6).
+constexpr double heldSlab = 1e-9;
+
+/// An actuated finger's normal forces are set by its tendon and return springs (mechanics/
+/// Actuation.h): they are held at their computed values, and only the other fingers' forces are
+/// balanced. With every force computed it is a check: the forces balance the object or not.
+ForceBalance balanceAroundActuation(const Grasp& grasp, const BalanceOptions& options)
+{
+    ForceBalance out;
+    const ActuatedForces actuated = actuatedForces(grasp);
+    if (actuated.problem) {
+        out.reason = actuated.problem->message;
+        return out;
+    }
+    BalanceOptions held = options;
+    int free = 0;
+    for (std::size_t i = 0; i < grasp.fingers.size(); ++i) {
+        const Finger& f = actuated.grasp.fingers[i];
+        const bool computed = forcesFromActuation(f);
+        const auto hold = [&](int joint, int k, const Contact& c) {
+            if (!computed || c.model != ContactModel::Sliding) {
+                free += computed ? 0 : 1;
+                return;
+            }
+            // A slab of 1e-9 relative, not an equality: the least-distance solve needs an interior.
+            const double slab = heldSlab * std::abs(c.normalForce);
+            held.forceBounds.push_back({{static_cast<int>(i), joint, k}, c.normalForce - slab, c.normalForce + slab});
+        };
+        for (std::size_t k = 0; k < f.baseContacts.size(); ++k) {
+            hold(-1, static_cast<int>(k), f.baseContacts[k]);
+        }
+        for (std::size_t j = 0; j < f.joints.size(); ++j) {
+            for (std::size_t k = 0; k < f.joints[j].link.contacts.size(); ++k) {
+                hold(static_cast<int>(j), static_cast<int>(k), f.joints[j].link.contacts[k]);
+            }
+        }
+    }
+    for (const ForceBound& b : held.forceBounds) {
+        const double f = 0.5 * (b.lower + b.upper);
+        if (f < options.minimumForce) {
+            out.reason = contactPath(b.contact.finger, b.contact.joint, b.contact.contact) +
+                         ": its normal force from the actuation, " + formatRounded(f) +
+                         " N, is below the minimum normal force of " + formatNumber(options.minimumForce) + " N";
+            return out;
+        }
+    }
+    if (free > 0) {
+        out = balanceGivenForces(actuated.grasp, held);
+        if (out.balanced) {
+            // The held forces as computed, exactly; the residual says what the slab left.
+            const ContactWrenches w = contactWrenches(actuated.grasp);
+            for (std::size_t c = 0; c < out.contacts.size(); ++c) {
+                const ContactRef& r = out.contacts[c];
+                if (forcesFromActuation(actuated.grasp.fingers[static_cast<std::size_t>(r.finger)])) {
+                    out.forces(static_cast<Eigen::Index>(c)) = w.normalForces(static_cast<Eigen::Index>(c));
+                }
+            }
+            const Eigen::Vector3d loads = grasp.load.any() ? loadTerms(grasp).wrench : Eigen::Vector3d::Zero();
+            out.residual = w.unit * out.forces + w.tangentialWrench - loads;
+            out.grasp = withNormalForces(actuated.grasp, out.contacts, out.forces);
+        }
+        return out;
+    }
+    // Every force is computed: nothing to choose, the object's balance is what it is.
+    const ScaledWrenches s = scaledWrenches(actuated.grasp, false);
+    const ContactWrenches& w = s.w;
+    const Eigen::Vector3d loads = grasp.load.any() ? loadTerms(grasp).wrench : Eigen::Vector3d::Zero();
+    out.contacts = w.contacts;
+    out.forces = w.normalForces;
+    out.residual = w.unit * w.normalForces + w.tangentialWrench - loads;
+    const double scale = w.normalForces.cwiseAbs().sum() + loads.head<2>().norm();
+    const double miss = out.residual.head<2>().norm() + std::abs(out.residual.z()) / s.length;
+    if (miss <= 1e-9 * scale) {
+        out.balanced = true;
+        out.grasp = actuated.grasp;
+        return out;
+    }
+    out.reason = "every normal force comes from the actuation and they leave the object unbalanced by " +
+                 loadText(out.residual) + ": change the tension, the pulley radii or the return springs";
+    return out;
+}
+
+} // namespace
+
 ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
+{
+    if (anyForcesFromActuation(grasp) && options.minimumForce > 0.0 && std::isfinite(options.minimumForce)) {
+        return balanceAroundActuation(grasp, options);
+    }
+    return balanceGivenForces(grasp, options);
+}
+
+namespace {
+
+ForceBalance balanceGivenForces(const Grasp& grasp, const BalanceOptions& options)
 {
     ForceBalance out;
     if (!(options.minimumForce > 0.0) || !std::isfinite(options.minimumForce)) {
@@ -342,6 +443,8 @@ ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
     out.grasp = withNormalForces(grasp, s.w.contacts, out.forces);
     return out;
 }
+
+} // namespace
 
 InternalForces internalForces(const Grasp& grasp)
 {

@@ -4,6 +4,7 @@
 #include "geometry/ConvexDecomposition.h"
 #include "geometry/Kinematics.h"
 #include "geometry/ObjectOutline.h"
+#include "mechanics/Actuation.h"
 #include "mechanics/ContactJacobian.h"
 #include "mechanics/Load.h"
 #include "model/PartPath.h"
@@ -258,8 +259,10 @@ std::vector<double> linkInverseWeights(const Finger& finger, const std::vector<d
     return out;
 }
 
-MjcfModel exportMjcf(const Grasp& grasp, const MjcfOptions& options)
+MjcfModel exportMjcf(const Grasp& given, const MjcfOptions& options)
 {
+    std::optional<Grasp> computed;
+    const Grasp& grasp = graspWithActualForces(given, computed); // an actuated finger's forces are computed
     MjcfModel model;
     const ObjectOutline outline(grasp);
     const double halfDepth =

@@ -138,6 +138,15 @@ bool anyForcesFromActuation(const Grasp& grasp)
     return false;
 }
 
+const Grasp& graspWithActualForces(const Grasp& grasp, std::optional<Grasp>& computed)
+{
+    if (!anyForcesFromActuation(grasp)) {
+        return grasp;
+    }
+    computed = actuatedForces(grasp).grasp;
+    return *computed;
+}
+
 Eigen::VectorXd actuationTorques(const Finger& finger)
 {
     const auto n = static_cast<Eigen::Index>(finger.joints.size());

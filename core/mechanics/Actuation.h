@@ -39,4 +39,11 @@ ActuatedForces actuatedForces(const Grasp& grasp);
 /// Whether any finger of the grasp is actuated (forcesFromActuation).
 bool anyForcesFromActuation(const Grasp& grasp);
 
+/// The contact forces the grasp actually has, typed or computed: `grasp` itself when no finger is
+/// actuated (no copy), otherwise `computed` set to actuatedForces(grasp).grasp and returned (the
+/// least-squares forces when the actuation cannot balance a joint, which analyze() reports). Every
+/// tool that reads normal forces (balance, load margins, large motions, export, the editor) reads
+/// them through this.
+const Grasp& graspWithActualForces(const Grasp& grasp, std::optional<Grasp>& computed);
+
 } // namespace prehensile

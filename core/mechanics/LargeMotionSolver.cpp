@@ -2,6 +2,7 @@
 
 #include "geometry/Kinematics.h"
 #include "geometry/PlacedContacts.h"
+#include "mechanics/Actuation.h"
 #include "mechanics/Load.h"
 #include "model/PartPath.h"
 
@@ -26,8 +27,10 @@ std::string rigidSurfaceProblem(const Grasp& grasp)
     return {};
 }
 
-LargeMotionSolver::LargeMotionSolver(const Grasp& grasp, const MinimizeOptions& options) : options_(options)
+LargeMotionSolver::LargeMotionSolver(const Grasp& given, const MinimizeOptions& options) : options_(options)
 {
+    std::optional<Grasp> computed;
+    const Grasp& grasp = graspWithActualForces(given, computed); // the pre-forces an actuated finger has
     loadOnly_.objectPose = grasp.objectPose;
     loadOnly_.load = grasp.load;
     problem_ = rigidSurfaceProblem(grasp);

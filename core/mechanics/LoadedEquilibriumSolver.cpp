@@ -1,5 +1,6 @@
 #include "mechanics/LoadedEquilibriumSolver.h"
 
+#include "mechanics/Actuation.h"
 #include "model/Validation.h"
 
 #include <Eigen/Cholesky>
@@ -71,10 +72,12 @@ std::string epsText(const Eigen::Vector3d& eps)
 
 } // namespace
 
-LoadedEquilibriumSolver::LoadedEquilibriumSolver(const Grasp& grasp, const Analysis& analysis,
+LoadedEquilibriumSolver::LoadedEquilibriumSolver(const Grasp& given, const Analysis& analysis,
                                                  const MinimizeOptions& options)
     : stiffness_(analysis.stiffness), loadWrench_(analysis.loadWrench)
 {
+    std::optional<Grasp> computed;
+    const Grasp& grasp = graspWithActualForces(given, computed); // an actuated finger's forces are computed
     loadOnly_.objectPose = grasp.objectPose;
     loadOnly_.load = grasp.load;
     if (!analysis.valid() || !(analysis.eigenvalues(0) > 0.0)) {

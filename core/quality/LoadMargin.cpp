@@ -1,6 +1,7 @@
 #include "quality/LoadMargin.h"
 
 #include "geometry/Transform2.h"
+#include "mechanics/Actuation.h"
 #include "mechanics/LoadedEquilibrium.h"
 #include "mechanics/LoadedEquilibriumSolver.h"
 #include "model/PartPath.h"
@@ -73,8 +74,10 @@ MarginDirection LoadMargin::along(const Eigen::Vector3d& wrench) const
     return d;
 }
 
-LoadMargin loadMargin(const Grasp& grasp, const Analysis& analysis, int directions)
+LoadMargin loadMargin(const Grasp& given, const Analysis& analysis, int directions)
 {
+    std::optional<Grasp> computed;
+    const Grasp& grasp = graspWithActualForces(given, computed); // an actuated finger's forces are computed
     LoadMargin out;
     if (analysis.verdict != Verdict::Stable) {
         out.why = std::string("the grasp is ") + verdictName(analysis.verdict) +

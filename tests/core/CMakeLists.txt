@@ -18,6 +18,7 @@ add_executable(prehensile-core-tests
   SensitivityTest.cpp
   JointCouplingTest.cpp
   ActuationTest.cpp
+  ActualForcesTest.cpp
   ValidationTest.cpp
   FingerMotionTest.cpp
   ModeEnergyCurveTest.cpp
