@@ -8,6 +8,7 @@ add_executable(prehensile-cli
   cli/BalanceCommand.cpp
   cli/ImportOutlineCommand.cpp
   cli/CloseCommand.cpp
+  cli/ActuateCommand.cpp
   cli/NewCommand.cpp
   cli/SweepCommand.cpp
   cli/MapCommand.cpp

@@ -57,6 +57,7 @@ void addAnalyzeCommand(CLI::App& app, RunState& state);
 void addCheckCommand(CLI::App& app, RunState& state);
 void addBalanceCommand(CLI::App& app, RunState& state);
 void addCloseCommand(CLI::App& app, RunState& state);
+void addActuateCommand(CLI::App& app, RunState& state);
 void addSweepCommand(CLI::App& app, RunState& state);
 void addModeEnergyCommand(CLI::App& app, RunState& state);
 void addMarginCommand(CLI::App& app, RunState& state);

@@ -125,6 +125,7 @@ int main(int argc, char** argv)
     addCheckCommand(app, state);
     addBalanceCommand(app, state);
     addCloseCommand(app, state);
+    addActuateCommand(app, state);
     addSweepCommand(app, state);
     addModeEnergyCommand(app, state);
     addMarginCommand(app, state);

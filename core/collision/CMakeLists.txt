@@ -3,6 +3,7 @@ prehensile_core_layer(collision
   CollisionBodies.cpp
   LayoutCheck.cpp
   CloseHand.cpp
+  Actuate.cpp
   ClosingShapes.cpp
   ContactMaking.cpp
   CloseHandExplain.cpp

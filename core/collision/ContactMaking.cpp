@@ -9,6 +9,7 @@
 #include "geometry/OutlineContacts.h"
 #include "geometry/PlaceContact.h"
 #include "geometry/PlacedContacts.h"
+#include "mechanics/Actuation.h"
 #include "model/Validation.h"
 
 #include <box2d/b2_distance.h>
@@ -163,6 +164,8 @@ void placeAndBalance(Grasp& grasp, double total, int contactCount, const CloseHa
         const ForceBalance balanced = balanceForces(grasp, options.balanceOptions);
         if (!balanced.balanced) {
             result.problems.push_back("forces: " + balanced.reason);
+        } else if (anyForcesFromActuation(grasp)) {
+            grasp = *balanced.grasp; // the actuation sets the squeeze: the others balance around it
         } else {
             const double sum = balanced.forces.sum();
             // Balanced forces scale as a whole and stay balanced to their relative rounding, as long as

@@ -219,6 +219,17 @@ ForceBalance balanceGivenForces(const Grasp& grasp, const BalanceOptions& option
 /// of the actuation's solve, far below the analysis' equilibrium tolerance (1e-6).
 constexpr double heldSlab = 1e-9;
 
+/// The actuated fingers' contacts of `balanced` keep the values `given` has: their forces are
+/// derived on every read (graspWithActualForces), never stored.
+void keepPlaceholders(const Grasp& given, Grasp& balanced)
+{
+    for (std::size_t i = 0; i < given.fingers.size(); ++i) {
+        if (forcesFromActuation(given.fingers[i])) {
+            balanced.fingers[i] = given.fingers[i];
+        }
+    }
+}
+
 /// An actuated finger's normal forces are set by its tendon and return springs (mechanics/
 /// Actuation.h): they are held at their computed values, and only the other fingers' forces are
 /// balanced. With every force computed it is a check: the forces balance the object or not.
@@ -276,6 +287,7 @@ ForceBalance balanceAroundActuation(const Grasp& grasp, const BalanceOptions& op
             const Eigen::Vector3d loads = grasp.load.any() ? loadTerms(grasp).wrench : Eigen::Vector3d::Zero();
             out.residual = w.unit * out.forces + w.tangentialWrench - loads;
             out.grasp = withNormalForces(actuated.grasp, out.contacts, out.forces);
+            keepPlaceholders(grasp, *out.grasp);
         }
         return out;
     }
@@ -290,7 +302,7 @@ ForceBalance balanceAroundActuation(const Grasp& grasp, const BalanceOptions& op
     const double miss = out.residual.head<2>().norm() + std::abs(out.residual.z()) / s.length;
     if (miss <= 1e-9 * scale) {
         out.balanced = true;
-        out.grasp = actuated.grasp;
+        out.grasp = grasp; // the forces are the computed ones already: nothing to store
         return out;
     }
     out.reason = "every normal force comes from the actuation and they leave the object unbalanced by " +

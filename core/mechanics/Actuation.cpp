@@ -82,8 +82,13 @@ std::optional<GraspProblem> unbalancedJoint(const Grasp& grasp, const std::vecto
     int worstJoint = -1;
     for (int fi : actuated) {
         const int n = static_cast<int>(grasp.fingers[static_cast<std::size_t>(fi)].joints.size());
+        // The finger's torque scale: a joint whose torques cancel (a free joint, y = 0 with no
+        // contact force on it) is balanced to the rounding of its neighbours' torques.
+        double size = 0.0;
+        for (int j = 0; j < n; ++j) {
+            size = std::max(size, std::abs(y(row + j)) + a.row(row + j).cwiseAbs().dot(f.cwiseAbs()));
+        }
         for (int j = 0; j < n; ++j, ++row) {
-            const double size = std::abs(y(row)) + a.row(row).cwiseAbs().dot(f.cwiseAbs());
             const double excess = std::abs(residual(row)) - balanceTolerance * size;
             if (excess > 0.0 && std::abs(residual(row)) > worst) {
                 worst = std::abs(residual(row));
@@ -249,10 +254,10 @@ ActuatedForces actuatedForces(const Grasp& grasp)
         }
     }
     const Eigen::MatrixXd as = scale.cwiseInverse().asDiagonal() * a;
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(as, Eigen::ComputeFullU | Eigen::ComputeFullV);
     Eigen::VectorXd f = Eigen::VectorXd::Zero(nu);
     int rank = 0;
-    if (nu > 0) {
+    if (nu > 0) { // no contact on the actuated fingers: nothing to solve (the joints are unbalanced)
+        const Eigen::JacobiSVD<Eigen::MatrixXd> svd(as, Eigen::ComputeFullU | Eigen::ComputeFullV);
         const Eigen::VectorXd sv = svd.singularValues();
         const double largest = sv.size() > 0 ? sv(0) : 0.0;
         for (Eigen::Index k = 0; k < sv.size(); ++k) {

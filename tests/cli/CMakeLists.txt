@@ -1,7 +1,8 @@
 # The CLI as a user runs it: every project in projects/ against its golden analysis, exit codes,
 # messages on stderr.
 add_executable(prehensile-cli-tests CliTest.cpp MotionCliTest.cpp StandardOutputCliTest.cpp BatchCliTest.cpp
-  MapCliTest.cpp MarginCliTest.cpp NewCliTest.cpp PlanCliTest.cpp ExportCliTest.cpp ImportOutlineCliTest.cpp)
+  MapCliTest.cpp MarginCliTest.cpp NewCliTest.cpp PlanCliTest.cpp ExportCliTest.cpp ImportOutlineCliTest.cpp
+  ActuateCliTest.cpp)
 # The core only to write test projects (the grasp at every file limit); the CLI is run as a user does.
 target_link_libraries(prehensile-cli-tests PRIVATE prehensile-core nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(prehensile-cli-tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)

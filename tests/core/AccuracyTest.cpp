@@ -250,6 +250,15 @@ Grasp scaledLoads(Grasp g, double factor)
                 scaleContact(c);
             }
         }
+        for (std::vector<double>& row : f.jointStiffness) { // version 8: the coupling and the tendons
+            for (double& k : row) {
+                k *= factor;
+            }
+        }
+        for (Tendon& t : f.tendons) {
+            t.stiffness *= factor;
+            t.tension *= factor;
+        }
     }
     g.load.mass *= factor;
     g.load.externalWrench *= factor;

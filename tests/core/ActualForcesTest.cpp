@@ -101,8 +101,12 @@ TEST(ActualForces, BalanceHoldsTheComputedForces)
     const ForceBalance b = balanceForces(half);
     ASSERT_TRUE(b.balanced) << b.reason;
     ASSERT_TRUE(b.grasp.has_value());
-    EXPECT_NEAR(force(*b.grasp, 0, 0), 2.0, 2e-12); // held as computed
-    EXPECT_NEAR(force(*b.grasp, 0, 1), 2.0, 2e-12);
+    EXPECT_EQ(force(*b.grasp, 0, 0), 1.0); // derived, never stored: the placeholders stay
+    std::optional<Grasp> computed;
+    const Grasp& actual = graspWithActualForces(*b.grasp, computed);
+    EXPECT_NEAR(force(actual, 0, 0), 2.0, 2e-12); // held as computed
+    EXPECT_NEAR(force(actual, 0, 1), 2.0, 2e-12);
+    EXPECT_NEAR(b.forces(0), 2.0, 2e-12);
     EXPECT_NEAR(force(*b.grasp, 1, 0), 2.0, 1e-6); // the symmetric balance, to the LSI's rounding
     EXPECT_NEAR(force(*b.grasp, 1, 1), 2.0, 1e-6);
     EXPECT_LT(b.residual.norm(), 1e-8); // the held forces' slab of 1e-9 relative, times 4 contacts

@@ -19,6 +19,7 @@ add_executable(prehensile-core-tests
   JointCouplingTest.cpp
   ActuationTest.cpp
   ActualForcesTest.cpp
+  ActuateTest.cpp
   ValidationTest.cpp
   FingerMotionTest.cpp
   ModeEnergyCurveTest.cpp

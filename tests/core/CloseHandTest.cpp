@@ -362,7 +362,7 @@ TEST(CloseHand, ClosingAClosedExampleChangesNothing)
         EXPECT_EQ(r.createdContacts, 0) << name;
         ++closedExamples;
     }
-    EXPECT_EQ(closedExamples, 14); // every shipped example has an outline
+    EXPECT_EQ(closedExamples, 17); // every shipped example has an outline
 }
 
 TEST(CloseHand, ClosesAPrismaticGripper)
