@@ -16,6 +16,7 @@ add_library(prehensile-widgets STATIC
   commands/ReplaceGraspCommand.cpp
   commands/BalanceForcesCommand.cpp
   commands/CloseHandCommand.cpp
+  commands/ActuateCommand.cpp
   commands/DocumentCommand.cpp
   commands/ValueCommands.cpp
   commands/SnapContactCommand.cpp

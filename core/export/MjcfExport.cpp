@@ -259,10 +259,11 @@ std::vector<double> linkInverseWeights(const Finger& finger, const std::vector<d
     return out;
 }
 
-MjcfModel exportMjcf(const Grasp& given, const MjcfOptions& options)
+namespace {
+
+/// exportMjcf with the forces as given.
+MjcfModel exportGivenForces(const Grasp& grasp, const MjcfOptions& options)
 {
-    std::optional<Grasp> computed;
-    const Grasp& grasp = graspWithActualForces(given, computed); // an actuated finger's forces are computed
     MjcfModel model;
     const ObjectOutline outline(grasp);
     const double halfDepth =
@@ -409,6 +410,14 @@ MjcfModel exportMjcf(const Grasp& given, const MjcfOptions& options)
         }
     }
     return model;
+}
+
+} // namespace
+
+MjcfModel exportMjcf(const Grasp& grasp, const MjcfOptions& options)
+{
+    std::optional<Grasp> computed; // an actuated finger's forces are computed
+    return exportGivenForces(graspWithActualForces(grasp, computed), options);
 }
 
 } // namespace prehensile

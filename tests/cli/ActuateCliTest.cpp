@@ -11,6 +11,8 @@
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
+using prehensile::test::CliRun;
+using prehensile::test::runCli;
 
 namespace {
 

@@ -12,6 +12,7 @@
 #include "mechanics/Actuation.h"
 #include "mechanics/Analysis.h"
 #include "model/JointCoupling.h"
+#include "model/JointCouplingSlice.h"
 
 #include <Eigen/Cholesky>
 #include <cmath>
@@ -241,4 +242,42 @@ TEST(Actuate, RefusesInWords)
     r = actuate(typed);
     ASSERT_EQ(r.problems.size(), 1u);
     EXPECT_NE(r.problems.front().find("no finger is actuated"), std::string::npos);
+}
+
+// Inserting or removing a joint (the editor's Add/Remove Joint) resizes joint_stiffness and the
+// tendons' radii: a new joint gets a zero row, column and radius; a removed one gives back its
+// share, and putting it back restores the finger exactly.
+TEST(JointCouplingSlice, FollowsTheJoints)
+{
+    Finger f;
+    f.joints.resize(2);
+    f.jointStiffness = {{1.0, 2.0}, {2.0, 3.0}};
+    f.tendons.push_back({{0.01, 0.02}, 5.0, 1.0});
+    const Finger original = f;
+
+    f.joints.insert(f.joints.begin() + 1, Joint{});
+    insertJointCoupling(f, 1);
+    const std::vector<std::vector<double>> grown{{1.0, 0.0, 2.0}, {0.0, 0.0, 0.0}, {2.0, 0.0, 3.0}};
+    EXPECT_EQ(f.jointStiffness, grown);
+    EXPECT_EQ(f.tendons[0].radii, (std::vector<double>{0.01, 0.0, 0.02}));
+    EXPECT_TRUE(validateJointCoupling(f, 0).empty());
+    removeJointCoupling(f, 1);
+    f.joints.erase(f.joints.begin() + 1);
+    EXPECT_EQ(f, original);
+
+    const JointCouplingSlice slice = removeJointCoupling(f, 0);
+    f.joints.erase(f.joints.begin());
+    EXPECT_EQ(slice.row, (std::vector<double>{1.0, 2.0}));
+    EXPECT_EQ(slice.radii, (std::vector<double>{0.01}));
+    EXPECT_EQ(f.jointStiffness, (std::vector<std::vector<double>>{{3.0}}));
+    EXPECT_EQ(f.tendons[0].radii, (std::vector<double>{0.02}));
+    f.joints.insert(f.joints.begin(), original.joints[0]);
+    insertJointCoupling(f, 0, slice);
+    EXPECT_EQ(f, original);
+
+    Finger plain; // no joint_stiffness: none is made
+    plain.joints.resize(1);
+    plain.joints.push_back(Joint{});
+    insertJointCoupling(plain, 1);
+    EXPECT_TRUE(plain.jointStiffness.empty());
 }

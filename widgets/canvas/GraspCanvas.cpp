@@ -4,6 +4,7 @@
 #include "document/GraspDocument.h"
 #include "document/LayoutChecker.h"
 #include "document/Units.h"
+#include "mechanics/Actuation.h"
 #include "presentation/AnalysisFormat.h"
 #include "presentation/VerdictModel.h"
 
@@ -70,7 +71,9 @@ void GraspCanvas::setDark(bool dark)
 
 void GraspCanvas::syncWithModel()
 {
-    const Grasp& g = document_->grasp();
+    // An actuated finger's forces are computed on every read, drawn as they are (an ejected one negative).
+    std::optional<Grasp> computed;
+    const Grasp& g = graspWithActualForces(document_->grasp(), computed);
     // The grid, palm and outline are kept in a pixmap: redraw it only when they move.
     std::vector<double> staticKey{g.objectPose.x, g.objectPose.y, g.objectPose.theta};
     for (const Finger& f : g.fingers) {
@@ -111,7 +114,7 @@ void GraspCanvas::syncWithModel()
             contacts_.emplace_back();
             contacts_.back().syncWithModel(f.baseContacts[k], frames.baseContacts[k],
                                            GraspRef::contactRef(fi, -1, static_cast<int>(k)));
-            maxForce = std::max(maxForce, f.baseContacts[k].normalForce);
+            maxForce = std::max(maxForce, std::abs(f.baseContacts[k].normalForce));
         }
         for (std::size_t j = 0; j < f.joints.size(); ++j) {
             const auto& list = f.joints[j].link.contacts;
@@ -119,7 +122,7 @@ void GraspCanvas::syncWithModel()
                 contacts_.emplace_back();
                 contacts_.back().syncWithModel(list[k], frames.linkContacts[j][k],
                                                GraspRef::contactRef(fi, static_cast<int>(j), static_cast<int>(k)));
-                maxForce = std::max(maxForce, list[k].normalForce);
+                maxForce = std::max(maxForce, std::abs(list[k].normalForce));
             }
         }
         contactStart_.push_back(contacts_.size());

@@ -11,12 +11,12 @@ RemoveJointCommand::RemoveJointCommand(GraspDocument* document, int finger, int 
 
 void RemoveJointCommand::redo()
 {
-    document_->removeJoint(finger_, index_);
+    document_->removeJoint(finger_, index_, &coupling_);
 }
 
 void RemoveJointCommand::undoChange()
 {
-    document_->insertJoint(finger_, index_, joint_);
+    document_->insertJoint(finger_, index_, joint_, &coupling_);
     document_->setSelection(GraspRef::jointRef(finger_, index_));
 }
 

@@ -3,6 +3,7 @@
 #include "commands/DocumentCommand.h"
 #include "document/GraspRef.h"
 #include "model/Grasp.h"
+#include "model/JointCouplingSlice.h"
 
 namespace prehensile::widgets {
 
@@ -20,6 +21,7 @@ private:
     int finger_;
     int index_;
     Joint joint_;
+    JointCouplingSlice coupling_; ///< its row of joint_stiffness and its tendon radii, put back on undo
 };
 
 } // namespace prehensile::widgets

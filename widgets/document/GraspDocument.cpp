@@ -4,6 +4,7 @@
 #include "geometry/OutlineContacts.h"
 #include "geometry/OutlineHandles.h"
 #include "io/ProjectFile.h"
+#include "model/JointCouplingSlice.h"
 
 #include <QFileInfo>
 #include <QTimer>
@@ -378,18 +379,24 @@ Finger GraspDocument::removeFinger(int index)
     return f;
 }
 
-void GraspDocument::insertJoint(int finger, int index, const Joint& joint)
+void GraspDocument::insertJoint(int finger, int index, const Joint& joint, const JointCouplingSlice* coupling)
 {
     auto& joints = grasp_.fingers.at(finger).joints;
     checkInsertIndex(index, joints.size(), "joint");
     joints.insert(joints.begin() + index, joint);
+    insertJointCoupling(grasp_.fingers.at(finger), static_cast<std::size_t>(index),
+                        coupling != nullptr ? *coupling : JointCouplingSlice{});
     changed(true);
 }
 
-Joint GraspDocument::removeJoint(int finger, int index)
+Joint GraspDocument::removeJoint(int finger, int index, JointCouplingSlice* coupling)
 {
     auto& joints = grasp_.fingers.at(finger).joints;
     Joint j = joints.at(index);
+    const JointCouplingSlice slice = removeJointCoupling(grasp_.fingers.at(finger), static_cast<std::size_t>(index));
+    if (coupling != nullptr) {
+        *coupling = slice;
+    }
     joints.erase(joints.begin() + index);
     changed(true);
     return j;

@@ -11,6 +11,10 @@
 
 class QUndoStack;
 
+namespace prehensile {
+struct JointCouplingSlice;
+}
+
 namespace prehensile::widgets {
 
 /// The open project: owns the Grasp, its QUndoStack, the selection and the cached Analysis.
@@ -77,8 +81,10 @@ public:
 
     void insertFinger(int index, const Finger& finger);
     Finger removeFinger(int index);
-    void insertJoint(int finger, int index, const Joint& joint);
-    Joint removeJoint(int finger, int index);
+    /// A joint comes and goes with its share of the finger's joint_stiffness and tendon radii
+    /// (model/JointCouplingSlice.h): `coupling` puts it back (zeros when null) or receives it.
+    void insertJoint(int finger, int index, const Joint& joint, const JointCouplingSlice* coupling = nullptr);
+    Joint removeJoint(int finger, int index, JointCouplingSlice* coupling = nullptr);
     void insertContact(const GraspRef& ref, const Contact& contact);
     Contact removeContact(const GraspRef& ref);
 

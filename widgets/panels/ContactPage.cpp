@@ -3,6 +3,8 @@
 #include "commands/ValueCommands.h"
 #include "document/GraspDocument.h"
 #include "document/Units.h"
+#include "mechanics/Actuation.h"
+#include "model/JointCoupling.h"
 #include "model/Validation.h"
 #include "panels/KappaFromOutlineBox.h"
 #include "panels/WheelGuard.h"
@@ -250,7 +252,19 @@ void ContactPage::refresh()
         const QSignalBlocker block(rigid_[a]);
         rigid_[a]->setChecked(rigid);
     }
-    normalForce_->setValue(c.normalForce);
+    // An actuated finger's normal force is derived from its tendon and springs: shown, not edited.
+    const bool derived = forcesFromActuation(document_->grasp().fingers[static_cast<std::size_t>(target_.finger)]);
+    std::optional<Grasp> computed;
+    const Grasp& actual = graspWithActualForces(document_->grasp(), computed);
+    const Finger& af = actual.fingers[static_cast<std::size_t>(target_.finger)];
+    normalForce_->setValue(target_.joint < 0 ? af.baseContacts[static_cast<std::size_t>(target_.contact)].normalForce
+                                             : af.joints[static_cast<std::size_t>(target_.joint)]
+                                                   .link.contacts[static_cast<std::size_t>(target_.contact)]
+                                                   .normalForce);
+    normalForce_->setEnabled(!derived);
+    normalForce_->setToolTip(derived ? tr("Derived: the finger's tendon and return springs set this force "
+                                          "(J^T f = r t - K_q (q - q_rest))")
+                                     : QString());
     friction_->setValue(c.friction);
     {
         const QSignalBlocker block(model_);

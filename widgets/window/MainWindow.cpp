@@ -1,6 +1,7 @@
 #include "window/MainWindow.h"
 
 #include "canvas/GraspCanvas.h"
+#include "commands/ActuateCommand.h"
 #include "commands/CloseHandCommand.h"
 #include "document/ExampleGrasps.h"
 #include "document/GraspDocument.h"
@@ -185,6 +186,10 @@ void MainWindow::createActions()
     removeAction_ = make(tr("&Delete"), QKeySequence::Delete, s->standardIcon(QStyle::SP_TrashIcon));
     closeHandAction_ = make(tr("&Close Hand"), QKeySequence(Qt::CTRL | Qt::Key_K));
     closeHandAction_->setObjectName(QStringLiteral("closeHandAction"));
+    actuateAction_ = make(tr("&Actuate"), QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_K));
+    actuateAction_->setObjectName(QStringLiteral("actuateAction"));
+    actuateAction_->setToolTip(tr("Close the tendon-driven fingers as their tendons pull against the return springs, "
+                                  "as one undo step (docs/analysis.md, \"Actuation\")"));
     // What the verdict points to when the grasp is not in equilibrium (docs/gui.md).
     balanceAction_ = make(tr("&Balance Forces"), QKeySequence(Qt::CTRL | Qt::Key_B));
     balanceAction_->setObjectName(QStringLiteral("balanceForcesAction"));
@@ -229,6 +234,16 @@ void MainWindow::createActions()
     connect(addContactAction_, &QAction::triggered, edits_.get(), &EditController::addContact);
     connect(removeAction_, &QAction::triggered, edits_.get(), &EditController::removeSelected);
     connect(closeHandAction_, &QAction::triggered, this, [this] { closeHand(); });
+    connect(actuateAction_, &QAction::triggered, this, [this] {
+        QString why;
+        QString summary;
+        if (auto command = ActuateCommand::create(document_.get(), &why, &summary)) {
+            document_->undoStack()->push(command.release());
+            statusBar()->showMessage(tr("Actuated: %1").arg(summary), 15000);
+        } else {
+            statusBar()->showMessage(why.replace(QLatin1Char('\n'), QLatin1Char(' ')), 15000);
+        }
+    });
     connect(balanceAction_, &QAction::triggered, this, [this] {
         if (views_ && views_->equilibriumPanel() != nullptr) {
             views_->equilibriumPanel()->balance(); // its message goes to the status bar
@@ -282,6 +297,7 @@ void MainWindow::createMenus()
     edit->addAction(removeAction_);
     edit->addSeparator();
     edit->addAction(closeHandAction_);
+    edit->addAction(actuateAction_);
     edit->addAction(balanceAction_);
     edit->addAction(keepClosedAction_);
 

@@ -132,6 +132,7 @@ private:
     QAction* addContactAction_ = nullptr;
     QAction* removeAction_ = nullptr;
     QAction* closeHandAction_ = nullptr;
+    QAction* actuateAction_ = nullptr;
     QAction* balanceAction_ = nullptr;
     QAction* keepClosedAction_ = nullptr;
     QAction* fitAction_ = nullptr;
