@@ -304,6 +304,14 @@ void makeContacts(const Grasp& closed, const Grasp& input, ActuateResult& result
     co.balance = false;
     CloseHandResult made = closeHand(frozen, co);
     for (const std::string& p : made.problems) {
+        // closeHand's stops are those of the held joints (their ranges shut): not the user's limits.
+        const std::string closed = ": cannot reach the object: with every joint closed";
+        if (const std::size_t at = p.find(closed); at != std::string::npos) {
+            const std::string rest = p.substr(at + closed.size());
+            result.problems.push_back(p.substr(0, at) + ": cannot reach the object: at the final tension" +
+                                      rest.substr(0, rest.find("; ")));
+            continue;
+        }
         result.problems.push_back(p);
     }
     result.createdContacts = made.createdContacts;

@@ -147,7 +147,8 @@ TEST(Actuate, FreeClosingIsTheSpringEquilibrium)
     ASSERT_TRUE(r.grasp.has_value()) << (r.problems.empty() ? std::string() : r.problems.front());
     bool said = false; // the fingers cannot reach: said in words
     for (const std::string& p : r.problems) {
-        said = said || p.find("cannot reach the object") != std::string::npos;
+        said = said || p.find("cannot reach the object: at the final tension it stays 9") != std::string::npos;
+        EXPECT_EQ(p.find("q_max"), std::string::npos) << p; // not the held joints' shut ranges
     }
     EXPECT_TRUE(said) << (r.problems.empty() ? std::string("no problem") : r.problems.front());
     for (std::size_t i = 0; i < 2; ++i) {
