@@ -4,6 +4,7 @@
 #include "geometry/ConvexDecomposition.h"
 #include "geometry/Kinematics.h"
 #include "geometry/ObjectOutline.h"
+#include "mechanics/Actuation.h"
 #include "mechanics/ContactJacobian.h"
 #include "mechanics/Load.h"
 #include "model/PartPath.h"
@@ -258,7 +259,10 @@ std::vector<double> linkInverseWeights(const Finger& finger, const std::vector<d
     return out;
 }
 
-MjcfModel exportMjcf(const Grasp& grasp, const MjcfOptions& options)
+namespace {
+
+/// exportMjcf with the forces as given.
+MjcfModel exportGivenForces(const Grasp& grasp, const MjcfOptions& options)
 {
     MjcfModel model;
     const ObjectOutline outline(grasp);
@@ -406,6 +410,14 @@ MjcfModel exportMjcf(const Grasp& grasp, const MjcfOptions& options)
         }
     }
     return model;
+}
+
+} // namespace
+
+MjcfModel exportMjcf(const Grasp& grasp, const MjcfOptions& options)
+{
+    std::optional<Grasp> computed; // an actuated finger's forces are computed
+    return exportGivenForces(graspWithActualForces(grasp, computed), options);
 }
 
 } // namespace prehensile

@@ -19,6 +19,8 @@ add_executable(prehensile-core-tests
   SensitivityTest.cpp
   JointCouplingTest.cpp
   ActuationTest.cpp
+  ActualForcesTest.cpp
+  ActuateTest.cpp
   ValidationTest.cpp
   FingerMotionTest.cpp
   ModeEnergyCurveTest.cpp
