@@ -170,24 +170,37 @@ template <class System> void decideRigidRank(System& s, FingerAnalysis& out)
 /// of largest entry near 1 (N/m beside m/N, rad beside m). Ten sweeps, row after row, as Ruiz's
 /// method takes them; the largest entry of row k of D |m| D is read from column k of |m| (m is
 /// symmetric), a product per entry instead of rescaling the whole row and column at every step.
+/// Only the nonzero entries are read: the largest of the others' products is the same (all are
+/// >= 0), and a step then waits only on the steps of the rows its column meets, so that rows
+/// which meet no other (the forces of different contacts, the alphas of different contacts)
+/// have their square roots and divisions overlap instead of waiting on each other's.
 template <class Matrix, class Vector> void equilibrate(const Matrix& m, Vector& scale, Matrix& scaled)
 {
     const int r = static_cast<int>(m.rows());
-    scaled = m.cwiseAbs();
+    constexpr int maxEntries = Matrix::MaxSizeAtCompileTime;
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, maxEntries, 1> value(r * r);
+    Eigen::Matrix<int, Eigen::Dynamic, 1, 0, maxEntries, 1> row(r * r);
+    Eigen::Matrix<int, Eigen::Dynamic, 1, 0, Matrix::MaxColsAtCompileTime, 1> end(r);
+    int entries = 0;
+    for (int k = 0; k < r; ++k) {
+        for (int i = 0; i < r; ++i) {
+            const double v = std::abs(m(i, k));
+            if (v != 0.0) {
+                value(entries) = v;
+                row(entries++) = i;
+            }
+        }
+        end(k) = entries;
+    }
     scale.setOnes(r);
     for (int it = 0; it < 10; ++it) {
+        int at = 0;
         for (int k = 0; k < r; ++k) {
-            double lanes[4] = {0.0, 0.0, 0.0, 0.0}; // four running maxima: the same maximum in any order
-            int i = 0;
-            for (; i + 4 <= r; i += 4) {
-                for (int lane = 0; lane < 4; ++lane) {
-                    lanes[lane] = std::max(lanes[lane], scaled(i + lane, k) * scale(i + lane));
-                }
+            double big = 0.0;
+            for (; at < end(k); ++at) {
+                big = std::max(big, value(at) * scale(row(at)));
             }
-            for (; i < r; ++i) {
-                lanes[0] = std::max(lanes[0], scaled(i, k) * scale(i));
-            }
-            const double big = std::max(std::max(lanes[0], lanes[1]), std::max(lanes[2], lanes[3])) * scale(k);
+            big *= scale(k);
             if (big > 0.0) {
                 scale(k) *= 1.0 / std::sqrt(big);
             }
