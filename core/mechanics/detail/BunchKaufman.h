@@ -132,17 +132,22 @@ public:
     /// The number of 2 x 2 blocks in D.
     int twoByTwoBlocks() const { return static_cast<int>((block_.array() == 2).count()); }
 
-    /// Solves A x = b in place, column by column.
+    /// Solves A x = b in place: up to three columns together (each by the same steps as alone, so
+    /// that its divisions and sums overlap with the others'), more three at a time.
     template <class Block> void solveInPlace(Block& b) const
     {
-        for (Eigen::Index c = 0; c < b.cols(); ++c) {
-            for (int i = 0; i < n_; ++i) {
-                work0_(i) = b(i, c);
+        for (Eigen::Index c = 0; c < b.cols(); c += 3) {
+            const int count = static_cast<int>(std::min<Eigen::Index>(3, b.cols() - c));
+            Columns x(n_, count);
+            x = b.middleCols(c, count);
+            if (count == 3) {
+                solveColumns<3>(x);
+            } else if (count == 2) {
+                solveColumns<2>(x);
+            } else {
+                solveColumns<1>(x);
             }
-            solveVector(work0_);
-            for (int i = 0; i < n_; ++i) {
-                b(i, c) = work0_(i);
-            }
+            b.middleCols(c, count) = x;
         }
     }
 
@@ -154,8 +159,21 @@ public:
         if (n == 0) {
             return 1.0;
         }
-        Vector v = Vector::Constant(n, 1.0 / n);
-        solveVector(v);
+        // The first vector, constant, and the last, alternating, do not depend on the steps between:
+        // solved together.
+        Columns first(n, n > 1 ? 2 : 1);
+        first.col(0).setConstant(1.0 / n);
+        if (n > 1) {
+            double alternating = 1.0;
+            for (int i = 0; i < n; ++i) {
+                first(i, 1) = alternating * (1.0 + static_cast<double>(i) / static_cast<double>(n - 1));
+                alternating = -alternating;
+            }
+            solveColumns<2>(first);
+        } else {
+            solveColumns<1>(first);
+        }
+        Vector v = first.col(0);
         double lower = v.template lpNorm<1>();
         if (n > 1) {
             double oldLower = lower;
@@ -186,13 +204,7 @@ public:
                 oldAt = at;
                 oldLower = lower;
             }
-            double alternating = 1.0;
-            for (int i = 0; i < n; ++i) {
-                v(i) = alternating * (1.0 + static_cast<double>(i) / static_cast<double>(n - 1));
-                alternating = -alternating;
-            }
-            solveVector(v);
-            lower = std::max(lower, 2.0 * v.template lpNorm<1>() / (3.0 * n));
+            lower = std::max(lower, 2.0 * first.col(1).template lpNorm<1>() / (3.0 * n));
         }
         if (lower == 0.0 || l1Norm_ == 0.0) {
             return 0.0;
@@ -217,8 +229,20 @@ private:
         std::swap(f_(p, p), f_(q, q));
     }
 
-    /// x = A^-1 x: P, L, D, L^T, P^T by the blocks as factored (LAPACK's dsytrs, lower).
+    /// The columns of a block solve: up to three.
+    using Columns = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MaxSize, 3>;
+
     void solveVector(Vector& x) const
+    {
+        Columns block(n_, 1);
+        block.col(0) = x;
+        solveColumns<1>(block);
+        x = block.col(0);
+    }
+
+    /// x = A^-1 x for the K columns of x: P, L, D, L^T, P^T by the blocks as factored (LAPACK's
+    /// dsytrs, lower), each column by the same steps in the same order as alone.
+    template <int K> void solveColumns(Columns& x) const
     {
         const int n = n_;
         for (int k = 0; k < n;) {
@@ -226,44 +250,75 @@ private:
             const int kk = k + size - 1;
             const int kp = pivot_(k);
             if (kp != kk) {
-                std::swap(x(kk), x(kp));
+                for (int c = 0; c < K; ++c) {
+                    std::swap(x(kk, c), x(kp, c));
+                }
             }
             if (size == 1) {
-                const double xk = x(k);
-                for (int i = k + 1; i < n; ++i) {
-                    x(i) -= f_(i, k) * xk;
+                double xk[K];
+                for (int c = 0; c < K; ++c) {
+                    xk[c] = x(k, c);
                 }
-                x(k) = xk / f_(k, k);
+                for (int i = k + 1; i < n; ++i) {
+                    const double l = f_(i, k);
+                    for (int c = 0; c < K; ++c) {
+                        x(i, c) -= l * xk[c];
+                    }
+                }
+                const double d = f_(k, k);
+                for (int c = 0; c < K; ++c) {
+                    x(k, c) = xk[c] / d;
+                }
             } else {
-                const double xk0 = x(k);
-                const double xk1 = x(k + 1);
+                double xk0[K];
+                double xk1[K];
+                for (int c = 0; c < K; ++c) {
+                    xk0[c] = x(k, c);
+                    xk1[c] = x(k + 1, c);
+                }
                 for (int i = k + 2; i < n; ++i) {
-                    x(i) -= f_(i, k) * xk0 + f_(i, k + 1) * xk1;
+                    const double l0 = f_(i, k);
+                    const double l1 = f_(i, k + 1);
+                    for (int c = 0; c < K; ++c) {
+                        x(i, c) -= l0 * xk0[c] + l1 * xk1[c];
+                    }
                 }
                 const double d11 = f_(k, k);
                 const double d21 = f_(k + 1, k);
                 const double d22 = f_(k + 1, k + 1);
                 const double det = d11 * d22 - d21 * d21;
-                const double x0 = x(k);
-                const double x1 = x(k + 1);
-                x(k) = (d22 * x0 - d21 * x1) / det;
-                x(k + 1) = (d11 * x1 - d21 * x0) / det;
+                for (int c = 0; c < K; ++c) {
+                    const double x0 = x(k, c);
+                    const double x1 = x(k + 1, c);
+                    x(k, c) = (d22 * x0 - d21 * x1) / det;
+                    x(k + 1, c) = (d11 * x1 - d21 * x0) / det;
+                }
             }
             k += size;
         }
         for (int k = n - 1; k >= 0;) {
             const int size = block_(k) == 0 ? 2 : 1;
             const int first = k - size + 1; // the block's first column
-            for (int c = first; c <= k; ++c) {
-                double s = 0.0;
-                for (int i = k + 1; i < n; ++i) {
-                    s += f_(i, c) * x(i);
+            for (int col = first; col <= k; ++col) {
+                double s[K];
+                for (int c = 0; c < K; ++c) {
+                    s[c] = 0.0;
                 }
-                x(c) -= s;
+                for (int i = k + 1; i < n; ++i) {
+                    const double l = f_(i, col);
+                    for (int c = 0; c < K; ++c) {
+                        s[c] += l * x(i, c);
+                    }
+                }
+                for (int c = 0; c < K; ++c) {
+                    x(col, c) -= s[c];
+                }
             }
             const int kp = pivot_(first);
             if (kp != k) {
-                std::swap(x(k), x(kp));
+                for (int c = 0; c < K; ++c) {
+                    std::swap(x(k, c), x(kp, c));
+                }
             }
             k -= size;
         }
