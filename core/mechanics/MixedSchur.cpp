@@ -84,8 +84,12 @@ void assembleMixed(const Finger& finger, const FingerJacobians& jac, int fullSiz
         decltype(s.k0) tz = decltype(s.k0)::Zero(nz, 3 + s.m);
         tz.template topLeftCorner<3, 3>().setIdentity();
         tz.bottomRightCorner(fullSize, s.m) = *basis;
-        s.k0 = (tz.transpose() * s.k0 * tz).eval();
-        s.j = (s.j * tz).eval();
+        // Coefficient by coefficient: T's columns hold at most two entries, each +-1, so every sum
+        // has at most two nonzero terms and is the same in any order; the blocked product Eigen
+        // would take at these sizes costs more than the sums.
+        const decltype(s.k0) tk = tz.transpose().lazyProduct(s.k0);
+        s.k0 = tk.lazyProduct(tz);
+        s.j = s.j.lazyProduct(tz).eval();
     }
     s.compliance.resize(3, 3 * nc);
     s.freeRows.resize(3 * nc);
