@@ -184,7 +184,10 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     for (const ContactJacobian& cj : jac.contacts) {
         rigid = rigid || cj.rigid[0] || cj.rigid[1] || cj.rigid[2];
     }
-    const Eigen::MatrixXd basis = constrained ? freeCoordinateBasis(jac, m) : Eigen::MatrixXd();
+    thread_local Eigen::MatrixXd basis; // its storage kept from one analysis to the next
+    if (constrained) {
+        freeCoordinateBasisInto(jac, m, basis);
+    }
     const Eigen::MatrixXd* free = constrained ? &basis : nullptr;
     bool solved = false;
     resizeTo(out.immobilised, 3, 0);

@@ -285,12 +285,22 @@ bool hasConstrainedContacts(const FingerJacobians& jac)
 
 Eigen::MatrixXd freeCoordinateBasis(const FingerJacobians& jac, int m)
 {
+    Eigen::MatrixXd t;
+    freeCoordinateBasisInto(jac, m, t);
+    return t;
+}
+
+void freeCoordinateBasisInto(const FingerJacobians& jac, int m, Eigen::MatrixXd& t)
+{
     const int nc = static_cast<int>(jac.contacts.size());
     int free = m - 2 * nc;
     for (const ContactJacobian& cj : jac.contacts) {
         free += cj.model == ContactModel::Sliding ? 2 : cj.model == ContactModel::Rolling ? 1 : 0;
     }
-    Eigen::MatrixXd t = Eigen::MatrixXd::Zero(m, free);
+    if (t.rows() != m || t.cols() != free) {
+        t.resize(m, free);
+    }
+    t.setZero();
     int col = 0;
     for (const ContactJacobian& cj : jac.contacts) {
         switch (cj.model) {
@@ -310,7 +320,6 @@ Eigen::MatrixXd freeCoordinateBasis(const FingerJacobians& jac, int m)
     for (int k = 2 * nc; k < m; ++k) {
         t(k, col++) = 1.0;
     }
-    return t;
 }
 
 } // namespace prehensile

@@ -146,4 +146,8 @@ bool hasConstrainedContacts(const FingerJacobians& jac);
 /// free. m = dim w.
 Eigen::MatrixXd freeCoordinateBasis(const FingerJacobians& jac, int m);
 
+/// freeCoordinateBasis into t, reusing its storage where the size is the same (analyze() runs on
+/// every drag event).
+void freeCoordinateBasisInto(const FingerJacobians& jac, int m, Eigen::MatrixXd& t);
+
 } // namespace prehensile
