@@ -132,6 +132,15 @@ void appendSensitivities(const Finger& finger, int fingerIndex, const FingerJaco
     appendCouplingSensitivities(finger, fingerIndex, out, nc, n, sens);
 }
 
+/// The free-coordinate basis T of a finger with rolling or sticking contacts, in storage kept per
+/// thread (reached only by such fingers: a finger whose contacts all slide touches none of it).
+const Eigen::MatrixXd& freeBasisOf(const FingerJacobians& jac, int m)
+{
+    thread_local Eigen::MatrixXd basis;
+    freeCoordinateBasisInto(jac, m, basis);
+    return basis;
+}
+
 /// Assembles U_zz of one finger (z = eps, w) from its contacts and joints, then the Schur
 /// complement, eqs. (30)-(31); in the compliance form where the stiffness form would lose digits.
 FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2& objectPose, bool withSensitivities,
@@ -184,11 +193,7 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     for (const ContactJacobian& cj : jac.contacts) {
         rigid = rigid || cj.rigid[0] || cj.rigid[1] || cj.rigid[2];
     }
-    thread_local Eigen::MatrixXd basis; // its storage kept from one analysis to the next
-    if (constrained) {
-        freeCoordinateBasisInto(jac, m, basis);
-    }
-    const Eigen::MatrixXd* free = constrained ? &basis : nullptr;
+    const Eigen::MatrixXd* free = constrained ? &freeBasisOf(jac, m) : nullptr;
     bool solved = false;
     resizeTo(out.immobilised, 3, 0);
     if (form != SolveForm::Compliance && !rigid) {
