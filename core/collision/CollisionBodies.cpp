@@ -3,6 +3,7 @@
 #include "geometry/ConvexDecomposition.h"
 #include "geometry/Kinematics.h"
 #include "geometry/LinkSurface.h"
+#include "model/Tolerances.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,11 +25,11 @@ bool setPolygon(b2PolygonShape& shape, const std::vector<b2Vec2>& vertices)
 {
     std::vector<b2Vec2> v;
     for (const b2Vec2& p : vertices) {
-        if (v.empty() || (p - v.back()).LengthSquared() > 1e-8f) {
+        if (v.empty() || (p - v.back()).LengthSquared() > tolerances::box2dSamePointSquared) {
             v.push_back(p);
         }
     }
-    while (v.size() > 1 && (v.front() - v.back()).LengthSquared() <= 1e-8f) {
+    while (v.size() > 1 && (v.front() - v.back()).LengthSquared() <= tolerances::box2dSamePointSquared) {
         v.pop_back();
     }
     if (v.size() < 3 || v.size() > static_cast<std::size_t>(b2_maxPolygonVertices)) {

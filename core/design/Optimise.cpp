@@ -3,6 +3,7 @@
 #include "collision/LayoutFinding.h"
 #include "design/Halton.h"
 #include "design/detail/OptimiseRun.h"
+#include "model/Tolerances.h"
 #include "model/Validation.h"
 #include "quality/GraspQuality.h"
 #include "quality/LoadMargin.h"
@@ -175,10 +176,10 @@ void searchFromStarts(Run& run, const std::vector<double>& u0, const OptimiseOpt
                     [](const std::vector<double>& u, std::vector<double>& grad, void* data) {
                         return static_cast<Run*>(data)->forceConstraint(u, grad);
                     },
-                    &run, 1e-9);
+                    &run, tolerances::relativeZero);
             }
             opt.set_xtol_abs(options.tolerance);
-            opt.set_ftol_rel(1e-12);
+            opt.set_ftol_rel(tolerances::rounding);
             opt.set_maxeval(budget);
             if (algorithmOf(options.method) == nlopt::LN_COBYLA) {
                 opt.set_initial_step(0.1);
@@ -383,7 +384,8 @@ OptimiseResult optimiseDesign(const Grasp& grasp, const std::vector<DesignParame
             const DesignParameter& d = parameters[k];
             const double clamped = std::clamp(v, d.lower, d.upper);
             // Outside by rounding only (a re-balanced force a hair below its bound): no note.
-            if (std::abs(clamped - v) > 1e-9 * std::max(std::abs(v), std::abs(clamped)) && clampNote.empty()) {
+            if (std::abs(clamped - v) > tolerances::relativeZero * std::max(std::abs(v), std::abs(clamped)) &&
+                clampNote.empty()) {
                 clampNote = " (" + d.path + " = " + shortNumber(v) +
                             " lies outside its bounds: the search started at " + shortNumber(clamped) + ")";
             }

@@ -2,6 +2,7 @@
 
 #include "mechanics/Analysis.h"
 #include "model/Grasp.h"
+#include "model/Tolerances.h"
 
 #include <Eigen/Core>
 #include <atomic>
@@ -75,6 +76,7 @@ SweepResult sweepParameter(const Grasp& grasp, const std::string& path, double f
 /// that enclose each. The sign is eigenvalueSign's (EigenvalueSign.h, as a map's zero contour):
 /// a lambda_1 within relativeZero of the point's largest |lambda| counts as zero and has no sign
 /// (a marginal grasp stays marginal); no crossing spans an invalid step.
-std::vector<ZeroCrossing> eigenvalueZeroCrossings(const std::vector<SweepPoint>& points, double relativeZero = 1e-9);
+std::vector<ZeroCrossing> eigenvalueZeroCrossings(const std::vector<SweepPoint>& points,
+                                                  double relativeZero = tolerances::relativeZero);
 
 } // namespace prehensile

@@ -2,6 +2,7 @@
 
 #include "mechanics/Analysis.h"
 #include "model/Grasp.h"
+#include "model/Tolerances.h"
 
 #include <Eigen/Core>
 #include <atomic>
@@ -122,6 +123,6 @@ struct ContourSegment {
 /// within relativeZero of the largest finite |value| counts as zero and has no sign. A cell with a
 /// corner that has none (NaN, infinite or zero) has no segment. A cell whose four signs alternate
 /// (a saddle) is split by the sign of its centre's mean.
-std::vector<ContourSegment> zeroContour(const StabilityMap& map, double relativeZero = 1e-9);
+std::vector<ContourSegment> zeroContour(const StabilityMap& map, double relativeZero = tolerances::relativeZero);
 
 } // namespace prehensile

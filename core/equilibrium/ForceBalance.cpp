@@ -11,6 +11,7 @@
 #include "equilibrium/LeastDistance.h"
 #include "geometry/PlacedContacts.h"
 #include "mechanics/Load.h"
+#include "model/Tolerances.h"
 #include "model/Validation.h"
 
 #include <Eigen/QR>
@@ -115,9 +116,9 @@ std::string halfPlaneReason(const Grasp& grasp)
     const double pi = std::numbers::pi;
     bool collinear = true;
     for (double a : angles) {
-        collinear = collinear && std::abs(std::remainder(a - angles[0], pi)) < 1e-9;
+        collinear = collinear && std::abs(std::remainder(a - angles[0], pi)) < tolerances::sameAngle;
     }
-    if (largestGap < pi - 1e-9 || collinear) {
+    if (largestGap < pi - tolerances::sameAngle || collinear) {
         return {};
     }
     const double from = angles[(after + 1) % m];
@@ -151,7 +152,7 @@ void explainInfeasible(const Grasp& grasp, const ScaledWrenches& s, ForceBalance
         return;
     }
     const Eigen::Vector3d& d = out.unbalancedMotion;
-    if (y && std::abs(d.z()) * s.length > 1e-9 * d.head<2>().norm()) {
+    if (y && std::abs(d.z()) * s.length > tolerances::relativeZero * d.head<2>().norm()) {
         // Turning about p (object frame) where v + omega Omega p = 0: p = Omega v / omega.
         const Eigen::Vector2d p(-d.y() / d.z(), d.x() / d.z());
         const Transform2 pose = fromPose(grasp.objectPose);
@@ -194,7 +195,8 @@ std::vector<Eigen::Index> pressingContacts(const Eigen::MatrixXd& wrenches)
         if (!y) {
             break;
         }
-        const double tolerance = 1e-9 * (1.0 + y->norm() * g.topRows(r).rowwise().norm().maxCoeff());
+        const double tolerance =
+            tolerances::relativeZero * (1.0 + y->norm() * g.topRows(r).rowwise().norm().maxCoeff());
         std::vector<Eigen::Index> kept;
         for (Eigen::Index k = 0; k < r; ++k) {
             if (!(g.row(k).dot(*y) > tolerance)) {
@@ -236,7 +238,7 @@ ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
     Eigen::Vector3d load = loads - s.w.tangentialWrench;
     // Tangential forces that carry the loads exactly leave rounding, not a load: nothing to carry.
     const auto size = [&s](const Eigen::Vector3d& w) { return w.head<2>().norm() + std::abs(w.z()) / s.length; };
-    if (size(load) <= 1e-12 * (size(loads) + size(s.w.tangentialWrench))) {
+    if (size(load) <= tolerances::rounding * (size(loads) + size(s.w.tangentialWrench))) {
         load.setZero();
     }
     const std::string carried = s.w.tangentialWrench.isZero()
@@ -249,7 +251,7 @@ ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
         Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(s.scaled);
         cod.setThreshold(wrenchRankTolerance);
         particular = cod.solve(rhs);
-        if (!((s.scaled * particular - rhs).norm() <= 1e-9 * rhs.norm())) {
+        if (!((s.scaled * particular - rhs).norm() <= tolerances::relativeZero * rhs.norm())) {
             out.reason = "no normal forces carry " + carried +
                          ": the contact normals cannot push the object in that direction at all (the contact "
                          "wrenches span " +
@@ -367,7 +369,7 @@ InternalForces internalForces(const Grasp& grasp)
         sub.col(static_cast<Eigen::Index>(k)) = s.scaled.col(pressing[k]);
     }
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(sub);
-    qr.setThreshold(1e-10);
+    qr.setThreshold(tolerances::pressingRank);
     out.dimension = static_cast<int>(pressing.size()) - static_cast<int>(qr.rank());
     return out;
 }
@@ -387,7 +389,7 @@ ScaledForces scaleInternalForce(const Grasp& grasp, double factor)
     // 1e-12 the forces would no longer balance it (close --squeeze 1e-12 was "not in
     // equilibrium"). Scaled whole, the balance keeps its relative accuracy at any factor.
     const bool balanced =
-        s.w.count() > 0 && (s.scaled * f).norm() <= 1e-12 * (s.scaled.cwiseAbs() * f.cwiseAbs()).norm();
+        s.w.count() > 0 && (s.scaled * f).norm() <= tolerances::rounding * (s.scaled.cwiseAbs() * f.cwiseAbs()).norm();
     const Eigen::VectorXd internal = s.w.count() > 0 && !balanced
                                          ? Eigen::VectorXd(f - s.rowSpace * (s.rowSpace.transpose() * f))
                                          : Eigen::VectorXd(f);

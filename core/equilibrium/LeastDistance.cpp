@@ -1,5 +1,7 @@
 #include "equilibrium/LeastDistance.h"
 
+#include "model/Tolerances.h"
+
 #include <Eigen/QR>
 #include <algorithm>
 #include <limits>
@@ -108,14 +110,14 @@ std::optional<Eigen::VectorXd> leastDistance(const Eigen::MatrixXd& g, const Eig
     f(k) = 1.0;
     const Eigen::VectorXd u = nonNegativeLeastSquares(e, f);
     const Eigen::VectorXd r = e * u - f;
-    if (r.norm() <= 1e-12 || !(r(k) < 0.0)) {
+    if (r.norm() <= tolerances::rounding || !(r(k) < 0.0)) {
         return std::nullopt;
     }
     const Eigen::VectorXd x = -r.head(k) / r(k);
     // A feasible problem gives a feasible x; rounding aside, anything else is infeasibility.
     const Eigen::VectorXd slack = scaledG * x - scaledH;
     const double scale = 1.0 + scaledH.cwiseAbs().maxCoeff() + (scaledG.cwiseAbs() * x.cwiseAbs()).maxCoeff();
-    if (slack.minCoeff() < -1e-9 * scale) {
+    if (slack.minCoeff() < -tolerances::relativeZero * scale) {
         return std::nullopt;
     }
     return Eigen::VectorXd(x * (boundSize / rowSize));

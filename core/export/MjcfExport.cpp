@@ -7,6 +7,7 @@
 #include "mechanics/ContactJacobian.h"
 #include "mechanics/Load.h"
 #include "model/PartPath.h"
+#include "model/Tolerances.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
@@ -157,8 +158,8 @@ FingerBodies fingerBodies(const Grasp& grasp, const Finger& finger, double halfD
     const double period = options.stepsPerPeriod * options.timestep;
     for (std::size_t j = 0; j < finger.joints.size(); ++j) {
         const Joint& joint = finger.joints[j];
-        const double l = std::max(joint.link.length, 1e-4);
-        const double t = std::max(joint.link.thickness, 1e-4);
+        const double l = std::max(joint.link.length, tolerances::mjcfSmallestGeom);
+        const double t = std::max(joint.link.thickness, tolerances::mjcfSmallestGeom);
         const double m = options.density * l * t * 2.0 * halfDepth;
         b.masses.push_back(m);
         b.inertias.push_back(m * (l * l + t * t) / 12.0);
@@ -192,7 +193,7 @@ void writePad(const Contact& c, const Transform2& lf, const std::string& name, c
         w.geom({{"name", name}, {"type", "sphere"}, {"size", w.list({r})}, {"pos", w.point(p - r * n)}}, body, "pad");
         return;
     }
-    const double thick = std::max(halfWidth / 4.0, 1e-4);
+    const double thick = std::max(halfWidth / 4.0, tolerances::mjcfSmallestGeom);
     w.geom({{"name", name},
             {"type", "box"},
             {"size", w.list({thick, halfWidth, halfDepth})},
@@ -316,7 +317,8 @@ MjcfModel exportMjcf(const Grasp& grasp, const MjcfOptions& options)
             mc.normalForce = c.normalForce;
             mc.margin = c.normalForce / mc.normalStiffness;
             mc.flatPad = c.kappaFinger < 0.0;
-            writePad(c, lfInBody, mc.padGeom, body, halfDepth, std::max(outline.boundingRadius(), 1e-3), w);
+            writePad(c, lfInBody, mc.padGeom, body, halfDepth,
+                     std::max(outline.boundingRadius(), tolerances::mjcfSmallestObject), w);
             stiffnessSum += mc.normalStiffness;
             model.contacts.push_back(mc);
         };
@@ -359,7 +361,7 @@ MjcfModel exportMjcf(const Grasp& grasp, const MjcfOptions& options)
     // The object body: on slide x, slide y (base axes) and a hinge at the object origin, all
     // measured from the base frame, so that qpos is (x, y, theta) of the object pose.
     const double kTranslation = std::max(stiffnessSum, 1.0);
-    const double rb = std::max(outline.boundingRadius(), 1e-3);
+    const double rb = std::max(outline.boundingRadius(), tolerances::mjcfSmallestObject);
     w.object(grasp.objectPose, r0 * model.centreOfMass, model.objectMass, model.objectInertia, halfDepth,
              2.0 * options.objectDampingRatio * std::sqrt(kTranslation * model.objectMass),
              2.0 * options.objectDampingRatio * std::sqrt(kTranslation * rb * rb * model.objectInertia));

@@ -4,6 +4,7 @@
 #include "geometry/LinkSurface.h"
 #include "geometry/ObjectOutline.h"
 #include "model/PartPath.h"
+#include "model/Tolerances.h"
 
 #include <algorithm>
 #include <cmath>
@@ -223,7 +224,7 @@ std::string exportSvg(const Grasp& grasp, const Analysis& analysis, const SvgOpt
     }
     const ObjectOutline outline(grasp);
     if (!outline.empty()) {
-        d.polygon("object", outline.tessellate(1e-6), objectFill, objectStroke, 0.4, 0.14);
+        d.polygon("object", outline.tessellate(tolerances::drawingChord), objectFill, objectStroke, 0.4, 0.14);
     }
     for (std::size_t i = 0; i < grasp.fingers.size(); ++i) {
         drawFinger(d, grasp.fingers[i], static_cast<int>(i), options.normalLengthMm);

@@ -1,6 +1,7 @@
 #include "geometry/BezierClosestPoint.h"
 
 #include "model/PathCurve.h"
+#include "model/Tolerances.h"
 
 #include <algorithm>
 #include <array>
@@ -109,7 +110,8 @@ void BezierClosestPoint::searchPart(const Part& part, const Eigen::Vector2d& p, 
                 if (!(next > a && next < b)) {
                     next = 0.5 * (a + b);
                 }
-                const bool done = std::abs(next - t) <= 1e-16 || b - a <= 1e-16;
+                const bool done =
+                    std::abs(next - t) <= tolerances::bezierParameter || b - a <= tolerances::bezierParameter;
                 t = next;
                 if (done) {
                     break;

@@ -1,5 +1,7 @@
 #include "geometry/ConvexDecomposition.h"
 
+#include "model/Tolerances.h"
+
 #include <algorithm>
 #include <cmath>
 #include <list>
@@ -75,7 +77,7 @@ std::vector<Polygon2> fan(const Polygon2& polygon, int maxVertices)
 /// Ear clipping of a simple counter-clockwise polygon into counter-clockwise triangles.
 std::vector<Polygon2> earClip(const Polygon2& polygon)
 {
-    const double eps = 1e-14 * scaleOf(polygon) * scaleOf(polygon);
+    const double eps = tolerances::areaRounding * scaleOf(polygon) * scaleOf(polygon);
     std::list<std::size_t> ring;
     for (std::size_t k = 0; k < polygon.size(); ++k) {
         ring.push_back(k);
@@ -180,7 +182,7 @@ bool tryMerge(Polygon2& a, const Polygon2& b, int maxVertices, double eps)
 bool isConvexPolygon(const Polygon2& polygon)
 {
     const std::size_t n = polygon.size();
-    const double eps = 1e-14 * scaleOf(polygon) * scaleOf(polygon);
+    const double eps = tolerances::areaRounding * scaleOf(polygon) * scaleOf(polygon);
     for (std::size_t k = 0; k < n; ++k) {
         if (orientation(polygon[k], polygon[(k + 1) % n], polygon[(k + 2) % n]) < -eps) {
             return false;
@@ -201,7 +203,7 @@ std::vector<Polygon2> convexPieces(const Polygon2& polygon, int maxVertices)
     if (isConvexPolygon(polygon)) {
         return fan(polygon, maxVertices);
     }
-    const double eps = 1e-14 * scaleOf(polygon) * scaleOf(polygon);
+    const double eps = tolerances::areaRounding * scaleOf(polygon) * scaleOf(polygon);
     std::vector<Polygon2> pieces;
     for (Polygon2& t : earClip(polygon)) {
         if (!pieces.empty() && tryMerge(pieces.back(), t, maxVertices, eps)) {

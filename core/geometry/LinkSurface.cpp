@@ -1,6 +1,7 @@
 #include "geometry/LinkSurface.h"
 
 #include "geometry/Kinematics.h"
+#include "model/Tolerances.h"
 
 #include <algorithm>
 #include <array>
@@ -17,7 +18,7 @@ namespace {
 void arcTerms(double k, double s, double& along, double& drop)
 {
     const double phi = k * s;
-    if (std::abs(phi) < 1e-4) {
+    if (std::abs(phi) < tolerances::arcSeries) {
         along = s * (1.0 - phi * phi / 6.0);
         drop = 0.5 * phi * s * (1.0 - phi * phi / 12.0);
         return;
@@ -179,7 +180,7 @@ std::vector<std::vector<Eigen::Vector2d>> PadSurface::bodyPieces(int segments) c
         const Eigen::Vector2d sa = outline[i];
         const Eigen::Vector2d sb = outline[i + 1];
         const double height = std::min((sa - ra).norm(), (sb - rb).norm());
-        if (height > 1e-12) {
+        if (height > tolerances::lengthRounding) {
             pieces.push_back({sa, sb, rb, ra});
         }
     }

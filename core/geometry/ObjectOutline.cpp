@@ -1,6 +1,7 @@
 #include "geometry/ObjectOutline.h"
 
 #include "model/PathCurve.h"
+#include "model/Tolerances.h"
 
 #include <algorithm>
 #include <cmath>
@@ -341,11 +342,11 @@ std::vector<Eigen::Vector2d> ObjectOutline::tessellate(double chordTolerance) co
     const Eigen::Vector2d o = frame_.topRightCorner<2, 1>();
     for (const Eigen::Vector2d& p : local) {
         const Eigen::Vector2d q = r * p + o;
-        if (out.empty() || (q - out.back()).squaredNorm() > 1e-24) {
+        if (out.empty() || (q - out.back()).squaredNorm() > tolerances::samePointSquared) {
             out.push_back(q);
         }
     }
-    while (out.size() > 1 && (out.front() - out.back()).squaredNorm() <= 1e-24) {
+    while (out.size() > 1 && (out.front() - out.back()).squaredNorm() <= tolerances::samePointSquared) {
         out.pop_back();
     }
     return out;

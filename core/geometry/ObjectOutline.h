@@ -4,6 +4,7 @@
 #include "geometry/Transform2.h"
 #include "model/Grasp.h"
 #include "model/ObjectShape.h"
+#include "model/Tolerances.h"
 
 #include <Eigen/Core>
 #include <vector>
@@ -71,7 +72,7 @@ public:
     /// The outline as a counter-clockwise polygon in the base frame whose vertices lie on the
     /// outline and whose chords stray from it by at most chordTolerance (m). For drawing and
     /// collision.
-    std::vector<Eigen::Vector2d> tessellate(double chordTolerance = 1e-6) const;
+    std::vector<Eigen::Vector2d> tessellate(double chordTolerance = tolerances::drawingChord) const;
 
     /// The outline traced counter-clockwise by a parameter t in [0, parameterEnd()): the integer
     /// part picks a piece (an ellipse has four quadrants), the fraction runs along it. The point

@@ -1,6 +1,7 @@
 #include "geometry/OutlineContacts.h"
 
 #include "geometry/PlacedContacts.h"
+#include "model/Tolerances.h"
 #include "model/Validation.h"
 
 #include <algorithm>
@@ -117,7 +118,7 @@ SnapResult snapContactToOutline(const Grasp& grasp, const ContactRef& ref, const
         if (contact.kappaObjectFromOutline) {
             p.contact.kappaObject = p.touch.curvature;
         }
-        const double slack = 1e-12;
+        const double slack = tolerances::lengthRounding;
         p.valid = std::abs(p.contact.normalTilt) < std::numbers::pi / 2.0 && sigma * surface.y() >= -slack &&
                   surface.x() >= -slack && surface.x() <= linkLength + slack;
         if (p.valid) {
@@ -146,7 +147,7 @@ SnapResult snapContactToOutline(const Grasp& grasp, const ContactRef& ref, const
         }
         if (std::abs(a) <= std::abs(at(k - 1)) && std::abs(a) < std::abs(at(k + 1))) {
             // Minimum of |h|: bisect on the sign of its slope (exact to rounding, unlike a search on |h|).
-            const double eps = 1e-7 * dt;
+            const double eps = tolerances::bisectionStep * dt;
             auto slope = [&](double t) { return std::abs(h(t + eps)) - std::abs(h(t - eps)); };
             const double lo = (k - 1) * dt;
             const double hi = (k + 1) * dt;
@@ -164,9 +165,10 @@ SnapResult snapContactToOutline(const Grasp& grasp, const ContactRef& ref, const
         if (p.residual > options.maxResidual) {
             continue;
         }
-        if (best == nullptr ||
-            std::abs(p.contact.position - contact.position) + std::abs(p.contact.normalTilt) * 1e-6 <
-                std::abs(best->contact.position - contact.position) + std::abs(best->contact.normalTilt) * 1e-6) {
+        if (best == nullptr || std::abs(p.contact.position - contact.position) +
+                                       std::abs(p.contact.normalTilt) * tolerances::tiltTieBreak <
+                                   std::abs(best->contact.position - contact.position) +
+                                       std::abs(best->contact.normalTilt) * tolerances::tiltTieBreak) {
             best = &p;
         }
     }

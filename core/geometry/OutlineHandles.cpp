@@ -3,6 +3,7 @@
 #include "geometry/ObjectOutline.h"
 #include "geometry/PlacedContacts.h"
 #include "geometry/Transform2.h"
+#include "model/Tolerances.h"
 #include "model/Validation.h"
 
 #include <algorithm>
@@ -176,7 +177,7 @@ ObjectShape fittedToPoints(const ObjectShape& shape, const std::vector<Eigen::Ve
 {
     std::vector<Eigen::Vector2d> finite;
     for (const Eigen::Vector2d& p : points) {
-        if (p.allFinite() && p.norm() > 1e-6) {
+        if (p.allFinite() && p.norm() > tolerances::fitPointFloor) {
             finite.push_back(p);
         }
     }
@@ -235,11 +236,11 @@ ObjectShape outlineOfKind(const ObjectShape& shape, OutlineKind kind, const std:
                 ey = std::max(ey, std::abs(p.y()));
             }
         }
-        if (std::max(ex, ey) <= 1e-4) {
+        if (std::max(ex, ey) <= tolerances::extentFloor) {
             ex = ey = 0.02;
         }
-        ex = std::max(ex, 1e-4);
-        ey = std::max(ey, 1e-4);
+        ex = std::max(ex, tolerances::extentFloor);
+        ey = std::max(ey, tolerances::extentFloor);
         break;
     case OutlineKind::Circle:
         ex = ey = shape.radius;
@@ -260,7 +261,8 @@ ObjectShape outlineOfKind(const ObjectShape& shape, OutlineKind kind, const std:
         break;
     case OutlineKind::Path:
         for (const Eigen::Vector2d& v :
-             ObjectOutline(ObjectShape{OutlineKind::Path, {}, 0, 0, 0, 0, {}, shape.path}, Pose2{}).tessellate(1e-5)) {
+             ObjectOutline(ObjectShape{OutlineKind::Path, {}, 0, 0, 0, 0, {}, shape.path}, Pose2{})
+                 .tessellate(tolerances::handleChord)) {
             ex = std::max(ex, std::abs(v.x()));
             ey = std::max(ey, std::abs(v.y()));
         }

@@ -1,5 +1,6 @@
 // The `path` outline kind of ObjectOutline: its pieces, their bounds, and the closest point.
 #include "geometry/ObjectOutline.h"
+#include "model/Tolerances.h"
 
 #include "model/PathCurve.h"
 
@@ -67,7 +68,7 @@ bool turnsClockwise(const PathSegment& s)
         const double t = static_cast<double>(k) / samples;
         const Eigen::Vector2d d1 = bezierFirst(s, t);
         const Eigen::Vector2d d2 = bezierSecond(s, t);
-        if (cross(d1, d2) < -1e-12 * d1.norm() * d2.norm()) {
+        if (cross(d1, d2) < -tolerances::rounding * d1.norm() * d2.norm()) {
             return true;
         }
     }
@@ -107,7 +108,7 @@ void ObjectOutline::buildPath(const std::vector<PathSegment>& input)
         const Eigen::Vector2d e1 = endTangent(s);
         const Eigen::Vector2d e2 = startTangent(path[(k + 1) % path.size()]);
         const double turn = std::atan2(cross(e1, e2), e1.dot(e2));
-        if (std::abs(turn) > 1e-12) {
+        if (std::abs(turn) > tolerances::straightTurn) {
             pieces_.push_back(corner(s.to, e1.normalized(), turn));
             convex_ = convex_ && turn > 0.0;
         }

@@ -2,6 +2,7 @@
 
 #include "geometry/ContactGeometry.h"
 #include "geometry/Kinematics.h"
+#include "model/Tolerances.h"
 #include "model/Validation.h"
 
 #include <algorithm>
@@ -127,7 +128,7 @@ ContactOnOutline placeContactOnOutline(const Grasp& grasp, const ContactRef& ref
     placed.position = point.x();
     placed.surfaceOffset = sigma * point.y();
     if (placed.surfaceOffset < 0.0) {
-        if (placed.surfaceOffset < -1e-12) {
+        if (placed.surfaceOffset < -tolerances::lengthRounding) {
             result.message = path + ": its pad touches the object across the link axis, on the other side";
             return result;
         }

@@ -1,6 +1,7 @@
 #include "import/DxfOutline.h"
 
 #include "model/PathCurve.h"
+#include "model/Tolerances.h"
 #include "model/Validation.h"
 
 #include <dxflib/dl_creationadapter.h>
@@ -102,7 +103,8 @@ public:
     {
         finishPolyline();
         const double major = std::hypot(d.mx, d.my);
-        if (std::abs(std::abs(d.angle2 - d.angle1) - 2.0 * std::numbers::pi) > 1e-9 || !(major > 0.0)) {
+        if (std::abs(std::abs(d.angle2 - d.angle1) - 2.0 * std::numbers::pi) > tolerances::sameAngle ||
+            !(major > 0.0)) {
             return;
         }
         Found f;
@@ -204,7 +206,7 @@ private:
         for (const Loose& l : loose) {
             size = std::max({size, l.segment.from.cwiseAbs().maxCoeff(), l.segment.to.cwiseAbs().maxCoeff()});
         }
-        const double tolerance = 1e-9 * std::max(size, 1.0);
+        const double tolerance = tolerances::relativeZero * std::max(size, 1.0);
         for (std::size_t start = 0; start < loose.size(); ++start) {
             if (loose[start].used) {
                 continue;

@@ -2,6 +2,7 @@
 
 #include "geometry/PlacedContacts.h"
 #include "io/HintsJson.h"
+#include "model/Tolerances.h"
 
 #include <nlohmann/json.hpp>
 
@@ -309,7 +310,7 @@ std::vector<ContactModelLine> contactModelLines(const Analysis& a, const Grasp& 
             line.path = contactPath(ref.finger, ref.joint, ref.contact);
             line.contact = contact;
             line.needed = f.frictionNeeded(static_cast<Eigen::Index>(c));
-            line.slips = line.needed > contact->friction * (1.0 + 1e-12);
+            line.slips = line.needed > contact->friction * (1.0 + tolerances::rounding);
             out.push_back(std::move(line));
         }
     }

@@ -3,6 +3,7 @@
 
 #include "mechanics/Analysis.h"
 #include "model/PartPath.h"
+#include "model/Tolerances.h"
 
 #include <cmath>
 #include <cstdio>
@@ -98,7 +99,7 @@ std::string describeDisplacement(const Eigen::Vector3d& eps, double size)
     }
     // v + zeta x c = 0: the centre c = (-v_y, v_x) / zeta
     const Eigen::Vector2d c(-v.y() / turn, v.x() / turn);
-    if (c.norm() <= 1e-6 * size) {
+    if (c.norm() <= tolerances::centreAtOrigin * size) {
         return "turning about the object origin";
     }
     return "turning about (" + formatNumber(c.x()) + ", " + formatNumber(c.y()) + ") m of the object frame";

@@ -2,6 +2,7 @@
 // or in the compliance form), their sum, the rigid surfaces' first-order decision, and the verdict.
 
 #include "mechanics/Analysis.h"
+#include "model/Tolerances.h"
 
 #include "mechanics/Actuation.h"
 
@@ -202,7 +203,8 @@ FingerResult analyzeFinger(const Grasp& grasp, int fingerIndex, const Transform2
     constexpr double unitRoundoff = std::numeric_limits<double>::epsilon();
     if (form == SolveForm::Compliance || rigid ||
         (form == SolveForm::Automatic &&
-         (!solved || unitRoundoff * result.solveRoundoff > 1e-10 * scaledNorm(out.stiffness)))) {
+         (!solved ||
+          unitRoundoff * result.solveRoundoff > tolerances::stiffnessFormDigits * scaledNorm(out.stiffness)))) {
         double mixedRcond = 0.0;
         if (!solved) {
             // Nothing of the stiffness form to keep: the compliance form writes out and result
@@ -296,7 +298,7 @@ std::optional<std::string> firstSlippingContact(const Grasp& grasp, const Analys
             }
             const double need = f.frictionNeeded(static_cast<Eigen::Index>(c));
             // The ratio of two stored numbers: a need equal to the coefficient holds.
-            if (need > contact.friction * (1.0 + 1e-12)) {
+            if (need > contact.friction * (1.0 + tolerances::rounding)) {
                 return contactPath(static_cast<int>(i), ref.joint, ref.contact) + ": its tangential force " +
                        formatNumber(contact.tangentialForce) + " N needs friction " + formatNumber(need) +
                        " (|f_t| / f_n), more than its coefficient " + formatNumber(contact.friction) +
@@ -553,7 +555,8 @@ void analyzeGivenForces(const Grasp& grasp, const AnalysisOptions& options, Anal
         a.wrench += load.gradient;
         a.stiffness += load.stiffness;
         // The equilibrium tolerance scales with every force that must balance.
-        forceScale += load.wrench.head<2>().norm() + std::abs(load.wrench.z()) / std::max(lengthScale, 1e-9);
+        forceScale +=
+            load.wrench.head<2>().norm() + std::abs(load.wrench.z()) / std::max(lengthScale, tolerances::leverFloor);
         termSize += scaledNorm(load.stiffness);
     }
     if (!a.stiffness.allFinite() || !a.wrench.allFinite()) {
@@ -584,16 +587,16 @@ void analyzeGivenForces(const Grasp& grasp, const AnalysisOptions& options, Anal
 
     // Verdict (docs/analysis.md).
     const double tolForce = options.tolerances.relativeWrench * forceScale;
-    const double tolMoment = tolForce * std::max(lengthScale, 1e-9);
+    const double tolMoment = tolForce * std::max(lengthScale, tolerances::leverFloor);
     a.inEquilibrium =
         std::abs(a.wrench.x()) <= tolForce && std::abs(a.wrench.y()) <= tolForce && std::abs(a.wrench.z()) <= tolMoment;
     // The finite eigenvalues set the scale (a grasp immobilised in every direction has none: H^fs's).
     const double lambdaScale =
         allowedCount > 0 ? a.eigenvalues.head(allowedCount).cwiseAbs().maxCoeff() : scaledNorm(a.stiffness);
     const double tolLambda = options.tolerances.relativeEigenvalue * lambdaScale;
-    estimateAccuracy(grasp, solveRoundoff + 3.0 * scaledNorm(a.stiffness), termSize, std::max(lengthScale, 1e-6),
-                     tolLambda, lambdaScale, a);
-    decideVerdict(grasp, tolLambda, std::max(lengthScale, 1e-6), a);
+    estimateAccuracy(grasp, solveRoundoff + 3.0 * scaledNorm(a.stiffness), termSize,
+                     std::max(lengthScale, tolerances::lengthScaleFloor), tolLambda, lambdaScale, a);
+    decideVerdict(grasp, tolLambda, std::max(lengthScale, tolerances::lengthScaleFloor), a);
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 #include "mechanics/EnergyMinimizer.h"
 
+#include "model/Tolerances.h"
 #include "model/Validation.h"
 
 #include <Eigen/Cholesky>
@@ -64,7 +65,8 @@ MinimizeResult minimizeFingerEnergy(const FingerEnergyFunction& f, const Eigen::
         Eigen::MatrixXd hs = scale.asDiagonal() * hf * scale.asDiagonal();
         const Eigen::VectorXd gs = scale.cwiseProduct(gf);
         Eigen::LLT<Eigen::MatrixXd> llt(hs);
-        for (double shift = 1e-10; llt.info() != Eigen::Success && shift < 1e10; shift *= 10.0) {
+        for (double shift = tolerances::firstHessianShift; llt.info() != Eigen::Success && shift < 1e10;
+             shift *= 10.0) {
             llt.compute(hs + shift * Eigen::MatrixXd::Identity(mf, mf)); // Levenberg-Marquardt shift
         }
         if (llt.info() != Eigen::Success) {
@@ -105,7 +107,7 @@ MinimizeResult minimizeFingerEnergy(const FingerEnergyFunction& f, const Eigen::
         for (int halving = 0; halving < 40; ++halving, t *= 0.5) {
             trial = w + t * step;
             const double et = f.evaluate(eps, trial);
-            if (std::isfinite(et) && et <= e - 1e-4 * t * decrement) {
+            if (std::isfinite(et) && et <= e - tolerances::armijo * t * decrement) {
                 accepted = true;
                 break;
             }

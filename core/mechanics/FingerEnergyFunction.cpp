@@ -1,6 +1,7 @@
 #include "mechanics/FingerEnergyFunction.h"
 
 #include "model/JointCoupling.h"
+#include "model/Tolerances.h"
 
 #include "geometry/Kinematics.h"
 #include "mechanics/ContactJacobian.h"
@@ -44,8 +45,9 @@ FingerEnergyFunction::FingerEnergyFunction(const Grasp& grasp, int fingerIndex)
         t.onLink = contactFrameOnLink(c);
         t.objectContact = objectInverse * lfDrawn * flip; // eq. (16)
         contacts_.push_back(t);
-        energyScale_ += c.normalForce * c.normalForce / std::max(c.surfaceStiffness(0, 0), 1e-300) +
-                        c.tangentialForce * c.tangentialForce / std::max(c.surfaceStiffness(1, 1), 1e-300);
+        energyScale_ +=
+            c.normalForce * c.normalForce / std::max(c.surfaceStiffness(0, 0), tolerances::divisionFloor) +
+            c.tangentialForce * c.tangentialForce / std::max(c.surfaceStiffness(1, 1), tolerances::divisionFloor);
     };
     for (std::size_t k = 0; k < finger.baseContacts.size(); ++k) {
         addContact(finger.baseContacts[k], -1, drawn.baseContacts[k]);

@@ -1,5 +1,6 @@
 #include "mechanics/LoadedEquilibriumSolver.h"
 
+#include "model/Tolerances.h"
 #include "model/Validation.h"
 
 #include <Eigen/Cholesky>
@@ -145,8 +146,8 @@ LoadedEquilibrium LoadedEquilibriumSolver::solve(const Eigen::Vector3d& applied,
             // beyond that rounding is taken.
             if (next.ok) {
                 const double nextGradient = next.gradient.cwiseAbs().cwiseQuotient(unit).maxCoeff();
-                if (next.energy < e.energy ||
-                    (next.energy - e.energy <= 1e-12 * energyScale_ && nextGradient < out.relativeGradient)) {
+                if (next.energy < e.energy || (next.energy - e.energy <= tolerances::rounding * energyScale_ &&
+                                               nextGradient < out.relativeGradient)) {
                     break;
                 }
             }
@@ -158,7 +159,7 @@ LoadedEquilibrium LoadedEquilibriumSolver::solve(const Eigen::Vector3d& applied,
         }
         const double before = out.relativeGradient;
         const double after = next.gradient.cwiseAbs().cwiseQuotient(unit).maxCoeff();
-        if (after > 0.5 * before && t == 1.0 && before < 1e-8) {
+        if (after > 0.5 * before && t == 1.0 && before < tolerances::newtonFloor) {
             break; // the rounding floor: the step gains nothing the derivatives can see
         }
         eps += t * step;

@@ -1,6 +1,7 @@
 #include "model/PathCurve.h"
 
 #include "model/Polygon.h"
+#include "model/Tolerances.h"
 #include "model/Validation.h"
 
 #include <algorithm>
@@ -94,7 +95,7 @@ std::optional<PathFault> segmentFault(const PathSegment& s, std::size_t k)
                              "a Bezier of no length, its four points are all " + pointText(s.from)};
         }
         // Relative to the control polygon: a speed this small is a cusp in rounding too.
-        if (smallestSpeed(s) <= 1e-9 * hull) {
+        if (smallestSpeed(s) <= tolerances::cuspSpeed * hull) {
             return PathFault{static_cast<int>(k), -1,
                              "a Bezier with a cusp (its velocity vanishes, so it has no normal or "
                              "curvature there; a control point on its end point does this too)"};
@@ -357,7 +358,7 @@ std::optional<PathFault> pathFault(const std::vector<PathSegment>& path)
     // The crossing test is quadratic in the chords where segments' boxes overlap: past 4,096
     // chords in all (a hostile path of thousands of curves) the tolerance is coarsened by 4 until
     // they fit, so that a check stays well under a second.
-    double tolerance = 1e-5 * std::max((high - low).norm(), pathJoinTolerance);
+    double tolerance = tolerances::crossingChord * std::max((high - low).norm(), pathJoinTolerance);
     for (;;) {
         long chords = 0;
         for (const PathSegment& s : path) {

@@ -1,4 +1,5 @@
 // The rules of a link's profile and of where its contacts lie (model/LinkProfile.h).
+#include "model/Tolerances.h"
 #include "model/Validation.h"
 
 #include <cmath>
@@ -63,7 +64,7 @@ bool profileLooksValid(const Link& link)
         const bool finite = std::isfinite(s.position) && std::isfinite(s.surfaceOffset) &&
                             std::isfinite(s.normalTilt) && std::isfinite(s.kappaFinger) && std::isfinite(s.halfLength);
         if (!finite || s.surfaceOffset < 0.0 || !(s.halfLength > 0.0) ||
-            std::abs(s.kappaFinger) * s.halfLength > 0.5 * std::numbers::pi * (1.0 + 1e-12) ||
+            std::abs(s.kappaFinger) * s.halfLength > 0.5 * std::numbers::pi * (1.0 + tolerances::rounding) ||
             (s.material && !materialOk(*s.material))) {
             return false;
         }
@@ -129,7 +130,7 @@ std::vector<GraspProblem> validateProfile(const Link& link, const std::string& j
             problem(out, p + ".half_length",
                     "expected a positive arc length (m, on each side of the midpoint), got " +
                         formatNumber(s.halfLength));
-        } else if (std::abs(s.kappaFinger) * s.halfLength > 0.5 * std::numbers::pi * (1.0 + 1e-12)) {
+        } else if (std::abs(s.kappaFinger) * s.halfLength > 0.5 * std::numbers::pi * (1.0 + tolerances::rounding)) {
             // A pad is at most a quarter turn each side (PadSurface); 1e-12: the quarter turn
             // pi / (2 |kappa_f|) itself, as the migration writes it, is allowed after its rounding.
             problem(out, p + ".half_length",

@@ -2,6 +2,7 @@
 
 #include "geometry/Transform2.h"
 #include "mechanics/LoadedEquilibriumSolver.h"
+#include "model/Tolerances.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -147,7 +148,7 @@ Trial tryLoad(const LoadedEquilibriumSolver& solver, const Events& events, const
     // away and settled elsewhere). Near a fold the branch moves at most twice the tangent's
     // prediction; four times bounds it with room.
     const double predicted = events.size((load - from.load) * tangent);
-    if (events.size(e.eps - from.eps) > 4.0 * predicted + 1e-12) {
+    if (events.size(e.eps - from.eps) > 4.0 * predicted + tolerances::rounding) {
         return t;
     }
     t.point.load = load;
@@ -325,8 +326,9 @@ FullLoadMargin fullLoadMargin(const Grasp& grasp, const Analysis& analysis, cons
     }
     for (double angle : extra) {
         angle = std::fmod(angle + 2.0 * std::numbers::pi, 2.0 * std::numbers::pi);
-        const bool known = std::any_of(out.forces.begin(), out.forces.end(),
-                                       [angle](const auto& d) { return std::abs(d.angle - angle) < 1e-9; });
+        const bool known = std::any_of(out.forces.begin(), out.forces.end(), [angle](const auto& d) {
+            return std::abs(d.angle - angle) < tolerances::sameAngle;
+        });
         if (known) {
             continue;
         }
@@ -340,7 +342,7 @@ FullLoadMargin fullLoadMargin(const Grasp& grasp, const Analysis& analysis, cons
     out.weakest = out.forces.front();
     for (const FullMarginDirection& d : out.forces) {
         // Ties within the tolerance (a mirror-symmetric grasp) go to the first direction.
-        if (d.margin < out.weakest.margin * (1.0 - 1e-12)) {
+        if (d.margin < out.weakest.margin * (1.0 - tolerances::rounding)) {
             out.weakest = d;
         }
     }

@@ -4,6 +4,7 @@
 #include "geometry/Transform2.h"
 #include "mechanics/FirstOrderMotion.h"
 #include "mechanics/SensitivityRanking.h"
+#include "model/Tolerances.h"
 #include "model/Validation.h"
 
 #include <Eigen/Dense>
@@ -34,7 +35,7 @@ double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
 std::string millimetres(double metres, double resolution)
 {
     const double mm = metres * 1e3;
-    const double res = std::max(resolution * 1e3, 1e-9);
+    const double res = std::max(resolution * 1e3, tolerances::resolutionFloorMm);
     if (std::abs(mm) < 0.5 * res) {
         return "0";
     }
@@ -279,7 +280,7 @@ NormalConcurrency normalConcurrency(const Grasp& grasp)
         size = std::max(size, points.back().norm());
     }
     const double relative = VerdictTolerances{}.relativeWrench;
-    out.tolerance = relative * std::max(size, 1e-9);
+    out.tolerance = relative * std::max(size, tolerances::leverFloor);
     // Parallel: every normal within `relative` (a sine) of the first one's line, so the forces'
     // component across it is below what the equilibrium test calls zero.
     bool parallel = true;
@@ -366,7 +367,7 @@ std::vector<GraspHint> graspHints(const Grasp& grasp, const Analysis& a, HintRea
     if (!a.valid() || a.fingers.size() != grasp.fingers.size()) {
         return out;
     }
-    const double size = std::max(objectSize(grasp), 1e-6);
+    const double size = std::max(objectSize(grasp), tolerances::lengthScaleFloor);
     const bool unbalanced = a.verdict == Verdict::NotInEquilibrium && !a.inEquilibrium;
     const bool weak = a.verdict == Verdict::Marginal || a.verdict == Verdict::Unstable;
     if (unbalanced) {

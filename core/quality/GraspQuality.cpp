@@ -4,6 +4,7 @@
 #include "geometry/ObjectOutline.h"
 #include "geometry/Transform2.h"
 #include "model/PathCurve.h"
+#include "model/Tolerances.h"
 #include "model/Validation.h"
 
 #include <Eigen/Geometry>
@@ -133,10 +134,10 @@ std::string unresisted(const Eigen::Vector3d& u, double rho)
     // A direction, to three digits (no "-0").
     const auto number = [](double v) {
         char buffer[32];
-        std::snprintf(buffer, sizeof buffer, "%.3g", std::abs(v) < 5e-4 ? 0.0 : v);
+        std::snprintf(buffer, sizeof buffer, "%.3g", std::abs(v) < tolerances::shownZero ? 0.0 : v);
         return std::string(buffer);
     };
-    if (!(force > 1e-9 * std::abs(u.z()))) {
+    if (!(force > tolerances::relativeZero * std::abs(u.z()))) {
         return std::string("no combination of contact forces resists a pure moment ") +
                (load.z() > 0.0 ? "counter-clockwise" : "clockwise");
     }
@@ -219,7 +220,7 @@ void defaultQualityScale(const Grasp& grasp, const QualityOptions& options, Eige
     // A symmetric outline's centroid comes out as rounding (1e-19 m): it is at the origin.
     const double size = std::sqrt(std::max(region.area, 0.0));
     const Eigen::Vector2d snapped =
-        centroid.unaryExpr([size](double c) { return std::abs(c) <= 1e-12 * size ? 0.0 : c; });
+        centroid.unaryExpr([size](double c) { return std::abs(c) <= tolerances::rounding * size ? 0.0 : c; });
     // With a mass the moments are taken about its centre of mass, where the weight acts.
     torqueOrigin = options.torqueOrigin.value_or(grasp.load.mass > 0.0 ? grasp.load.centreOfMass : snapped);
     if (options.characteristicLength) {
@@ -281,7 +282,7 @@ GraspQuality contactQuality(const std::vector<PlanarContact>& placed, const Eige
         cones.push_back(std::move(cone));
     }
     // Wrenches within this of the origin's facets count as touching it: rounding of the frames.
-    const double tolerance = 1e-12 * largest;
+    const double tolerance = tolerances::rounding * largest;
 
     // Flat: the wrenches span at most a plane through the origin, or the hull of the edges is
     // flat. Qhull needs a solid.
@@ -346,7 +347,7 @@ GraspQuality contactQuality(const std::vector<PlanarContact>& placed, const Eige
         double best = INFINITY;
         for (const Eigen::Vector3d& c : candidates) {
             const double n = c.norm();
-            if (!(n > 1e-14 * largest * largest)) {
+            if (!(n > tolerances::areaRounding * largest * largest)) {
                 continue; // parallel edges: no facet direction
             }
             for (const double sign : {1.0, -1.0}) {

@@ -4,6 +4,7 @@
 #include "mechanics/LoadedEquilibrium.h"
 #include "mechanics/LoadedEquilibriumSolver.h"
 #include "model/PartPath.h"
+#include "model/Tolerances.h"
 #include "model/Validation.h"
 #include "quality/FullLoadMargin.h"
 
@@ -31,7 +32,7 @@ MarginDirection LoadMargin::along(const Eigen::Vector3d& wrench) const
     }
     const Eigen::VectorXd rates = forceRates * wrench;
     // A rate that is rounding noise of the largest one lets no contact go.
-    const double noise = 1e-12 * rates.cwiseAbs().maxCoeff();
+    const double noise = tolerances::rounding * rates.cwiseAbs().maxCoeff();
     for (Eigen::Index c = 0; c < rates.size(); ++c) {
         if (rates(c) < -noise) {
             const double lambda = normalForces(c) / -rates(c);
@@ -49,7 +50,7 @@ MarginDirection LoadMargin::along(const Eigen::Vector3d& wrench) const
     // Rolling and sticking contacts slip where |f_t + lambda b| = mu (f_n + lambda a): on the
     // cone's edge f_t = mu f_n or f_t = -mu f_n, whichever the load drives f_t towards first.
     const Eigen::VectorXd shear = tangentialRates * wrench;
-    const double shearNoise = 1e-12 * (shear.cwiseAbs().maxCoeff() + rates.cwiseAbs().maxCoeff());
+    const double shearNoise = tolerances::rounding * (shear.cwiseAbs().maxCoeff() + rates.cwiseAbs().maxCoeff());
     for (Eigen::Index c = 0; c < rates.size(); ++c) {
         const double mu = friction(c);
         if (!(mu >= 0.0)) {
@@ -201,7 +202,7 @@ MarginCheck checkMargin(const Grasp& grasp, const Analysis& analysis, const Load
         p.force = slack(margin, direction, e.normalForces(c), e.tangentialForces(c));
         const double implied = f0 > p.force ? p.load * f0 / (f0 - p.force) : std::numeric_limits<double>::infinity();
         p.relativeDifference = std::abs(implied - direction.margin) / direction.margin;
-        if (agreeing && p.relativeDifference <= 1e-3) {
+        if (agreeing && p.relativeDifference <= tolerances::linearMarginAgreement) {
             out.agreesUpTo = std::max(out.agreesUpTo, fraction);
         } else {
             agreeing = false;
@@ -211,7 +212,8 @@ MarginCheck checkMargin(const Grasp& grasp, const Analysis& analysis, const Load
     // The nonlinear margin: the full model's along this direction (fullMarginAlong), searched up to
     // four times the linear margin and narrowed to 1e-10 relative.
     const LoadedEquilibriumSolver solver(grasp, analysis, options);
-    const FullMarginDirection full = fullMarginAlong(solver, margin, direction.wrench, 4.0 * direction.margin, 1e-10);
+    const FullMarginDirection full =
+        fullMarginAlong(solver, margin, direction.wrench, 4.0 * direction.margin, tolerances::fullMarginNarrowing);
     const double low = full.margin;
     if (full.end != FullMarginEnd::NotReached) {
         out.nonlinearMargin = 0.5 * (full.margin + full.endsAt);

@@ -4,6 +4,7 @@
 // Included by design/Optimise.cpp alone (which the file would otherwise take past 700 lines).
 
 #include "design/Optimise.h"
+#include "model/Tolerances.h"
 
 #include "collision/LayoutFinding.h"
 #include "model/Validation.h"
@@ -277,7 +278,8 @@ public:
             e.violation = "not in equilibrium (G^fs = (" + shortNumber(a.wrench.x()) + " N, " +
                           shortNumber(a.wrench.y()) + " N, " + shortNumber(a.wrench.z()) +
                           " Nm)): re-balance the forces at every step";
-        } else if (options_.minimumNormalForce && e.minimumNormalForce < *options_.minimumNormalForce * (1.0 - 1e-9)) {
+        } else if (options_.minimumNormalForce &&
+                   e.minimumNormalForce < *options_.minimumNormalForce * (1.0 - tolerances::relativeZero)) {
             e.violation = "the normal force at " + weakest + " is " + shortNumber(e.minimumNormalForce) +
                           " N, below the minimum " + shortNumber(*options_.minimumNormalForce) + " N";
         } else if (!std::isfinite(e.objective) && !(std::isinf(e.objective) && e.objective > 0.0)) {
@@ -357,7 +359,7 @@ public:
     const std::vector<bool>& analytic() const { return analytic_; }
     /// A gain below this is rounding, not a better design: 1e-9 of the objective's scale (the
     /// verdict's own zero band for eigenvalues).
-    double significantGain() const { return 1e-9 * scale_; }
+    double significantGain() const { return tolerances::relativeZero * scale_; }
 
     /// c(u) = (f_min - smallest normal force) / f_min <= 0.
     double forceConstraint(const std::vector<double>& u, std::vector<double>& grad)
