@@ -37,7 +37,7 @@ void addBalanceCommand(CLI::App& app, RunState& state)
         bo.minimumForce = options->minimumForce;
         const ForceBalance b = balanceForces(*grasp, bo);
         if (!b.balanced) {
-            std::cerr << "prehensile-cli: " << options->file << ": " << b.reason << "\n";
+            std::cerr << "prehensile-cli: " << options->file << ": " << b.error << "\n";
             state.exitCode = Degenerate;
             return;
         }

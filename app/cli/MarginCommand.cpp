@@ -131,7 +131,7 @@ void addMarginCommand(CLI::App& app, RunState& state)
         const Analysis a = analyze(*grasp, AnalysisOptions{.sensitivities = false, .tolerances = {}});
         const LoadMargin m = loadMargin(*grasp, a, options->directions);
         if (!m.ok) {
-            std::cerr << "prehensile-cli: " << options->file << ": no load margin: " << m.why << "\n";
+            std::cerr << "prehensile-cli: " << options->file << ": no load margin: " << m.error << "\n";
             state.exitCode = Degenerate;
             return;
         }
@@ -142,7 +142,7 @@ void addMarginCommand(CLI::App& app, RunState& state)
             fo.refine = false; // the ring only: a row per direction beside the linear margin
             full = fullLoadMargin(*grasp, a, m, fo);
             if (!full.ok) {
-                std::cerr << "prehensile-cli: " << options->file << ": no full-model margin: " << full.why << "\n";
+                std::cerr << "prehensile-cli: " << options->file << ": no full-model margin: " << full.error << "\n";
                 state.exitCode = Degenerate;
                 return;
             }

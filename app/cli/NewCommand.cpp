@@ -92,7 +92,7 @@ void addNewCommand(CLI::App& app, RunState& state)
         }
         const HandTemplateResult r = buildHandFromTemplate(spec);
         if (!r.ok()) {
-            std::cerr << "prehensile-cli: no stable, layout-valid grasp: " << r.why << "\n";
+            std::cerr << "prehensile-cli: no stable, layout-valid grasp: " << r.error << "\n";
             std::cerr << "prehensile-cli: nothing written\n";
             state.exitCode = Degenerate;
             return;

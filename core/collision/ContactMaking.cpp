@@ -162,7 +162,7 @@ void placeAndBalance(Grasp& grasp, double total, int contactCount, const CloseHa
         const double squeeze = options.squeeze > 0.0 ? options.squeeze : (contactCount > 0 ? total : count * 1.0);
         const ForceBalance balanced = balanceForces(grasp, options.balanceOptions);
         if (!balanced.balanced) {
-            result.problems.push_back("forces: " + balanced.reason);
+            result.problems.push_back("forces: " + balanced.error);
         } else {
             const double sum = balanced.forces.sum();
             // Balanced forces scale as a whole and stay balanced to their relative rounding, as long as

@@ -89,7 +89,7 @@ const Grasp* DesignWorkspace::apply(std::span<const double> values, const Design
     if (steps.rebalance) {
         ForceBalance balanced = balanceForces(*g, balance_);
         if (!balanced.balanced || !balanced.grasp) {
-            return fail("the forces do not balance: " + balanced.reason);
+            return fail("the forces do not balance: " + balanced.error);
         }
         std::optional<Grasp> next = std::move(balanced.grasp);
         moved = std::move(next);

@@ -92,7 +92,7 @@ struct HandTemplateResult {
     Verdict verdict = Verdict::Degenerate;
     int tried = 0;
     /// When no stable valid grasp was found: why, and what to change, in words.
-    std::string why;
+    std::string error;
     bool ok() const { return grasp.has_value() && stable && layoutValid; }
 };
 

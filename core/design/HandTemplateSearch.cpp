@@ -118,7 +118,7 @@ HandTemplateResult buildHandFromTemplate(const HandTemplateSpec& spec)
 {
     HandTemplateResult result;
     if (const std::vector<std::string> problems = validateHandTemplate(spec); !problems.empty()) {
-        result.why = problems.front();
+        result.error = problems.front();
         return result;
     }
     std::optional<Candidate> best;
@@ -140,7 +140,7 @@ HandTemplateResult buildHandFromTemplate(const HandTemplateSpec& spec)
         result.layoutValid = best->layoutErrors == 0;
     }
     if (!best || !best->ok()) {
-        result.why = diagnosis(spec, best ? *best : Candidate{}, result.tried);
+        result.error = diagnosis(spec, best ? *best : Candidate{}, result.tried);
     }
     return result;
 }

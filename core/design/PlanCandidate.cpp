@@ -137,7 +137,7 @@ PlanCandidate evaluatePlanCandidate(const Grasp& grasp, const Pose2& pose, doubl
         if (a.stable()) {
             const LoadMargin m = loadMargin(g, a, 360);
             c.objective = m.ok ? m.weakest.margin : none;
-            noValue = m.ok ? "" : "no load margin: " + m.why;
+            noValue = m.ok ? "" : "no load margin: " + m.error;
         } else {
             noValue = "no load margin: the grasp is not stable";
         }

@@ -148,7 +148,7 @@ void explainInfeasible(const Grasp& grasp, const ScaledWrenches& s, ForceBalance
     }
     const std::string halfPlane = halfPlaneReason(grasp);
     if (!halfPlane.empty()) {
-        out.reason = "no normal forces balance the object: " + halfPlane;
+        out.error = "no normal forces balance the object: " + halfPlane;
         return;
     }
     const Eigen::Vector3d& d = out.unbalancedMotion;
@@ -157,14 +157,14 @@ void explainInfeasible(const Grasp& grasp, const ScaledWrenches& s, ForceBalance
         const Eigen::Vector2d p(-d.y() / d.z(), d.x() / d.z());
         const Transform2 pose = fromPose(grasp.objectPose);
         const Eigen::Vector2d base = pose.topLeftCorner<2, 2>() * p + pose.topRightCorner<2, 1>();
-        out.reason = "no normal forces balance the object: the moment cannot be balanced: the forces that cancel "
-                     "in x and y always turn the object " +
-                     std::string(d.z() > 0.0 ? "counter-clockwise" : "clockwise") + " about " + pointText(base) +
-                     " (base frame) and no contact resists that turn";
+        out.error = "no normal forces balance the object: the moment cannot be balanced: the forces that cancel "
+                    "in x and y always turn the object " +
+                    std::string(d.z() > 0.0 ? "counter-clockwise" : "clockwise") + " about " + pointText(base) +
+                    " (base frame) and no contact resists that turn";
         return;
     }
-    out.reason = "no normal forces balance the object: the " + std::to_string(n) +
-                 " contact wrenches have no combination with every force pressing that sums to zero";
+    out.error = "no normal forces balance the object: the " + std::to_string(n) +
+                " contact wrenches have no combination with every force pressing that sums to zero";
 }
 
 } // namespace
@@ -215,19 +215,19 @@ ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
 {
     ForceBalance out;
     if (!(options.minimumForce > 0.0) || !std::isfinite(options.minimumForce)) {
-        out.reason = "the minimum normal force must be a number > 0 N, got " + formatNumber(options.minimumForce);
+        out.error = "the minimum normal force must be a number > 0 N, got " + formatNumber(options.minimumForce);
         return out;
     }
     const ScaledWrenches s = scaledWrenches(grasp, true);
     out.contacts = s.w.contacts;
     const int n = s.w.count();
     if (n == 0) {
-        out.reason = "the grasp has no contacts, so there are no forces to balance";
+        out.error = "the grasp has no contacts, so there are no forces to balance";
         return out;
     }
     const ForceLimits limits = forceLimits(s.w.contacts, options);
     if (!limits.error.empty()) {
-        out.reason = limits.error;
+        out.error = limits.error;
         return out;
     }
     // With loads the forces must carry them: W f = the loads' wrench (G^fs = W f - it = 0). A
@@ -252,10 +252,10 @@ ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
         cod.setThreshold(wrenchRankTolerance);
         particular = cod.solve(rhs);
         if (!((s.scaled * particular - rhs).norm() <= tolerances::relativeZero * rhs.norm())) {
-            out.reason = "no normal forces carry " + carried +
-                         ": the contact normals cannot push the object in that direction at all (the contact "
-                         "wrenches span " +
-                         std::to_string(s.rank) + " of the 3 directions)";
+            out.error = "no normal forces carry " + carried +
+                        ": the contact normals cannot push the object in that direction at all (the contact "
+                        "wrenches span " +
+                        std::to_string(s.rank) + " of the 3 directions)";
             return out;
         }
     }
@@ -277,11 +277,11 @@ ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
             const bool low = particular(weakest) < limits.lower(weakest);
             const Eigen::Index c = low ? weakest : strongest;
             const ContactRef& ref = s.w.contacts[static_cast<std::size_t>(c)];
-            out.reason = "the only normal forces that carry " + carried + " leave " +
-                         contactPath(ref.finger, ref.joint, ref.contact) + " at " + formatNumber(particular(c)) +
-                         (low ? " N, below the least of " + formatNumber(limits.lower(c))
-                              : " N, above its upper bound of " + formatNumber(limits.upper(c))) +
-                         " N (the contacts have no internal force to add)";
+            out.error = "the only normal forces that carry " + carried + " leave " +
+                        contactPath(ref.finger, ref.joint, ref.contact) + " at " + formatNumber(particular(c)) +
+                        (low ? " N, below the least of " + formatNumber(limits.lower(c))
+                             : " N, above its upper bound of " + formatNumber(limits.upper(c))) +
+                        " N (the contacts have no internal force to add)";
             return out;
         }
         explainInfeasible(grasp, s, out);
@@ -313,19 +313,19 @@ ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options)
     const std::optional<Eigen::VectorXd> y = leastDistance(g, h);
     if (!y) {
         if (!limits.bounded.empty()) {
-            out.reason = "no normal forces of at least " + formatNumber(options.minimumForce) + " N" +
-                         boundsText(s.w.contacts, limits) +
-                         (load != Eigen::Vector3d::Zero() ? " carry " + carried : std::string(" balance the object")) +
-                         ": widen the bounds or leave some of the forces free";
+            out.error = "no normal forces of at least " + formatNumber(options.minimumForce) + " N" +
+                        boundsText(s.w.contacts, limits) +
+                        (load != Eigen::Vector3d::Zero() ? " carry " + carried : std::string(" balance the object")) +
+                        ": widen the bounds or leave some of the forces free";
             return out;
         }
         if (load != Eigen::Vector3d::Zero()) {
             // An internal force pressing at every contact, scaled up, would carry any load in the
             // range of W: so here some contact cannot press, and none of the ways to carry the
             // load keeps every contact pressing.
-            out.reason = "no normal forces of at least " + formatNumber(options.minimumForce) + " N carry " + carried +
-                         ": every way of carrying it needs some contact to pull; add a contact that pushes against "
-                         "the load";
+            out.error = "no normal forces of at least " + formatNumber(options.minimumForce) + " N carry " + carried +
+                        ": every way of carrying it needs some contact to pull; add a contact that pushes against "
+                        "the load";
             return out;
         }
         explainInfeasible(grasp, s, out);

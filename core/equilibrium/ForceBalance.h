@@ -32,7 +32,7 @@ struct ForceBalance {
     Eigen::VectorXd forces;                             ///< balanced normal forces, N (when balanced)
     Eigen::Vector3d residual = Eigen::Vector3d::Zero(); ///< G^fs of the balanced forces
     std::optional<Grasp> grasp;                         ///< the grasp with the balanced forces
-    std::string reason;                                 ///< why there is no balance (when not balanced)
+    std::string error;                                  ///< why there is no balance (when not balanced)
     /// When not balanced: an object motion (x, y, zeta; object frame) towards which every contact
     /// pushes or is neutral and none resists (the Farkas certificate), zero when not found.
     Eigen::Vector3d unbalancedMotion = Eigen::Vector3d::Zero();
@@ -42,11 +42,11 @@ struct ForceBalance {
 /// squares sense, min sum_c ((f_c - f0_c) / f0_c)^2, with G^fs = W f = 0 and every f_c >= the
 /// minimum. With f = N z over an orthonormal basis N of the null space of W the equilibrium is
 /// exact; the rest is a least squares problem with inequalities, solved as Lawson and Hanson's
-/// LSI -> LDP -> NNLS (see LeastDistance.h). When no solution exists the reason says why: all
+/// LSI -> LDP -> NNLS (see LeastDistance.h). When no solution exists `error` says why: all
 /// contact normals in one half-plane, or the moment cannot be balanced (with the point the
 /// contacts turn the object about). With loads (Grasp::load) the forces carry them: W f equals
 /// the loads' wrench, with f = f_p + N z over a least-norm particular solution f_p; when no
-/// pressing forces can carry the load the reason says so. Bounds on some forces
+/// pressing forces can carry the load `error` says so. Bounds on some forces
 /// (BalanceOptions::forceBounds) are further inequalities of the same problem.
 ForceBalance balanceForces(const Grasp& grasp, const BalanceOptions& options = {});
 

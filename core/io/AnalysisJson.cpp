@@ -99,7 +99,7 @@ Json marginJson(const LoadMargin& m, bool withCurve = false)
     Json j;
     j["available"] = m.ok;
     if (!m.ok) {
-        j["why"] = m.why;
+        j["why"] = m.error;
         return j;
     }
     j["model"] = "linear";
@@ -127,7 +127,7 @@ std::string marginToJson(const LoadMargin& m, int indent, bool withCurve)
 std::string marginText(const LoadMargin& m)
 {
     if (!m.ok) {
-        return "load margin: none (" + m.why + ")";
+        return "load margin: none (" + m.error + ")";
     }
     std::string text = "load margin (linear model): weakest force " + marginAmount(m.weakest.margin, "N");
     if (std::isfinite(m.weakest.margin)) {
@@ -171,7 +171,7 @@ std::string layoutSummaryText(const LayoutSummary& layout)
 std::string qualityText(const GraspQuality& q)
 {
     if (!q.forceClosure) {
-        return "force closure: no (" + q.why + ")";
+        return "force closure: no (" + q.error + ")";
     }
     return "force closure: yes; epsilon L1 " + fmt(q.epsilonL1) + ", L-infinity " +
            (q.epsilonLInfinity
@@ -208,7 +208,7 @@ std::string analysisToJson(const Analysis& a, const Grasp& g, const AnalysisRepo
     j["load"] = loadJson(g, a);
     j["margin"] = marginJson(report.margin);
     const GraspQuality& quality = report.quality;
-    j["force_closure"] = {{"closed", quality.forceClosure}, {"why", quality.why}};
+    j["force_closure"] = {{"closed", quality.forceClosure}, {"why", quality.error}};
     j["epsilon"] = {{"l1", quality.epsilonL1},
                     {"l_infinity", quality.epsilonLInfinity ? Json(*quality.epsilonLInfinity) : Json(nullptr)},
                     {"torque_origin", vec(quality.torqueOrigin)},

@@ -71,7 +71,7 @@ std::string fullMarginToJson(const FullLoadMargin& m, const LoadMargin& linear, 
     Json j;
     j["available"] = m.ok;
     if (!m.ok) {
-        j["why"] = m.why;
+        j["why"] = m.error;
         return j.dump(indent) + "\n";
     }
     j["model"] = "full energy";
@@ -95,7 +95,7 @@ std::string fullMarginToJson(const FullLoadMargin& m, const LoadMargin& linear, 
 std::string fullMarginText(const FullLoadMargin& m, const LoadMargin& linear)
 {
     if (!m.ok) {
-        return "load margin (full model): none (" + m.why + ")";
+        return "load margin (full model): none (" + m.error + ")";
     }
     char angle[32];
     std::snprintf(angle, sizeof angle, "%.0f", m.weakest.angle * 180.0 / std::numbers::pi);

@@ -268,12 +268,12 @@ FullLoadMargin fullLoadMargin(const Grasp& grasp, const Analysis& analysis, cons
     FullLoadMargin out;
     out.relativeTolerance = options.relativeTolerance;
     if (!linear.ok) {
-        out.why = linear.why;
+        out.error = linear.error;
         return out;
     }
     const LoadedEquilibriumSolver solver(grasp, analysis, options.minimize);
     if (!solver.problem().empty()) {
-        out.why = solver.problem();
+        out.error = solver.problem();
         return out;
     }
     // The search reaches four times the linear model's largest finite margin (of the forces, and
@@ -309,7 +309,7 @@ FullLoadMargin fullLoadMargin(const Grasp& grasp, const Analysis& analysis, cons
     const double ringStep = 2.0 * std::numbers::pi / directions;
     for (int k = 0; k < directions; ++k) {
         if (cancelled()) {
-            out.why = "cancelled";
+            out.error = "cancelled";
             return out;
         }
         out.forces.push_back(along(ringStep * k));
@@ -333,7 +333,7 @@ FullLoadMargin fullLoadMargin(const Grasp& grasp, const Analysis& analysis, cons
             continue;
         }
         if (cancelled()) {
-            out.why = "cancelled";
+            out.error = "cancelled";
             return out;
         }
         out.forces.push_back(along(angle));
@@ -348,7 +348,7 @@ FullLoadMargin fullLoadMargin(const Grasp& grasp, const Analysis& analysis, cons
     }
     if (options.moments) {
         if (cancelled()) {
-            out.why = "cancelled";
+            out.error = "cancelled";
             return out;
         }
         out.counterClockwise =

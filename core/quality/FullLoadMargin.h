@@ -52,7 +52,7 @@ struct FullMarginOptions {
     /// Also the linear model's weakest direction and the two half a ring step either side of the
     /// ring's weakest; false: the ring only (a curve beside the linear one at the same angles).
     bool refine = true;
-    /// Raised by another thread to stop early (the result is then not ok, why "cancelled").
+    /// Raised by another thread to stop early (the result is then not ok, error "cancelled").
     const std::atomic<bool>* cancel = nullptr;
     MinimizeOptions minimize;
 };
@@ -66,7 +66,7 @@ struct FullMarginOptions {
 /// relativeTolerance.
 struct FullLoadMargin {
     bool ok = false;
-    std::string why; ///< why there is none; empty when ok
+    std::string error; ///< why there is none; empty when ok
     double relativeTolerance = 1e-3;
     double forceLimit = 0.0;  ///< N: the search along force directions stops here
     double momentLimit = 0.0; ///< Nm: and along the moments here

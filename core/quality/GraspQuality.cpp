@@ -253,11 +253,11 @@ GraspQuality contactQuality(const std::vector<PlanarContact>& placed, const Eige
     q.torqueOrigin = torqueOrigin;
     q.characteristicLength = rho;
     if (placed.empty()) {
-        q.why = "the grasp has no contacts";
+        q.error = "the grasp has no contacts";
         return q;
     }
     if (!(rho > 0.0) || !std::isfinite(rho)) {
-        q.why = "the characteristic length rho is " + formatNumber(rho) + " m (expected > 0)";
+        q.error = "the characteristic length rho is " + formatNumber(rho) + " m (expected > 0)";
         return q;
     }
     // The edge wrenches, and each contact's cone for the Minkowski sum.
@@ -295,8 +295,8 @@ GraspQuality contactQuality(const std::vector<PlanarContact>& placed, const Eige
     const double third = svd.singularValues().size() >= 3 ? svd.singularValues()(2) : 0.0;
     if (!(third > tolerance)) {
         const std::string load = unresisted(svd.matrixU().col(2), rho);
-        q.why = "the contact wrenches span only a plane: " + load +
-                ", nor the opposite (every contact force passes through one point, or all are parallel)";
+        q.error = "the contact wrenches span only a plane: " + load +
+                  ", nor the opposite (every contact force passes through one point, or all are parallel)";
         return q;
     }
     // Force-closed: the origin strictly inside the hull of the edges, at distance epsilon_L1 from
@@ -312,7 +312,7 @@ GraspQuality contactQuality(const std::vector<PlanarContact>& placed, const Eige
     }
     if (facets.empty() || !(epsilon > tolerance)) {
         const Eigen::Vector3d u = worst != nullptr ? worst->normal : Eigen::Vector3d::UnitZ();
-        q.why = unresisted(u, rho);
+        q.error = unresisted(u, rho);
         return q;
     }
     q.forceClosure = true;

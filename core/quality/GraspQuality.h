@@ -57,7 +57,7 @@ struct GraspQuality {
     /// edgeContact[k]: the contact of edges[k], in the order of contactWrenches.
     std::vector<ContactRef> edgeContact;
     /// Why the grasp is not force-closed, in words (empty when it is).
-    std::string why;
+    std::string error;
 };
 
 inline constexpr int maxLInfinityContacts = 256;

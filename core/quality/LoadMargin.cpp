@@ -78,15 +78,15 @@ LoadMargin loadMargin(const Grasp& grasp, const Analysis& analysis, int directio
 {
     LoadMargin out;
     if (analysis.verdict != Verdict::Stable) {
-        out.why = std::string("the grasp is ") + verdictName(analysis.verdict) +
-                  ": a load margin needs a stable equilibrium (G^fs = 0, H^fs positive definite)";
+        out.error = std::string("the grasp is ") + verdictName(analysis.verdict) +
+                    ": a load margin needs a stable equilibrium (G^fs = 0, H^fs positive definite)";
         return out;
     }
     if (analysis.immobilised > 0) {
-        out.why = "the rigid surfaces immobilise the object at first order along " +
-                  std::to_string(analysis.immobilised) +
-                  " direction(s): a load along them is carried by contact forces the stiffness does not decide "
-                  "(statically indeterminate), so it gives no margin; give those surface axes a finite stiffness";
+        out.error = "the rigid surfaces immobilise the object at first order along " +
+                    std::to_string(analysis.immobilised) +
+                    " direction(s): a load along them is carried by contact forces the stiffness does not decide "
+                    "(statically indeterminate), so it gives no margin; give those surface axes a finite stiffness";
         return out;
     }
     directions = std::max(directions, 4);
@@ -173,7 +173,7 @@ MarginCheck checkMargin(const Grasp& grasp, const Analysis& analysis, const Load
     MarginCheck out;
     out.direction = direction;
     if (!margin.ok) {
-        out.note = margin.why;
+        out.note = margin.error;
         return out;
     }
     if (!std::isfinite(direction.margin) || direction.firstContact < 0) {

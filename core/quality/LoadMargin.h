@@ -39,7 +39,7 @@ struct MarginDirection {
 /// contact carries no friction, so only its normal force bounds the margin.
 struct LoadMargin {
     bool ok = false;
-    std::string why; ///< why there is no margin (the grasp is not in a stable equilibrium); empty when ok
+    std::string error; ///< why there is no margin (the grasp is not in a stable equilibrium); empty when ok
     std::vector<ContactRef> contacts; ///< in the order of the analysis
     Eigen::VectorXd normalForces;     ///< the contacts' normal forces with the grasp's own loads, N
     /// Row c: d(normal force c) / d(applied wrench), N per (N, N, Nm): r_c^T H^fs^-1.

@@ -18,7 +18,7 @@ void bindBalance(py::module_& m)
                 b = balanceForces(grasp, BalanceOptions{minimumForce});
             }
             if (!b.balanced || !b.grasp) {
-                raise("AnalysisError", "the forces do not balance: " + b.reason, "");
+                raise("AnalysisError", "the forces do not balance: " + b.error, "");
             }
             return std::move(*b.grasp);
         },

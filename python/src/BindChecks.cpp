@@ -52,7 +52,7 @@ void bindChecks(py::module_& m)
             }
             py::dict d;
             d["force_closure"] = q.forceClosure;
-            d["why"] = q.why;
+            d["why"] = q.error;
             d["epsilon_l1"] = q.epsilonL1;
             d["epsilon_l_infinity"] = q.epsilonLInfinity ? py::object(py::float_(*q.epsilonLInfinity)) : py::none();
             d["torque_origin"] = q.torqueOrigin;
@@ -75,7 +75,7 @@ void bindChecks(py::module_& m)
             }
             py::dict d;
             d["available"] = margin.ok;
-            d["why"] = margin.why;
+            d["why"] = margin.error;
             if (margin.ok) {
                 d["weakest_force"] = marginDirection(margin.weakest, margin);
                 d["moment_counter_clockwise"] = marginDirection(margin.counterClockwise, margin);

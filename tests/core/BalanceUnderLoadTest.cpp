@@ -102,7 +102,7 @@ TEST(BalanceUnderLoad, PaperExampleBalancesEveryMassFromOneGramToAThousandTonnes
         const ForceBalance b = balanceForces(g);
         ASSERT_TRUE(feasibleByBasicSolutions(w, loadToCarry(g, w), 1.01 * minimum, 0.02))
             << g.load.mass << " kg; balance: " << b.balanced << " " << b.forces.transpose();
-        ASSERT_TRUE(b.balanced) << g.load.mass << " kg: " << b.reason;
+        ASSERT_TRUE(b.balanced) << g.load.mass << " kg: " << b.error;
         ASSERT_GE(b.forces.minCoeff(), minimum) << g.load.mass << " kg";
         const Analysis a = analyze(*b.grasp);
         EXPECT_TRUE(a.inEquilibrium) << g.load.mass << " kg: " << a.reason;
@@ -114,7 +114,7 @@ TEST(BalanceUnderLoad, PaperExampleBalancesEveryMassFromOneGramToAThousandTonnes
         Grasp g = base;
         g.load.mass = mass;
         const ForceBalance b = balanceForces(g);
-        EXPECT_TRUE(b.balanced) << mass << " kg: " << b.reason;
+        EXPECT_TRUE(b.balanced) << mass << " kg: " << b.error;
     }
 }
 
@@ -146,7 +146,7 @@ TEST(BalanceUnderLoad, RandomLoadsOnRandomGraspsBalanceExactlyWhenALinearProgram
         const ForceBalance b = balanceForces(g);
         if (feasibleByBasicSolutions(w, load, 1.01 * minimum, 0.05)) {
             ++feasible;
-            ASSERT_TRUE(b.balanced) << "seed " << seed << ", load " << size << " N: " << b.reason;
+            ASSERT_TRUE(b.balanced) << "seed " << seed << ", load " << size << " N: " << b.error;
             EXPECT_GE(b.forces.minCoeff(), minimum) << "seed " << seed;
             EXPECT_TRUE(analyze(*b.grasp).inEquilibrium) << "seed " << seed;
         } else if (!feasibleByBasicSolutions(w, load, 0.99 * minimum, 0.05)) {

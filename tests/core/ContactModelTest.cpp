@@ -398,7 +398,7 @@ TEST(ContactModels, SlipIsNotAnEquilibrium)
         c.tangentialForce = 0.7;
     }
     const ForceBalance b = balanceForces(g);
-    ASSERT_TRUE(b.balanced) << b.reason;
+    ASSERT_TRUE(b.balanced) << b.error;
     g = *b.grasp;
     Contact& c = g.fingers[0].joints[1].link.contacts[0];
     const double need = 0.7 / c.normalForce;
@@ -544,7 +544,7 @@ TEST(ContactModels, BalanceKeepsTangentialForces)
     c.tangentialForce = 0.4;
     ASSERT_EQ(analyze(g).verdict, Verdict::NotInEquilibrium);
     const ForceBalance b = balanceForces(g);
-    ASSERT_TRUE(b.balanced) << b.reason;
+    ASSERT_TRUE(b.balanced) << b.error;
     ASSERT_TRUE(b.grasp.has_value());
     EXPECT_EQ(b.grasp->fingers[0].joints[1].link.contacts[0].tangentialForce, 0.4);
     const Analysis after = analyze(*b.grasp);
@@ -563,7 +563,7 @@ TEST(ContactModels, LoadMarginStopsWhereAStickingContactSlips)
     const Analysis a = analyze(g);
     ASSERT_EQ(a.verdict, Verdict::Stable) << a.reason;
     const LoadMargin m = loadMargin(g, a, 72);
-    ASSERT_TRUE(m.ok) << m.why;
+    ASSERT_TRUE(m.ok) << m.error;
     int slipping = 0;
     for (const MarginDirection& d : m.forces) {
         slipping += d.slips;

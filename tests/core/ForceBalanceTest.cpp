@@ -76,7 +76,7 @@ TEST(BalanceForces, PaperExampleWithPerturbedForcesGivesEqualForces)
     }
     ASSERT_FALSE(analyze(g).inEquilibrium);
     const ForceBalance b = balanceForces(g);
-    ASSERT_TRUE(b.balanced) << b.reason;
+    ASSERT_TRUE(b.balanced) << b.error;
     ASSERT_EQ(b.forces.size(), 4);
     // The null space of W is (1, 1, 1, 1): the relative least squares gives t = sum(1/f0) / sum(1/f0^2).
     double s1 = 0.0;
@@ -104,14 +104,14 @@ TEST(BalanceForces, MinimumForceIsRespected)
     BalanceOptions o;
     o.minimumForce = 3.0;
     const ForceBalance b = balanceForces(g, o);
-    ASSERT_TRUE(b.balanced) << b.reason;
+    ASSERT_TRUE(b.balanced) << b.error;
     for (int c = 0; c < 4; ++c) {
         EXPECT_NEAR(b.forces(c), 3.0, 1e-12);
     }
     o.minimumForce = 0.0;
     const ForceBalance bad = balanceForces(g, o);
     EXPECT_FALSE(bad.balanced);
-    EXPECT_NE(bad.reason.find("minimum normal force must be a number > 0 N, got 0"), std::string::npos);
+    EXPECT_NE(bad.error.find("minimum normal force must be a number > 0 N, got 0"), std::string::npos);
 }
 
 TEST(BalanceForces, UnevenGraspBalancesExactly)
@@ -125,7 +125,7 @@ TEST(BalanceForces, UnevenGraspBalancesExactly)
         }
     }
     const ForceBalance b = balanceForces(g);
-    ASSERT_TRUE(b.balanced) << b.reason;
+    ASSERT_TRUE(b.balanced) << b.error;
     EXPECT_LE(analyze(*b.grasp).wrench.cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_GE(b.forces.minCoeff(), 0.1 - 1e-12);
 }
@@ -139,8 +139,8 @@ TEST(BalanceForces, AllNormalsInAHalfPlaneHaveNoSolution)
     g.fingers.push_back(pusher(0.02, -0.001, 0.0));
     const ForceBalance b = balanceForces(g);
     EXPECT_FALSE(b.balanced);
-    EXPECT_NE(b.reason.find("one half-plane"), std::string::npos) << b.reason;
-    EXPECT_NE(b.reason.find("towards 90.0 deg"), std::string::npos) << b.reason;
+    EXPECT_NE(b.error.find("one half-plane"), std::string::npos) << b.error;
+    EXPECT_NE(b.error.find("towards 90.0 deg"), std::string::npos) << b.error;
     // Every contact pushes along the reported motion.
     const ContactWrenches w = contactWrenches(g);
     EXPECT_LE((w.unit.transpose() * b.unbalancedMotion).maxCoeff(), 1e-12);
@@ -155,8 +155,8 @@ TEST(BalanceForces, AnUnbalancedCoupleHasNoSolution)
     g.fingers.push_back(pusher(0.02, 0.002, std::numbers::pi));
     const ForceBalance b = balanceForces(g);
     EXPECT_FALSE(b.balanced);
-    EXPECT_NE(b.reason.find("moment cannot be balanced"), std::string::npos) << b.reason;
-    EXPECT_NE(b.reason.find("clockwise"), std::string::npos) << b.reason;
+    EXPECT_NE(b.error.find("moment cannot be balanced"), std::string::npos) << b.error;
+    EXPECT_NE(b.error.find("clockwise"), std::string::npos) << b.error;
 }
 
 TEST(InternalForces, DimensionOfTheSqueezingSpace)

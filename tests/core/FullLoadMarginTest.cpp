@@ -244,9 +244,9 @@ TEST(FullLoadMargin, PaperExampleLosesItsStableEquilibriumFarBelowTheLinearMargi
     const Grasp g = test::paperExample();
     const Analysis a = analyze(g);
     const LoadMargin linear = loadMargin(g, a, 360);
-    ASSERT_TRUE(linear.ok) << linear.why;
+    ASSERT_TRUE(linear.ok) << linear.error;
     const FullLoadMargin m = fullLoadMargin(g, a, linear);
-    ASSERT_TRUE(m.ok) << m.why;
+    ASSERT_TRUE(m.ok) << m.error;
     std::printf("paper example: full margin %.6g N at %.1f deg (%s, %d solves), linear %.6g N at %.1f deg; "
                 "moments %.6g / %.6g Nm (linear %.6g)\n",
                 m.weakest.margin, m.weakest.angle * 180.0 / std::numbers::pi, fullMarginEndName(m.weakest.end),
@@ -293,9 +293,9 @@ TEST(FullLoadMargin, PaperExampleUnderGravityLosesItsStableEquilibriumToo)
     const Grasp g = example("paper-example-under-gravity.grasp.json");
     const Analysis a = analyze(g);
     const LoadMargin linear = loadMargin(g, a, 360);
-    ASSERT_TRUE(linear.ok) << linear.why;
+    ASSERT_TRUE(linear.ok) << linear.error;
     const FullLoadMargin m = fullLoadMargin(g, a, linear);
-    ASSERT_TRUE(m.ok) << m.why;
+    ASSERT_TRUE(m.ok) << m.error;
     std::printf("under gravity: full margin %.6g N at %.1f deg (%s), linear %.6g N at %.1f deg\n", m.weakest.margin,
                 m.weakest.angle * 180.0 / std::numbers::pi, fullMarginEndName(m.weakest.end), linear.weakest.margin,
                 linear.weakest.angle * 180.0 / std::numbers::pi);
@@ -320,11 +320,11 @@ TEST(FullLoadMargin, ParallelGripperLetsAContactGoWhereTheLinearModelSays)
     const Grasp g = example("parallel-gripper.grasp.json");
     const Analysis a = analyze(g);
     const LoadMargin linear = loadMargin(g, a, 360);
-    ASSERT_TRUE(linear.ok) << linear.why;
+    ASSERT_TRUE(linear.ok) << linear.error;
     FullMarginOptions o;
     o.directions = 12;
     const FullLoadMargin m = fullLoadMargin(g, a, linear, o);
-    ASSERT_TRUE(m.ok) << m.why;
+    ASSERT_TRUE(m.ok) << m.error;
     for (const FullMarginDirection& d : m.forces) {
         const double expected =
             2.0 * std::sqrt(2.0) * 1.5 / (std::abs(std::cos(d.angle)) + std::abs(std::sin(d.angle)));
@@ -374,7 +374,7 @@ TEST(FullLoadMargin, HoldsBelowAndEndsAboveOnRandomGrasps)
         o.directions = 6;
         o.moments = false;
         const FullLoadMargin m = fullLoadMargin(g, a, linear, o);
-        ASSERT_TRUE(m.ok) << m.why;
+        ASSERT_TRUE(m.ok) << m.error;
         for (const FullMarginDirection& d : m.forces) {
             if (d.end == FullMarginEnd::NotReached) {
                 continue;
@@ -398,7 +398,7 @@ TEST(FullLoadMargin, ReachesItsToleranceAndStopsWhenCancelled)
     o.relativeTolerance = 1e-6;
     o.directions = 8;
     const FullLoadMargin fine = fullLoadMargin(g, a, linear, o);
-    ASSERT_TRUE(fine.ok) << fine.why;
+    ASSERT_TRUE(fine.ok) << fine.error;
     FullMarginOptions coarseOptions;
     coarseOptions.directions = 8;
     const FullLoadMargin coarse = fullLoadMargin(g, a, linear, coarseOptions);
@@ -416,7 +416,7 @@ TEST(FullLoadMargin, ReachesItsToleranceAndStopsWhenCancelled)
     o.cancel = &cancel;
     const FullLoadMargin stopped = fullLoadMargin(g, a, linear, o);
     EXPECT_FALSE(stopped.ok);
-    EXPECT_EQ(stopped.why, "cancelled");
+    EXPECT_EQ(stopped.error, "cancelled");
 }
 
 TEST(FullLoadMargin, NoneWithoutAStableGrasp)
@@ -426,5 +426,5 @@ TEST(FullLoadMargin, NoneWithoutAStableGrasp)
     const Analysis a = analyze(g);
     const FullLoadMargin m = fullLoadMargin(g, a, loadMargin(g, a));
     EXPECT_FALSE(m.ok);
-    EXPECT_NE(m.why.find("not in equilibrium"), std::string::npos) << m.why;
+    EXPECT_NE(m.error.find("not in equilibrium"), std::string::npos) << m.error;
 }

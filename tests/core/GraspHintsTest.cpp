@@ -180,7 +180,7 @@ TEST(GraspHints, OutOfEquilibriumPointsToBalanceAndBalancingClearsIt)
     EXPECT_TRUE(contains(py.front().text, "prehensile.balance(grasp)")) << py.front().text;
 
     const ForceBalance b = balanceForces(g);
-    ASSERT_TRUE(b.balanced) << b.reason;
+    ASSERT_TRUE(b.balanced) << b.error;
     const Analysis balanced = analyze(*b.grasp);
     EXPECT_TRUE(balanced.inEquilibrium);
     EXPECT_EQ(find(graspHints(*b.grasp, balanced, HintReader::Editor), HintKind::Balance), nullptr);

@@ -196,9 +196,9 @@ TEST(ForceClosure, TheStanfordTrapezoidIsNotForceClosed)
                                                  onSurface(0.0, -1.0, -pi / 2.0, 0.5),
                                                  onSurface(2.0, 0.0, -pi / 4.0, 0.5)};
     const GraspQuality q = contactQuality(contacts, Eigen::Vector2d::Zero(), 1.0);
-    EXPECT_FALSE(q.forceClosure) << q.why;
+    EXPECT_FALSE(q.forceClosure) << q.error;
     EXPECT_EQ(q.epsilonL1, 0.0);
-    EXPECT_NE(q.why.find("no combination of contact forces resists a load"), std::string::npos) << q.why;
+    EXPECT_NE(q.error.find("no combination of contact forces resists a load"), std::string::npos) << q.error;
     // With enough friction the same three contacts close it.
     std::vector<PlanarContact> sticky = contacts;
     for (PlanarContact& c : sticky) {
@@ -219,9 +219,9 @@ TEST(ForceClosure, FrictionlessContactsOnADiscNeverClose)
         }
         const GraspQuality q = contactQuality(contacts, Eigen::Vector2d::Zero(), 0.02 / std::sqrt(2.0));
         EXPECT_FALSE(q.forceClosure) << "trial " << trial;
-        EXPECT_NE(q.why.find("span only a plane: no combination of contact forces resists a pure moment"),
+        EXPECT_NE(q.error.find("span only a plane: no combination of contact forces resists a pure moment"),
                   std::string::npos)
-            << q.why;
+            << q.error;
     }
 }
 
@@ -234,7 +234,7 @@ TEST(ForceClosure, ASquareNeedsTwoMoreFrictionlessContactsThanItsFourMidpoints)
     contacts.push_back(onSurface(1.0, 0.5, 0.0));
     contacts.push_back(onSurface(1.0, -0.5, 0.0));
     const GraspQuality six = contactQuality(contacts, Eigen::Vector2d::Zero(), 1.0);
-    EXPECT_TRUE(six.forceClosure) << six.why;
+    EXPECT_TRUE(six.forceClosure) << six.error;
     EXPECT_GT(six.epsilonL1, 0.0);
     ASSERT_TRUE(six.epsilonLInfinity.has_value());
     EXPECT_GE(*six.epsilonLInfinity, six.epsilonL1); // the L-infinity set holds the L1 set
@@ -269,7 +269,7 @@ TEST(Epsilon, MatchesBruteForceOnRandomContacts)
         }
         const double l1 = bruteForceEpsilon(edges);
         EXPECT_NEAR(q.epsilonL1, l1, 1e-9 * std::max(1.0, l1)) << "trial " << trial;
-        EXPECT_EQ(q.forceClosure, l1 > 1e-9) << "trial " << trial << ": " << q.why;
+        EXPECT_EQ(q.forceClosure, l1 > 1e-9) << "trial " << trial << ": " << q.error;
         if (!q.forceClosure) {
             continue;
         }
@@ -318,8 +318,8 @@ TEST(GraspQuality, FrictionlessEdgesAreTheAnalysisContactWrenches)
         const GraspQuality q = graspQuality(g);
         const double l1 = bruteForceEpsilon(q.edges);
         EXPECT_NEAR(q.epsilonL1, l1, 1e-9) << name;
-        EXPECT_EQ(q.forceClosure, l1 > 1e-9) << name << ": " << q.why;
-        EXPECT_EQ(q.why.empty(), q.forceClosure) << name;
+        EXPECT_EQ(q.forceClosure, l1 > 1e-9) << name << ": " << q.error;
+        EXPECT_EQ(q.error.empty(), q.forceClosure) << name;
     }
     const GraspQuality paper = graspQuality(test::paperExample());
     // The torque origin defaults to the outline's centroid and rho to its radius of gyration.
@@ -339,11 +339,11 @@ TEST(ForceClosure, OneOrTwoFrictionlessContactsAreNeverClosed)
         const GraspQuality q = contactQuality(contacts, Eigen::Vector2d::Zero(), 0.01);
         EXPECT_FALSE(q.forceClosure) << contacts.size();
         EXPECT_EQ(q.epsilonL1, 0.0);
-        EXPECT_NE(q.why.find("span only a plane"), std::string::npos) << q.why;
+        EXPECT_NE(q.error.find("span only a plane"), std::string::npos) << q.error;
         EXPECT_EQ(q.edges.size(), contacts.size());
     }
     // With friction the antipodal pair is closed: the line between them lies in both cones.
     const GraspQuality pinch = contactQuality(
         {{{-0.01, 0.0}, {1.0, 0.0}, 0.5, {}}, {{0.01, 0.0}, {-1.0, 0.0}, 0.5, {}}}, Eigen::Vector2d::Zero(), 0.01);
-    EXPECT_TRUE(pinch.forceClosure) << pinch.why;
+    EXPECT_TRUE(pinch.forceClosure) << pinch.error;
 }

@@ -48,7 +48,7 @@ HandTemplateSpec acceptanceSquare()
 void expectStableAndValid(const HandTemplateSpec& spec)
 {
     const HandTemplateResult r = buildHandFromTemplate(spec);
-    ASSERT_TRUE(r.ok()) << r.why;
+    ASSERT_TRUE(r.ok()) << r.error;
     ASSERT_TRUE(r.grasp->palm.has_value());
     EXPECT_EQ(r.grasp->fingers.size(), static_cast<std::size_t>(spec.fingers));
     const Analysis a = analyze(*r.grasp);
@@ -98,8 +98,8 @@ TEST(HandTemplate, AFrictionlessDiscSaysWhyNothingResistsTurningAndWhatFixesIt)
     s.friction = 0.0;
     const HandTemplateResult r = buildHandFromTemplate(s);
     EXPECT_FALSE(r.ok());
-    EXPECT_NE(r.why.find("every contact normal passes through the disc's centre"), std::string::npos) << r.why;
-    EXPECT_NE(r.why.find("rolling or sticking contacts with friction"), std::string::npos) << r.why;
+    EXPECT_NE(r.error.find("every contact normal passes through the disc's centre"), std::string::npos) << r.error;
+    EXPECT_NE(r.error.find("rolling or sticking contacts with friction"), std::string::npos) << r.error;
 }
 
 TEST(HandTemplate, BadSpecsAreNamedWithTheirValues)
@@ -125,7 +125,7 @@ TEST(HandTemplate, BadSpecsAreNamedWithTheirValues)
     // A bad spec builds nothing and says the same.
     const HandTemplateResult r = buildHandFromTemplate(s);
     EXPECT_FALSE(r.grasp.has_value());
-    EXPECT_EQ(r.why, validateHandTemplate(s).front());
+    EXPECT_EQ(r.error, validateHandTemplate(s).front());
 }
 
 TEST(HandTemplate, TheOpenHandHasItsBasesOnThePalmAndNoContacts)

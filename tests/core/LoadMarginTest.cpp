@@ -92,7 +92,7 @@ TEST(LoadMargin, FollowsItsRuleAndTheGraspsSymmetry)
     const Analysis a = analyze(g);
     ASSERT_EQ(a.verdict, Verdict::Stable);
     const LoadMargin m = loadMargin(g, a, 360);
-    ASSERT_TRUE(m.ok) << m.why;
+    ASSERT_TRUE(m.ok) << m.error;
     ASSERT_EQ(m.forces.size(), 360u);
     ASSERT_EQ(m.contacts.size(), 4u);
     const Eigen::LDLT<Eigen::Matrix3d> ldlt(a.stiffness);
@@ -136,7 +136,7 @@ TEST(LoadMargin, UnstableGraspsHaveNone)
     g.fingers[0].joints[0].link.contacts[0].normalForce = 3.0; // out of balance
     const LoadMargin m = loadMargin(g, analyze(g));
     EXPECT_FALSE(m.ok);
-    EXPECT_NE(m.why.find("not in equilibrium"), std::string::npos) << m.why;
+    EXPECT_NE(m.error.find("not in equilibrium"), std::string::npos) << m.error;
 }
 
 TEST(LoadMargin, ParallelGripperHasTheClosedFormMargin)
@@ -155,7 +155,7 @@ TEST(LoadMargin, ParallelGripperHasTheClosedFormMargin)
     const Grasp& g = it->second;
     const Analysis a = analyze(g);
     const LoadMargin m = loadMargin(g, a, 360);
-    ASSERT_TRUE(m.ok) << m.why;
+    ASSERT_TRUE(m.ok) << m.error;
     for (const MarginDirection& d : m.forces) {
         const double expected =
             2.0 * std::sqrt(2.0) * 1.5 / (std::abs(std::cos(d.angle)) + std::abs(std::sin(d.angle)));
@@ -187,10 +187,10 @@ TEST(LoadMargin, MatchesTheNonlinearMinimiserToFirstOrderOnTheExamples)
         const LoadMargin m = loadMargin(grasp, a, 8);
         if (a.immobilised > 0) { // forces statically indeterminate: no margin, and it says why
             EXPECT_FALSE(m.ok) << name;
-            EXPECT_NE(m.why.find("statically indeterminate"), std::string::npos) << m.why;
+            EXPECT_NE(m.error.find("statically indeterminate"), std::string::npos) << m.error;
             continue;
         }
-        ASSERT_TRUE(m.ok) << name << ": " << m.why;
+        ASSERT_TRUE(m.ok) << name << ": " << m.error;
         std::vector<MarginDirection> directions = m.forces;
         directions.push_back(m.counterClockwise);
         directions.push_back(m.clockwise);

@@ -142,7 +142,7 @@ TEST(Load, BalancedForcesCarryTheLoadOnRandomGrasps)
         g.load = randomLoad(rng);
         const ForceBalance b = balanceForces(g);
         if (!b.balanced) {
-            EXPECT_FALSE(b.reason.empty());
+            EXPECT_FALSE(b.error.empty());
             ++refused;
             continue;
         }
@@ -172,7 +172,7 @@ TEST(Load, PaperExampleHoldsFiftyGramsAgainstGravity)
     EXPECT_EQ(unbalanced.verdict, Verdict::NotInEquilibrium);
     EXPECT_NE(unbalanced.reason.find("do not balance the load"), std::string::npos) << unbalanced.reason;
     const ForceBalance b = balanceForces(g);
-    ASSERT_TRUE(b.balanced) << b.reason;
+    ASSERT_TRUE(b.balanced) << b.error;
     const Analysis a = analyze(*b.grasp);
     EXPECT_TRUE(a.inEquilibrium) << a.reason;
     // The weight acts at the object origin (the centre of mass by default), so H^fs changes only
@@ -194,13 +194,13 @@ TEST(Load, ForceBalanceSaysWhyALoadCannotBeCarried)
     g.load.externalWrench = {-1.0, 0.0, 0.0};
     const ForceBalance b = balanceForces(g);
     ASSERT_FALSE(b.balanced);
-    EXPECT_NE(b.reason.find("carry the load (-1 N, 0 N, 0 Nm; object frame)"), std::string::npos) << b.reason;
+    EXPECT_NE(b.error.find("carry the load (-1 N, 0 N, 0 Nm; object frame)"), std::string::npos) << b.error;
     // The paper example's two fingers can squeeze the object, so they carry any load: pressing
     // harder on every contact makes room for it.
     Grasp both = test::paperExample();
     both.load.externalWrench = {0.0, 100.0, 0.3};
     const ForceBalance c = balanceForces(both);
-    ASSERT_TRUE(c.balanced) << c.reason;
+    ASSERT_TRUE(c.balanced) << c.error;
     EXPECT_TRUE(analyze(*c.grasp).inEquilibrium);
 }
 

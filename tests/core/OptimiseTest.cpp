@@ -69,7 +69,7 @@ double lambdaAt(const Grasp& g, const std::vector<DesignParameter>& params, cons
     }
     if (rebalance) {
         ForceBalance b = balanceForces(copy);
-        EXPECT_TRUE(b.balanced) << b.reason;
+        EXPECT_TRUE(b.balanced) << b.error;
         copy = *b.grasp;
     }
     AnalysisOptions o;

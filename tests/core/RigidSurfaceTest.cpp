@@ -265,7 +265,7 @@ TEST(RigidSurfaces, StickingPadsImmobiliseAtFirstOrderAndHoldAtSecond)
     // What needs the contact forces' response to a load cannot have it: they are statically
     // indeterminate along the immobilised directions.
     EXPECT_FALSE(loadMargin(g, a).ok);
-    EXPECT_NE(loadMargin(g, a).why.find("statically indeterminate"), std::string::npos);
+    EXPECT_NE(loadMargin(g, a).error.find("statically indeterminate"), std::string::npos);
 }
 
 TEST(RigidSurfaces, APalmPadImmobilisesEverything)

@@ -351,7 +351,7 @@ void CanvasInteractionTest::analysisPanelShowsExactlyWhatAnalyzeGives()
     doc_->reset(one);
     doc_->recomputeNow();
     QVERIFY2(panel.qualityText().startsWith(QStringLiteral("Force closure: no: ")), qPrintable(panel.qualityText()));
-    QVERIFY(panel.qualityText().contains(QString::fromStdString(graspQuality(one).why)));
+    QVERIFY(panel.qualityText().contains(QString::fromStdString(graspQuality(one).error)));
 }
 
 void CanvasInteractionTest::degenerateGraspShowsTheCoreErrorAndNoNumbers()

@@ -20,7 +20,7 @@ private slots:
     {
         NewHandDialog dialog;
         dialog.rebuild();
-        QVERIFY2(dialog.result().ok(), dialog.result().why.c_str());
+        QVERIFY2(dialog.result().ok(), dialog.result().error.c_str());
         QVERIFY(dialog.result().grasp->palm.has_value());
         QCOMPARE(dialog.result().grasp->fingers.size(), std::size_t{3});
         QCOMPARE(dialog.spec().contactModel, ContactModel::Rolling);

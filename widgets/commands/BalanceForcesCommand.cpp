@@ -25,7 +25,7 @@ std::unique_ptr<BalanceForcesCommand> BalanceForcesCommand::create(GraspDocument
     }
     if (!balance.balanced || !balance.grasp) {
         if (why != nullptr) {
-            *why = QObject::tr("No balanced forces: %1").arg(QString::fromStdString(balance.reason));
+            *why = QObject::tr("No balanced forces: %1").arg(QString::fromStdString(balance.error));
         }
         return nullptr;
     }

@@ -340,7 +340,7 @@ void AnalysisPanel::showAnalysis()
                       .arg(q.epsilonL1, 0, 'g', 3)
                       .arg(q.epsilonLInfinity ? QString::number(*q.epsilonLInfinity, 'g', 3) : tr("not computed"));
     } else {
-        quality = tr("Force closure: no: %1").arg(QString::fromStdString(q.why));
+        quality = tr("Force closure: no: %1").arg(QString::fromStdString(q.error));
     }
     if (quality_->text() != quality) {
         quality_->setText(quality);

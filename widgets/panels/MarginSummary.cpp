@@ -57,7 +57,7 @@ MarginSummary MarginSummary::of(const Analysis& a, const FullMarginRunner& runne
         if (a.verdict == Verdict::Stable) { // stable, yet no margin: the core says why in the tooltip
             s.text =
                 a.immobilised > 0 ? tr("Load margin: none (forces statically indeterminate)") : tr("Load margin: none");
-            s.toolTip = AnalysisFormat::roundNumbers(QString::fromStdString(m.why)) + QStringLiteral(" ");
+            s.toolTip = AnalysisFormat::roundNumbers(QString::fromStdString(m.error)) + QStringLiteral(" ");
         } else {
             s.text = tr("Load margin: none (the grasp is %1)").arg(QString::fromUtf8(verdictName(a.verdict)));
         }
@@ -73,7 +73,7 @@ MarginSummary MarginSummary::of(const Analysis& a, const FullMarginRunner& runne
     const FullLoadMargin& full = runner.result();
     if (!full.ok) {
         s.text = tr("Load margin: full model not available · linear %1").arg(linear);
-        s.toolTip = AnalysisFormat::roundNumbers(QString::fromStdString(full.why)) + QStringLiteral(" ") + help;
+        s.toolTip = AnalysisFormat::roundNumbers(QString::fromStdString(full.error)) + QStringLiteral(" ") + help;
         return s;
     }
     const FullMarginDirection& w = full.weakest;

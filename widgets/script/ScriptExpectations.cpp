@@ -164,7 +164,7 @@ ExpectationResult evaluateExpectations(const ScriptStep& s, MainWindow& window, 
             const bool ok = q.forceClosure == *s.forceClosure;
             std::string line = *s.forceClosure ? "force closure" : "no force closure";
             if (!ok) {
-                line += q.forceClosure ? ", got force closure" : ", got none: " + q.why;
+                line += q.forceClosure ? ", got force closure" : ", got none: " + q.error;
             }
             (ok ? held : failed).push_back(line);
         }
@@ -183,7 +183,7 @@ ExpectationResult evaluateExpectations(const ScriptStep& s, MainWindow& window, 
         const std::string what = "margin " + *s.margin;
         const LoadMargin m = loadMargin(doc->grasp(), a, 360);
         if (!m.ok) {
-            failed.push_back(what + ": none: " + m.why);
+            failed.push_back(what + ": none: " + m.error);
         } else {
             const MarginDirection& d = *s.margin == "weakest"             ? m.weakest
                                        : *s.margin == "counter_clockwise" ? m.counterClockwise

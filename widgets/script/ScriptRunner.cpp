@@ -235,7 +235,7 @@ bool ScriptRunner::step(const ScriptStep& s)
     case ScriptAction::NewHand: {
         const HandTemplateResult built = buildHandFromTemplate(s.hand);
         if (!built.ok()) {
-            return error(s, "New Hand: no stable, layout-valid grasp: " + built.why);
+            return error(s, "New Hand: no stable, layout-valid grasp: " + built.error);
         }
         if (!window_->files()->newDocumentFrom(*built.grasp, QObject::tr("New hand"))) {
             return error(s, "New Hand did not open a new grasp");

@@ -187,7 +187,7 @@ void NewHandDialog::rebuild()
                               .arg(result_.tried));
     } else {
         verdict_->setText(tr("No stable, layout-valid grasp: %1")
-                              .arg(AnalysisFormat::roundNumbers(QString::fromStdString(result_.why))));
+                              .arg(AnalysisFormat::roundNumbers(QString::fromStdString(result_.error))));
     }
     buttons_->button(QDialogButtonBox::Ok)->setEnabled(result_.ok());
 }

@@ -262,7 +262,7 @@ public:
                 const LoadMargin m = loadMargin(*g, a, 360);
                 e.objective = m.ok ? m.weakest.margin : none;
                 if (!m.ok) {
-                    why = "no load margin: " + m.why;
+                    why = "no load margin: " + m.error;
                 }
             }
             break;

@@ -56,7 +56,7 @@ void FullMarginRunner::start()
                 *result = fullLoadMargin(grasp, analysis, linear, options);
             } catch (const std::exception& e) {
                 *result = FullLoadMargin{};
-                result->why = e.what();
+                result->error = e.what();
             }
         },
         [this, result] {
