@@ -24,9 +24,10 @@ void addAnalyzeCommand(CLI::App& app, RunState& state)
         bool nonlinearMargin = false;
     };
     auto options = std::make_shared<Options>();
-    CLI::App* cmd = app.add_subcommand("analyze", "Wrench G^fs, stiffness H^fs, eigenvalues, verdict, joint torques "
-                                                  "and sensitivities of a grasp project");
-    cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
+    CLI::App* cmd = addProjectCommand(app, "analyze",
+                                      "Wrench G^fs, stiffness H^fs, eigenvalues, verdict, joint torques "
+                                      "and sensitivities of a grasp project",
+                                      options->file);
     cmd->add_option("--format", options->format, "output format")->check(CLI::IsMember({"text", "json"}));
     cmd->add_flag("--no-sensitivities", options->noSensitivities, "skip the sensitivities");
     cmd->add_flag("--require-valid-layout", options->requireValidLayout,

@@ -19,10 +19,11 @@ void addBalanceCommand(CLI::App& app, RunState& state)
         double minimumForce = BalanceOptions{}.minimumForce;
     };
     auto options = std::make_shared<Options>();
-    CLI::App* cmd = app.add_subcommand("balance", "Balance the contact forces: the normal forces closest to the "
-                                                  "project's (relative least squares) with G^fs = 0 and every "
-                                                  "force >= the minimum; writes the balanced project");
-    cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
+    CLI::App* cmd = addProjectCommand(app, "balance",
+                                      "Balance the contact forces: the normal forces closest to the "
+                                      "project's (relative least squares) with G^fs = 0 and every "
+                                      "force >= the minimum; writes the balanced project",
+                                      options->file);
     cmd->add_option("-o,--output", options->output, "balanced project file to write")->required();
     cmd->add_option("--min-force", options->minimumForce, "smallest normal force, N (> 0)");
     cmd->callback([options, &state]() {

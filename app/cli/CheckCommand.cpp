@@ -16,10 +16,11 @@ void addCheckCommand(CLI::App& app, RunState& state)
         std::string format = "text";
     };
     auto options = std::make_shared<Options>();
-    CLI::App* cmd = app.add_subcommand("check", "Layout checks of a grasp project: link-object penetration, "
-                                                "link-link overlap, contact gap, normal mismatch, curvatures. "
-                                                "Exits 1 when any finding is an error or the checks could not run");
-    cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
+    CLI::App* cmd = addProjectCommand(app, "check",
+                                      "Layout checks of a grasp project: link-object penetration, "
+                                      "link-link overlap, contact gap, normal mismatch, curvatures. "
+                                      "Exits 1 when any finding is an error or the checks could not run",
+                                      options->file);
     cmd->add_option("--format", options->format, "output format")->check(CLI::IsMember({"text", "json"}));
     cmd->callback([options, &state]() {
         const std::optional<Grasp> grasp = loadForCommand(options->file, state);

@@ -23,12 +23,13 @@ void addCloseCommand(CLI::App& app, RunState& state)
         std::string format = "text";
     };
     auto options = std::make_shared<Options>();
-    CLI::App* cmd = app.add_subcommand(
-        "close", "Close the hand onto the object outline: each joint, base to tip, turns in its closing direction "
-                 "until a link touches or it reaches its limit; the contacts are placed where the pads touch and the "
-                 "forces balanced; writes the closed project and says what stopped each joint. Exits 1 when a "
-                 "finger cannot reach or links would collide");
-    cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
+    CLI::App* cmd = addProjectCommand(
+        app, "close",
+        "Close the hand onto the object outline: each joint, base to tip, turns in its closing direction "
+        "until a link touches or it reaches its limit; the contacts are placed where the pads touch and the "
+        "forces balanced; writes the closed project and says what stopped each joint. Exits 1 when a "
+        "finger cannot reach or links would collide",
+        options->file);
     cmd->add_option("-o,--output", options->output, "closed project file to write")->required();
     cmd->add_option("--squeeze", options->squeeze,
                     "total of the normal forces after closing, N (> 0; default: the project's total)");

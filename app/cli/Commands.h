@@ -39,6 +39,18 @@ bool standardOutputWritten(RunState& state, bool close = false);
 /// returns nothing.
 std::optional<Grasp> loadForCommand(const std::string& path, RunState& state);
 
+/// The options of a command that writes a curve of one project, value by value (sweep,
+/// mode-energy): FILE, the number of values and the output format.
+struct CurveOptions {
+    std::string file;
+    int steps = 0;
+    std::string format = "csv";
+};
+
+/// A subcommand `name` of `app` that reads one project: its first argument FILE, required, into
+/// `file`.
+CLI::App* addProjectCommand(CLI::App& app, const std::string& name, const std::string& description, std::string& file);
+
 /// Whether --report names a file of its own: not the project read nor the -o project (two
 /// outputs into one file, or the report over the project it is about). When not, prints why to
 /// stderr and sets BadInput. An empty name is no file.

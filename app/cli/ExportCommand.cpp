@@ -20,12 +20,13 @@ void addExportCommand(CLI::App& app, RunState& state)
         bool noLegend = false;
     };
     auto options = std::make_shared<Options>();
-    CLI::App* cmd = app.add_subcommand(
-        "export", "Export the grasp: as a drawing (svg: as the editor's canvas draws it, to scale in mm, with a "
-                  "legend of the verdict and eigenvalues) or as a MuJoCo model (mjcf: fingers as spring-loaded joint "
-                  "chains carrying the analysed pre-torques, the object on a planar joint, one soft contact per "
-                  "analysed contact; docs/simulation.md)");
-    cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
+    CLI::App* cmd = addProjectCommand(
+        app, "export",
+        "Export the grasp: as a drawing (svg: as the editor's canvas draws it, to scale in mm, with a "
+        "legend of the verdict and eigenvalues) or as a MuJoCo model (mjcf: fingers as spring-loaded joint "
+        "chains carrying the analysed pre-torques, the object on a planar joint, one soft contact per "
+        "analysed contact; docs/simulation.md)",
+        options->file);
     cmd->add_option("--format", options->format, "svg or mjcf")->required()->check(CLI::IsMember({"svg", "mjcf"}));
     cmd->add_flag("--no-legend", options->noLegend, "svg: no legend below the drawing");
     cmd->add_option("-o,--output", options->output, "file to write")->required();

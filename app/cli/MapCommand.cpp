@@ -89,10 +89,10 @@ void addMapCommand(CLI::App& app, RunState& state)
         int threads = 0;
     };
     auto options = std::make_shared<Options>();
-    CLI::App* cmd = app.add_subcommand(
-        "map",
-        "A stability map: lambda_min (or another quantity) over the grid of two parameters, and its zero contour");
-    cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
+    CLI::App* cmd = addProjectCommand(
+        app, "map",
+        "A stability map: lambda_min (or another quantity) over the grid of two parameters, and its zero contour",
+        options->file);
     cmd->add_option("--x", options->x,
                     "PATH FROM TO STEPS: the first parameter (as sweep's --param), its range and steps")
         ->expected(4)

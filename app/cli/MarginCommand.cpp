@@ -104,10 +104,11 @@ void addMarginCommand(CLI::App& app, RunState& state)
         bool nonlinear = false;
     };
     auto options = std::make_shared<Options>();
-    CLI::App* cmd = app.add_subcommand(
-        "margin", "Load margin: the largest force along each direction (and moment either way) before the first "
-                  "contact lets go, from the linear stiffness model; the polar curve as CSV or JSON");
-    cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
+    CLI::App* cmd = addProjectCommand(
+        app, "margin",
+        "Load margin: the largest force along each direction (and moment either way) before the first "
+        "contact lets go, from the linear stiffness model; the polar curve as CSV or JSON",
+        options->file);
     cmd->add_option("--directions", options->directions,
                     "number of force directions, evenly spaced from 0 deg (base frame; 4 to 100000)")
         ->check(CLI::Range(4, 100000));

@@ -51,18 +51,16 @@ std::string curveToJson(const ModeEnergyCurve& c, bool firstOrder)
 
 void addModeEnergyCommand(CLI::App& app, RunState& state)
 {
-    struct Options {
-        std::string file;
+    struct Options : CurveOptions {
         int mode = 1;
         double amplitude = 0.0;
-        int steps = 0;
-        std::string format = "csv";
         bool firstOrder = false;
     };
     auto options = std::make_shared<Options>();
-    CLI::App* cmd = app.add_subcommand("mode-energy", "Energy U^fs(a v_P) - U^fs(0) along eigenmode P of H^fs, with "
-                                                      "the fingers' (alpha, beta) minimised, against 1/2 lambda_P a^2");
-    cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
+    CLI::App* cmd = addProjectCommand(app, "mode-energy",
+                                      "Energy U^fs(a v_P) - U^fs(0) along eigenmode P of H^fs, with "
+                                      "the fingers' (alpha, beta) minimised, against 1/2 lambda_P a^2",
+                                      options->file);
     cmd->add_option("--mode", options->mode,
                     "P: 1, 2 or 3, the P-th eigenvalue in ascending order (the P-th entry of analyze's eigenvalues)")
         ->required()

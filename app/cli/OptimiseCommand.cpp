@@ -55,12 +55,13 @@ void addOptimiseCommand(CLI::App& app, RunState& state)
         bool cleanLayout = false;
     };
     auto options = std::make_shared<Options>();
-    CLI::App* cmd = app.add_subcommand(
-        "optimise", "Optimise a design: the parameters within their bounds that maximise the unit-free lambda_min "
-                    "(or the load margin, or epsilon) under the constraints; prints a JSON report and writes the "
-                    "best design when it meets every constraint");
+    CLI::App* cmd = addProjectCommand(
+        app, "optimise",
+        "Optimise a design: the parameters within their bounds that maximise the unit-free lambda_min "
+        "(or the load margin, or epsilon) under the constraints; prints a JSON report and writes the "
+        "best design when it meets every constraint",
+        options->file);
     cmd->alias("optimize");
-    cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
     cmd->add_option("--param", options->parameters, "PATH LOWER UPPER: a parameter (as sweep's) and its bounds; repeat")
         ->expected(3)
         ->required();

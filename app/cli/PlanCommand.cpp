@@ -28,12 +28,13 @@ void addPlanCommand(CLI::App& app, RunState& state)
         std::string report;
     };
     auto options = std::make_shared<Options>();
-    CLI::App* cmd = app.add_subcommand(
-        "plan", "Plan a grasp: search the object's pose against the hand (x, y, theta) and the squeeze round the "
-                "project's pose, close the hand and balance the forces at each candidate, and write the best "
-                "stable, layout-valid grasp by the unit-free lambda_min (or the load margin, or epsilon). "
-                "Exits 1 when no candidate is one, naming why");
-    cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
+    CLI::App* cmd = addProjectCommand(
+        app, "plan",
+        "Plan a grasp: search the object's pose against the hand (x, y, theta) and the squeeze round the "
+        "project's pose, close the hand and balance the forces at each candidate, and write the best "
+        "stable, layout-valid grasp by the unit-free lambda_min (or the load margin, or epsilon). "
+        "Exits 1 when no candidate is one, naming why",
+        options->file);
     cmd->add_option("--objective", options->objective, "what ranks the candidates")
         ->check(CLI::IsMember({"lambda", "lambda_min", "margin", "epsilon"}));
     cmd->add_option("--candidates", options->candidates, "candidates closed and analysed in all (1 to 100000)");

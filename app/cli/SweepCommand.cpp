@@ -84,19 +84,17 @@ void writeSweepJson(const SweepResult& r, bool measures, std::ostream& out)
 
 void addSweepCommand(CLI::App& app, RunState& state)
 {
-    struct Options {
-        std::string file;
+    struct Options : CurveOptions {
         std::string param;
         double from = 0.0;
         double to = 0.0;
-        int steps = 0;
-        std::string format = "csv";
         bool measures = false;
     };
     auto options = std::make_shared<Options>();
-    CLI::App* cmd = app.add_subcommand("sweep", "Eigenvalues of H^fs, verdict and wrench G^fs while one parameter "
-                                                "runs over a range, and where lambda_1 crosses zero");
-    cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
+    CLI::App* cmd = addProjectCommand(app, "sweep",
+                                      "Eigenvalues of H^fs, verdict and wrench G^fs while one parameter "
+                                      "runs over a range, and where lambda_1 crosses zero",
+                                      options->file);
     cmd->add_option("--param", options->param, "path of the parameter, e.g. fingers[0].joints[1].contacts[0].kappa_o")
         ->required();
     cmd->add_option("--from", options->from, "first value (SI units)")->required();

@@ -41,6 +41,13 @@ std::optional<Grasp> loadForCommand(const std::string& path, RunState& state)
     return std::move(r.grasp);
 }
 
+CLI::App* addProjectCommand(CLI::App& app, const std::string& name, const std::string& description, std::string& file)
+{
+    CLI::App* cmd = app.add_subcommand(name, description);
+    cmd->add_option("FILE", file, "project file (.grasp.json)")->required();
+    return cmd;
+}
+
 bool reportHasItsOwnFile(const std::string& report, const std::string& project, const std::string& output,
                          RunState& state)
 {
