@@ -9,50 +9,9 @@
 
 namespace prehensile {
 
-namespace {
-
-const Contact& contactOf(const Sensitivity& s, const Grasp& grasp)
-{
-    const Finger& f = grasp.fingers.at(static_cast<std::size_t>(s.finger));
-    const std::vector<Contact>& list =
-        s.joint < 0 ? f.baseContacts : f.joints.at(static_cast<std::size_t>(s.joint)).link.contacts;
-    return list.at(static_cast<std::size_t>(s.contact));
-}
-
-} // namespace
-
 double parameterValue(const Sensitivity& s, const Grasp& grasp)
 {
-    if (s.kind == ParameterKind::JointStiffness) {
-        return grasp.fingers.at(static_cast<std::size_t>(s.finger))
-            .joints.at(static_cast<std::size_t>(s.joint))
-            .stiffness;
-    }
-    const Finger& f = grasp.fingers.at(static_cast<std::size_t>(s.finger));
-    if (s.kind == ParameterKind::JointCoupling) {
-        return f.jointStiffness.at(static_cast<std::size_t>(s.joint)).at(static_cast<std::size_t>(s.index));
-    }
-    if (s.kind == ParameterKind::TendonStiffness) {
-        return f.tendons.at(static_cast<std::size_t>(s.index)).stiffness;
-    }
-    const Contact& c = contactOf(s, grasp);
-    switch (s.kind) {
-    case ParameterKind::KappaObject:
-        return c.kappaObject;
-    case ParameterKind::KappaFinger:
-        return c.kappaFinger;
-    case ParameterKind::SurfaceStiffnessX:
-        return c.surfaceStiffness(0, 0);
-    case ParameterKind::SurfaceStiffnessY:
-        return c.surfaceStiffness(1, 1);
-    case ParameterKind::SurfaceStiffnessZeta:
-        return c.surfaceStiffness(2, 2);
-    case ParameterKind::JointStiffness:
-    case ParameterKind::JointCoupling:
-    case ParameterKind::TendonStiffness:
-        break;
-    }
-    return 0.0;
+    return parameterField(grasp, s);
 }
 
 std::vector<RankedSensitivity> rankSensitivities(const Analysis& analysis, const Grasp& grasp)

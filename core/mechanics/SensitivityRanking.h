@@ -19,6 +19,37 @@ struct RankedSensitivity {
     double relative = 0.0; ///< e; NaN when lambda_1 = 0 (no relative change of a zero)
 };
 
+/// The field of the grasp a sensitivity belongs to: `double&` of a Grasp, `const double&` of a
+/// const one (a coupling is one entry; its mirror is not moved). Throws std::out_of_range for a
+/// part the grasp does not have.
+template <class G> auto& parameterField(G& grasp, const Sensitivity& s)
+{
+    auto& f = grasp.fingers.at(static_cast<std::size_t>(s.finger));
+    if (s.kind == ParameterKind::JointStiffness) {
+        return f.joints.at(static_cast<std::size_t>(s.joint)).stiffness;
+    }
+    if (s.kind == ParameterKind::JointCoupling) {
+        return f.jointStiffness.at(static_cast<std::size_t>(s.joint)).at(static_cast<std::size_t>(s.index));
+    }
+    if (s.kind == ParameterKind::TendonStiffness) {
+        return f.tendons.at(static_cast<std::size_t>(s.index)).stiffness;
+    }
+    auto& list = s.joint < 0 ? f.baseContacts : f.joints.at(static_cast<std::size_t>(s.joint)).link.contacts;
+    auto& c = list.at(static_cast<std::size_t>(s.contact));
+    switch (s.kind) {
+    case ParameterKind::KappaFinger:
+        return c.kappaFinger;
+    case ParameterKind::SurfaceStiffnessX:
+        return c.surfaceStiffness(0, 0);
+    case ParameterKind::SurfaceStiffnessY:
+        return c.surfaceStiffness(1, 1);
+    case ParameterKind::SurfaceStiffnessZeta:
+        return c.surfaceStiffness(2, 2);
+    default:
+        return c.kappaObject;
+    }
+}
+
 /// The value p of the parameter a sensitivity belongs to.
 double parameterValue(const Sensitivity& s, const Grasp& grasp);
 
