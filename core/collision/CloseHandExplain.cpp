@@ -3,6 +3,7 @@
 #include "geometry/Kinematics.h"
 #include "geometry/LinkSurface.h"
 #include "geometry/ObjectOutline.h"
+#include "model/EnumNames.h"
 #include "model/PartPath.h"
 #include "model/Validation.h"
 
@@ -78,44 +79,23 @@ std::string nearestClause(const JointStop& stop, const ClosedJoint& of)
 
 const char* stopCauseName(StopCause cause)
 {
-    switch (cause) {
-    case StopCause::Object:
-        return "object";
-    case StopCause::Link:
-        return "link";
-    case StopCause::Palm:
-        return "palm";
-    case StopCause::JointLimit:
-        return "joint-limit";
-    case StopCause::NothingInRange:
-        return "nothing-in-range";
-    case StopCause::TouchingAlready:
-        return "touching-already";
-    case StopCause::EarlierJoint:
-        return "earlier-joint";
-    case StopCause::NothingMoves:
-        return "nothing-moves";
-    }
-    return "nothing-moves";
+    static constexpr EnumName<StopCause> names[] = {{StopCause::Object, "object"},
+                                                    {StopCause::Link, "link"},
+                                                    {StopCause::Palm, "palm"},
+                                                    {StopCause::JointLimit, "joint-limit"},
+                                                    {StopCause::NothingInRange, "nothing-in-range"},
+                                                    {StopCause::TouchingAlready, "touching-already"},
+                                                    {StopCause::EarlierJoint, "earlier-joint"},
+                                                    {StopCause::NothingMoves, "nothing-moves"}};
+    return nameOf(names, cause, "nothing-moves");
 }
 
 const char* linkPartName(LinkPart part)
 {
-    switch (part) {
-    case LinkPart::None:
-        return "";
-    case LinkPart::BoxEnd:
-        return "box-end";
-    case LinkPart::BoxSide:
-        return "box-side";
-    case LinkPart::Pad:
-        return "pad";
-    case LinkPart::Segment:
-        return "segment";
-    case LinkPart::Palm:
-        return "palm";
-    }
-    return "";
+    static constexpr EnumName<LinkPart> names[] = {
+        {LinkPart::None, ""},   {LinkPart::BoxEnd, "box-end"},  {LinkPart::BoxSide, "box-side"},
+        {LinkPart::Pad, "pad"}, {LinkPart::Segment, "segment"}, {LinkPart::Palm, "palm"}};
+    return nameOf(names, part, "");
 }
 
 LinkPart boxPartAt(const Link& link, const Transform2& toLink, const Eigen::Vector2d& point)

@@ -3,6 +3,7 @@
 #include "geometry/Kinematics.h"
 #include "geometry/LinkSurface.h"
 #include "geometry/PlacedContacts.h"
+#include "model/EnumNames.h"
 #include "model/Validation.h"
 
 #include <algorithm>
@@ -456,57 +457,33 @@ bool hasErrors(const std::vector<LayoutFinding>& findings)
 
 const char* severityName(FindingSeverity severity)
 {
-    switch (severity) {
-    case FindingSeverity::Error:
-        return "error";
-    case FindingSeverity::Warning:
-        return "warning";
-    case FindingSeverity::Info:
-        return "info";
-    }
-    return "info";
+    static constexpr EnumName<FindingSeverity> names[] = {
+        {FindingSeverity::Error, "error"}, {FindingSeverity::Warning, "warning"}, {FindingSeverity::Info, "info"}};
+    return nameOf(names, severity, "info");
 }
 
 const char* findingKindName(FindingKind kind)
 {
-    switch (kind) {
-    case FindingKind::LinkObjectPenetration:
-        return "link-object-penetration";
-    case FindingKind::LinkLinkOverlap:
-        return "link-link-overlap";
-    case FindingKind::ContactGap:
-        return "contact-gap";
-    case FindingKind::NormalMismatch:
-        return "normal-mismatch";
-    case FindingKind::CurvatureSum:
-        return "curvature-sum";
-    case FindingKind::CurvatureMismatch:
-        return "curvature-mismatch";
-    case FindingKind::JointOutsideLimits:
-        return "joint-limit";
-    case FindingKind::BaseOffPalm:
-        return "base-off-palm";
-    case FindingKind::ChecksSkipped:
-        return "checks-skipped";
-    case FindingKind::BeyondLinkEnds:
-        return "beyond-link-ends";
-    }
-    return "checks-skipped";
+    static constexpr EnumName<FindingKind> names[] = {{FindingKind::LinkObjectPenetration, "link-object-penetration"},
+                                                      {FindingKind::LinkLinkOverlap, "link-link-overlap"},
+                                                      {FindingKind::ContactGap, "contact-gap"},
+                                                      {FindingKind::NormalMismatch, "normal-mismatch"},
+                                                      {FindingKind::CurvatureSum, "curvature-sum"},
+                                                      {FindingKind::CurvatureMismatch, "curvature-mismatch"},
+                                                      {FindingKind::JointOutsideLimits, "joint-limit"},
+                                                      {FindingKind::BaseOffPalm, "base-off-palm"},
+                                                      {FindingKind::ChecksSkipped, "checks-skipped"},
+                                                      {FindingKind::BeyondLinkEnds, "beyond-link-ends"}};
+    return nameOf(names, kind, "checks-skipped");
 }
 
 const char* partKindName(LayoutPart::Kind kind)
 {
-    switch (kind) {
-    case LayoutPart::Kind::Object:
-        return "object";
-    case LayoutPart::Kind::Palm:
-        return "palm";
-    case LayoutPart::Kind::Link:
-        return "link";
-    case LayoutPart::Kind::Contact:
-        return "contact";
-    }
-    return "object";
+    static constexpr EnumName<LayoutPart::Kind> names[] = {{LayoutPart::Kind::Object, "object"},
+                                                           {LayoutPart::Kind::Palm, "palm"},
+                                                           {LayoutPart::Kind::Link, "link"},
+                                                           {LayoutPart::Kind::Contact, "contact"}};
+    return nameOf(names, kind, "object");
 }
 
 std::string partPath(const LayoutPart& part)

@@ -1,5 +1,7 @@
 #include "collision/LayoutFindingFormat.h"
 
+#include "model/EnumNames.h"
+
 #include <nlohmann/json.hpp>
 
 namespace prehensile {
@@ -24,24 +26,17 @@ std::string plural(int n, const char* one, const char* many)
 
 const char* findingValueUnit(FindingKind kind)
 {
-    switch (kind) {
-    case FindingKind::LinkObjectPenetration:
-    case FindingKind::LinkLinkOverlap:
-    case FindingKind::ContactGap:
-    case FindingKind::BeyondLinkEnds:
-    case FindingKind::BaseOffPalm:
-        return "m";
-    case FindingKind::NormalMismatch:
-        return "rad";
-    case FindingKind::CurvatureSum:
-    case FindingKind::CurvatureMismatch:
-        return "1/m";
-    case FindingKind::JointOutsideLimits:
-        return "rad";
-    case FindingKind::ChecksSkipped:
-        return "";
-    }
-    return "";
+    static constexpr EnumName<FindingKind> names[] = {{FindingKind::LinkObjectPenetration, "m"},
+                                                      {FindingKind::LinkLinkOverlap, "m"},
+                                                      {FindingKind::ContactGap, "m"},
+                                                      {FindingKind::BeyondLinkEnds, "m"},
+                                                      {FindingKind::BaseOffPalm, "m"},
+                                                      {FindingKind::NormalMismatch, "rad"},
+                                                      {FindingKind::CurvatureSum, "1/m"},
+                                                      {FindingKind::CurvatureMismatch, "1/m"},
+                                                      {FindingKind::JointOutsideLimits, "rad"},
+                                                      {FindingKind::ChecksSkipped, ""}};
+    return nameOf(names, kind, "");
 }
 
 std::string layoutFindingsToText(const std::vector<LayoutFinding>& findings)

@@ -2,6 +2,7 @@
 // placements and the diagnosis are in HandTemplateSearch.cpp.
 #include "design/HandTemplate.h"
 
+#include "model/EnumNames.h"
 #include "model/Validation.h"
 
 #include <algorithm>
@@ -132,17 +133,11 @@ bool pinches(const HandTemplateSpec& spec)
 
 const char* templateObjectName(TemplateObjectKind kind)
 {
-    switch (kind) {
-    case TemplateObjectKind::Disc:
-        return "disc";
-    case TemplateObjectKind::Ellipse:
-        return "ellipse";
-    case TemplateObjectKind::Stadium:
-        return "stadium";
-    case TemplateObjectKind::RoundedSquare:
-        return "rounded-square";
-    }
-    return "disc";
+    static constexpr EnumName<TemplateObjectKind> names[] = {{TemplateObjectKind::Disc, "disc"},
+                                                             {TemplateObjectKind::Ellipse, "ellipse"},
+                                                             {TemplateObjectKind::Stadium, "stadium"},
+                                                             {TemplateObjectKind::RoundedSquare, "rounded-square"}};
+    return nameOf(names, kind, "disc");
 }
 
 std::optional<TemplateObjectKind> templateObjectFromName(std::string_view name)

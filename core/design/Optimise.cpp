@@ -297,22 +297,22 @@ ObjectiveGradient objectiveGradient(const Grasp& grasp, const std::vector<Design
 
 const char* designObjectiveName(DesignObjective objective)
 {
-    return nameOf(objectiveNames, objective);
+    return nameOf(objectiveNames, objective, objectiveNames[0].name);
 }
 
 std::optional<DesignObjective> designObjectiveFromName(std::string_view name)
 {
-    return fromName(objectiveNames, name);
+    return valueOf<DesignObjective>(objectiveNames, name);
 }
 
 const char* optimiserMethodName(OptimiserMethod method)
 {
-    return nameOf(methodNames, method);
+    return nameOf(methodNames, method, methodNames[0].name);
 }
 
 std::optional<OptimiserMethod> optimiserMethodFromName(std::string_view name)
 {
-    return fromName(methodNames, name);
+    return valueOf<OptimiserMethod>(methodNames, name);
 }
 
 Eigen::Matrix3d unitFreeStiffness(const Eigen::Matrix3d& stiffness, double rho)

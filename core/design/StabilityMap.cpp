@@ -4,6 +4,7 @@
 #include "design/DesignLoop.h"
 #include "design/DesignPoint.h"
 #include "mechanics/EigenvalueSign.h"
+#include "model/EnumNames.h"
 #include "model/Validation.h"
 #include "quality/GraspQuality.h"
 #include "quality/LoadMargin.h"
@@ -128,19 +129,12 @@ std::string checkAxis(const MapAxis& axis, const char* name)
 
 const char* mapPointFailureName(MapPointFailure failure)
 {
-    switch (failure) {
-    case MapPointFailure::None:
-        return "";
-    case MapPointFailure::OutlineNotValid:
-        return "outline not valid";
-    case MapPointFailure::RecloseFailed:
-        return "re-closing failed";
-    case MapPointFailure::RebalanceFailed:
-        return "re-balance failed";
-    case MapPointFailure::NotComputed:
-        return "not computed";
-    }
-    return "";
+    static constexpr EnumName<MapPointFailure> names[] = {{MapPointFailure::None, ""},
+                                                          {MapPointFailure::OutlineNotValid, "outline not valid"},
+                                                          {MapPointFailure::RecloseFailed, "re-closing failed"},
+                                                          {MapPointFailure::RebalanceFailed, "re-balance failed"},
+                                                          {MapPointFailure::NotComputed, "not computed"}};
+    return nameOf(names, failure, "");
 }
 
 const char* mapQuantityName(MapQuantity quantity)

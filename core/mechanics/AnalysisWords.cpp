@@ -2,6 +2,7 @@
 // described in words.
 
 #include "mechanics/Analysis.h"
+#include "model/EnumNames.h"
 #include "model/PartPath.h"
 #include "model/Tolerances.h"
 
@@ -12,21 +13,11 @@ namespace prehensile {
 
 const char* verdictName(Verdict v)
 {
-    switch (v) {
-    case Verdict::Stable:
-        return "stable";
-    case Verdict::Marginal:
-        return "marginal";
-    case Verdict::Unstable:
-        return "unstable";
-    case Verdict::NotInEquilibrium:
-        return "not in equilibrium";
-    case Verdict::Unresolved:
-        return "unresolved";
-    case Verdict::Degenerate:
-        return "degenerate";
-    }
-    return "degenerate";
+    static constexpr EnumName<Verdict> names[] = {
+        {Verdict::Stable, "stable"},         {Verdict::Marginal, "marginal"},
+        {Verdict::Unstable, "unstable"},     {Verdict::NotInEquilibrium, "not in equilibrium"},
+        {Verdict::Unresolved, "unresolved"}, {Verdict::Degenerate, "degenerate"}};
+    return nameOf(names, v, "degenerate");
 }
 
 std::string parameterPath(const Sensitivity& s)

@@ -4,6 +4,7 @@
 // Included by design/Optimise.cpp alone (which the file would otherwise take past 700 lines).
 
 #include "design/Optimise.h"
+#include "model/EnumNames.h"
 #include "model/Tolerances.h"
 
 #include "collision/LayoutFinding.h"
@@ -31,10 +32,7 @@ inline std::string shortNumber(double v)
     return buffer;
 }
 
-template <typename E> struct Named {
-    E value;
-    const char* name;
-};
+template <typename E> using Named = EnumName<E>;
 
 constexpr std::array<Named<DesignObjective>, 3> objectiveNames{{{DesignObjective::LambdaMin, "lambda_min"},
                                                                 {DesignObjective::LoadMargin, "margin"},
@@ -44,37 +42,11 @@ constexpr std::array<Named<OptimiserMethod>, 4> methodNames{{{OptimiserMethod::G
                                                              {OptimiserMethod::DerivativeFree, "cobyla"},
                                                              {OptimiserMethod::Multistart, "multistart"}}};
 
-template <typename E, std::size_t N> const char* nameOf(const std::array<Named<E>, N>& names, E value)
-{
-    for (const Named<E>& n : names) {
-        if (n.value == value) {
-            return n.name;
-        }
-    }
-    return names[0].name;
-}
-
-template <typename E, std::size_t N> std::optional<E> fromName(const std::array<Named<E>, N>& names, std::string_view s)
-{
-    for (const Named<E>& n : names) {
-        if (s == n.name) {
-            return n.value;
-        }
-    }
-    return std::nullopt;
-}
-
 inline const char* objectiveUnit(DesignObjective objective)
 {
-    switch (objective) {
-    case DesignObjective::LambdaMin:
-        return "N/m";
-    case DesignObjective::LoadMargin:
-        return "N";
-    case DesignObjective::EpsilonL1:
-        return "N/N";
-    }
-    return "";
+    static constexpr EnumName<DesignObjective> names[] = {
+        {DesignObjective::LambdaMin, "N/m"}, {DesignObjective::LoadMargin, "N"}, {DesignObjective::EpsilonL1, "N/N"}};
+    return nameOf(names, objective, "");
 }
 
 /// The smallest normal force of a grasp and where it is.
