@@ -104,10 +104,11 @@ void addMarginCommand(CLI::App& app, RunState& state)
         bool nonlinear = false;
     };
     auto options = std::make_shared<Options>();
-    CLI::App* cmd = app.add_subcommand(
-        "margin", "Load margin: the largest force along each direction (and moment either way) before the first "
-                  "contact lets go, from the linear stiffness model; the polar curve as CSV or JSON");
-    cmd->add_option("FILE", options->file, "project file (.grasp.json)")->required();
+    CLI::App* cmd = addProjectCommand(
+        app, "margin",
+        "Load margin: the largest force along each direction (and moment either way) before the first "
+        "contact lets go, from the linear stiffness model; the polar curve as CSV or JSON",
+        options->file);
     cmd->add_option("--directions", options->directions,
                     "number of force directions, evenly spaced from 0 deg (base frame; 4 to 100000)")
         ->check(CLI::Range(4, 100000));
@@ -131,7 +132,7 @@ void addMarginCommand(CLI::App& app, RunState& state)
         const Analysis a = analyze(*grasp, AnalysisOptions{.sensitivities = false, .tolerances = {}});
         const LoadMargin m = loadMargin(*grasp, a, options->directions);
         if (!m.ok) {
-            std::cerr << "prehensile-cli: " << options->file << ": no load margin: " << m.why << "\n";
+            std::cerr << "prehensile-cli: " << options->file << ": no load margin: " << m.error << "\n";
             state.exitCode = Degenerate;
             return;
         }
@@ -142,7 +143,7 @@ void addMarginCommand(CLI::App& app, RunState& state)
             fo.refine = false; // the ring only: a row per direction beside the linear margin
             full = fullLoadMargin(*grasp, a, m, fo);
             if (!full.ok) {
-                std::cerr << "prehensile-cli: " << options->file << ": no full-model margin: " << full.why << "\n";
+                std::cerr << "prehensile-cli: " << options->file << ": no full-model margin: " << full.error << "\n";
                 state.exitCode = Degenerate;
                 return;
             }

@@ -163,7 +163,7 @@ void placeAndBalance(Grasp& grasp, double total, int contactCount, const CloseHa
         const double squeeze = options.squeeze > 0.0 ? options.squeeze : (contactCount > 0 ? total : count * 1.0);
         const ForceBalance balanced = balanceForces(grasp, options.balanceOptions);
         if (!balanced.balanced) {
-            result.problems.push_back("forces: " + balanced.reason);
+            result.problems.push_back("forces: " + balanced.error);
         } else if (anyForcesFromActuation(grasp)) {
             grasp = *balanced.grasp; // the actuation sets the squeeze: the others balance around it
         } else {

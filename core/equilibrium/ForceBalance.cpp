@@ -13,6 +13,7 @@
 #include "mechanics/Actuation.h"
 #include "mechanics/Load.h"
 #include "model/JointCoupling.h"
+#include "model/Tolerances.h"
 #include "model/Validation.h"
 
 #include <Eigen/QR>
@@ -117,9 +118,9 @@ std::string halfPlaneReason(const Grasp& grasp)
     const double pi = std::numbers::pi;
     bool collinear = true;
     for (double a : angles) {
-        collinear = collinear && std::abs(std::remainder(a - angles[0], pi)) < 1e-9;
+        collinear = collinear && std::abs(std::remainder(a - angles[0], pi)) < tolerances::sameAngle;
     }
-    if (largestGap < pi - 1e-9 || collinear) {
+    if (largestGap < pi - tolerances::sameAngle || collinear) {
         return {};
     }
     const double from = angles[(after + 1) % m];
@@ -149,23 +150,23 @@ void explainInfeasible(const Grasp& grasp, const ScaledWrenches& s, ForceBalance
     }
     const std::string halfPlane = halfPlaneReason(grasp);
     if (!halfPlane.empty()) {
-        out.reason = "no normal forces balance the object: " + halfPlane;
+        out.error = "no normal forces balance the object: " + halfPlane;
         return;
     }
     const Eigen::Vector3d& d = out.unbalancedMotion;
-    if (y && std::abs(d.z()) * s.length > 1e-9 * d.head<2>().norm()) {
+    if (y && std::abs(d.z()) * s.length > tolerances::relativeZero * d.head<2>().norm()) {
         // Turning about p (object frame) where v + omega Omega p = 0: p = Omega v / omega.
         const Eigen::Vector2d p(-d.y() / d.z(), d.x() / d.z());
         const Transform2 pose = fromPose(grasp.objectPose);
         const Eigen::Vector2d base = pose.topLeftCorner<2, 2>() * p + pose.topRightCorner<2, 1>();
-        out.reason = "no normal forces balance the object: the moment cannot be balanced: the forces that cancel "
-                     "in x and y always turn the object " +
-                     std::string(d.z() > 0.0 ? "counter-clockwise" : "clockwise") + " about " + pointText(base) +
-                     " (base frame) and no contact resists that turn";
+        out.error = "no normal forces balance the object: the moment cannot be balanced: the forces that cancel "
+                    "in x and y always turn the object " +
+                    std::string(d.z() > 0.0 ? "counter-clockwise" : "clockwise") + " about " + pointText(base) +
+                    " (base frame) and no contact resists that turn";
         return;
     }
-    out.reason = "no normal forces balance the object: the " + std::to_string(n) +
-                 " contact wrenches have no combination with every force pressing that sums to zero";
+    out.error = "no normal forces balance the object: the " + std::to_string(n) +
+                " contact wrenches have no combination with every force pressing that sums to zero";
 }
 
 } // namespace
@@ -196,7 +197,8 @@ std::vector<Eigen::Index> pressingContacts(const Eigen::MatrixXd& wrenches)
         if (!y) {
             break;
         }
-        const double tolerance = 1e-9 * (1.0 + y->norm() * g.topRows(r).rowwise().norm().maxCoeff());
+        const double tolerance =
+            tolerances::relativeZero * (1.0 + y->norm() * g.topRows(r).rowwise().norm().maxCoeff());
         std::vector<Eigen::Index> kept;
         for (Eigen::Index k = 0; k < r; ++k) {
             if (!(g.row(k).dot(*y) > tolerance)) {
@@ -238,7 +240,7 @@ ForceBalance balanceAroundActuation(const Grasp& grasp, const BalanceOptions& op
     ForceBalance out;
     const ActuatedForces actuated = actuatedForces(grasp);
     if (actuated.problem) {
-        out.reason = actuated.problem->message;
+        out.error = actuated.problem->message;
         return out;
     }
     BalanceOptions held = options;
@@ -267,7 +269,7 @@ ForceBalance balanceAroundActuation(const Grasp& grasp, const BalanceOptions& op
     for (const ForceBound& b : held.forceBounds) {
         const double f = 0.5 * (b.lower + b.upper);
         if (f < options.minimumForce) {
-            out.reason = contactPath(b.contact.finger, b.contact.joint, b.contact.contact) +
+            out.error = contactPath(b.contact.finger, b.contact.joint, b.contact.contact) +
                          ": its normal force from the actuation, " + formatRounded(f) +
                          " N, is below the minimum normal force of " + formatNumber(options.minimumForce) + " N";
             return out;
@@ -305,7 +307,7 @@ ForceBalance balanceAroundActuation(const Grasp& grasp, const BalanceOptions& op
         out.grasp = grasp; // the forces are the computed ones already: nothing to store
         return out;
     }
-    out.reason = "every normal force comes from the actuation and they leave the object unbalanced by " +
+    out.error = "every normal force comes from the actuation and they leave the object unbalanced by " +
                  loadText(out.residual) + ": change the tension, the pulley radii or the return springs";
     return out;
 }
@@ -326,19 +328,19 @@ ForceBalance balanceGivenForces(const Grasp& grasp, const BalanceOptions& option
 {
     ForceBalance out;
     if (!(options.minimumForce > 0.0) || !std::isfinite(options.minimumForce)) {
-        out.reason = "the minimum normal force must be a number > 0 N, got " + formatNumber(options.minimumForce);
+        out.error = "the minimum normal force must be a number > 0 N, got " + formatNumber(options.minimumForce);
         return out;
     }
     const ScaledWrenches s = scaledWrenches(grasp, true);
     out.contacts = s.w.contacts;
     const int n = s.w.count();
     if (n == 0) {
-        out.reason = "the grasp has no contacts, so there are no forces to balance";
+        out.error = "the grasp has no contacts, so there are no forces to balance";
         return out;
     }
     const ForceLimits limits = forceLimits(s.w.contacts, options);
     if (!limits.error.empty()) {
-        out.reason = limits.error;
+        out.error = limits.error;
         return out;
     }
     // With loads the forces must carry them: W f = the loads' wrench (G^fs = W f - it = 0). A
@@ -349,7 +351,7 @@ ForceBalance balanceGivenForces(const Grasp& grasp, const BalanceOptions& option
     Eigen::Vector3d load = loads - s.w.tangentialWrench;
     // Tangential forces that carry the loads exactly leave rounding, not a load: nothing to carry.
     const auto size = [&s](const Eigen::Vector3d& w) { return w.head<2>().norm() + std::abs(w.z()) / s.length; };
-    if (size(load) <= 1e-12 * (size(loads) + size(s.w.tangentialWrench))) {
+    if (size(load) <= tolerances::rounding * (size(loads) + size(s.w.tangentialWrench))) {
         load.setZero();
     }
     const std::string carried = s.w.tangentialWrench.isZero()
@@ -362,11 +364,11 @@ ForceBalance balanceGivenForces(const Grasp& grasp, const BalanceOptions& option
         Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(s.scaled);
         cod.setThreshold(wrenchRankTolerance);
         particular = cod.solve(rhs);
-        if (!((s.scaled * particular - rhs).norm() <= 1e-9 * rhs.norm())) {
-            out.reason = "no normal forces carry " + carried +
-                         ": the contact normals cannot push the object in that direction at all (the contact "
-                         "wrenches span " +
-                         std::to_string(s.rank) + " of the 3 directions)";
+        if (!((s.scaled * particular - rhs).norm() <= tolerances::relativeZero * rhs.norm())) {
+            out.error = "no normal forces carry " + carried +
+                        ": the contact normals cannot push the object in that direction at all (the contact "
+                        "wrenches span " +
+                        std::to_string(s.rank) + " of the 3 directions)";
             return out;
         }
     }
@@ -388,11 +390,11 @@ ForceBalance balanceGivenForces(const Grasp& grasp, const BalanceOptions& option
             const bool low = particular(weakest) < limits.lower(weakest);
             const Eigen::Index c = low ? weakest : strongest;
             const ContactRef& ref = s.w.contacts[static_cast<std::size_t>(c)];
-            out.reason = "the only normal forces that carry " + carried + " leave " +
-                         contactPath(ref.finger, ref.joint, ref.contact) + " at " + formatNumber(particular(c)) +
-                         (low ? " N, below the least of " + formatNumber(limits.lower(c))
-                              : " N, above its upper bound of " + formatNumber(limits.upper(c))) +
-                         " N (the contacts have no internal force to add)";
+            out.error = "the only normal forces that carry " + carried + " leave " +
+                        contactPath(ref.finger, ref.joint, ref.contact) + " at " + formatNumber(particular(c)) +
+                        (low ? " N, below the least of " + formatNumber(limits.lower(c))
+                             : " N, above its upper bound of " + formatNumber(limits.upper(c))) +
+                        " N (the contacts have no internal force to add)";
             return out;
         }
         explainInfeasible(grasp, s, out);
@@ -424,19 +426,19 @@ ForceBalance balanceGivenForces(const Grasp& grasp, const BalanceOptions& option
     const std::optional<Eigen::VectorXd> y = leastDistance(g, h);
     if (!y) {
         if (!limits.bounded.empty()) {
-            out.reason = "no normal forces of at least " + formatNumber(options.minimumForce) + " N" +
-                         boundsText(s.w.contacts, limits) +
-                         (load != Eigen::Vector3d::Zero() ? " carry " + carried : std::string(" balance the object")) +
-                         ": widen the bounds or leave some of the forces free";
+            out.error = "no normal forces of at least " + formatNumber(options.minimumForce) + " N" +
+                        boundsText(s.w.contacts, limits) +
+                        (load != Eigen::Vector3d::Zero() ? " carry " + carried : std::string(" balance the object")) +
+                        ": widen the bounds or leave some of the forces free";
             return out;
         }
         if (load != Eigen::Vector3d::Zero()) {
             // An internal force pressing at every contact, scaled up, would carry any load in the
             // range of W: so here some contact cannot press, and none of the ways to carry the
             // load keeps every contact pressing.
-            out.reason = "no normal forces of at least " + formatNumber(options.minimumForce) + " N carry " + carried +
-                         ": every way of carrying it needs some contact to pull; add a contact that pushes against "
-                         "the load";
+            out.error = "no normal forces of at least " + formatNumber(options.minimumForce) + " N carry " + carried +
+                        ": every way of carrying it needs some contact to pull; add a contact that pushes against "
+                        "the load";
             return out;
         }
         explainInfeasible(grasp, s, out);
@@ -482,7 +484,7 @@ InternalForces internalForces(const Grasp& grasp)
         sub.col(static_cast<Eigen::Index>(k)) = s.scaled.col(pressing[k]);
     }
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(sub);
-    qr.setThreshold(1e-10);
+    qr.setThreshold(tolerances::pressingRank);
     out.dimension = static_cast<int>(pressing.size()) - static_cast<int>(qr.rank());
     return out;
 }
@@ -502,7 +504,7 @@ ScaledForces scaleInternalForce(const Grasp& grasp, double factor)
     // 1e-12 the forces would no longer balance it (close --squeeze 1e-12 was "not in
     // equilibrium"). Scaled whole, the balance keeps its relative accuracy at any factor.
     const bool balanced =
-        s.w.count() > 0 && (s.scaled * f).norm() <= 1e-12 * (s.scaled.cwiseAbs() * f.cwiseAbs()).norm();
+        s.w.count() > 0 && (s.scaled * f).norm() <= tolerances::rounding * (s.scaled.cwiseAbs() * f.cwiseAbs()).norm();
     const Eigen::VectorXd internal = s.w.count() > 0 && !balanced
                                          ? Eigen::VectorXd(f - s.rowSpace * (s.rowSpace.transpose() * f))
                                          : Eigen::VectorXd(f);

@@ -2,7 +2,9 @@
 // described in words.
 
 #include "mechanics/Analysis.h"
+#include "model/EnumNames.h"
 #include "model/PartPath.h"
+#include "model/Tolerances.h"
 
 #include <cmath>
 #include <cstdio>
@@ -11,21 +13,11 @@ namespace prehensile {
 
 const char* verdictName(Verdict v)
 {
-    switch (v) {
-    case Verdict::Stable:
-        return "stable";
-    case Verdict::Marginal:
-        return "marginal";
-    case Verdict::Unstable:
-        return "unstable";
-    case Verdict::NotInEquilibrium:
-        return "not in equilibrium";
-    case Verdict::Unresolved:
-        return "unresolved";
-    case Verdict::Degenerate:
-        return "degenerate";
-    }
-    return "degenerate";
+    static constexpr EnumName<Verdict> names[] = {
+        {Verdict::Stable, "stable"},         {Verdict::Marginal, "marginal"},
+        {Verdict::Unstable, "unstable"},     {Verdict::NotInEquilibrium, "not in equilibrium"},
+        {Verdict::Unresolved, "unresolved"}, {Verdict::Degenerate, "degenerate"}};
+    return nameOf(names, v, "degenerate");
 }
 
 std::string parameterPath(const Sensitivity& s)
@@ -98,7 +90,7 @@ std::string describeDisplacement(const Eigen::Vector3d& eps, double size)
     }
     // v + zeta x c = 0: the centre c = (-v_y, v_x) / zeta
     const Eigen::Vector2d c(-v.y() / turn, v.x() / turn);
-    if (c.norm() <= 1e-6 * size) {
+    if (c.norm() <= tolerances::centreAtOrigin * size) {
         return "turning about the object origin";
     }
     return "turning about (" + formatNumber(c.x()) + ", " + formatNumber(c.y()) + ") m of the object frame";

@@ -5,6 +5,7 @@
 #include "mechanics/LoadedEquilibrium.h"
 #include "mechanics/LoadedEquilibriumSolver.h"
 #include "model/PartPath.h"
+#include "model/Tolerances.h"
 #include "model/Validation.h"
 #include "quality/FullLoadMargin.h"
 
@@ -32,7 +33,7 @@ MarginDirection LoadMargin::along(const Eigen::Vector3d& wrench) const
     }
     const Eigen::VectorXd rates = forceRates * wrench;
     // A rate that is rounding noise of the largest one lets no contact go.
-    const double noise = 1e-12 * rates.cwiseAbs().maxCoeff();
+    const double noise = tolerances::rounding * rates.cwiseAbs().maxCoeff();
     for (Eigen::Index c = 0; c < rates.size(); ++c) {
         if (rates(c) < -noise) {
             const double lambda = normalForces(c) / -rates(c);
@@ -50,7 +51,7 @@ MarginDirection LoadMargin::along(const Eigen::Vector3d& wrench) const
     // Rolling and sticking contacts slip where |f_t + lambda b| = mu (f_n + lambda a): on the
     // cone's edge f_t = mu f_n or f_t = -mu f_n, whichever the load drives f_t towards first.
     const Eigen::VectorXd shear = tangentialRates * wrench;
-    const double shearNoise = 1e-12 * (shear.cwiseAbs().maxCoeff() + rates.cwiseAbs().maxCoeff());
+    const double shearNoise = tolerances::rounding * (shear.cwiseAbs().maxCoeff() + rates.cwiseAbs().maxCoeff());
     for (Eigen::Index c = 0; c < rates.size(); ++c) {
         const double mu = friction(c);
         if (!(mu >= 0.0)) {
@@ -80,15 +81,15 @@ LoadMargin loadMargin(const Grasp& given, const Analysis& analysis, int directio
     const Grasp& grasp = graspWithActualForces(given, computed); // an actuated finger's forces are computed
     LoadMargin out;
     if (analysis.verdict != Verdict::Stable) {
-        out.why = std::string("the grasp is ") + verdictName(analysis.verdict) +
-                  ": a load margin needs a stable equilibrium (G^fs = 0, H^fs positive definite)";
+        out.error = std::string("the grasp is ") + verdictName(analysis.verdict) +
+                    ": a load margin needs a stable equilibrium (G^fs = 0, H^fs positive definite)";
         return out;
     }
     if (analysis.immobilised > 0) {
-        out.why = "the rigid surfaces immobilise the object at first order along " +
-                  std::to_string(analysis.immobilised) +
-                  " direction(s): a load along them is carried by contact forces the stiffness does not decide "
-                  "(statically indeterminate), so it gives no margin; give those surface axes a finite stiffness";
+        out.error = "the rigid surfaces immobilise the object at first order along " +
+                    std::to_string(analysis.immobilised) +
+                    " direction(s): a load along them is carried by contact forces the stiffness does not decide "
+                    "(statically indeterminate), so it gives no margin; give those surface axes a finite stiffness";
         return out;
     }
     directions = std::max(directions, 4);
@@ -175,7 +176,7 @@ MarginCheck checkMargin(const Grasp& grasp, const Analysis& analysis, const Load
     MarginCheck out;
     out.direction = direction;
     if (!margin.ok) {
-        out.note = margin.why;
+        out.note = margin.error;
         return out;
     }
     if (!std::isfinite(direction.margin) || direction.firstContact < 0) {
@@ -204,7 +205,7 @@ MarginCheck checkMargin(const Grasp& grasp, const Analysis& analysis, const Load
         p.force = slack(margin, direction, e.normalForces(c), e.tangentialForces(c));
         const double implied = f0 > p.force ? p.load * f0 / (f0 - p.force) : std::numeric_limits<double>::infinity();
         p.relativeDifference = std::abs(implied - direction.margin) / direction.margin;
-        if (agreeing && p.relativeDifference <= 1e-3) {
+        if (agreeing && p.relativeDifference <= tolerances::linearMarginAgreement) {
             out.agreesUpTo = std::max(out.agreesUpTo, fraction);
         } else {
             agreeing = false;
@@ -214,7 +215,8 @@ MarginCheck checkMargin(const Grasp& grasp, const Analysis& analysis, const Load
     // The nonlinear margin: the full model's along this direction (fullMarginAlong), searched up to
     // four times the linear margin and narrowed to 1e-10 relative.
     const LoadedEquilibriumSolver solver(grasp, analysis, options);
-    const FullMarginDirection full = fullMarginAlong(solver, margin, direction.wrench, 4.0 * direction.margin, 1e-10);
+    const FullMarginDirection full =
+        fullMarginAlong(solver, margin, direction.wrench, 4.0 * direction.margin, tolerances::fullMarginNarrowing);
     const double low = full.margin;
     if (full.end != FullMarginEnd::NotReached) {
         out.nonlinearMargin = 0.5 * (full.margin + full.endsAt);

@@ -99,7 +99,7 @@ TEST(ActualForces, BalanceHoldsTheComputedForces)
         j.link.contacts[0].normalForce = 1.0;
     }
     const ForceBalance b = balanceForces(half);
-    ASSERT_TRUE(b.balanced) << b.reason;
+    ASSERT_TRUE(b.balanced) << b.error;
     ASSERT_TRUE(b.grasp.has_value());
     EXPECT_EQ(force(*b.grasp, 0, 0), 1.0); // derived, never stored: the placeholders stay
     std::optional<Grasp> computed;
@@ -141,7 +141,7 @@ TEST(ActualForces, MarginsMotionsAndExportReadTheComputedForces)
 
     const LoadMargin mt = loadMargin(twin, at, 36);
     const LoadMargin ma = loadMargin(actuated, aa, 36);
-    ASSERT_TRUE(mt.ok && ma.ok) << mt.why << ma.why;
+    ASSERT_TRUE(mt.ok && ma.ok) << mt.error << ma.error;
     EXPECT_NEAR(ma.weakest.margin, mt.weakest.margin, 1e-9 * mt.weakest.margin);
     for (Eigen::Index c = 0; c < ma.normalForces.size(); ++c) {
         EXPECT_NEAR(ma.normalForces(c), 2.0, 2e-12);

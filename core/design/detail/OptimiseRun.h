@@ -4,6 +4,8 @@
 // Included by design/Optimise.cpp alone (which the file would otherwise take past 700 lines).
 
 #include "design/Optimise.h"
+#include "model/EnumNames.h"
+#include "model/Tolerances.h"
 
 #include "collision/LayoutFinding.h"
 #include "model/Validation.h"
@@ -30,10 +32,7 @@ inline std::string shortNumber(double v)
     return buffer;
 }
 
-template <typename E> struct Named {
-    E value;
-    const char* name;
-};
+template <typename E> using Named = EnumName<E>;
 
 constexpr std::array<Named<DesignObjective>, 3> objectiveNames{{{DesignObjective::LambdaMin, "lambda_min"},
                                                                 {DesignObjective::LoadMargin, "margin"},
@@ -43,37 +42,11 @@ constexpr std::array<Named<OptimiserMethod>, 4> methodNames{{{OptimiserMethod::G
                                                              {OptimiserMethod::DerivativeFree, "cobyla"},
                                                              {OptimiserMethod::Multistart, "multistart"}}};
 
-template <typename E, std::size_t N> const char* nameOf(const std::array<Named<E>, N>& names, E value)
-{
-    for (const Named<E>& n : names) {
-        if (n.value == value) {
-            return n.name;
-        }
-    }
-    return names[0].name;
-}
-
-template <typename E, std::size_t N> std::optional<E> fromName(const std::array<Named<E>, N>& names, std::string_view s)
-{
-    for (const Named<E>& n : names) {
-        if (s == n.name) {
-            return n.value;
-        }
-    }
-    return std::nullopt;
-}
-
 inline const char* objectiveUnit(DesignObjective objective)
 {
-    switch (objective) {
-    case DesignObjective::LambdaMin:
-        return "N/m";
-    case DesignObjective::LoadMargin:
-        return "N";
-    case DesignObjective::EpsilonL1:
-        return "N/N";
-    }
-    return "";
+    static constexpr EnumName<DesignObjective> names[] = {
+        {DesignObjective::LambdaMin, "N/m"}, {DesignObjective::LoadMargin, "N"}, {DesignObjective::EpsilonL1, "N/N"}};
+    return nameOf(names, objective, "");
 }
 
 /// The smallest normal force of a grasp and where it is.
@@ -261,7 +234,7 @@ public:
                 const LoadMargin m = loadMargin(*g, a, 360);
                 e.objective = m.ok ? m.weakest.margin : none;
                 if (!m.ok) {
-                    why = "no load margin: " + m.why;
+                    why = "no load margin: " + m.error;
                 }
             }
             break;
@@ -277,7 +250,8 @@ public:
             e.violation = "not in equilibrium (G^fs = (" + shortNumber(a.wrench.x()) + " N, " +
                           shortNumber(a.wrench.y()) + " N, " + shortNumber(a.wrench.z()) +
                           " Nm)): re-balance the forces at every step";
-        } else if (options_.minimumNormalForce && e.minimumNormalForce < *options_.minimumNormalForce * (1.0 - 1e-9)) {
+        } else if (options_.minimumNormalForce &&
+                   e.minimumNormalForce < *options_.minimumNormalForce * (1.0 - tolerances::relativeZero)) {
             e.violation = "the normal force at " + weakest + " is " + shortNumber(e.minimumNormalForce) +
                           " N, below the minimum " + shortNumber(*options_.minimumNormalForce) + " N";
         } else if (!std::isfinite(e.objective) && !(std::isinf(e.objective) && e.objective > 0.0)) {
@@ -357,7 +331,7 @@ public:
     const std::vector<bool>& analytic() const { return analytic_; }
     /// A gain below this is rounding, not a better design: 1e-9 of the objective's scale (the
     /// verdict's own zero band for eigenvalues).
-    double significantGain() const { return 1e-9 * scale_; }
+    double significantGain() const { return tolerances::relativeZero * scale_; }
 
     /// c(u) = (f_min - smallest normal force) / f_min <= 0.
     double forceConstraint(const std::vector<double>& u, std::vector<double>& grad)
