@@ -3,6 +3,7 @@ prehensile_core_layer(io
   ProjectFile.cpp
   ProjectFileWriter.cpp
   ProjectMigration.cpp
+  SynergyJson.cpp
   JsonDocument.cpp
   JsonReader.cpp
   AnalysisJson.cpp

@@ -8,6 +8,7 @@
 #include "io/JsonReader.h"
 #include "io/ProjectMigration.h"
 #include "io/ProjectVocabulary.h"
+#include "io/SynergyJson.h"
 #include "model/Validation.h"
 
 #include <array>
@@ -463,8 +464,9 @@ Palm readPalm(const Json& value)
 /// Reads a document of the current version.
 Grasp readGrasp(const Json& document)
 {
-    const ObjectReader root(document, "",
-                            {"format", "version", "name", "description", "object", "gravity", "fingers", "palm"});
+    const ObjectReader root(
+        document, "",
+        {"format", "version", "name", "description", "object", "gravity", "fingers", "palm", "synergies"});
     Grasp g;
     g.name = readText(root, "name", maxNameBytes);
     g.description = readText(root, "description", maxDescriptionBytes);
@@ -494,6 +496,9 @@ Grasp readGrasp(const Json& document)
     }
     if (const Json* palm = root.optional("palm")) {
         g.palm = readPalm(*palm);
+    }
+    if (const Json* synergies = root.optional("synergies")) {
+        g.synergies = readSynergies(*synergies); // version 9
     }
     return g;
 }

@@ -11,7 +11,7 @@
 namespace prehensile {
 
 /// The project file format (docs/file-format.md): JSON, SI units, an integer format version.
-inline constexpr int projectFormatVersion = 8;
+inline constexpr int projectFormatVersion = 9;
 inline constexpr std::size_t maxProjectFileBytes = std::size_t{4} * 1024 * 1024;
 /// Most vertices a rounded-polygon outline may have.
 inline constexpr std::size_t maxOutlineVertices = GraspLimits::maxOutlineVertices;

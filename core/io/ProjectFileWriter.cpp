@@ -3,6 +3,7 @@
 #include "io/JsonDocument.h"
 #include "io/ProjectFile.h"
 #include "io/ProjectVocabulary.h"
+#include "io/SynergyJson.h"
 #include "model/JointCoupling.h"
 
 #include <array>
@@ -253,6 +254,10 @@ std::string serializeProject(const Grasp& grasp)
             points.push_back({p.x(), p.y()});
         }
         root["palm"] = {{"points", points}, {"closed", grasp.palm->closed}, {"thickness", grasp.palm->thickness}};
+    }
+    // The synergies (version 9) only when there are any: a file without them reads as before.
+    if (grasp.synergies.any() || !grasp.synergies.stiffness.empty()) {
+        root["synergies"] = synergiesJson(grasp.synergies);
     }
     // dump writes the shortest digits that read back to the same double. Invalid UTF-8 in a
     // name is replaced rather than thrown: saving must not fail on a label.

@@ -184,9 +184,20 @@ Json migrate7To8(Json document, int /*original*/)
     return document;
 }
 
+/// Version 9 adds the optional top-level `synergies` (the hand's synergy matrix and stiffnesses). A
+/// version 8 document has none and reads exactly as before: the step only stamps the version. A
+/// document older than 9 that has the key is refused.
+Json migrate8To9(Json document, int original)
+{
+    if (document.is_object() && document.contains("synergies")) {
+        throw FieldError("synergies", notInVersion(original, "synergies", 9, "they came"));
+    }
+    return document;
+}
+
 /// migrations[k] lifts version oldestProjectFormatVersion + k to the next one.
 constexpr std::array<Migration, projectFormatVersion - oldestProjectFormatVersion> migrations{
-    migrate1To2, migrate2To3, migrate3To4, migrate4To5, migrate5To6, migrate6To7, migrate7To8};
+    migrate1To2, migrate2To3, migrate3To4, migrate4To5, migrate5To6, migrate6To7, migrate7To8, migrate8To9};
 
 std::string unsupportedVersion(const std::string& version)
 {

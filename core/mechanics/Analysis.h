@@ -106,7 +106,9 @@ enum class ParameterKind {
     /// mirror [index][joint] (version 8)
     JointCoupling,
     /// The stiffness k_t of the finger's tendon `index` (joint 0: the tendon starts there)
-    TendonStiffness
+    TendonStiffness,
+    /// The stiffness k_z of the hand's synergy `index` (version 9; finger -1: the hand's)
+    SynergyStiffness
 };
 
 /// dH^fs / dp = coefficient * b b^T for one parameter p, eqs. (34)-(38); coefficient is the contact's
@@ -117,7 +119,8 @@ struct Sensitivity {
     int finger = 0;
     int joint = -1;   ///< -1: a base contact
     int contact = -1; ///< -1: a joint parameter
-    int index = -1;   ///< JointCoupling: the column of the entry; TendonStiffness: the tendon
+    int index =
+        -1; ///< JointCoupling: the column of the entry; TendonStiffness: the tendon; SynergyStiffness: the synergy
     double coefficient = 1.0;
     Eigen::Vector3d direction = Eigen::Vector3d::Zero(); ///< b
     /// d: an off-diagonal joint_stiffness entry [a][b] moves H^fs by the rank-two

@@ -39,6 +39,9 @@ std::string parameterPath(const Sensitivity& s)
     if (s.kind == ParameterKind::TendonStiffness) {
         return tendonPath(s.finger, s.index) + ".stiffness";
     }
+    if (s.kind == ParameterKind::SynergyStiffness) {
+        return synergyStiffnessPath(s.index);
+    }
     const std::string base = contactPath(s.finger, s.joint, s.contact);
     switch (s.kind) {
     case ParameterKind::KappaObject:
@@ -54,6 +57,7 @@ std::string parameterPath(const Sensitivity& s)
     case ParameterKind::JointStiffness:
     case ParameterKind::JointCoupling:
     case ParameterKind::TendonStiffness:
+    case ParameterKind::SynergyStiffness:
         break;
     }
     return base;
@@ -81,6 +85,8 @@ const char* parameterUnit(const Sensitivity& s, const Grasp& grasp)
     }
     case ParameterKind::TendonStiffness:
         return "N/m";
+    case ParameterKind::SynergyStiffness:
+        return "Nm/rad";
     }
     return "";
 }

@@ -11,6 +11,7 @@
 #include "mechanics/Load.h"
 #include "mechanics/SymmetricEigen3.h"
 #include "mechanics/detail/FingerSolve.h"
+#include "mechanics/detail/SynergySolve.h"
 #include "model/Finite.h"
 #include "model/JointCoupling.h"
 #include "model/PartPath.h"
@@ -80,6 +81,10 @@ void appendCouplingSensitivities(const Finger& finger, int fingerIndex, const Fi
     }
 }
 
+} // namespace
+
+namespace detail {
+
 /// The sensitivities of H_i to the finger's parameters, eqs. (34)-(38), from Q_i and each
 /// contact's deformation J_c [I; Q^T].
 void appendSensitivities(const Finger& finger, int fingerIndex, const FingerJacobians& jac, const FingerAnalysis& out,
@@ -131,6 +136,10 @@ void appendSensitivities(const Finger& finger, int fingerIndex, const FingerJaco
     }
     appendCouplingSensitivities(finger, fingerIndex, out, nc, n, sens);
 }
+
+} // namespace detail
+
+namespace {
 
 /// Assembles U_zz of one finger (z = eps, w) from its contacts and joints, then the Schur
 /// complement, eqs. (30)-(31); in the compliance form where the stiffness form would lose digits.
@@ -526,9 +535,11 @@ void analyzeGivenForces(const Grasp& grasp, const AnalysisOptions& options, Anal
     double lengthScale = 0.0;
     double solveRoundoff = 0.0;
     double termSize = 0.0;
+    // With synergies the sensitivities wait for the coupled Q_i (coupleSynergies).
+    const bool synergies = hasFlexibleSynergies(grasp);
     for (std::size_t i = 0; i < grasp.fingers.size(); ++i) {
-        FingerResult r = analyzeFinger(grasp, static_cast<int>(i), objectPose, options.sensitivities, options.form,
-                                       a.fingers[i], a.sensitivities);
+        FingerResult r = analyzeFinger(grasp, static_cast<int>(i), objectPose, options.sensitivities && !synergies,
+                                       options.form, a.fingers[i], a.sensitivities);
         if (r.singular) {
             a.verdict = Verdict::Degenerate;
             a.problems.push_back({ProblemKind::Degenerate, fingerPath(static_cast<int>(i)), r.singularWhy});
@@ -545,6 +556,11 @@ void analyzeGivenForces(const Grasp& grasp, const AnalysisOptions& options, Anal
         termSize += r.termSize;
         a.wrench += a.fingers[i].wrench;       // eq. (33)
         a.stiffness += a.fingers[i].stiffness; // eq. (33)
+    }
+    int synergyNegativeModes = 0;
+    if (synergies &&
+        !coupleSynergies(grasp, objectPose, options.sensitivities, a, solveRoundoff, termSize, synergyNegativeModes)) {
+        return;
     }
     if (grasp.load.any()) {
         const LoadTerms load = loadTerms(grasp);
@@ -594,6 +610,11 @@ void analyzeGivenForces(const Grasp& grasp, const AnalysisOptions& options, Anal
     estimateAccuracy(grasp, solveRoundoff + 3.0 * scaledNorm(a.stiffness), termSize, std::max(lengthScale, 1e-6),
                      tolLambda, lambdaScale, a);
     decideVerdict(grasp, tolLambda, std::max(lengthScale, 1e-6), a);
+    if (synergyNegativeModes > 0 && (a.verdict == Verdict::Stable || a.verdict == Verdict::Marginal)) {
+        a.verdict = Verdict::Unstable;
+        a.reason = "synergies: the hand is unstable along its synergies (the condensed synergy stiffness has " +
+                   std::to_string(synergyNegativeModes) + " negative eigenvalue(s)): its joints give way together";
+    }
 }
 
 } // namespace

@@ -8,6 +8,7 @@ prehensile_core_layer(mechanics
   Immobility.cpp
   CholeskySchur.cpp
   CondensedSolve.cpp
+  SynergySolve.cpp
   MixedSchur.cpp
   Accuracy.cpp
   SymmetricEigen3.cpp

@@ -304,6 +304,22 @@ bool resolveFinger(PathWalker& walk, Finger& finger, ParameterResolution& out)
     return walk.fail("unknown key " + allowedList(keys));
 }
 
+/// synergies.stiffness[k] (version 9): k_z of synergy k, Nm/rad (a rigid one reads +infinity).
+bool resolveSynergies(PathWalker& walk, Synergies& synergies, ParameterResolution& out)
+{
+    const PathPart* p = walk.next();
+    if (p == nullptr || p->key != "stiffness") {
+        return walk.fail(std::string(p == nullptr ? "expected a synergy parameter " : "unknown parameter ") +
+                         allowedList({"stiffness"}));
+    }
+    if (!walk.indexed(*p, synergies.stiffness.size(), "synergies")) {
+        return false;
+    }
+    out.ref = ParameterRef(&synergies.stiffness[*p->index], nullptr, nullptr);
+    out.unit = "Nm/rad";
+    return walk.expectEnd();
+}
+
 } // namespace
 
 ParameterResolution resolveParameter(Grasp& grasp, std::string_view path)
@@ -342,10 +358,12 @@ ParameterResolution resolveParameter(Grasp& grasp, std::string_view path)
         }
     } else if (p->key == "fingers") {
         ok = walk.indexed(*p, grasp.fingers.size(), "fingers") && resolveFinger(walk, grasp.fingers[*p->index], out);
+    } else if (p->key == "synergies") {
+        ok = walk.notIndexed(*p) && resolveSynergies(walk, grasp.synergies, out);
     } else if (p->key == "gravity") {
         ok = walk.notIndexed(*p) && resolveComponents(walk, grasp.load.gravity.data(), {"x", "y"}, {"m/s^2"}, out);
     } else {
-        ok = walk.fail("unknown key (allowed: \"object\", \"gravity\", \"fingers\")");
+        ok = walk.fail("unknown key (allowed: \"object\", \"gravity\", \"fingers\", \"synergies\")");
     }
     if (!ok && out.error.empty()) {
         out.error = std::string(path) + ": not a parameter";

@@ -15,6 +15,7 @@ namespace prehensile {
 ///   fingers[i].base.{x, y, theta}
 ///   fingers[i].joints[j].{q0, offset_angle, stiffness, length}
 ///   fingers[i].tendons[k].{stiffness, tension, radii[j]} (version 8)
+///   synergies.stiffness[k] (version 9)
 ///   fingers[i].contacts[k].FIELD, fingers[i].joints[j].contacts[k].FIELD with FIELD one of
 ///     position, surface_offset, normal_tilt, kappa_f, kappa_o, normal_force, friction (unit "1"),
 ///     surface_stiffness.{x, y, zeta, xy, x_zeta, y_zeta}

@@ -23,6 +23,9 @@ const Contact& contactOf(const Sensitivity& s, const Grasp& grasp)
 
 double parameterValue(const Sensitivity& s, const Grasp& grasp)
 {
+    if (s.kind == ParameterKind::SynergyStiffness) {
+        return grasp.synergies.stiffness.at(static_cast<std::size_t>(s.index));
+    }
     if (s.kind == ParameterKind::JointStiffness) {
         return grasp.fingers.at(static_cast<std::size_t>(s.finger))
             .joints.at(static_cast<std::size_t>(s.joint))
@@ -50,6 +53,7 @@ double parameterValue(const Sensitivity& s, const Grasp& grasp)
     case ParameterKind::JointStiffness:
     case ParameterKind::JointCoupling:
     case ParameterKind::TendonStiffness:
+    case ParameterKind::SynergyStiffness:
         break;
     }
     return 0.0;

@@ -4,6 +4,7 @@ prehensile_core_layer(model
   PartPath.cpp
   Validation.cpp
   JointCoupling.cpp
+  Synergies.cpp
   ProfileValidation.cpp
   Polygon.cpp
   PathCurve.cpp

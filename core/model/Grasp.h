@@ -4,6 +4,7 @@
 #include "model/ObjectShape.h"
 #include "model/Palm.h"
 #include "model/Pose2.h"
+#include "model/Synergies.h"
 
 #include <Eigen/Core>
 
@@ -53,6 +54,8 @@ struct Grasp {
     /// The plate the fingers mount on (file format version 7); none: the editor draws a plate
     /// joining the bases, and the layout checks put a disc at each base.
     std::optional<Palm> palm;
+    /// The hand's synergies (file format version 9, model/Synergies.h); none: independent fingers.
+    Synergies synergies;
 
     friend bool operator==(const Grasp&, const Grasp&) = default;
 };

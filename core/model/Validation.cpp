@@ -602,6 +602,9 @@ std::vector<GraspProblem> validateGrasp(const Grasp& g)
             append(validateJointCoupling(f, fi));
         }
     }
+    if (g.synergies.any() || !g.synergies.stiffness.empty()) {
+        append(validateSynergies(g));
+    }
     if (!g.fingers.empty() && totalContacts == 0) {
         add(out, ProblemKind::Degenerate, "fingers", "no finger touches the object: the grasp has no contact");
     }

@@ -11,6 +11,7 @@ add_executable(prehensile-core-bench
   DesignBench.cpp
   EvaluateBench.cpp
   PlanBench.cpp
+  SynergyBench.cpp
 )
 target_include_directories(prehensile-core-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_link_libraries(prehensile-core-bench PRIVATE prehensile-core benchmark::benchmark benchmark::benchmark_main)

@@ -17,6 +17,8 @@ add_executable(prehensile-core-tests
   StiffnessOracleTest.cpp
   SensitivityTest.cpp
   JointCouplingTest.cpp
+  SynergyTest.cpp
+  SynergyFileTest.cpp
   ActuationTest.cpp
   ValidationTest.cpp
   FingerMotionTest.cpp

@@ -227,7 +227,7 @@ TEST(JointCoupling, FileKeysRoundTripAndAreOptional)
     Grasp g = paperWithTendon(2e4, {0.01, 0.008});
     g.fingers[1].jointStiffness = {{2.0, -0.5}, {-0.5, 1.0}};
     const std::string text = serializeProject(g);
-    EXPECT_NE(text.find("\"version\": 8"), std::string::npos);
+    EXPECT_NE(text.find("\"version\": " + std::to_string(projectFormatVersion)), std::string::npos);
     EXPECT_NE(text.find("\"joint_stiffness\""), std::string::npos);
     EXPECT_NE(text.find("\"tendons\""), std::string::npos);
     const LoadResult back = parseProject(text);

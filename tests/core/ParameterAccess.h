@@ -8,6 +8,9 @@ namespace prehensile::test {
 /// The grasp field a sensitivity is taken with respect to.
 inline double& parameterRef(Grasp& g, const Sensitivity& s)
 {
+    if (s.kind == ParameterKind::SynergyStiffness) {
+        return g.synergies.stiffness[static_cast<std::size_t>(s.index)];
+    }
     Finger& f = g.fingers[static_cast<std::size_t>(s.finger)];
     if (s.kind == ParameterKind::JointStiffness) {
         return f.joints[static_cast<std::size_t>(s.joint)].stiffness;
@@ -36,6 +39,7 @@ inline double& parameterRef(Grasp& g, const Sensitivity& s)
     case ParameterKind::JointStiffness:
     case ParameterKind::JointCoupling:
     case ParameterKind::TendonStiffness:
+    case ParameterKind::SynergyStiffness:
         break;
     }
     return c.kappaObject;

@@ -244,7 +244,7 @@ TEST(ProjectFile, ArbitraryDoublesReadBackBitExactly)
 /// S_p off-diagonals only when non-zero, two-space indent, final newline.
 const char* const canonicalText = R"({
   "format": "prehensile-grasp",
-  "version": 8,
+  "version": 9,
   "name": "canonical",
   "description": "",
   "object": {

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace prehensile::detail {
 
@@ -98,6 +99,12 @@ constexpr double rigidRankTolerance = 1e-10;
 /// constraints (MixedSchur.cpp). False when the saddle-point matrix is singular.
 bool mixedSchurComplement(const Finger& finger, const FingerJacobians& jac, int fullSize, const Eigen::MatrixXd* basis,
                           FingerAnalysis& out, double& rcond, FingerResult& result);
+
+/// The sensitivities of H_i to the finger's parameters, eqs. (34)-(38), from out.q (Q_i: its alpha
+/// columns for the curvatures, its beta columns for the joint springs) and each contact's
+/// deformation J_c [I; Q^T] (Analyze.cpp).
+void appendSensitivities(const Finger& finger, int fingerIndex, const FingerJacobians& jac, const FingerAnalysis& out,
+                         const std::vector<Eigen::Matrix3d>& deformations, int n, std::vector<Sensitivity>& sens);
 
 /// Fills a.accuracy and says, in a.accuracy.warning, what costs the digits (Accuracy.cpp).
 void estimateAccuracy(const Grasp& grasp, double solveRoundoff, double termSize, double size, double zeroBand,

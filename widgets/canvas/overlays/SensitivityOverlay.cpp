@@ -36,6 +36,8 @@ const char* familyLetter(ParameterKind k)
         return "k";
     case ParameterKind::TendonStiffness:
         return "t";
+    case ParameterKind::SynergyStiffness:
+        return "z";
     }
     return "";
 }
@@ -52,6 +54,7 @@ SensitivityFamily familyOf(ParameterKind kind)
     case ParameterKind::JointStiffness:
     case ParameterKind::JointCoupling:
     case ParameterKind::TendonStiffness:
+    case ParameterKind::SynergyStiffness: // the hand's, drawn at no joint (finger -1)
         return SensitivityFamily::JointStiffness;
     case ParameterKind::SurfaceStiffnessX:
     case ParameterKind::SurfaceStiffnessY:
