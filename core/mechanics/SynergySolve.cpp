@@ -13,7 +13,6 @@
 #include "model/Synergies.h"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <cmath>
 
 namespace prehensile::detail {
@@ -37,7 +36,8 @@ std::vector<int> flexibleSynergies(const Synergies& s)
 struct CondensedFinger {
     Eigen::MatrixXd a; ///< (3 + nz) square
     Eigen::MatrixXd x; ///< m_free x (3 + nz)
-    Eigen::MatrixXd t; ///< m x m_free
+    Eigen::MatrixXd t; ///< m x m_free; empty when every coordinate is free (T = I)
+    bool constrained = false;
     double termSize = 0.0;
     double solveRoundoff = 0.0;
 };
@@ -52,8 +52,9 @@ bool condenseFinger(const Finger& finger, const FingerJacobians& jac, const Eige
     Eigen::MatrixXd u(3 + m, 3 + m);
     assembleEnergyHessian(finger, jac, u);
     const Eigen::MatrixXd kq = jointStiffnessMatrix(finger);
-    out.t = hasConstrainedContacts(jac) ? freeCoordinateBasis(jac, m) : Eigen::MatrixXd::Identity(m, m);
-    const int mf = static_cast<int>(out.t.cols());
+    out.constrained = hasConstrainedContacts(jac);
+    out.t = out.constrained ? freeCoordinateBasis(jac, m) : Eigen::MatrixXd();
+    const int mf = out.constrained ? static_cast<int>(out.t.cols()) : m;
     Eigen::MatrixXd b = Eigen::MatrixXd::Zero(m, 3 + nz); // [U_we B_z]
     b.leftCols(3) = u.bottomLeftCorner(m, 3);
     b.bottomRightCorner(n, nz) = -kq * s; // d^2/d beta d dz of 1/2 (beta - S dz)^T K_q (beta - S dz)
@@ -66,8 +67,9 @@ bool condenseFinger(const Finger& finger, const FingerJacobians& jac, const Eige
         out.solveRoundoff = 3.0 * out.termSize;
         return true;
     }
-    const Eigen::MatrixXd bf = out.t.transpose() * b;
-    const Eigen::MatrixXd uww = out.t.transpose() * u.bottomRightCorner(m, m) * out.t;
+    const Eigen::MatrixXd bf = out.constrained ? Eigen::MatrixXd(out.t.transpose() * b) : b;
+    const Eigen::MatrixXd uww = out.constrained ? Eigen::MatrixXd(out.t.transpose() * u.bottomRightCorner(m, m) * out.t)
+                                                : Eigen::MatrixXd(u.bottomRightCorner(m, m));
     // Jacobi scaling, so that the singularity test sees the geometry, not the units (as the
     // per-finger solves do)
     Eigen::VectorXd scale(mf);
@@ -143,24 +145,25 @@ SynergyCoupling synergyCoupling(const Grasp& grasp, const std::vector<FingerJaco
     }
     Eigen::MatrixXd r = Eigen::MatrixXd::Zero(nz, 3); // d dz / d eps over the flexible synergies
     if (nz > 0) {
-        const Eigen::MatrixXd azz = a.bottomRightCorner(nz, nz);
-        const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(azz);
-        const Eigen::VectorXd& lambda = eig.eigenvalues();
-        const double largest = lambda.cwiseAbs().maxCoeff();
-        if (!(std::abs(lambda(0)) > 1e-11 * largest)) {
+        // A_zz = P^T L D L^T P (pivoted): D's signs are A_zz's inertia (Sylvester), its smallest
+        // pivot against the largest the singularity test
+        const Eigen::LDLT<Eigen::MatrixXd> ldlt(a.bottomRightCorner(nz, nz));
+        const Eigen::VectorXd d = ldlt.vectorD();
+        const double largest = d.cwiseAbs().maxCoeff();
+        const double smallest = d.cwiseAbs().minCoeff();
+        if (ldlt.info() != Eigen::Success || !(smallest > 1e-11 * largest)) {
             out.why = "synergies: the hand has a free motion along its synergies (the condensed synergy stiffness "
-                      "is singular, smallest eigenvalue " +
-                      formatNumber(lambda(0)) + " Nm/rad); check synergies.stiffness and the contacts";
+                      "is singular, smallest pivot " +
+                      formatNumber(smallest) + " Nm/rad); check synergies.stiffness and the contacts";
             return out;
         }
-        out.negativeModes = static_cast<int>((lambda.array() < 0.0).count());
+        out.negativeModes = static_cast<int>((d.array() < 0.0).count());
         // dz = -A_zz^-1 A_ze eps
-        r = -(eig.eigenvectors() * lambda.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose()) *
-            a.bottomLeftCorner(nz, 3);
+        r = -ldlt.solve(Eigen::MatrixXd(a.bottomLeftCorner(nz, 3)));
         out.correction = a.topRightCorner(3, nz) * r;
         out.correction = 0.5 * (out.correction + out.correction.transpose()).eval();
         const double azeNorm = a.bottomLeftCorner(nz, 3).norm();
-        out.solveRoundoff += static_cast<double>(3 + nz) * (azeNorm * azeNorm / std::abs(lambda(0)));
+        out.solveRoundoff += static_cast<double>(3 + nz) * (azeNorm * azeNorm / smallest);
         out.termSize += azeNorm * r.norm();
         for (int k = 0; k < nz; ++k) {
             out.rates.row(flexible[static_cast<std::size_t>(k)]) = r.row(k);
@@ -169,11 +172,13 @@ SynergyCoupling synergyCoupling(const Grasp& grasp, const std::vector<FingerJaco
     for (std::size_t i = 0; i < fingers; ++i) {
         const CondensedFinger& c = condensed[i];
         const int n = static_cast<int>(grasp.fingers[i].joints.size());
-        Eigen::MatrixXd wFree = Eigen::MatrixXd::Zero(c.t.cols(), 3); // d w_free / d eps
+        const Eigen::Index free = c.constrained ? c.t.cols() : c.x.rows();
+        Eigen::MatrixXd wFree = Eigen::MatrixXd::Zero(free, 3); // d w_free / d eps
         if (c.x.rows() > 0) {
             wFree = -c.x.leftCols(3) - c.x.rightCols(nz) * r;
         }
-        out.q[i] = (c.t * wFree).transpose(); // eq. (30) with the synergies following
+        // eq. (30) with the synergies following
+        out.q[i] = c.constrained ? Eigen::MatrixXd((c.t * wFree).transpose()) : Eigen::MatrixXd(wFree.transpose());
         out.springDirections[i] = out.q[i].rightCols(n) - (rows[i] * r).transpose();
     }
     out.solved = true;

@@ -537,8 +537,8 @@ const std::vector<BadFile> badFiles = {
     {"duplicate-key.json", "fingers[0].joints[0].q0", "fingers[0].joints[0].q0: duplicate key"},
     {"missing-format.json", "", "missing required key \"format\""},
     {"wrong-format.json", "format", "format: expected \"prehensile-grasp\", got string \"some-other-tool\""},
-    {"version-too-new.json", "version", "version: unsupported format version 9 (this build reads versions 1 to 8)"},
-    {"version-zero.json", "version", "version: unsupported format version 0 (this build reads versions 1 to 8)"},
+    {"version-too-new.json", "version", "version: unsupported format version 10 (this build reads versions 1 to 9)"},
+    {"version-zero.json", "version", "version: unsupported format version 0 (this build reads versions 1 to 9)"},
     {"version-not-integer.json", "version", "version: expected a whole number, got 1.5"},
     {"unknown-key-typo.json", "fingers[0].joints[0].stifness",
      "fingers[0].joints[0].stifness: unknown key (did you mean \"stiffness\"?)"},
@@ -646,9 +646,9 @@ TEST(ProjectFileBadFiles, HugeVersionNumbersAreUnsupportedNotWrapped)
 {
     const std::string text = R"({"format": "prehensile-grasp", "version": 18446744073709551615})";
     EXPECT_EQ(parseProject(text).error.message,
-              "version: unsupported format version 18446744073709551615 (this build reads versions 1 to 8)");
+              "version: unsupported format version 18446744073709551615 (this build reads versions 1 to 9)");
     EXPECT_EQ(parseProject(R"({"format": "prehensile-grasp", "version": -4294967295})").error.message,
-              "version: unsupported format version -4294967295 (this build reads versions 1 to 8)");
+              "version: unsupported format version -4294967295 (this build reads versions 1 to 9)");
 }
 
 TEST(ProjectFileBadFiles, SyntaxErrorColumnsCountCharactersNotBytes)
