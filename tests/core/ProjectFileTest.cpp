@@ -544,7 +544,7 @@ const std::vector<BadFile> badFiles = {
      "fingers[0].joints[0].stifness: unknown key (did you mean \"stiffness\"?)"},
     {"unknown-key.json", "author",
      "author: unknown key (allowed keys: \"format\", \"version\", \"name\", \"description\", \"object\", "
-     "\"gravity\", \"fingers\", \"palm\")"},
+     "\"gravity\", \"fingers\", \"palm\", \"synergies\")"},
     {"pose-typo.json", "object.pose.z", "object.pose.z: unknown key (allowed keys: \"x\", \"y\", \"theta\")"},
     {"missing-key.json", "fingers[0].joints[0]", "fingers[0].joints[0]: missing required key \"stiffness\""},
     {"missing-object.json", "", "missing required key \"object\""},

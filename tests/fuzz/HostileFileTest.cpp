@@ -171,7 +171,7 @@ TEST(HostileFile, NestingAtMost64Levels)
                std::string(levels - 1, ']') + "}";
     };
     expectRefused(nested(64), "deep: unknown key (allowed keys: \"format\", \"version\", \"name\", \"description\", "
-                              "\"object\", \"gravity\", \"fingers\", \"palm\")");
+                              "\"object\", \"gravity\", \"fingers\", \"palm\", \"synergies\")");
     expectRefused(nested(65), "JSON nested deeper than 64 levels");
 }
 
