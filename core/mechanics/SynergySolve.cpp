@@ -49,43 +49,61 @@ bool condenseFinger(const Finger& finger, const FingerJacobians& jac, const Eige
     const int n = static_cast<int>(finger.joints.size());
     const int m = 2 * nc + n;
     const int nz = static_cast<int>(s.cols());
-    Eigen::MatrixXd u(3 + m, 3 + m);
-    assembleEnergyHessian(finger, jac, u);
-    const Eigen::MatrixXd kq = jointStiffnessMatrix(finger);
+    // Storage kept per thread: analyze() runs on every drag event, and at these sizes the
+    // allocations, not the arithmetic, would cost the time.
+    thread_local Eigen::MatrixXd u, kq, b, bf, uww, scaledB;
+    thread_local Eigen::VectorXd scale;
+    thread_local Eigen::LDLT<Eigen::MatrixXd> ldlt;
+    resizeTo(u, 3 + m, 3 + m);
+    assembleEnergyHessianInto(finger, jac, u);
+    kq = jointStiffnessMatrix(finger);
     out.constrained = hasConstrainedContacts(jac);
-    out.t = out.constrained ? freeCoordinateBasis(jac, m) : Eigen::MatrixXd();
+    if (out.constrained) {
+        out.t = freeCoordinateBasis(jac, m);
+    }
     const int mf = out.constrained ? static_cast<int>(out.t.cols()) : m;
-    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(m, 3 + nz); // [U_we B_z]
+    b.setZero(m, 3 + nz); // [U_we B_z]
     b.leftCols(3) = u.bottomLeftCorner(m, 3);
-    b.bottomRightCorner(n, nz) = -kq * s; // d^2/d beta d dz of 1/2 (beta - S dz)^T K_q (beta - S dz)
-    out.a = Eigen::MatrixXd::Zero(3 + nz, 3 + nz);
+    b.bottomRightCorner(n, nz).noalias() = -kq * s; // d^2/d beta d dz of 1/2 (beta - S dz)^T K_q (beta - S dz)
+    out.a.setZero(3 + nz, 3 + nz);
     out.a.topLeftCorner<3, 3>() = u.topLeftCorner<3, 3>();
-    out.a.bottomRightCorner(nz, nz) = s.transpose() * kq * s;
+    out.a.bottomRightCorner(nz, nz).noalias() = s.transpose() * kq * s;
     if (mf == 0) {
         out.x.resize(0, 3 + nz);
         out.termSize = out.a.norm();
         out.solveRoundoff = 3.0 * out.termSize;
         return true;
     }
-    const Eigen::MatrixXd bf = out.constrained ? Eigen::MatrixXd(out.t.transpose() * b) : b;
-    const Eigen::MatrixXd uww = out.constrained ? Eigen::MatrixXd(out.t.transpose() * u.bottomRightCorner(m, m) * out.t)
-                                                : Eigen::MatrixXd(u.bottomRightCorner(m, m));
-    // Jacobi scaling, so that the singularity test sees the geometry, not the units (as the
-    // per-finger solves do)
-    Eigen::VectorXd scale(mf);
+    if (out.constrained) {
+        bf.noalias() = out.t.transpose() * b;
+        uww.noalias() = out.t.transpose() * u.bottomRightCorner(m, m) * out.t;
+    } else {
+        bf = b;
+        uww = u.bottomRightCorner(m, m);
+    }
+    // Jacobi scaling, so that the singularity test sees the geometry, not the units: the ratio of
+    // the smallest to the largest pivot of the scaled matrix, as the per-finger solves take it
+    scale.resize(mf);
     for (int k = 0; k < mf; ++k) {
         const double d = std::abs(uww(k, k));
         scale(k) = d > 0.0 ? 1.0 / std::sqrt(d) : 1.0;
     }
-    const Eigen::LDLT<Eigen::MatrixXd> ldlt(scale.asDiagonal() * uww * scale.asDiagonal());
-    if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > singularRcond)) {
+    uww = scale.asDiagonal() * uww * scale.asDiagonal();
+    ldlt.compute(uww);
+    const double pivots = ldlt.info() == Eigen::Success
+                              ? ldlt.vectorD().cwiseAbs().minCoeff() / ldlt.vectorD().cwiseAbs().maxCoeff()
+                              : 0.0;
+    if (!(pivots > singularRcond)) {
         why = fingerPath(fingerIndex) + ": the finger has a free motion (U_ww is singular)";
         return false;
     }
-    out.x = scale.asDiagonal() * ldlt.solve(scale.asDiagonal() * bf);
-    out.a -= bf.transpose() * out.x;
-    out.termSize = out.a.norm() + bf.norm() * out.x.norm();
-    out.solveRoundoff = static_cast<double>(3 + nz + mf) * (out.a.norm() + bf.norm() * out.x.norm() / ldlt.rcond());
+    scaledB = scale.asDiagonal() * bf;
+    out.x = ldlt.solve(scaledB);
+    out.x = scale.asDiagonal() * out.x;
+    out.a.noalias() -= bf.transpose() * out.x;
+    const double xb = bf.norm() * out.x.norm();
+    out.termSize = out.a.norm() + xb;
+    out.solveRoundoff = static_cast<double>(3 + nz + mf) * (out.a.norm() + xb / pivots);
     return true;
 }
 
