@@ -133,8 +133,10 @@ SynergyCoupling synergyCoupling(const Grasp& grasp, const std::vector<FingerJaco
     out.q.resize(fingers);
     out.springDirections.resize(fingers);
     Eigen::MatrixXd a = Eigen::MatrixXd::Zero(3 + nz, 3 + nz);
-    std::vector<CondensedFinger> condensed(fingers);
-    std::vector<Eigen::MatrixXd> rows(fingers);
+    thread_local std::vector<CondensedFinger> condensed; // storage reused from one analysis to the next
+    thread_local std::vector<Eigen::MatrixXd> rows;
+    condensed.resize(fingers);
+    rows.resize(fingers);
     for (std::size_t i = 0; i < fingers; ++i) {
         const Finger& finger = grasp.fingers[i];
         const FingerJacobians& jac = jacobians[i];
@@ -234,7 +236,7 @@ bool coupleSynergies(const Grasp& grasp, const Transform2& objectPose, bool with
     solveRoundoff += c.solveRoundoff;
     termSize += c.termSize;
     negativeModes = c.negativeModes;
-    std::vector<Eigen::Matrix3d> deformations;
+    thread_local std::vector<Eigen::Matrix3d> deformations;
     for (std::size_t i = 0; i < grasp.fingers.size(); ++i) {
         const Finger& finger = grasp.fingers[i];
         FingerAnalysis& f = a.fingers[i];
@@ -249,7 +251,9 @@ bool coupleSynergies(const Grasp& grasp, const Transform2& objectPose, bool with
             if (f.tangentialForceRates.cols() == nc) {
                 f.tangentialForceRates.col(k) = -contactForceRate(cj, f.q, 1);
             }
-            deformations[static_cast<std::size_t>(k)] = contactDeformationJacobian(cj, f.q, nc);
+            if (withSensitivities) {
+                deformations[static_cast<std::size_t>(k)] = contactDeformationJacobian(cj, f.q, nc);
+            }
         }
         if (withSensitivities) {
             FingerAnalysis springs; // the beta columns as the springs deform
