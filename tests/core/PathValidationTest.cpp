@@ -128,7 +128,7 @@ TEST(PathValidation, FileRoundTripAndRefusals)
     g.objectShape = pathShape(test::randomPath(rng, 9));
     g.objectShape.placement = {0.001, -0.002, 0.25};
     const std::string text = serializeProject(g);
-    EXPECT_NE(text.find("\"version\": 8"), std::string::npos);
+    EXPECT_NE(text.find("\"version\": 9"), std::string::npos);
     EXPECT_NE(text.find("\"kind\": \"path\""), std::string::npos);
     const LoadResult back = parseProject(text);
     ASSERT_TRUE(back.ok()) << back.error.message;
@@ -168,7 +168,7 @@ TEST(PathValidation, Version7ReadsAsBefore)
 {
     const Grasp g = test::paperExample();
     std::string text = serializeProject(g);
-    const std::size_t at = text.find("\"version\": 8");
+    const std::size_t at = text.find("\"version\": 9");
     ASSERT_NE(at, std::string::npos);
     text.replace(at, 12, "\"version\": 7");
     const LoadResult r = parseProject(text);
