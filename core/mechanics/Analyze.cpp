@@ -12,6 +12,7 @@
 #include "mechanics/Load.h"
 #include "mechanics/SymmetricEigen3.h"
 #include "mechanics/detail/FingerSolve.h"
+#include "mechanics/detail/SynergySolve.h"
 #include "model/Finite.h"
 #include "model/JointCoupling.h"
 #include "model/PartPath.h"
@@ -81,6 +82,10 @@ void appendCouplingSensitivities(const Finger& finger, int fingerIndex, const Fi
     }
 }
 
+} // namespace
+
+namespace detail {
+
 /// The sensitivities of H_i to the finger's parameters, eqs. (34)-(38), from Q_i and each
 /// contact's deformation J_c [I; Q^T].
 void appendSensitivities(const Finger& finger, int fingerIndex, const FingerJacobians& jac, const FingerAnalysis& out,
@@ -132,6 +137,10 @@ void appendSensitivities(const Finger& finger, int fingerIndex, const FingerJaco
     }
     appendCouplingSensitivities(finger, fingerIndex, out, nc, n, sens);
 }
+
+} // namespace detail
+
+namespace {
 
 /// The free-coordinate basis T of a finger with rolling or sticking contacts, in storage kept per
 /// thread (reached only by such fingers: a finger whose contacts all slide touches none of it).
@@ -536,9 +545,11 @@ void analyzeGivenForces(const Grasp& grasp, const AnalysisOptions& options, Anal
     double lengthScale = 0.0;
     double solveRoundoff = 0.0;
     double termSize = 0.0;
+    // With synergies the sensitivities wait for the coupled Q_i (coupleSynergies).
+    const bool synergies = hasFlexibleSynergies(grasp);
     for (std::size_t i = 0; i < grasp.fingers.size(); ++i) {
-        FingerResult r = analyzeFinger(grasp, static_cast<int>(i), objectPose, options.sensitivities, options.form,
-                                       a.fingers[i], a.sensitivities);
+        FingerResult r = analyzeFinger(grasp, static_cast<int>(i), objectPose, options.sensitivities && !synergies,
+                                       options.form, a.fingers[i], a.sensitivities);
         if (r.singular) {
             a.verdict = Verdict::Degenerate;
             a.problems.push_back({ProblemKind::Degenerate, fingerPath(static_cast<int>(i)), r.singularWhy});
@@ -555,6 +566,11 @@ void analyzeGivenForces(const Grasp& grasp, const AnalysisOptions& options, Anal
         termSize += r.termSize;
         a.wrench += a.fingers[i].wrench;       // eq. (33)
         a.stiffness += a.fingers[i].stiffness; // eq. (33)
+    }
+    int synergyNegativeModes = 0;
+    if (synergies &&
+        !coupleSynergies(grasp, objectPose, options.sensitivities, a, solveRoundoff, termSize, synergyNegativeModes)) {
+        return;
     }
     if (grasp.load.any()) {
         const LoadTerms load = loadTerms(grasp);
@@ -605,6 +621,11 @@ void analyzeGivenForces(const Grasp& grasp, const AnalysisOptions& options, Anal
     estimateAccuracy(grasp, solveRoundoff + 3.0 * scaledNorm(a.stiffness), termSize,
                      std::max(lengthScale, tolerances::lengthScaleFloor), tolLambda, lambdaScale, a);
     decideVerdict(grasp, tolLambda, std::max(lengthScale, tolerances::lengthScaleFloor), a);
+    if (synergyNegativeModes > 0 && (a.verdict == Verdict::Stable || a.verdict == Verdict::Marginal)) {
+        a.verdict = Verdict::Unstable;
+        a.reason = "synergies: the hand is unstable along its synergies (the condensed synergy stiffness has " +
+                   std::to_string(synergyNegativeModes) + " negative eigenvalue(s)): its joints give way together";
+    }
 }
 
 } // namespace

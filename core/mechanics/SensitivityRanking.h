@@ -24,6 +24,9 @@ struct RankedSensitivity {
 /// part the grasp does not have.
 template <class G> auto& parameterField(G& grasp, const Sensitivity& s)
 {
+    if (s.kind == ParameterKind::SynergyStiffness) {
+        return grasp.synergies.stiffness.at(static_cast<std::size_t>(s.index));
+    }
     auto& f = grasp.fingers.at(static_cast<std::size_t>(s.finger));
     if (s.kind == ParameterKind::JointStiffness) {
         return f.joints.at(static_cast<std::size_t>(s.joint)).stiffness;

@@ -5,6 +5,7 @@ prehensile_core_layer(model
   Validation.cpp
   JointCoupling.cpp
   JointCouplingSlice.cpp
+  Synergies.cpp
   ProfileValidation.cpp
   Polygon.cpp
   PathCurve.cpp

@@ -18,6 +18,8 @@ add_executable(prehensile-core-tests
   StiffnessOracleTest.cpp
   SensitivityTest.cpp
   JointCouplingTest.cpp
+  SynergyTest.cpp
+  SynergyFileTest.cpp
   ActuationTest.cpp
   ActualForcesTest.cpp
   ActuateTest.cpp
