@@ -7,5 +7,6 @@ prehensile_core_layer(model
   ProfileValidation.cpp
   Polygon.cpp
   PathCurve.cpp
+  PathCrossing.cpp
   Palm.cpp
 )

@@ -1,6 +1,6 @@
 #include "model/PathCurve.h"
 
-#include "model/Polygon.h"
+#include "model/PathCrossing.h"
 #include "model/Validation.h"
 
 #include <algorithm>
@@ -101,69 +101,6 @@ std::optional<PathFault> segmentFault(const PathSegment& s, std::size_t k)
         }
         break;
     }
-    }
-    return std::nullopt;
-}
-
-struct Polyline {
-    std::vector<Eigen::Vector2d> points;
-    Eigen::Vector2d low;
-    Eigen::Vector2d high;
-};
-
-bool boxesMeet(const Polyline& a, const Polyline& b)
-{
-    return (a.low.array() <= b.high.array()).all() && (b.low.array() <= a.high.array()).all();
-}
-
-/// Whether the chords pq and rs meet. Chords that share an end point (`shared`: q == r or
-/// p == s, consecutive along the path) may only fold back onto each other there.
-bool chordsMeet(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r, const Eigen::Vector2d& s,
-                bool shared)
-{
-    if (!shared) {
-        return segmentsMeet(p, q, r, s);
-    }
-    const bool atQ = q == r;
-    const Eigen::Vector2d u = atQ ? Eigen::Vector2d(p - q) : Eigen::Vector2d(q - p);
-    const Eigen::Vector2d v = atQ ? Eigen::Vector2d(s - r) : Eigen::Vector2d(r - s);
-    return cross(u, v) == 0.0 && u.dot(v) > 0.0;
-}
-
-/// Whether chord ci of segment i and chord cj of segment j (i <= j, and ci < cj when i == j) of a
-/// path of n segments follow each other along the path.
-bool consecutive(std::size_t n, std::size_t i, std::size_t ci, std::size_t lastI, std::size_t j, std::size_t cj,
-                 std::size_t lastJ)
-{
-    if (i == j) {
-        return cj == ci + 1 || (n == 1 && ci == 0 && cj == lastJ);
-    }
-    return (j == i + 1 && ci == lastI && cj == 0) || (i == 0 && j == n - 1 && ci == 0 && cj == lastJ);
-}
-
-/// The first two segments of the path that cross or touch (a segment crossing itself: the same
-/// index twice).
-std::optional<std::pair<std::size_t, std::size_t>> crossing(const std::vector<Polyline>& lines)
-{
-    const std::size_t n = lines.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        for (std::size_t j = i; j < n; ++j) {
-            if (!boxesMeet(lines[i], lines[j])) {
-                continue;
-            }
-            const std::vector<Eigen::Vector2d>& a = lines[i].points;
-            const std::vector<Eigen::Vector2d>& b = lines[j].points;
-            const std::size_t lastA = a.size() - 2;
-            const std::size_t lastB = b.size() - 2;
-            for (std::size_t ci = 0; ci <= lastA; ++ci) {
-                for (std::size_t cj = i == j ? ci + 1 : 0; cj <= lastB; ++cj) {
-                    const bool shared = consecutive(n, i, ci, lastA, j, cj, lastB);
-                    if (chordsMeet(a[ci], a[ci + 1], b[cj], b[cj + 1], shared)) {
-                        return std::make_pair(i, j);
-                    }
-                }
-            }
-        }
     }
     return std::nullopt;
 }
@@ -343,46 +280,7 @@ std::optional<PathFault> pathFault(const std::vector<PathSegment>& path)
                                  "; each segment must start where the one before it ends"};
         }
     }
-    // Polylines well inside any feature the path can have; the bound is the path's extent.
-    Eigen::Vector2d low = path[0].from;
-    Eigen::Vector2d high = path[0].from;
-    for (const PathSegment& s : path) {
-        low = low.cwiseMin(s.from).cwiseMin(s.to);
-        high = high.cwiseMax(s.from).cwiseMax(s.to);
-        if (s.kind == PathSegmentKind::Bezier) {
-            low = low.cwiseMin(s.control1).cwiseMin(s.control2);
-            high = high.cwiseMax(s.control1).cwiseMax(s.control2);
-        }
-    }
-    // The crossing test is quadratic in the chords where segments' boxes overlap: past 4,096
-    // chords in all (a hostile path of thousands of curves) the tolerance is coarsened by 4 until
-    // they fit, so that a check stays well under a second.
-    double tolerance = 1e-5 * std::max((high - low).norm(), pathJoinTolerance);
-    for (;;) {
-        long chords = 0;
-        for (const PathSegment& s : path) {
-            chords += segmentSteps(s, tolerance);
-        }
-        if (chords <= 4096 || !std::isfinite(tolerance)) {
-            break;
-        }
-        tolerance *= 4.0;
-    }
-    std::vector<Polyline> lines;
-    lines.reserve(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        Polyline line;
-        line.points = segmentPolyline(path[k], tolerance);
-        line.points.back() = path[(k + 1) % n].from; // joined exactly: the gap is within pathJoinTolerance
-        line.low = line.points[0];
-        line.high = line.points[0];
-        for (const Eigen::Vector2d& p : line.points) {
-            line.low = line.low.cwiseMin(p);
-            line.high = line.high.cwiseMax(p);
-        }
-        lines.push_back(std::move(line));
-    }
-    if (const auto pair = crossing(lines)) {
+    if (const auto pair = firstPathCrossing(pathCrossingPolylines(path))) {
         const auto [i, j] = *pair;
         const std::string what =
             i == j ? segmentName(i) + " crosses itself" : segmentName(i) + " crosses or touches " + segmentName(j);

@@ -1,8 +1,10 @@
 // The path outline kind (issue 35): closest point on a 200-segment path (target <= 2 us) and
-// the layout checks of the 5 x 4 hand round a 200-segment outline (target <= 1 ms).
+// the layout checks of the 5 x 4 hand round a 200-segment outline (target <= 1 ms); the path
+// validation with its sweep-line crossing check.
 #include "LayoutTestGrasps.h"
 #include "collision/LayoutFinding.h"
 #include "geometry/ObjectOutline.h"
+#include "model/PathCurve.h"
 
 #include <benchmark/benchmark.h>
 #include <cmath>
@@ -64,5 +66,16 @@ void BM_CheckLayout_Hand5x4_Path200(benchmark::State& state)
     }
 }
 BENCHMARK(BM_CheckLayout_Hand5x4_Path200)->Unit(benchmark::kMicrosecond);
+
+/// The whole validation of a path (closed, no cusp, no crossing by the sweep over chord boxes) on
+/// a wavy disc of n Beziers: 200 is an imported outline, 4,000 near the most a path may have.
+void BM_PathFault_WavyDisc(benchmark::State& state)
+{
+    const ObjectShape s = wavyDisc(static_cast<int>(state.range(0)));
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(pathFault(s.path));
+    }
+}
+BENCHMARK(BM_PathFault_WavyDisc)->Arg(200)->Arg(4000)->Unit(benchmark::kMicrosecond);
 
 } // namespace

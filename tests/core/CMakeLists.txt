@@ -8,6 +8,7 @@ add_executable(prehensile-core-tests
   OutlineGeometryTest.cpp
   PathOutlineTest.cpp
   PathValidationTest.cpp
+  PathCrossingTest.cpp
   DxfImportTest.cpp
   LayoutCheckTest.cpp
   OutlineContactsTest.cpp
