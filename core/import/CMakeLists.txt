@@ -1,6 +1,7 @@
 # prehensile-core-import: outlines from drawings (DXF through dxflib) for import-outline.
 prehensile_core_layer(import
   DxfOutline.cpp
+  SplineBeziers.cpp
 )
 # dxflib (libdxflib-dev): its headers are included as <dxflib/...> from /usr/include, so no include
 # directory is added.

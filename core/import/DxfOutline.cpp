@@ -1,5 +1,6 @@
 #include "import/DxfOutline.h"
 
+#include "import/SplineBeziers.h"
 #include "model/PathCurve.h"
 #include "model/Validation.h"
 
@@ -20,6 +21,12 @@ namespace {
 
 constexpr double degree = std::numbers::pi / 180.0;
 
+double metresPerUnit(int code);
+
+/// How far a SPLINE's Beziers may stray from it where they are not exact (rational, or of degree
+/// above 3): 1 um, far below any feature of a grasped object.
+constexpr double splineTolerance = 1e-6;
+
 /// A closed shape of the drawing, in drawing units.
 struct Found {
     std::string what;
@@ -37,6 +44,7 @@ public:
     std::vector<Found> shapes;
     std::vector<Loose> loose;
     int units = 0;
+    double scale = 1.0;
     std::string error;
 
     /// Every group passes here first: a real-valued group (codes 10-59, 110-149, 210-239) must
@@ -64,7 +72,7 @@ public:
     }
     void addLine(const DL_LineData& d) override
     {
-        finishPolyline();
+        finishPending();
         PathSegment s;
         s.from = {d.x1, d.y1};
         s.to = {d.x2, d.y2};
@@ -72,7 +80,7 @@ public:
     }
     void addArc(const DL_ArcData& d) override
     {
-        finishPolyline();
+        finishPending();
         // DXF arcs run counter-clockwise from angle1 to angle2 (degrees).
         double sweep = std::fmod(d.angle2 - d.angle1, 360.0);
         if (sweep <= 0.0) {
@@ -88,7 +96,7 @@ public:
     }
     void addCircle(const DL_CircleData& d) override
     {
-        finishPolyline();
+        finishPending();
         Found f;
         f.shape.kind = OutlineKind::Circle;
         f.shape.radius = d.radius;
@@ -100,7 +108,7 @@ public:
     /// centre and turned along its major axis; a part of one is no closed shape.
     void addEllipse(const DL_EllipseData& d) override
     {
-        finishPolyline();
+        finishPending();
         const double major = std::hypot(d.mx, d.my);
         if (std::abs(std::abs(d.angle2 - d.angle1) - 2.0 * std::numbers::pi) > 1e-9 || !(major > 0.0)) {
             return;
@@ -115,7 +123,7 @@ public:
     }
     void addPolyline(const DL_PolylineData& d) override
     {
-        finishPolyline();
+        finishPending();
         inPolyline_ = true;
         closed_ = (d.flags & 1) != 0;
         vertices_.clear();
@@ -130,11 +138,36 @@ public:
             vertices_.push_back({Eigen::Vector2d(d.x, d.y), d.bulge});
         }
     }
-    void endSequence() override { finishPolyline(); }
+    void endSequence() override { finishPending(); }
+    void addSpline(const DL_SplineData& d) override
+    {
+        finishPending();
+        inSpline_ = true;
+        ++splines_;
+        spline_ = SplineCurve{};
+        spline_.degree = static_cast<int>(d.degree);
+        splineClosed_ = (d.flags & 3) != 0;
+        fitPoints_ = 0;
+    }
+    void addControlPoint(const DL_ControlPointData& d) override
+    {
+        if (inSpline_) {
+            spline_.points.emplace_back(d.x, d.y);
+            spline_.weights.push_back(d.w);
+        }
+    }
+    void addKnot(const DL_KnotData& d) override
+    {
+        if (inSpline_) {
+            spline_.knots.push_back(d.k);
+        }
+    }
+    void addFitPoint(const DL_FitPointData&) override { ++fitPoints_; }
+    void endEntity() override { finishSpline(); }
 
     void finish()
     {
-        finishPolyline();
+        finishPending();
         joinLoose();
     }
 
@@ -170,6 +203,68 @@ private:
     bool inPolyline_ = false;
     bool closed_ = false;
     std::vector<Vertex> vertices_;
+
+    void finishPending()
+    {
+        finishPolyline();
+        finishSpline();
+    }
+
+    bool inSpline_ = false;
+    int splines_ = 0;
+    SplineCurve spline_;
+    bool splineClosed_ = false;
+    int fitPoints_ = 0;
+
+    /// A SPLINE as Beziers (splineSegments): closed, a shape; open, pieces of a LINE and ARC loop.
+    void finishSpline()
+    {
+        if (!inSpline_) {
+            return;
+        }
+        inSpline_ = false;
+        const std::string name = "SPLINE " + std::to_string(splines_) + " (counting from 1)";
+        if (spline_.points.empty()) {
+            if (error.empty()) {
+                error = name + ": " +
+                        (fitPoints_ > 0 ? "has fit points only, which are not read; save it with its control points"
+                                        : "has no control points");
+            }
+            return;
+        }
+        // A periodic spline may come without its wrapped points: the first `degree` again.
+        const std::size_t p = spline_.degree > 0 ? static_cast<std::size_t>(spline_.degree) : 0;
+        if (splineClosed_ && p < spline_.points.size() && spline_.knots.size() == spline_.points.size() + 2 * p + 1) {
+            for (std::size_t k = 0; k < p; ++k) {
+                spline_.points.push_back(spline_.points[k]);
+                spline_.weights.push_back(spline_.weights[k]);
+            }
+        }
+        const double perUnit = metresPerUnit(units) > 0.0 ? metresPerUnit(units) : 1e-3;
+        const SplineSegments r = splineSegments(spline_, splineTolerance / (perUnit * scale));
+        if (!r.error.empty()) {
+            if (error.empty()) {
+                error = name + ": " + r.error;
+            }
+            return;
+        }
+        double size = 1.0;
+        for (const Eigen::Vector2d& q : spline_.points) {
+            size = std::max(size, q.cwiseAbs().maxCoeff());
+        }
+        if ((r.segments.back().to - r.segments.front().from).norm() <= 1e-9 * size) {
+            Found f;
+            f.shape.kind = OutlineKind::Path;
+            f.shape.path = r.segments;
+            f.shape.path.back().to = f.shape.path.front().from;
+            f.what = "SPLINE (" + std::to_string(r.segments.size()) + " segments" + (r.exact ? ")" : ", within 1 um)");
+            shapes.push_back(f);
+            return;
+        }
+        for (const PathSegment& s : r.segments) {
+            addLoose(s);
+        }
+    }
 
     void finishPolyline()
     {
@@ -299,6 +394,7 @@ template <typename Read> OutlineImport importWith(const Read& read, const Outlin
         return out;
     }
     Collector collector;
+    collector.scale = options.scale;
     DL_Dxf dxf;
     if (!read(dxf, collector)) {
         out.error = "not a DXF drawing dxflib can read";

@@ -10,6 +10,7 @@ add_executable(prehensile-core-tests
   PathValidationTest.cpp
   PathCrossingTest.cpp
   DxfImportTest.cpp
+  SplineImportTest.cpp
   LayoutCheckTest.cpp
   OutlineContactsTest.cpp
   ExampleLayoutTest.cpp
