@@ -2,6 +2,7 @@
 prehensile_core_layer(import
   DxfOutline.cpp
   SplineBeziers.cpp
+  DxfGroupCheck.cpp
 )
 # dxflib (libdxflib-dev): its headers are included as <dxflib/...> from /usr/include, so no include
 # directory is added.

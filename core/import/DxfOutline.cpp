@@ -1,5 +1,6 @@
 #include "import/DxfOutline.h"
 
+#include "import/DxfGroupCheck.h"
 #include "import/SplineBeziers.h"
 #include "model/PathCurve.h"
 #include "model/Validation.h"
@@ -11,6 +12,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iterator>
 #include <numbers>
 #include <sstream>
@@ -47,23 +49,6 @@ public:
     double scale = 1.0;
     std::string error;
 
-    /// Every group passes here first: a real-valued group (codes 10-59, 110-149, 210-239) must
-    /// hold a finite number (dxflib would read "nan" or "1e999" as they come, or as 0).
-    void processCodeValuePair(unsigned int code, const std::string& value) override
-    {
-        ++pairs_;
-        const bool real = (code >= 10 && code <= 59) || (code >= 110 && code <= 149) || (code >= 210 && code <= 239);
-        if (!real || !error.empty()) {
-            return;
-        }
-        const std::string text = trimmed(value);
-        double number = 0.0;
-        const auto [ptr, err] = std::from_chars(text.data(), text.data() + text.size(), number);
-        if (err != std::errc{} || ptr != text.data() + text.size() || !std::isfinite(number)) {
-            error = "line " + std::to_string(2 * pairs_) + ": group code " + std::to_string(code) + " holds \"" +
-                    text.substr(0, 40) + "\", expected a finite number";
-        }
-    }
     void setVariableInt(const std::string& key, int value, int) override
     {
         if (key == "$INSUNITS") {
@@ -189,13 +174,6 @@ private:
         }
         loose.push_back({s});
     }
-    static std::string trimmed(const std::string& v)
-    {
-        const std::size_t a = v.find_first_not_of(" \t\r\n");
-        const std::size_t b = v.find_last_not_of(" \t\r\n");
-        return a == std::string::npos ? std::string() : v.substr(a, b - a + 1);
-    }
-    std::size_t pairs_ = 0;
     struct Vertex {
         Eigen::Vector2d point;
         double bulge = 0.0;
@@ -282,7 +260,9 @@ private:
             PathSegment s;
             s.from = vertices_[k].point;
             s.to = vertices_[(k + 1) % n].point;
-            if (vertices_[k].bulge != 0.0) {
+            // A bulge below 1e-9 bows the edge by less than 1e-9 of its length (an arc of a radius
+            // beyond 1e8 of it, whose centre rounding cannot place): a line.
+            if (std::abs(vertices_[k].bulge) > 1e-9) {
                 s.kind = PathSegmentKind::Arc;
                 s.sweep = 4.0 * std::atan(vertices_[k].bulge);
             }
@@ -365,6 +345,24 @@ double metresPerUnit(int code)
     }
 }
 
+/// How far from the drawing's origin an imported outline may reach (m): a grasped object and its
+/// place in a drawing are far smaller; a hostile 1e300 is refused here, not analysed.
+constexpr double mostReach = 1000.0;
+
+/// The largest coordinate, radius or semi-axis of the shape (m).
+double farthest(const ObjectShape& s)
+{
+    double far = std::max({std::abs(s.placement.x), std::abs(s.placement.y)}) +
+                 std::max({std::abs(s.radius), std::abs(s.semiAxisX), std::abs(s.semiAxisY)});
+    for (const PathSegment& p : s.path) {
+        far = std::max({far, p.from.cwiseAbs().maxCoeff(), p.to.cwiseAbs().maxCoeff()});
+        if (p.kind == PathSegmentKind::Bezier) {
+            far = std::max({far, p.control1.cwiseAbs().maxCoeff(), p.control2.cwiseAbs().maxCoeff()});
+        }
+    }
+    return far;
+}
+
 ObjectShape scaled(ObjectShape s, double k)
 {
     s.radius *= k;
@@ -440,6 +438,12 @@ template <typename Read> OutlineImport importWith(const Read& read, const Outlin
         return out;
     }
     const ObjectShape shape = scaled(collector.shapes[pick].shape, perUnit * options.scale);
+    if (const double reach = farthest(shape); !(reach <= mostReach)) {
+        out.error = "shape " + out.elements[pick] + ": reaches " + formatRounded(reach) +
+                    " m from the drawing's origin, beyond the " + formatRounded(mostReach) +
+                    " m an object's outline may (check the drawing's units and --scale)";
+        return out;
+    }
     const std::vector<GraspProblem> problems = validateObjectShape(shape);
     if (!problems.empty()) {
         out.error = "shape " + out.elements[pick] + ": " + problems.front().message;
@@ -453,24 +457,12 @@ template <typename Read> OutlineImport importWith(const Read& read, const Outlin
 
 OutlineImport importDxfOutline(std::istream& drawing, const OutlineImportOptions& options)
 {
-    // dxflib's stream reader does not pass the groups through processCodeValuePair: the same
-    // check of the real-valued groups runs over the text first.
+    // Checked as text first (DxfGroupCheck.h); dxflib then reads the same text.
     const std::string text{std::istreambuf_iterator<char>(drawing), std::istreambuf_iterator<char>()};
-    Collector check;
     std::istringstream lines(text);
-    for (std::string code, value; std::getline(lines, code) && std::getline(lines, value);) {
-        unsigned int number = 0;
-        const std::string trimmed = code.substr(0, code.find_last_not_of(" \t\r") + 1);
-        const std::size_t first = trimmed.find_first_not_of(' ');
-        const char* begin = trimmed.data() + (first == std::string::npos ? trimmed.size() : first);
-        const auto [ptr, err] = std::from_chars(begin, trimmed.data() + trimmed.size(), number);
-        if (err == std::errc{} && ptr == trimmed.data() + trimmed.size()) {
-            check.processCodeValuePair(number, value);
-        }
-    }
-    if (!check.error.empty()) {
+    if (std::string fault = dxfGroupFault(lines); !fault.empty()) {
         OutlineImport out;
-        out.error = check.error;
+        out.error = std::move(fault);
         return out;
     }
     std::istringstream stream(text);
@@ -485,7 +477,12 @@ OutlineImport importDxfOutline(const std::string& file, const OutlineImportOptio
         out.error = "cannot open \"" + file + "\": no such file";
         return out;
     }
-    OutlineImport out = importWith([&file](DL_Dxf& dxf, Collector& c) { return dxf.in(file, &c); }, options);
+    OutlineImport out;
+    std::ifstream lines(file, std::ios::binary);
+    out.error = dxfGroupFault(lines);
+    if (out.error.empty()) {
+        out = importWith([&file](DL_Dxf& dxf, Collector& c) { return dxf.in(file, &c); }, options);
+    }
     if (!out.shape && out.error.rfind("line ", 0) == 0) {
         out.error = "\"" + file + "\" " + out.error;
     }

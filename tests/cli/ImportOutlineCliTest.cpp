@@ -62,3 +62,35 @@ TEST(ImportOutlineCli, RefusalsWriteNothing)
         EXPECT_FALSE(std::filesystem::exists(out)) << file;
     }
 }
+
+// Every hostile drawing (tests/data/import/hostile/outcomes.json): exit 2 with its message, and
+// nothing changes: an OUT that exists keeps its bytes, no file is left beside it.
+TEST(ImportOutlineCli, HostileDrawingsChangeNothing)
+{
+    const std::filesystem::path folder =
+        std::filesystem::temp_directory_path() / ("prehensile-import-hostile-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder);
+    const std::string out = (folder / "out.grasp.json").string();
+    {
+        std::ofstream before(out);
+        before << "before\n";
+    }
+    const auto count = [&] {
+        return std::distance(std::filesystem::directory_iterator(folder), std::filesystem::directory_iterator{});
+    };
+    const auto filesBefore = count();
+    std::ifstream in(source("tests/data/import/hostile/outcomes.json"));
+    const nlohmann::json outcomes = nlohmann::json::parse(in).at("files");
+    for (const auto& [name, outcome] : outcomes.items()) {
+        const auto r = runCli("import-outline " + source("tests/data/import/hostile/" + name) + " --into " +
+                              source("projects/paper-example.grasp.json") + " -o " + out);
+        EXPECT_EQ(r.status, 2) << name;
+        EXPECT_NE(r.err.find(outcome.at("refused").get<std::string>()), std::string::npos) << name << ": " << r.err;
+        std::ifstream after(out);
+        std::string text((std::istreambuf_iterator<char>(after)), std::istreambuf_iterator<char>());
+        EXPECT_EQ(text, "before\n") << name;
+    }
+    EXPECT_EQ(count(), filesBefore);
+    EXPECT_EQ(filesBefore, 1);
+    std::filesystem::remove_all(folder);
+}

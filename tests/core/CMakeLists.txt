@@ -11,6 +11,7 @@ add_executable(prehensile-core-tests
   PathCrossingTest.cpp
   DxfImportTest.cpp
   SplineImportTest.cpp
+  HostileDxfTest.cpp
   LayoutCheckTest.cpp
   OutlineContactsTest.cpp
   ExampleLayoutTest.cpp
