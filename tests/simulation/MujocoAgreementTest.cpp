@@ -3,8 +3,9 @@
 // each eigenvector of H^fs and integrated with the exported light damping. A grasp Prehensile
 // calls stable comes back to its settled pose; an unstable one moves away into the directions its
 // H^fs makes lose energy. The assertion covers the examples that are clearly one or the other
-// (|lambda_1| > 1e-3 of the largest |lambda|); every example is tabled on standard output (the
-// table in docs/simulation.md is this output).
+// (|lambda_1| > 1e-3 of the largest |lambda|, the turn measured at the object's rim so that every
+// lambda is in N/m); every example is tabled on standard output (the table in
+// docs/simulation.md is this output).
 
 #include "export/MjcfExport.h"
 #include "geometry/ObjectOutline.h"
@@ -16,6 +17,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
@@ -165,6 +167,23 @@ PushResult push(Simulation& s, const Eigen::Vector3d& settledState, const Eigen:
     return r;
 }
 
+/// The eigenvalues of H^fs on the directions the rigid surfaces allow (all three without them),
+/// with the turn measured as the arc length L zeta: the generalized problem
+/// diag(lambda) x = mu (V^T D^2 V) x on the allowed eigenvectors V, D = diag(1, 1, L); ascending.
+Eigen::VectorXd scaledEigenvalues(const Analysis& a, double length)
+{
+    const int allowed = 3 - a.immobilised;
+    if (allowed <= 0) {
+        return Eigen::VectorXd();
+    }
+    const Eigen::MatrixXd V = a.eigenvectors.leftCols(allowed);
+    const Eigen::Vector3d d(1.0, 1.0, length);
+    const Eigen::MatrixXd metric = V.transpose() * d.cwiseAbs2().asDiagonal() * V;
+    const Eigen::MatrixXd h = a.eigenvalues.head(allowed).asDiagonal();
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(h, metric);
+    return solver.eigenvalues();
+}
+
 std::string number(const char* format, double v)
 {
     char b[64];
@@ -184,9 +203,10 @@ TEST(MujocoAgreement, EveryExampleLoadsSettlesAndAnswersThePushAsTheVerdictSays)
     }
     std::sort(files.begin(), files.end());
     ASSERT_GE(files.size(), 10u);
-    std::printf("| example | verdict | lambda (N/m, Nm/rad) | asserted | settled pose - drawn (um, um, mrad) | "
+    std::printf("| example | verdict | lambda (N/m, Nm/rad) | lambda, turn scaled by L (N/m) | asserted | settled pose "
+                "- drawn (um, um, mrad) | "
                 "MuJoCo normal stiffness / S_p | settled force / analysed | push |\n");
-    std::printf("|---|---|---|---|---|---|---|---|\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
     int asserted = 0;
     for (const std::filesystem::path& file : files) {
         const std::string name = file.filename().string();
@@ -250,15 +270,19 @@ TEST(MujocoAgreement, EveryExampleLoadsSettlesAndAnswersThePushAsTheVerdictSays)
         // estimate on the ellipse (5 um) and the friction's give under gravity (2 um).
         EXPECT_LT((settled - drawn).head<2>().norm(), 1e-5);
         EXPECT_LT(std::abs(settled.z() - drawn.z()), 1e-3);
-        const double largest = a.eigenvalues.cwiseAbs().maxCoeff() == std::numeric_limits<double>::infinity()
-                                   ? a.eigenvalues.head(3 - a.immobilised).cwiseAbs().maxCoeff()
-                                   : a.eigenvalues.cwiseAbs().maxCoeff();
+        // The clear-verdict rule compares eigenvalues in one unit: the turn is scaled by the object's
+        // size L (its bounding radius), so a turn zeta is the displacement L zeta of the object's rim
+        // and every eigenvalue is in N/m (scaledEigenvalues). Congruence keeps the signs (Sylvester).
+        const double size = std::max(ObjectOutline(grasp).boundingRadius(), 1e-3);
+        const Eigen::VectorXd scaled = scaledEigenvalues(a, size);
         const bool clear = (a.verdict == Verdict::Stable || a.verdict == Verdict::Unstable) &&
-                           std::abs(a.eigenvalues(0)) > 1e-3 * largest;
+                           std::abs(scaled(0)) > 1e-3 * scaled.cwiseAbs().maxCoeff();
+        if (scaled.size() > 0 && std::isfinite(a.eigenvalues(0))) {
+            EXPECT_EQ(scaled(0) < 0.0, a.eigenvalues(0) < 0.0);
+        }
         asserted += clear ? 1 : 0;
         const bool friction = std::any_of(exported.contacts.begin(), exported.contacts.end(),
                                           [](const MjcfContact& c) { return c.condim > 1; });
-        const double size = std::max(ObjectOutline(grasp).boundingRadius(), 1e-3);
         std::string pushes;
         const Eigen::Vector3d stateAfterSettle = settled;
         for (int k = 0; k < 3; ++k) {
@@ -268,6 +292,10 @@ TEST(MujocoAgreement, EveryExampleLoadsSettlesAndAnswersThePushAsTheVerdictSays)
             const PushResult r = push(s, stateAfterSettle, a.eigenvectors.col(k), grasp.objectPose.theta, size, 2.0);
             const bool lossOfEnergy = r.escape.dot(a.stiffness * r.escape) < 0.0;
             pushes += (k > 0 ? ", " : "") + std::string(r.returned() ? "returns" : (r.escaped() ? "escapes" : "stays"));
+            if (r.stayed()) {
+                pushes +=
+                    number(" (largest %.2g peaks, ", r.largest / r.peak) + number("ends at %.2g)", r.final / r.peak);
+            }
             if (r.escaped() && !r.escape.isZero()) {
                 pushes += number(" (e^T H e %.3g)", r.escape.dot(a.stiffness * r.escape) / r.escape.squaredNorm());
             }
@@ -280,22 +308,28 @@ TEST(MujocoAgreement, EveryExampleLoadsSettlesAndAnswersThePushAsTheVerdictSays)
                     << "push " << k << ": peak " << r.peak << " largest " << r.largest << " final " << r.final;
             } else if (a.verdict == Verdict::Stable) {
                 // MuJoCo's friction has no tangential spring (S_p's y and zeta): it holds the object
-                // where the push left it, and lets a sticking contact roll (docs/simulation.md).
+                // near where the push left it (within 5 peaks: the friction's creep), and lets a
+                // sticking contact roll (docs/simulation.md).
                 EXPECT_FALSE(r.escaped()) << "push " << k << ": peak " << r.peak << " largest " << r.largest;
+                EXPECT_LT(r.largest, 5.0 * r.peak) << "push " << k;
             } else if (k == 0) {
                 EXPECT_TRUE(r.escaped()) << "push 0: peak " << r.peak << " largest " << r.largest;
                 EXPECT_TRUE(lossOfEnergy) << "escaped along " << r.escape.transpose();
             }
         }
-        std::printf("| %s | %s | %s, %s, %s | %s | %s, %s, %s | %s | %s | %s |\n", name.c_str(), verdictName(a.verdict),
-                    number("%.4g", a.eigenvalues(0)).c_str(), number("%.4g", a.eigenvalues(1)).c_str(),
-                    number("%.4g", a.eigenvalues(2)).c_str(), clear ? "yes" : "no",
-                    number("%.2f", 1e6 * (settled.x() - drawn.x())).c_str(),
+        std::string scaledText;
+        for (Eigen::Index k = 0; k < scaled.size(); ++k) {
+            scaledText += (k > 0 ? ", " : "") + number("%.4g", scaled(k));
+        }
+        std::printf("| %s | %s | %s, %s, %s | %s | %s | %s, %s, %s | %s | %s | %s |\n", name.c_str(),
+                    verdictName(a.verdict), number("%.4g", a.eigenvalues(0)).c_str(),
+                    number("%.4g", a.eigenvalues(1)).c_str(), number("%.4g", a.eigenvalues(2)).c_str(),
+                    scaledText.c_str(), clear ? "yes" : "no", number("%.2f", 1e6 * (settled.x() - drawn.x())).c_str(),
                     number("%.2f", 1e6 * (settled.y() - drawn.y())).c_str(),
                     number("%.3f", 1e3 * (settled.z() - drawn.z())).c_str(), number("%.6f", worstStiffness).c_str(),
                     number("%.4f", worstForce).c_str(), pushes.c_str());
     }
-    EXPECT_GE(asserted, 4);
+    EXPECT_GE(asserted, 13);
 }
 
 } // namespace
