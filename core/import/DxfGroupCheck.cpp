@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 
 namespace prehensile {
 
@@ -15,6 +16,9 @@ std::string trimmed(const std::string& v)
     const std::size_t b = v.find_last_not_of(" \t\r\n");
     return a == std::string::npos ? std::string() : v.substr(a, b - a + 1);
 }
+
+/// The longest line dxflib reads whole (DL_DXF_MAXLINE is 1024, with the line end and a NUL).
+constexpr std::size_t mostLineBytes = 1000;
 
 /// The most a count group of the entity may hold, or 0 when the group is no count.
 long long mostCount(const std::string& entity, unsigned int code)
@@ -54,12 +58,18 @@ std::string dxfGroupFault(std::istream& drawing)
     for (std::string codeLine, value; std::getline(drawing, codeLine) && std::getline(drawing, value);) {
         ++pairs;
         ended = false;
-        const std::string codeText = trimmed(codeLine);
-        unsigned int code = 0;
-        const auto [end, bad] = std::from_chars(codeText.data(), codeText.data() + codeText.size(), code);
-        if (bad != std::errc{} || end != codeText.data() + codeText.size()) {
-            continue; // not a group code: dxflib's to judge
+        // dxflib reads a file at most 1024 bytes a line: a longer one would be split into two and
+        // pair its groups otherwise than here.
+        for (const std::string* l : {&codeLine, &value}) {
+            if (l->size() > mostLineBytes) {
+                return "line " + std::to_string(2 * pairs - (l == &codeLine ? 1 : 0)) + ": " +
+                       std::to_string(l->size()) + " bytes long, more than the " + std::to_string(mostLineBytes) +
+                       " a DXF line may have";
+            }
         }
+        // The group code as dxflib reads it (strtol: leading digits, 0 when there are none), so that
+        // every group is checked under the code dxflib gives it.
+        const unsigned int code = static_cast<unsigned int>(std::strtol(codeLine.c_str(), nullptr, 10));
         const std::string text = trimmed(value);
         const std::string line = "line " + std::to_string(2 * pairs) + ": group code " + std::to_string(code);
         if (code == 0) {

@@ -7,7 +7,9 @@
 
 namespace prehensile {
 
-/// What is wrong with the drawing's group pairs, naming the line of the value, or empty:
+/// What is wrong with the drawing's group pairs, naming the line of the value, or empty. Each
+/// group is read as dxflib reads it (the code by strtol, so a code line of no digits is code 0):
+/// - no line may pass 1000 bytes (dxflib would split it and pair the groups otherwise);
 /// - a real-valued group (codes 10-59, 110-149, 210-239) must hold a finite number (dxflib reads
 ///   "nan" or "1e999" as they come, or as 0);
 /// - a count dxflib allocates for before it reads the items (an LWPOLYLINE's vertices, group 90; a
