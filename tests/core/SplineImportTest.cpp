@@ -303,3 +303,21 @@ TEST(SplineImport, DxfOpenSplineJoinsLinesAndFitPointsAreRefused)
     EXPECT_EQ(importDxfOutline(fit).error,
               "SPLINE 1 (counting from 1): has fit points only, which are not read; save it with its control points");
 }
+
+// The drawings of tests/data/import (seeds of the DXF fuzzer too): the NURBS circle of radius
+// 20 mm within 1 um of it at its Beziers' ends and middles; the periodic cubic exact and closed.
+TEST(SplineImport, DrawingFilesImport)
+{
+    const std::string folder = std::string(PREHENSILE_SOURCE_DIR) + "/tests/data/import/";
+    const OutlineImport circle = importDxfOutline(folder + "nurbs-circle.dxf");
+    ASSERT_TRUE(circle.shape) << circle.error;
+    for (const PathSegment& s : circle.shape->path) {
+        for (double t : {0.0, 0.25, 0.5, 0.75}) {
+            EXPECT_NEAR(bezierPoint(s, t).norm(), 0.02, 1e-6);
+        }
+    }
+    const OutlineImport periodic = importDxfOutline(folder + "periodic-cubic.dxf");
+    ASSERT_TRUE(periodic.shape) << periodic.error;
+    EXPECT_EQ(periodic.shape->path.size(), 8u);
+    EXPECT_EQ(periodic.elements.front(), "0: SPLINE (8 segments)");
+}
