@@ -13,9 +13,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <numbers>
 #include <sstream>
+#include <unordered_map>
 
 namespace prehensile {
 
@@ -39,6 +41,43 @@ struct Found {
 struct Loose {
     PathSegment segment;
     bool used = false;
+};
+
+/// The pieces' ends in a grid of cells twice the joining tolerance: the pieces with an end within
+/// the tolerance of a point are among those of its cell and the eight around it. A chain then
+/// grows in time proportional to its length, not to the drawing's pieces (thousands of open
+/// pieces took minutes).
+class EndIndex {
+public:
+    explicit EndIndex(double cell) : cell_(cell) {}
+    void add(const Eigen::Vector2d& p, std::size_t k) { cells_[key(p)].push_back(k); }
+    std::vector<std::size_t> near(const Eigen::Vector2d& p) const
+    {
+        std::vector<std::size_t> out;
+        const auto [x, y] = key(p);
+        for (double dx : {-1.0, 0.0, 1.0}) {
+            for (double dy : {-1.0, 0.0, 1.0}) {
+                if (const auto it = cells_.find({x + dx, y + dy}); it != cells_.end()) {
+                    out.insert(out.end(), it->second.begin(), it->second.end());
+                }
+            }
+        }
+        return out;
+    }
+
+private:
+    std::pair<double, double> key(const Eigen::Vector2d& p) const
+    {
+        return {std::floor(p.x() / cell_), std::floor(p.y() / cell_)};
+    }
+    struct Hash {
+        std::size_t operator()(const std::pair<double, double>& k) const
+        {
+            return std::hash<double>{}(k.first) * 1000003u ^ std::hash<double>{}(k.second);
+        }
+    };
+    double cell_;
+    std::unordered_map<std::pair<double, double>, std::vector<std::size_t>, Hash> cells_;
 };
 
 class Collector : public DL_CreationAdapter {
@@ -280,6 +319,16 @@ private:
             size = std::max({size, l.segment.from.cwiseAbs().maxCoeff(), l.segment.to.cwiseAbs().maxCoeff()});
         }
         const double tolerance = 1e-9 * std::max(size, 1.0);
+        EndIndex index(2.0 * tolerance);
+        // Many pieces ending at one point make each step look at all of them, and an open chain
+        // is tried again from each of its pieces: the work is bounded (a drawing's outline takes
+        // a few times its pieces).
+        constexpr std::size_t mostExamined = 1'000'000;
+        std::size_t examined = 0;
+        for (std::size_t k = 0; k < loose.size(); ++k) {
+            index.add(loose[k].segment.from, k);
+            index.add(loose[k].segment.to, k);
+        }
         for (std::size_t start = 0; start < loose.size(); ++start) {
             if (loose[start].used) {
                 continue;
@@ -289,23 +338,35 @@ private:
             std::vector<std::size_t> taken{start};
             bool grew = true;
             while (grew && (chain.back().to - chain.front().from).norm() > tolerance) {
-                grew = false;
-                for (std::size_t k = 0; k < loose.size(); ++k) {
-                    if (loose[k].used) {
-                        continue;
+                // The first unused piece (in the drawing's order) with an end at the chain's end.
+                const Eigen::Vector2d end = chain.back().to;
+                std::size_t next = loose.size();
+                const std::vector<std::size_t> candidates = index.near(end);
+                examined += candidates.size();
+                if (examined > mostExamined) {
+                    error =
+                        "lines, arcs and open splines: too many ends meet at the same points to join them into loops "
+                        "(more than " +
+                        std::to_string(mostExamined) + " ends examined)";
+                    return;
+                }
+                for (const std::size_t k : candidates) {
+                    const PathSegment& c = loose[k].segment;
+                    if (!loose[k].used && k < next &&
+                        ((c.to - end).norm() <= tolerance || (c.from - end).norm() <= tolerance)) {
+                        next = k;
                     }
-                    PathSegment s = loose[k].segment;
-                    if ((s.to - chain.back().to).norm() <= tolerance) {
+                }
+                grew = next < loose.size();
+                if (grew) {
+                    PathSegment s = loose[next].segment;
+                    if ((s.to - end).norm() <= tolerance) {
                         s = reversedPath({s}).front();
                     }
-                    if ((s.from - chain.back().to).norm() <= tolerance) {
-                        s.from = chain.back().to;
-                        chain.push_back(s);
-                        loose[k].used = true;
-                        taken.push_back(k);
-                        grew = true;
-                        break;
-                    }
+                    s.from = end;
+                    chain.push_back(s);
+                    loose[next].used = true;
+                    taken.push_back(next);
                 }
             }
             if ((chain.back().to - chain.front().from).norm() <= tolerance) {
@@ -403,6 +464,10 @@ template <typename Read> OutlineImport importWith(const Read& read, const Outlin
         return out;
     }
     collector.finish();
+    if (!collector.error.empty()) {
+        out.error = collector.error;
+        return out;
+    }
     const double perUnit = metresPerUnit(collector.units);
     if (perUnit == 0.0) {
         out.error = "$INSUNITS: the drawing's units (code " + std::to_string(collector.units) +
