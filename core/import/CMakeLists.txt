@@ -5,6 +5,8 @@ prehensile_core_layer(import
   OutlineImport.cpp
   SvgOutline.cpp
   SvgUnits.cpp
+  SplineBeziers.cpp
+  DxfGroupCheck.cpp
 )
 # dxflib (libdxflib-dev): its headers are included as <dxflib/...> from /usr/include, so no include
 # directory is added.

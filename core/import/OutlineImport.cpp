@@ -41,6 +41,28 @@ ObjectShape scaledOutline(ObjectShape s, double k)
     return s;
 }
 
+namespace {
+
+/// How far from the drawing's origin an imported outline may reach (m): a grasped object and its
+/// place in a drawing are far smaller; a hostile 1e300 is refused here, not analysed.
+constexpr double mostReach = 1000.0;
+
+/// The largest coordinate, radius or semi-axis of the shape (m).
+double farthest(const ObjectShape& s)
+{
+    double far = std::max({std::abs(s.placement.x), std::abs(s.placement.y)}) +
+                 std::max({std::abs(s.radius), std::abs(s.semiAxisX), std::abs(s.semiAxisY)});
+    for (const PathSegment& p : s.path) {
+        far = std::max({far, p.from.cwiseAbs().maxCoeff(), p.to.cwiseAbs().maxCoeff()});
+        if (p.kind == PathSegmentKind::Bezier) {
+            far = std::max({far, p.control1.cwiseAbs().maxCoeff(), p.control2.cwiseAbs().maxCoeff()});
+        }
+    }
+    return far;
+}
+
+} // namespace
+
 OutlineImport chooseOutline(const std::vector<FoundOutline>& found, double metresPerUnit,
                             const OutlineImportOptions& options, const std::string& noneFound, const char* pickWith)
 {
@@ -79,6 +101,12 @@ OutlineImport chooseOutline(const std::vector<FoundOutline>& found, double metre
         return out;
     }
     const ObjectShape shape = scaledOutline(found[pick].shape, metresPerUnit * options.scale);
+    if (const double reach = farthest(shape); !(reach <= mostReach)) {
+        out.error = "shape " + out.elements[pick] + ": reaches " + formatRounded(reach) +
+                    " m from the drawing's origin, beyond the " + formatRounded(mostReach) +
+                    " m an object's outline may (check the drawing's units and --scale)";
+        return out;
+    }
     const std::vector<GraspProblem> problems = validateObjectShape(shape);
     if (!problems.empty()) {
         out.error = "shape " + out.elements[pick] + ": " + problems.front().message;

@@ -9,5 +9,6 @@ prehensile_core_layer(model
   ProfileValidation.cpp
   Polygon.cpp
   PathCurve.cpp
+  PathCrossing.cpp
   Palm.cpp
 )

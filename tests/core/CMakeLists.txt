@@ -8,8 +8,11 @@ add_executable(prehensile-core-tests
   OutlineGeometryTest.cpp
   PathOutlineTest.cpp
   PathValidationTest.cpp
+  PathCrossingTest.cpp
   DxfImportTest.cpp
   SvgImportTest.cpp
+  SplineImportTest.cpp
+  HostileDxfTest.cpp
   LayoutCheckTest.cpp
   OutlineContactsTest.cpp
   ExampleLayoutTest.cpp
