@@ -87,7 +87,7 @@ TEST(ActualForces, AreTheTypedOnesOrTheComputedOnes)
 TEST(ActualForces, BalanceHoldsTheComputedForces)
 {
     const ForceBalance all = balanceForces(actuatedPaperExample());
-    ASSERT_TRUE(all.balanced) << all.reason;
+    ASSERT_TRUE(all.balanced) << all.error;
     for (Eigen::Index c = 0; c < all.forces.size(); ++c) {
         EXPECT_NEAR(all.forces(c), 2.0, 2e-12);
     }
@@ -115,7 +115,7 @@ TEST(ActualForces, BalanceHoldsTheComputedForces)
     unbalanced.fingers[0].tendons[0].tension = 6.0; // finger 0 presses harder than finger 1
     const ForceBalance u = balanceForces(unbalanced);
     EXPECT_FALSE(u.balanced);
-    EXPECT_NE(u.reason.find("every normal force comes from the actuation"), std::string::npos) << u.reason;
+    EXPECT_NE(u.error.find("every normal force comes from the actuation"), std::string::npos) << u.error;
 
     Grasp ejected = actuatedPaperExample();
     ejected.fingers[0].tendons[0].radii = {0.01, 0.03}; // the distal joint pulled hard: the proximal contact opens
@@ -125,7 +125,7 @@ TEST(ActualForces, BalanceHoldsTheComputedForces)
     ASSERT_NE(opens.problem->message.find("ejection"), std::string::npos) << opens.problem->message;
     const ForceBalance e = balanceForces(ejected);
     EXPECT_FALSE(e.balanced);
-    EXPECT_NE(e.reason.find("ejection"), std::string::npos) << e.reason;
+    EXPECT_NE(e.error.find("ejection"), std::string::npos) << e.error;
 }
 
 // Load margins, large motions and the MJCF export answer as on the twin, bit for bit where the
