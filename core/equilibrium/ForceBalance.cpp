@@ -270,8 +270,8 @@ ForceBalance balanceAroundActuation(const Grasp& grasp, const BalanceOptions& op
         const double f = 0.5 * (b.lower + b.upper);
         if (f < options.minimumForce) {
             out.error = contactPath(b.contact.finger, b.contact.joint, b.contact.contact) +
-                         ": its normal force from the actuation, " + formatRounded(f) +
-                         " N, is below the minimum normal force of " + formatNumber(options.minimumForce) + " N";
+                        ": its normal force from the actuation, " + formatRounded(f) +
+                        " N, is below the minimum normal force of " + formatNumber(options.minimumForce) + " N";
             return out;
         }
     }
@@ -308,7 +308,7 @@ ForceBalance balanceAroundActuation(const Grasp& grasp, const BalanceOptions& op
         return out;
     }
     out.error = "every normal force comes from the actuation and they leave the object unbalanced by " +
-                 loadText(out.residual) + ": change the tension, the pulley radii or the return springs";
+                loadText(out.residual) + ": change the tension, the pulley radii or the return springs";
     return out;
 }
 

@@ -9,6 +9,7 @@
 #include "io/ProjectMigration.h"
 #include "io/ProjectVocabulary.h"
 #include "io/SynergyJson.h"
+#include "model/JointCoupling.h"
 #include "model/Validation.h"
 
 #include <array>
@@ -275,7 +276,7 @@ Contact readContact(const Json& value, const std::string& path, bool computedFor
                          "the finger's contact forces come from its actuation (every joint has a rest_angle and a "
                          "tendon pulls): they are computed, not typed; remove normal_force");
     } else {
-        c.normalForce = 1.0;
+        c.normalForce = actuatedForcePlaceholder;
     }
     c.friction = contact.number("friction", 0.0);
     if (const Json* model = contact.optional("contact_model")) {

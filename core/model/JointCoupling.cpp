@@ -1,5 +1,7 @@
 #include "model/JointCoupling.h"
 
+#include "model/Grasp.h"
+
 #include "model/PartPath.h"
 
 #include <Eigen/Cholesky>
@@ -180,6 +182,27 @@ bool forcesFromActuation(const Finger& finger)
         }
     }
     return false;
+}
+
+bool holdActuatedPlaceholders(Grasp& grasp)
+{
+    bool changed = false;
+    for (Finger& f : grasp.fingers) {
+        if (!forcesFromActuation(f)) {
+            continue;
+        }
+        const auto hold = [&changed](std::vector<Contact>& contacts) {
+            for (Contact& c : contacts) {
+                changed = changed || c.normalForce != actuatedForcePlaceholder;
+                c.normalForce = actuatedForcePlaceholder;
+            }
+        };
+        hold(f.baseContacts);
+        for (Joint& j : f.joints) {
+            hold(j.link.contacts);
+        }
+    }
+    return changed;
 }
 
 Eigen::MatrixXd jointCoupling(const Finger& finger)

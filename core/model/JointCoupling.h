@@ -13,6 +13,8 @@
 
 namespace prehensile {
 
+struct Grasp;
+
 /// Whether the finger's joints are coupled: a joint_stiffness, or a tendon of stiffness > 0. A
 /// finger without coupling keeps the diagonal diag(s_a) and its fast solve.
 bool hasJointCoupling(const Finger& finger);
@@ -51,6 +53,15 @@ template <class Add> void forEachJointCoupling(const Finger& finger, const Add& 
 /// with a rest_angle, and a tendon that pulls (tension > 0). Its contacts then carry no typed
 /// normal_force; mechanics/Actuation.h computes them.
 bool forcesFromActuation(const Finger& finger);
+
+/// The normal force an actuated finger's contacts hold in the model: a placeholder, since the
+/// file has none (the reader sets it) and the analysis computes the real ones.
+inline constexpr double actuatedForcePlaceholder = 1.0;
+
+/// Puts the placeholder back in every contact of every actuated finger, so that a grasp whose
+/// forces a tool rescaled or balanced writes and reads back as it is (its computed forces are
+/// never stored). True when anything changed.
+bool holdActuatedPlaceholders(Grasp& grasp);
 
 /// K_c + sum_t k_t r_t r_t^T (n x n, n the finger's joints): the finger's joint stiffness beyond
 /// its joints' own diag(s_a). Zero without coupling. Expects the shapes validateJointCoupling checks.

@@ -1,5 +1,6 @@
 // prehensile-cli import-outline: a DXF drawing's closed shape into a project, as a user runs it.
 #include "CliRunner.h"
+#include "io/ProjectFile.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -36,7 +37,7 @@ TEST(ImportOutlineCli, WritesThePathAndReportsTheLayout)
     EXPECT_NE(r.out.find("errors"), std::string::npos) << r.out;
     std::ifstream in(out);
     const nlohmann::json j = nlohmann::json::parse(in);
-    EXPECT_EQ(j.at("version"), 8);
+    EXPECT_EQ(j.at("version"), prehensile::projectFormatVersion); // written in the current format
     EXPECT_EQ(j.at("object").at("outline").at("kind"), "path");
     EXPECT_EQ(j.at("object").at("outline").at("segments").size(), 8u);
     EXPECT_EQ(j.at("fingers").size(), 2u);

@@ -8,6 +8,7 @@
 #include "equilibrium/ForceBalance.h"
 #include "export/MjcfExport.h"
 #include "geometry/Kinematics.h"
+#include "io/ProjectFile.h"
 #include "mechanics/Actuation.h"
 #include "mechanics/Analysis.h"
 #include "mechanics/ContactJacobian.h"
@@ -176,4 +177,24 @@ TEST(ActualForces, MarginsMotionsAndExportReadTheComputedForces)
             EXPECT_NEAR(xa.springReferences[i][j], xt.springReferences[i][j], 1e-12);
         }
     }
+}
+
+// A tool that rescaled an actuated finger's forces (a squeeze, a balance) leaves values the file
+// cannot hold: holdActuatedPlaceholders puts the placeholders back, and the grasp then writes and
+// reads back equal, as the editor's document does after every edit.
+TEST(ActualForces, PlaceholdersAreHeldSoTheGraspReadsBackAsItIs)
+{
+    Grasp g = actuatedPaperExample();
+    EXPECT_FALSE(holdActuatedPlaceholders(g)); // as built: every placeholder in place
+    g.fingers[0].joints[1].link.contacts[0].normalForce = 3.7;
+    g.fingers[1].joints[0].link.contacts[0].normalForce = 0.2;
+    const LoadResult before = parseProject(serializeProject(g));
+    ASSERT_TRUE(before.ok()) << before.error.message;
+    EXPECT_FALSE(*before.grasp == g); // the file cannot hold a rescaled computed force
+    EXPECT_TRUE(holdActuatedPlaceholders(g));
+    EXPECT_EQ(force(g, 0, 1), actuatedForcePlaceholder);
+    EXPECT_EQ(force(g, 1, 0), actuatedForcePlaceholder);
+    const LoadResult back = parseProject(serializeProject(g));
+    ASSERT_TRUE(back.ok()) << back.error.message;
+    EXPECT_TRUE(*back.grasp == g);
 }

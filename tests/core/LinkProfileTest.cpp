@@ -33,10 +33,10 @@ std::string readText(const std::string& path)
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-std::vector<std::string> exampleNames()
+std::vector<std::string> grasps(const std::string& folder)
 {
     std::vector<std::string> names;
-    for (const auto& entry : std::filesystem::directory_iterator(sourcePath("projects"))) {
+    for (const auto& entry : std::filesystem::directory_iterator(sourcePath(folder))) {
         const std::string name = entry.path().filename().string();
         if (name.ends_with(".grasp.json")) {
             names.push_back(name);
@@ -44,6 +44,11 @@ std::vector<std::string> exampleNames()
     }
     std::sort(names.begin(), names.end());
     return names;
+}
+
+std::vector<std::string> exampleNames()
+{
+    return grasps("projects");
 }
 
 /// A link 60 mm long and 10 mm thick with a convex fingertip segment and a flat one on the right.
@@ -309,7 +314,11 @@ Grasp pinnedEverywhere(Grasp g)
 
 TEST(ProfileMigration, EveryExampleOfVersion6MigratesAndAnalysesBitForBitAsBefore)
 {
-    for (const std::string& name : exampleNames()) {
+    // The examples that existed in version 6 (tests/data/v6 keeps each as it was then); those
+    // added later (the tendon examples, version 8 keys) have no version 6 form.
+    const std::vector<std::string> names = grasps("tests/data/v6");
+    ASSERT_EQ(names.size(), 14u);
+    for (const std::string& name : names) {
         SCOPED_TRACE(name);
         const LoadResult old = parseProject(readText(sourcePath("tests/data/v6/" + name)));
         ASSERT_TRUE(old.ok()) << old.error.message;

@@ -4,6 +4,7 @@
 #include "geometry/OutlineContacts.h"
 #include "geometry/OutlineHandles.h"
 #include "io/ProjectFile.h"
+#include "model/JointCoupling.h"
 #include "model/JointCouplingSlice.h"
 
 #include <QFileInfo>
@@ -56,6 +57,9 @@ void GraspDocument::changed(bool structural)
     if (followOutline_) {
         deriveContactGeometry(grasp_);
     }
+    // An actuated finger's forces are computed, never stored: a tool that rescaled or balanced
+    // them leaves the placeholders the file would read back.
+    holdActuatedPlaceholders(grasp_);
     stale_ = true;
     if (!recomputeScheduled_) {
         recomputeScheduled_ = true;
