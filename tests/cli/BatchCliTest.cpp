@@ -111,6 +111,14 @@ BatchRun feedBatch(const std::string& line, int lines, rlim_t addressSpace)
     return r;
 }
 
+/// What AddressSanitizer adds to a run's resident set, whatever the run holds: its shadow memory
+/// and allocator caches (measured: 19 MB becomes 160 MB, 66 MB becomes 215 MB). Without it, none.
+#ifdef __SANITIZE_ADDRESS__
+constexpr long sanitizerKiB = 200 * 1000;
+#else
+constexpr long sanitizerKiB = 0;
+#endif
+
 int countLines(const std::string& text)
 {
     return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
@@ -133,7 +141,7 @@ TEST(CliBatch, LinesOverTheProjectLimitAreNotHeld)
     EXPECT_EQ(countLines(r.out), 60);
     EXPECT_NE(r.out.find("\"the line is 4999999 bytes, more than a project may be (4194304)\""), std::string::npos);
     EXPECT_EQ(r.err, "prehensile-cli: 60 projects: 0 analysed, 60 could not be read\n");
-    EXPECT_LT(r.peakKiB, 48 * 1000) << "peak resident set " << r.peakKiB << " KiB";
+    EXPECT_LT(r.peakKiB, 48 * 1000 + sanitizerKiB) << "peak resident set " << r.peakKiB << " KiB";
 }
 
 TEST(CliBatch, ABlockOfLargeProjectsIsBoundedByItsBytes)
@@ -148,7 +156,7 @@ TEST(CliBatch, ABlockOfLargeProjectsIsBoundedByItsBytes)
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_EQ(countLines(r.out), 60);
     EXPECT_EQ(r.err, "prehensile-cli: 60 projects: 0 analysed, 60 could not be read\n");
-    EXPECT_LT(r.peakKiB, 120 * 1000) << "peak resident set " << r.peakKiB << " KiB";
+    EXPECT_LT(r.peakKiB, 120 * 1000 + sanitizerKiB) << "peak resident set " << r.peakKiB << " KiB";
 }
 
 TEST(CliBatch, StandardInputThatIsAFolderIsAnError)
